@@ -1,0 +1,26 @@
+// Per-frame uniforms shared by every raster pass. Mirrors FrameUniforms in src/render/frame.rs.
+#ifndef AFROHAIR_FRAME_GLSL
+#define AFROHAIR_FRAME_GLSL
+#include "shared.glsl"
+
+layout(std140, binding = BIND_FRAME) uniform Frame {
+    mat4 view_proj;
+    vec4 eye;                      // xyz eye position; w = metres per pixel at 1 m
+    vec4 light_dir[MAX_LIGHTS];    // xyz towards the light (or its position); w = 1 for a point light
+    vec4 light_color[MAX_LIGHTS];  // rgb intensity
+    vec4 ambient;                  // rgb La; w = light count
+    vec4 hair_color;               // rgb diffuse colour; w = strand width (m)
+    vec4 spec_color;               // rgb specular colour; w = scalp tint under hair
+    vec4 material0;                // ka, kd, ks, n (Phong exponent)
+    vec4 material1;                // k (excess brightness), rho_reflect, rho_transmit, mode
+    vec4 skin_color;               // rgb skin albedo
+    vec4 viewport;                 // width, height, 1/width, 1/height
+    vec4 options;                  // x = MSAA samples per pixel
+} frame;
+
+vec3 light_vector(int i, vec3 p) {
+    vec4 l = frame.light_dir[i];
+    return l.w > 0.5 ? normalize(l.xyz - p) : normalize(l.xyz);
+}
+
+#endif

@@ -1,0 +1,48 @@
+// Values shared by Rust and GLSL. build.rs turns each "#define NAME value" into a Rust
+// constant in afrohair::shared; the comment line above a define becomes its rustdoc.
+#ifndef AFROHAIR_SHARED_GLSL
+#define AFROHAIR_SHARED_GLSL
+
+// Points of a control hair (the paper's control curves).
+#define CONTROL_POINTS 16
+// Neighbouring control hairs blended into each strand (Daldegan-style interpolation).
+#define CONTROL_NEIGHBOURS 8
+// Points of each expanded strand.
+#define STRAND_POINTS 32
+// Texels per side of the scalp map (position and normal by scalp coordinates).
+#define SCALP_MAP_RES 256
+// Compute local size of the strand expansion pass.
+#define EXPAND_LOCAL_SIZE 64
+// Most lights in a scene.
+#define MAX_LIGHTS 4
+// Most stray-strand point moves in a style.
+#define MAX_STRAND_EDITS 256
+
+// Descriptor bindings of the strand expansion pass.
+#define BIND_EXPAND_CONTROLS 0
+// Control points buffer of the expansion pass.
+#define BIND_EXPAND_POINTS 1
+// Scalp map buffer of the expansion pass.
+#define BIND_EXPAND_SCALP 2
+// Deleted-strand bit mask of the expansion pass.
+#define BIND_EXPAND_DELETED 3
+// Stray-strand edits of the expansion pass.
+#define BIND_EXPAND_EDITS 4
+// Output strands of the expansion pass.
+#define BIND_EXPAND_STRANDS 5
+
+// Per-frame uniforms, bound in every raster pass.
+#define BIND_FRAME 0
+// Strand points read by the strand raster pass.
+#define BIND_STRANDS 1
+
+// Illumination modes (the paper's comparison figures).
+#define ILLUM_HAIR 0
+// Kajiya-Kay, eq. (1).
+#define ILLUM_KAJIYA_KAY 1
+// Lambert/Phong on tubes (Fig. 6a).
+#define ILLUM_LAMBERT_PHONG 2
+// Flat colour.
+#define ILLUM_UNLIT 3
+
+#endif

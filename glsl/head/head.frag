@@ -1,0 +1,28 @@
+#version 460
+// Simple skin shading: wrapped Lambert, a faint sheen, ambient. Under hair the scalp takes
+// the hair colour, as the paper's scalp cap does, so gaps between strands do not show skin.
+#include "../common/frame.glsl"
+
+layout(location = 0) in vec3 world_pos;
+layout(location = 1) in vec3 world_normal;
+layout(location = 2) in float hair_mask;
+layout(location = 0) out vec4 out_color;
+
+void main() {
+    vec3 n = normalize(world_normal);
+    vec3 v = normalize(frame.eye.xyz - world_pos);
+    float tint = clamp(hair_mask * frame.spec_color.w, 0.0, 1.0);
+    vec3 albedo = mix(frame.skin_color.rgb, frame.hair_color.rgb * 0.6, tint);
+    vec3 color = albedo * frame.ambient.rgb;
+    int lights = int(frame.ambient.w);
+    for (int i = 0; i < lights; ++i) {
+        vec3 l = light_vector(i, world_pos);
+        float wrap = 0.25;
+        float diffuse = max((dot(n, l) + wrap) / (1.0 + wrap), 0.0);
+        vec3 h = normalize(l + v);
+        float sheen = pow(max(dot(n, h), 0.0), 24.0) * 0.06 * (1.0 - tint);
+        color += (albedo * diffuse + vec3(sheen)) * frame.light_color[i].rgb;
+    }
+    if (int(frame.material1.w) == ILLUM_UNLIT) color = albedo;
+    out_color = vec4(color, 1.0);
+}

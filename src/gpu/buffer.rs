@@ -1,0 +1,132 @@
+//! Buffers with named allocations that free themselves on drop.
+
+use super::Gpu;
+use crate::error::{Error, Result, VkContext};
+use ash::vk;
+use gpu_allocator::vulkan::{Allocation, AllocationCreateDesc, AllocationScheme};
+use gpu_allocator::MemoryLocation;
+
+/// A buffer and its memory.
+pub struct Buffer {
+    gpu: Gpu,
+    /// The Vulkan handle.
+    pub raw: vk::Buffer,
+    /// Size in bytes.
+    pub size: u64,
+    allocation: Option<Allocation>,
+}
+
+impl Buffer {
+    /// Creates a buffer of `size` bytes (at least 16) in `location`.
+    pub fn new(
+        gpu: &Gpu,
+        name: &str,
+        size: u64,
+        usage: vk::BufferUsageFlags,
+        location: MemoryLocation,
+    ) -> Result<Buffer> {
+        let size = size.max(16);
+        let device = &gpu.device;
+        let raw = unsafe {
+            device.create_buffer(
+                &vk::BufferCreateInfo::default().size(size).usage(usage),
+                None,
+            )
+        }
+        .vk("creating a buffer")?;
+        let requirements = unsafe { device.get_buffer_memory_requirements(raw) };
+        let allocation = gpu
+            .allocator()
+            .as_mut()
+            .expect("allocator alive while the context is")
+            .allocate(&AllocationCreateDesc {
+                name,
+                requirements,
+                location,
+                linear: true,
+                allocation_scheme: AllocationScheme::GpuAllocatorManaged,
+            });
+        let allocation = match allocation {
+            Ok(a) => a,
+            Err(e) => {
+                unsafe { device.destroy_buffer(raw, None) };
+                return Err(Error::Allocation {
+                    name: name.into(),
+                    message: e.to_string(),
+                });
+            }
+        };
+        unsafe { device.bind_buffer_memory(raw, allocation.memory(), allocation.offset()) }
+            .vk("binding buffer memory")?;
+        gpu.name(raw, name);
+        Ok(Buffer {
+            gpu: gpu.clone(),
+            raw,
+            size,
+            allocation: Some(allocation),
+        })
+    }
+
+    /// A host-visible buffer filled with `data`, usable on the GPU directly.
+    pub fn with_data<T: Copy>(
+        gpu: &Gpu,
+        name: &str,
+        data: &[T],
+        usage: vk::BufferUsageFlags,
+    ) -> Result<Buffer> {
+        let bytes = std::mem::size_of_val(data) as u64;
+        let mut b = Buffer::new(gpu, name, bytes, usage, MemoryLocation::CpuToGpu)?;
+        b.write(data);
+        Ok(b)
+    }
+
+    /// Copies `data` into a host-visible buffer.
+    pub fn write<T: Copy>(&mut self, data: &[T]) {
+        let bytes = unsafe {
+            std::slice::from_raw_parts(data.as_ptr() as *const u8, std::mem::size_of_val(data))
+        };
+        let slice = self
+            .allocation
+            .as_mut()
+            .and_then(|a| a.mapped_slice_mut())
+            .expect("write() needs a host-visible buffer");
+        slice[..bytes.len()].copy_from_slice(bytes);
+    }
+
+    /// Reads a host-visible buffer back as `T`s (readback of GPU results).
+    pub fn read<T: Copy + Default>(&self) -> Vec<T> {
+        let slice = self
+            .allocation
+            .as_ref()
+            .and_then(|a| a.mapped_slice())
+            .expect("read() needs a host-visible buffer");
+        let n = self.size as usize / std::mem::size_of::<T>();
+        let mut out = vec![T::default(); n];
+        unsafe {
+            std::ptr::copy_nonoverlapping(
+                slice.as_ptr(),
+                out.as_mut_ptr() as *mut u8,
+                n * std::mem::size_of::<T>(),
+            );
+        }
+        out
+    }
+
+    /// A descriptor for the whole buffer.
+    pub fn descriptor(&self) -> vk::DescriptorBufferInfo {
+        vk::DescriptorBufferInfo {
+            buffer: self.raw,
+            offset: 0,
+            range: vk::WHOLE_SIZE,
+        }
+    }
+}
+
+impl Drop for Buffer {
+    fn drop(&mut self) {
+        unsafe { self.gpu.device.destroy_buffer(self.raw, None) };
+        if let (Some(a), Some(alloc)) = (self.allocation.take(), self.gpu.allocator().as_mut()) {
+            let _ = alloc.free(a);
+        }
+    }
+}

@@ -1,0 +1,220 @@
+//! Command recording helpers: synchronization2 barriers, one-shot submission, readback.
+
+use super::{Buffer, Gpu, Image};
+use crate::error::{Result, VkContext};
+use ash::vk;
+use gpu_allocator::MemoryLocation;
+
+/// One side of a barrier: the stages and accesses before or after it.
+#[derive(Debug, Clone, Copy)]
+pub struct Access {
+    /// Pipeline stages.
+    pub stage: vk::PipelineStageFlags2,
+    /// Memory accesses.
+    pub access: vk::AccessFlags2,
+}
+
+impl Access {
+    /// Nothing happened before (first use).
+    pub const NONE: Access = Access {
+        stage: vk::PipelineStageFlags2::TOP_OF_PIPE,
+        access: vk::AccessFlags2::NONE,
+    };
+    /// Compute shader writes to storage.
+    pub const COMPUTE_WRITE: Access = Access {
+        stage: vk::PipelineStageFlags2::COMPUTE_SHADER,
+        access: vk::AccessFlags2::SHADER_STORAGE_WRITE,
+    };
+    /// Compute shader reads from storage.
+    pub const COMPUTE_READ: Access = Access {
+        stage: vk::PipelineStageFlags2::COMPUTE_SHADER,
+        access: vk::AccessFlags2::SHADER_STORAGE_READ,
+    };
+    /// Vertex shader storage reads (vertex pulling).
+    pub const VERTEX_READ: Access = Access {
+        stage: vk::PipelineStageFlags2::VERTEX_SHADER,
+        access: vk::AccessFlags2::SHADER_STORAGE_READ,
+    };
+    /// Fragment shader sampling.
+    pub const FRAGMENT_SAMPLE: Access = Access {
+        stage: vk::PipelineStageFlags2::FRAGMENT_SHADER,
+        access: vk::AccessFlags2::SHADER_SAMPLED_READ,
+    };
+    /// Colour attachment writes (and blending reads).
+    pub const COLOR_ATTACHMENT: Access = Access {
+        stage: vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
+        access: vk::AccessFlags2::from_raw(
+            vk::AccessFlags2::COLOR_ATTACHMENT_WRITE.as_raw()
+                | vk::AccessFlags2::COLOR_ATTACHMENT_READ.as_raw(),
+        ),
+    };
+    /// Depth attachment tests and writes.
+    pub const DEPTH_ATTACHMENT: Access = Access {
+        stage: vk::PipelineStageFlags2::from_raw(
+            vk::PipelineStageFlags2::EARLY_FRAGMENT_TESTS.as_raw()
+                | vk::PipelineStageFlags2::LATE_FRAGMENT_TESTS.as_raw(),
+        ),
+        access: vk::AccessFlags2::from_raw(
+            vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_WRITE.as_raw()
+                | vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_READ.as_raw(),
+        ),
+    };
+    /// Transfer reads.
+    pub const TRANSFER_READ: Access = Access {
+        stage: vk::PipelineStageFlags2::COPY,
+        access: vk::AccessFlags2::TRANSFER_READ,
+    };
+    /// Transfer writes.
+    pub const TRANSFER_WRITE: Access = Access {
+        stage: vk::PipelineStageFlags2::COPY,
+        access: vk::AccessFlags2::TRANSFER_WRITE,
+    };
+    /// Host reads after the GPU is done.
+    pub const HOST_READ: Access = Access {
+        stage: vk::PipelineStageFlags2::HOST,
+        access: vk::AccessFlags2::HOST_READ,
+    };
+}
+
+/// A global memory barrier (buffers and everything else).
+pub fn memory_barrier(gpu: &Gpu, cmd: vk::CommandBuffer, src: Access, dst: Access) {
+    let b = [vk::MemoryBarrier2::default()
+        .src_stage_mask(src.stage)
+        .src_access_mask(src.access)
+        .dst_stage_mask(dst.stage)
+        .dst_access_mask(dst.access)];
+    unsafe {
+        gpu.device
+            .cmd_pipeline_barrier2(cmd, &vk::DependencyInfo::default().memory_barriers(&b))
+    };
+}
+
+/// An image layout transition with its memory dependency.
+pub fn image_barrier(
+    gpu: &Gpu,
+    cmd: vk::CommandBuffer,
+    image: &Image,
+    (src, old): (Access, vk::ImageLayout),
+    (dst, new): (Access, vk::ImageLayout),
+) {
+    let b = [vk::ImageMemoryBarrier2::default()
+        .src_stage_mask(src.stage)
+        .src_access_mask(src.access)
+        .dst_stage_mask(dst.stage)
+        .dst_access_mask(dst.access)
+        .old_layout(old)
+        .new_layout(new)
+        .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+        .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+        .image(image.raw)
+        .subresource_range(image.range())];
+    unsafe {
+        gpu.device.cmd_pipeline_barrier2(
+            cmd,
+            &vk::DependencyInfo::default().image_memory_barriers(&b),
+        )
+    };
+}
+
+/// Records with `record`, submits, and waits for the GPU to finish.
+pub fn submit_once<T>(gpu: &Gpu, record: impl FnOnce(vk::CommandBuffer) -> Result<T>) -> Result<T> {
+    let device = &gpu.device;
+    let cmd = {
+        let pool = gpu.pool();
+        let info = vk::CommandBufferAllocateInfo::default()
+            .command_pool(*pool)
+            .level(vk::CommandBufferLevel::PRIMARY)
+            .command_buffer_count(1);
+        unsafe { device.allocate_command_buffers(&info) }.vk("allocating a command buffer")?[0]
+    };
+    let free = || {
+        let pool = gpu.pool();
+        unsafe { device.free_command_buffers(*pool, &[cmd]) };
+    };
+    let result = (|| {
+        unsafe {
+            device.begin_command_buffer(
+                cmd,
+                &vk::CommandBufferBeginInfo::default()
+                    .flags(vk::CommandBufferUsageFlags::ONE_TIME_SUBMIT),
+            )
+        }
+        .vk("beginning a command buffer")?;
+        let value = record(cmd)?;
+        unsafe { device.end_command_buffer(cmd) }.vk("ending a command buffer")?;
+        let fence = unsafe { device.create_fence(&vk::FenceCreateInfo::default(), None) }
+            .vk("creating a fence")?;
+        let cmds = [vk::CommandBufferSubmitInfo::default().command_buffer(cmd)];
+        let submit = [vk::SubmitInfo2::default().command_buffer_infos(&cmds)];
+        let submitted = {
+            let queue = gpu.queue.lock().unwrap_or_else(|e| e.into_inner());
+            unsafe { device.queue_submit2(*queue, &submit, fence) }.vk("submitting")
+        };
+        let waited = submitted.and_then(|_| {
+            unsafe { device.wait_for_fences(&[fence], true, u64::MAX) }.vk("waiting")
+        });
+        unsafe { device.destroy_fence(fence, None) };
+        waited.map(|_| value)
+    })();
+    free();
+    result
+}
+
+/// Copies a colour image (in `TRANSFER_SRC_OPTIMAL`) into a new host-visible buffer.
+pub fn copy_image_to_buffer(
+    gpu: &Gpu,
+    cmd: vk::CommandBuffer,
+    image: &Image,
+    texel_bytes: u64,
+) -> Result<Buffer> {
+    let (w, h) = (image.desc.width, image.desc.height);
+    let buffer = Buffer::new(
+        gpu,
+        "readback",
+        w as u64 * h as u64 * texel_bytes,
+        vk::BufferUsageFlags::TRANSFER_DST,
+        MemoryLocation::GpuToCpu,
+    )?;
+    let region = [vk::BufferImageCopy::default()
+        .image_subresource(vk::ImageSubresourceLayers {
+            aspect_mask: vk::ImageAspectFlags::COLOR,
+            mip_level: 0,
+            base_array_layer: 0,
+            layer_count: 1,
+        })
+        .image_extent(vk::Extent3D {
+            width: w,
+            height: h,
+            depth: 1,
+        })];
+    unsafe {
+        gpu.device.cmd_copy_image_to_buffer(
+            cmd,
+            image.raw,
+            vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+            buffer.raw,
+            &region,
+        )
+    };
+    memory_barrier(gpu, cmd, Access::TRANSFER_WRITE, Access::HOST_READ);
+    Ok(buffer)
+}
+
+/// Copies a device buffer into a new host-visible buffer.
+pub fn copy_buffer_to_host(gpu: &Gpu, cmd: vk::CommandBuffer, src: &Buffer) -> Result<Buffer> {
+    let dst = Buffer::new(
+        gpu,
+        "readback",
+        src.size,
+        vk::BufferUsageFlags::TRANSFER_DST,
+        MemoryLocation::GpuToCpu,
+    )?;
+    let region = [vk::BufferCopy {
+        src_offset: 0,
+        dst_offset: 0,
+        size: src.size,
+    }];
+    unsafe { gpu.device.cmd_copy_buffer(cmd, src.raw, dst.raw, &region) };
+    memory_barrier(gpu, cmd, Access::TRANSFER_WRITE, Access::HOST_READ);
+    Ok(dst)
+}

@@ -1,0 +1,20 @@
+//! The Vulkan layer. Nothing in here knows about hair.
+
+mod buffer;
+mod commands;
+mod context;
+mod image;
+mod pipeline;
+mod profiler;
+pub mod select;
+pub mod shaders;
+
+pub use buffer::Buffer;
+pub use commands::{
+    copy_buffer_to_host, copy_image_to_buffer, image_barrier, memory_barrier, submit_once, Access,
+};
+pub use context::{list_devices, Gpu, GpuOptions, GpuShared};
+pub use gpu_allocator::MemoryLocation;
+pub use image::{aspect_of, Image, ImageDesc};
+pub use pipeline::{Binding, Blend, Bound, GraphicsDesc, Pipeline};
+pub use profiler::{PassTime, Profiler};

@@ -1,0 +1,364 @@
+//! Compute and graphics pipelines (dynamic rendering) with push descriptors.
+
+use super::{shaders, Gpu};
+use crate::error::{Result, VkContext};
+use ash::vk;
+
+/// One descriptor binding of a pipeline's single push-descriptor set.
+#[derive(Debug, Clone, Copy)]
+pub struct Binding {
+    /// Binding index (from `glsl/common/shared.glsl`).
+    pub binding: u32,
+    /// Descriptor type.
+    pub ty: vk::DescriptorType,
+}
+
+impl Binding {
+    /// A storage buffer.
+    pub const fn storage(binding: u32) -> Binding {
+        Binding {
+            binding,
+            ty: vk::DescriptorType::STORAGE_BUFFER,
+        }
+    }
+    /// A uniform buffer.
+    pub const fn uniform(binding: u32) -> Binding {
+        Binding {
+            binding,
+            ty: vk::DescriptorType::UNIFORM_BUFFER,
+        }
+    }
+    /// A combined image sampler.
+    pub const fn sampler(binding: u32) -> Binding {
+        Binding {
+            binding,
+            ty: vk::DescriptorType::COMBINED_IMAGE_SAMPLER,
+        }
+    }
+}
+
+/// A resource bound by push descriptor.
+pub enum Bound {
+    /// A buffer at a binding.
+    Buffer(u32, vk::DescriptorBufferInfo),
+    /// An image at a binding.
+    Image(u32, vk::DescriptorImageInfo),
+}
+
+/// Colour blending of a graphics pipeline.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Blend {
+    /// Overwrite.
+    Opaque,
+    /// Premultiplied-alpha "over".
+    PremultipliedOver,
+}
+
+/// What a graphics pipeline is.
+pub struct GraphicsDesc<'a> {
+    /// Vertex shader path under `glsl/`.
+    pub vertex: &'a str,
+    /// Fragment shader path under `glsl/`.
+    pub fragment: &'a str,
+    /// Descriptor bindings.
+    pub bindings: &'a [Binding],
+    /// Push-constant bytes.
+    pub push_size: u32,
+    /// Vertex buffer bindings (empty for vertex pulling).
+    pub vertex_bindings: &'a [vk::VertexInputBindingDescription],
+    /// Vertex attributes.
+    pub vertex_attributes: &'a [vk::VertexInputAttributeDescription],
+    /// Primitive topology.
+    pub topology: vk::PrimitiveTopology,
+    /// Colour target format.
+    pub color_format: vk::Format,
+    /// Depth target format.
+    pub depth_format: vk::Format,
+    /// MSAA samples.
+    pub samples: vk::SampleCountFlags,
+    /// Blending.
+    pub blend: Blend,
+    /// Depth writes.
+    pub depth_write: bool,
+    /// Back-face culling.
+    pub cull_back: bool,
+    /// Alpha to coverage (order-independent thin-strand coverage under MSAA).
+    pub alpha_to_coverage: bool,
+}
+
+/// A pipeline, its layout and its push-descriptor set layout.
+pub struct Pipeline {
+    gpu: Gpu,
+    /// The pipeline.
+    pub raw: vk::Pipeline,
+    /// Its layout.
+    pub layout: vk::PipelineLayout,
+    set_layout: vk::DescriptorSetLayout,
+    types: Vec<(u32, vk::DescriptorType)>,
+    /// Compute or graphics.
+    pub bind_point: vk::PipelineBindPoint,
+}
+
+fn module(gpu: &Gpu, path: &str) -> Result<vk::ShaderModule> {
+    let words = shaders::spirv(path)?;
+    let m = unsafe {
+        gpu.device
+            .create_shader_module(&vk::ShaderModuleCreateInfo::default().code(&words), None)
+    }
+    .vk("creating a shader module")?;
+    gpu.name(m, path);
+    Ok(m)
+}
+
+fn layouts(
+    gpu: &Gpu,
+    name: &str,
+    bindings: &[Binding],
+    push_size: u32,
+) -> Result<(vk::DescriptorSetLayout, vk::PipelineLayout)> {
+    let b: Vec<_> = bindings
+        .iter()
+        .map(|b| {
+            vk::DescriptorSetLayoutBinding::default()
+                .binding(b.binding)
+                .descriptor_type(b.ty)
+                .descriptor_count(1)
+                .stage_flags(vk::ShaderStageFlags::ALL)
+        })
+        .collect();
+    let set_layout = unsafe {
+        gpu.device.create_descriptor_set_layout(
+            &vk::DescriptorSetLayoutCreateInfo::default()
+                .flags(vk::DescriptorSetLayoutCreateFlags::PUSH_DESCRIPTOR_KHR)
+                .bindings(&b),
+            None,
+        )
+    }
+    .vk("creating a descriptor set layout")?;
+    let ranges = [vk::PushConstantRange {
+        stage_flags: vk::ShaderStageFlags::ALL,
+        offset: 0,
+        size: push_size,
+    }];
+    let sets = [set_layout];
+    let mut info = vk::PipelineLayoutCreateInfo::default().set_layouts(&sets);
+    if push_size > 0 {
+        info = info.push_constant_ranges(&ranges);
+    }
+    let layout = unsafe { gpu.device.create_pipeline_layout(&info, None) }
+        .vk("creating a pipeline layout")?;
+    gpu.name(layout, name);
+    Ok((set_layout, layout))
+}
+
+fn types(bindings: &[Binding]) -> Vec<(u32, vk::DescriptorType)> {
+    bindings.iter().map(|b| (b.binding, b.ty)).collect()
+}
+
+impl Pipeline {
+    /// A compute pipeline from `glsl/<shader>`.
+    pub fn compute(
+        gpu: &Gpu,
+        name: &str,
+        shader: &str,
+        bindings: &[Binding],
+        push_size: u32,
+    ) -> Result<Pipeline> {
+        let (set_layout, layout) = layouts(gpu, name, bindings, push_size)?;
+        let m = module(gpu, shader)?;
+        let stage = vk::PipelineShaderStageCreateInfo::default()
+            .stage(vk::ShaderStageFlags::COMPUTE)
+            .module(m)
+            .name(c"main");
+        let info = [vk::ComputePipelineCreateInfo::default()
+            .stage(stage)
+            .layout(layout)];
+        let raw = unsafe {
+            gpu.device
+                .create_compute_pipelines(vk::PipelineCache::null(), &info, None)
+        };
+        unsafe { gpu.device.destroy_shader_module(m, None) };
+        let raw = raw.map_err(|(_, e)| e).vk("creating a compute pipeline")?[0];
+        gpu.name(raw, name);
+        Ok(Pipeline {
+            gpu: gpu.clone(),
+            raw,
+            layout,
+            set_layout,
+            types: types(bindings),
+            bind_point: vk::PipelineBindPoint::COMPUTE,
+        })
+    }
+
+    /// A graphics pipeline for dynamic rendering, with dynamic viewport and scissor.
+    pub fn graphics(gpu: &Gpu, name: &str, d: &GraphicsDesc) -> Result<Pipeline> {
+        let (set_layout, layout) = layouts(gpu, name, d.bindings, d.push_size)?;
+        let vs = module(gpu, d.vertex)?;
+        let fs = module(gpu, d.fragment)?;
+        let stages = [
+            vk::PipelineShaderStageCreateInfo::default()
+                .stage(vk::ShaderStageFlags::VERTEX)
+                .module(vs)
+                .name(c"main"),
+            vk::PipelineShaderStageCreateInfo::default()
+                .stage(vk::ShaderStageFlags::FRAGMENT)
+                .module(fs)
+                .name(c"main"),
+        ];
+        let vertex_input = vk::PipelineVertexInputStateCreateInfo::default()
+            .vertex_binding_descriptions(d.vertex_bindings)
+            .vertex_attribute_descriptions(d.vertex_attributes);
+        let assembly = vk::PipelineInputAssemblyStateCreateInfo::default().topology(d.topology);
+        let viewport = vk::PipelineViewportStateCreateInfo::default()
+            .viewport_count(1)
+            .scissor_count(1);
+        let raster = vk::PipelineRasterizationStateCreateInfo::default()
+            .polygon_mode(vk::PolygonMode::FILL)
+            .cull_mode(if d.cull_back {
+                vk::CullModeFlags::BACK
+            } else {
+                vk::CullModeFlags::NONE
+            })
+            .front_face(vk::FrontFace::COUNTER_CLOCKWISE)
+            .line_width(1.0);
+        let multisample = vk::PipelineMultisampleStateCreateInfo::default()
+            .rasterization_samples(d.samples)
+            .alpha_to_coverage_enable(d.alpha_to_coverage);
+        let depth = vk::PipelineDepthStencilStateCreateInfo::default()
+            .depth_test_enable(true)
+            .depth_write_enable(d.depth_write)
+            .depth_compare_op(vk::CompareOp::LESS_OR_EQUAL);
+        let attachment = match d.blend {
+            Blend::Opaque => vk::PipelineColorBlendAttachmentState::default()
+                .color_write_mask(vk::ColorComponentFlags::RGBA),
+            Blend::PremultipliedOver => vk::PipelineColorBlendAttachmentState::default()
+                .blend_enable(true)
+                .src_color_blend_factor(vk::BlendFactor::ONE)
+                .dst_color_blend_factor(vk::BlendFactor::ONE_MINUS_SRC_ALPHA)
+                .color_blend_op(vk::BlendOp::ADD)
+                .src_alpha_blend_factor(vk::BlendFactor::ONE)
+                .dst_alpha_blend_factor(vk::BlendFactor::ONE_MINUS_SRC_ALPHA)
+                .alpha_blend_op(vk::BlendOp::ADD)
+                .color_write_mask(vk::ColorComponentFlags::RGBA),
+        };
+        let attachments = [attachment];
+        let blend = vk::PipelineColorBlendStateCreateInfo::default().attachments(&attachments);
+        let dynamic_states = [vk::DynamicState::VIEWPORT, vk::DynamicState::SCISSOR];
+        let dynamic = vk::PipelineDynamicStateCreateInfo::default().dynamic_states(&dynamic_states);
+        let color_formats = [d.color_format];
+        let mut rendering = vk::PipelineRenderingCreateInfo::default()
+            .color_attachment_formats(&color_formats)
+            .depth_attachment_format(d.depth_format);
+        let info = [vk::GraphicsPipelineCreateInfo::default()
+            .stages(&stages)
+            .vertex_input_state(&vertex_input)
+            .input_assembly_state(&assembly)
+            .viewport_state(&viewport)
+            .rasterization_state(&raster)
+            .multisample_state(&multisample)
+            .depth_stencil_state(&depth)
+            .color_blend_state(&blend)
+            .dynamic_state(&dynamic)
+            .layout(layout)
+            .push_next(&mut rendering)];
+        let raw = unsafe {
+            gpu.device
+                .create_graphics_pipelines(vk::PipelineCache::null(), &info, None)
+        };
+        unsafe {
+            gpu.device.destroy_shader_module(vs, None);
+            gpu.device.destroy_shader_module(fs, None);
+        }
+        let raw = raw.map_err(|(_, e)| e).vk("creating a graphics pipeline")?[0];
+        gpu.name(raw, name);
+        Ok(Pipeline {
+            gpu: gpu.clone(),
+            raw,
+            layout,
+            set_layout,
+            types: types(d.bindings),
+            bind_point: vk::PipelineBindPoint::GRAPHICS,
+        })
+    }
+
+    /// Binds the pipeline and pushes its descriptors.
+    pub fn bind(&self, cmd: vk::CommandBuffer, bound: &[Bound]) {
+        let buffers: Vec<[vk::DescriptorBufferInfo; 1]> = bound
+            .iter()
+            .map(|b| match b {
+                Bound::Buffer(_, info) => [*info],
+                Bound::Image(..) => [vk::DescriptorBufferInfo::default()],
+            })
+            .collect();
+        let images: Vec<[vk::DescriptorImageInfo; 1]> = bound
+            .iter()
+            .map(|b| match b {
+                Bound::Image(_, info) => [*info],
+                Bound::Buffer(..) => [vk::DescriptorImageInfo::default()],
+            })
+            .collect();
+        let writes: Vec<vk::WriteDescriptorSet> = bound
+            .iter()
+            .enumerate()
+            .map(|(i, b)| match b {
+                Bound::Buffer(binding, _) => vk::WriteDescriptorSet::default()
+                    .dst_binding(*binding)
+                    .descriptor_type(self.buffer_type(*binding))
+                    .buffer_info(&buffers[i]),
+                Bound::Image(binding, _) => vk::WriteDescriptorSet::default()
+                    .dst_binding(*binding)
+                    .descriptor_type(vk::DescriptorType::COMBINED_IMAGE_SAMPLER)
+                    .image_info(&images[i]),
+            })
+            .collect();
+        unsafe {
+            self.gpu
+                .device
+                .cmd_bind_pipeline(cmd, self.bind_point, self.raw);
+            if !writes.is_empty() {
+                self.gpu.push_descriptor.cmd_push_descriptor_set(
+                    cmd,
+                    self.bind_point,
+                    self.layout,
+                    0,
+                    &writes,
+                );
+            }
+        }
+    }
+
+    fn buffer_type(&self, binding: u32) -> vk::DescriptorType {
+        self.types
+            .iter()
+            .find(|(b, _)| *b == binding)
+            .map_or(vk::DescriptorType::STORAGE_BUFFER, |(_, t)| *t)
+    }
+
+    /// Pushes constants (all stages).
+    pub fn push<T: Copy>(&self, cmd: vk::CommandBuffer, value: &T) {
+        let bytes = unsafe {
+            std::slice::from_raw_parts(value as *const T as *const u8, std::mem::size_of::<T>())
+        };
+        unsafe {
+            self.gpu.device.cmd_push_constants(
+                cmd,
+                self.layout,
+                vk::ShaderStageFlags::ALL,
+                0,
+                bytes,
+            )
+        };
+    }
+}
+
+impl Drop for Pipeline {
+    fn drop(&mut self) {
+        unsafe {
+            self.gpu.device.destroy_pipeline(self.raw, None);
+            self.gpu.device.destroy_pipeline_layout(self.layout, None);
+            self.gpu
+                .device
+                .destroy_descriptor_set_layout(self.set_layout, None);
+        }
+    }
+}

@@ -1,0 +1,307 @@
+//! The `afrohair` command line.
+
+use afrohair::error::{Error, Result};
+use afrohair::gpu::{self, GpuOptions, GpuShared};
+use afrohair::render::{Camera, RenderSettings, Renderer};
+use afrohair::style::{self, presets, IlluminationMode, Light, PointMove};
+use clap::{Parser, Subcommand};
+use glam::Vec3;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Instant;
+
+#[derive(Parser)]
+#[command(
+    name = "afrohair",
+    version,
+    about = "Render African hairstyles with Vulkan: curly shells, straightened strands, braids and twists",
+    long_about = "afrohair renders African hairstyles after Patrick, Bangay and Lobb, \"Modelling and \
+Rendering Techniques for African Hairstyles\". It runs on any Vulkan 1.3 device, including \
+lavapipe (Mesa's CPU driver) when there is no GPU.\n\n\
+Environment:\n  AFROHAIR_DEVICE=N|NAME   pick a device by index or name substring (as --device)\n  \
+AFROHAIR_VALIDATION=1    load the Khronos validation layer; any error fails the run (exit 4)"
+)]
+struct Cli {
+    /// Device index or name substring (see `afrohair devices`); default: the best-scored device.
+    #[arg(long, global = true, env = "AFROHAIR_DEVICE")]
+    device: Option<String>,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Render a hairstyle offscreen to a PNG.
+    Render(RenderArgs),
+    /// List the Vulkan devices, their type and driver, and whether afrohair can use them.
+    Devices,
+    /// List the built-in hairstyles.
+    Presets,
+}
+
+#[derive(clap::Args)]
+struct RenderArgs {
+    /// Preset hairstyle (see `afrohair presets`).
+    #[arg(long, default_value = "straight")]
+    style: String,
+    /// Output PNG; written atomically. Default: STYLE.png.
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Image width in pixels.
+    #[arg(long, default_value_t = 1280)]
+    width: u32,
+    /// Image height in pixels.
+    #[arg(long, default_value_t = 720)]
+    height: u32,
+    /// Seed of all random variation (root jitter, lengths, frizz).
+    #[arg(long)]
+    seed: Option<u32>,
+    /// Camera yaw in degrees: 0 faces the face, 90 the head's left side, 180 the back.
+    #[arg(long, allow_hyphen_values = true)]
+    yaw: Option<f32>,
+    /// Camera pitch in degrees above the horizontal (-89..89).
+    #[arg(long, allow_hyphen_values = true)]
+    pitch: Option<f32>,
+    /// Camera distance from the head in metres.
+    #[arg(long)]
+    distance: Option<f32>,
+    /// Direction towards the key light as x,y,z (+x the head's left, +y up, +z the face).
+    #[arg(long, value_parser = parse_vec3, allow_hyphen_values = true)]
+    light_dir: Option<Vec3>,
+    /// Illumination model for the hair.
+    #[arg(long, value_enum)]
+    illumination: Option<IlluminationMode>,
+    /// Total strands grown from the control hairs (paper: 2720 = 68 × 40).
+    #[arg(long, allow_hyphen_values = true)]
+    strands: Option<i64>,
+    /// Number of control hairs (paper: 68).
+    #[arg(long, allow_hyphen_values = true)]
+    control_hairs: Option<i64>,
+    /// Hair length in centimetres.
+    #[arg(long, allow_hyphen_values = true)]
+    length_cm: Option<f32>,
+    /// Delete a strand by index (repeatable): the paper's stray-strand fix.
+    #[arg(long = "delete-strand")]
+    delete: Vec<u32>,
+    /// Move control point P of strand S by (dx,dy,dz) millimetres: S:P:dx,dy,dz (repeatable).
+    #[arg(long = "move-point", value_parser = parse_move, allow_hyphen_values = true)]
+    moves: Vec<PointMove>,
+}
+
+fn parse_vec3(s: &str) -> std::result::Result<Vec3, String> {
+    let parts: Vec<&str> = s.split(',').collect();
+    if parts.len() != 3 {
+        return Err(format!("expected three numbers x,y,z, got '{s}'"));
+    }
+    let mut v = [0.0f32; 3];
+    for (slot, p) in v.iter_mut().zip(&parts) {
+        *slot = p
+            .trim()
+            .parse()
+            .map_err(|_| format!("'{p}' is not a number"))?;
+        if !slot.is_finite() {
+            return Err(format!("'{p}' is not a finite number"));
+        }
+    }
+    Ok(Vec3::from(v))
+}
+
+fn parse_move(s: &str) -> std::result::Result<PointMove, String> {
+    let mut it = s.splitn(3, ':');
+    let (Some(strand), Some(point), Some(offset)) = (it.next(), it.next(), it.next()) else {
+        return Err(format!("expected STRAND:POINT:dx,dy,dz, got '{s}'"));
+    };
+    Ok(PointMove {
+        strand: strand
+            .trim()
+            .parse()
+            .map_err(|_| format!("strand '{strand}' is not an index"))?,
+        point: point
+            .trim()
+            .parse()
+            .map_err(|_| format!("point '{point}' is not an index"))?,
+        offset: parse_vec3(offset)? / 1000.0,
+    })
+}
+
+fn count(flag: &str, v: i64, max: u32) -> Result<u32> {
+    if v <= 0 || v > max as i64 {
+        return Err(Error::Input(format!(
+            "--{flag} must be between 1 and {max}, got {v}"
+        )));
+    }
+    Ok(v as u32)
+}
+
+fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
+    let started = Instant::now();
+    let mut style = presets::preset(&a.style)?;
+    if let Some(seed) = a.seed {
+        style.seed = seed;
+    }
+    let cam = &mut style.camera;
+    *cam = Camera {
+        yaw: a.yaw.unwrap_or(cam.yaw),
+        pitch: a.pitch.unwrap_or(cam.pitch),
+        distance: a.distance.unwrap_or(cam.distance),
+        ..*cam
+    };
+    if let Some(d) = a.light_dir {
+        let key = style
+            .look
+            .lights
+            .first()
+            .map_or(Vec3::splat(2.4), |l| l.color);
+        let light = Light {
+            direction: d,
+            point: false,
+            color: key,
+        };
+        match style.look.lights.first_mut() {
+            Some(l) => *l = light,
+            None => style.look.lights.push(light),
+        }
+    }
+    if let Some(m) = a.illumination {
+        style.look.mode = m;
+    }
+    let wants_hair = a.strands.is_some() || a.control_hairs.is_some() || a.length_cm.is_some();
+    if wants_hair || !a.delete.is_empty() || !a.moves.is_empty() {
+        let Some(hair) = style.straight.as_mut() else {
+            return Err(Error::Input(format!(
+                "style '{}' has no straightened hair, so strand options do not apply",
+                style.name
+            )));
+        };
+        if let Some(n) = a.strands {
+            hair.strands = count("strands", n, style::MAX_STRANDS)?;
+        }
+        if let Some(n) = a.control_hairs {
+            hair.comb.count = count("control-hairs", n, 10_000)?;
+        }
+        if let Some(cm) = a.length_cm {
+            hair.comb.length = cm / 100.0;
+        }
+        hair.deleted = a.delete.clone();
+        hair.moves = a.moves.clone();
+    }
+    if a.width == 0 || a.height == 0 || a.width > 8192 || a.height > 8192 {
+        return Err(Error::Input(format!(
+            "--width and --height must be between 1 and 8192, got {}x{}",
+            a.width, a.height
+        )));
+    }
+    style.validate()?;
+    let out = a
+        .out
+        .unwrap_or_else(|| PathBuf::from(format!("{}.png", a.style)));
+    // Fail on an unwritable path before spending time on the render.
+    if let Some(dir) = out.parent().filter(|p| !p.as_os_str().is_empty()) {
+        if !dir.is_dir() {
+            return Err(Error::Input(format!(
+                "cannot write {}: folder {} does not exist",
+                out.display(),
+                dir.display()
+            )));
+        }
+    }
+
+    let mut options = GpuOptions::from_env();
+    options.device = device.or(options.device);
+    let gpu = GpuShared::new(&options)?;
+    let mut renderer = Renderer::new(&gpu)?;
+    eprintln!("afrohair: preparing '{}' ...", style.name);
+    let t = Instant::now();
+    let scene = renderer.prepare(&style)?;
+    if let Some(s) = &scene.straight {
+        eprintln!(
+            "afrohair: {} control hairs, {} strands (CPU model {:.0} ms)",
+            s.controls.len(),
+            s.inputs.params.strand_count,
+            t.elapsed().as_secs_f64() * 1e3
+        );
+    }
+    let settings = RenderSettings {
+        width: a.width,
+        height: a.height,
+        camera: style.camera,
+    };
+    let t = Instant::now();
+    let rendered = renderer.render(&scene, &settings)?;
+    let cpu_ms = t.elapsed().as_secs_f64() * 1e3;
+    let gpu_total: f64 = rendered.passes.iter().map(|p| p.micros).sum::<f64>() / 1e3;
+    let per_pass: Vec<String> = rendered
+        .passes
+        .iter()
+        .map(|p| format!("{} {:.2} ms", p.name, p.micros / 1e3))
+        .collect();
+    eprintln!(
+        "afrohair: frame {cpu_ms:.0} ms wall, GPU {gpu_total:.2} ms ({})",
+        per_pass.join(", ")
+    );
+    afrohair::output::write_png(&out, &rendered.image)?;
+    eprintln!(
+        "afrohair: wrote {} ({}x{}) in {:.1} s",
+        out.display(),
+        a.width,
+        a.height,
+        started.elapsed().as_secs_f64()
+    );
+    drop(scene);
+    drop(renderer);
+    let errors = gpu.validation_errors();
+    if !errors.is_empty() {
+        return Err(Error::Validation(errors.len()));
+    }
+    Ok(())
+}
+
+fn devices() -> Result<()> {
+    let list = gpu::list_devices()?;
+    if list.is_empty() {
+        println!("no Vulkan devices (run tools/bootstrap to install lavapipe)");
+    }
+    let best = gpu::select::choose(&list, None).ok();
+    for d in &list {
+        println!(
+            "[{}] {} | {} | {} | Vulkan {}.{}.{} | {}{}",
+            d.index,
+            d.name,
+            d.type_name(),
+            d.driver,
+            ash::vk::api_version_major(d.api_version),
+            ash::vk::api_version_minor(d.api_version),
+            ash::vk::api_version_patch(d.api_version),
+            d.unusable
+                .as_deref()
+                .map_or("usable".to_string(), |w| format!("unusable: {w}")),
+            if best == Some(d.index) {
+                " (default)"
+            } else {
+                ""
+            }
+        );
+    }
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Render(a) => render(cli.device, a),
+        Command::Devices => devices(),
+        Command::Presets => {
+            for (name, about) in presets::PRESETS {
+                println!("{name:<12} {about}");
+            }
+            Ok(())
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(e.exit_code() as u8)
+        }
+    }
+}

@@ -1,0 +1,175 @@
+//! Control hairs of a straightened style (paper §3.2): roots spread over the scalp, each a
+//! smooth curve combed from its root, falling under gravity and clearing the head.
+
+use super::head::Head;
+use super::scalp::Scalp;
+use crate::shared::{CONTROL_NEIGHBOURS, CONTROL_POINTS};
+use glam::{Vec2, Vec3};
+
+/// How the control hairs are grown.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CombParams {
+    /// Number of control hairs (the paper's example has 68).
+    pub count: u32,
+    /// Hair length in metres.
+    pub length: f32,
+    /// Scalp v of the side parting (0.5 is a centre parting).
+    pub part: f32,
+    /// How much the roots stand off the scalp before the hair falls, 0..1.
+    pub lift: f32,
+    /// Pull of gravity against the hair's stiffness, 0..1.
+    pub gravity: f32,
+}
+
+impl Default for CombParams {
+    fn default() -> Self {
+        CombParams {
+            count: 68,
+            length: 0.21,
+            part: 0.38,
+            lift: 0.12,
+            gravity: 0.45,
+        }
+    }
+}
+
+/// One control hair.
+#[derive(Debug, Clone)]
+pub struct ControlHair {
+    /// Root in scalp coordinates.
+    pub root_uv: Vec2,
+    /// Half-extent in (u, v) of the disc that this hair's copies are rooted in.
+    pub jitter_uv: Vec2,
+    /// The curve, root first.
+    pub points: Vec<Vec3>,
+    /// Arc length in metres.
+    pub length: f32,
+    /// Indices of the nearest other control hairs, nearest first (-1: none).
+    pub neighbours: [i32; CONTROL_NEIGHBOURS as usize],
+}
+
+fn smoothstep(e0: f32, e1: f32, x: f32) -> f32 {
+    let t = ((x - e0) / (e1 - e0)).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}
+
+/// Spreads `count` roots evenly over the hair-bearing scalp by farthest-point sampling.
+pub fn spread_roots(scalp: &Scalp, count: usize) -> Vec<Vec2> {
+    const GRID: usize = 96;
+    let mut candidates = Vec::new();
+    for j in 0..GRID {
+        for i in 0..GRID {
+            let uv = Vec2::new(
+                (i as f32 + 0.5) / GRID as f32,
+                (j as f32 + 0.5) / GRID as f32,
+            );
+            let s = scalp.sample(uv);
+            if s.mask > 0.9 {
+                candidates.push((uv, s.position));
+            }
+        }
+    }
+    if candidates.is_empty() || count == 0 {
+        return Vec::new();
+    }
+    let crown = Vec2::new(0.35, 0.5);
+    let first = (0..candidates.len())
+        .min_by(|&a, &b| {
+            (candidates[a].0 - crown)
+                .length()
+                .total_cmp(&(candidates[b].0 - crown).length())
+        })
+        .unwrap();
+    let mut chosen = vec![first];
+    let mut dist: Vec<f32> = candidates
+        .iter()
+        .map(|c| c.1.distance(candidates[first].1))
+        .collect();
+    while chosen.len() < count.min(candidates.len()) {
+        let next = (0..dist.len())
+            .max_by(|&a, &b| dist[a].total_cmp(&dist[b]))
+            .unwrap();
+        chosen.push(next);
+        for (d, c) in dist.iter_mut().zip(&candidates) {
+            *d = d.min(c.1.distance(candidates[next].1));
+        }
+    }
+    chosen.into_iter().map(|i| candidates[i].0).collect()
+}
+
+/// Grows a combed, falling curve of [`CONTROL_POINTS`] points from a root.
+pub fn comb(head: &Head, scalp: &Scalp, uv: Vec2, params: &CombParams) -> Vec<Vec3> {
+    let s = scalp.sample(uv);
+    let side = if uv.y >= params.part { 1.0 } else { -1.0 };
+    // Near the parting the hair is combed sideways; further back, towards the nape.
+    let sideways = 1.0 - smoothstep(0.25, 0.65, uv.x);
+    let comb = (s.tangent_u * (0.4 + uv.x) + s.tangent_v * side * sideways * 1.2).normalize();
+    let mut dir = (s.normal * params.lift + comb).normalize();
+    // Hair rooted higher lies over hair rooted lower.
+    let layer = smoothstep(-0.06, 0.09, s.position.y);
+    let margin = 0.002 + 0.010 * layer;
+    let n = CONTROL_POINTS as usize;
+    let seg = params.length / (n - 1) as f32;
+    let mut points = vec![s.position];
+    for j in 1..n {
+        let t = j as f32 / (n - 1) as f32;
+        dir = (dir + Vec3::NEG_Y * params.gravity * (0.35 + 0.65 * t)).normalize();
+        let prev = points[j - 1];
+        let ramp = smoothstep(0.0, 3.0, j as f32);
+        let mut p = head.push_out(prev + dir * seg, margin * ramp);
+        dir = (p - prev).normalize_or(dir);
+        p = prev + dir * seg;
+        points.push(p);
+    }
+    // Relax kinks left by the collisions, keep clear of the head, then restore the length.
+    for _ in 0..3 {
+        let copy = points.clone();
+        for j in 2..n - 1 {
+            points[j] = copy[j] * 0.5 + (copy[j - 1] + copy[j + 1]) * 0.25;
+        }
+        for (j, p) in points.iter_mut().enumerate().skip(2) {
+            *p = head.push_out(*p, margin * smoothstep(0.0, 3.0, j as f32));
+        }
+    }
+    for j in 1..n {
+        let d = (points[j] - points[j - 1]).normalize_or(Vec3::NEG_Y);
+        let tail: Vec<Vec3> = points[j..].iter().map(|p| *p - points[j]).collect();
+        let start = points[j - 1] + d * seg;
+        for (k, off) in tail.iter().enumerate() {
+            points[j + k] = start + *off;
+        }
+    }
+    points
+}
+
+/// The paper's control hairs for a straightened style.
+pub fn generate(head: &Head, scalp: &Scalp, params: &CombParams) -> Vec<ControlHair> {
+    let roots = spread_roots(scalp, params.count as usize);
+    let positions: Vec<Vec3> = roots.iter().map(|&uv| scalp.sample(uv).position).collect();
+    roots
+        .iter()
+        .enumerate()
+        .map(|(i, &uv)| {
+            let mut others: Vec<(f32, usize)> = positions
+                .iter()
+                .enumerate()
+                .filter(|&(j, _)| j != i)
+                .map(|(j, p)| (p.distance(positions[i]), j))
+                .collect();
+            others.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let mut neighbours = [-1i32; CONTROL_NEIGHBOURS as usize];
+            for (slot, (_, j)) in neighbours.iter_mut().zip(&others) {
+                *slot = *j as i32;
+            }
+            let spacing = others.first().map_or(0.02, |o| o.0);
+            let jitter_uv = Vec2::splat(0.75 * spacing) / scalp.metres_per_uv(uv);
+            ControlHair {
+                root_uv: uv,
+                jitter_uv,
+                points: comb(head, scalp, uv, params),
+                length: params.length,
+                neighbours,
+            }
+        })
+        .collect()
+}

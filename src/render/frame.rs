@@ -1,0 +1,380 @@
+//! The frame: orders the passes, owns the targets, and reads the image back.
+//!
+//! expand strands → head → strands → resolve → readback
+
+use super::camera::Camera;
+use super::head_pass::{HeadBuffers, HeadPass};
+use super::scene::{self, HeadModel, StraightModel};
+use super::strand_expand::{StrandBuffers, StrandExpandPass};
+use super::strand_pass::StrandPass;
+use crate::error::{Error, Result};
+use crate::gpu::{self, Access, Buffer, Gpu, Image, ImageDesc, MemoryLocation, PassTime, Profiler};
+use crate::shared::{MAX_LIGHTS, STRAND_POINTS};
+use crate::style::Style;
+use ash::vk;
+use glam::{Mat4, Vec4};
+use std::sync::Arc;
+
+/// Colour format of every target (linear shading, sRGB storage).
+pub const COLOR_FORMAT: vk::Format = vk::Format::R8G8B8A8_SRGB;
+/// Depth format.
+pub const DEPTH_FORMAT: vk::Format = vk::Format::D32_SFLOAT;
+/// Largest image side accepted.
+pub const MAX_SIDE: u32 = 8192;
+
+/// Per-frame uniforms; mirrors `glsl/common/frame.glsl` (std140).
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+pub struct FrameUniforms {
+    view_proj: Mat4,
+    eye: Vec4,
+    light_dir: [Vec4; MAX_LIGHTS as usize],
+    light_color: [Vec4; MAX_LIGHTS as usize],
+    ambient: Vec4,
+    hair_color: Vec4,
+    spec_color: Vec4,
+    material0: Vec4,
+    material1: Vec4,
+    skin_color: Vec4,
+    viewport: Vec4,
+    options: Vec4,
+}
+
+const _: () =
+    assert!(std::mem::size_of::<FrameUniforms>() == 64 + 16 * (1 + 2 * MAX_LIGHTS as usize + 8));
+
+impl FrameUniforms {
+    /// Uniforms for `style` seen through `camera` at `width`×`height` with `samples` MSAA.
+    pub fn new(
+        style: &Style,
+        camera: &Camera,
+        width: u32,
+        height: u32,
+        samples: u32,
+    ) -> FrameUniforms {
+        let look = &style.look;
+        let mut light_dir = [Vec4::ZERO; MAX_LIGHTS as usize];
+        let mut light_color = [Vec4::ZERO; MAX_LIGHTS as usize];
+        for (i, l) in look.lights.iter().take(MAX_LIGHTS as usize).enumerate() {
+            light_dir[i] = l.direction.extend(if l.point { 1.0 } else { 0.0 });
+            light_color[i] = l.color.extend(0.0);
+        }
+        let m = &look.illumination;
+        let width_m = style.straight.as_ref().map_or(0.0, |h| h.width);
+        FrameUniforms {
+            view_proj: camera.view_proj(width as f32 / height as f32),
+            eye: camera.eye().extend(camera.pixel_angle(height)),
+            light_dir,
+            light_color,
+            ambient: look
+                .ambient
+                .extend(look.lights.len().min(MAX_LIGHTS as usize) as f32),
+            hair_color: look.hair_color.extend(width_m),
+            spec_color: look.spec_color.extend(look.scalp_tint),
+            material0: Vec4::new(m.ka as f32, m.kd as f32, m.ks as f32, m.n as f32),
+            material1: Vec4::new(
+                m.k as f32,
+                m.rho_reflect as f32,
+                m.rho_transmit as f32,
+                look.mode.shader_value() as f32,
+            ),
+            skin_color: look.skin_color.extend(0.0),
+            viewport: Vec4::new(
+                width as f32,
+                height as f32,
+                1.0 / width as f32,
+                1.0 / height as f32,
+            ),
+            options: Vec4::new(samples as f32, 0.0, 0.0, 0.0),
+        }
+    }
+}
+
+/// A style made ready for the GPU.
+pub struct PreparedScene {
+    /// The style.
+    pub style: Style,
+    /// Its head model.
+    pub head: Arc<HeadModel>,
+    /// Its control hairs, if it has straight hair.
+    pub straight: Option<StraightModel>,
+    head_buffers: HeadBuffers,
+    strands: Option<StrandBuffers>,
+}
+
+/// Size and view of one render.
+#[derive(Debug, Clone, Copy)]
+pub struct RenderSettings {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// Camera.
+    pub camera: Camera,
+}
+
+/// A finished render.
+pub struct Rendered {
+    /// The picture.
+    pub image: image::RgbaImage,
+    /// GPU time per pass.
+    pub passes: Vec<PassTime>,
+}
+
+/// The pipelines of every pass.
+pub struct Renderer {
+    gpu: Gpu,
+    samples: vk::SampleCountFlags,
+    expand: StrandExpandPass,
+    head: HeadPass,
+    strands: StrandPass,
+    profiler: Profiler,
+}
+
+impl Renderer {
+    /// Builds all pipelines (4× MSAA where the device has it).
+    pub fn new(gpu: &Gpu) -> Result<Renderer> {
+        let samples = gpu.msaa_samples(4);
+        Ok(Renderer {
+            gpu: gpu.clone(),
+            samples,
+            expand: StrandExpandPass::new(gpu)?,
+            head: HeadPass::new(gpu, COLOR_FORMAT, DEPTH_FORMAT, samples)?,
+            strands: StrandPass::new(gpu, COLOR_FORMAT, DEPTH_FORMAT, samples)?,
+            profiler: Profiler::new(gpu, 16)?,
+        })
+    }
+
+    /// The context.
+    pub fn gpu(&self) -> &Gpu {
+        &self.gpu
+    }
+
+    /// Validates `style`, computes its CPU model and uploads it.
+    pub fn prepare(&self, style: &Style) -> Result<PreparedScene> {
+        style.validate()?;
+        let head = scene::head_model(style.head);
+        let straight = scene::straight_model(style, &head);
+        let head_buffers = HeadBuffers::new(&self.gpu, &head)?;
+        let strands = match &straight {
+            Some(s) => Some(StrandBuffers::new(&self.gpu, &s.inputs, &head.scalp)?),
+            None => None,
+        };
+        Ok(PreparedScene {
+            style: style.clone(),
+            head,
+            straight,
+            head_buffers,
+            strands,
+        })
+    }
+
+    /// Runs only the expansion pass and reads every strand back (for tests and export).
+    pub fn expand_and_read(&self, scene: &PreparedScene) -> Result<Vec<Vec4>> {
+        let Some(strands) = &scene.strands else {
+            return Ok(Vec::new());
+        };
+        let host = gpu::submit_once(&self.gpu, |cmd| {
+            self.expand.record(&self.gpu, cmd, strands);
+            gpu::copy_buffer_to_host(&self.gpu, cmd, &strands.strands)
+        })?;
+        let raw: Vec<[f32; 4]> = host.read();
+        Ok(raw
+            .into_iter()
+            .take(strands.count as usize * STRAND_POINTS as usize)
+            .map(Vec4::from)
+            .collect())
+    }
+
+    /// Renders one frame offscreen and reads it back.
+    pub fn render(&mut self, scene: &PreparedScene, settings: &RenderSettings) -> Result<Rendered> {
+        let (w, h) = (settings.width, settings.height);
+        if w == 0 || h == 0 || w > MAX_SIDE || h > MAX_SIDE {
+            return Err(Error::Input(format!(
+                "image size must be 1..={MAX_SIDE} on each side, got {w}x{h}"
+            )));
+        }
+        let gpu = self.gpu.clone();
+        let attach = |usage| ImageDesc {
+            width: w,
+            height: h,
+            layers: 1,
+            format: COLOR_FORMAT,
+            usage,
+            samples: self.samples,
+        };
+        let single = self.samples == vk::SampleCountFlags::TYPE_1;
+        let color_usage = if single {
+            vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::TRANSFER_SRC
+        } else {
+            vk::ImageUsageFlags::COLOR_ATTACHMENT
+        };
+        let color = Image::new(&gpu, "msaa colour", attach(color_usage))?;
+        let depth = Image::new(
+            &gpu,
+            "depth",
+            ImageDesc {
+                format: DEPTH_FORMAT,
+                ..attach(vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT)
+            },
+        )?;
+        let resolved = Image::new(
+            &gpu,
+            "resolved colour",
+            ImageDesc {
+                samples: vk::SampleCountFlags::TYPE_1,
+                ..attach(vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::TRANSFER_SRC)
+            },
+        )?;
+        let uniforms =
+            FrameUniforms::new(&scene.style, &settings.camera, w, h, self.samples.as_raw());
+        let mut frame = Buffer::new(
+            &gpu,
+            "frame uniforms",
+            std::mem::size_of::<FrameUniforms>() as u64,
+            vk::BufferUsageFlags::UNIFORM_BUFFER,
+            MemoryLocation::CpuToGpu,
+        )?;
+        frame.write(std::slice::from_ref(&uniforms));
+        let bg = scene.style.look.background;
+        let clear = vk::ClearValue {
+            color: vk::ClearColorValue {
+                float32: [bg.x, bg.y, bg.z, 1.0],
+            },
+        };
+        let clear_depth = vk::ClearValue {
+            depth_stencil: vk::ClearDepthStencilValue {
+                depth: 1.0,
+                stencil: 0,
+            },
+        };
+        let extent = vk::Extent2D {
+            width: w,
+            height: h,
+        };
+        let profiler = &mut self.profiler;
+        let (expand, head_pass, strand_pass, resolve_mode) = (
+            &self.expand,
+            &self.head,
+            &self.strands,
+            self.samples != vk::SampleCountFlags::TYPE_1,
+        );
+
+        let readback = gpu::submit_once(&gpu, |cmd| {
+            profiler.begin_frame(cmd);
+            if let Some(strands) = &scene.strands {
+                profiler.pass(cmd, "strand expansion", |cmd| {
+                    expand.record(&gpu, cmd, strands)
+                });
+            }
+            let to_attachment = |img: &Image, access| {
+                let layout = if gpu::aspect_of(img.desc.format) == vk::ImageAspectFlags::COLOR {
+                    vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL
+                } else {
+                    vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL
+                };
+                gpu::image_barrier(
+                    &gpu,
+                    cmd,
+                    img,
+                    (Access::NONE, vk::ImageLayout::UNDEFINED),
+                    (access, layout),
+                );
+            };
+            to_attachment(&color, Access::COLOR_ATTACHMENT);
+            to_attachment(&depth, Access::DEPTH_ATTACHMENT);
+            to_attachment(&resolved, Access::COLOR_ATTACHMENT);
+            let begin = |load: vk::AttachmentLoadOp, resolve: bool| {
+                let mut c = vk::RenderingAttachmentInfo::default()
+                    .image_view(color.view)
+                    .image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL)
+                    .load_op(load)
+                    .store_op(vk::AttachmentStoreOp::STORE)
+                    .clear_value(clear);
+                if resolve {
+                    c = c
+                        .resolve_mode(if resolve_mode {
+                            vk::ResolveModeFlags::AVERAGE
+                        } else {
+                            vk::ResolveModeFlags::NONE
+                        })
+                        .resolve_image_view(resolved.view)
+                        .resolve_image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL);
+                }
+                let d = vk::RenderingAttachmentInfo::default()
+                    .image_view(depth.view)
+                    .image_layout(vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL)
+                    .load_op(load)
+                    .store_op(vk::AttachmentStoreOp::STORE)
+                    .clear_value(clear_depth);
+                let cs = [c];
+                let info = vk::RenderingInfo::default()
+                    .render_area(vk::Rect2D {
+                        offset: vk::Offset2D::default(),
+                        extent,
+                    })
+                    .layer_count(1)
+                    .color_attachments(&cs)
+                    .depth_attachment(&d);
+                unsafe {
+                    gpu.device.cmd_begin_rendering(cmd, &info);
+                    let vp = vk::Viewport {
+                        x: 0.0,
+                        y: 0.0,
+                        width: w as f32,
+                        height: h as f32,
+                        min_depth: 0.0,
+                        max_depth: 1.0,
+                    };
+                    gpu.device.cmd_set_viewport(cmd, 0, &[vp]);
+                    gpu.device.cmd_set_scissor(
+                        cmd,
+                        0,
+                        &[vk::Rect2D {
+                            offset: vk::Offset2D::default(),
+                            extent,
+                        }],
+                    );
+                }
+            };
+            let end = || unsafe { gpu.device.cmd_end_rendering(cmd) };
+            profiler.pass(cmd, "head", |_| {
+                begin(vk::AttachmentLoadOp::CLEAR, false);
+                head_pass.record(&gpu, cmd, &frame, &scene.head_buffers);
+                end();
+            });
+            if let Some(strands) = &scene.strands {
+                profiler.pass(cmd, "strands", |_| {
+                    begin(vk::AttachmentLoadOp::LOAD, false);
+                    strand_pass.record(&gpu, cmd, &frame, strands);
+                    end();
+                });
+            }
+            profiler.pass(cmd, "resolve", |_| {
+                if resolve_mode {
+                    begin(vk::AttachmentLoadOp::LOAD, true);
+                    end();
+                }
+            });
+            profiler.pass(cmd, "readback", |_| {
+                let src = if resolve_mode { &resolved } else { &color };
+                gpu::image_barrier(
+                    &gpu,
+                    cmd,
+                    src,
+                    (
+                        Access::COLOR_ATTACHMENT,
+                        vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
+                    ),
+                    (Access::TRANSFER_READ, vk::ImageLayout::TRANSFER_SRC_OPTIMAL),
+                );
+                gpu::copy_image_to_buffer(&gpu, cmd, src, 4)
+            })
+        })?;
+        let passes = self.profiler.results()?;
+        let pixels: Vec<u8> = readback.read();
+        let image = image::RgbaImage::from_raw(w, h, pixels[..(w * h * 4) as usize].to_vec())
+            .expect("readback holds w*h texels");
+        Ok(Rendered { image, passes })
+    }
+}

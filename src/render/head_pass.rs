@@ -1,0 +1,112 @@
+//! Pass: the head mesh with skin shading (`glsl/head/`).
+
+use super::scene::HeadModel;
+use crate::error::Result;
+use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, GraphicsDesc, Pipeline};
+use crate::shared::BIND_FRAME;
+use ash::vk;
+
+/// The head pipeline.
+pub struct HeadPass {
+    pipeline: Pipeline,
+}
+
+/// The head mesh on the GPU.
+pub struct HeadBuffers {
+    vertices: Buffer,
+    indices: Buffer,
+    index_count: u32,
+}
+
+impl HeadBuffers {
+    /// Uploads the mesh, with the hairline mask in each position's w.
+    pub fn new(gpu: &Gpu, model: &HeadModel) -> Result<HeadBuffers> {
+        let m = &model.mesh;
+        let vertices: Vec<[f32; 8]> = (0..m.positions.len())
+            .map(|i| {
+                let (p, n) = (m.positions[i], m.normals[i]);
+                [p.x, p.y, p.z, model.mask[i], n.x, n.y, n.z, 0.0]
+            })
+            .collect();
+        Ok(HeadBuffers {
+            vertices: Buffer::with_data(
+                gpu,
+                "head vertices",
+                &vertices,
+                vk::BufferUsageFlags::VERTEX_BUFFER,
+            )?,
+            indices: Buffer::with_data(
+                gpu,
+                "head indices",
+                &m.indices,
+                vk::BufferUsageFlags::INDEX_BUFFER,
+            )?,
+            index_count: m.indices.len() as u32,
+        })
+    }
+}
+
+impl HeadPass {
+    /// Builds the pipeline for the given targets.
+    pub fn new(
+        gpu: &Gpu,
+        color: vk::Format,
+        depth: vk::Format,
+        samples: vk::SampleCountFlags,
+    ) -> Result<HeadPass> {
+        let vb = [vk::VertexInputBindingDescription {
+            binding: 0,
+            stride: 32,
+            input_rate: vk::VertexInputRate::VERTEX,
+        }];
+        let va = [
+            vk::VertexInputAttributeDescription {
+                location: 0,
+                binding: 0,
+                format: vk::Format::R32G32B32A32_SFLOAT,
+                offset: 0,
+            },
+            vk::VertexInputAttributeDescription {
+                location: 1,
+                binding: 0,
+                format: vk::Format::R32G32B32A32_SFLOAT,
+                offset: 16,
+            },
+        ];
+        let pipeline = Pipeline::graphics(
+            gpu,
+            "head",
+            &GraphicsDesc {
+                vertex: "head/head.vert",
+                fragment: "head/head.frag",
+                bindings: &[Binding::uniform(BIND_FRAME)],
+                push_size: 0,
+                vertex_bindings: &vb,
+                vertex_attributes: &va,
+                topology: vk::PrimitiveTopology::TRIANGLE_LIST,
+                color_format: color,
+                depth_format: depth,
+                samples,
+                blend: Blend::Opaque,
+                depth_write: true,
+                cull_back: true,
+                alpha_to_coverage: false,
+            },
+        )?;
+        Ok(HeadPass { pipeline })
+    }
+
+    /// Draws the head.
+    pub fn record(&self, gpu: &Gpu, cmd: vk::CommandBuffer, frame: &Buffer, head: &HeadBuffers) {
+        self.pipeline
+            .bind(cmd, &[Bound::Buffer(BIND_FRAME, frame.descriptor())]);
+        unsafe {
+            gpu.device
+                .cmd_bind_vertex_buffers(cmd, 0, &[head.vertices.raw], &[0]);
+            gpu.device
+                .cmd_bind_index_buffer(cmd, head.indices.raw, 0, vk::IndexType::UINT32);
+            gpu.device
+                .cmd_draw_indexed(cmd, head.index_count, 1, 0, 0, 0);
+        }
+    }
+}

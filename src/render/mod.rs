@@ -1,0 +1,11 @@
+//! The passes and the frame that orders them; one file per pass, beside its shaders in `glsl/`.
+
+pub mod camera;
+pub mod frame;
+pub mod head_pass;
+pub mod scene;
+pub mod strand_expand;
+pub mod strand_pass;
+
+pub use camera::Camera;
+pub use frame::{PreparedScene, RenderSettings, Rendered, Renderer};

@@ -1,0 +1,100 @@
+//! The CPU model of a style, built once and cached per head: mesh, scalp and control hairs.
+
+use crate::model::control_hairs::{self, ControlHair};
+use crate::model::head::{Head, Mesh};
+use crate::model::scalp::Scalp;
+use crate::model::strands::{ExpandInputs, ExpandParams, StrandEdit};
+use crate::style::Style;
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock};
+
+/// Grid spacing of the head mesh, metres.
+pub const HEAD_CELL: f32 = 0.0032;
+
+/// A head's mesh (with a hair mask per vertex) and its scalp map.
+pub struct HeadModel {
+    /// The head.
+    pub head: Head,
+    /// Its mesh.
+    pub mesh: Mesh,
+    /// Hairline mask per mesh vertex.
+    pub mask: Vec<f32>,
+    /// Its scalp coordinates.
+    pub scalp: Scalp,
+}
+
+/// Builds (or reuses) the model of a head. Meshing takes a moment, so it is cached.
+pub fn head_model(head: Head) -> Arc<HeadModel> {
+    static CACHE: OnceLock<Mutex<HashMap<u32, Arc<HeadModel>>>> = OnceLock::new();
+    let cache = CACHE.get_or_init(Default::default);
+    if let Some(m) = cache
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .get(&head.scale.to_bits())
+    {
+        return m.clone();
+    }
+    let scalp = Scalp::new(head);
+    let mesh = head.mesh(HEAD_CELL * head.scale);
+    let mask = mesh.positions.iter().map(|&p| scalp.mask_at(p)).collect();
+    let model = Arc::new(HeadModel {
+        head,
+        mesh,
+        mask,
+        scalp,
+    });
+    cache
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .insert(head.scale.to_bits(), model.clone());
+    model
+}
+
+/// Control hairs and the packed inputs of the expansion pass for a style's straight hair.
+pub struct StraightModel {
+    /// The control hairs (CPU, paper §3.2).
+    pub controls: Vec<ControlHair>,
+    /// What the GPU expansion reads.
+    pub inputs: ExpandInputs,
+}
+
+/// Computes the control hairs of `style` (the only hair work done on the CPU).
+pub fn straight_model(style: &Style, head: &HeadModel) -> Option<StraightModel> {
+    let hair = style.straight.as_ref()?;
+    let controls = control_hairs::generate(&head.head, &head.scalp, &hair.comb);
+    let count = controls.len() as u32;
+    if count == 0 {
+        return None;
+    }
+    let spacing = controls
+        .iter()
+        .map(|c| {
+            let s = head.scalp.metres_per_uv(c.root_uv);
+            (c.jitter_uv * s).x / 0.75
+        })
+        .sum::<f32>()
+        / count as f32;
+    let params = ExpandParams {
+        strand_count: hair.strands,
+        copies: hair.strands.div_ceil(count),
+        control_count: count,
+        seed: style.seed,
+        blend_radius: 1.6 * spacing,
+        length_jitter: hair.length_jitter,
+        frizz: hair.frizz,
+        taper_start: hair.taper_start,
+        ..Default::default()
+    };
+    let edits: Vec<StrandEdit> = hair
+        .moves
+        .iter()
+        .map(|m| StrandEdit {
+            strand: m.strand,
+            point: m.point,
+            pad: [0; 2],
+            offset: m.offset.extend(0.0).to_array(),
+        })
+        .collect();
+    let inputs = ExpandInputs::new(params, &controls, &hair.deleted, &edits);
+    Some(StraightModel { controls, inputs })
+}

@@ -1,0 +1,106 @@
+//! Pass: strand expansion on the GPU (`glsl/strand_expand/expand.comp`).
+
+use crate::error::Result;
+use crate::gpu::{Access, Binding, Bound, Buffer, Gpu, MemoryLocation, Pipeline};
+use crate::model::scalp::Scalp;
+use crate::model::strands::ExpandInputs;
+use crate::shared::*;
+use ash::vk;
+
+/// The expansion pipeline.
+pub struct StrandExpandPass {
+    pipeline: Pipeline,
+}
+
+/// Uploaded inputs and the strand buffer they expand into.
+pub struct StrandBuffers {
+    controls: Buffer,
+    points: Buffer,
+    scalp: Buffer,
+    deleted: Buffer,
+    edits: Buffer,
+    /// STRAND_POINTS vec4 per strand: xyz, w = taper (negative: deleted).
+    pub strands: Buffer,
+    /// Strand count.
+    pub count: u32,
+    params: crate::model::strands::ExpandParams,
+}
+
+impl StrandBuffers {
+    /// Uploads the control hairs and allocates the strand buffer.
+    pub fn new(gpu: &Gpu, inputs: &ExpandInputs, scalp: &Scalp) -> Result<StrandBuffers> {
+        let storage = vk::BufferUsageFlags::STORAGE_BUFFER;
+        let edits: &[_] = if inputs.edits.is_empty() {
+            &[Default::default()]
+        } else {
+            &inputs.edits
+        };
+        let count = inputs.params.strand_count;
+        Ok(StrandBuffers {
+            controls: Buffer::with_data(gpu, "control hairs", &inputs.controls, storage)?,
+            points: Buffer::with_data(gpu, "control points", &inputs.points, storage)?,
+            scalp: Buffer::with_data(gpu, "scalp map", &scalp.map, storage)?,
+            deleted: Buffer::with_data(gpu, "deleted strands", &inputs.deleted, storage)?,
+            edits: Buffer::with_data(gpu, "strand edits", edits, storage)?,
+            strands: Buffer::new(
+                gpu,
+                "strands",
+                count as u64 * STRAND_POINTS as u64 * 16,
+                storage | vk::BufferUsageFlags::TRANSFER_SRC,
+                MemoryLocation::GpuOnly,
+            )?,
+            count,
+            params: inputs.params,
+        })
+    }
+}
+
+impl StrandExpandPass {
+    /// Builds the pipeline.
+    pub fn new(gpu: &Gpu) -> Result<StrandExpandPass> {
+        let bindings = [
+            Binding::storage(BIND_EXPAND_CONTROLS),
+            Binding::storage(BIND_EXPAND_POINTS),
+            Binding::storage(BIND_EXPAND_SCALP),
+            Binding::storage(BIND_EXPAND_DELETED),
+            Binding::storage(BIND_EXPAND_EDITS),
+            Binding::storage(BIND_EXPAND_STRANDS),
+        ];
+        let push = std::mem::size_of::<crate::model::strands::ExpandParams>() as u32;
+        Ok(StrandExpandPass {
+            pipeline: Pipeline::compute(
+                gpu,
+                "strand expansion",
+                "strand_expand/expand.comp",
+                &bindings,
+                push,
+            )?,
+        })
+    }
+
+    /// Records the dispatch and the barrier that makes the strands visible to vertex shaders
+    /// and copies.
+    pub fn record(&self, gpu: &Gpu, cmd: vk::CommandBuffer, b: &StrandBuffers) {
+        self.pipeline.bind(
+            cmd,
+            &[
+                Bound::Buffer(BIND_EXPAND_CONTROLS, b.controls.descriptor()),
+                Bound::Buffer(BIND_EXPAND_POINTS, b.points.descriptor()),
+                Bound::Buffer(BIND_EXPAND_SCALP, b.scalp.descriptor()),
+                Bound::Buffer(BIND_EXPAND_DELETED, b.deleted.descriptor()),
+                Bound::Buffer(BIND_EXPAND_EDITS, b.edits.descriptor()),
+                Bound::Buffer(BIND_EXPAND_STRANDS, b.strands.descriptor()),
+            ],
+        );
+        self.pipeline.push(cmd, &b.params);
+        unsafe {
+            gpu.device
+                .cmd_dispatch(cmd, b.count.div_ceil(EXPAND_LOCAL_SIZE), 1, 1)
+        };
+        let after = Access {
+            stage: Access::VERTEX_READ.stage | Access::TRANSFER_READ.stage,
+            access: Access::VERTEX_READ.access | Access::TRANSFER_READ.access,
+        };
+        crate::gpu::memory_barrier(gpu, cmd, Access::COMPUTE_WRITE, after);
+    }
+}

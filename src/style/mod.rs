@@ -1,0 +1,249 @@
+//! Hairstyles: what to render, validated before any GPU work. Presets live in [`presets`].
+
+pub mod presets;
+
+use crate::error::{Error, Result};
+use crate::model::control_hairs::CombParams;
+use crate::model::head::Head;
+use crate::render::camera::Camera;
+use crate::shading::Illumination;
+use crate::shared::{CONTROL_POINTS, MAX_LIGHTS, MAX_STRAND_EDITS};
+use glam::Vec3;
+
+/// Most strands a style may ask for (a real GPU must manage 200,000).
+pub const MAX_STRANDS: u32 = 2_000_000;
+
+/// Which illumination model shades the hair (the paper's comparison figures).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum IlluminationMode {
+    /// The paper's combined model (§4), the default.
+    Hair,
+    /// The original Kajiya-Kay model, eq. (1).
+    KajiyaKay,
+    /// Lambert/Phong on tubes (Fig. 6a).
+    LambertPhong,
+    /// Flat colour, no lighting.
+    Unlit,
+}
+
+impl IlluminationMode {
+    /// The `ILLUM_*` value of `glsl/common/shared.glsl`.
+    pub fn shader_value(self) -> u32 {
+        use crate::shared::*;
+        match self {
+            IlluminationMode::Hair => ILLUM_HAIR,
+            IlluminationMode::KajiyaKay => ILLUM_KAJIYA_KAY,
+            IlluminationMode::LambertPhong => ILLUM_LAMBERT_PHONG,
+            IlluminationMode::Unlit => ILLUM_UNLIT,
+        }
+    }
+}
+
+/// A directional or point light.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Light {
+    /// Direction towards the light, or its position for a point light.
+    pub direction: Vec3,
+    /// Point light rather than directional.
+    pub point: bool,
+    /// RGB intensity.
+    pub color: Vec3,
+}
+
+/// Colours, materials and lights.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Look {
+    /// Linear RGB hair colour (multiplies the diffuse term).
+    pub hair_color: Vec3,
+    /// Linear RGB specular colour.
+    pub spec_color: Vec3,
+    /// Linear RGB skin albedo.
+    pub skin_color: Vec3,
+    /// Linear RGB background.
+    pub background: Vec3,
+    /// Parameters of the combined model.
+    pub illumination: Illumination,
+    /// Which model shades the hair.
+    pub mode: IlluminationMode,
+    /// Up to `MAX_LIGHTS` lights.
+    pub lights: Vec<Light>,
+    /// Ambient light La.
+    pub ambient: Vec3,
+    /// How strongly the scalp under hair takes the hair colour, 0..1.
+    pub scalp_tint: f32,
+}
+
+/// A point move on one strand (paper §3.2, "stray strands").
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointMove {
+    /// Strand index.
+    pub strand: u32,
+    /// Control point, 1..=15.
+    pub point: u32,
+    /// Offset in metres.
+    pub offset: Vec3,
+}
+
+/// Straightened hair grown from control hairs (paper §3.2).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StraightHair {
+    /// How the control hairs are combed.
+    pub comb: CombParams,
+    /// Total strands (the paper: 68 × 40 = 2720).
+    pub strands: u32,
+    /// Strand width in metres (one drawn strand stands for several real ones).
+    pub width: f32,
+    /// Relative length variation between strands.
+    pub length_jitter: f32,
+    /// Looseness at the tips, metres.
+    pub frizz: f32,
+    /// Strand parameter where the tip taper starts.
+    pub taper_start: f32,
+    /// Strands to delete.
+    pub deleted: Vec<u32>,
+    /// Control points to move.
+    pub moves: Vec<PointMove>,
+}
+
+/// Everything needed to render one hairstyle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Style {
+    /// Preset or file name, for messages.
+    pub name: String,
+    /// The head.
+    pub head: Head,
+    /// The default camera.
+    pub camera: Camera,
+    /// Colours and lights.
+    pub look: Look,
+    /// Straightened hair, if any.
+    pub straight: Option<StraightHair>,
+    /// Seed of all random variation.
+    pub seed: u32,
+}
+
+fn check_range(what: &str, value: f32, lo: f32, hi: f32) -> Result<()> {
+    if !value.is_finite() {
+        return Err(Error::Input(format!(
+            "{what} must be a finite number, got {value}"
+        )));
+    }
+    if value < lo || value > hi {
+        return Err(Error::Input(format!(
+            "{what} must be between {lo} and {hi}, got {value}"
+        )));
+    }
+    Ok(())
+}
+
+fn check_vec(what: &str, v: Vec3, lo: f32, hi: f32) -> Result<()> {
+    for (axis, c) in ["x", "y", "z"].iter().zip(v.to_array()) {
+        check_range(&format!("{what}.{axis}"), c, lo, hi)?;
+    }
+    Ok(())
+}
+
+impl Style {
+    /// Checks every value; the message names the field and what is allowed.
+    pub fn validate(&self) -> Result<()> {
+        check_range("head.scale", self.head.scale, 0.5, 2.0)?;
+        let c = &self.camera;
+        check_range("camera.yaw", c.yaw, -3600.0, 3600.0)?;
+        check_range("camera.pitch", c.pitch, -89.0, 89.0)?;
+        check_range("camera.distance", c.distance, 0.1, 20.0)?;
+        check_range("camera.fov", c.fov, 1.0, 150.0)?;
+        let l = &self.look;
+        check_vec("look.hair_color", l.hair_color, 0.0, 1.0)?;
+        check_vec("look.spec_color", l.spec_color, 0.0, 16.0)?;
+        check_vec("look.skin_color", l.skin_color, 0.0, 1.0)?;
+        check_vec("look.ambient", l.ambient, 0.0, 16.0)?;
+        check_range("look.scalp_tint", l.scalp_tint, 0.0, 1.0)?;
+        let m = &l.illumination;
+        for (what, v, lo, hi) in [
+            ("illumination.ka", m.ka, 0.0, 16.0),
+            ("illumination.kd", m.kd, 0.0, 16.0),
+            ("illumination.ks", m.ks, 0.0, 16.0),
+            ("illumination.n", m.n, 0.0, 10000.0),
+            ("illumination.k", m.k, 0.0, 100.0),
+            ("illumination.rho_reflect", m.rho_reflect, 0.0, 1.0),
+            ("illumination.rho_transmit", m.rho_transmit, 0.0, 1.0),
+        ] {
+            check_range(what, v as f32, lo, hi)?;
+        }
+        if l.lights.len() > MAX_LIGHTS as usize {
+            return Err(Error::Input(format!(
+                "at most {MAX_LIGHTS} lights are allowed, got {}",
+                l.lights.len()
+            )));
+        }
+        for (i, light) in l.lights.iter().enumerate() {
+            check_vec(
+                &format!("lights[{i}].direction"),
+                light.direction,
+                -1e3,
+                1e3,
+            )?;
+            check_vec(&format!("lights[{i}].color"), light.color, 0.0, 1e3)?;
+            if !light.point && light.direction.length() < 1e-6 {
+                return Err(Error::Input(format!(
+                    "lights[{i}].direction must not be zero"
+                )));
+            }
+        }
+        if let Some(h) = &self.straight {
+            if h.comb.count == 0 || h.comb.count > 10_000 {
+                return Err(Error::Input(format!(
+                    "straight.control_hairs must be between 1 and 10000, got {}",
+                    h.comb.count
+                )));
+            }
+            if h.strands == 0 || h.strands > MAX_STRANDS {
+                return Err(Error::Input(format!(
+                    "straight.strands must be between 1 and {MAX_STRANDS}, got {}",
+                    h.strands
+                )));
+            }
+            check_range("straight.length (m)", h.comb.length, 0.005, 1.5)?;
+            check_range("straight.part", h.comb.part, 0.0, 1.0)?;
+            check_range("straight.lift", h.comb.lift, 0.0, 1.0)?;
+            check_range("straight.gravity", h.comb.gravity, 0.0, 1.0)?;
+            check_range("straight.width (m)", h.width, 1e-6, 0.01)?;
+            check_range("straight.length_jitter", h.length_jitter, 0.0, 0.5)?;
+            check_range("straight.frizz (m)", h.frizz, 0.0, 0.05)?;
+            check_range("straight.taper_start", h.taper_start, 0.0, 0.99)?;
+            for &s in &h.deleted {
+                if s >= h.strands {
+                    return Err(Error::Input(format!(
+                        "cannot delete strand {s}: strand indices run from 0 to {}",
+                        h.strands - 1
+                    )));
+                }
+            }
+            if h.moves.len() > MAX_STRAND_EDITS as usize {
+                return Err(Error::Input(format!(
+                    "at most {MAX_STRAND_EDITS} point moves are allowed, got {}",
+                    h.moves.len()
+                )));
+            }
+            for mv in &h.moves {
+                if mv.strand >= h.strands {
+                    return Err(Error::Input(format!(
+                        "cannot move a point of strand {}: strand indices run from 0 to {}",
+                        mv.strand,
+                        h.strands - 1
+                    )));
+                }
+                if mv.point == 0 || mv.point >= CONTROL_POINTS {
+                    return Err(Error::Input(format!(
+                        "cannot move point {} of strand {}: points run from 1 to {} (the root, 0, stays on the scalp)",
+                        mv.point,
+                        mv.strand,
+                        CONTROL_POINTS - 1
+                    )));
+                }
+                check_vec("move offset (m)", mv.offset, -0.5, 0.5)?;
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,92 @@
+//! Built-in hairstyles.
+
+use super::{IlluminationMode, Light, Look, StraightHair, Style};
+use crate::error::{Error, Result};
+use crate::model::control_hairs::CombParams;
+use crate::model::head::Head;
+use crate::render::camera::Camera;
+use crate::shading::Illumination;
+use glam::Vec3;
+
+/// Every preset: name and a one-line description.
+pub const PRESETS: &[(&str, &str)] = &[
+    ("straight", "Straightened (relaxed) hair from 68 control hairs × 40 copies, side parting (paper Fig. 4b)"),
+    ("bald", "The head alone, no hair"),
+];
+
+/// The default look: black hair, white highlights, deep brown skin, three lights.
+pub fn default_look() -> Look {
+    Look {
+        hair_color: Vec3::new(0.020, 0.013, 0.010),
+        spec_color: Vec3::new(1.0, 1.0, 1.0),
+        skin_color: Vec3::new(0.12, 0.062, 0.036),
+        background: Vec3::new(0.50, 0.52, 0.56),
+        illumination: Illumination::default(),
+        mode: IlluminationMode::Hair,
+        lights: vec![
+            Light {
+                direction: Vec3::new(0.55, 0.75, 0.65),
+                point: false,
+                color: Vec3::splat(2.4),
+            },
+            Light {
+                direction: Vec3::new(-0.7, 0.25, 0.4),
+                point: false,
+                color: Vec3::new(0.45, 0.5, 0.6),
+            },
+            Light {
+                direction: Vec3::new(-0.2, 0.5, -1.0),
+                point: false,
+                color: Vec3::splat(0.5),
+            },
+        ],
+        ambient: Vec3::splat(0.35),
+        scalp_tint: 1.0,
+    }
+}
+
+/// The paper's straightened style.
+pub fn straight_hair() -> StraightHair {
+    StraightHair {
+        comb: CombParams::default(),
+        strands: 68 * 40,
+        width: 0.0006,
+        length_jitter: 0.08,
+        frizz: 0.004,
+        taper_start: 0.7,
+        deleted: Vec::new(),
+        moves: Vec::new(),
+    }
+}
+
+/// Looks up a preset by name; the error lists them all.
+pub fn preset(name: &str) -> Result<Style> {
+    let base = Style {
+        name: name.to_string(),
+        head: Head::default(),
+        camera: Camera::default(),
+        look: default_look(),
+        straight: None,
+        seed: 1,
+    };
+    match name {
+        "straight" => Ok(Style {
+            straight: Some(straight_hair()),
+            ..base
+        }),
+        "bald" => Ok(Style {
+            look: Look {
+                scalp_tint: 0.0,
+                ..base.look.clone()
+            },
+            ..base
+        }),
+        _ => {
+            let names: Vec<&str> = PRESETS.iter().map(|p| p.0).collect();
+            Err(Error::Input(format!(
+                "unknown style '{name}'; the presets are: {}",
+                names.join(", ")
+            )))
+        }
+    }
+}

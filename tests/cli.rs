@@ -1,0 +1,148 @@
+//! The command line as a user meets it: clear errors, non-zero exits, no half-written files.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn afrohair(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_afrohair"))
+        .args(args)
+        .env("AFROHAIR_VALIDATION", "1")
+        .output()
+        .expect("the binary runs")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("afrohair-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+fn assert_fails(args: &[&str], code: i32, needle: &str) {
+    let o = afrohair(args);
+    let err = stderr(&o);
+    assert_eq!(
+        o.status.code(),
+        Some(code),
+        "{args:?} → {:?}\n{err}",
+        o.status
+    );
+    assert!(
+        err.contains(needle),
+        "{args:?}: stderr lacks '{needle}':\n{err}"
+    );
+    assert!(!err.contains("panicked"), "{args:?} panicked:\n{err}");
+}
+
+#[test]
+fn bad_input_gives_clear_errors() {
+    let out = tmp("never.png");
+    let out = out.to_str().unwrap();
+    assert_fails(
+        &["render", "--style", "mohawk", "--out", out],
+        2,
+        "unknown style 'mohawk'; the presets are: straight, bald",
+    );
+    assert_fails(
+        &["render", "--strands", "0", "--out", out],
+        2,
+        "--strands must be between 1 and",
+    );
+    assert_fails(
+        &["render", "--strands", "-5", "--out", out],
+        2,
+        "--strands must be between 1 and",
+    );
+    assert_fails(
+        &["render", "--control-hairs", "0", "--out", out],
+        2,
+        "--control-hairs must be between 1",
+    );
+    assert_fails(
+        &["render", "--yaw", "nan", "--out", out],
+        2,
+        "camera.yaw must be a finite number",
+    );
+    assert_fails(
+        &["render", "--length-cm", "inf", "--out", out],
+        2,
+        "straight.length (m) must be a finite number",
+    );
+    assert_fails(
+        &["render", "--light-dir", "1,nan,0", "--out", out],
+        2,
+        "not a finite number",
+    );
+    assert_fails(
+        &["render", "--width", "0", "--out", out],
+        2,
+        "--width and --height must be between 1 and 8192",
+    );
+    assert_fails(
+        &["render", "--delete-strand", "9999", "--out", out],
+        2,
+        "strand indices run from 0 to 2719",
+    );
+    assert_fails(
+        &["render", "--move-point", "3:0:1,0,0", "--out", out],
+        2,
+        "points run from 1 to 15",
+    );
+    assert_fails(
+        &["render", "--style", "bald", "--strands", "10", "--out", out],
+        2,
+        "has no straightened hair",
+    );
+    assert_fails(
+        &["render", "--out", "/nonexistent-dir/x.png"],
+        2,
+        "folder /nonexistent-dir does not exist",
+    );
+    assert_fails(
+        &["render", "--device", "no-such-gpu", "--out", out],
+        3,
+        "no device matches 'no-such-gpu'",
+    );
+    assert!(
+        !std::path::Path::new(out).exists(),
+        "no output was written for bad input"
+    );
+}
+
+#[test]
+fn render_writes_a_png_atomically() {
+    let out = tmp("bald.png");
+    let o = afrohair(&[
+        "render",
+        "--style",
+        "bald",
+        "--width",
+        "64",
+        "--height",
+        "48",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let img = image::open(&out).unwrap();
+    assert_eq!((img.width(), img.height()), (64, 48));
+    let leftovers: Vec<_> = std::fs::read_dir(out.parent().unwrap())
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().contains(".tmp-"))
+        .collect();
+    assert!(leftovers.is_empty(), "temporary files left: {leftovers:?}");
+    assert!(stderr(&o).contains("GPU"), "timings are reported on stderr");
+}
+
+#[test]
+fn devices_lists_lavapipe_as_usable() {
+    let o = afrohair(&["devices"]);
+    assert!(o.status.success());
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("usable"), "{text}");
+    assert!(text.lines().any(|l| l.contains("(default)")), "{text}");
+}

@@ -1,0 +1,108 @@
+//! Shared test helpers: a validated GPU context and FLIP golden images.
+#![allow(dead_code)]
+
+use afrohair::gpu::{Gpu, GpuOptions, GpuShared};
+use afrohair::render::{Camera, RenderSettings, Renderer};
+use afrohair::style::Style;
+use std::path::PathBuf;
+
+/// A context with validation always on. Tests call [`assert_clean`] when done.
+pub fn gpu() -> Gpu {
+    let mut options = GpuOptions::from_env();
+    options.validation = true;
+    GpuShared::new(&options).expect("a Vulkan device (lavapipe at least) and validation layers")
+}
+
+/// Fails the test if the validation layer reported anything.
+pub fn assert_clean(gpu: &Gpu) {
+    let errors = gpu.validation_errors();
+    assert!(
+        errors.is_empty(),
+        "validation errors:\n{}",
+        errors.join("\n")
+    );
+}
+
+/// Renders `style` at `w`×`h` from `camera` (style camera when None).
+pub fn render(
+    gpu: &Gpu,
+    style: &Style,
+    w: u32,
+    h: u32,
+    camera: Option<Camera>,
+) -> image::RgbaImage {
+    let mut renderer = Renderer::new(gpu).expect("pipelines");
+    let scene = renderer.prepare(style).expect("scene");
+    let settings = RenderSettings {
+        width: w,
+        height: h,
+        camera: camera.unwrap_or(style.camera),
+    };
+    renderer.render(&scene, &settings).expect("render").image
+}
+
+fn goldens() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/goldens")
+}
+
+/// Compares `actual` with `tests/goldens/NAME.png` by FLIP: the mean error must stay under
+/// `mean_max` and the `percentile` quantile under `percentile_max` (thin strands need the
+/// percentile). A missing golden fails unless AFROHAIR_UPDATE_GOLDENS=1, which (re)writes it.
+pub fn check_golden(
+    name: &str,
+    actual: &image::RgbaImage,
+    mean_max: f32,
+    percentile: f32,
+    percentile_max: f32,
+) {
+    let path = goldens().join(format!("{name}.png"));
+    let rgb = image::DynamicImage::ImageRgba8(actual.clone()).to_rgb8();
+    if std::env::var("AFROHAIR_UPDATE_GOLDENS").is_ok_and(|v| v == "1") {
+        rgb.save(&path).expect("write golden");
+        eprintln!("updated golden {}", path.display());
+        return;
+    }
+    let actual_path = goldens().join(format!("{name}-actual.png"));
+    let diff_path = goldens().join(format!("{name}-diff.png"));
+    let Ok(golden) = image::open(&path) else {
+        rgb.save(&actual_path).expect("write actual");
+        panic!(
+            "golden {} is missing; wrote {} (set AFROHAIR_UPDATE_GOLDENS=1 to accept it)",
+            path.display(),
+            actual_path.display()
+        );
+    };
+    let golden = golden.to_rgb8();
+    assert_eq!(
+        golden.dimensions(),
+        rgb.dimensions(),
+        "golden {name} has another size"
+    );
+    let (w, h) = rgb.dimensions();
+    let reference = nv_flip::FlipImageRgb8::with_data(w, h, golden.as_raw());
+    let test = nv_flip::FlipImageRgb8::with_data(w, h, rgb.as_raw());
+    let error = nv_flip::flip(reference, test, nv_flip::DEFAULT_PIXELS_PER_DEGREE);
+    let mut pool = nv_flip::FlipPool::from_image(&error);
+    let mean = pool.mean();
+    let pct = pool.get_percentile(percentile, true);
+    eprintln!("golden {name}: FLIP mean {mean:.4} (max {mean_max}), p{:.0} {pct:.4} (max {percentile_max})", percentile * 100.0);
+    if mean > mean_max || pct > percentile_max {
+        rgb.save(&actual_path).expect("write actual");
+        let diff = error.apply_color_lut(&nv_flip::magma_lut());
+        image::RgbImage::from_raw(w, h, diff.to_vec())
+            .unwrap()
+            .save(&diff_path)
+            .expect("write diff");
+        panic!(
+            "golden {name} differs: FLIP mean {mean:.4} > {mean_max} or p{} {pct:.4} > {percentile_max}; see {} and {}",
+            percentile * 100.0,
+            actual_path.display(),
+            diff_path.display()
+        );
+    }
+}
+
+/// Linear-ish luminance of a pixel, 0..255.
+pub fn luma(p: &image::Rgba<u8>) -> f32 {
+    0.2126 * p[0] as f32 + 0.7152 * p[1] as f32 + 0.0722 * p[2] as f32
+}
