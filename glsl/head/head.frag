@@ -9,7 +9,7 @@ layout(location = 2) in float hair_mask;
 layout(location = 0) out vec4 out_color;
 
 void main() {
-    vec3 n = normalize(world_normal);
+    vec3 n = length(world_normal) > 1e-6 ? normalize(world_normal) : vec3(0.0, 1.0, 0.0);
     vec3 v = normalize(frame.eye.xyz - world_pos);
     float tint = clamp(hair_mask * frame.spec_color.w, 0.0, 1.0);
     vec3 albedo = mix(frame.skin_color.rgb, frame.hair_color.rgb * 0.6, tint);

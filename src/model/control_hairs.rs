@@ -132,12 +132,14 @@ pub fn comb(head: &Head, scalp: &Scalp, uv: Vec2, params: &CombParams) -> Vec<Ve
         }
     }
     for j in 1..n {
-        let d = (points[j] - points[j - 1]).normalize_or(Vec3::NEG_Y);
-        let tail: Vec<Vec3> = points[j..].iter().map(|p| *p - points[j]).collect();
-        let start = points[j - 1] + d * seg;
-        for (k, off) in tail.iter().enumerate() {
-            points[j + k] = start + *off;
+        let margin_j = margin * smoothstep(0.0, 3.0, j as f32);
+        let prev = points[j - 1];
+        let mut p = points[j];
+        for _ in 0..3 {
+            let dir = (head.push_out(p, margin_j) - prev).normalize_or(Vec3::NEG_Y);
+            p = prev + dir * seg;
         }
+        points[j] = p;
     }
     points
 }

@@ -228,10 +228,7 @@ impl Head {
                             count += 1.0;
                         }
                     }
-                    let mut p = sum / count;
-                    // One Newton step onto the true surface smooths the facets.
-                    let nrm = self.normal(p);
-                    p -= nrm * self.sdf(p);
+                    let p = sum / count;
                     cell_vertex[cells(i, j, k)] = mesh.positions.len() as u32;
                     mesh.positions.push(p);
                     mesh.normals.push(self.normal(p));
@@ -286,16 +283,20 @@ impl Head {
                         if !ok {
                             continue;
                         }
-                        let mut outward = Vec3::ZERO;
-                        outward[axis] = if v0 < 0.0 { 1.0 } else { -1.0 };
-                        let [a, b, c, d] = quad;
-                        let pa = mesh.positions[a as usize];
-                        let nrm = (mesh.positions[b as usize] - pa)
-                            .cross(mesh.positions[c as usize] - pa);
-                        if nrm.dot(outward) >= 0.0 {
+                        // The cells are listed counter-clockwise about +axis for x and z and
+                        // clockwise for y; flip so the quad winds counter-clockwise outside.
+                        let ccw = (axis != 1) == (v0 < 0.0);
+                        let [a, b, c, d] = if ccw {
+                            quad
+                        } else {
+                            [quad[0], quad[3], quad[2], quad[1]]
+                        };
+                        // Split along the shorter diagonal, which folds least.
+                        let pos = |i: u32| mesh.positions[i as usize];
+                        if pos(a).distance(pos(c)) <= pos(b).distance(pos(d)) {
                             mesh.indices.extend_from_slice(&[a, b, c, a, c, d]);
                         } else {
-                            mesh.indices.extend_from_slice(&[a, c, b, a, d, c]);
+                            mesh.indices.extend_from_slice(&[a, b, d, b, c, d]);
                         }
                     }
                 }

@@ -168,8 +168,11 @@ impl ExpandInputs {
             length += self.controls[idx].info[0] * w;
             wsum += w;
         }
-        let frizz =
-            Vec3::new(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5) * (2.0 * p.frizz);
+        let frizz = Vec3::new(
+            rng.uniform() - 0.5,
+            rng.uniform() - 0.5,
+            rng.uniform() - 0.5,
+        ) * (2.0 * p.frizz);
         let length = length / wsum * (1.0 + p.length_jitter * (2.0 * rng.uniform() - 1.0));
         let mut curve: Vec<Vec3> = (0..cp)
             .map(|j| {

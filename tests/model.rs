@@ -1,0 +1,159 @@
+//! The CPU model: head, scalp coordinates and control hairs, checked by geometry.
+
+use afrohair::model::control_hairs::{self, CombParams};
+use afrohair::model::head::Head;
+use afrohair::model::scalp::{self, Scalp};
+use afrohair::render::scene::head_model;
+use afrohair::shared::CONTROL_POINTS;
+use glam::{Vec2, Vec3};
+
+#[test]
+fn head_has_cranium_face_neck_and_ears() {
+    let h = Head::default();
+    // Inside the cranium, outside above it.
+    assert!(h.sdf(Vec3::new(0.0, 0.0, 0.0)) < 0.0);
+    assert!(h.sdf(Vec3::new(0.0, 0.12, 0.0)) > 0.0);
+    // The nose sticks out in front of the cheeks; the ears out at the sides.
+    assert!(h.sdf(Vec3::new(0.0, -0.045, 0.105)) < 0.0, "nose tip");
+    assert!(
+        h.sdf(Vec3::new(0.04, -0.045, 0.105)) > 0.0,
+        "beside the nose"
+    );
+    assert!(h.sdf(Vec3::new(0.082, -0.03, -0.008)) < 0.0, "left ear");
+    assert!(h.sdf(Vec3::new(0.082, 0.05, -0.008)) > 0.0, "above the ear");
+    // The neck is narrower than the head; the shoulders wider.
+    assert!(
+        h.sdf(Vec3::new(0.065, -0.15, -0.02)) > 0.0,
+        "beside the neck"
+    );
+    assert!(h.sdf(Vec3::new(0.15, -0.26, -0.02)) < 0.0, "shoulder");
+}
+
+#[test]
+fn head_mesh_is_closed_and_faces_outwards() {
+    let m = head_model(Head::default());
+    let mesh = &m.mesh;
+    assert!(
+        mesh.indices.len() / 3 > 20_000,
+        "{} triangles",
+        mesh.indices.len() / 3
+    );
+    // Closed: every edge is shared by an even number of triangles.
+    let mut edges = std::collections::HashMap::new();
+    for t in mesh.indices.chunks(3) {
+        for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
+            *edges.entry((a.min(b), a.max(b))).or_insert(0) += 1;
+        }
+    }
+    assert!(
+        edges.values().all(|&n| n % 2 == 0),
+        "the mesh has open edges"
+    );
+    // Vertices lie on the surface; most triangles wind outwards.
+    let on = mesh
+        .positions
+        .iter()
+        .map(|&p| m.head.sdf(p).abs())
+        .fold(0.0f32, f32::max);
+    assert!(on < 1e-3, "a vertex is {on} m off the surface");
+    let outward = mesh
+        .indices
+        .chunks(3)
+        .filter(|t| {
+            let [a, b, c] = [0, 1, 2].map(|i| mesh.positions[t[i] as usize]);
+            (b - a).cross(c - a).dot(mesh.normals[t[0] as usize]) > 0.0
+        })
+        .count();
+    assert!(outward as f32 > 0.99 * (mesh.indices.len() / 3) as f32);
+}
+
+#[test]
+fn scalp_coordinates_round_trip_and_frames_are_orthonormal() {
+    let s = Scalp::new(Head::default());
+    for &(u, v) in &[(0.1, 0.5), (0.4, 0.3), (0.7, 0.8), (0.9, 0.5), (0.5, 0.05)] {
+        let uv = Vec2::new(u, v);
+        let back = scalp::coordinates(scalp::direction(uv)).unwrap();
+        assert!((back - uv).length() < 1e-4, "{uv} → {back}");
+        let p = s.sample(uv);
+        assert!(
+            s.head.sdf(p.position).abs() < 5e-4,
+            "({u},{v}) is off the head"
+        );
+        assert!((p.normal.length() - 1.0).abs() < 1e-3);
+        assert!(p.normal.dot(p.tangent_u).abs() < 1e-3 && p.normal.dot(p.tangent_v).abs() < 1e-3);
+        assert!(p.tangent_u.dot(p.tangent_v).abs() < 1e-3);
+        // +u runs towards the back of the head.
+        let ahead = s.sample(uv + Vec2::new(0.05, 0.0)).position;
+        assert!((ahead - p.position).dot(p.tangent_u) > 0.0);
+    }
+    // u = 0 is the forehead, u = 1 the nape: the first is in front of and above the last.
+    let (front, nape) = (
+        s.sample(Vec2::new(0.0, 0.5)).position,
+        s.sample(Vec2::new(1.0, 0.5)).position,
+    );
+    assert!(
+        front.z > 0.05 && nape.z < -0.03 && front.y > nape.y + 0.08,
+        "{front} {nape}"
+    );
+}
+
+#[test]
+fn hairline_covers_crown_and_spares_face_and_ears() {
+    let s = Scalp::new(Head::default());
+    let crown = s.sample(Vec2::new(0.35, 0.5));
+    assert_eq!(crown.mask, 1.0);
+    assert_eq!(scalp::hairline_mask(Vec2::new(0.0, 0.5)), 0.0, "forehead");
+    assert_eq!(scalp::hairline_mask(Vec2::new(0.5, 0.0)), 0.0, "ear");
+    assert_eq!(
+        scalp::hairline_mask(Vec2::new(1.0, 0.5)),
+        0.0,
+        "below the nape"
+    );
+    // A point on the face gets no hair in the mesh's mask.
+    let m = head_model(Head::default());
+    assert_eq!(m.scalp.mask_at(Vec3::new(0.0, -0.046, 0.118)), 0.0);
+}
+
+#[test]
+fn control_hairs_spread_fall_and_clear_the_head() {
+    let head = Head::default();
+    let s = Scalp::new(head);
+    let hairs = control_hairs::generate(&head, &s, &CombParams::default());
+    assert_eq!(hairs.len(), 68);
+    for (i, h) in hairs.iter().enumerate() {
+        assert_eq!(h.points.len(), CONTROL_POINTS as usize);
+        assert!(
+            s.sample(h.root_uv).mask > 0.9,
+            "hair {i} rooted outside the hairline"
+        );
+        let length: f32 = h.points.windows(2).map(|w| w[0].distance(w[1])).sum();
+        assert!((length - h.length).abs() < 1e-4, "hair {i} length {length}");
+        for (j, p) in h.points.iter().enumerate().skip(2) {
+            assert!(head.sdf(*p) > 0.0, "hair {i} point {j} is inside the head");
+        }
+        assert!(
+            h.points[15].y < h.points[0].y - 0.05,
+            "hair {i} does not fall"
+        );
+        // Smooth: no sharp kinks between segments.
+        for w in h.points.windows(3) {
+            let (a, b) = ((w[1] - w[0]).normalize(), (w[2] - w[1]).normalize());
+            assert!(a.dot(b) > 0.5, "hair {i} kinks");
+        }
+    }
+    // Evenly spread: no two roots closer than a third of the mean nearest-neighbour distance.
+    let pos: Vec<Vec3> = hairs.iter().map(|h| h.points[0]).collect();
+    let nn: Vec<f32> = pos
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            pos.iter()
+                .enumerate()
+                .filter(|(j, _)| *j != i)
+                .map(|(_, q)| p.distance(*q))
+                .fold(f32::MAX, f32::min)
+        })
+        .collect();
+    let mean = nn.iter().sum::<f32>() / nn.len() as f32;
+    assert!(nn.iter().all(|&d| d > mean / 3.0), "roots bunch up");
+}
