@@ -174,14 +174,18 @@ impl Head {
         let (nx, ny, nz) = (n.x as usize, n.y as usize, n.z as usize);
         let node = |i: usize, j: usize, k: usize| lo + v(i as f32, j as f32, k as f32) * cell;
         let at = |i: usize, j: usize, k: usize| (k * ny + j) * nx + i;
-        let mut values = vec![0.0f32; nx * ny * nz];
-        for k in 0..nz {
+        let values: Vec<f32> = super::parallel_rows(nz, |k| {
+            let mut slab = Vec::with_capacity(nx * ny);
             for j in 0..ny {
                 for i in 0..nx {
-                    values[at(i, j, k)] = self.sdf(node(i, j, k));
+                    slab.push(self.sdf(node(i, j, k)));
                 }
             }
-        }
+            slab
+        })
+        .into_iter()
+        .flatten()
+        .collect();
         let cells = |i: usize, j: usize, k: usize| (k * (ny - 1) + j) * (nx - 1) + i;
         let mut cell_vertex = vec![u32::MAX; (nx - 1) * (ny - 1) * (nz - 1)];
         let mut mesh = Mesh::default();

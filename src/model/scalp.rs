@@ -100,19 +100,17 @@ impl Scalp {
     pub fn new(head: Head) -> Scalp {
         let res = SCALP_MAP_RES as usize;
         let center = head.cranium_center();
-        let mut map = Vec::with_capacity(res * res);
-        for iv in 0..res {
-            for iu in 0..res {
-                let uv = Vec2::new(iu as f32, iv as f32) / (res - 1) as f32;
-                let p = Self::cast(&head, center, direction(uv));
-                let n = head.normal(p);
-                map.push(ScalpTexel {
-                    position_mask: [p.x, p.y, p.z, hairline_mask(uv)],
-                    normal: [n.x, n.y, n.z, 0.0],
-                });
-            }
-        }
-        Scalp { head, map }
+        let rows = super::parallel_rows(res, |iv| {
+            (0..res)
+                .map(|iu| {
+                    let uv = Vec2::new(iu as f32, iv as f32) / (res - 1) as f32;
+                    let p = Self::cast(&head, center, direction(uv));
+                    let n = head.normal(p);
+                    ScalpTexel { position_mask: [p.x, p.y, p.z, hairline_mask(uv)], normal: [n.x, n.y, n.z, 0.0] }
+                })
+                .collect::<Vec<_>>()
+        });
+        Scalp { head, map: rows.into_iter().flatten().collect() }
     }
 
     /// First surface crossing along a ray from inside the cranium.
