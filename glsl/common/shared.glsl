@@ -36,6 +36,12 @@
 // Strand points read by the strand raster pass.
 #define BIND_STRANDS 1
 
+// Length under which a cross product or L+V of unit vectors counts as zero.
+#define ILLUM_DEGENERATE 0.000001
+
+// Sides of the tubes drawn for Lambert/Phong (Fig. 6a).
+#define TUBE_SIDES 6
+
 // Illumination modes (the paper's comparison figures).
 #define ILLUM_HAIR 0
 // Kajiya-Kay, eq. (1).

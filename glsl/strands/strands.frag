@@ -1,5 +1,5 @@
 #version 460
-// Strands lit with the combined illumination model. Sub-pixel strands cover a random
+// Strands lit with the selected model: the paper's combined model by default. Sub-pixel strands cover a random
 // subset of the MSAA samples in proportion to their coverage (stochastic transparency):
 // unlike alpha-to-coverage, whose fixed patterns make overlapping strands hit the same
 // samples, this lets many thin strands add up to an opaque head of hair in any order.
@@ -12,6 +12,7 @@ layout(location = 1) in vec3 tangent;
 layout(location = 2) in float coverage;
 layout(location = 3) in float along;
 layout(location = 4) flat in uint strand_id;
+layout(location = 5) in vec3 normal;
 layout(location = 0) out vec4 out_color;
 
 void main() {
@@ -25,13 +26,15 @@ void main() {
     int lights = int(frame.ambient.w);
     for (int i = 0; i < lights; ++i) {
         vec3 l = light_vector(i, world_pos);
-        vec2 ds = mode == ILLUM_KAJIYA_KAY ? kajiya_kay(m, t, l, v) : hair_direct(m, t, l, v);
+        vec2 ds = mode == ILLUM_KAJIYA_KAY      ? kajiya_kay(m, t, l, v)
+                : mode == ILLUM_LAMBERT_PHONG ? lambert_phong(m, normal, l, v)
+                                              : hair_direct(m, t, l, v);
         color += (ds.x * frame.hair_color.rgb + ds.y * frame.spec_color.rgb) * frame.light_color[i].rgb;
     }
     if (mode == ILLUM_UNLIT) color = frame.hair_color.rgb;
     int samples = max(int(frame.options.x), 1);
     uint h = pcg(strand_id * 9781u ^ pcg(uint(gl_FragCoord.x) | (uint(gl_FragCoord.y) << 16u)));
-    int keep = min(int(coverage * float(samples) + float(h >> 8u) / 16777216.0), samples);
+    int keep = min(int(min(coverage, 1.0) * float(samples) + float(h >> 8u) / 16777216.0), samples);
     if (keep == 0) discard;
     uint full = (1u << uint(samples)) - 1u;
     uint bits = (1u << uint(keep)) - 1u;

@@ -10,15 +10,24 @@ pub mod strands;
 /// Computes `f(0..n)` on all cores, in order. The CPU model is built once per head, and
 /// its signed-distance sampling is the slow part.
 pub(crate) fn parallel_rows<T: Send>(n: usize, f: impl Fn(usize) -> T + Sync) -> Vec<T> {
-    let threads = std::thread::available_parallelism().map_or(1, |t| t.get()).min(n.max(1));
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |t| t.get())
+        .min(n.max(1));
     let chunk = n.div_ceil(threads);
     std::thread::scope(|scope| {
         let handles: Vec<_> = (0..threads)
             .map(|t| {
                 let f = &f;
-                scope.spawn(move || (t * chunk..((t + 1) * chunk).min(n)).map(f).collect::<Vec<T>>())
+                scope.spawn(move || {
+                    (t * chunk..((t + 1) * chunk).min(n))
+                        .map(f)
+                        .collect::<Vec<T>>()
+                })
             })
             .collect();
-        handles.into_iter().flat_map(|h| h.join().expect("model worker panicked")).collect()
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().expect("model worker panicked"))
+            .collect()
     })
 }

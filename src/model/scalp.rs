@@ -106,11 +106,17 @@ impl Scalp {
                     let uv = Vec2::new(iu as f32, iv as f32) / (res - 1) as f32;
                     let p = Self::cast(&head, center, direction(uv));
                     let n = head.normal(p);
-                    ScalpTexel { position_mask: [p.x, p.y, p.z, hairline_mask(uv)], normal: [n.x, n.y, n.z, 0.0] }
+                    ScalpTexel {
+                        position_mask: [p.x, p.y, p.z, hairline_mask(uv)],
+                        normal: [n.x, n.y, n.z, 0.0],
+                    }
                 })
                 .collect::<Vec<_>>()
         });
-        Scalp { head, map: rows.into_iter().flatten().collect() }
+        Scalp {
+            head,
+            map: rows.into_iter().flatten().collect(),
+        }
     }
 
     /// First surface crossing along a ray from inside the cranium.

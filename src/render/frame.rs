@@ -6,11 +6,11 @@ use super::camera::Camera;
 use super::head_pass::{HeadBuffers, HeadPass};
 use super::scene::{self, HeadModel, StraightModel};
 use super::strand_expand::{StrandBuffers, StrandExpandPass};
-use super::strand_pass::StrandPass;
+use super::strand_pass::{StrandGeometry, StrandPass};
 use crate::error::{Error, Result};
 use crate::gpu::{self, Access, Buffer, Gpu, Image, ImageDesc, MemoryLocation, PassTime, Profiler};
 use crate::shared::{MAX_LIGHTS, STRAND_POINTS};
-use crate::style::Style;
+use crate::style::{IlluminationMode, Style};
 use ash::vk;
 use glam::{Mat4, Vec4};
 use std::sync::Arc;
@@ -344,9 +344,14 @@ impl Renderer {
                 end();
             });
             if let Some(strands) = &scene.strands {
+                let geometry = if scene.style.look.mode == IlluminationMode::LambertPhong {
+                    StrandGeometry::Tubes
+                } else {
+                    StrandGeometry::Ribbons
+                };
                 profiler.pass(cmd, "strands", |_| {
                     begin(vk::AttachmentLoadOp::LOAD, false);
-                    strand_pass.record(&gpu, cmd, &frame, strands);
+                    strand_pass.record(&gpu, cmd, &frame, strands, geometry);
                     end();
                 });
             }
