@@ -29,6 +29,8 @@ struct Cli {
     command: Command,
 }
 
+// Parsed once per run; boxing the big variant would buy nothing.
+#[allow(clippy::large_enum_variant)]
 #[derive(Subcommand)]
 enum Command {
     /// Render a hairstyle offscreen to a PNG.
@@ -42,8 +44,11 @@ enum Command {
 #[derive(clap::Args)]
 struct RenderArgs {
     /// Preset hairstyle (see `afrohair presets`).
-    #[arg(long, default_value = "straight")]
+    #[arg(long, default_value = "straight", conflicts_with = "style_file")]
     style: String,
+    /// A TOML hairstyle file (see docs/STYLE_FORMAT.md); it starts from its `base` preset.
+    #[arg(long)]
+    style_file: Option<PathBuf>,
     /// Output PNG; written atomically. Default: STYLE.png.
     #[arg(long)]
     out: Option<PathBuf>,
@@ -68,9 +73,44 @@ struct RenderArgs {
     /// Direction towards the key light as x,y,z (+x the head's left, +y up, +z the face).
     #[arg(long, value_parser = parse_vec3, allow_hyphen_values = true)]
     light_dir: Option<Vec3>,
-    /// Illumination model for the hair.
+    /// Illumination model for the hair: the paper's combined model, Kajiya-Kay (eq. 1),
+    /// Lambert/Phong on tubes (Fig. 6a) or flat colour.
     #[arg(long, value_enum)]
     illumination: Option<IlluminationMode>,
+    /// A light, replacing the style's lights (repeatable, at most 4):
+    /// dir:x,y,z[:r,g,b] (towards the light) or point:x,y,z[:r,g,b] (its position, metres).
+    #[arg(long = "light", value_parser = parse_light, allow_hyphen_values = true)]
+    lights: Vec<Light>,
+    /// Ambient light La as r,g,b.
+    #[arg(long, value_parser = parse_vec3)]
+    ambient: Option<Vec3>,
+    /// Hair colour: black, dark-brown, auburn, or linear r,g,b.
+    #[arg(long)]
+    hair_color: Option<String>,
+    /// Hair colour from melanin concentrations EUMELANIN,PHEOMELANIN (black is about 8,0).
+    #[arg(long, conflicts_with = "hair_color")]
+    melanin: Option<String>,
+    /// Ambient coefficient ka of the combined model.
+    #[arg(long)]
+    ka: Option<f64>,
+    /// Diffuse coefficient kd.
+    #[arg(long)]
+    kd: Option<f64>,
+    /// Specular coefficient ks.
+    #[arg(long)]
+    ks: Option<f64>,
+    /// Phong exponent n of the specular term.
+    #[arg(long = "phong-n")]
+    phong_n: Option<f64>,
+    /// Banks' excess-brightness exponent k of the diffuse term (paper: 4.7635).
+    #[arg(long = "excess-k")]
+    excess_k: Option<f64>,
+    /// ρ_reflect, backward scattering in [0, 1] (black hair: 1).
+    #[arg(long)]
+    rho_reflect: Option<f64>,
+    /// ρ_transmit, forward scattering in [0, 1] (black hair: 0).
+    #[arg(long)]
+    rho_transmit: Option<f64>,
     /// Total strands grown from the control hairs (paper: 2720 = 68 × 40).
     #[arg(long, allow_hyphen_values = true)]
     strands: Option<i64>,
@@ -106,6 +146,31 @@ fn parse_vec3(s: &str) -> std::result::Result<Vec3, String> {
     Ok(Vec3::from(v))
 }
 
+fn parse_light(s: &str) -> std::result::Result<Light, String> {
+    let parts: Vec<&str> = s.split(':').collect();
+    let point = match parts[0] {
+        "dir" | "directional" => false,
+        "point" => true,
+        k => {
+            return Err(format!(
+                "light kind '{k}' is not dir or point (dir:x,y,z[:r,g,b])"
+            ))
+        }
+    };
+    if parts.len() < 2 || parts.len() > 3 {
+        return Err(format!("expected KIND:x,y,z[:r,g,b], got '{s}'"));
+    }
+    let direction = parse_vec3(parts[1])?;
+    let color = parts
+        .get(2)
+        .map_or(Ok(Vec3::splat(2.0)), |c| parse_vec3(c))?;
+    Ok(Light {
+        direction,
+        point,
+        color,
+    })
+}
+
 fn parse_move(s: &str) -> std::result::Result<PointMove, String> {
     let mut it = s.splitn(3, ':');
     let (Some(strand), Some(point), Some(offset)) = (it.next(), it.next(), it.next()) else {
@@ -135,7 +200,10 @@ fn count(flag: &str, v: i64, max: u32) -> Result<u32> {
 
 fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
     let started = Instant::now();
-    let mut style = presets::preset(&a.style)?;
+    let mut style = match &a.style_file {
+        Some(path) => style::file::load(path)?,
+        None => presets::preset(&a.style)?,
+    };
     if let Some(seed) = a.seed {
         style.seed = seed;
     }
@@ -164,6 +232,60 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
     }
     if let Some(m) = a.illumination {
         style.look.mode = m;
+    }
+    if !a.lights.is_empty() {
+        style.look.lights = a.lights.clone();
+    }
+    if let Some(amb) = a.ambient {
+        style.look.ambient = amb;
+    }
+    if let Some(c) = &a.hair_color {
+        let (albedo, spec) = match style::file::named_hair_color(c) {
+            Some(named) => named,
+            None => (
+                parse_vec3(c).map_err(|e| {
+                    Error::Input(format!(
+                        "--hair-color: {e}; or use black, dark-brown, auburn"
+                    ))
+                })?,
+                style.look.spec_color,
+            ),
+        };
+        style.look.hair_color = albedo;
+        style.look.spec_color = spec;
+    }
+    if let Some(m) = &a.melanin {
+        let v: Vec<f64> = m
+            .split(',')
+            .map(|x| x.trim().parse::<f64>())
+            .collect::<std::result::Result<_, _>>()
+            .map_err(|_| {
+                Error::Input(format!(
+                    "--melanin expects EUMELANIN,PHEOMELANIN, got '{m}'"
+                ))
+            })?;
+        if v.len() != 2 || v.iter().any(|c| !c.is_finite() || *c < 0.0 || *c > 50.0) {
+            return Err(Error::Input(format!(
+                "--melanin expects two concentrations between 0 and 50, got '{m}'"
+            )));
+        }
+        let (albedo, spec) = afrohair::shading::melanin_color(v[0], v[1]);
+        style.look.hair_color = albedo.as_vec3();
+        style.look.spec_color = spec.as_vec3();
+    }
+    let m = &mut style.look.illumination;
+    for (slot, value) in [
+        (&mut m.ka, a.ka),
+        (&mut m.kd, a.kd),
+        (&mut m.ks, a.ks),
+        (&mut m.n, a.phong_n),
+        (&mut m.k, a.excess_k),
+        (&mut m.rho_reflect, a.rho_reflect),
+        (&mut m.rho_transmit, a.rho_transmit),
+    ] {
+        if let Some(v) = value {
+            *slot = v;
+        }
     }
     let wants_hair = a.strands.is_some() || a.control_hairs.is_some() || a.length_cm.is_some();
     if wants_hair || !a.delete.is_empty() || !a.moves.is_empty() {

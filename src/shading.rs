@@ -12,8 +12,9 @@ pub const EUMELANIN_SIGMA_A: DVec3 = DVec3::new(0.419, 0.697, 1.37);
 /// Absorption of pheomelanin per unit concentration (pbrt-v3 `hair.cpp`).
 pub const PHEOMELANIN_SIGMA_A: DVec3 = DVec3::new(0.187, 0.4, 1.05);
 /// Effective path length through the fibre, in fibre radii, for the diffuse albedo. Chosen so
-/// that black hair (eumelanin 8) is near-black and dark brown (1.3) reads as brown.
-pub const MELANIN_PATH: f64 = 1.6;
+/// that, under the default key light, black hair (eumelanin 8) is black, dark brown (1.3)
+/// has a red albedo near 0.1 and auburn (0.6, 1.6) is a deep red-brown.
+pub const MELANIN_PATH: f64 = 4.0;
 
 /// Hair colour from melanin concentrations (beyond the paper): returns (diffuse albedo,
 /// specular tint), both linear RGB. Albedo = exp(−σa·d), with σa the concentration-weighted
@@ -240,7 +241,7 @@ mod tests {
         let (brown, _) = melanin_color(1.3, 0.0);
         assert!(black.max_element() < 0.01, "black {black}");
         assert!(
-            brown.x > brown.y && brown.y > brown.z && brown.x > 0.2,
+            brown.x > brown.y && brown.y > brown.z && (0.05..0.2).contains(&brown.x),
             "brown {brown}"
         );
         let mut last = DVec3::splat(2.0);

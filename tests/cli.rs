@@ -69,7 +69,7 @@ fn bad_input_gives_clear_errors() {
     assert_fails(
         &["render", "--length-cm", "inf", "--out", out],
         2,
-        "straight.length (m) must be a finite number",
+        "straight.length_cm must be a finite number",
     );
     assert_fails(
         &["render", "--light-dir", "1,nan,0", "--out", out],

@@ -1,5 +1,6 @@
 //! Hairstyles: what to render, validated before any GPU work. Presets live in [`presets`].
 
+pub mod file;
 pub mod presets;
 
 use crate::error::{Error, Result};
@@ -153,11 +154,11 @@ impl Style {
         check_range("camera.distance", c.distance, 0.1, 20.0)?;
         check_range("camera.fov", c.fov, 1.0, 150.0)?;
         let l = &self.look;
-        check_vec("look.hair_color", l.hair_color, 0.0, 1.0)?;
-        check_vec("look.spec_color", l.spec_color, 0.0, 16.0)?;
-        check_vec("look.skin_color", l.skin_color, 0.0, 1.0)?;
-        check_vec("look.ambient", l.ambient, 0.0, 16.0)?;
-        check_range("look.scalp_tint", l.scalp_tint, 0.0, 1.0)?;
+        check_vec("color.hair", l.hair_color, 0.0, 1.0)?;
+        check_vec("color.specular", l.spec_color, 0.0, 16.0)?;
+        check_vec("color.skin", l.skin_color, 0.0, 1.0)?;
+        check_vec("ambient", l.ambient, 0.0, 16.0)?;
+        check_range("color.scalp_tint", l.scalp_tint, 0.0, 1.0)?;
         let m = &l.illumination;
         for (what, v, lo, hi) in [
             ("illumination.ka", m.ka, 0.0, 16.0),
@@ -203,18 +204,18 @@ impl Style {
                     h.strands
                 )));
             }
-            check_range("straight.length (m)", h.comb.length, 0.005, 1.5)?;
+            check_range("straight.length_cm", h.comb.length * 100.0, 0.5, 150.0)?;
             check_range("straight.part", h.comb.part, 0.0, 1.0)?;
             check_range("straight.lift", h.comb.lift, 0.0, 1.0)?;
             check_range("straight.gravity", h.comb.gravity, 0.0, 1.0)?;
-            check_range("straight.width (m)", h.width, 1e-6, 0.01)?;
+            check_range("straight.width_mm", h.width * 1000.0, 0.001, 10.0)?;
             check_range("straight.length_jitter", h.length_jitter, 0.0, 0.5)?;
-            check_range("straight.frizz (m)", h.frizz, 0.0, 0.05)?;
+            check_range("straight.frizz_mm", h.frizz * 1000.0, 0.0, 50.0)?;
             check_range("straight.taper_start", h.taper_start, 0.0, 0.99)?;
             for &s in &h.deleted {
                 if s >= h.strands {
                     return Err(Error::Input(format!(
-                        "cannot delete strand {s}: strand indices run from 0 to {}",
+                        "straight.delete: cannot delete strand {s}: strand indices run from 0 to {}",
                         h.strands - 1
                     )));
                 }
@@ -228,20 +229,20 @@ impl Style {
             for mv in &h.moves {
                 if mv.strand >= h.strands {
                     return Err(Error::Input(format!(
-                        "cannot move a point of strand {}: strand indices run from 0 to {}",
+                        "straight.move: cannot move a point of strand {}: strand indices run from 0 to {}",
                         mv.strand,
                         h.strands - 1
                     )));
                 }
                 if mv.point == 0 || mv.point >= CONTROL_POINTS {
                     return Err(Error::Input(format!(
-                        "cannot move point {} of strand {}: points run from 1 to {} (the root, 0, stays on the scalp)",
+                        "straight.move: cannot move point {} of strand {}: points run from 1 to {} (the root, 0, stays on the scalp)",
                         mv.point,
                         mv.strand,
                         CONTROL_POINTS - 1
                     )));
                 }
-                check_vec("move offset (m)", mv.offset, -0.5, 0.5)?;
+                check_vec("straight.move.offset_mm", mv.offset * 1000.0, -500.0, 500.0)?;
             }
         }
         Ok(())

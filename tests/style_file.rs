@@ -1,0 +1,98 @@
+//! Style files: what they set, and errors that name file, line, column and key.
+
+use afrohair::style::file::parse;
+use afrohair::style::IlluminationMode;
+
+fn err(text: &str) -> String {
+    parse(text, "my.toml").unwrap_err().to_string()
+}
+
+#[test]
+fn the_example_file_sets_what_it_says() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/styles/relaxed-bob.toml");
+    let style = afrohair::style::file::load(std::path::Path::new(path)).unwrap();
+    assert_eq!(style.name, "relaxed-bob");
+    assert_eq!(style.seed, 7);
+    assert_eq!(style.camera.yaw, 150.0);
+    assert_eq!(style.look.mode, IlluminationMode::Hair);
+    assert_eq!(style.look.lights.len(), 2);
+    let hair = style.straight.unwrap();
+    assert_eq!(hair.strands, 4000);
+    assert!((hair.comb.length - 0.2).abs() < 1e-6);
+    assert_eq!(hair.deleted, vec![12]);
+    assert!((hair.moves[0].offset.z + 0.02).abs() < 1e-6);
+    // Dark brown from melanin: red above green above blue.
+    let c = style.look.hair_color;
+    assert!(c.x > c.y && c.y > c.z);
+}
+
+#[test]
+fn illumination_table_overrides_the_base() {
+    let s = parse(
+        "[illumination]\nmode = \"kajiya-kay\"\nks = 0.5\nrho_transmit = 0.25\n",
+        "x.toml",
+    )
+    .unwrap();
+    assert_eq!(s.look.mode, IlluminationMode::KajiyaKay);
+    assert_eq!(s.look.illumination.ks, 0.5);
+    assert_eq!(s.look.illumination.rho_transmit, 0.25);
+    assert_eq!(
+        s.look.illumination.k, 4.7635,
+        "unset keys keep the paper's default"
+    );
+}
+
+#[test]
+fn errors_name_the_place_and_what_is_allowed() {
+    let e = err("[illumination]\nkss = 0.3\n");
+    assert!(e.starts_with("my.toml:2:1"), "{e}");
+    assert!(
+        e.contains("unknown field `kss`") && e.contains("did you mean `ks`?"),
+        "{e}"
+    );
+
+    let e = err("[camera]\nyaw = 10.0\npitch = 120.0\n");
+    assert!(
+        e.starts_with("my.toml:3:1") && e.contains("camera.pitch must be between -89 and 89"),
+        "{e}"
+    );
+
+    let e = err("[illumination]\nrho_reflect = nan\n");
+    assert!(
+        e.contains("my.toml:2:1") && e.contains("illumination.rho_reflect must be a finite number"),
+        "{e}"
+    );
+
+    let e = err("[straight]\nstrands = 0\n");
+    assert!(
+        e.contains("my.toml:2:1") && e.contains("straight.strands must be between 1 and"),
+        "{e}"
+    );
+
+    let e = err("[straight]\nstrands = -3\n");
+    assert!(e.starts_with("my.toml:2:11"), "{e}");
+
+    let e = err("[camera\nyaw = 1\n");
+    assert!(e.starts_with("my.toml:1:"), "{e}");
+
+    let e = err("base = \"mohawk\"\n");
+    assert!(e.contains("unknown style 'mohawk'"), "{e}");
+
+    let e = err("[color]\nhair = \"green\"\n");
+    assert!(
+        e.contains("color.hair: 'green' is not a named colour"),
+        "{e}"
+    );
+
+    let e = err("[[lights]]\ndirection = [0.0, 0.0, 0.0]\n");
+    assert!(e.contains("lights[0].direction must not be zero"), "{e}");
+}
+
+#[test]
+fn a_missing_file_is_an_error_not_a_panic() {
+    let e = afrohair::style::file::load(std::path::Path::new("/no/such/style.toml")).unwrap_err();
+    assert!(
+        e.to_string().contains("cannot read /no/such/style.toml"),
+        "{e}"
+    );
+}
