@@ -85,7 +85,7 @@ impl Illumination {
     /// 1 − (T·X)² is computed as |T×X|² for unit vectors: the same value without the
     /// cancellation (and the negative results) that rounding gives near T ∥ X, where the
     /// fractional exponent k/2 would magnify it. Below [`DEGENERATE`] it is exactly 0.
-    pub fn terms(&self, t: DVec3, l: DVec3, v: DVec3) -> (f64, f64) {
+    fn terms(&self, t: DVec3, l: DVec3, v: DVec3) -> (f64, f64) {
         let (t, l, v) = (t.normalize(), l.normalize(), v.normalize());
         let sin2 = |x: DVec3| {
             let s = t.cross(x).length();

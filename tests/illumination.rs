@@ -135,7 +135,9 @@ fn gpu_illumination_matches_cpu_reference() {
             c.l.truncate().as_dvec3(),
             c.v.truncate().as_dvec3(),
         );
-        let (d, s) = m.terms(t, l, v);
+        // The public API gives the sum; each part alone is the sum with the other zeroed.
+        let d = Illumination { ks: 0.0, ..m }.direct(t, l, v);
+        let s = Illumination { kd: 0.0, ..m }.direct(t, l, v);
         let f = m.f_dir(t, l, v);
         assert!(r.iter().all(|x| x.is_finite()), "case {i}: GPU gave {r:?}");
         if !(close(r[0], d) && close(r[1], s) && close(r[2], f) && close(r[3], m.direct(t, l, v))) {
