@@ -120,6 +120,21 @@ struct RenderArgs {
     /// Hair length in centimetres.
     #[arg(long, allow_hyphen_values = true)]
     length_cm: Option<f32>,
+    /// Curly hair: number of shells (paper: at least 12).
+    #[arg(long, allow_hyphen_values = true)]
+    shells: Option<i64>,
+    /// Curly hair: strands per cm² of scalp (African scalps: 190 ± 40).
+    #[arg(long, allow_hyphen_values = true)]
+    density: Option<f32>,
+    /// Curly hair: hair height in millimetres.
+    #[arg(long, allow_hyphen_values = true)]
+    height_mm: Option<f32>,
+    /// Curly hair: Fig. 7 shading of the shells.
+    #[arg(long, value_enum)]
+    shell_shading: Option<afrohair::model::curly::ShellShading>,
+    /// Curly hair: no silhouette fins (to see the stacked slices they hide).
+    #[arg(long)]
+    no_fins: bool,
     /// Delete a strand by index (repeatable): the paper's stray-strand fix.
     #[arg(long = "delete-strand")]
     delete: Vec<u32>,
@@ -306,6 +321,26 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
         }
         hair.deleted = a.delete.clone();
         hair.moves = a.moves.clone();
+    }
+    let curly_flags = a.shells.is_some()
+        || a.density.is_some()
+        || a.height_mm.is_some()
+        || a.shell_shading.is_some()
+        || a.no_fins;
+    if curly_flags {
+        let Some(c) = style.curly.as_mut() else {
+            return Err(Error::Input(format!(
+                "style '{}' has no curly hair, so shell options do not apply",
+                style.name
+            )));
+        };
+        if let Some(n) = a.shells {
+            c.shells = count("shells", n, afrohair::shared::MAX_SHELLS)?;
+        }
+        c.density = a.density.unwrap_or(c.density);
+        c.height = a.height_mm.unwrap_or(c.height);
+        c.shading = a.shell_shading.unwrap_or(c.shading);
+        c.fins &= !a.no_fins;
     }
     if a.width == 0 || a.height == 0 || a.width > 8192 || a.height > 8192 {
         return Err(Error::Input(format!(

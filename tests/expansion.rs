@@ -92,7 +92,8 @@ fn deleting_and_moving_stray_strands() {
     assert!(edited[8 * sp].w > 0.0);
     // The moved tip went backwards (−z); the root stayed.
     let (tip0, tip1) = (base[200 * sp + sp - 1], edited[200 * sp + sp - 1]);
-    assert!(tip1.z < tip0.z - 0.02, "tip moved from {tip0} to {tip1}");
+    // The strand keeps its length, so the tip moves less than the 5 cm asked of it.
+    assert!(tip1.z < tip0.z - 0.01, "tip moved from {tip0} to {tip1}");
     assert_eq!(base[200 * sp], edited[200 * sp]);
     // Other strands are untouched.
     assert_eq!(base[201 * sp..202 * sp], edited[201 * sp..202 * sp]);

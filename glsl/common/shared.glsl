@@ -42,6 +42,29 @@
 // Sides of the tubes drawn for Lambert/Phong (Fig. 6a).
 #define TUBE_SIDES 6
 
+// Texels per side of one shell texture tile.
+#define SHELL_TEXELS 128
+// Most shells of curly hair.
+#define MAX_SHELLS 64
+// Compute local size (x and y) of shell generation.
+#define SHELLGEN_LOCAL 8
+// Sub-segments per strand and slab when slicing the coils.
+#define SHELLGEN_STEPS 8
+// Opacity array image written by shell generation.
+#define BIND_SHELLGEN_OPACITY 0
+// Tangent array image written by shell generation.
+#define BIND_SHELLGEN_TANGENT 1
+// Shell opacity array sampled by the shell and fin passes.
+#define BIND_SHELL_OPACITY 1
+// Shell tangent array sampled by the shell pass.
+#define BIND_SHELL_TANGENT 2
+// Shell shading: flat colour (Fig. 7a).
+#define SHELL_UNLIT 0
+// Shell shading: self-shadowing ramp only (Fig. 7b).
+#define SHELL_SELF_SHADOW 1
+// Shell shading: illumination and self-shadowing (Fig. 7c).
+#define SHELL_FULL 2
+
 // Illumination modes (the paper's comparison figures).
 #define ILLUM_HAIR 0
 // Kajiya-Kay, eq. (1).

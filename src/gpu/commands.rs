@@ -218,3 +218,109 @@ pub fn copy_buffer_to_host(gpu: &Gpu, cmd: vk::CommandBuffer, src: &Buffer) -> R
     memory_barrier(gpu, cmd, Access::TRANSFER_WRITE, Access::HOST_READ);
     Ok(dst)
 }
+
+/// Fills mips 1.. of `image` by repeated linear blits from mip 0, which must be in
+/// `GENERAL` after `src`; leaves every mip in `SHADER_READ_ONLY_OPTIMAL` for `dst`.
+pub fn generate_mips(gpu: &Gpu, cmd: vk::CommandBuffer, image: &Image, src: Access, dst: Access) {
+    let d = &image.desc;
+    let level = |mip: u32| vk::ImageSubresourceRange {
+        aspect_mask: vk::ImageAspectFlags::COLOR,
+        base_mip_level: mip,
+        level_count: 1,
+        base_array_layer: 0,
+        layer_count: d.layers,
+    };
+    let barrier =
+        |mip: u32, (sa, old): (Access, vk::ImageLayout), (da, new): (Access, vk::ImageLayout)| {
+            let b = [vk::ImageMemoryBarrier2::default()
+                .src_stage_mask(sa.stage)
+                .src_access_mask(sa.access)
+                .dst_stage_mask(da.stage)
+                .dst_access_mask(da.access)
+                .old_layout(old)
+                .new_layout(new)
+                .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+                .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+                .image(image.raw)
+                .subresource_range(level(mip))];
+            unsafe {
+                gpu.device.cmd_pipeline_barrier2(
+                    cmd,
+                    &vk::DependencyInfo::default().image_memory_barriers(&b),
+                )
+            };
+        };
+    let blit = Access {
+        stage: vk::PipelineStageFlags2::BLIT,
+        access: vk::AccessFlags2::TRANSFER_READ,
+    };
+    let blit_write = Access {
+        stage: vk::PipelineStageFlags2::BLIT,
+        access: vk::AccessFlags2::TRANSFER_WRITE,
+    };
+    barrier(
+        0,
+        (src, vk::ImageLayout::GENERAL),
+        (blit, vk::ImageLayout::TRANSFER_SRC_OPTIMAL),
+    );
+    let size = |mip: u32| vk::Offset3D {
+        x: (d.width >> mip).max(1) as i32,
+        y: (d.height >> mip).max(1) as i32,
+        z: 1,
+    };
+    for mip in 1..d.mips {
+        barrier(
+            mip,
+            (Access::NONE, vk::ImageLayout::UNDEFINED),
+            (blit_write, vk::ImageLayout::TRANSFER_DST_OPTIMAL),
+        );
+        let layers = |m: u32| vk::ImageSubresourceLayers {
+            aspect_mask: vk::ImageAspectFlags::COLOR,
+            mip_level: m,
+            base_array_layer: 0,
+            layer_count: d.layers,
+        };
+        let region = [vk::ImageBlit::default()
+            .src_subresource(layers(mip - 1))
+            .src_offsets([vk::Offset3D::default(), size(mip - 1)])
+            .dst_subresource(layers(mip))
+            .dst_offsets([vk::Offset3D::default(), size(mip)])];
+        unsafe {
+            gpu.device.cmd_blit_image(
+                cmd,
+                image.raw,
+                vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+                image.raw,
+                vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+                &region,
+                vk::Filter::LINEAR,
+            )
+        };
+        barrier(
+            mip,
+            (blit_write, vk::ImageLayout::TRANSFER_DST_OPTIMAL),
+            (blit, vk::ImageLayout::TRANSFER_SRC_OPTIMAL),
+        );
+    }
+    let all = vk::ImageSubresourceRange {
+        level_count: d.mips,
+        ..level(0)
+    };
+    let b = [vk::ImageMemoryBarrier2::default()
+        .src_stage_mask(blit.stage)
+        .src_access_mask(blit.access)
+        .dst_stage_mask(dst.stage)
+        .dst_access_mask(dst.access)
+        .old_layout(vk::ImageLayout::TRANSFER_SRC_OPTIMAL)
+        .new_layout(vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL)
+        .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+        .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+        .image(image.raw)
+        .subresource_range(all)];
+    unsafe {
+        gpu.device.cmd_pipeline_barrier2(
+            cmd,
+            &vk::DependencyInfo::default().image_memory_barriers(&b),
+        )
+    };
+}

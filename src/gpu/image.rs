@@ -15,6 +15,8 @@ pub struct ImageDesc {
     pub height: u32,
     /// Array layers.
     pub layers: u32,
+    /// Mip levels.
+    pub mips: u32,
     /// Texel format.
     pub format: vk::Format,
     /// Usage flags.
@@ -28,8 +30,10 @@ pub struct Image {
     gpu: Gpu,
     /// The Vulkan handle.
     pub raw: vk::Image,
-    /// A view of every layer (2D, or 2D array when layers > 1).
+    /// A view of every layer and mip (2D, or 2D array for layered or storage images).
     pub view: vk::ImageView,
+    /// A view of mip 0 only, all layers: what storage-image descriptors need.
+    pub base_view: vk::ImageView,
     /// How it was made.
     pub desc: ImageDesc,
     allocation: Option<Allocation>,
@@ -58,7 +62,7 @@ impl Image {
                 height: desc.height,
                 depth: 1,
             })
-            .mip_levels(1)
+            .mip_levels(desc.mips)
             .array_layers(desc.layers)
             .samples(desc.samples)
             .tiling(vk::ImageTiling::OPTIMAL)
@@ -89,7 +93,7 @@ impl Image {
         };
         unsafe { device.bind_image_memory(raw, allocation.memory(), allocation.offset()) }
             .vk("binding image memory")?;
-        let view_type = if desc.layers > 1 {
+        let view_type = if desc.layers > 1 || desc.usage.contains(vk::ImageUsageFlags::STORAGE) {
             vk::ImageViewType::TYPE_2D_ARRAY
         } else {
             vk::ImageViewType::TYPE_2D
@@ -105,12 +109,27 @@ impl Image {
             )
         }
         .vk("creating an image view")?;
+        let base_view = if desc.mips > 1 {
+            let range = vk::ImageSubresourceRange {
+                level_count: 1,
+                ..Self::range_of(&desc)
+            };
+            let info = vk::ImageViewCreateInfo::default()
+                .image(raw)
+                .view_type(view_type)
+                .format(desc.format)
+                .subresource_range(range);
+            unsafe { device.create_image_view(&info, None) }.vk("creating an image view")?
+        } else {
+            view
+        };
         gpu.name(raw, name);
         gpu.name(view, name);
         Ok(Image {
             gpu: gpu.clone(),
             raw,
             view,
+            base_view,
             desc,
             allocation: Some(allocation),
         })
@@ -120,7 +139,7 @@ impl Image {
         vk::ImageSubresourceRange {
             aspect_mask: aspect_of(desc.format),
             base_mip_level: 0,
-            level_count: 1,
+            level_count: desc.mips,
             base_array_layer: 0,
             layer_count: desc.layers,
         }
@@ -143,11 +162,52 @@ impl Image {
 impl Drop for Image {
     fn drop(&mut self) {
         unsafe {
+            if self.base_view != self.view {
+                self.gpu.device.destroy_image_view(self.base_view, None);
+            }
             self.gpu.device.destroy_image_view(self.view, None);
             self.gpu.device.destroy_image(self.raw, None);
         }
         if let (Some(a), Some(alloc)) = (self.allocation.take(), self.gpu.allocator().as_mut()) {
             let _ = alloc.free(a);
         }
+    }
+}
+
+/// A sampler; freed on drop.
+pub struct Sampler {
+    gpu: Gpu,
+    /// The Vulkan handle.
+    pub raw: vk::Sampler,
+}
+
+impl Sampler {
+    /// Trilinear filtering; `repeat` wraps (tiling textures), otherwise clamps.
+    pub fn new(gpu: &Gpu, name: &str, repeat: bool) -> Result<Sampler> {
+        let mode = if repeat {
+            vk::SamplerAddressMode::REPEAT
+        } else {
+            vk::SamplerAddressMode::CLAMP_TO_EDGE
+        };
+        let info = vk::SamplerCreateInfo::default()
+            .mag_filter(vk::Filter::LINEAR)
+            .min_filter(vk::Filter::LINEAR)
+            .mipmap_mode(vk::SamplerMipmapMode::LINEAR)
+            .address_mode_u(mode)
+            .address_mode_v(mode)
+            .address_mode_w(vk::SamplerAddressMode::CLAMP_TO_EDGE)
+            .max_lod(vk::LOD_CLAMP_NONE);
+        let raw = unsafe { gpu.device.create_sampler(&info, None) }.vk("creating a sampler")?;
+        gpu.name(raw, name);
+        Ok(Sampler {
+            gpu: gpu.clone(),
+            raw,
+        })
+    }
+}
+
+impl Drop for Sampler {
+    fn drop(&mut self) {
+        unsafe { self.gpu.device.destroy_sampler(self.raw, None) };
     }
 }

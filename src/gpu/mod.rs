@@ -11,10 +11,11 @@ pub mod shaders;
 
 pub use buffer::Buffer;
 pub use commands::{
-    copy_buffer_to_host, copy_image_to_buffer, image_barrier, memory_barrier, submit_once, Access,
+    copy_buffer_to_host, copy_image_to_buffer, generate_mips, image_barrier, memory_barrier,
+    submit_once, Access,
 };
 pub use context::{list_devices, Gpu, GpuOptions, GpuShared};
 pub use gpu_allocator::MemoryLocation;
-pub use image::{aspect_of, Image, ImageDesc};
+pub use image::{aspect_of, Image, ImageDesc, Sampler};
 pub use pipeline::{Binding, Blend, Bound, GraphicsDesc, Pipeline};
 pub use profiler::{PassTime, Profiler};

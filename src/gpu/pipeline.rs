@@ -303,11 +303,11 @@ impl Pipeline {
             .map(|(i, b)| match b {
                 Bound::Buffer(binding, _) => vk::WriteDescriptorSet::default()
                     .dst_binding(*binding)
-                    .descriptor_type(self.buffer_type(*binding))
+                    .descriptor_type(self.binding_type(*binding))
                     .buffer_info(&buffers[i]),
                 Bound::Image(binding, _) => vk::WriteDescriptorSet::default()
                     .dst_binding(*binding)
-                    .descriptor_type(vk::DescriptorType::COMBINED_IMAGE_SAMPLER)
+                    .descriptor_type(self.binding_type(*binding))
                     .image_info(&images[i]),
             })
             .collect();
@@ -327,7 +327,7 @@ impl Pipeline {
         }
     }
 
-    fn buffer_type(&self, binding: u32) -> vk::DescriptorType {
+    fn binding_type(&self, binding: u32) -> vk::DescriptorType {
         self.types
             .iter()
             .find(|(b, _)| *b == binding)

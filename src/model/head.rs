@@ -39,9 +39,15 @@ fn mirrored(p: Vec3) -> Vec3 {
 }
 
 impl Head {
-    /// Centre of the cranium, from which scalp coordinates are cast.
+    /// Centre of the cranium ellipsoid.
     pub fn cranium_center(&self) -> Vec3 {
         v(0.0, 0.0, -0.01) * self.scale
+    }
+
+    /// Where scalp coordinates are cast from: below the cranium centre, at ear height, so
+    /// the poles of the parameterization fall inside the ears, where no hair grows.
+    pub fn scalp_center(&self) -> Vec3 {
+        v(0.0, -0.022, -0.008) * self.scale
     }
 
     /// Signed distance in metres: negative inside the head, neck and shoulders.

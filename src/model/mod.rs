@@ -1,6 +1,7 @@
 //! CPU geometry: the head, scalp coordinates, control hairs and the strand-expansion twin.
 
 pub mod control_hairs;
+pub mod curly;
 pub mod head;
 pub mod random;
 pub mod scalp;

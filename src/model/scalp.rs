@@ -2,7 +2,7 @@
 //!
 //! u runs front to back over the crown (0 at the forehead, 1 at the nape); v runs across
 //! (0 at the left ear side, 0.5 on the centre line, 1 at the right). Directions are cast
-//! from the cranium centre, with the poles of the sphere at the ears, outside the hairline.
+//! from the scalp centre (at ear height), with the poles of the sphere in the ears.
 //! The CPU builds a map of [`SCALP_MAP_RES`]² texels; the GPU samples the same map the same
 //! way, so CPU and GPU agree on where a root lies.
 
@@ -50,7 +50,7 @@ pub struct Scalp {
     pub map: Vec<ScalpTexel>,
 }
 
-/// Unit direction from the cranium centre for scalp coordinates (u, v).
+/// Unit direction from the scalp centre for scalp coordinates (u, v).
 pub fn direction(uv: Vec2) -> Vec3 {
     let alpha = (ALPHA_FRONT + (ALPHA_BACK - ALPHA_FRONT) * uv.x).to_radians();
     let beta = ((uv.y - 0.5) * 2.0 * BETA_MAX).to_radians();
@@ -62,7 +62,7 @@ pub fn direction(uv: Vec2) -> Vec3 {
     )
 }
 
-/// Scalp coordinates of a direction from the cranium centre, if it is in range.
+/// Scalp coordinates of a direction from the scalp centre, if it is in range.
 pub fn coordinates(dir: Vec3) -> Option<Vec2> {
     let d = dir.normalize_or_zero();
     let beta = (-d.x).clamp(-1.0, 1.0).asin().to_degrees();
@@ -85,12 +85,12 @@ pub fn hairline_mask(uv: Vec2) -> f32 {
     let alpha = ALPHA_FRONT + (ALPHA_BACK - ALPHA_FRONT) * uv.x;
     let beta = ((uv.y - 0.5) * 2.0 * BETA_MAX).abs();
     // The front hairline recedes at the temples.
-    let front_edge = 30.0 + 42.0 * (beta / BETA_MAX).powf(2.5);
+    let front_edge = 38.0 + 40.0 * (beta / BETA_MAX).powf(2.5);
     let front = smoothstep(front_edge - 2.5, front_edge + 2.5, alpha);
     // Clear of the ears, which sit at the poles.
     let ears = smoothstep(83.0, 78.0, beta);
     // The nape hairline.
-    let nape_edge = 226.0 - 14.0 * (beta / BETA_MAX).powi(2);
+    let nape_edge = 212.0 - 10.0 * (beta / BETA_MAX).powi(2);
     let nape = smoothstep(nape_edge + 3.0, nape_edge - 3.0, alpha);
     front * ears * nape
 }
@@ -99,7 +99,7 @@ impl Scalp {
     /// Casts every texel's ray onto the head.
     pub fn new(head: Head) -> Scalp {
         let res = SCALP_MAP_RES as usize;
-        let center = head.cranium_center();
+        let center = head.scalp_center();
         let rows = super::parallel_rows(res, |iv| {
             (0..res)
                 .map(|iu| {
@@ -197,7 +197,7 @@ impl Scalp {
 
     /// Hair mask of a point on the head (0 off the scalp), for shading the mesh.
     pub fn mask_at(&self, p: Vec3) -> f32 {
-        let dir = p - self.head.cranium_center();
+        let dir = p - self.head.scalp_center();
         let Some(uv) = coordinates(dir) else {
             return 0.0;
         };

@@ -5,6 +5,8 @@
 use super::camera::Camera;
 use super::head_pass::{HeadBuffers, HeadPass};
 use super::scene::{self, HeadModel, StraightModel};
+use super::shell_gen::{ShellGenPass, ShellTextures};
+use super::shell_pass::{ShellBuffers, ShellPass};
 use super::strand_expand::{StrandBuffers, StrandExpandPass};
 use super::strand_pass::{StrandGeometry, StrandPass};
 use crate::error::{Error, Result};
@@ -100,6 +102,7 @@ pub struct PreparedScene {
     pub straight: Option<StraightModel>,
     head_buffers: HeadBuffers,
     strands: Option<StrandBuffers>,
+    shells: Option<(ShellBuffers, ShellTextures)>,
 }
 
 /// Size and view of one render.
@@ -128,6 +131,8 @@ pub struct Renderer {
     expand: StrandExpandPass,
     head: HeadPass,
     strands: StrandPass,
+    shell_gen: ShellGenPass,
+    shells: ShellPass,
     profiler: Profiler,
 }
 
@@ -141,6 +146,8 @@ impl Renderer {
             expand: StrandExpandPass::new(gpu)?,
             head: HeadPass::new(gpu, COLOR_FORMAT, DEPTH_FORMAT, samples)?,
             strands: StrandPass::new(gpu, COLOR_FORMAT, DEPTH_FORMAT, samples)?,
+            shell_gen: ShellGenPass::new(gpu)?,
+            shells: ShellPass::new(gpu, COLOR_FORMAT, DEPTH_FORMAT, samples)?,
             profiler: Profiler::new(gpu, 16)?,
         })
     }
@@ -160,12 +167,24 @@ impl Renderer {
             Some(s) => Some(StrandBuffers::new(&self.gpu, &s.inputs, &head.scalp)?),
             None => None,
         };
+        let shells = match &style.curly {
+            Some(c) => {
+                let mesh = crate::model::curly::shell_mesh(&head.scalp, c);
+                let buffers = ShellBuffers::new(&self.gpu, &mesh, c)?;
+                Some((
+                    buffers,
+                    ShellTextures::new(&self.gpu, c.gen_params(style.seed))?,
+                ))
+            }
+            None => None,
+        };
         Ok(PreparedScene {
             style: style.clone(),
             head,
             straight,
             head_buffers,
             strands,
+            shells,
         })
     }
 
@@ -199,6 +218,7 @@ impl Renderer {
             width: w,
             height: h,
             layers: 1,
+            mips: 1,
             format: COLOR_FORMAT,
             usage,
             samples: self.samples,
@@ -253,6 +273,7 @@ impl Renderer {
             height: h,
         };
         let profiler = &mut self.profiler;
+        let (shell_gen, shell_pass) = (&self.shell_gen, &self.shells);
         let (expand, head_pass, strand_pass, resolve_mode) = (
             &self.expand,
             &self.head,
@@ -265,6 +286,11 @@ impl Renderer {
             if let Some(strands) = &scene.strands {
                 profiler.pass(cmd, "strand expansion", |cmd| {
                     expand.record(&gpu, cmd, strands)
+                });
+            }
+            if let Some((_, textures)) = &scene.shells {
+                profiler.pass(cmd, "shell generation", |cmd| {
+                    shell_gen.record(&gpu, cmd, textures)
                 });
             }
             let to_attachment = |img: &Image, access| {
@@ -352,6 +378,13 @@ impl Renderer {
                 profiler.pass(cmd, "strands", |_| {
                     begin(vk::AttachmentLoadOp::LOAD, false);
                     strand_pass.record(&gpu, cmd, &frame, strands, geometry);
+                    end();
+                });
+            }
+            if let Some((buffers, textures)) = &scene.shells {
+                profiler.pass(cmd, "shells", |_| {
+                    begin(vk::AttachmentLoadOp::LOAD, false);
+                    shell_pass.record(&gpu, cmd, &frame, buffers, textures);
                     end();
                 });
             }

@@ -4,6 +4,8 @@ pub mod camera;
 pub mod frame;
 pub mod head_pass;
 pub mod scene;
+pub mod shell_gen;
+pub mod shell_pass;
 pub mod strand_expand;
 pub mod strand_pass;
 

@@ -5,6 +5,7 @@ pub mod presets;
 
 use crate::error::{Error, Result};
 use crate::model::control_hairs::CombParams;
+use crate::model::curly::CurlyParams;
 use crate::model::head::Head;
 use crate::render::camera::Camera;
 use crate::shading::Illumination;
@@ -119,6 +120,8 @@ pub struct Style {
     pub look: Look,
     /// Straightened hair, if any.
     pub straight: Option<StraightHair>,
+    /// Natural curly hair as shells, if any.
+    pub curly: Option<CurlyParams>,
     /// Seed of all random variation.
     pub seed: u32,
 }
@@ -188,6 +191,40 @@ impl Style {
             if !light.point && light.direction.length() < 1e-6 {
                 return Err(Error::Input(format!(
                     "lights[{i}].direction must not be zero"
+                )));
+            }
+        }
+        if let Some(c) = &self.curly {
+            for (what, v, lo, hi) in [
+                ("curly.coil_radius_mm", c.coil_radius, 0.05, 10.0),
+                ("curly.pitch_mm", c.pitch, 0.2, 50.0),
+                ("curly.thickness_mm", c.thickness, 0.01, 0.5),
+                ("curly.density", c.density, 1.0, 1000.0),
+                ("curly.tile_mm", c.tile, 2.0, 40.0),
+                ("curly.height_mm", c.height, 1.0, 150.0),
+                ("curly.randomness", c.randomness, 0.0, 1.0),
+                ("curly.spongy_mm", c.spongy, 0.0, 50.0),
+                ("curly.clumping", c.clumping, 0.0, 1.0),
+                ("curly.clump_size", c.clump_size, 1.0, 100.0),
+                ("curly.skip", c.skip, 0.0, 1.0),
+                ("curly.switchback", c.switchback, 0.0, 1.0),
+                ("curly.shadow_floor", c.shadow_floor, 0.0, 1.0),
+                ("curly.shadow_gamma", c.shadow_gamma, 0.05, 10.0),
+            ] {
+                check_range(what, v, lo, hi)?;
+            }
+            if c.shells == 0 || c.shells > crate::shared::MAX_SHELLS {
+                return Err(Error::Input(format!(
+                    "curly.shells must be between 1 and {}, got {}",
+                    crate::shared::MAX_SHELLS,
+                    c.shells
+                )));
+            }
+            let strands = c.strands_per_tile();
+            if strands > 20_000 {
+                return Err(Error::Input(format!(
+                    "curly.density {} over a {} mm tile gives {strands} strands per tile; at most 20000 are allowed (lower the density or the tile)",
+                    c.density, c.tile
                 )));
             }
         }

@@ -3,6 +3,7 @@
 use super::{IlluminationMode, Light, Look, StraightHair, Style};
 use crate::error::{Error, Result};
 use crate::model::control_hairs::CombParams;
+use crate::model::curly::{CoilType, CurlyParams, CurlyShape};
 use crate::model::head::Head;
 use crate::render::camera::Camera;
 use crate::shading::Illumination;
@@ -11,6 +12,9 @@ use glam::Vec3;
 /// Every preset: name and a one-line description.
 pub const PRESETS: &[(&str, &str)] = &[
     ("straight", "Straightened (relaxed) hair from 68 control hairs × 40 copies, side parting (paper Fig. 4b)"),
+    ("curly", "Short natural 4c coils as 16 textured shells, Fig. 1a / 3a (paper §3.1)"),
+    ("afro", "A rounded afro of 4b coils, 40 mm on the crown, as 24 shells"),
+    ("fade", "A tapered fade: 4c coils full on top, down to 3 mm at the sides and nape"),
     ("bald", "The head alone, no hair"),
 ];
 
@@ -67,11 +71,70 @@ pub fn preset(name: &str) -> Result<Style> {
         camera: Camera::default(),
         look: default_look(),
         straight: None,
+        curly: None,
         seed: 1,
+    };
+    let dark_brown = |look: &Look| {
+        let (hair_color, spec_color) =
+            super::file::named_hair_color("dark-brown").expect("a named colour");
+        // Coils scatter light every way: a dim, broad highlight rather than a band.
+        let illumination = Illumination {
+            ks: 0.12,
+            n: 30.0,
+            ..look.illumination
+        };
+        Look {
+            hair_color,
+            spec_color,
+            illumination,
+            ..look.clone()
+        }
     };
     match name {
         "straight" => Ok(Style {
             straight: Some(straight_hair()),
+            ..base
+        }),
+        "curly" => Ok(Style {
+            curly: Some(CoilType::T4c.params()),
+            look: dark_brown(&base.look),
+            camera: Camera {
+                yaw: 40.0,
+                pitch: 15.0,
+                distance: 0.7,
+                ..base.camera
+            },
+            ..base
+        }),
+        "afro" => Ok(Style {
+            curly: Some(CurlyParams {
+                height: 40.0,
+                shells: 24,
+                shape: CurlyShape::Afro,
+                ..CoilType::T4b.params()
+            }),
+            look: dark_brown(&base.look),
+            camera: Camera {
+                yaw: 40.0,
+                pitch: 10.0,
+                distance: 0.9,
+                ..base.camera
+            },
+            ..base
+        }),
+        "fade" => Ok(Style {
+            curly: Some(CurlyParams {
+                height: 18.0,
+                shape: CurlyShape::Fade,
+                ..CoilType::T4c.params()
+            }),
+            look: dark_brown(&base.look),
+            camera: Camera {
+                yaw: 60.0,
+                pitch: 12.0,
+                distance: 0.75,
+                ..base.camera
+            },
             ..base
         }),
         "bald" => Ok(Style {

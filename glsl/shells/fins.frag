@@ -1,0 +1,30 @@
+#version 460
+// A fin samples the shell maps as a volume: its height picks the layer. It shows only
+// near the silhouette, where the shells fade out.
+#include "shell_common.glsl"
+
+layout(location = 0) in vec3 world_pos;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec3 tangent_u;
+layout(location = 3) in vec2 st;
+layout(location = 4) in float mask;
+layout(location = 5) in float height_frac;
+layout(location = 0) out vec4 out_color;
+
+void main() {
+    vec3 n = normalize(normal);
+    float facing = abs(dot(n, normalize(frame.eye.xyz - world_pos)));
+    float show = 1.0 - smoothstep(0.08, 0.3, facing);
+    float layer = clamp(height_frac * float(draw.shells) - 0.5, 0.0, float(draw.shells) - 1.0);
+    vec3 coord = vec3(st, floor(layer + 0.5));
+    // A fin stands for the slab of volume between grid lines: gather a few columns of it.
+    float o = 0.0;
+    for (int k = 0; k < 4; ++k) {
+        vec2 off = vec2(float(k) - 1.5) * 0.06;
+        o = max(o, texture(opacity_map, vec3(st + off, coord.z)).r);
+    }
+    o *= show * clamp(mask, 0.0, 1.0);
+    if (o < 1.0 / 255.0) discard;
+    vec3 t = world_tangent(coord, normalize(tangent_u), n);
+    out_color = shade_hair(world_pos, t, o, height_frac);
+}

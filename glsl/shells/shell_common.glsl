@@ -1,0 +1,50 @@
+// What the shell and fin passes share: inputs, the self-shadowing ramp and the shading.
+#ifndef AFROHAIR_SHELL_COMMON_GLSL
+#define AFROHAIR_SHELL_COMMON_GLSL
+#include "../common/frame.glsl"
+#include "../common/illumination.glsl"
+
+layout(binding = BIND_SHELL_OPACITY) uniform sampler2DArray opacity_map;
+layout(binding = BIND_SHELL_TANGENT) uniform sampler2DArray tangent_map;
+
+layout(push_constant) uniform ShellDraw {
+    uint shells;
+    uint shading;        // SHELL_UNLIT, SHELL_SELF_SHADOW or SHELL_FULL
+    float shadow_floor;  // brightness of the innermost shell
+    float shadow_gamma;  // ramp exponent
+    uint fins;           // 1: fins take over at grazing angles
+} draw;
+
+// Self-shadowing (§4.1): layers nearer the scalp are darker. `frac` is 0 at the scalp and
+// 1 at the outermost shell.
+float self_shadow(float frac) {
+    return mix(draw.shadow_floor, 1.0, pow(clamp(frac, 0.0, 1.0), draw.shadow_gamma));
+}
+
+// Premultiplied colour of hair with opacity `o`, strand tangent `t`, at `p`.
+vec4 shade_hair(vec3 p, vec3 t, float o, float frac) {
+    vec3 base = frame.hair_color.rgb;
+    if (draw.shading == SHELL_UNLIT) return vec4(base * o, o);
+    float ramp = self_shadow(frac);
+    if (draw.shading == SHELL_SELF_SHADOW) return vec4(base * ramp * o, o);
+    HairMaterial m = HairMaterial(frame.material0.x, frame.material0.y, frame.material0.z,
+                                  frame.material0.w, frame.material1.x, frame.material1.y,
+                                  frame.material1.z);
+    vec3 v = normalize(frame.eye.xyz - p);
+    vec3 color = m.ka * frame.ambient.rgb * base;
+    for (int i = 0; i < int(frame.ambient.w); ++i) {
+        vec2 ds = hair_direct(m, t, light_vector(i, p), v);
+        color += (ds.x * base + ds.y * frame.spec_color.rgb) * frame.light_color[i].rgb;
+    }
+    return vec4(color * ramp * o, o);
+}
+
+// The strand direction stored in the tangent map, turned from the tile frame to the world.
+vec3 world_tangent(vec3 st_layer, vec3 tu, vec3 n) {
+    vec3 t = texture(tangent_map, st_layer).xyz * 2.0 - 1.0;
+    vec3 tv = cross(n, tu);
+    vec3 w = t.x * tu + t.y * tv + t.z * n;
+    return length(w) > 1e-4 ? normalize(w) : n;
+}
+
+#endif

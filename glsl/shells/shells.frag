@@ -1,0 +1,25 @@
+#version 460
+// A shell: this layer's slice of the coil volume, shaded with the tangent map.
+#include "shell_common.glsl"
+
+layout(location = 0) in vec3 world_pos;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec3 tangent_u;
+layout(location = 3) in vec2 st;
+layout(location = 4) in float mask;
+layout(location = 5) flat in float layer;
+layout(location = 0) out vec4 out_color;
+
+void main() {
+    vec3 n = normalize(normal);
+    vec3 coord = vec3(st, layer);
+    float o = texture(opacity_map, coord).r * clamp(mask, 0.0, 1.0);
+    if (draw.fins != 0u) {
+        // Seen edge-on, stacked shells show as slices: hand the silhouette to the fins.
+        float facing = abs(dot(n, normalize(frame.eye.xyz - world_pos)));
+        o *= smoothstep(0.08, 0.3, facing);
+    }
+    if (o < 1.0 / 255.0) discard;
+    vec3 t = world_tangent(coord, normalize(tangent_u), n);
+    out_color = shade_hair(world_pos, t, o, (layer + 1.0) / float(draw.shells));
+}

@@ -1,0 +1,26 @@
+#version 460
+// Concentric shells (Lengyel): the scalp grid, offset along the normal once per instance.
+#include "shell_common.glsl"
+
+layout(location = 0) in vec4 in_position_mask;
+layout(location = 1) in vec4 in_normal_height;
+layout(location = 2) in vec4 in_tangent;
+layout(location = 3) in vec4 in_st;
+
+layout(location = 0) out vec3 world_pos;
+layout(location = 1) out vec3 normal;
+layout(location = 2) out vec3 tangent_u;
+layout(location = 3) out vec2 st;
+layout(location = 4) out float mask;
+layout(location = 5) flat out float layer;
+
+void main() {
+    layer = float(gl_InstanceIndex);
+    float frac = (layer + 1.0) / float(draw.shells);
+    normal = in_normal_height.xyz;
+    world_pos = in_position_mask.xyz + normal * (in_normal_height.w * frac);
+    tangent_u = in_tangent.xyz;
+    st = in_st.xy;
+    mask = in_position_mask.w;
+    gl_Position = frame.view_proj * vec4(world_pos, 1.0);
+}

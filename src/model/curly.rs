@@ -1,0 +1,346 @@
+//! Natural curly hair (paper §3.1): coil parameters, the shell mesh laid over the scalp,
+//! the fins at its edges, and the per-style shape map. The textures themselves are grown on
+//! the GPU (`glsl/shell_gen/shell_gen.comp`); the CPU only sets parameters.
+
+use super::scalp::Scalp;
+use glam::{Vec2, Vec3};
+
+/// Type-4 curl patterns. Coil sizes follow Lifted Curls (Shi et al., SCA 2023: type-4 coil
+/// radius ≤ 5 mm); densities follow Loussouarn 2001 (African scalps, 190 ± 40 hairs/cm²,
+/// range 90–290) with trichoscopy's 148–160/cm² (PMC6219221) for the looser pattern.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CoilType {
+    /// Loose S-coils, about 5 mm across.
+    T4a,
+    /// Tighter Z-shaped coils, about 3 mm across.
+    T4b,
+    /// The tightest coils, about 2 mm across, densely packed.
+    T4c,
+}
+
+/// How the shells are shaded (paper Fig. 7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ShellShading {
+    /// Flat colour (Fig. 7a).
+    Unlit,
+    /// Lower layers darkened, no lighting (Fig. 7b).
+    SelfShadow,
+    /// Illumination model and self-shadowing (Fig. 7c).
+    Full,
+}
+
+impl ShellShading {
+    /// The `SHELL_*` value of `glsl/common/shared.glsl`.
+    pub fn shader_value(self) -> u32 {
+        match self {
+            ShellShading::Unlit => crate::shared::SHELL_UNLIT,
+            ShellShading::SelfShadow => crate::shared::SHELL_SELF_SHADOW,
+            ShellShading::Full => crate::shared::SHELL_FULL,
+        }
+    }
+}
+
+/// The overall shape of a curly style: where hair grows and how high.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum CurlyShape {
+    /// A short natural cut of even height (Fig. 1a).
+    Short,
+    /// A rounded afro: the outer surface is an ellipsoid around the head.
+    Afro,
+    /// A tapered fade: full on top, down to a few millimetres at the sides and nape.
+    Fade,
+}
+
+/// Parameters of curly hair, in millimetres where they are lengths.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CurlyParams {
+    /// Coil radius.
+    pub coil_radius: f32,
+    /// Coil pitch (height per turn).
+    pub pitch: f32,
+    /// Strand diameter.
+    pub thickness: f32,
+    /// Strands per cm² of scalp.
+    pub density: f32,
+    /// Side of one texture tile.
+    pub tile: f32,
+    /// Hair height at the tallest.
+    pub height: f32,
+    /// Variation of radius, pitch and lean, 0..1.
+    pub randomness: f32,
+    /// Looser coil over this many mm near the scalp.
+    pub spongy: f32,
+    /// Phase locking into clumps, 0..1.
+    pub clumping: f32,
+    /// Strands per clump.
+    pub clump_size: f32,
+    /// Probability that a strand skips half a period (frizz).
+    pub skip: f32,
+    /// Probability that a strand's curl reverses (switchback).
+    pub switchback: f32,
+    /// Number of shells.
+    pub shells: u32,
+    /// Shape of the style.
+    pub shape: CurlyShape,
+    /// Fig. 7 shading mode.
+    pub shading: ShellShading,
+    /// Brightness of the innermost shell relative to the outermost (self-shadowing, §4.1).
+    pub shadow_floor: f32,
+    /// Exponent of the ramp from the floor to 1 across the shells.
+    pub shadow_gamma: f32,
+    /// Silhouette fins on (Lengyel 2001).
+    pub fins: bool,
+}
+
+impl CoilType {
+    /// Measured coil geometry and density for the pattern.
+    pub fn params(self) -> CurlyParams {
+        let (coil_radius, pitch, density) = match self {
+            CoilType::T4a => (2.5, 6.0, 160.0),
+            CoilType::T4b => (1.5, 4.0, 190.0),
+            CoilType::T4c => (1.0, 2.5, 230.0),
+        };
+        CurlyParams {
+            coil_radius,
+            pitch,
+            thickness: 0.09,
+            density,
+            tile: 8.0,
+            height: 12.0,
+            randomness: 0.5,
+            spongy: 2.0,
+            clumping: 0.6,
+            clump_size: 6.0,
+            skip: 0.15,
+            switchback: 0.1,
+            shells: 16,
+            shape: CurlyShape::Short,
+            shading: ShellShading::Full,
+            shadow_floor: 0.25,
+            shadow_gamma: 1.0,
+            fins: true,
+        }
+    }
+}
+
+/// Push constants of the shell generation pass (64 bytes).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ShellGenParams {
+    /// Tile side, mm.
+    pub tile: f32,
+    /// Hair height, mm.
+    pub height: f32,
+    /// Coil radius, mm.
+    pub coil_radius: f32,
+    /// Pitch, mm.
+    pub pitch: f32,
+    /// Strand diameter, mm.
+    pub thickness: f32,
+    /// Variation 0..1.
+    pub randomness: f32,
+    /// Spongy region, mm.
+    pub spongy: f32,
+    /// Phase locking 0..1.
+    pub clumping: f32,
+    /// Half-period skip probability.
+    pub skip: f32,
+    /// Switchback probability.
+    pub switchback: f32,
+    /// Strands in the tile.
+    pub strands: u32,
+    /// Clumps in the tile.
+    pub clumps: u32,
+    /// Shells.
+    pub shells: u32,
+    /// Seed.
+    pub seed: u32,
+    /// Padding.
+    pub pad: [u32; 2],
+}
+
+impl CurlyParams {
+    /// Strands in one tile at this density.
+    pub fn strands_per_tile(&self) -> u32 {
+        (self.density * (self.tile / 10.0).powi(2)).round().max(1.0) as u32
+    }
+
+    /// The generation pass's push constants.
+    pub fn gen_params(&self, seed: u32) -> ShellGenParams {
+        let strands = self.strands_per_tile();
+        ShellGenParams {
+            tile: self.tile,
+            height: self.height,
+            coil_radius: self.coil_radius,
+            pitch: self.pitch,
+            thickness: self.thickness,
+            randomness: self.randomness,
+            spongy: self.spongy,
+            clumping: self.clumping,
+            skip: self.skip,
+            switchback: self.switchback,
+            strands,
+            clumps: ((strands as f32 / self.clump_size.max(1.0)).ceil() as u32).max(1),
+            shells: self.shells,
+            seed,
+            pad: [0; 2],
+        }
+    }
+}
+
+/// One vertex of the shell and fin meshes (48 bytes).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ShellVertex {
+    /// Scalp position, w = hairline mask.
+    pub position: [f32; 4],
+    /// Scalp normal, w = local hair height in metres.
+    pub normal: [f32; 4],
+    /// Tangent along +u (xyz), w = how far up the fin this vertex is (0 or 1).
+    pub tangent: [f32; 4],
+}
+
+/// Texture coordinates in tiles, appended per vertex (16 bytes, second stream).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ShellTexcoord {
+    /// Tile coordinates (s, t) and unused.
+    pub st: [f32; 4],
+}
+
+/// The shell mesh (drawn once per shell, instanced) and the fin mesh.
+#[derive(Debug, Clone, Default)]
+pub struct ShellMesh {
+    /// Shell vertices.
+    pub vertices: Vec<ShellVertex>,
+    /// Their tile coordinates.
+    pub texcoords: Vec<ShellTexcoord>,
+    /// Shell triangles.
+    pub indices: Vec<u32>,
+    /// Fin vertices (two per grid vertex: root and top).
+    pub fin_vertices: Vec<ShellVertex>,
+    /// Their tile coordinates.
+    pub fin_texcoords: Vec<ShellTexcoord>,
+    /// Fin triangles.
+    pub fin_indices: Vec<u32>,
+}
+
+/// Grid resolution of the shell mesh over scalp coordinates.
+pub const SHELL_GRID: usize = 160;
+
+/// Local hair height (m) of a shape at a scalp point, before the hairline mask.
+pub fn shape_height(shape: CurlyShape, height_m: f32, scalp: &Scalp, uv: Vec2) -> f32 {
+    let p = scalp.sample(uv);
+    match shape {
+        CurlyShape::Short => height_m,
+        CurlyShape::Afro => {
+            // Distance along the normal to an ellipsoid around the cranium, so the outside
+            // is round; `height` is the thickness on top of the crown.
+            let c = scalp.head.cranium_center() + Vec3::new(0.0, 0.01, -0.01);
+            let radii = Vec3::new(0.074, 0.086, 0.098) * scalp.head.scale + Vec3::splat(height_m);
+            let (o, d) = ((p.position - c) / radii, p.normal / radii);
+            let (a, b, cc) = (d.dot(d), 2.0 * o.dot(d), o.dot(o) - 1.0);
+            let disc = (b * b - 4.0 * a * cc).max(0.0);
+            ((-b + disc.sqrt()) / (2.0 * a)).clamp(0.003, 1.5 * height_m)
+        }
+        CurlyShape::Fade => {
+            // Full above the temples, fading to 3 mm at the sides and nape.
+            let y = p.position.y - scalp.head.cranium_center().y;
+            let t = ((y - 0.0) / 0.05).clamp(0.0, 1.0);
+            0.003 + (height_m - 0.003) * t * t * (3.0 - 2.0 * t)
+        }
+    }
+}
+
+/// Builds the shell and fin meshes: a grid over the hair-bearing scalp with tile
+/// coordinates from arc length, so the texture has the same physical scale everywhere.
+pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
+    let n = SHELL_GRID;
+    let tile_m = params.tile / 1000.0;
+    let height_m = params.height / 1000.0;
+    let at = |i: usize, j: usize| j * (n + 1) + i;
+    let uv = |i: usize, j: usize| Vec2::new(i as f32 / n as f32, j as f32 / n as f32);
+    let points: Vec<_> = (0..=n)
+        .flat_map(|j| (0..=n).map(move |i| (i, j)))
+        .map(|(i, j)| scalp.sample(uv(i, j)))
+        .collect();
+    // Arc length along u from the front (per v), and along v from the centre line (per u).
+    let mut st = vec![Vec2::ZERO; points.len()];
+    for j in 0..=n {
+        for i in 1..=n {
+            st[at(i, j)].x = st[at(i - 1, j)].x
+                + points[at(i, j)]
+                    .position
+                    .distance(points[at(i - 1, j)].position);
+        }
+    }
+    for i in 0..=n {
+        for j in (n / 2 + 1)..=n {
+            st[at(i, j)].y = st[at(i, j - 1)].y
+                + points[at(i, j)]
+                    .position
+                    .distance(points[at(i, j - 1)].position);
+        }
+        for j in (0..n / 2).rev() {
+            st[at(i, j)].y = st[at(i, j + 1)].y
+                - points[at(i, j)]
+                    .position
+                    .distance(points[at(i, j + 1)].position);
+        }
+    }
+    let mut mesh = ShellMesh::default();
+    for (k, p) in points.iter().enumerate() {
+        let (i, j) = (k % (n + 1), k / (n + 1));
+        let h = shape_height(params.shape, height_m, scalp, uv(i, j));
+        let v = ShellVertex {
+            position: p.position.extend(p.mask).to_array(),
+            normal: p.normal.extend(h).to_array(),
+            tangent: p.tangent_u.extend(0.0).to_array(),
+        };
+        let tc = ShellTexcoord {
+            st: [st[k].x / tile_m, st[k].y / tile_m, 0.0, 0.0],
+        };
+        mesh.vertices.push(v);
+        mesh.texcoords.push(tc);
+        // Fins: the same point at the root and at the top.
+        mesh.fin_vertices.push(v);
+        mesh.fin_vertices.push(ShellVertex {
+            tangent: p.tangent_u.extend(1.0).to_array(),
+            ..v
+        });
+        mesh.fin_texcoords.push(tc);
+        mesh.fin_texcoords.push(tc);
+    }
+    let hairy = |k: usize| points[k].mask > 0.02;
+    for j in 0..n {
+        for i in 0..n {
+            let q = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
+            if q.iter().any(|&k| hairy(k)) {
+                let q = q.map(|k| k as u32);
+                mesh.indices
+                    .extend_from_slice(&[q[0], q[2], q[1], q[0], q[3], q[2]]);
+            }
+        }
+    }
+    // A fin stands on every grid edge of every second grid line inside the hairline.
+    for j in 0..=n {
+        for i in 0..=n {
+            let along_u = (i < n && j % 2 == 0).then(|| at(i + 1, j));
+            let along_v = (j < n && i % 2 == 0).then(|| at(i, j + 1));
+            for (a, b) in [(at(i, j), along_u), (at(i, j), along_v)] {
+                let Some(b) = b else { continue };
+                if hairy(a) && hairy(b) {
+                    let (a0, a1, b0, b1) = (
+                        2 * a as u32,
+                        2 * a as u32 + 1,
+                        2 * b as u32,
+                        2 * b as u32 + 1,
+                    );
+                    mesh.fin_indices
+                        .extend_from_slice(&[a0, b0, b1, a0, b1, a1]);
+                }
+            }
+        }
+    }
+    mesh
+}
