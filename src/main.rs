@@ -39,6 +39,22 @@ enum Command {
     Devices,
     /// List the built-in hairstyles.
     Presets,
+    /// Write every shell's opacity and tangent maps of a curly style as PNGs
+    /// (shell-NN-opacity.png, shell-NN-tangent.png) for inspection.
+    Textures {
+        /// Preset hairstyle with curly hair.
+        #[arg(long, default_value = "curly", conflicts_with = "style_file")]
+        style: String,
+        /// A TOML hairstyle file instead of a preset.
+        #[arg(long)]
+        style_file: Option<PathBuf>,
+        /// Folder to write into (created if missing).
+        #[arg(long)]
+        out: PathBuf,
+        /// Seed of the coils.
+        #[arg(long)]
+        seed: Option<u32>,
+    },
 }
 
 #[derive(clap::Args)]
@@ -413,6 +429,56 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
     Ok(())
 }
 
+fn textures(
+    device: Option<String>,
+    style: &str,
+    file: Option<PathBuf>,
+    out: PathBuf,
+    seed: Option<u32>,
+) -> Result<()> {
+    let mut style = match &file {
+        Some(path) => style::file::load(path)?,
+        None => presets::preset(style)?,
+    };
+    if let Some(s) = seed {
+        style.seed = s;
+    }
+    if style.curly.is_none() {
+        return Err(Error::Input(format!(
+            "style '{}' has no curly hair, so it has no shell textures",
+            style.name
+        )));
+    }
+    std::fs::create_dir_all(&out).map_err(|source| Error::Io {
+        action: "create",
+        path: out.clone(),
+        source,
+    })?;
+    let mut options = GpuOptions::from_env();
+    options.device = device.or(options.device);
+    let gpu = GpuShared::new(&options)?;
+    let renderer = Renderer::new(&gpu)?;
+    let scene = renderer.prepare(&style)?;
+    let maps = renderer.shell_maps(&scene)?.unwrap_or_default();
+    for (i, (opacity, tangent)) in maps.iter().enumerate() {
+        let o = out.join(format!("shell-{i:02}-opacity.png"));
+        afrohair::output::write_png(&o, opacity)?;
+        afrohair::output::write_png(&out.join(format!("shell-{i:02}-tangent.png")), tangent)?;
+    }
+    eprintln!(
+        "afrohair: wrote {} shells' opacity and tangent maps to {}",
+        maps.len(),
+        out.display()
+    );
+    drop(scene);
+    drop(renderer);
+    let errors = gpu.validation_errors();
+    if !errors.is_empty() {
+        return Err(Error::Validation(errors.len()));
+    }
+    Ok(())
+}
+
 fn devices() -> Result<()> {
     let list = gpu::list_devices()?;
     if list.is_empty() {
@@ -447,6 +513,12 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Render(a) => render(cli.device, a),
         Command::Devices => devices(),
+        Command::Textures {
+            style,
+            style_file,
+            out,
+            seed,
+        } => textures(cli.device, &style, style_file, out, seed),
         Command::Presets => {
             for (name, about) in presets::PRESETS {
                 println!("{name:<12} {about}");

@@ -14,17 +14,18 @@ layout(location = 0) out vec4 out_color;
 void main() {
     vec3 n = normalize(normal);
     float facing = abs(dot(n, normalize(frame.eye.xyz - world_pos)));
-    float show = 1.0 - smoothstep(0.08, 0.3, facing);
+    float show = 1.0 - smoothstep(0.1, 0.4, facing);
     float layer = clamp(height_frac * float(draw.shells) - 0.5, 0.0, float(draw.shells) - 1.0);
-    vec3 coord = vec3(st, floor(layer + 0.5));
+    layer = floor(layer + 0.5);
     // A fin stands for the slab of volume between grid lines: gather a few columns of it.
-    float o = 0.0;
+    float clear = 1.0;
+    vec4 volume = coil_volume(st, layer);
     for (int k = 0; k < 4; ++k) {
-        vec2 off = vec2(float(k) - 1.5) * 0.06;
-        o = max(o, texture(opacity_map, vec3(st + off, coord.z)).r);
+        vec2 off = vec2(float(k) - 1.5) * 0.05;
+        clear *= 1.0 - coil_volume(st + off, layer).w;
     }
-    o *= show * clamp(mask, 0.0, 1.0);
+    float o = (1.0 - clear) * show * clamp(mask, 0.0, 1.0);
     if (o < 1.0 / 255.0) discard;
-    vec3 t = world_tangent(coord, normalize(tangent_u), n);
+    vec3 t = world_tangent(volume.xyz, normalize(tangent_u), n);
     out_color = shade_hair(world_pos, t, o, height_frac);
 }

@@ -39,9 +39,22 @@ vec4 shade_hair(vec3 p, vec3 t, float o, float frac) {
     return vec4(color * ramp * o, o);
 }
 
-// The strand direction stored in the tangent map, turned from the tile frame to the world.
-vec3 world_tangent(vec3 st_layer, vec3 tu, vec3 n) {
-    vec3 t = texture(tangent_map, st_layer).xyz * 2.0 - 1.0;
+// The coil volume at tile coordinates st and shell `layer`: tangent (tile frame) and
+// opacity. Two lookups, the second rotated and scaled, hide the tile's repetition; each
+// carries half the strands (see ShellGenParams), so together they give the full density.
+const mat2 SECOND_TILE = mat2(0.7308, 0.4993, -0.4993, 0.7308);  // 0.885 × rotation by 0.6
+vec4 coil_volume(vec2 st, float layer) {
+    vec4 a = vec4(texture(tangent_map, vec3(st, layer)).xyz * 2.0 - 1.0, texture(opacity_map, vec3(st, layer)).r);
+    vec2 st2 = SECOND_TILE * st + vec2(0.37, 0.61);
+    vec4 b = vec4(texture(tangent_map, vec3(st2, layer)).xyz * 2.0 - 1.0, texture(opacity_map, vec3(st2, layer)).r);
+    // The second tile is rotated: turn its tangents back into the surface frame.
+    b.xy = transpose(SECOND_TILE) * b.xy / 0.885;
+    float o = 1.0 - (1.0 - a.w) * (1.0 - b.w);
+    return vec4(a.w >= b.w ? a.xyz : b.xyz, o);
+}
+
+// A tile-frame tangent turned into the world frame (tu along u, n out of the scalp).
+vec3 world_tangent(vec3 t, vec3 tu, vec3 n) {
     vec3 tv = cross(n, tu);
     vec3 w = t.x * tu + t.y * tv + t.z * n;
     return length(w) > 1e-4 ? normalize(w) : n;

@@ -12,14 +12,16 @@ layout(location = 0) out vec4 out_color;
 
 void main() {
     vec3 n = normalize(normal);
-    vec3 coord = vec3(st, layer);
-    float o = texture(opacity_map, coord).r * clamp(mask, 0.0, 1.0);
+    vec4 volume = coil_volume(st, layer);
+    float o = volume.w * clamp(mask, 0.0, 1.0);
+    float facing = abs(dot(n, normalize(frame.eye.xyz - world_pos)));
+    // Seen obliquely, a shell's slab is crossed over a longer path: more opaque.
+    o = 1.0 - pow(1.0 - min(o, 0.999), min(1.0 / max(facing, 1e-3), 4.0));
     if (draw.fins != 0u) {
         // Seen edge-on, stacked shells show as slices: hand the silhouette to the fins.
-        float facing = abs(dot(n, normalize(frame.eye.xyz - world_pos)));
-        o *= smoothstep(0.08, 0.3, facing);
+        o *= smoothstep(0.02, 0.15, facing);
     }
     if (o < 1.0 / 255.0) discard;
-    vec3 t = world_tangent(coord, normalize(tangent_u), n);
+    vec3 t = world_tangent(volume.xyz, normalize(tangent_u), n);
     out_color = shade_hair(world_pos, t, o, (layer + 1.0) / float(draw.shells));
 }

@@ -160,18 +160,19 @@ pub fn submit_once<T>(gpu: &Gpu, record: impl FnOnce(vk::CommandBuffer) -> Resul
     result
 }
 
-/// Copies a colour image (in `TRANSFER_SRC_OPTIMAL`) into a new host-visible buffer.
+/// Copies mip 0 of every layer of a colour image (in `TRANSFER_SRC_OPTIMAL`) into a new
+/// host-visible buffer, layer after layer.
 pub fn copy_image_to_buffer(
     gpu: &Gpu,
     cmd: vk::CommandBuffer,
     image: &Image,
     texel_bytes: u64,
 ) -> Result<Buffer> {
-    let (w, h) = (image.desc.width, image.desc.height);
+    let (w, h, layers) = (image.desc.width, image.desc.height, image.desc.layers);
     let buffer = Buffer::new(
         gpu,
         "readback",
-        w as u64 * h as u64 * texel_bytes,
+        w as u64 * h as u64 * layers as u64 * texel_bytes,
         vk::BufferUsageFlags::TRANSFER_DST,
         MemoryLocation::GpuToCpu,
     )?;
@@ -180,7 +181,7 @@ pub fn copy_image_to_buffer(
             aspect_mask: vk::ImageAspectFlags::COLOR,
             mip_level: 0,
             base_array_layer: 0,
-            layer_count: 1,
+            layer_count: layers,
         })
         .image_extent(vk::Extent3D {
             width: w,

@@ -160,9 +160,12 @@ pub struct ShellGenParams {
 }
 
 impl CurlyParams {
-    /// Strands in one tile at this density.
+    /// Strands in one tile: half of the density's, because the shell shader overlays the
+    /// tile with a rotated copy of itself to hide repetition.
     pub fn strands_per_tile(&self) -> u32 {
-        (self.density * (self.tile / 10.0).powi(2)).round().max(1.0) as u32
+        (0.5 * self.density * (self.tile / 10.0).powi(2))
+            .round()
+            .max(1.0) as u32
     }
 
     /// The generation pass's push constants.
@@ -228,8 +231,18 @@ pub struct ShellMesh {
 /// Grid resolution of the shell mesh over scalp coordinates.
 pub const SHELL_GRID: usize = 160;
 
-/// Local hair height (m) of a shape at a scalp point, before the hairline mask.
+/// Local hair height (m) of a shape at a scalp point. Near the hairline the hair is
+/// shorter, so a tall style slopes down to the skin instead of ending in a wall.
 pub fn shape_height(shape: CurlyShape, height_m: f32, scalp: &Scalp, uv: Vec2) -> f32 {
+    let near = [Vec2::X, Vec2::NEG_X, Vec2::Y, Vec2::NEG_Y]
+        .iter()
+        .map(|d| scalp.sample(uv + *d * 0.05).mask)
+        .fold(1.0f32, f32::min);
+    let edge = 0.35 + 0.65 * near;
+    edge * shape_profile(shape, height_m, scalp, uv)
+}
+
+fn shape_profile(shape: CurlyShape, height_m: f32, scalp: &Scalp, uv: Vec2) -> f32 {
     let p = scalp.sample(uv);
     match shape {
         CurlyShape::Short => height_m,

@@ -205,6 +205,47 @@ impl Renderer {
             .collect())
     }
 
+    /// Runs the shell generation pass and reads mip 0 of every shell back: (opacity,
+    /// tangent) images per shell, or `None` for a style without curly hair.
+    pub fn shell_maps(
+        &self,
+        scene: &PreparedScene,
+    ) -> Result<Option<Vec<(image::RgbaImage, image::RgbaImage)>>> {
+        let Some((_, textures)) = &scene.shells else {
+            return Ok(None);
+        };
+        let gpu = &self.gpu;
+        let (o, t) = gpu::submit_once(gpu, |cmd| {
+            self.shell_gen.record(gpu, cmd, textures);
+            let read = |img: &Image| {
+                gpu::image_barrier(
+                    gpu,
+                    cmd,
+                    img,
+                    (
+                        Access::FRAGMENT_SAMPLE,
+                        vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
+                    ),
+                    (Access::TRANSFER_READ, vk::ImageLayout::TRANSFER_SRC_OPTIMAL),
+                );
+                gpu::copy_image_to_buffer(gpu, cmd, img, 4)
+            };
+            Ok((read(&textures.opacity)?, read(&textures.tangent)?))
+        })?;
+        let (w, layers) = (crate::shared::SHELL_TEXELS, textures.params.shells);
+        let split = |b: &Buffer| -> Vec<image::RgbaImage> {
+            let bytes: Vec<u8> = b.read();
+            (0..layers as usize)
+                .map(|l| {
+                    let n = (w * w * 4) as usize;
+                    image::RgbaImage::from_raw(w, w, bytes[l * n..(l + 1) * n].to_vec())
+                        .expect("a full layer")
+                })
+                .collect()
+        };
+        Ok(Some(split(&o).into_iter().zip(split(&t)).collect()))
+    }
+
     /// Renders one frame offscreen and reads it back.
     pub fn render(&mut self, scene: &PreparedScene, settings: &RenderSettings) -> Result<Rendered> {
         let (w, h) = (settings.width, settings.height);

@@ -77,10 +77,11 @@ pub fn preset(name: &str) -> Result<Style> {
     let dark_brown = |look: &Look| {
         let (hair_color, spec_color) =
             super::file::named_hair_color("dark-brown").expect("a named colour");
-        // Coils scatter light every way: a dim, broad highlight rather than a band.
+        // Coils point every way, so a strong highlight would sheen the whole head: keep it
+        // to dim sparkles where a strand happens to face the half vector.
         let illumination = Illumination {
-            ks: 0.12,
-            n: 30.0,
+            ks: 0.06,
+            n: 80.0,
             ..look.illumination
         };
         Look {

@@ -1,0 +1,179 @@
+//! Curly hair as shells (paper §3.1): the generated maps, and the renders of Fig. 7.
+
+mod common;
+
+use afrohair::model::curly::ShellShading;
+use afrohair::render::{Camera, Renderer};
+use afrohair::style::presets::preset;
+use afrohair::style::Style;
+
+fn maps(gpu: &afrohair::gpu::Gpu, style: &Style) -> Vec<(image::RgbaImage, image::RgbaImage)> {
+    let renderer = Renderer::new(gpu).unwrap();
+    let scene = renderer.prepare(style).unwrap();
+    renderer
+        .shell_maps(&scene)
+        .unwrap()
+        .expect("a curly style has shell maps")
+}
+
+fn mean_opacity(maps: &[(image::RgbaImage, image::RgbaImage)]) -> f32 {
+    let total: u64 = maps
+        .iter()
+        .flat_map(|(o, _)| o.pixels().map(|p| p[0] as u64))
+        .sum();
+    total as f32 / (maps.len() as f32 * maps[0].0.len() as f32 / 4.0 * 255.0)
+}
+
+#[test]
+fn maps_tile_without_seams() {
+    let gpu = common::gpu();
+    let maps = maps(&gpu, &preset("curly").unwrap());
+    assert_eq!(maps.len(), 16);
+    let (mut seam, mut inner, mut n) = (0.0f64, 0.0f64, 0usize);
+    for (o, _) in &maps {
+        let w = o.width();
+        for y in 0..w {
+            let px = |x: u32| o.get_pixel(x, y)[0] as f64;
+            seam += (px(w - 1) - px(0)).abs();
+            inner += (px(w / 2) - px(w / 2 + 1)).abs();
+            let py = |yy: u32| o.get_pixel(y, yy)[0] as f64;
+            seam += (py(w - 1) - py(0)).abs();
+            inner += (py(w / 2) - py(w / 2 + 1)).abs();
+            n += 2;
+        }
+    }
+    let (seam, inner) = (seam / n as f64, inner / n as f64);
+    // Across the wrap, neighbouring texels differ no more than neighbours inside do.
+    assert!(inner > 1.0, "the maps have structure ({inner})");
+    assert!(
+        seam < 1.5 * inner,
+        "seam step {seam} vs interior step {inner}"
+    );
+    common::assert_clean(&gpu);
+}
+
+#[test]
+fn covered_fraction_rises_with_density() {
+    let gpu = common::gpu();
+    let mut style = preset("curly").unwrap();
+    let mut last = 0.0;
+    for density in [60.0, 150.0, 300.0] {
+        style.curly.as_mut().unwrap().density = density;
+        let cover = mean_opacity(&maps(&gpu, &style));
+        assert!(
+            cover > last + 0.03,
+            "density {density}: covered {cover} after {last}"
+        );
+        last = cover;
+    }
+    common::assert_clean(&gpu);
+}
+
+#[test]
+fn tangents_are_unit_and_follow_a_pure_helix() {
+    let gpu = common::gpu();
+    let mut style = preset("curly").unwrap();
+    let c = style.curly.as_mut().unwrap();
+    // A pure helix: no variation, no spongy root, no skips or switchbacks.
+    (c.randomness, c.spongy, c.skip, c.switchback) = (0.0, 0.0, 0.0, 0.0);
+    let (r, p) = (c.coil_radius, c.pitch);
+    // Climb per unit length of a helix of radius r and pitch p: p / √(p² + (2πr)²).
+    let climb = p / (p * p + (std::f32::consts::TAU * r).powi(2)).sqrt();
+    let mut checked = 0;
+    for (o, t) in maps(&gpu, &style) {
+        for (op, tp) in o.pixels().zip(t.pixels()) {
+            if op[0] < 250 {
+                continue;
+            }
+            let v = glam::Vec3::new(tp[0] as f32, tp[1] as f32, tp[2] as f32) / 127.5 - 1.0;
+            assert!((v.length() - 1.0).abs() < 0.03, "tangent {v} is not unit");
+            assert!(
+                (v.z.abs() - climb).abs() < 0.03,
+                "tangent {v} climbs {} not {climb}",
+                v.z.abs()
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 1000, "only {checked} opaque texels");
+    common::assert_clean(&gpu);
+}
+
+fn render_curly(shells: u32, shading: ShellShading) -> image::RgbaImage {
+    let gpu = common::gpu();
+    let mut style = preset("curly").unwrap();
+    let c = style.curly.as_mut().unwrap();
+    c.shells = shells;
+    c.shading = shading;
+    let camera = Camera {
+        yaw: 30.0,
+        pitch: 25.0,
+        distance: 0.55,
+        ..Camera::default()
+    };
+    let img = common::render(&gpu, &style, 320, 240, Some(camera));
+    common::assert_clean(&gpu);
+    img
+}
+
+fn flip_mean(a: &image::RgbaImage, b: &image::RgbaImage) -> f32 {
+    let rgb = |i: &image::RgbaImage| image::DynamicImage::ImageRgba8(i.clone()).to_rgb8();
+    let (a, b) = (rgb(a), rgb(b));
+    let (w, h) = a.dimensions();
+    let e = nv_flip::flip(
+        nv_flip::FlipImageRgb8::with_data(w, h, a.as_raw()),
+        nv_flip::FlipImageRgb8::with_data(w, h, b.as_raw()),
+        nv_flip::DEFAULT_PIXELS_PER_DEGREE,
+    );
+    nv_flip::FlipPool::from_image(&e).mean()
+}
+
+#[test]
+fn shell_count_changes_the_image_smoothly() {
+    let s15 = render_curly(15, ShellShading::Full);
+    let s16 = render_curly(16, ShellShading::Full);
+    let s8 = render_curly(8, ShellShading::Full);
+    let (near, far) = (flip_mean(&s15, &s16), flip_mean(&s8, &s16));
+    eprintln!("FLIP 15 vs 16 shells {near:.4}, 8 vs 16 shells {far:.4}");
+    assert!(near < 0.05, "one shell more changes the image by {near}");
+    assert!(
+        far > near,
+        "halving the shells ({far}) changes less than one more ({near})"
+    );
+}
+
+#[test]
+fn fig7a_unlit() {
+    common::check_golden(
+        "fig7a-unlit",
+        &render_curly(16, ShellShading::Unlit),
+        0.03,
+        0.95,
+        0.2,
+    );
+}
+
+#[test]
+fn fig7b_self_shadow() {
+    let img = render_curly(16, ShellShading::SelfShadow);
+    common::check_golden("fig7b-self-shadow", &img, 0.03, 0.95, 0.2);
+    // Self-shadowing only darkens: never lighter than the unlit colour.
+    let unlit = render_curly(16, ShellShading::Unlit);
+    let sum = |i: &image::RgbaImage| {
+        i.pixels()
+            .map(|p| p[0] as u64 + p[1] as u64 + p[2] as u64)
+            .sum::<u64>()
+    };
+    assert!(sum(&img) < sum(&unlit));
+}
+
+#[test]
+fn fig7c_full() {
+    common::check_golden(
+        "fig7c-full",
+        &render_curly(16, ShellShading::Full),
+        0.03,
+        0.95,
+        0.2,
+    );
+}
