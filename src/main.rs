@@ -151,6 +151,10 @@ struct RenderArgs {
     /// Curly hair: no silhouette fins (to see the stacked slices they hide).
     #[arg(long)]
     no_fins: bool,
+    /// Curly hair: draw the same coils as explicit strands at the style's density, instead
+    /// of shells (slow: the paper's argument for shells, made measurable).
+    #[arg(long)]
+    explicit_coils: bool,
     /// Delete a strand by index (repeatable): the paper's stray-strand fix.
     #[arg(long = "delete-strand")]
     delete: Vec<u32>,
@@ -342,7 +346,8 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
         || a.density.is_some()
         || a.height_mm.is_some()
         || a.shell_shading.is_some()
-        || a.no_fins;
+        || a.no_fins
+        || a.explicit_coils;
     if curly_flags {
         let Some(c) = style.curly.as_mut() else {
             return Err(Error::Input(format!(
@@ -357,6 +362,7 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
         c.height = a.height_mm.unwrap_or(c.height);
         c.shading = a.shell_shading.unwrap_or(c.shading);
         c.fins &= !a.no_fins;
+        c.explicit |= a.explicit_coils;
     }
     if a.width == 0 || a.height == 0 || a.width > 8192 || a.height > 8192 {
         return Err(Error::Input(format!(
@@ -393,6 +399,13 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
             s.inputs.params.strand_count,
             t.elapsed().as_secs_f64() * 1e3
         );
+    }
+    eprintln!(
+        "afrohair: GPU memory in use {:.1} MB",
+        gpu.allocated_bytes() as f64 / 1e6
+    );
+    if let Some(n) = scene.coiled_strands() {
+        eprintln!("afrohair: {n} explicit coiled strands");
     }
     let settings = RenderSettings {
         width: a.width,

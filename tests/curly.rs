@@ -177,3 +177,38 @@ fn fig7c_full() {
         0.2,
     );
 }
+
+#[test]
+fn explicit_coils_render_through_the_strand_path() {
+    let gpu = common::gpu();
+    let mut style = preset("curly").unwrap();
+    let c = style.curly.as_mut().unwrap();
+    c.explicit = true;
+    c.density = 8.0; // a few thousand strands keep lavapipe quick
+    let renderer = Renderer::new(&gpu).unwrap();
+    let scene = renderer.prepare(&style).unwrap();
+    let n = scene.coiled_strands().unwrap();
+    // Density × hair-bearing scalp (roughly 450–650 cm² on this head).
+    assert!((8 * 450..8 * 650).contains(&n), "{n} strands at 8/cm²");
+    drop(scene);
+    drop(renderer);
+    let camera = Camera {
+        yaw: 30.0,
+        pitch: 25.0,
+        distance: 0.55,
+        ..Camera::default()
+    };
+    let with = common::render(&gpu, &style, 320, 240, Some(camera));
+    style.curly = None;
+    let without = common::render(&gpu, &style, 320, 240, Some(camera));
+    let changed = with
+        .pixels()
+        .zip(without.pixels())
+        .filter(|(a, b)| a != b)
+        .count();
+    assert!(
+        changed > 2000,
+        "coiled strands changed only {changed} pixels"
+    );
+    common::assert_clean(&gpu);
+}

@@ -65,6 +65,11 @@
 // Shell shading: illumination and self-shadowing (Fig. 7c).
 #define SHELL_FULL 2
 
+// Scalp map read by the coil expansion pass.
+#define BIND_COIL_SCALP 0
+// Strands written by the coil expansion pass.
+#define BIND_COIL_STRANDS 1
+
 // Illumination modes (the paper's comparison figures).
 #define ILLUM_HAIR 0
 // Kajiya-Kay, eq. (1).

@@ -17,7 +17,7 @@ void main() {
     float dist = length(to_eye);
     vec3 side = cross(t, to_eye / dist);
     side = length(side) > 1e-5 ? normalize(side) : vec3(1.0, 0.0, 0.0);
-    float width = frame.hair_color.w * p.w;
+    float width = strand_width * p.w;
     float ribbon = max(width, dist * frame.eye.w);
     coverage = width / ribbon;
     world_pos = p.xyz + side * (ribbon * (float(corner.y) - 0.5));

@@ -4,6 +4,8 @@
 #include "../common/frame.glsl"
 
 layout(std430, binding = BIND_STRANDS) readonly buffer Strands { vec4 points[]; };
+// Strand width in metres, per draw: straightened and coiled strands differ.
+layout(push_constant) uniform StrandDraw { float strand_width; };
 
 layout(location = 0) out vec3 world_pos;
 layout(location = 1) out vec3 tangent;

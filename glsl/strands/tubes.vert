@@ -22,7 +22,7 @@ void main() {
     float angle = 6.2831853 * float(q / 6 + corner.y) / float(TUBE_SIDES);
     normal = cos(angle) * u + sin(angle) * w;
     float dist = length(frame.eye.xyz - p.xyz);
-    float width = frame.hair_color.w * p.w;
+    float width = strand_width * p.w;
     float diameter = max(width, 2.0 * dist * frame.eye.w);
     coverage = width / diameter;
     world_pos = p.xyz + normal * (0.5 * diameter);

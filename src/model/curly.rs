@@ -90,6 +90,8 @@ pub struct CurlyParams {
     pub shadow_gamma: f32,
     /// Silhouette fins on (Lengyel 2001).
     pub fins: bool,
+    /// Draw as explicit coiled strands instead of shells (for comparison).
+    pub explicit: bool,
 }
 
 impl CoilType {
@@ -119,6 +121,7 @@ impl CoilType {
             shadow_floor: 0.25,
             shadow_gamma: 1.0,
             fins: true,
+            explicit: false,
         }
     }
 }

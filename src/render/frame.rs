@@ -3,6 +3,7 @@
 //! expand strands → head → strands → resolve → readback
 
 use super::camera::Camera;
+use super::coil_expand::{CoilExpandPass, CoilStrands};
 use super::head_pass::{HeadBuffers, HeadPass};
 use super::scene::{self, HeadModel, StraightModel};
 use super::shell_gen::{ShellGenPass, ShellTextures};
@@ -62,7 +63,6 @@ impl FrameUniforms {
             light_color[i] = l.color.extend(0.0);
         }
         let m = &look.illumination;
-        let width_m = style.straight.as_ref().map_or(0.0, |h| h.width);
         FrameUniforms {
             view_proj: camera.view_proj(width as f32 / height as f32),
             eye: camera.eye().extend(camera.pixel_angle(height)),
@@ -71,7 +71,7 @@ impl FrameUniforms {
             ambient: look
                 .ambient
                 .extend(look.lights.len().min(MAX_LIGHTS as usize) as f32),
-            hair_color: look.hair_color.extend(width_m),
+            hair_color: look.hair_color.extend(0.0),
             spec_color: look.spec_color.extend(look.scalp_tint),
             material0: Vec4::new(m.ka as f32, m.kd as f32, m.ks as f32, m.n as f32),
             material1: Vec4::new(
@@ -103,6 +103,14 @@ pub struct PreparedScene {
     head_buffers: HeadBuffers,
     strands: Option<StrandBuffers>,
     shells: Option<(ShellBuffers, ShellTextures)>,
+    coils: Option<CoilStrands>,
+}
+
+impl PreparedScene {
+    /// Number of explicit coiled strands, when curly hair is drawn as strands.
+    pub fn coiled_strands(&self) -> Option<u32> {
+        self.coils.as_ref().map(|c| c.count)
+    }
 }
 
 /// Size and view of one render.
@@ -133,6 +141,7 @@ pub struct Renderer {
     strands: StrandPass,
     shell_gen: ShellGenPass,
     shells: ShellPass,
+    coil_expand: CoilExpandPass,
     profiler: Profiler,
 }
 
@@ -148,6 +157,7 @@ impl Renderer {
             strands: StrandPass::new(gpu, COLOR_FORMAT, DEPTH_FORMAT, samples)?,
             shell_gen: ShellGenPass::new(gpu)?,
             shells: ShellPass::new(gpu, COLOR_FORMAT, DEPTH_FORMAT, samples)?,
+            coil_expand: CoilExpandPass::new(gpu)?,
             profiler: Profiler::new(gpu, 16)?,
         })
     }
@@ -167,8 +177,12 @@ impl Renderer {
             Some(s) => Some(StrandBuffers::new(&self.gpu, &s.inputs, &head.scalp)?),
             None => None,
         };
+        let coils = match &style.curly {
+            Some(c) if c.explicit => Some(CoilStrands::new(&self.gpu, &head.scalp, c, style.seed)?),
+            _ => None,
+        };
         let shells = match &style.curly {
-            Some(c) => {
+            Some(c) if !c.explicit => {
                 let mesh = crate::model::curly::shell_mesh(&head.scalp, c);
                 let buffers = ShellBuffers::new(&self.gpu, &mesh, c)?;
                 Some((
@@ -176,7 +190,7 @@ impl Renderer {
                     ShellTextures::new(&self.gpu, c.gen_params(style.seed))?,
                 ))
             }
-            None => None,
+            _ => None,
         };
         Ok(PreparedScene {
             style: style.clone(),
@@ -185,6 +199,7 @@ impl Renderer {
             head_buffers,
             strands,
             shells,
+            coils,
         })
     }
 
@@ -314,7 +329,8 @@ impl Renderer {
             height: h,
         };
         let profiler = &mut self.profiler;
-        let (shell_gen, shell_pass) = (&self.shell_gen, &self.shells);
+        let (shell_gen, shell_pass, coil_expand) =
+            (&self.shell_gen, &self.shells, &self.coil_expand);
         let (expand, head_pass, strand_pass, resolve_mode) = (
             &self.expand,
             &self.head,
@@ -332,6 +348,11 @@ impl Renderer {
             if let Some((_, textures)) = &scene.shells {
                 profiler.pass(cmd, "shell generation", |cmd| {
                     shell_gen.record(&gpu, cmd, textures)
+                });
+            }
+            if let Some(coils) = &scene.coils {
+                profiler.pass(cmd, "coil expansion", |cmd| {
+                    coil_expand.record(&gpu, cmd, coils)
                 });
             }
             let to_attachment = |img: &Image, access| {
@@ -416,9 +437,30 @@ impl Renderer {
                 } else {
                     StrandGeometry::Ribbons
                 };
+                let width = scene.style.straight.as_ref().map_or(0.0, |h| h.width);
                 profiler.pass(cmd, "strands", |_| {
                     begin(vk::AttachmentLoadOp::LOAD, false);
-                    strand_pass.record(&gpu, cmd, &frame, strands, geometry);
+                    strand_pass.record(
+                        &gpu,
+                        cmd,
+                        &frame,
+                        (&strands.strands, strands.count, width),
+                        geometry,
+                    );
+                    end();
+                });
+            }
+            if let (Some(coils), Some(curly)) = (&scene.coils, &scene.style.curly) {
+                profiler.pass(cmd, "coiled strands", |_| {
+                    begin(vk::AttachmentLoadOp::LOAD, false);
+                    let width = curly.thickness / 1000.0;
+                    strand_pass.record(
+                        &gpu,
+                        cmd,
+                        &frame,
+                        (&coils.strands, coils.count, width),
+                        StrandGeometry::Ribbons,
+                    );
                     end();
                 });
             }

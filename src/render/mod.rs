@@ -1,6 +1,7 @@
 //! The passes and the frame that orders them; one file per pass, beside its shaders in `glsl/`.
 
 pub mod camera;
+pub mod coil_expand;
 pub mod frame;
 pub mod head_pass;
 pub mod scene;

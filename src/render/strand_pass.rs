@@ -1,6 +1,5 @@
 //! Pass: strands as lit ribbons, or as tubes for Lambert/Phong (`glsl/strands/`).
 
-use super::strand_expand::StrandBuffers;
 use crate::error::Result;
 use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, GraphicsDesc, Pipeline};
 use crate::shared::{BIND_FRAME, BIND_STRANDS, STRAND_POINTS, TUBE_SIDES};
@@ -37,7 +36,7 @@ impl StrandPass {
                     vertex,
                     fragment: "strands/strands.frag",
                     bindings: &[Binding::uniform(BIND_FRAME), Binding::storage(BIND_STRANDS)],
-                    push_size: 0,
+                    push_size: 4,
                     vertex_bindings: &[],
                     vertex_attributes: &[],
                     topology: vk::PrimitiveTopology::TRIANGLE_LIST,
@@ -57,14 +56,14 @@ impl StrandPass {
         })
     }
 
-    /// Draws every strand, pulled from the strand buffer: per segment one ribbon quad or
-    /// TUBE_SIDES tube quads.
+    /// Draws `count` strands pulled from `strands` (STRAND_POINTS vec4 each): per segment
+    /// one ribbon quad or TUBE_SIDES tube quads.
     pub fn record(
         &self,
         gpu: &Gpu,
         cmd: vk::CommandBuffer,
         frame: &Buffer,
-        strands: &StrandBuffers,
+        (strands, count, width): (&Buffer, u32, f32),
         geometry: StrandGeometry,
     ) {
         let (pipeline, quads) = match geometry {
@@ -75,10 +74,11 @@ impl StrandPass {
             cmd,
             &[
                 Bound::Buffer(BIND_FRAME, frame.descriptor()),
-                Bound::Buffer(BIND_STRANDS, strands.strands.descriptor()),
+                Bound::Buffer(BIND_STRANDS, strands.descriptor()),
             ],
         );
-        let vertices = strands.count * (STRAND_POINTS - 1) * quads * 6;
+        pipeline.push(cmd, &width);
+        let vertices = count * (STRAND_POINTS - 1) * quads * 6;
         unsafe { gpu.device.cmd_draw(cmd, vertices, 1, 0, 0) };
     }
 }
