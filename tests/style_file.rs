@@ -96,3 +96,31 @@ fn a_missing_file_is_an_error_not_a_panic() {
         "{e}"
     );
 }
+
+#[test]
+fn curly_table_sets_the_coils() {
+    let s = parse("base = \"curly\"\n[curly]\ncoil = \"4a\"\nshells = 24\nshape = \"afro\"\nheight_mm = 30.0\n", "c.toml").unwrap();
+    let c = s.curly.unwrap();
+    assert_eq!((c.coil_radius, c.pitch), (2.5, 6.0), "4a's measured coil");
+    assert_eq!(c.shells, 24);
+    assert_eq!(c.shape, afrohair::model::curly::CurlyShape::Afro);
+    assert_eq!(c.height, 30.0);
+    let e = err("[curly]\ncoil = \"5z\"\n");
+    assert!(
+        e.contains("curly.coil: '5z' is not a coil type; use 4a, 4b or 4c"),
+        "{e}"
+    );
+    let e = err("[curly]\nshells = 100\n");
+    assert!(
+        e.contains("my.toml:2:1") && e.contains("curly.shells must be between 1 and 64"),
+        "{e}"
+    );
+    let e = err("[curly]\ndensity = 1e9\n");
+    assert!(
+        e.contains("curly.density must be between 1 and 1000"),
+        "{e}"
+    );
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/styles/short-4b.toml");
+    let s = afrohair::style::file::load(std::path::Path::new(path)).unwrap();
+    assert_eq!(s.curly.unwrap().shells, 20);
+}

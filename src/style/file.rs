@@ -32,6 +32,54 @@ pub struct StyleFile {
     pub lights: Option<Vec<LightTable>>,
     /// `[straight]`: straightened hair.
     pub straight: Option<StraightTable>,
+    /// `[curly]`: natural curly hair as shells.
+    pub curly: Option<CurlyTable>,
+}
+
+/// `[curly]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CurlyTable {
+    /// `4a`, `4b` or `4c`: starts from that pattern's measured coils and density.
+    pub coil: Option<String>,
+    /// `short`, `afro` or `fade`.
+    pub shape: Option<String>,
+    /// `unlit`, `self-shadow` or `full` (Fig. 7).
+    pub shading: Option<String>,
+    /// Coil radius, mm.
+    pub coil_radius_mm: Option<f32>,
+    /// Coil pitch, mm.
+    pub pitch_mm: Option<f32>,
+    /// Strand diameter, mm.
+    pub thickness_mm: Option<f32>,
+    /// Strands per cm².
+    pub density: Option<f32>,
+    /// Texture tile side, mm.
+    pub tile_mm: Option<f32>,
+    /// Hair height, mm.
+    pub height_mm: Option<f32>,
+    /// Variation 0..1.
+    pub randomness: Option<f32>,
+    /// Looser region near the scalp, mm.
+    pub spongy_mm: Option<f32>,
+    /// Phase locking 0..1.
+    pub clumping: Option<f32>,
+    /// Strands per clump.
+    pub clump_size: Option<f32>,
+    /// Half-period skip probability.
+    pub skip: Option<f32>,
+    /// Curl reversal probability.
+    pub switchback: Option<f32>,
+    /// Number of shells.
+    pub shells: Option<u32>,
+    /// Innermost shell brightness.
+    pub shadow_floor: Option<f32>,
+    /// Ramp exponent.
+    pub shadow_gamma: Option<f32>,
+    /// Silhouette fins.
+    pub fins: Option<bool>,
+    /// Draw as explicit coiled strands.
+    pub explicit: Option<bool>,
 }
 
 /// `[head]`.
@@ -362,6 +410,74 @@ impl StyleFile {
                     offset: rgb(m.offset_mm) / 1000.0,
                 })
                 .collect();
+        }
+        if let Some(t) = self.curly {
+            use crate::model::curly::{CoilType, CurlyShape, ShellShading};
+            let mut c = match t.coil.as_deref() {
+                None => style.curly.unwrap_or_else(|| CoilType::T4c.params()),
+                Some(name) => {
+                    let coil = match name {
+                        "4a" => CoilType::T4a,
+                        "4b" => CoilType::T4b,
+                        "4c" => CoilType::T4c,
+                        _ => {
+                            return Err(Error::Input(format!(
+                                "curly.coil: '{name}' is not a coil type; use 4a, 4b or 4c"
+                            )))
+                        }
+                    };
+                    let base = style.curly.unwrap_or_else(|| coil.params());
+                    crate::model::curly::CurlyParams {
+                        shape: base.shape,
+                        height: base.height,
+                        shells: base.shells,
+                        ..coil.params()
+                    }
+                }
+            };
+            if let Some(shape) = t.shape {
+                c.shape = match shape.as_str() {
+                    "short" => CurlyShape::Short,
+                    "afro" => CurlyShape::Afro,
+                    "fade" => CurlyShape::Fade,
+                    _ => {
+                        return Err(Error::Input(format!(
+                            "curly.shape: '{shape}' is not a shape; use short, afro or fade"
+                        )))
+                    }
+                };
+            }
+            if let Some(shading) = t.shading {
+                c.shading = match shading.as_str() {
+                    "unlit" => ShellShading::Unlit,
+                    "self-shadow" => ShellShading::SelfShadow,
+                    "full" => ShellShading::Full,
+                    _ => {
+                        return Err(Error::Input(format!(
+                            "curly.shading: '{shading}' is not a shading; use unlit, self-shadow or full"
+                        )))
+                    }
+                };
+            }
+            let set = |slot: &mut f32, v: Option<f32>| *slot = v.unwrap_or(*slot);
+            set(&mut c.coil_radius, t.coil_radius_mm);
+            set(&mut c.pitch, t.pitch_mm);
+            set(&mut c.thickness, t.thickness_mm);
+            set(&mut c.density, t.density);
+            set(&mut c.tile, t.tile_mm);
+            set(&mut c.height, t.height_mm);
+            set(&mut c.randomness, t.randomness);
+            set(&mut c.spongy, t.spongy_mm);
+            set(&mut c.clumping, t.clumping);
+            set(&mut c.clump_size, t.clump_size);
+            set(&mut c.skip, t.skip);
+            set(&mut c.switchback, t.switchback);
+            set(&mut c.shadow_floor, t.shadow_floor);
+            set(&mut c.shadow_gamma, t.shadow_gamma);
+            c.shells = t.shells.unwrap_or(c.shells);
+            c.fins = t.fins.unwrap_or(c.fins);
+            c.explicit = t.explicit.unwrap_or(c.explicit);
+            style.curly = Some(c);
         }
         Ok(style)
     }
