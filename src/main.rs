@@ -39,6 +39,18 @@ enum Command {
     Devices,
     /// List the built-in hairstyles.
     Presets,
+    /// Render every preset into a folder, with an index.html contact sheet.
+    Gallery {
+        /// Folder to write into (created if missing).
+        #[arg(long, default_value = "gallery")]
+        out: PathBuf,
+        /// Image width in pixels.
+        #[arg(long, default_value_t = 960)]
+        width: u32,
+        /// Image height in pixels.
+        #[arg(long, default_value_t = 540)]
+        height: u32,
+    },
     /// Write every shell's opacity and tangent maps of a curly style as PNGs
     /// (shell-NN-opacity.png, shell-NN-tangent.png) for inspection.
     Textures {
@@ -492,6 +504,91 @@ fn textures(
     Ok(())
 }
 
+fn html_escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+fn gallery(device: Option<String>, out: PathBuf, width: u32, height: u32) -> Result<()> {
+    if width == 0 || height == 0 || width > 8192 || height > 8192 {
+        return Err(Error::Input(format!(
+            "--width and --height must be between 1 and 8192, got {width}x{height}"
+        )));
+    }
+    let started = Instant::now();
+    std::fs::create_dir_all(&out).map_err(|source| Error::Io {
+        action: "create",
+        path: out.clone(),
+        source,
+    })?;
+    // One device and one set of pipelines for every preset; the GPU serializes the work.
+    let mut options = GpuOptions::from_env();
+    options.device = device.or(options.device);
+    let gpu = GpuShared::new(&options)?;
+    let mut renderer = Renderer::new(&gpu)?;
+    let bar = indicatif::ProgressBar::new(presets::PRESETS.len() as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} {msg}")
+            .expect("a valid template")
+            .progress_chars("=> "),
+    );
+    let mut cards = String::new();
+    for (name, figure, about) in presets::PRESETS {
+        bar.set_message(format!("rendering {name}"));
+        let t = Instant::now();
+        let style = presets::preset(name)?;
+        let scene = renderer.prepare(&style)?;
+        let settings = RenderSettings {
+            width,
+            height,
+            camera: style.camera,
+        };
+        let rendered = renderer.render(&scene, &settings)?;
+        let file = format!("{name}.png");
+        afrohair::output::write_png(&out.join(&file), &rendered.image)?;
+        let secs = t.elapsed().as_secs_f64();
+        let gpu_ms: f64 = rendered.passes.iter().map(|p| p.micros).sum::<f64>() / 1e3;
+        let figure = if figure.is_empty() {
+            "beyond the paper".to_string()
+        } else {
+            format!("paper {figure}")
+        };
+        cards.push_str(&format!(
+            "<figure><img src=\"{file}\" alt=\"{name}\"><figcaption><b>{name}</b> · {} · {secs:.1} s ({gpu_ms:.0} ms GPU)<br>{}</figcaption></figure>\n",
+            html_escape(&figure),
+            html_escape(about)
+        ));
+        bar.inc(1);
+    }
+    bar.finish_with_message("done");
+    let html = format!(
+        "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>afrohair gallery</title><style>\
+         body{{font-family:sans-serif;background:#222;color:#ddd;margin:2em}}\
+         figure{{display:inline-block;margin:0 1em 1.5em 0;vertical-align:top;width:{w}px}}\
+         img{{width:{w}px}} figcaption{{font-size:14px;line-height:1.4}}</style></head><body>\n\
+         <h1>afrohair gallery</h1><p>{n} presets at {width}×{height} on {dev} ({drv}), {total:.1} s in all.</p>\n{cards}</body></html>\n",
+        w = width.min(480),
+        n = presets::PRESETS.len(),
+        dev = html_escape(&gpu.info.name),
+        drv = html_escape(&gpu.info.driver),
+        total = started.elapsed().as_secs_f64(),
+    );
+    afrohair::output::write_atomic(&out.join("index.html"), html.as_bytes())?;
+    eprintln!(
+        "afrohair: gallery of {} presets in {} ({:.1} s)",
+        presets::PRESETS.len(),
+        out.join("index.html").display(),
+        started.elapsed().as_secs_f64()
+    );
+    drop(renderer);
+    let errors = gpu.validation_errors();
+    if !errors.is_empty() {
+        return Err(Error::Validation(errors.len()));
+    }
+    Ok(())
+}
+
 fn devices() -> Result<()> {
     let list = gpu::list_devices()?;
     if list.is_empty() {
@@ -526,6 +623,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Render(a) => render(cli.device, a),
         Command::Devices => devices(),
+        Command::Gallery { out, width, height } => gallery(cli.device, out, width, height),
         Command::Textures {
             style,
             style_file,
@@ -533,8 +631,13 @@ fn main() -> ExitCode {
             seed,
         } => textures(cli.device, &style, style_file, out, seed),
         Command::Presets => {
-            for (name, about) in presets::PRESETS {
-                println!("{name:<12} {about}");
+            for (name, figure, about) in presets::PRESETS {
+                let tag = if figure.is_empty() {
+                    String::new()
+                } else {
+                    format!(" [{figure}]")
+                };
+                println!("{name:<12} {about}{tag}");
             }
             Ok(())
         }

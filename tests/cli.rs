@@ -146,3 +146,28 @@ fn devices_lists_lavapipe_as_usable() {
     assert!(text.contains("usable"), "{text}");
     assert!(text.lines().any(|l| l.contains("(default)")), "{text}");
 }
+
+#[test]
+fn gallery_renders_every_preset_with_an_index() {
+    let dir = tmp("gallery");
+    let o = afrohair(&[
+        "gallery",
+        "--out",
+        dir.to_str().unwrap(),
+        "--width",
+        "96",
+        "--height",
+        "54",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let index = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    for (name, figure, _) in afrohair::style::presets::PRESETS {
+        let img = image::open(dir.join(format!("{name}.png"))).unwrap();
+        assert_eq!((img.width(), img.height()), (96, 54));
+        assert!(
+            index.contains(&format!("src=\"{name}.png\"")),
+            "index lacks {name}"
+        );
+        assert!(index.contains(figure), "index lacks {figure}");
+    }
+}

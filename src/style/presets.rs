@@ -9,13 +9,29 @@ use crate::render::camera::Camera;
 use crate::shading::Illumination;
 use glam::Vec3;
 
-/// Every preset: name and a one-line description.
-pub const PRESETS: &[(&str, &str)] = &[
-    ("straight", "Straightened (relaxed) hair from 68 control hairs × 40 copies, side parting (paper Fig. 4b)"),
-    ("curly", "Short natural 4c coils as 16 textured shells, Fig. 1a / 3a (paper §3.1)"),
-    ("afro", "A rounded afro of 4b coils, 40 mm on the crown, as 24 shells"),
-    ("fade", "A tapered fade: 4c coils full on top, down to 3 mm at the sides and nape"),
-    ("bald", "The head alone, no hair"),
+/// Every preset: name, the paper figure it reproduces (if any), and a one-line description.
+pub const PRESETS: &[(&str, &str, &str)] = &[
+    (
+        "straight",
+        "Fig. 4b",
+        "Straightened (relaxed) hair from 68 control hairs × 40 copies, side parting (paper §3.2)",
+    ),
+    (
+        "curly",
+        "Fig. 1a, 3a, 7c",
+        "Short natural 4c coils as 16 textured shells (paper §3.1)",
+    ),
+    (
+        "afro",
+        "",
+        "A rounded afro of 4b coils, 40 mm on the crown, as 24 shells",
+    ),
+    (
+        "fade",
+        "",
+        "A tapered fade: 4c coils full on top, down to 3 mm at the sides and nape",
+    ),
+    ("bald", "", "The head alone, no hair"),
 ];
 
 /// The default look: black hair, white highlights, deep brown skin, three lights.
