@@ -3,6 +3,7 @@
 //!
 //! Data flows one way: [`style`] → [`model`] (CPU geometry) → [`render`] (GPU passes) → PNG.
 
+pub mod bench;
 pub mod error;
 pub mod gpu;
 pub mod model;

@@ -39,6 +39,9 @@ enum Command {
     Devices,
     /// List the built-in hairstyles.
     Presets,
+    /// Benchmark offscreen frames: per-pass GPU timestamps (median, min, max) against floors
+    /// measured in the same run (buffer-copy bandwidth, a full-screen blended quad).
+    Bench(BenchArgs),
     /// Render every preset into a folder, with an index.html contact sheet.
     Gallery {
         /// Folder to write into (created if missing).
@@ -67,6 +70,37 @@ enum Command {
         #[arg(long)]
         seed: Option<u32>,
     },
+}
+
+#[derive(clap::Args)]
+struct BenchArgs {
+    /// Preset to measure (repeatable). Default: straight.
+    #[arg(long = "style")]
+    styles: Vec<String>,
+    /// Style file to measure (repeatable).
+    #[arg(long = "style-file")]
+    style_files: Vec<PathBuf>,
+    /// Measure every preset.
+    #[arg(long)]
+    all: bool,
+    /// Frames measured per style, after the warm-up.
+    #[arg(long, default_value_t = 20)]
+    frames: usize,
+    /// Frames rendered first and not counted.
+    #[arg(long, default_value_t = 3)]
+    warmup: usize,
+    /// Target width.
+    #[arg(long, default_value_t = 1280)]
+    width: u32,
+    /// Target height.
+    #[arg(long, default_value_t = 720)]
+    height: u32,
+    /// Also write the results as JSON (device, driver, passes, frame, floors, styles).
+    #[arg(long)]
+    json: Option<PathBuf>,
+    /// Also write a Chrome-trace / Perfetto JSON of every measured frame's passes.
+    #[arg(long)]
+    trace: Option<PathBuf>,
 }
 
 #[derive(clap::Args)]
@@ -504,6 +538,81 @@ fn textures(
     Ok(())
 }
 
+fn bench(device: Option<String>, a: BenchArgs) -> Result<()> {
+    if a.frames == 0 || a.frames > 100_000 || a.warmup > 100_000 {
+        return Err(Error::Input(format!(
+            "--frames must be 1..=100000 and --warmup at most 100000, got {} and {}",
+            a.frames, a.warmup
+        )));
+    }
+    if a.width == 0 || a.height == 0 || a.width > 8192 || a.height > 8192 {
+        return Err(Error::Input(format!(
+            "--width and --height must be between 1 and 8192, got {}x{}",
+            a.width, a.height
+        )));
+    }
+    let mut styles = Vec::new();
+    let names: Vec<String> = if a.all {
+        presets::PRESETS.iter().map(|p| p.0.to_string()).collect()
+    } else if a.styles.is_empty() && a.style_files.is_empty() {
+        vec!["straight".into()]
+    } else {
+        a.styles.clone()
+    };
+    for n in &names {
+        styles.push(presets::preset(n)?);
+    }
+    for f in &a.style_files {
+        styles.push(style::file::load(f)?);
+    }
+    let mut options = GpuOptions::from_env();
+    options.device = device.or(options.device);
+    let gpu = GpuShared::new(&options)?;
+    let o = afrohair::bench::BenchOptions {
+        frames: a.frames,
+        warmup: a.warmup,
+        width: a.width,
+        height: a.height,
+    };
+    eprintln!("afrohair: measuring floors ...");
+    let samples = gpu.msaa_samples(4);
+    let floors = afrohair::bench::floors(samples, &gpu, &o)?;
+    let bar = indicatif::ProgressBar::new(styles.len() as u64);
+    let mut reports = Vec::new();
+    for s in &styles {
+        bar.set_message(s.name.clone());
+        reports.extend(afrohair::bench::run(
+            &gpu,
+            std::slice::from_ref(s),
+            &o,
+            &floors,
+        )?);
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    print!("{}", afrohair::bench::table(&gpu, &o, &floors, &reports));
+    let write_json = |path: &PathBuf, v: serde_json::Value| {
+        let text = serde_json::to_string_pretty(&v).expect("JSON values serialize");
+        afrohair::output::write_atomic(path, text.as_bytes())
+    };
+    if let Some(p) = &a.json {
+        write_json(p, afrohair::bench::to_json(&gpu, &o, &floors, &reports))?;
+        eprintln!("afrohair: wrote {}", p.display());
+    }
+    if let Some(p) = &a.trace {
+        write_json(p, afrohair::bench::to_trace(&reports))?;
+        eprintln!(
+            "afrohair: wrote {} (open in ui.perfetto.dev or chrome://tracing)",
+            p.display()
+        );
+    }
+    let errors = gpu.validation_errors();
+    if !errors.is_empty() {
+        return Err(Error::Validation(errors.len()));
+    }
+    Ok(())
+}
+
 fn html_escape(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
@@ -623,6 +732,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Render(a) => render(cli.device, a),
         Command::Devices => devices(),
+        Command::Bench(a) => bench(cli.device, a),
         Command::Gallery { out, width, height } => gallery(cli.device, out, width, height),
         Command::Textures {
             style,

@@ -171,3 +171,76 @@ fn gallery_renders_every_preset_with_an_index() {
         assert!(index.contains(figure), "index lacks {figure}");
     }
 }
+
+#[test]
+fn bench_reports_passes_floors_and_json() {
+    let json = tmp("bench.json");
+    let trace = tmp("trace.json");
+    let o = afrohair(&[
+        "bench",
+        "--style",
+        "straight",
+        "--frames",
+        "2",
+        "--warmup",
+        "1",
+        "--width",
+        "64",
+        "--height",
+        "48",
+        "--json",
+        json.to_str().unwrap(),
+        "--trace",
+        trace.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let table = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        table.contains("strand expansion") && table.contains("floors (same run)"),
+        "{table}"
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert!(v["device"].is_string() && v["driver"].is_string());
+    let names: Vec<&str> = v["passes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        names,
+        ["strand expansion", "head", "strands", "resolve", "readback"]
+    );
+    for p in v["passes"].as_array().unwrap() {
+        let (min, med, max) = (
+            p["min_us"].as_f64().unwrap(),
+            p["median_us"].as_f64().unwrap(),
+            p["max_us"].as_f64().unwrap(),
+        );
+        assert!(min <= med && med <= max, "{p}");
+    }
+    assert!(
+        v["passes"][0]["ratio"].as_f64().unwrap() > 0.0,
+        "expansion has a copy-floor ratio"
+    );
+    assert!(v["frame"]["median_us"].as_f64().unwrap() > 0.0);
+    let t: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&trace).unwrap()).unwrap();
+    let complete = t["traceEvents"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|e| e["ph"] == "X")
+        .count();
+    assert_eq!(complete, 2 * 5, "five passes in each of two frames");
+}
+
+#[test]
+fn bench_refuses_zero_frames() {
+    assert_fails(
+        &["bench", "--frames", "0"],
+        2,
+        "--frames must be 1..=100000",
+    );
+}

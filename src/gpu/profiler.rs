@@ -12,6 +12,8 @@ pub struct PassTime {
     pub name: String,
     /// Microseconds between the pass's two timestamps.
     pub micros: f64,
+    /// Microseconds from the frame's first timestamp to this pass's start.
+    pub start_micros: f64,
 }
 
 /// Records passes into a command buffer and reads their timestamps back.
@@ -127,10 +129,13 @@ impl Profiler {
             .names
             .iter()
             .enumerate()
-            .map(|(i, n)| PassTime {
-                name: n.clone(),
-                micros: ticks[2 * i + 1].saturating_sub(ticks[2 * i]) as f64 * period as f64
-                    / 1000.0,
+            .map(|(i, n)| {
+                let us = |t: u64| t as f64 * period as f64 / 1000.0;
+                PassTime {
+                    name: n.clone(),
+                    micros: us(ticks[2 * i + 1].saturating_sub(ticks[2 * i])),
+                    start_micros: us(ticks[2 * i].saturating_sub(ticks[0])),
+                }
             })
             .collect())
     }

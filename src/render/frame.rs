@@ -111,6 +111,29 @@ impl PreparedScene {
     pub fn coiled_strands(&self) -> Option<u32> {
         self.coils.as_ref().map(|c| c.count)
     }
+
+    /// Number of shells, when curly hair is drawn as shells.
+    pub fn shell_count(&self) -> Option<u32> {
+        self.shells.as_ref().map(|(_, t)| t.params.shells)
+    }
+
+    /// Bytes each compute pass writes per frame, by pass name: what the copy floor is for.
+    pub fn bytes_written(&self) -> Vec<(&'static str, u64)> {
+        let strand_bytes = |n: u32| n as u64 * STRAND_POINTS as u64 * 16;
+        let mut out = Vec::new();
+        if let Some(s) = &self.strands {
+            out.push(("strand expansion", strand_bytes(s.count)));
+        }
+        if let Some((_, t)) = &self.shells {
+            // Two RGBA8 maps per shell, plus a third more for their mips.
+            let texels = (crate::shared::SHELL_TEXELS as u64).pow(2) * t.params.shells as u64;
+            out.push(("shell generation", texels * 4 * 2 * 4 / 3));
+        }
+        if let Some(c) = &self.coils {
+            out.push(("coil expansion", strand_bytes(c.count)));
+        }
+        out
+    }
 }
 
 /// Size and view of one render.
@@ -130,6 +153,8 @@ pub struct Rendered {
     pub image: image::RgbaImage,
     /// GPU time per pass.
     pub passes: Vec<PassTime>,
+    /// Bytes allocated on the device while the frame's targets existed.
+    pub gpu_bytes: u64,
 }
 
 /// The pipelines of every pass.
@@ -165,6 +190,11 @@ impl Renderer {
     /// The context.
     pub fn gpu(&self) -> &Gpu {
         &self.gpu
+    }
+
+    /// MSAA samples of the render targets.
+    pub fn samples(&self) -> vk::SampleCountFlags {
+        self.samples
     }
 
     /// Validates `style`, computes its CPU model and uploads it.
@@ -302,6 +332,7 @@ impl Renderer {
                 ..attach(vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::TRANSFER_SRC)
             },
         )?;
+        let gpu_bytes = gpu.allocated_bytes();
         let uniforms =
             FrameUniforms::new(&scene.style, &settings.camera, w, h, self.samples.as_raw());
         let mut frame = Buffer::new(
@@ -496,6 +527,10 @@ impl Renderer {
         let pixels: Vec<u8> = readback.read();
         let image = image::RgbaImage::from_raw(w, h, pixels[..(w * h * 4) as usize].to_vec())
             .expect("readback holds w*h texels");
-        Ok(Rendered { image, passes })
+        Ok(Rendered {
+            image,
+            passes,
+            gpu_bytes,
+        })
     }
 }

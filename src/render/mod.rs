@@ -2,6 +2,7 @@
 
 pub mod camera;
 pub mod coil_expand;
+pub mod floors;
 pub mod frame;
 pub mod head_pass;
 pub mod scene;

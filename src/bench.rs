@@ -1,0 +1,274 @@
+//! `afrohair bench`: offscreen frames timed by GPU timestamps, per pass, against floors
+//! measured in the same run on the same device (DESIGN.md §6). Tests never time anything;
+//! speed claims come from here.
+
+use crate::error::{Error, Result};
+use crate::gpu::{select, Gpu};
+use crate::render::floors::Floors;
+use crate::render::frame::COLOR_FORMAT;
+use crate::render::{RenderSettings, Renderer};
+use crate::style::Style;
+use serde_json::{json, Value};
+use std::time::Instant;
+
+/// What to measure.
+#[derive(Debug, Clone)]
+pub struct BenchOptions {
+    /// Frames measured per style, after the warm-up.
+    pub frames: usize,
+    /// Frames rendered first and thrown away.
+    pub warmup: usize,
+    /// Target width.
+    pub width: u32,
+    /// Target height.
+    pub height: u32,
+}
+
+/// Median, minimum and maximum of a series, in microseconds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stats {
+    /// Median.
+    pub median: f64,
+    /// Minimum.
+    pub min: f64,
+    /// Maximum.
+    pub max: f64,
+}
+
+impl Stats {
+    /// Statistics of `v` (not empty).
+    pub fn of(v: &[f64]) -> Stats {
+        let mut s = v.to_vec();
+        s.sort_by(f64::total_cmp);
+        let median = if s.len() % 2 == 1 {
+            s[s.len() / 2]
+        } else {
+            0.5 * (s[s.len() / 2 - 1] + s[s.len() / 2])
+        };
+        Stats {
+            median,
+            min: s[0],
+            max: s[s.len() - 1],
+        }
+    }
+}
+
+/// One pass of one style.
+#[derive(Debug, Clone)]
+pub struct PassReport {
+    /// Pass name.
+    pub name: String,
+    /// GPU microseconds.
+    pub stats: Stats,
+    /// What the device could do at best for this pass, if a floor applies.
+    pub floor_us: Option<f64>,
+}
+
+/// One style's results.
+#[derive(Debug, Clone)]
+pub struct StyleReport {
+    /// Style name.
+    pub style: String,
+    /// Per pass, in frame order.
+    pub passes: Vec<PassReport>,
+    /// Sum of the passes per frame.
+    pub frame: Stats,
+    /// CPU wall time per frame, microseconds.
+    pub cpu_frame: Stats,
+    /// Most GPU memory in use during a frame.
+    pub peak_gpu_bytes: u64,
+    /// Each frame's passes, for traces: (name, start µs in frame, duration µs).
+    pub timeline: Vec<Vec<(String, f64, f64)>>,
+}
+
+/// Benchmarks `styles` on `gpu`.
+pub fn run(
+    gpu: &Gpu,
+    styles: &[Style],
+    o: &BenchOptions,
+    floors: &Floors,
+) -> Result<Vec<StyleReport>> {
+    if gpu.timestamp_period.is_none() {
+        return Err(Error::NoDevice(format!(
+            "{} has no timestamp queries, which the benchmark needs",
+            gpu.info.name
+        )));
+    }
+    let mut renderer = Renderer::new(gpu)?;
+    let mut reports = Vec::new();
+    for style in styles {
+        let scene = renderer.prepare(style)?;
+        let settings = RenderSettings {
+            width: o.width,
+            height: o.height,
+            camera: style.camera,
+        };
+        let bytes = scene.bytes_written();
+        let shells = scene.shell_count();
+        let mut series: Vec<(String, Vec<f64>)> = Vec::new();
+        let (mut frames, mut cpu, mut timeline, mut peak) =
+            (Vec::new(), Vec::new(), Vec::new(), 0u64);
+        for i in 0..o.warmup + o.frames {
+            let t = Instant::now();
+            let r = renderer.render(&scene, &settings)?;
+            let wall = t.elapsed().as_secs_f64() * 1e6;
+            if i < o.warmup {
+                continue;
+            }
+            peak = peak.max(r.gpu_bytes);
+            cpu.push(wall);
+            frames.push(r.passes.iter().map(|p| p.micros).sum());
+            timeline.push(
+                r.passes
+                    .iter()
+                    .map(|p| (p.name.clone(), p.start_micros, p.micros))
+                    .collect(),
+            );
+            for p in &r.passes {
+                match series.iter_mut().find(|(n, _)| *n == p.name) {
+                    Some((_, v)) => v.push(p.micros),
+                    None => series.push((p.name.clone(), vec![p.micros])),
+                }
+            }
+        }
+        let passes = series
+            .into_iter()
+            .map(|(name, v)| {
+                let written = bytes
+                    .iter()
+                    .find(|(n, _)| *n == name)
+                    .map(|(_, b)| *b as f64);
+                let floor_us = match (name.as_str(), written) {
+                    (_, Some(b)) => Some(b / floors.copy_bytes_per_us),
+                    ("shells", _) => shells.map(|n| n as f64 * floors.blend_quad_us),
+                    _ => None,
+                };
+                PassReport {
+                    stats: Stats::of(&v),
+                    name,
+                    floor_us,
+                }
+            })
+            .collect();
+        reports.push(StyleReport {
+            style: style.name.clone(),
+            passes,
+            frame: Stats::of(&frames),
+            cpu_frame: Stats::of(&cpu),
+            peak_gpu_bytes: peak,
+            timeline,
+        });
+    }
+    Ok(reports)
+}
+
+/// The readable table.
+pub fn table(gpu: &Gpu, o: &BenchOptions, floors: &Floors, reports: &[StyleReport]) -> String {
+    let mut s = format!(
+        "device: {} ({}), {}\nfloors (same run): buffer copy {:.2} GB/s, full-screen blended quad {:.1} µs at {}x{}\n",
+        gpu.info.name,
+        select::type_name(gpu.info.device_type),
+        gpu.info.driver,
+        floors.copy_bytes_per_us / 1e3,
+        floors.blend_quad_us,
+        o.width,
+        o.height
+    );
+    for r in reports {
+        s += &format!(
+            "\nstyle {} ({}x{}, {} frames after {} warm-up)\n",
+            r.style, o.width, o.height, o.frames, o.warmup
+        );
+        s += &format!(
+            "{:<20} {:>12} {:>12} {:>12} {:>12} {:>9}\n",
+            "pass", "median µs", "min µs", "max µs", "floor µs", "/floor"
+        );
+        for p in &r.passes {
+            let (floor, ratio) = match p.floor_us {
+                Some(f) => (format!("{f:.1}"), format!("{:.1}×", p.stats.median / f)),
+                None => ("-".into(), "-".into()),
+            };
+            s += &format!(
+                "{:<20} {:>12.1} {:>12.1} {:>12.1} {:>12} {:>9}\n",
+                p.name, p.stats.median, p.stats.min, p.stats.max, floor, ratio
+            );
+        }
+        s += &format!(
+            "{:<20} {:>12.1} {:>12.1} {:>12.1}\n",
+            "frame (GPU)", r.frame.median, r.frame.min, r.frame.max
+        );
+        s += &format!(
+            "{:<20} {:>12.1} {:>12.1} {:>12.1}\npeak GPU memory {:.1} MB\n",
+            "frame (CPU wall)",
+            r.cpu_frame.median,
+            r.cpu_frame.min,
+            r.cpu_frame.max,
+            r.peak_gpu_bytes as f64 / 1e6
+        );
+    }
+    s
+}
+
+fn stats_json(s: &Stats) -> Value {
+    json!({ "median_us": s.median, "min_us": s.min, "max_us": s.max })
+}
+
+fn style_json(r: &StyleReport) -> Value {
+    let passes: Vec<Value> = r
+        .passes
+        .iter()
+        .map(|p| {
+            json!({
+                "name": p.name, "median_us": p.stats.median, "min_us": p.stats.min, "max_us": p.stats.max,
+                "floor_us": p.floor_us, "ratio": p.floor_us.map(|f| p.stats.median / f),
+            })
+        })
+        .collect();
+    json!({
+        "style": r.style, "passes": passes, "frame": stats_json(&r.frame),
+        "cpu_frame": stats_json(&r.cpu_frame), "peak_gpu_bytes": r.peak_gpu_bytes,
+    })
+}
+
+/// The JSON report: the first style's `passes` and `frame` at the top level, every style
+/// under `styles`.
+pub fn to_json(gpu: &Gpu, o: &BenchOptions, floors: &Floors, reports: &[StyleReport]) -> Value {
+    let styles: Vec<Value> = reports.iter().map(style_json).collect();
+    let first = styles.first().cloned().unwrap_or(json!({}));
+    let api = gpu.info.api_version;
+    json!({
+        "device": gpu.info.name,
+        "device_type": select::type_name(gpu.info.device_type),
+        "driver": gpu.info.driver,
+        "api_version": format!("{}.{}.{}", ash::vk::api_version_major(api), ash::vk::api_version_minor(api), ash::vk::api_version_patch(api)),
+        "width": o.width, "height": o.height, "frames": o.frames, "warmup": o.warmup,
+        "floors": { "copy_gb_per_s": floors.copy_bytes_per_us / 1e3, "blend_quad_us": floors.blend_quad_us },
+        "passes": first["passes"], "frame": first["frame"],
+        "styles": styles,
+    })
+}
+
+/// A Chrome-trace / Perfetto JSON of every pass of every measured frame, one track per style.
+pub fn to_trace(reports: &[StyleReport]) -> Value {
+    let mut events = Vec::new();
+    for (tid, r) in reports.iter().enumerate() {
+        let mut t0 = 0.0;
+        for frame in &r.timeline {
+            for (name, start, dur) in frame {
+                events.push(json!({ "name": name, "cat": r.style, "ph": "X", "ts": t0 + start, "dur": dur, "pid": 1, "tid": tid + 1 }));
+            }
+            t0 += frame.last().map_or(0.0, |(_, s, d)| s + d) + 10.0;
+        }
+        events.push(json!({ "name": "thread_name", "ph": "M", "pid": 1, "tid": tid + 1, "args": { "name": r.style } }));
+    }
+    json!({ "traceEvents": events, "displayTimeUnit": "ms" })
+}
+
+/// Measures the floors for these options.
+pub fn floors(
+    renderer_samples: ash::vk::SampleCountFlags,
+    gpu: &Gpu,
+    o: &BenchOptions,
+) -> Result<Floors> {
+    Floors::measure(gpu, o.width, o.height, renderer_samples, COLOR_FORMAT, 5)
+}

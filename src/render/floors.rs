@@ -1,0 +1,204 @@
+//! Floors measured on the device itself, in the same run as the benchmark (DESIGN.md §6):
+//! buffer-copy bandwidth for the passes that write geometry or textures, and a full-screen
+//! alpha-blended quad for each shell layer.
+
+use crate::error::Result;
+use crate::gpu::{
+    self, Access, Blend, Buffer, Gpu, GraphicsDesc, Image, ImageDesc, MemoryLocation, Pipeline,
+    Profiler,
+};
+use ash::vk;
+
+/// What the device can do at best, as measured.
+#[derive(Debug, Clone, Copy)]
+pub struct Floors {
+    /// Bytes per microsecond that `vkCmdCopyBuffer` moves (read + write counted once).
+    pub copy_bytes_per_us: f64,
+    /// Microseconds for one full-screen alpha-blended quad at the benchmark's size and MSAA.
+    pub blend_quad_us: f64,
+}
+
+/// Bytes copied per measurement.
+const COPY_BYTES: u64 = 64 << 20;
+/// Quads drawn per measurement.
+const QUADS: u32 = 8;
+
+impl Floors {
+    /// Measures both floors `runs` times and keeps the medians.
+    pub fn measure(
+        gpu: &Gpu,
+        width: u32,
+        height: u32,
+        samples: vk::SampleCountFlags,
+        color: vk::Format,
+        runs: usize,
+    ) -> Result<Floors> {
+        let usage = vk::BufferUsageFlags::TRANSFER_SRC | vk::BufferUsageFlags::TRANSFER_DST;
+        let src = Buffer::new(
+            gpu,
+            "floor copy source",
+            COPY_BYTES,
+            usage,
+            MemoryLocation::GpuOnly,
+        )?;
+        let dst = Buffer::new(
+            gpu,
+            "floor copy destination",
+            COPY_BYTES,
+            usage,
+            MemoryLocation::GpuOnly,
+        )?;
+        let target = Image::new(
+            gpu,
+            "floor target",
+            ImageDesc {
+                width,
+                height,
+                layers: 1,
+                mips: 1,
+                format: color,
+                usage: vk::ImageUsageFlags::COLOR_ATTACHMENT,
+                samples,
+            },
+        )?;
+        let quad = Pipeline::graphics(
+            gpu,
+            "floor blend quad",
+            &GraphicsDesc {
+                vertex: "floors/blend_quad.vert",
+                fragment: "floors/blend_quad.frag",
+                bindings: &[],
+                push_size: 0,
+                vertex_bindings: &[],
+                vertex_attributes: &[],
+                topology: vk::PrimitiveTopology::TRIANGLE_LIST,
+                color_format: color,
+                depth_format: vk::Format::UNDEFINED,
+                samples,
+                blend: Blend::PremultipliedOver,
+                depth_write: false,
+                cull_back: false,
+                alpha_to_coverage: false,
+            },
+        )?;
+        let mut profiler = Profiler::new(gpu, 2)?;
+        let (mut copies, mut quads) = (Vec::new(), Vec::new());
+        for _ in 0..runs.max(1) {
+            gpu::submit_once(gpu, |cmd| {
+                profiler.begin_frame(cmd);
+                // Touch both buffers first, so the copy does not race fresh, untouched memory.
+                unsafe {
+                    gpu.device
+                        .cmd_fill_buffer(cmd, src.raw, 0, vk::WHOLE_SIZE, 0x3f80_0000);
+                    gpu.device
+                        .cmd_fill_buffer(cmd, dst.raw, 0, vk::WHOLE_SIZE, 0);
+                }
+                gpu::memory_barrier(
+                    gpu,
+                    cmd,
+                    Access::TRANSFER_WRITE,
+                    Access {
+                        stage: vk::PipelineStageFlags2::COPY,
+                        access: vk::AccessFlags2::TRANSFER_READ | vk::AccessFlags2::TRANSFER_WRITE,
+                    },
+                );
+                profiler.pass(cmd, "floor: buffer copy", |cmd| unsafe {
+                    gpu.device.cmd_copy_buffer(
+                        cmd,
+                        src.raw,
+                        dst.raw,
+                        &[vk::BufferCopy {
+                            src_offset: 0,
+                            dst_offset: 0,
+                            size: COPY_BYTES,
+                        }],
+                    );
+                });
+                gpu::image_barrier(
+                    gpu,
+                    cmd,
+                    &target,
+                    (Access::NONE, vk::ImageLayout::UNDEFINED),
+                    (
+                        Access::COLOR_ATTACHMENT,
+                        vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
+                    ),
+                );
+                profiler.pass(cmd, "floor: blended quads", |cmd| unsafe {
+                    let att = [vk::RenderingAttachmentInfo::default()
+                        .image_view(target.view)
+                        .image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL)
+                        .load_op(vk::AttachmentLoadOp::DONT_CARE)
+                        .store_op(vk::AttachmentStoreOp::STORE)];
+                    let extent = vk::Extent2D { width, height };
+                    let info = vk::RenderingInfo::default()
+                        .render_area(vk::Rect2D {
+                            offset: vk::Offset2D::default(),
+                            extent,
+                        })
+                        .layer_count(1)
+                        .color_attachments(&att);
+                    gpu.device.cmd_begin_rendering(cmd, &info);
+                    let vp = vk::Viewport {
+                        x: 0.0,
+                        y: 0.0,
+                        width: width as f32,
+                        height: height as f32,
+                        min_depth: 0.0,
+                        max_depth: 1.0,
+                    };
+                    gpu.device.cmd_set_viewport(cmd, 0, &[vp]);
+                    gpu.device.cmd_set_scissor(
+                        cmd,
+                        0,
+                        &[vk::Rect2D {
+                            offset: vk::Offset2D::default(),
+                            extent,
+                        }],
+                    );
+                    quad.bind(cmd, &[]);
+                    gpu.device.cmd_draw(cmd, 3, QUADS, 0, 0);
+                    gpu.device.cmd_end_rendering(cmd);
+                });
+                Ok(())
+            })?;
+            let t = profiler.results()?;
+            if t.len() == 2 {
+                copies.push(t[0].micros);
+                quads.push(t[1].micros / QUADS as f64);
+            }
+        }
+        let median = |v: &mut Vec<f64>| {
+            v.sort_by(f64::total_cmp);
+            v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
+        };
+        // lavapipe's timestamps do not bracket vkCmdCopyBuffer (they give terabytes per
+        // second), so also time lone copies by the wall clock, less an empty submission, and
+        // keep the slower bandwidth: a floor must not be faster than the device.
+        let (mut walls, mut empties) = (Vec::new(), Vec::new());
+        for _ in 0..runs.max(1) {
+            let t = std::time::Instant::now();
+            gpu::submit_once(gpu, |_| Ok(()))?;
+            empties.push(t.elapsed().as_secs_f64() * 1e6);
+            let t = std::time::Instant::now();
+            gpu::submit_once(gpu, |cmd| {
+                unsafe {
+                    let region = [vk::BufferCopy {
+                        src_offset: 0,
+                        dst_offset: 0,
+                        size: COPY_BYTES,
+                    }];
+                    gpu.device.cmd_copy_buffer(cmd, src.raw, dst.raw, &region);
+                }
+                Ok(())
+            })?;
+            walls.push(t.elapsed().as_secs_f64() * 1e6);
+        }
+        let wall_us = (median(&mut walls) - median(&mut empties)).max(1e-3);
+        let copy_us = median(&mut copies).max(wall_us);
+        Ok(Floors {
+            copy_bytes_per_us: COPY_BYTES as f64 / copy_us,
+            blend_quad_us: median(&mut quads),
+        })
+    }
+}
