@@ -14,14 +14,14 @@ layout(location = 0) out vec4 out_color;
 void main() {
     vec3 n = normalize(normal);
     float facing = abs(dot(n, normalize(frame.eye.xyz - world_pos)));
-    float show = 1.0 - smoothstep(0.1, 0.4, facing);
+    float show = 1.0 - smoothstep(0.0, 0.12, facing);
     float layer = clamp(height_frac * float(draw.shells) - 0.5, 0.0, float(draw.shells) - 1.0);
     layer = floor(layer + 0.5);
     // A fin stands for the slab of volume between grid lines: gather a few columns of it.
     float clear = 1.0;
     vec4 volume = coil_volume(st, layer);
-    for (int k = 0; k < 4; ++k) {
-        vec2 off = vec2(float(k) - 1.5) * 0.05;
+    for (int k = 0; k < 8; ++k) {
+        vec2 off = vec2(float(k) - 3.5, 3.5 - float(k)) * 0.04;
         clear *= 1.0 - coil_volume(st + off, layer).w;
     }
     float o = (1.0 - clear) * show * clamp(mask, 0.0, 1.0);

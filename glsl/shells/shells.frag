@@ -19,7 +19,7 @@ void main() {
     o = 1.0 - pow(1.0 - min(o, 0.999), min(1.0 / max(facing, 1e-3), 4.0));
     if (draw.fins != 0u) {
         // Seen edge-on, stacked shells show as slices: hand the silhouette to the fins.
-        o *= smoothstep(0.02, 0.15, facing);
+        o *= smoothstep(0.0, 0.1, facing);
     }
     if (o < 1.0 / 255.0) discard;
     vec3 t = world_tangent(volume.xyz, normalize(tangent_u), n);

@@ -124,13 +124,25 @@ pub fn preset(name: &str) -> Result<Style> {
             ..base
         }),
         "afro" => Ok(Style {
+            // Fins stand on the head's silhouette line, so on a 40 mm volume they would be
+            // drawn over the shells in front of them (they are not depth-sorted with the
+            // shells); the oblique-path opacity of 32 shells closes this silhouette instead.
             curly: Some(CurlyParams {
                 height: 40.0,
-                shells: 24,
+                shells: 32,
                 shape: CurlyShape::Afro,
+                fins: false,
                 ..CoilType::T4b.params()
             }),
-            look: dark_brown(&base.look),
+            look: {
+                let (hair_color, spec_color) =
+                    super::file::named_hair_color("black").expect("a named colour");
+                Look {
+                    hair_color,
+                    spec_color,
+                    ..dark_brown(&base.look)
+                }
+            },
             camera: Camera {
                 yaw: 40.0,
                 pitch: 10.0,
