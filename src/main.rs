@@ -450,6 +450,9 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
         "afrohair: GPU memory in use {:.1} MB",
         gpu.allocated_bytes() as f64 / 1e6
     );
+    if let Some(n) = scene.braid_triangles() {
+        eprintln!("afrohair: {n} braid triangles");
+    }
     if let Some(n) = scene.coiled_strands() {
         eprintln!("afrohair: {n} explicit coiled strands");
     }

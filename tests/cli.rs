@@ -44,7 +44,7 @@ fn bad_input_gives_clear_errors() {
     assert_fails(
         &["render", "--style", "mohawk", "--out", out],
         2,
-        "unknown style 'mohawk'; the presets are: straight, curly, afro, fade, bald",
+        "unknown style 'mohawk'; the presets are: straight, curly, afro, fade, twists, braids, cornrows",
     );
     assert_fails(
         &["render", "--strands", "0", "--out", out],

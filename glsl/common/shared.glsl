@@ -70,6 +70,29 @@
 // Strands written by the coil expansion pass.
 #define BIND_COIL_STRANDS 1
 
+// Vertices around each wisp ring of a braid or twist.
+#define BRAID_RING 8
+// Compute local size of the braid extrusion pass (one invocation per wisp).
+#define BRAID_LOCAL_SIZE 32
+// Spine points of the braids, read by extrusion.
+#define BIND_BRAID_SPINES 0
+// Braid records (spine range, sample range, frame hint).
+#define BIND_BRAID_RECORDS 1
+// Braid vertices written by extrusion.
+#define BIND_BRAID_VERTICES 2
+// Braid indices written by extrusion.
+#define BIND_BRAID_INDICES 3
+// Braid control curve: twist, eq. (2).
+#define CURVE_TWIST 0
+// Braid control curve: braid, eq. (3).
+#define CURVE_BRAID 1
+// End of a braid: tapered.
+#define END_TAPERED 0
+// End of a braid: sealed (blunt, capped).
+#define END_SEALED 1
+// End of a braid: loose, fanning out.
+#define END_LOOSE 2
+
 // Illumination modes (the paper's comparison figures).
 #define ILLUM_HAIR 0
 // Kajiya-Kay, eq. (1).

@@ -210,7 +210,7 @@ pub struct ShellVertex {
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct ShellTexcoord {
-    /// Tile coordinates (s, t) and unused.
+    /// Tile coordinates (s, t), then scalp coordinates (u, v).
     pub st: [f32; 4],
 }
 
@@ -313,8 +313,9 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
             normal: p.normal.extend(h).to_array(),
             tangent: p.tangent_u.extend(0.0).to_array(),
         };
+        let scalp_uv = uv(i, j);
         let tc = ShellTexcoord {
-            st: [st[k].x / tile_m, st[k].y / tile_m, 0.0, 0.0],
+            st: [st[k].x / tile_m, st[k].y / tile_m, scalp_uv.x, scalp_uv.y],
         };
         mesh.vertices.push(v);
         mesh.texcoords.push(tc);

@@ -2,11 +2,14 @@
 //!
 //! expand strands → head → strands → resolve → readback
 
+use super::braid_extrude::{BraidBuffers, BraidExtrudePass};
+use super::braid_pass::{BraidPass, CapLayout};
 use super::camera::Camera;
 use super::coil_expand::{CoilExpandPass, CoilStrands};
 use super::head_pass::{HeadBuffers, HeadPass};
 use super::scene::{self, HeadModel, StraightModel};
 use super::shell_gen::{ShellGenPass, ShellTextures};
+use super::shell_pass::ShellMeshBuffers;
 use super::shell_pass::{ShellBuffers, ShellPass};
 use super::strand_expand::{StrandBuffers, StrandExpandPass};
 use super::strand_pass::{StrandGeometry, StrandPass};
@@ -104,12 +107,18 @@ pub struct PreparedScene {
     strands: Option<StrandBuffers>,
     shells: Option<(ShellBuffers, ShellTextures)>,
     coils: Option<CoilStrands>,
+    braids: Option<(BraidBuffers, Option<(ShellMeshBuffers, CapLayout)>)>,
 }
 
 impl PreparedScene {
     /// Number of explicit coiled strands, when curly hair is drawn as strands.
     pub fn coiled_strands(&self) -> Option<u32> {
         self.coils.as_ref().map(|c| c.count)
+    }
+
+    /// Triangles of the braid and twist wisps, if any.
+    pub fn braid_triangles(&self) -> Option<u64> {
+        self.braids.as_ref().map(|(b, _)| b.triangles)
     }
 
     /// Number of shells, when curly hair is drawn as shells.
@@ -132,9 +141,16 @@ impl PreparedScene {
         if let Some(c) = &self.coils {
             out.push(("coil expansion", strand_bytes(c.count)));
         }
+        if let Some((b, _)) = &self.braids {
+            out.push(("braid extrusion", b.bytes_written()));
+        }
         out
     }
 }
+
+/// Braid vertices as read back (position + arc length, normal + ring, tangent + wisp) and
+/// triangle indices.
+pub type BraidMesh = (Vec<[f32; 12]>, Vec<u32>);
 
 /// Size and view of one render.
 #[derive(Debug, Clone, Copy)]
@@ -167,6 +183,8 @@ pub struct Renderer {
     shell_gen: ShellGenPass,
     shells: ShellPass,
     coil_expand: CoilExpandPass,
+    braid_extrude: BraidExtrudePass,
+    braid_pass: BraidPass,
     profiler: Profiler,
 }
 
@@ -183,6 +201,8 @@ impl Renderer {
             shell_gen: ShellGenPass::new(gpu)?,
             shells: ShellPass::new(gpu, COLOR_FORMAT, DEPTH_FORMAT, samples)?,
             coil_expand: CoilExpandPass::new(gpu)?,
+            braid_extrude: BraidExtrudePass::new(gpu)?,
+            braid_pass: BraidPass::new(gpu, COLOR_FORMAT, DEPTH_FORMAT, samples)?,
             profiler: Profiler::new(gpu, 16)?,
         })
     }
@@ -222,6 +242,10 @@ impl Renderer {
             }
             _ => None,
         };
+        let braids = match &style.braids {
+            Some(b) => Some(self.prepare_braids(b, &head)?),
+            None => None,
+        };
         Ok(PreparedScene {
             style: style.clone(),
             head,
@@ -230,7 +254,59 @@ impl Renderer {
             strands,
             shells,
             coils,
+            braids,
         })
+    }
+
+    /// Spines, extrusion buffers and the cap with partings laid out like the braids.
+    fn prepare_braids(
+        &self,
+        b: &crate::style::BraidHair,
+        head: &HeadModel,
+    ) -> Result<(BraidBuffers, Option<(ShellMeshBuffers, CapLayout)>)> {
+        use crate::model::braids::Layout;
+        let spines = crate::model::braids::spines(&head.head, &head.scalp, &b.layout, &b.curve);
+        let buffers = BraidBuffers::new(&self.gpu, &spines, &b.curve)?;
+        let layout = match (&b.layout, b.cap) {
+            (Layout::Cornrows { rows, wave, .. }, true) => {
+                let dv = 0.68 / *rows as f32;
+                Some(CapLayout {
+                    squares: 0,
+                    v0: 0.16 + 0.5 * dv,
+                    dv,
+                    wave: *wave,
+                    parting: 0.1,
+                    ..Default::default()
+                })
+            }
+            (Layout::Hanging { rows, columns, .. }, true) => {
+                let (du, dv) = (1.0 / *rows as f32, 1.0 / *columns as f32);
+                Some(CapLayout {
+                    squares: 1,
+                    v0: 0.5 * dv,
+                    dv,
+                    u0: 0.5 * du,
+                    du,
+                    parting: 0.08,
+                    ..Default::default()
+                })
+            }
+            _ => None,
+        };
+        let cap = match layout {
+            Some(layout) => {
+                let grid = crate::model::curly::shell_mesh(
+                    &head.scalp,
+                    &crate::model::curly::CoilType::T4c.params(),
+                );
+                Some((
+                    ShellMeshBuffers::scalp(&self.gpu, "scalp cap", &grid)?,
+                    layout,
+                ))
+            }
+            None => None,
+        };
+        Ok((buffers, cap))
     }
 
     /// Runs only the expansion pass and reads every strand back (for tests and export).
@@ -289,6 +365,22 @@ impl Renderer {
                 .collect()
         };
         Ok(Some(split(&o).into_iter().zip(split(&t)).collect()))
+    }
+
+    /// Runs the braid extrusion and reads its vertices (12 floats each) and indices back.
+    pub fn braid_mesh(&self, scene: &PreparedScene) -> Result<Option<BraidMesh>> {
+        let Some((braids, _)) = &scene.braids else {
+            return Ok(None);
+        };
+        let gpu = &self.gpu;
+        let (v, i) = gpu::submit_once(gpu, |cmd| {
+            self.braid_extrude.record(gpu, cmd, braids);
+            Ok((
+                gpu::copy_buffer_to_host(gpu, cmd, &braids.vertices)?,
+                gpu::copy_buffer_to_host(gpu, cmd, &braids.indices)?,
+            ))
+        })?;
+        Ok(Some((v.read(), i.read())))
     }
 
     /// Renders one frame offscreen and reads it back.
@@ -362,6 +454,7 @@ impl Renderer {
         let profiler = &mut self.profiler;
         let (shell_gen, shell_pass, coil_expand) =
             (&self.shell_gen, &self.shells, &self.coil_expand);
+        let (braid_extrude, braid_pass) = (&self.braid_extrude, &self.braid_pass);
         let (expand, head_pass, strand_pass, resolve_mode) = (
             &self.expand,
             &self.head,
@@ -384,6 +477,11 @@ impl Renderer {
             if let Some(coils) = &scene.coils {
                 profiler.pass(cmd, "coil expansion", |cmd| {
                     coil_expand.record(&gpu, cmd, coils)
+                });
+            }
+            if let Some((braids, _)) = &scene.braids {
+                profiler.pass(cmd, "braid extrusion", |cmd| {
+                    braid_extrude.record(&gpu, cmd, braids)
                 });
             }
             let to_attachment = |img: &Image, access| {
@@ -492,6 +590,13 @@ impl Renderer {
                         (&coils.strands, coils.count, width),
                         StrandGeometry::Ribbons,
                     );
+                    end();
+                });
+            }
+            if let Some((braids, cap)) = &scene.braids {
+                profiler.pass(cmd, "braids", |_| {
+                    begin(vk::AttachmentLoadOp::LOAD, false);
+                    braid_pass.record(&gpu, cmd, &frame, braids, cap.as_ref().map(|(m, l)| (m, l)));
                     end();
                 });
             }

@@ -1,5 +1,7 @@
 //! The passes and the frame that orders them; one file per pass, beside its shaders in `glsl/`.
 
+pub mod braid_extrude;
+pub mod braid_pass;
 pub mod camera;
 pub mod coil_expand;
 pub mod floors;

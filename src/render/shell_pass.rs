@@ -19,33 +19,75 @@ pub struct ShellDraw {
     pad: [u32; 3],
 }
 
-/// The shell and fin meshes on the GPU.
-pub struct ShellBuffers {
+/// A mesh over the scalp grid (shells, fins or the scalp cap) on the GPU.
+pub struct ShellMeshBuffers {
     vertices: Buffer,
     texcoords: Buffer,
     indices: Buffer,
     index_count: u32,
-    fin_vertices: Buffer,
-    fin_texcoords: Buffer,
-    fin_indices: Buffer,
-    fin_index_count: u32,
+}
+
+impl ShellMeshBuffers {
+    /// Uploads one mesh.
+    pub fn new(
+        gpu: &Gpu,
+        name: &str,
+        vertices: &[ShellVertex],
+        texcoords: &[ShellTexcoord],
+        indices: &[u32],
+    ) -> Result<Self> {
+        let vb = vk::BufferUsageFlags::VERTEX_BUFFER;
+        Ok(ShellMeshBuffers {
+            vertices: Buffer::with_data(gpu, &format!("{name} vertices"), vertices, vb)?,
+            texcoords: Buffer::with_data(gpu, &format!("{name} texcoords"), texcoords, vb)?,
+            indices: Buffer::with_data(
+                gpu,
+                &format!("{name} indices"),
+                indices,
+                vk::BufferUsageFlags::INDEX_BUFFER,
+            )?,
+            index_count: indices.len() as u32,
+        })
+    }
+
+    /// The scalp grid itself (for the cap).
+    pub fn scalp(gpu: &Gpu, name: &str, mesh: &ShellMesh) -> Result<Self> {
+        Self::new(gpu, name, &mesh.vertices, &mesh.texcoords, &mesh.indices)
+    }
+
+    /// Binds and draws `instances` copies.
+    pub fn draw(&self, gpu: &Gpu, cmd: vk::CommandBuffer, instances: u32) {
+        if self.index_count == 0 {
+            return;
+        }
+        let d = &gpu.device;
+        unsafe {
+            d.cmd_bind_vertex_buffers(cmd, 0, &[self.vertices.raw, self.texcoords.raw], &[0, 0]);
+            d.cmd_bind_index_buffer(cmd, self.indices.raw, 0, vk::IndexType::UINT32);
+            d.cmd_draw_indexed(cmd, self.index_count, instances, 0, 0, 0);
+        }
+    }
+}
+
+/// The shell and fin meshes on the GPU.
+pub struct ShellBuffers {
+    shells: ShellMeshBuffers,
+    fins: ShellMeshBuffers,
     draw: ShellDraw,
 }
 
 impl ShellBuffers {
     /// Uploads the meshes.
     pub fn new(gpu: &Gpu, mesh: &ShellMesh, p: &CurlyParams) -> Result<ShellBuffers> {
-        let vb = vk::BufferUsageFlags::VERTEX_BUFFER;
-        let ib = vk::BufferUsageFlags::INDEX_BUFFER;
         Ok(ShellBuffers {
-            vertices: Buffer::with_data(gpu, "shell vertices", &mesh.vertices, vb)?,
-            texcoords: Buffer::with_data(gpu, "shell texcoords", &mesh.texcoords, vb)?,
-            indices: Buffer::with_data(gpu, "shell indices", &mesh.indices, ib)?,
-            index_count: mesh.indices.len() as u32,
-            fin_vertices: Buffer::with_data(gpu, "fin vertices", &mesh.fin_vertices, vb)?,
-            fin_texcoords: Buffer::with_data(gpu, "fin texcoords", &mesh.fin_texcoords, vb)?,
-            fin_indices: Buffer::with_data(gpu, "fin indices", &mesh.fin_indices, ib)?,
-            fin_index_count: mesh.fin_indices.len() as u32,
+            shells: ShellMeshBuffers::scalp(gpu, "shell", mesh)?,
+            fins: ShellMeshBuffers::new(
+                gpu,
+                "fin",
+                &mesh.fin_vertices,
+                &mesh.fin_texcoords,
+                &mesh.fin_indices,
+            )?,
             draw: ShellDraw {
                 shells: p.shells,
                 shading: p.shading.shader_value(),
@@ -150,27 +192,13 @@ impl ShellPass {
             image(&t.opacity, BIND_SHELL_OPACITY),
             image(&t.tangent, BIND_SHELL_TANGENT),
         ];
-        let d = &gpu.device;
         self.shells.bind(cmd, &bound);
         self.shells.push(cmd, &b.draw);
-        unsafe {
-            d.cmd_bind_vertex_buffers(cmd, 0, &[b.vertices.raw, b.texcoords.raw], &[0, 0]);
-            d.cmd_bind_index_buffer(cmd, b.indices.raw, 0, vk::IndexType::UINT32);
-            d.cmd_draw_indexed(cmd, b.index_count, b.draw.shells, 0, 0, 0);
-        }
-        if b.draw.fins != 0 && b.fin_index_count > 0 {
+        b.shells.draw(gpu, cmd, b.draw.shells);
+        if b.draw.fins != 0 {
             self.fins.bind(cmd, &bound);
             self.fins.push(cmd, &b.draw);
-            unsafe {
-                d.cmd_bind_vertex_buffers(
-                    cmd,
-                    0,
-                    &[b.fin_vertices.raw, b.fin_texcoords.raw],
-                    &[0, 0],
-                );
-                d.cmd_bind_index_buffer(cmd, b.fin_indices.raw, 0, vk::IndexType::UINT32);
-                d.cmd_draw_indexed(cmd, b.fin_index_count, 1, 0, 0, 0);
-            }
+            b.fins.draw(gpu, cmd, 1);
         }
     }
 }

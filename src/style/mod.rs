@@ -4,6 +4,7 @@ pub mod file;
 pub mod presets;
 
 use crate::error::{Error, Result};
+use crate::model::braids::{CurveParams, Layout};
 use crate::model::control_hairs::CombParams;
 use crate::model::curly::CurlyParams;
 use crate::model::head::Head;
@@ -107,6 +108,17 @@ pub struct StraightHair {
     pub moves: Vec<PointMove>,
 }
 
+/// Braids or twists as generalized cylinders (paper §3.3), over a parted-hair scalp cap.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BraidHair {
+    /// Where the braids lie.
+    pub layout: Layout,
+    /// Their control curve and wisps.
+    pub curve: CurveParams,
+    /// Draw the scalp cap with partings from the layout.
+    pub cap: bool,
+}
+
 /// Everything needed to render one hairstyle.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Style {
@@ -122,6 +134,8 @@ pub struct Style {
     pub straight: Option<StraightHair>,
     /// Natural curly hair as shells, if any.
     pub curly: Option<CurlyParams>,
+    /// Braids or twists, if any.
+    pub braids: Option<BraidHair>,
     /// Seed of all random variation.
     pub seed: u32,
 }
@@ -192,6 +206,66 @@ impl Style {
                 return Err(Error::Input(format!(
                     "lights[{i}].direction must not be zero"
                 )));
+            }
+        }
+        if let Some(b) = &self.braids {
+            let c = &b.curve;
+            for (what, v, lo, hi) in [
+                ("braids.r_mm", c.r * 1000.0, 0.2, 50.0),
+                ("braids.k_mm", c.k * 1000.0, 0.1, 100.0),
+                ("braids.f", c.f, 0.2, 10.0),
+                ("braids.wisp_radius_mm", c.wisp_radius * 1000.0, 0.2, 50.0),
+                ("braids.taper_start", c.taper_start, 0.0, 0.99),
+            ] {
+                check_range(what, v, lo, hi)?;
+            }
+            if !(2..=8).contains(&c.wisps) {
+                return Err(Error::Input(format!(
+                    "braids.wisps must be between 2 and 8, got {}",
+                    c.wisps
+                )));
+            }
+            match &b.layout {
+                Layout::Cornrows {
+                    rows,
+                    wave,
+                    feed_in,
+                    tail,
+                } => {
+                    if *rows == 0 || *rows > 60 {
+                        return Err(Error::Input(format!(
+                            "braids.rows must be between 1 and 60, got {rows}"
+                        )));
+                    }
+                    check_range("braids.wave", *wave, -0.2, 0.2)?;
+                    check_range("braids.feed_in", *feed_in, 0.1, 1.0)?;
+                    check_range("braids.tail_cm", *tail * 100.0, 0.0, 150.0)?;
+                }
+                Layout::Hanging {
+                    rows,
+                    columns,
+                    length,
+                } => {
+                    if *rows == 0 || *columns == 0 || rows * columns > 2000 {
+                        return Err(Error::Input(format!(
+                            "braids.rows × braids.columns must be between 1 and 2000, got {rows} × {columns}"
+                        )));
+                    }
+                    check_range("braids.length_cm", *length * 100.0, 1.0, 150.0)?;
+                }
+                Layout::Free(spines) => {
+                    for (i, s) in spines.iter().enumerate() {
+                        if s.len() < 2 || s.len() > 1000 {
+                            return Err(Error::Input(format!(
+                                "braids.spines[{i}] needs 2 to 1000 points, got {}",
+                                s.len()
+                            )));
+                        }
+                        for p in s {
+                            check_vec(&format!("braids.spines[{i}]"), *p, -2.0, 2.0)?;
+                        }
+                    }
+                }
             }
         }
         if let Some(c) = &self.curly {

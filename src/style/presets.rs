@@ -1,7 +1,8 @@
 //! Built-in hairstyles.
 
-use super::{IlluminationMode, Light, Look, StraightHair, Style};
+use super::{BraidHair, IlluminationMode, Light, Look, StraightHair, Style};
 use crate::error::{Error, Result};
+use crate::model::braids::{CurveParams, EndStyle, Layout};
 use crate::model::control_hairs::CombParams;
 use crate::model::curly::{CoilType, CurlyParams, CurlyShape};
 use crate::model::head::Head;
@@ -30,6 +31,31 @@ pub const PRESETS: &[(&str, &str, &str)] = &[
         "fade",
         "",
         "A tapered fade: 4c coils full on top, down to 3 mm at the sides and nape",
+    ),
+    (
+        "twists",
+        "Fig. 1c",
+        "Two-strand twists rooted in square parts, over a parted-hair cap (paper §3.3)",
+    ),
+    (
+        "braids",
+        "Fig. 1d",
+        "Box braids, three wisps each, hanging past the shoulders",
+    ),
+    (
+        "cornrows",
+        "Fig. 5",
+        "Straight-back cornrows with a feed-in start, partings on the cap",
+    ),
+    (
+        "cornrows-curved",
+        "",
+        "Cornrows curving sideways as they run back",
+    ),
+    (
+        "cornrows-tails",
+        "",
+        "Cornrows that end in hanging braids at the nape",
     ),
     ("bald", "", "The head alone, no hair"),
 ];
@@ -88,7 +114,44 @@ pub fn preset(name: &str) -> Result<Style> {
         look: default_look(),
         straight: None,
         curly: None,
+        braids: None,
         seed: 1,
+    };
+    // Braided hair is packed and matte next to relaxed hair: a softer, broader highlight.
+    let braid_look = Look {
+        illumination: Illumination {
+            ks: 0.16,
+            n: 50.0,
+            ..base.look.illumination
+        },
+        ..base.look.clone()
+    };
+    let braided = |layout: Layout, curve: CurveParams, camera: Camera| Style {
+        braids: Some(BraidHair {
+            layout,
+            curve,
+            cap: true,
+        }),
+        camera,
+        look: braid_look.clone(),
+        ..base.clone()
+    };
+    let back = Camera {
+        yaw: 150.0,
+        pitch: 25.0,
+        distance: 0.8,
+        ..base.camera
+    };
+    let three_quarter = Camera {
+        yaw: 130.0,
+        pitch: 10.0,
+        distance: 1.0,
+        target: glam::Vec3::new(0.0, -0.1, 0.0),
+        ..base.camera
+    };
+    let cornrow = CurveParams {
+        end: EndStyle::Sealed,
+        ..CurveParams::braid(0.012)
     };
     let dark_brown = |look: &Look| {
         let (hair_color, spec_color) =
@@ -166,6 +229,63 @@ pub fn preset(name: &str) -> Result<Style> {
             },
             ..base
         }),
+        "twists" => Ok(braided(
+            Layout::Hanging {
+                rows: 11,
+                columns: 14,
+                length: 0.2,
+            },
+            CurveParams::twist(0.011),
+            three_quarter,
+        )),
+        "braids" => Ok(braided(
+            Layout::Hanging {
+                rows: 11,
+                columns: 14,
+                length: 0.42,
+            },
+            CurveParams::braid(0.01),
+            three_quarter,
+        )),
+        "cornrows" => Ok(braided(
+            Layout::Cornrows {
+                rows: 10,
+                wave: 0.0,
+                feed_in: 0.45,
+                tail: 0.0,
+            },
+            cornrow,
+            back,
+        )),
+        "cornrows-curved" => Ok(braided(
+            Layout::Cornrows {
+                rows: 10,
+                wave: 0.07,
+                feed_in: 0.45,
+                tail: 0.0,
+            },
+            cornrow,
+            back,
+        )),
+        "cornrows-tails" => Ok(braided(
+            Layout::Cornrows {
+                rows: 8,
+                wave: 0.0,
+                feed_in: 0.45,
+                tail: 0.25,
+            },
+            CurveParams {
+                end: EndStyle::Tapered,
+                ..CurveParams::braid(0.009)
+            },
+            Camera {
+                yaw: 140.0,
+                pitch: 15.0,
+                distance: 1.0,
+                target: glam::Vec3::new(0.0, -0.08, 0.0),
+                ..base.camera
+            },
+        )),
         "bald" => Ok(Style {
             look: Look {
                 scalp_tint: 0.0,

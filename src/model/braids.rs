@@ -1,0 +1,302 @@
+//! Braids and twists (paper §3.3): the control curves' parameters, and the spines they
+//! follow: cornrows drawn in scalp coordinates, box braids hanging from square parts, or
+//! free spines. The GPU extrudes the wisps (`glsl/braid_extrude/extrude.comp`).
+
+use super::head::Head;
+use super::scalp::Scalp;
+use glam::{Vec2, Vec3, Vec4};
+
+/// Which control curve the wisps follow.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CurveKind {
+    /// Eq. (2): x = r cos θ, y = r sin θ, z = kθ; two wisps, phase-shifted by π.
+    Twist,
+    /// Eq. (3): x = r cos θ, y = (r/f) sin 2θ, z = kθ; three wisps, by 2π/3.
+    Braid,
+}
+
+/// How a braid ends.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EndStyle {
+    /// Narrowing to a point.
+    Tapered,
+    /// Blunt and capped.
+    Sealed,
+    /// The wisps fan out into loose hair.
+    Loose,
+}
+
+/// The control curve and the wisps around it (lengths in metres).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CurveParams {
+    /// Twist or braid.
+    pub kind: CurveKind,
+    /// Radius r of the control curve.
+    pub r: f32,
+    /// Tightness k (z = kθ): smaller is tighter.
+    pub k: f32,
+    /// Flattening f of eq. (3).
+    pub f: f32,
+    /// Number of wisps (2 for a twist, 3 for a braid).
+    pub wisps: u32,
+    /// Radius of each wisp.
+    pub wisp_radius: f32,
+    /// Where along the braid a tapered end begins (0..1).
+    pub taper_start: f32,
+    /// The end.
+    pub end: EndStyle,
+}
+
+impl CurveParams {
+    /// A three-wisp braid of about `width` metres across.
+    pub fn braid(width: f32) -> CurveParams {
+        CurveParams {
+            kind: CurveKind::Braid,
+            r: 0.3 * width,
+            k: 0.12 * width,
+            f: 2.0,
+            wisps: 3,
+            wisp_radius: 0.24 * width,
+            taper_start: 0.9,
+            end: EndStyle::Tapered,
+        }
+    }
+
+    /// A two-wisp twist of about `width` metres across.
+    pub fn twist(width: f32) -> CurveParams {
+        CurveParams {
+            kind: CurveKind::Twist,
+            r: 0.25 * width,
+            k: 0.16 * width,
+            f: 1.0,
+            wisps: 2,
+            wisp_radius: 0.27 * width,
+            taper_start: 0.92,
+            end: EndStyle::Sealed,
+        }
+    }
+
+    /// Distance along the braid for one full period of θ.
+    pub fn period(&self) -> f32 {
+        std::f32::consts::TAU * self.k
+    }
+}
+
+/// Where the braids lie.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Layout {
+    /// Cornrows from the front hairline to the nape, on the scalp.
+    Cornrows {
+        /// Number of rows.
+        rows: u32,
+        /// Sideways wave of the rows, in v (0: straight back).
+        wave: f32,
+        /// Width grows from this fraction at the hairline to 1 (feed-in).
+        feed_in: f32,
+        /// Hanging tail after the nape, metres (0: none).
+        tail: f32,
+    },
+    /// Box braids or twists rooted in square parts, hanging under gravity.
+    Hanging {
+        /// Parts along u.
+        rows: u32,
+        /// Parts along v.
+        columns: u32,
+        /// Length, metres.
+        length: f32,
+    },
+    /// Spines given point by point.
+    Free(Vec<Vec<Vec3>>),
+}
+
+/// A braid's spine, as the GPU reads it.
+#[derive(Debug, Clone, Default)]
+pub struct Spine {
+    /// Points: xyz, w = width scale.
+    pub points: Vec<Vec4>,
+    /// The first frame normal points along this (the scalp normal for cornrows).
+    pub hint: Vec3,
+}
+
+fn smoothstep(e0: f32, e1: f32, x: f32) -> f32 {
+    let t = ((x - e0) / (e1 - e0)).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}
+
+/// Resamples a polyline to points `step` apart (the extrusion walks it linearly).
+fn resample(points: &[Vec3], step: f32) -> Vec<Vec3> {
+    let mut out = vec![points[0]];
+    let mut carry = 0.0;
+    for w in points.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let len = a.distance(b);
+        let mut d = step - carry;
+        while d <= len {
+            out.push(a.lerp(b, d / len));
+            d += step;
+        }
+        carry = len - (d - step);
+    }
+    if out
+        .last()
+        .is_some_and(|l| l.distance(*points.last().unwrap()) > 1e-5)
+    {
+        out.push(*points.last().unwrap());
+    }
+    out
+}
+
+/// Continues a spine downwards under gravity for `length` metres, keeping `margin` clear of
+/// the head, neck and shoulders.
+fn hang(
+    head: &Head,
+    start: Vec3,
+    mut dir: Vec3,
+    length: f32,
+    margin: f32,
+    stiffness: f32,
+) -> Vec<Vec3> {
+    let step = 0.004;
+    let n = (length / step).ceil() as usize;
+    let mut pts = vec![start];
+    for j in 1..=n {
+        let t = j as f32 / n as f32;
+        dir = (dir * stiffness + Vec3::NEG_Y * (1.0 - stiffness) * (0.3 + t)).normalize();
+        let prev = pts[j - 1];
+        let p = head.push_out(prev + dir * step, margin);
+        dir = (p - prev).normalize_or(Vec3::NEG_Y);
+        pts.push(prev + dir * step);
+    }
+    pts
+}
+
+/// Builds the spines of a layout. `raise` is how far the braid's axis sits off the scalp.
+pub fn spines(head: &Head, scalp: &Scalp, layout: &Layout, curve: &CurveParams) -> Vec<Spine> {
+    let raise = curve.r / curve.f.max(1.0) + curve.wisp_radius;
+    match layout {
+        Layout::Cornrows {
+            rows,
+            wave,
+            feed_in,
+            tail,
+        } => {
+            let (v_lo, v_hi) = (0.16, 0.84);
+            (0..*rows)
+                .map(|i| {
+                    let v0 = v_lo + (v_hi - v_lo) * (i as f32 + 0.5) / *rows as f32;
+                    let mut pts = Vec::new();
+                    let mut widths = Vec::new();
+                    let steps = 120;
+                    for j in 0..=steps {
+                        let u = j as f32 / steps as f32;
+                        let uv = Vec2::new(u, v0 + wave * (std::f32::consts::PI * u).sin());
+                        let s = scalp.sample(uv);
+                        if s.mask < 0.5 {
+                            // A row ends where the hairline does; it never jumps a gap.
+                            if pts.is_empty() {
+                                continue;
+                            }
+                            break;
+                        }
+                        pts.push(s.position + s.normal * raise);
+                        widths.push(u);
+                    }
+                    if pts.len() < 2 {
+                        return Spine::default();
+                    }
+                    let first_u = widths[0];
+                    let hint = scalp.sample(Vec2::new(first_u, v0)).normal;
+                    let mut all = pts.clone();
+                    if *tail > 0.0 {
+                        let n = all.len();
+                        let dir = (all[n - 1] - all[n - 2]).normalize();
+                        all.extend(
+                            hang(head, all[n - 1], dir, *tail, raise, 0.6)
+                                .into_iter()
+                                .skip(1),
+                        );
+                    }
+                    let all = resample(&all, 0.002);
+                    let total = all
+                        .windows(2)
+                        .map(|w| w[0].distance(w[1]))
+                        .sum::<f32>()
+                        .max(1e-6);
+                    let mut acc = 0.0;
+                    let points = all
+                        .iter()
+                        .enumerate()
+                        .map(|(k, p)| {
+                            if k > 0 {
+                                acc += p.distance(all[k - 1]);
+                            }
+                            let w = feed_in + (1.0 - feed_in) * smoothstep(0.0, 0.35, acc / total);
+                            p.extend(w)
+                        })
+                        .collect();
+                    Spine { points, hint }
+                })
+                .filter(|s| s.points.len() >= 2)
+                .collect()
+        }
+        Layout::Hanging {
+            rows,
+            columns,
+            length,
+        } => {
+            let mut out = Vec::new();
+            for i in 0..*rows {
+                for j in 0..*columns {
+                    let uv = Vec2::new(
+                        (i as f32 + 0.5) / *rows as f32,
+                        (j as f32 + 0.5) / *columns as f32,
+                    );
+                    let s = scalp.sample(uv);
+                    if s.mask < 0.9 {
+                        continue;
+                    }
+                    let root = s.position + s.normal * (0.5 * raise);
+                    // Braids leave the part along the scalp, downhill, then hang.
+                    let down = Vec3::NEG_Y - s.normal * Vec3::NEG_Y.dot(s.normal);
+                    let start = (down.normalize_or(s.tangent_u) + s.normal * 0.25).normalize();
+                    // Keep the whole braid, not just its axis, off the head and shoulders.
+                    let clear = curve.r + curve.wisp_radius + 0.001;
+                    let pts = hang(head, root, start, *length, clear, 0.55);
+                    let points = resample(&pts, 0.003)
+                        .into_iter()
+                        .map(|p| p.extend(1.0))
+                        .collect();
+                    out.push(Spine {
+                        points,
+                        hint: s.tangent_v,
+                    });
+                }
+            }
+            out
+        }
+        Layout::Free(spines) => spines
+            .iter()
+            .filter(|s| s.len() >= 2)
+            .map(|s| Spine {
+                points: resample(s, 0.002)
+                    .into_iter()
+                    .map(|p| p.extend(1.0))
+                    .collect(),
+                hint: Vec3::Y,
+            })
+            .collect(),
+    }
+}
+
+/// Samples along a spine: enough for `per_period` rings per period of the curve, so a
+/// wisp stays round and its crossings smooth from close up to the whole head.
+pub fn samples_for(spine: &Spine, curve: &CurveParams, per_period: f32) -> u32 {
+    let len: f32 = spine
+        .points
+        .windows(2)
+        .map(|w| w[0].truncate().distance(w[1].truncate()))
+        .sum();
+    // At most 8000: with BRAID_RING vertices each, llvmpipe's 65535-iteration loop limiter
+    // would cut a longer wisp short.
+    ((len / curve.period() * per_period).ceil() as u32).clamp(8, 8000)
+}

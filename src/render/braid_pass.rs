@@ -1,0 +1,122 @@
+//! Pass: braid and twist wisps (`glsl/braids/`) and the parted-hair scalp cap (`glsl/cap/`).
+
+use super::braid_extrude::BraidBuffers;
+use super::shell_pass::ShellMeshBuffers;
+use crate::error::Result;
+use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, GraphicsDesc, Pipeline};
+use crate::shared::BIND_FRAME;
+use ash::vk;
+
+/// Push constants of the cap: how the parts are laid out in scalp coordinates (32 bytes).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct CapLayout {
+    /// 0: rows along u (cornrows); 1: square parts (box braids).
+    pub squares: u32,
+    /// First row (or part column) in v.
+    pub v0: f32,
+    /// Row spacing in v.
+    pub dv: f32,
+    /// Rows' sideways wave in v.
+    pub wave: f32,
+    /// First part row in u.
+    pub u0: f32,
+    /// Part spacing in u.
+    pub du: f32,
+    /// Parting half-width, as a fraction of a part.
+    pub parting: f32,
+    /// Padding.
+    pub pad: f32,
+}
+
+/// The braid and cap pipelines.
+pub struct BraidPass {
+    braids: Pipeline,
+    cap: Pipeline,
+}
+
+impl BraidPass {
+    /// Builds both pipelines for the given targets.
+    pub fn new(
+        gpu: &Gpu,
+        color: vk::Format,
+        depth: vk::Format,
+        samples: vk::SampleCountFlags,
+    ) -> Result<BraidPass> {
+        let attr = |location, binding, offset| vk::VertexInputAttributeDescription {
+            location,
+            binding,
+            format: vk::Format::R32G32B32A32_SFLOAT,
+            offset,
+        };
+        let binding = |binding, stride| vk::VertexInputBindingDescription {
+            binding,
+            stride,
+            input_rate: vk::VertexInputRate::VERTEX,
+        };
+        let braid_vb = [binding(0, 48)];
+        let braid_va = [attr(0, 0, 0), attr(1, 0, 16), attr(2, 0, 32)];
+        let cap_vb = [binding(0, 48), binding(1, 16)];
+        let cap_va = [attr(0, 0, 0), attr(1, 0, 16), attr(2, 0, 32), attr(3, 1, 0)];
+        let uniforms = [Binding::uniform(BIND_FRAME)];
+        let desc = |vertex, fragment, vb, va, push_size| GraphicsDesc {
+            vertex,
+            fragment,
+            bindings: &uniforms,
+            push_size,
+            vertex_bindings: vb,
+            vertex_attributes: va,
+            topology: vk::PrimitiveTopology::TRIANGLE_LIST,
+            color_format: color,
+            depth_format: depth,
+            samples,
+            blend: Blend::Opaque,
+            depth_write: true,
+            cull_back: false,
+            alpha_to_coverage: false,
+        };
+        let cap_push = std::mem::size_of::<CapLayout>() as u32;
+        Ok(BraidPass {
+            braids: Pipeline::graphics(
+                gpu,
+                "braids",
+                &desc(
+                    "braids/braids.vert",
+                    "braids/braids.frag",
+                    &braid_vb,
+                    &braid_va,
+                    0,
+                ),
+            )?,
+            cap: Pipeline::graphics(
+                gpu,
+                "scalp cap",
+                &desc("cap/cap.vert", "cap/cap.frag", &cap_vb, &cap_va, cap_push),
+            )?,
+        })
+    }
+
+    /// Draws the cap, then the braids.
+    pub fn record(
+        &self,
+        gpu: &Gpu,
+        cmd: vk::CommandBuffer,
+        frame: &Buffer,
+        braids: &BraidBuffers,
+        cap: Option<(&ShellMeshBuffers, &CapLayout)>,
+    ) {
+        let d = &gpu.device;
+        let bound = [Bound::Buffer(BIND_FRAME, frame.descriptor())];
+        if let Some((mesh, layout)) = cap {
+            self.cap.bind(cmd, &bound);
+            self.cap.push(cmd, layout);
+            mesh.draw(gpu, cmd, 1);
+        }
+        self.braids.bind(cmd, &bound);
+        unsafe {
+            d.cmd_bind_vertex_buffers(cmd, 0, &[braids.vertices.raw], &[0]);
+            d.cmd_bind_index_buffer(cmd, braids.indices.raw, 0, vk::IndexType::UINT32);
+            d.cmd_draw_indexed(cmd, braids.index_count, 1, 0, 0, 0);
+        }
+    }
+}

@@ -1,0 +1,186 @@
+//! Braids and twists (paper §3.3): extruded geometry checked against the equations, and the
+//! renders.
+
+mod common;
+
+use afrohair::model::braids::{CurveKind, CurveParams, Layout};
+use afrohair::render::Renderer;
+use afrohair::shared::BRAID_RING;
+use afrohair::style::presets::preset;
+use afrohair::style::{BraidHair, Style};
+use glam::Vec3;
+
+const RING: usize = BRAID_RING as usize;
+
+fn mesh(style: &Style) -> (Vec<[f32; 12]>, Vec<u32>, Option<u64>) {
+    let gpu = common::gpu();
+    let renderer = Renderer::new(&gpu).unwrap();
+    let scene = renderer.prepare(style).unwrap();
+    let (v, i) = renderer.braid_mesh(&scene).unwrap().unwrap();
+    let tris = scene.braid_triangles();
+    drop(scene);
+    drop(renderer);
+    common::assert_clean(&gpu);
+    (v, i, tris)
+}
+
+/// A straight free spine along +x above the head: its frame is N = +y, B = +z throughout.
+fn straight(curve: CurveParams) -> Style {
+    let mut style = preset("bald").unwrap();
+    let spine = vec![Vec3::new(-0.1, 0.3, 0.3), Vec3::new(0.1, 0.3, 0.3)];
+    style.braids = Some(BraidHair {
+        layout: Layout::Free(vec![spine]),
+        curve,
+        cap: false,
+    });
+    style
+}
+
+/// Ring centres: [wisp][sample].
+fn centres(v: &[[f32; 12]], wisps: usize) -> Vec<Vec<Vec3>> {
+    let per_wisp = v.len() / wisps;
+    (0..wisps)
+        .map(|w| {
+            v[w * per_wisp..(w + 1) * per_wisp]
+                .chunks(RING)
+                .map(|ring| {
+                    ring.iter()
+                        .map(|p| Vec3::new(p[0], p[1], p[2]))
+                        .sum::<Vec3>()
+                        / RING as f32
+                })
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn centrelines_follow_eqs_2_and_3() {
+    for kind in [CurveKind::Twist, CurveKind::Braid] {
+        let curve = match kind {
+            CurveKind::Twist => CurveParams::twist(0.01),
+            CurveKind::Braid => CurveParams::braid(0.01),
+        };
+        let (v, _, _) = mesh(&straight(curve));
+        let c = centres(&v, curve.wisps as usize);
+        let n = c[0].len();
+        for (w, wisp) in c.iter().enumerate() {
+            let phase = std::f32::consts::TAU * w as f32 / curve.wisps as f32;
+            for (s, got) in wisp.iter().enumerate() {
+                let z = 0.2 * s as f32 / (n - 1) as f32;
+                let theta = z / curve.k + phase;
+                // Eq. (2): (r cos θ, r sin θ); eq. (3): (r cos θ, (r/f) sin 2θ), in (N, B) = (y, z).
+                let (x, y) = match kind {
+                    CurveKind::Twist => (curve.r * theta.cos(), curve.r * theta.sin()),
+                    CurveKind::Braid => (
+                        curve.r * theta.cos(),
+                        curve.r / curve.f * (2.0 * theta).sin(),
+                    ),
+                };
+                let want = Vec3::new(-0.1 + z, 0.3 + x, 0.3 + y);
+                assert!(
+                    got.distance(want) < 2e-5,
+                    "{kind:?} wisp {w} sample {s}: {got} vs {want}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn braid_wisps_interleave_and_do_not_coincide() {
+    let curve = CurveParams::braid(0.01);
+    let (v, _, _) = mesh(&straight(curve));
+    let c = centres(&v, 3);
+    for a in 0..3 {
+        for b in a + 1..3 {
+            let mut crossings = 0;
+            let mut last = 0.0f32;
+            for (s, (pa, pb)) in c[a].iter().zip(&c[b]).enumerate() {
+                let d = *pa - *pb;
+                assert!(
+                    d.length() > 0.3 * curve.r,
+                    "wisps {a} and {b} coincide at sample {s}"
+                );
+                // Which wisp is on top (along B) flips as they cross over each other.
+                if last != 0.0 && d.z.signum() != last.signum() {
+                    crossings += 1;
+                }
+                last = d.z;
+            }
+            assert!(
+                crossings >= 4,
+                "wisps {a} and {b} cross only {crossings} times"
+            );
+        }
+    }
+}
+
+#[test]
+fn rings_are_closed() {
+    let curve = CurveParams::twist(0.01);
+    let (v, idx, tris) = mesh(&straight(curve));
+    // The last quad of each ring joins its last vertex back to the first.
+    let quad = (RING - 1) * 6;
+    assert_eq!(idx[quad], (RING - 1) as u32);
+    assert_eq!(idx[quad + 2], 0, "ring closes on its first vertex");
+    // Every ring's vertices lie at the wisp radius from its centre.
+    let c = centres(&v, 2);
+    for (r, ring) in v[..RING * 5].chunks(RING).enumerate() {
+        for p in ring {
+            let d = Vec3::new(p[0], p[1], p[2]).distance(c[0][r]);
+            assert!((d - curve.wisp_radius).abs() < 1e-5, "ring {r}: {d}");
+        }
+    }
+    assert!(tris.unwrap() > 0);
+}
+
+#[test]
+fn cornrows_lie_on_the_scalp_and_box_braids_stay_out_of_the_head() {
+    let head = afrohair::model::head::Head::default();
+    let style = preset("cornrows").unwrap();
+    let curve = style.braids.as_ref().unwrap().curve;
+    let (v, _, _) = mesh(&style);
+    let reach = curve.r / curve.f + 2.0 * curve.wisp_radius + curve.r;
+    for p in &v {
+        let d = head.sdf(Vec3::new(p[0], p[1], p[2]));
+        assert!(
+            d < reach + 0.002,
+            "a cornrow vertex is {d} m off the scalp (reach {reach})"
+        );
+        assert!(d > -0.002, "a cornrow vertex is {d} m inside the head");
+    }
+    let (v, _, _) = mesh(&preset("braids").unwrap());
+    let inside = v
+        .iter()
+        .filter(|p| head.sdf(Vec3::new(p[0], p[1], p[2])) < -0.001)
+        .count();
+    assert!(
+        inside * 1000 < v.len(),
+        "{inside} of {} box-braid vertices are inside the body",
+        v.len()
+    );
+}
+
+fn render(name: &str) -> image::RgbaImage {
+    let gpu = common::gpu();
+    let style = preset(name).unwrap();
+    let img = common::render(&gpu, &style, 320, 240, None);
+    common::assert_clean(&gpu);
+    img
+}
+
+#[test]
+fn cornrows_golden() {
+    common::check_golden("cornrows", &render("cornrows"), 0.03, 0.95, 0.2);
+}
+
+#[test]
+fn box_braids_golden() {
+    common::check_golden("braids", &render("braids"), 0.03, 0.95, 0.2);
+}
+
+#[test]
+fn twists_golden() {
+    common::check_golden("twists", &render("twists"), 0.03, 0.95, 0.2);
+}
