@@ -124,3 +124,37 @@ fn curly_table_sets_the_coils() {
     let s = afrohair::style::file::load(std::path::Path::new(path)).unwrap();
     assert_eq!(s.curly.unwrap().shells, 20);
 }
+
+#[test]
+fn braids_table_sets_layout_and_curve() {
+    use afrohair::model::braids::{CurveKind, EndStyle, Layout};
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/styles/feed-in-cornrows.toml");
+    let s = afrohair::style::file::load(std::path::Path::new(path)).unwrap();
+    let b = s.braids.unwrap();
+    assert_eq!(
+        b.layout,
+        Layout::Cornrows {
+            rows: 12,
+            wave: -0.05,
+            feed_in: 0.3,
+            tail: 0.12
+        }
+    );
+    assert_eq!(b.curve.kind, CurveKind::Braid);
+    assert_eq!(b.curve.end, EndStyle::Tapered);
+    assert!((b.curve.r - 0.003).abs() < 1e-6, "r follows the width");
+    let s = parse("base = \"bald\"\n[braids]\nlayout = \"free\"\ncurve = \"twist\"\nspines = [[[0.0, 0.1, 0.0], [0.0, 0.12, -0.05]]]\n", "f.toml").unwrap();
+    assert!(matches!(s.braids.unwrap().layout, Layout::Free(ref v) if v.len() == 1));
+    let e = err("[braids]\nlayout = \"dreads\"\n");
+    assert!(
+        e.contains("braids.layout: 'dreads' is not a layout; use cornrows, hanging or free"),
+        "{e}"
+    );
+    let e = err("base = \"braids\"\n[braids]\nrows = 0\n");
+    assert!(e.contains("braids.rows"), "{e}");
+    let e = err("base = \"braids\"\n[braids]\nwisps = 1\n");
+    assert!(
+        e.contains("my.toml:3:1") && e.contains("braids.wisps must be between 2 and 8"),
+        "{e}"
+    );
+}

@@ -34,6 +34,50 @@ pub struct StyleFile {
     pub straight: Option<StraightTable>,
     /// `[curly]`: natural curly hair as shells.
     pub curly: Option<CurlyTable>,
+    /// `[braids]`: braids or twists.
+    pub braids: Option<BraidsTable>,
+}
+
+/// `[braids]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BraidsTable {
+    /// `cornrows`, `hanging` (box braids or twists) or `free`.
+    pub layout: Option<String>,
+    /// `braid` (eq. 3, three wisps) or `twist` (eq. 2, two wisps).
+    pub curve: Option<String>,
+    /// Width of one braid, mm (sets r, k and the wisp radius in proportion).
+    pub width_mm: Option<f32>,
+    /// Control-curve radius r, mm.
+    pub r_mm: Option<f32>,
+    /// Tightness k (z = kθ), mm.
+    pub k_mm: Option<f32>,
+    /// Flattening f of eq. (3).
+    pub f: Option<f32>,
+    /// Number of wisps.
+    pub wisps: Option<u32>,
+    /// Wisp radius, mm.
+    pub wisp_radius_mm: Option<f32>,
+    /// Where a tapered end begins, 0..1.
+    pub taper_start: Option<f32>,
+    /// `tapered`, `sealed` or `loose`.
+    pub end: Option<String>,
+    /// Cornrows: rows; hanging: part rows.
+    pub rows: Option<u32>,
+    /// Hanging: part columns.
+    pub columns: Option<u32>,
+    /// Cornrows: sideways wave (scalp v).
+    pub wave: Option<f32>,
+    /// Cornrows: starting width fraction (feed-in).
+    pub feed_in: Option<f32>,
+    /// Cornrows: hanging tail, cm.
+    pub tail_cm: Option<f32>,
+    /// Hanging: length, cm.
+    pub length_cm: Option<f32>,
+    /// Free: spines as lists of [x, y, z] points in metres.
+    pub spines: Option<Vec<Vec<[f32; 3]>>>,
+    /// Draw the parted-hair scalp cap.
+    pub cap: Option<bool>,
 }
 
 /// `[curly]`.
@@ -411,6 +455,9 @@ impl StyleFile {
                 })
                 .collect();
         }
+        if let Some(t) = self.braids {
+            style.braids = Some(braids_from(t, style.braids.take())?);
+        }
         if let Some(t) = self.curly {
             use crate::model::curly::{CoilType, CurlyShape, ShellShading};
             let mut c = match t.coil.as_deref() {
@@ -481,6 +528,116 @@ impl StyleFile {
         }
         Ok(style)
     }
+}
+
+fn braids_from(t: BraidsTable, base: Option<super::BraidHair>) -> Result<super::BraidHair> {
+    use crate::model::braids::{CurveParams, EndStyle, Layout};
+    let mut b = base.unwrap_or(super::BraidHair {
+        layout: Layout::Hanging {
+            rows: 11,
+            columns: 14,
+            length: 0.3,
+        },
+        curve: CurveParams::braid(0.01),
+        cap: true,
+    });
+    let width = t.width_mm.map(|w| w / 1000.0);
+    match t.curve.as_deref() {
+        None => {
+            if let Some(w) = width {
+                b.curve = CurveParams {
+                    end: b.curve.end,
+                    ..if b.curve.wisps == 2 {
+                        CurveParams::twist(w)
+                    } else {
+                        CurveParams::braid(w)
+                    }
+                };
+            }
+        }
+        Some("braid") => b.curve = CurveParams::braid(width.unwrap_or(0.01)),
+        Some("twist") => b.curve = CurveParams::twist(width.unwrap_or(0.011)),
+        Some(c) => {
+            return Err(Error::Input(format!(
+                "braids.curve: '{c}' is not a curve; use braid or twist"
+            )))
+        }
+    }
+    let c = &mut b.curve;
+    c.r = t.r_mm.map_or(c.r, |v| v / 1000.0);
+    c.k = t.k_mm.map_or(c.k, |v| v / 1000.0);
+    c.f = t.f.unwrap_or(c.f);
+    c.wisps = t.wisps.unwrap_or(c.wisps);
+    c.wisp_radius = t.wisp_radius_mm.map_or(c.wisp_radius, |v| v / 1000.0);
+    c.taper_start = t.taper_start.unwrap_or(c.taper_start);
+    if let Some(e) = t.end {
+        c.end = match e.as_str() {
+            "tapered" => EndStyle::Tapered,
+            "sealed" => EndStyle::Sealed,
+            "loose" => EndStyle::Loose,
+            _ => {
+                return Err(Error::Input(format!(
+                    "braids.end: '{e}' is not an end; use tapered, sealed or loose"
+                )))
+            }
+        };
+    }
+    let layout = t.layout.as_deref().map(str::to_string);
+    let old = std::mem::replace(&mut b.layout, Layout::Free(Vec::new()));
+    b.layout = match (layout.as_deref(), &old) {
+        (Some("cornrows"), _) | (None, Layout::Cornrows { .. }) => {
+            let (rows0, wave0, feed0, tail0) = match old {
+                Layout::Cornrows {
+                    rows,
+                    wave,
+                    feed_in,
+                    tail,
+                } => (rows, wave, feed_in, tail),
+                _ => (10, 0.0, 0.45, 0.0),
+            };
+            Layout::Cornrows {
+                rows: t.rows.unwrap_or(rows0),
+                wave: t.wave.unwrap_or(wave0),
+                feed_in: t.feed_in.unwrap_or(feed0),
+                tail: t.tail_cm.map_or(tail0, |v| v / 100.0),
+            }
+        }
+        (Some("hanging"), _) | (None, Layout::Hanging { .. }) => {
+            let (r0, c0, l0) = match old {
+                Layout::Hanging {
+                    rows,
+                    columns,
+                    length,
+                } => (rows, columns, length),
+                _ => (11, 14, 0.3),
+            };
+            Layout::Hanging {
+                rows: t.rows.unwrap_or(r0),
+                columns: t.columns.unwrap_or(c0),
+                length: t.length_cm.map_or(l0, |v| v / 100.0),
+            }
+        }
+        (Some("free"), _) | (None, Layout::Free(_)) => {
+            let spines = t.spines.ok_or_else(|| {
+                Error::Input(
+                    "braids.spines: a free layout needs spines = [[[x, y, z], ...], ...]".into(),
+                )
+            })?;
+            Layout::Free(
+                spines
+                    .into_iter()
+                    .map(|s| s.into_iter().map(Vec3::from).collect())
+                    .collect(),
+            )
+        }
+        (Some(l), _) => {
+            return Err(Error::Input(format!(
+                "braids.layout: '{l}' is not a layout; use cornrows, hanging or free"
+            )))
+        }
+    };
+    b.cap = t.cap.unwrap_or(b.cap);
+    Ok(b)
 }
 
 /// Parses and validates a style from TOML text; `origin` names it in messages.
