@@ -182,6 +182,15 @@ struct RenderArgs {
     /// Hair length in centimetres.
     #[arg(long, allow_hyphen_values = true)]
     length_cm: Option<f32>,
+    /// Hair shadows: opacity shadow maps for the key light, or none.
+    #[arg(long, value_enum)]
+    shadows: Option<style::ShadowMode>,
+    /// Opacity shadow map slices K (4..=64, default 16).
+    #[arg(long, allow_hyphen_values = true)]
+    osm_slices: Option<i64>,
+    /// Opacity shadow map resolution per side (16..=4096, default 1024).
+    #[arg(long, allow_hyphen_values = true)]
+    osm_resolution: Option<i64>,
     /// Curly hair: number of shells (paper: at least 12).
     #[arg(long, allow_hyphen_values = true)]
     shells: Option<i64>,
@@ -313,6 +322,15 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
     }
     if let Some(m) = a.illumination {
         style.look.mode = m;
+    }
+    if let Some(m) = a.shadows {
+        style.shadows.mode = m;
+    }
+    if let Some(k) = a.osm_slices {
+        style.shadows.slices = count("osm-slices", k, afrohair::shared::OSM_MAX_SLICES)?;
+    }
+    if let Some(r) = a.osm_resolution {
+        style.shadows.resolution = count("osm-resolution", r, 4096)?;
     }
     if !a.lights.is_empty() {
         style.look.lights = a.lights.clone();

@@ -210,7 +210,14 @@ fn bench_reports_passes_floors_and_json() {
         .collect();
     assert_eq!(
         names,
-        ["strand expansion", "head", "strands", "resolve", "readback"]
+        [
+            "strand expansion",
+            "opacity shadow maps",
+            "head",
+            "strands",
+            "resolve",
+            "readback"
+        ]
     );
     for p in v["passes"].as_array().unwrap() {
         let (min, med, max) = (
@@ -233,7 +240,7 @@ fn bench_reports_passes_floors_and_json() {
         .iter()
         .filter(|e| e["ph"] == "X")
         .count();
-    assert_eq!(complete, 2 * 5, "five passes in each of two frames");
+    assert_eq!(complete, 2 * 6, "six passes in each of two frames");
 }
 
 #[test]

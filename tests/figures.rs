@@ -5,15 +5,20 @@ mod common;
 
 use afrohair::render::Camera;
 use afrohair::style::presets::preset;
-use afrohair::style::IlluminationMode;
+use afrohair::style::{IlluminationMode, ShadowMode};
 
 const W: u32 = 320;
 const H: u32 = 240;
 
 fn figure(mode: IlluminationMode) -> image::RgbaImage {
+    figure_with(mode, ShadowMode::None)
+}
+
+fn figure_with(mode: IlluminationMode, shadows: ShadowMode) -> image::RgbaImage {
     let gpu = common::gpu();
     let mut style = preset("straight").unwrap();
     style.look.mode = mode;
+    style.shadows.mode = shadows;
     let camera = Camera {
         yaw: 150.0,
         pitch: 12.0,
@@ -55,6 +60,20 @@ fn fig6a_lambert_phong_on_tubes() {
 fn fig6b_hair_model_on_lines() {
     let img = figure(IlluminationMode::Hair);
     common::check_golden("fig6b-hair-model", &img, 0.03, 0.95, 0.2);
+}
+
+#[test]
+fn fig6c_hair_model_with_shadows() {
+    let img = figure_with(IlluminationMode::Hair, ShadowMode::Osm);
+    common::check_golden("fig6c-shadows", &img, 0.03, 0.95, 0.2);
+    // Shadows only take light away.
+    let plain = figure(IlluminationMode::Hair);
+    let sum = |i: &image::RgbaImage| {
+        i.pixels()
+            .map(|p| p[0] as u64 + p[1] as u64 + p[2] as u64)
+            .sum::<u64>()
+    };
+    assert!(sum(&img) < sum(&plain));
 }
 
 #[test]

@@ -5,6 +5,7 @@
 #include "../common/frame.glsl"
 #include "../common/illumination.glsl"
 #include "../common/hash.glsl"
+#include "../common/osm.glsl"
 
 layout(location = 0) in vec3 world_pos;
 layout(location = 1) in vec3 normal;
@@ -39,7 +40,7 @@ void main() {
         vec2 ds = mode == ILLUM_LAMBERT_PHONG ? lambert_phong(m, n, l, v) : hair_direct(m, ts, l, v);
         // The wisp's own body shadows the side turned from the light.
         float body = 0.35 + 0.65 * smoothstep(-0.3, 0.4, dot(n, l));
-        color += (ds.x * base + ds.y * groove * frame.spec_color.rgb) * frame.light_color[i].rgb * body;
+        color += (ds.x * base + ds.y * groove * frame.spec_color.rgb) * frame.light_color[i].rgb * body * light_shadow(i, world_pos);
     }
     if (mode == ILLUM_UNLIT) color = frame.hair_color.rgb;
     out_color = vec4(color, 1.0);

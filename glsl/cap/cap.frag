@@ -4,6 +4,7 @@
 // hair is combed towards the braid's root. The pattern repeats once per part, so it tiles.
 #include "../common/frame.glsl"
 #include "../common/illumination.glsl"
+#include "../common/osm.glsl"
 
 layout(location = 0) in vec3 world_pos;
 layout(location = 1) in vec3 normal;
@@ -56,9 +57,9 @@ void main() {
     for (int i = 0; i < int(frame.ambient.w); ++i) {
         vec3 l = light_vector(i, world_pos);
         vec2 ds = hair_direct(m, t, l, v);
-        float lit = max(dot(n, l), 0.0);
+        float lit = max(dot(n, l), 0.0) * light_shadow(i, world_pos);
         // Flat, packed hair: a third of a loose strand's highlight.
-        hair += (ds.x * base + 0.35 * ds.y * stripes * frame.spec_color.rgb) * frame.light_color[i].rgb * (0.3 + 0.7 * lit);
+        hair += (ds.x * base + 0.35 * ds.y * stripes * frame.spec_color.rgb) * frame.light_color[i].rgb * (0.3 + 0.7 * lit) * light_shadow(i, world_pos);
         skin += frame.skin_color.rgb * lit * frame.light_color[i].rgb;
     }
     out_color = vec4(mix(skin, hair, part), 1.0);

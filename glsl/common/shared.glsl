@@ -93,6 +93,15 @@
 // End of a braid: loose, fanning out.
 #define END_LOOSE 2
 
+// Opacity shadow maps sampled by every raster pass that receives hair shadows.
+#define BIND_OSM 7
+// Opacity slices packed per RGBA attachment.
+#define OSM_PER_TARGET 4
+// Most opacity slices (16 RGBA16F targets, drawn in passes of OSM_TARGETS_PER_PASS).
+#define OSM_MAX_SLICES 64
+// Colour attachments per opacity accumulation pass.
+#define OSM_TARGETS_PER_PASS 4
+
 // Illumination modes (the paper's comparison figures).
 #define ILLUM_HAIR 0
 // Kajiya-Kay, eq. (1).

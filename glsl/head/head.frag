@@ -2,6 +2,7 @@
 // Simple skin shading: wrapped Lambert, a faint sheen, ambient. Under hair the scalp takes
 // the hair colour, as the paper's scalp cap does, so gaps between strands do not show skin.
 #include "../common/frame.glsl"
+#include "../common/osm.glsl"
 
 layout(location = 0) in vec3 world_pos;
 layout(location = 1) in vec3 world_normal;
@@ -21,7 +22,7 @@ void main() {
         float diffuse = max((dot(n, l) + wrap) / (1.0 + wrap), 0.0);
         vec3 h = normalize(l + v);
         float sheen = pow(max(dot(n, h), 0.0), 24.0) * 0.06 * (1.0 - tint);
-        color += (albedo * diffuse + vec3(sheen)) * frame.light_color[i].rgb;
+        color += (albedo * diffuse + vec3(sheen)) * frame.light_color[i].rgb * light_shadow(i, world_pos);
     }
     if (int(frame.material1.w) == ILLUM_UNLIT) color = albedo;
     out_color = vec4(color, 1.0);

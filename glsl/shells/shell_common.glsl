@@ -3,6 +3,7 @@
 #define AFROHAIR_SHELL_COMMON_GLSL
 #include "../common/frame.glsl"
 #include "../common/illumination.glsl"
+#include "../common/osm.glsl"
 
 layout(binding = BIND_SHELL_OPACITY) uniform sampler2DArray opacity_map;
 layout(binding = BIND_SHELL_TANGENT) uniform sampler2DArray tangent_map;
@@ -34,7 +35,7 @@ vec4 shade_hair(vec3 p, vec3 t, float o, float frac) {
     vec3 color = m.ka * frame.ambient.rgb * base;
     for (int i = 0; i < int(frame.ambient.w); ++i) {
         vec2 ds = hair_direct(m, t, light_vector(i, p), v);
-        color += (ds.x * base + ds.y * frame.spec_color.rgb) * frame.light_color[i].rgb;
+        color += (ds.x * base + ds.y * frame.spec_color.rgb) * frame.light_color[i].rgb * light_shadow(i, p);
     }
     return vec4(color * ramp * o, o);
 }

@@ -6,6 +6,7 @@
 #include "../common/frame.glsl"
 #include "../common/illumination.glsl"
 #include "../common/hash.glsl"
+#include "../common/osm.glsl"
 
 layout(location = 0) in vec3 world_pos;
 layout(location = 1) in vec3 tangent;
@@ -29,7 +30,7 @@ void main() {
         vec2 ds = mode == ILLUM_KAJIYA_KAY      ? kajiya_kay(m, t, l, v)
                 : mode == ILLUM_LAMBERT_PHONG ? lambert_phong(m, normal, l, v)
                                               : hair_direct(m, t, l, v);
-        color += (ds.x * frame.hair_color.rgb + ds.y * frame.spec_color.rgb) * frame.light_color[i].rgb;
+        color += (ds.x * frame.hair_color.rgb + ds.y * frame.spec_color.rgb) * frame.light_color[i].rgb * light_shadow(i, world_pos);
     }
     if (mode == ILLUM_UNLIT) color = frame.hair_color.rgb;
     int samples = max(int(frame.options.x), 1);

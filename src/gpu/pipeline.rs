@@ -52,9 +52,12 @@ pub enum Blend {
     Opaque,
     /// Premultiplied-alpha "over".
     PremultipliedOver,
+    /// Sum (accumulating opacity).
+    Additive,
 }
 
 /// What a graphics pipeline is.
+#[derive(Clone, Copy)]
 pub struct GraphicsDesc<'a> {
     /// Vertex shader path under `glsl/`.
     pub vertex: &'a str,
@@ -84,6 +87,8 @@ pub struct GraphicsDesc<'a> {
     pub cull_back: bool,
     /// Alpha to coverage (order-independent thin-strand coverage under MSAA).
     pub alpha_to_coverage: bool,
+    /// Colour attachments, all of `color_format` (several for packed opacity slices).
+    pub color_count: u32,
 }
 
 /// A pipeline, its layout and its push-descriptor set layout.
@@ -229,7 +234,7 @@ impl Pipeline {
             .depth_write_enable(d.depth_write)
             .depth_compare_op(vk::CompareOp::LESS_OR_EQUAL);
         let attachment = match d.blend {
-            Blend::Opaque => vk::PipelineColorBlendAttachmentState::default()
+            Blend::Opaque | Blend::Additive => vk::PipelineColorBlendAttachmentState::default()
                 .color_write_mask(vk::ColorComponentFlags::RGBA),
             Blend::PremultipliedOver => vk::PipelineColorBlendAttachmentState::default()
                 .blend_enable(true)
@@ -241,11 +246,24 @@ impl Pipeline {
                 .alpha_blend_op(vk::BlendOp::ADD)
                 .color_write_mask(vk::ColorComponentFlags::RGBA),
         };
-        let attachments = [attachment];
+        let attachment = if d.blend == Blend::Additive {
+            vk::PipelineColorBlendAttachmentState::default()
+                .blend_enable(true)
+                .src_color_blend_factor(vk::BlendFactor::ONE)
+                .dst_color_blend_factor(vk::BlendFactor::ONE)
+                .color_blend_op(vk::BlendOp::ADD)
+                .src_alpha_blend_factor(vk::BlendFactor::ONE)
+                .dst_alpha_blend_factor(vk::BlendFactor::ONE)
+                .alpha_blend_op(vk::BlendOp::ADD)
+                .color_write_mask(vk::ColorComponentFlags::RGBA)
+        } else {
+            attachment
+        };
+        let attachments = vec![attachment; d.color_count.max(1) as usize];
         let blend = vk::PipelineColorBlendStateCreateInfo::default().attachments(&attachments);
         let dynamic_states = [vk::DynamicState::VIEWPORT, vk::DynamicState::SCISSOR];
         let dynamic = vk::PipelineDynamicStateCreateInfo::default().dynamic_states(&dynamic_states);
-        let color_formats = [d.color_format];
+        let color_formats = vec![d.color_format; d.color_count.max(1) as usize];
         let mut rendering = vk::PipelineRenderingCreateInfo::default()
             .color_attachment_formats(&color_formats)
             .depth_attachment_format(d.depth_format);

@@ -1,10 +1,12 @@
 //! Pass: braid and twist wisps (`glsl/braids/`) and the parted-hair scalp cap (`glsl/cap/`).
 
 use super::braid_extrude::BraidBuffers;
+use super::frame::FrameInputs;
+use super::osm_pass::osm_desc;
 use super::shell_pass::ShellMeshBuffers;
 use crate::error::Result;
-use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, GraphicsDesc, Pipeline};
-use crate::shared::BIND_FRAME;
+use crate::gpu::{Binding, Blend, Gpu, GraphicsDesc, Pipeline};
+use crate::shared::{BIND_FRAME, BIND_OSM};
 use ash::vk;
 
 /// Push constants of the cap: how the parts are laid out in scalp coordinates (32 bytes).
@@ -33,6 +35,7 @@ pub struct CapLayout {
 pub struct BraidPass {
     braids: Pipeline,
     cap: Pipeline,
+    osm: Pipeline,
 }
 
 impl BraidPass {
@@ -58,7 +61,7 @@ impl BraidPass {
         let braid_va = [attr(0, 0, 0), attr(1, 0, 16), attr(2, 0, 32)];
         let cap_vb = [binding(0, 48), binding(1, 16)];
         let cap_va = [attr(0, 0, 0), attr(1, 0, 16), attr(2, 0, 32), attr(3, 1, 0)];
-        let uniforms = [Binding::uniform(BIND_FRAME)];
+        let uniforms = [Binding::uniform(BIND_FRAME), Binding::sampler(BIND_OSM)];
         let desc = |vertex, fragment, vb, va, push_size| GraphicsDesc {
             vertex,
             fragment,
@@ -74,6 +77,7 @@ impl BraidPass {
             depth_write: true,
             cull_back: false,
             alpha_to_coverage: false,
+            color_count: 1,
         };
         let cap_push = std::mem::size_of::<CapLayout>() as u32;
         Ok(BraidPass {
@@ -88,6 +92,20 @@ impl BraidPass {
                     0,
                 ),
             )?,
+            osm: Pipeline::graphics(
+                gpu,
+                "braid opacity",
+                &osm_desc(
+                    desc(
+                        "braids/braids.vert",
+                        "braids/braids.frag",
+                        &braid_vb,
+                        &braid_va,
+                        0,
+                    ),
+                    "braids/braids_osm.frag",
+                ),
+            )?,
             cap: Pipeline::graphics(
                 gpu,
                 "scalp cap",
@@ -96,27 +114,43 @@ impl BraidPass {
         })
     }
 
+    /// Draws the wisps into the opacity shadow maps.
+    pub fn record_osm(
+        &self,
+        gpu: &Gpu,
+        cmd: vk::CommandBuffer,
+        frame: &FrameInputs,
+        braids: &BraidBuffers,
+    ) {
+        self.osm.bind(cmd, &frame.bound());
+        Self::draw_wisps(gpu, cmd, braids);
+    }
+
+    fn draw_wisps(gpu: &Gpu, cmd: vk::CommandBuffer, braids: &BraidBuffers) {
+        let d = &gpu.device;
+        unsafe {
+            d.cmd_bind_vertex_buffers(cmd, 0, &[braids.vertices.raw], &[0]);
+            d.cmd_bind_index_buffer(cmd, braids.indices.raw, 0, vk::IndexType::UINT32);
+            d.cmd_draw_indexed(cmd, braids.index_count, 1, 0, 0, 0);
+        }
+    }
+
     /// Draws the cap, then the braids.
     pub fn record(
         &self,
         gpu: &Gpu,
         cmd: vk::CommandBuffer,
-        frame: &Buffer,
+        frame: &FrameInputs,
         braids: &BraidBuffers,
         cap: Option<(&ShellMeshBuffers, &CapLayout)>,
     ) {
-        let d = &gpu.device;
-        let bound = [Bound::Buffer(BIND_FRAME, frame.descriptor())];
+        let bound = frame.bound();
         if let Some((mesh, layout)) = cap {
             self.cap.bind(cmd, &bound);
             self.cap.push(cmd, layout);
             mesh.draw(gpu, cmd, 1);
         }
         self.braids.bind(cmd, &bound);
-        unsafe {
-            d.cmd_bind_vertex_buffers(cmd, 0, &[braids.vertices.raw], &[0]);
-            d.cmd_bind_index_buffer(cmd, braids.indices.raw, 0, vk::IndexType::UINT32);
-            d.cmd_draw_indexed(cmd, braids.index_count, 1, 0, 0, 0);
-        }
+        Self::draw_wisps(gpu, cmd, braids);
     }
 }

@@ -79,6 +79,7 @@ impl Floors {
                 depth_write: false,
                 cull_back: false,
                 alpha_to_coverage: false,
+                color_count: 1,
             },
         )?;
         let mut profiler = Profiler::new(gpu, 2)?;

@@ -7,6 +7,7 @@ use super::braid_pass::{BraidPass, CapLayout};
 use super::camera::Camera;
 use super::coil_expand::{CoilExpandPass, CoilStrands};
 use super::head_pass::{HeadBuffers, HeadPass};
+use super::osm_pass::OsmTargets;
 use super::scene::{self, HeadModel, StraightModel};
 use super::shell_gen::{ShellGenPass, ShellTextures};
 use super::shell_pass::ShellMeshBuffers;
@@ -14,9 +15,11 @@ use super::shell_pass::{ShellBuffers, ShellPass};
 use super::strand_expand::{StrandBuffers, StrandExpandPass};
 use super::strand_pass::{StrandGeometry, StrandPass};
 use crate::error::{Error, Result};
-use crate::gpu::{self, Access, Buffer, Gpu, Image, ImageDesc, MemoryLocation, PassTime, Profiler};
+use crate::gpu::{
+    self, Access, Buffer, Gpu, Image, ImageDesc, MemoryLocation, PassTime, Profiler, Sampler,
+};
 use crate::shared::{MAX_LIGHTS, STRAND_POINTS};
-use crate::style::{IlluminationMode, Style};
+use crate::style::{IlluminationMode, ShadowMode, Style};
 use ash::vk;
 use glam::{Mat4, Vec4};
 use std::sync::Arc;
@@ -44,10 +47,12 @@ pub struct FrameUniforms {
     skin_color: Vec4,
     viewport: Vec4,
     options: Vec4,
+    light_view_proj: Mat4,
+    osm: Vec4,
 }
 
 const _: () =
-    assert!(std::mem::size_of::<FrameUniforms>() == 64 + 16 * (1 + 2 * MAX_LIGHTS as usize + 8));
+    assert!(std::mem::size_of::<FrameUniforms>() == 128 + 16 * (1 + 2 * MAX_LIGHTS as usize + 9));
 
 impl FrameUniforms {
     /// Uniforms for `style` seen through `camera` at `width`×`height` with `samples` MSAA.
@@ -91,8 +96,68 @@ impl FrameUniforms {
                 1.0 / height as f32,
             ),
             options: Vec4::new(samples as f32, 0.0, 0.0, 0.0),
+            light_view_proj: light_space(style).0,
+            osm: Vec4::new(
+                style.shadows.slices as f32,
+                style.shadows.sigma,
+                (style.shadows.mode == ShadowMode::Osm) as u32 as f32,
+                0.0,
+            ),
         }
     }
+
+    /// The uniforms of opacity accumulation pass `pass`: seen from the key light, for
+    /// slices starting at `pass` × 16, with ribbons one map texel wide.
+    pub fn for_light(&self, style: &Style, pass: u32, resolution: u32) -> FrameUniforms {
+        let (view_proj, eye, distance) = light_space(style);
+        let per_pass = (crate::shared::OSM_PER_TARGET * crate::shared::OSM_TARGETS_PER_PASS) as f32;
+        FrameUniforms {
+            view_proj,
+            eye: eye.extend(2.0 * LIGHT_RADIUS / resolution as f32 / distance),
+            options: Vec4::new(1.0, 0.0, 0.0, 0.0),
+            osm: Vec4::new(self.osm.x, self.osm.y, 0.0, pass as f32 * per_pass),
+            ..*self
+        }
+    }
+}
+
+/// IEEE half to f32 (for reading opacity maps back).
+fn half_to_f32(h: u16) -> f32 {
+    let sign = if h & 0x8000 != 0 { -1.0 } else { 1.0 };
+    let exp = ((h >> 10) & 0x1f) as i32;
+    let frac = (h & 0x3ff) as f32;
+    sign * match exp {
+        0 => frac * 2f32.powi(-24),
+        31 => f32::INFINITY,
+        _ => (1.0 + frac / 1024.0) * 2f32.powi(exp - 15),
+    }
+}
+
+/// Radius (m) of the sphere around the head that the key light's maps cover.
+pub const LIGHT_RADIUS: f32 = 0.32;
+
+/// The key light's orthographic view of the hair: depth 0..1 spans the sphere of
+/// LIGHT_RADIUS around the head, so the K slices lie between the hair's near and far
+/// bounds. Returns the matrix, an eye point on the light side, and its distance.
+pub fn light_space(style: &Style) -> (Mat4, glam::Vec3, f32) {
+    let centre = glam::Vec3::new(0.0, -0.07, -0.01) * style.head.scale;
+    let to_light = style.look.lights.first().map_or(glam::Vec3::Y, |l| {
+        if l.point {
+            (l.direction - centre).normalize_or(glam::Vec3::Y)
+        } else {
+            l.direction.normalize_or(glam::Vec3::Y)
+        }
+    });
+    let r = LIGHT_RADIUS * style.head.scale;
+    let eye = centre + to_light * (2.0 * r);
+    let up = if to_light.y.abs() > 0.95 {
+        glam::Vec3::Z
+    } else {
+        glam::Vec3::Y
+    };
+    let view = Mat4::look_at_rh(eye, centre, up);
+    let proj = Mat4::orthographic_rh(-r, r, -r, r, r, 3.0 * r);
+    (proj * view, eye, 2.0 * r)
 }
 
 /// A style made ready for the GPU.
@@ -152,6 +217,24 @@ impl PreparedScene {
 /// triangle indices.
 pub type BraidMesh = (Vec<[f32; 12]>, Vec<u32>);
 
+/// What every raster pass binds: the frame's uniforms and the key light's opacity maps.
+pub struct FrameInputs<'a> {
+    /// Per-frame uniforms.
+    pub frame: &'a Buffer,
+    /// The opacity shadow maps (a 1×1 blank array when shadows are off).
+    pub osm: vk::DescriptorImageInfo,
+}
+
+impl FrameInputs<'_> {
+    /// The two bindings, for pipelines that need nothing else.
+    pub fn bound(&self) -> [crate::gpu::Bound; 2] {
+        [
+            crate::gpu::Bound::Buffer(crate::shared::BIND_FRAME, self.frame.descriptor()),
+            crate::gpu::Bound::Image(crate::shared::BIND_OSM, self.osm),
+        ]
+    }
+}
+
 /// Size and view of one render.
 #[derive(Debug, Clone, Copy)]
 pub struct RenderSettings {
@@ -185,6 +268,8 @@ pub struct Renderer {
     coil_expand: CoilExpandPass,
     braid_extrude: BraidExtrudePass,
     braid_pass: BraidPass,
+    osm_sampler: Sampler,
+    blank_osm: OsmTargets,
     profiler: Profiler,
 }
 
@@ -203,7 +288,19 @@ impl Renderer {
             coil_expand: CoilExpandPass::new(gpu)?,
             braid_extrude: BraidExtrudePass::new(gpu)?,
             braid_pass: BraidPass::new(gpu, COLOR_FORMAT, DEPTH_FORMAT, samples)?,
-            profiler: Profiler::new(gpu, 16)?,
+            osm_sampler: Sampler::new(gpu, "opacity map sampler", false)?,
+            blank_osm: {
+                // Bound where shadows are off, so every pipeline always has its map.
+                let blank = OsmTargets::new(gpu, 4, 1)?;
+                gpu::submit_once(gpu, |cmd| {
+                    blank.to_attachment(gpu, cmd);
+                    blank.record_pass(gpu, cmd, 0, || {});
+                    blank.to_sampled(gpu, cmd);
+                    Ok(())
+                })?;
+                blank
+            },
+            profiler: Profiler::new(gpu, 24)?,
         })
     }
 
@@ -367,6 +464,78 @@ impl Renderer {
         Ok(Some(split(&o).into_iter().zip(split(&t)).collect()))
     }
 
+    /// Builds the key light's opacity maps alone and reads them back: one Vec of
+    /// accumulated opacity per slice, texels row by row.
+    pub fn opacity_slices(&self, scene: &PreparedScene) -> Result<Vec<Vec<f32>>> {
+        let s = scene.style.shadows;
+        let t = OsmTargets::new(&self.gpu, s.slices, s.resolution)?;
+        let uniforms = FrameUniforms::new(&scene.style, &scene.style.camera, 1, 1, 1);
+        let mut frames = Vec::new();
+        for pass in 0..t.passes() {
+            let mut b = Buffer::new(
+                &self.gpu,
+                "light uniforms",
+                std::mem::size_of::<FrameUniforms>() as u64,
+                vk::BufferUsageFlags::UNIFORM_BUFFER,
+                MemoryLocation::CpuToGpu,
+            )?;
+            b.write(std::slice::from_ref(&uniforms.for_light(
+                &scene.style,
+                pass,
+                t.resolution,
+            )));
+            frames.push(b);
+        }
+        let gpu = &self.gpu;
+        let blank = self.blank_osm.descriptor(&self.osm_sampler);
+        let host = gpu::submit_once(gpu, |cmd| {
+            if let Some(st) = &scene.strands {
+                self.expand.record(gpu, cmd, st);
+            }
+            t.to_attachment(gpu, cmd);
+            for (pass, f) in frames.iter().enumerate() {
+                let inputs = FrameInputs {
+                    frame: f,
+                    osm: blank,
+                };
+                t.record_pass(gpu, cmd, pass as u32, || {
+                    if let Some(st) = &scene.strands {
+                        let width = scene.style.straight.as_ref().map_or(0.0, |h| h.width);
+                        self.strands.record(
+                            gpu,
+                            cmd,
+                            &inputs,
+                            (&st.strands, st.count, width),
+                            StrandGeometry::Opacity,
+                        );
+                    }
+                });
+            }
+            gpu::image_barrier(
+                gpu,
+                cmd,
+                &t.image,
+                (
+                    Access::COLOR_ATTACHMENT,
+                    vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
+                ),
+                (Access::TRANSFER_READ, vk::ImageLayout::TRANSFER_SRC_OPTIMAL),
+            );
+            gpu::copy_image_to_buffer(gpu, cmd, &t.image, 8)
+        })?;
+        let halves: Vec<u16> = host.read();
+        let texels = (t.resolution * t.resolution) as usize;
+        let per = crate::shared::OSM_PER_TARGET as usize;
+        Ok((0..s.slices as usize)
+            .map(|k| {
+                let (layer, channel) = (k / per, k % per);
+                (0..texels)
+                    .map(|i| half_to_f32(halves[(layer * texels + i) * 4 + channel]))
+                    .collect()
+            })
+            .collect())
+    }
+
     /// Runs the braid extrusion and reads its vertices (12 floats each) and indices back.
     pub fn braid_mesh(&self, scene: &PreparedScene) -> Result<Option<BraidMesh>> {
         let Some((braids, _)) = &scene.braids else {
@@ -435,6 +604,38 @@ impl Renderer {
             MemoryLocation::CpuToGpu,
         )?;
         frame.write(std::slice::from_ref(&uniforms));
+        // The key light's opacity maps, and one uniform buffer per accumulation pass.
+        let shadows = scene.style.shadows;
+        let osm = match shadows.mode {
+            ShadowMode::Osm => Some(OsmTargets::new(&gpu, shadows.slices, shadows.resolution)?),
+            ShadowMode::None => None,
+        };
+        let mut light_frames = Vec::new();
+        if let Some(t) = &osm {
+            for pass in 0..t.passes() {
+                let mut b = Buffer::new(
+                    &gpu,
+                    "light uniforms",
+                    std::mem::size_of::<FrameUniforms>() as u64,
+                    vk::BufferUsageFlags::UNIFORM_BUFFER,
+                    MemoryLocation::CpuToGpu,
+                )?;
+                b.write(std::slice::from_ref(&uniforms.for_light(
+                    &scene.style,
+                    pass,
+                    t.resolution,
+                )));
+                light_frames.push(b);
+            }
+        }
+        let blank = self.blank_osm.descriptor(&self.osm_sampler);
+        let main_inputs = FrameInputs {
+            frame: &frame,
+            osm: osm
+                .as_ref()
+                .map_or(blank, |t| t.descriptor(&self.osm_sampler)),
+        };
+        let frame = &main_inputs;
         let bg = scene.style.look.background;
         let clear = vk::ClearValue {
             color: vk::ClearColorValue {
@@ -482,6 +683,46 @@ impl Renderer {
             if let Some((braids, _)) = &scene.braids {
                 profiler.pass(cmd, "braid extrusion", |cmd| {
                     braid_extrude.record(&gpu, cmd, braids)
+                });
+            }
+            if let Some(t) = &osm {
+                profiler.pass(cmd, "opacity shadow maps", |cmd| {
+                    t.to_attachment(&gpu, cmd);
+                    for (pass, light_frame) in light_frames.iter().enumerate() {
+                        let inputs = FrameInputs {
+                            frame: light_frame,
+                            osm: blank,
+                        };
+                        t.record_pass(&gpu, cmd, pass as u32, || {
+                            if let Some(s) = &scene.strands {
+                                let width = scene.style.straight.as_ref().map_or(0.0, |h| h.width);
+                                strand_pass.record(
+                                    &gpu,
+                                    cmd,
+                                    &inputs,
+                                    (&s.strands, s.count, width),
+                                    StrandGeometry::Opacity,
+                                );
+                            }
+                            if let (Some(c), Some(curly)) = (&scene.coils, &scene.style.curly) {
+                                let width = curly.thickness / 1000.0;
+                                strand_pass.record(
+                                    &gpu,
+                                    cmd,
+                                    &inputs,
+                                    (&c.strands, c.count, width),
+                                    StrandGeometry::Opacity,
+                                );
+                            }
+                            if let Some((b, _)) = &scene.braids {
+                                braid_pass.record_osm(&gpu, cmd, &inputs, b);
+                            }
+                            if let Some((buffers, textures)) = &scene.shells {
+                                shell_pass.record_osm(&gpu, cmd, &inputs, buffers, textures);
+                            }
+                        });
+                    }
+                    t.to_sampled(&gpu, cmd);
                 });
             }
             let to_attachment = |img: &Image, access| {
@@ -557,7 +798,7 @@ impl Renderer {
             let end = || unsafe { gpu.device.cmd_end_rendering(cmd) };
             profiler.pass(cmd, "head", |_| {
                 begin(vk::AttachmentLoadOp::CLEAR, false);
-                head_pass.record(&gpu, cmd, &frame, &scene.head_buffers);
+                head_pass.record(&gpu, cmd, frame, &scene.head_buffers);
                 end();
             });
             if let Some(strands) = &scene.strands {
@@ -572,7 +813,7 @@ impl Renderer {
                     strand_pass.record(
                         &gpu,
                         cmd,
-                        &frame,
+                        frame,
                         (&strands.strands, strands.count, width),
                         geometry,
                     );
@@ -586,7 +827,7 @@ impl Renderer {
                     strand_pass.record(
                         &gpu,
                         cmd,
-                        &frame,
+                        frame,
                         (&coils.strands, coils.count, width),
                         StrandGeometry::Ribbons,
                     );
@@ -596,14 +837,14 @@ impl Renderer {
             if let Some((braids, cap)) = &scene.braids {
                 profiler.pass(cmd, "braids", |_| {
                     begin(vk::AttachmentLoadOp::LOAD, false);
-                    braid_pass.record(&gpu, cmd, &frame, braids, cap.as_ref().map(|(m, l)| (m, l)));
+                    braid_pass.record(&gpu, cmd, frame, braids, cap.as_ref().map(|(m, l)| (m, l)));
                     end();
                 });
             }
             if let Some((buffers, textures)) = &scene.shells {
                 profiler.pass(cmd, "shells", |_| {
                     begin(vk::AttachmentLoadOp::LOAD, false);
-                    shell_pass.record(&gpu, cmd, &frame, buffers, textures);
+                    shell_pass.record(&gpu, cmd, frame, buffers, textures);
                     end();
                 });
             }

@@ -1,9 +1,10 @@
 //! Pass: the head mesh with skin shading (`glsl/head/`).
 
+use super::frame::FrameInputs;
 use super::scene::HeadModel;
 use crate::error::Result;
-use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, GraphicsDesc, Pipeline};
-use crate::shared::BIND_FRAME;
+use crate::gpu::{Binding, Blend, Buffer, Gpu, GraphicsDesc, Pipeline};
+use crate::shared::{BIND_FRAME, BIND_OSM};
 use ash::vk;
 
 /// The head pipeline.
@@ -79,7 +80,7 @@ impl HeadPass {
             &GraphicsDesc {
                 vertex: "head/head.vert",
                 fragment: "head/head.frag",
-                bindings: &[Binding::uniform(BIND_FRAME)],
+                bindings: &[Binding::uniform(BIND_FRAME), Binding::sampler(BIND_OSM)],
                 push_size: 0,
                 vertex_bindings: &vb,
                 vertex_attributes: &va,
@@ -91,15 +92,21 @@ impl HeadPass {
                 depth_write: true,
                 cull_back: true,
                 alpha_to_coverage: false,
+                color_count: 1,
             },
         )?;
         Ok(HeadPass { pipeline })
     }
 
     /// Draws the head.
-    pub fn record(&self, gpu: &Gpu, cmd: vk::CommandBuffer, frame: &Buffer, head: &HeadBuffers) {
-        self.pipeline
-            .bind(cmd, &[Bound::Buffer(BIND_FRAME, frame.descriptor())]);
+    pub fn record(
+        &self,
+        gpu: &Gpu,
+        cmd: vk::CommandBuffer,
+        frame: &FrameInputs,
+        head: &HeadBuffers,
+    ) {
+        self.pipeline.bind(cmd, &frame.bound());
         unsafe {
             gpu.device
                 .cmd_bind_vertex_buffers(cmd, 0, &[head.vertices.raw], &[0]);

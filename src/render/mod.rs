@@ -7,6 +7,7 @@ pub mod coil_expand;
 pub mod floors;
 pub mod frame;
 pub mod head_pass;
+pub mod osm_pass;
 pub mod scene;
 pub mod shell_gen;
 pub mod shell_pass;

@@ -1,10 +1,12 @@
 //! Pass: curly hair as alpha-blended shells and silhouette fins (`glsl/shells/`).
 
+use super::frame::FrameInputs;
+use super::osm_pass::osm_desc;
 use super::shell_gen::ShellTextures;
 use crate::error::Result;
 use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, GraphicsDesc, Pipeline, Sampler};
 use crate::model::curly::{CurlyParams, ShellMesh, ShellTexcoord, ShellVertex};
-use crate::shared::{BIND_FRAME, BIND_SHELL_OPACITY, BIND_SHELL_TANGENT};
+use crate::shared::{BIND_FRAME, BIND_OSM, BIND_SHELL_OPACITY, BIND_SHELL_TANGENT};
 use ash::vk;
 
 /// Push constants of both pipelines (32 bytes).
@@ -104,6 +106,7 @@ impl ShellBuffers {
 pub struct ShellPass {
     shells: Pipeline,
     fins: Pipeline,
+    osm: Pipeline,
     sampler: Sampler,
 }
 
@@ -136,47 +139,61 @@ impl ShellPass {
         let va = [attr(0, 0, 0), attr(1, 0, 16), attr(2, 0, 32), attr(3, 1, 0)];
         let bindings = [
             Binding::uniform(BIND_FRAME),
+            Binding::sampler(BIND_OSM),
             Binding::sampler(BIND_SHELL_OPACITY),
             Binding::sampler(BIND_SHELL_TANGENT),
         ];
-        let make = |name: &str, vertex: &str, fragment: &str| {
-            Pipeline::graphics(
-                gpu,
-                name,
-                &GraphicsDesc {
-                    vertex,
-                    fragment,
-                    bindings: &bindings,
-                    push_size: std::mem::size_of::<ShellDraw>() as u32,
-                    vertex_bindings: &vb,
-                    vertex_attributes: &va,
-                    topology: vk::PrimitiveTopology::TRIANGLE_LIST,
-                    color_format: color,
-                    depth_format: depth,
-                    samples,
-                    blend: Blend::PremultipliedOver,
-                    depth_write: false,
-                    cull_back: false,
-                    alpha_to_coverage: false,
-                },
-            )
+        let desc = |vertex, fragment| GraphicsDesc {
+            vertex,
+            fragment,
+            bindings: &bindings,
+            push_size: std::mem::size_of::<ShellDraw>() as u32,
+            vertex_bindings: &vb,
+            vertex_attributes: &va,
+            topology: vk::PrimitiveTopology::TRIANGLE_LIST,
+            color_format: color,
+            depth_format: depth,
+            samples,
+            blend: Blend::PremultipliedOver,
+            depth_write: false,
+            cull_back: false,
+            alpha_to_coverage: false,
+            color_count: 1,
         };
         Ok(ShellPass {
-            shells: make("shells", "shells/shells.vert", "shells/shells.frag")?,
-            fins: make("fins", "shells/fins.vert", "shells/fins.frag")?,
+            shells: Pipeline::graphics(
+                gpu,
+                "shells",
+                &desc("shells/shells.vert", "shells/shells.frag"),
+            )?,
+            fins: Pipeline::graphics(gpu, "fins", &desc("shells/fins.vert", "shells/fins.frag"))?,
+            osm: Pipeline::graphics(
+                gpu,
+                "shell opacity",
+                &osm_desc(
+                    desc("shells/shells.vert", "shells/shells.frag"),
+                    "shells/shells_osm.frag",
+                ),
+            )?,
             sampler: Sampler::new(gpu, "shell sampler", true)?,
         })
     }
 
-    /// Draws the shells inner to outer (back to front seen from outside), then the fins.
-    pub fn record(
+    /// Draws the shells into the opacity shadow maps (no fins: they only dress silhouettes).
+    pub fn record_osm(
         &self,
         gpu: &Gpu,
         cmd: vk::CommandBuffer,
-        frame: &Buffer,
+        frame: &FrameInputs,
         b: &ShellBuffers,
         t: &ShellTextures,
     ) {
+        self.osm.bind(cmd, &self.bound(frame, t));
+        self.osm.push(cmd, &b.draw);
+        b.shells.draw(gpu, cmd, b.draw.shells);
+    }
+
+    fn bound(&self, frame: &FrameInputs, t: &ShellTextures) -> [Bound; 4] {
         let image = |img: &crate::gpu::Image, binding| {
             Bound::Image(
                 binding,
@@ -187,11 +204,24 @@ impl ShellPass {
                 },
             )
         };
-        let bound = [
-            Bound::Buffer(BIND_FRAME, frame.descriptor()),
+        [
+            Bound::Buffer(BIND_FRAME, frame.frame.descriptor()),
+            Bound::Image(BIND_OSM, frame.osm),
             image(&t.opacity, BIND_SHELL_OPACITY),
             image(&t.tangent, BIND_SHELL_TANGENT),
-        ];
+        ]
+    }
+
+    /// Draws the shells inner to outer (back to front seen from outside), then the fins.
+    pub fn record(
+        &self,
+        gpu: &Gpu,
+        cmd: vk::CommandBuffer,
+        frame: &FrameInputs,
+        b: &ShellBuffers,
+        t: &ShellTextures,
+    ) {
+        let bound = self.bound(frame, t);
         self.shells.bind(cmd, &bound);
         self.shells.push(cmd, &b.draw);
         b.shells.draw(gpu, cmd, b.draw.shells);

@@ -1,8 +1,10 @@
 //! Pass: strands as lit ribbons, or as tubes for Lambert/Phong (`glsl/strands/`).
 
+use super::frame::FrameInputs;
+use super::osm_pass::osm_desc;
 use crate::error::Result;
 use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, GraphicsDesc, Pipeline};
-use crate::shared::{BIND_FRAME, BIND_STRANDS, STRAND_POINTS, TUBE_SIDES};
+use crate::shared::{BIND_FRAME, BIND_OSM, BIND_STRANDS, STRAND_POINTS, TUBE_SIDES};
 use ash::vk;
 
 /// How strands are turned into triangles.
@@ -12,12 +14,15 @@ pub enum StrandGeometry {
     Ribbons,
     /// Cylinders with real normals (Fig. 6a).
     Tubes,
+    /// Ribbons into the opacity shadow maps.
+    Opacity,
 }
 
 /// The strand pipelines.
 pub struct StrandPass {
     ribbons: Pipeline,
     tubes: Pipeline,
+    osm: Pipeline,
 }
 
 impl StrandPass {
@@ -28,31 +33,36 @@ impl StrandPass {
         depth: vk::Format,
         samples: vk::SampleCountFlags,
     ) -> Result<StrandPass> {
-        let make = |name: &str, vertex: &str| {
-            Pipeline::graphics(
-                gpu,
-                name,
-                &GraphicsDesc {
-                    vertex,
-                    fragment: "strands/strands.frag",
-                    bindings: &[Binding::uniform(BIND_FRAME), Binding::storage(BIND_STRANDS)],
-                    push_size: 4,
-                    vertex_bindings: &[],
-                    vertex_attributes: &[],
-                    topology: vk::PrimitiveTopology::TRIANGLE_LIST,
-                    color_format: color,
-                    depth_format: depth,
-                    samples,
-                    blend: Blend::Opaque,
-                    depth_write: true,
-                    cull_back: false,
-                    alpha_to_coverage: false,
-                },
-            )
+        let bindings = [
+            Binding::uniform(BIND_FRAME),
+            Binding::storage(BIND_STRANDS),
+            Binding::sampler(BIND_OSM),
+        ];
+        let desc = |vertex| GraphicsDesc {
+            vertex,
+            fragment: "strands/strands.frag",
+            bindings: &bindings,
+            push_size: 4,
+            vertex_bindings: &[],
+            vertex_attributes: &[],
+            topology: vk::PrimitiveTopology::TRIANGLE_LIST,
+            color_format: color,
+            depth_format: depth,
+            samples,
+            blend: Blend::Opaque,
+            depth_write: true,
+            cull_back: false,
+            alpha_to_coverage: false,
+            color_count: 1,
         };
         Ok(StrandPass {
-            ribbons: make("strand ribbons", "strands/ribbons.vert")?,
-            tubes: make("strand tubes", "strands/tubes.vert")?,
+            ribbons: Pipeline::graphics(gpu, "strand ribbons", &desc("strands/ribbons.vert"))?,
+            tubes: Pipeline::graphics(gpu, "strand tubes", &desc("strands/tubes.vert"))?,
+            osm: Pipeline::graphics(
+                gpu,
+                "strand opacity",
+                &osm_desc(desc("strands/ribbons.vert"), "strands/strands_osm.frag"),
+            )?,
         })
     }
 
@@ -62,18 +72,20 @@ impl StrandPass {
         &self,
         gpu: &Gpu,
         cmd: vk::CommandBuffer,
-        frame: &Buffer,
+        frame: &FrameInputs,
         (strands, count, width): (&Buffer, u32, f32),
         geometry: StrandGeometry,
     ) {
         let (pipeline, quads) = match geometry {
             StrandGeometry::Ribbons => (&self.ribbons, 1),
             StrandGeometry::Tubes => (&self.tubes, TUBE_SIDES),
+            StrandGeometry::Opacity => (&self.osm, 1),
         };
         pipeline.bind(
             cmd,
             &[
-                Bound::Buffer(BIND_FRAME, frame.descriptor()),
+                Bound::Buffer(BIND_FRAME, frame.frame.descriptor()),
+                Bound::Image(BIND_OSM, frame.osm),
                 Bound::Buffer(BIND_STRANDS, strands.descriptor()),
             ],
         );

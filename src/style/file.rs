@@ -36,6 +36,22 @@ pub struct StyleFile {
     pub curly: Option<CurlyTable>,
     /// `[braids]`: braids or twists.
     pub braids: Option<BraidsTable>,
+    /// `[shadows]`: hair shadows.
+    pub shadows: Option<ShadowsTable>,
+}
+
+/// `[shadows]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShadowsTable {
+    /// `osm` or `none`.
+    pub mode: Option<String>,
+    /// Opacity slices K.
+    pub slices: Option<u32>,
+    /// Map resolution per side.
+    pub resolution: Option<u32>,
+    /// Extinction per unit opacity.
+    pub sigma: Option<f32>,
 }
 
 /// `[braids]`.
@@ -454,6 +470,23 @@ impl StyleFile {
                     offset: rgb(m.offset_mm) / 1000.0,
                 })
                 .collect();
+        }
+        if let Some(t) = self.shadows {
+            let s = &mut style.shadows;
+            if let Some(m) = t.mode {
+                s.mode = match m.as_str() {
+                    "osm" => super::ShadowMode::Osm,
+                    "none" => super::ShadowMode::None,
+                    _ => {
+                        return Err(Error::Input(format!(
+                            "shadows.mode: '{m}' is not a shadow mode; use osm or none"
+                        )))
+                    }
+                };
+            }
+            s.slices = t.slices.unwrap_or(s.slices);
+            s.resolution = t.resolution.unwrap_or(s.resolution);
+            s.sigma = t.sigma.unwrap_or(s.sigma);
         }
         if let Some(t) = self.braids {
             style.braids = Some(braids_from(t, style.braids.take())?);

@@ -119,6 +119,41 @@ pub struct BraidHair {
     pub cap: bool,
 }
 
+/// How hair shadows are computed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ShadowMode {
+    /// Opacity shadow maps (Kim & Neumann 2001) for the key light.
+    Osm,
+    /// No hair shadows.
+    None,
+}
+
+/// Hair shadows.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Shadows {
+    /// Which method.
+    pub mode: ShadowMode,
+    /// Opacity slices K, 4..=64.
+    pub slices: u32,
+    /// Texels per side of each map, up to 4096.
+    pub resolution: u32,
+    /// Extinction σ per unit of accumulated opacity: transmittance = exp(−σ·opacity).
+    pub sigma: f32,
+}
+
+impl Default for Shadows {
+    /// OSM with 16 slices at 1024², σ = 1.2: a strand layer of opacity 0.6 lets half the
+    /// light through, so light dies out over a few layers, as in dense dark hair.
+    fn default() -> Self {
+        Shadows {
+            mode: ShadowMode::Osm,
+            slices: 16,
+            resolution: 1024,
+            sigma: 1.2,
+        }
+    }
+}
+
 /// Everything needed to render one hairstyle.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Style {
@@ -136,6 +171,8 @@ pub struct Style {
     pub curly: Option<CurlyParams>,
     /// Braids or twists, if any.
     pub braids: Option<BraidHair>,
+    /// Hair shadows.
+    pub shadows: Shadows,
     /// Seed of all random variation.
     pub seed: u32,
 }
@@ -208,6 +245,21 @@ impl Style {
                 )));
             }
         }
+        let s = &self.shadows;
+        if !(4..=crate::shared::OSM_MAX_SLICES).contains(&s.slices) {
+            return Err(Error::Input(format!(
+                "shadows.slices must be between 4 and {}, got {}",
+                crate::shared::OSM_MAX_SLICES,
+                s.slices
+            )));
+        }
+        if !(16..=4096).contains(&s.resolution) {
+            return Err(Error::Input(format!(
+                "shadows.resolution must be between 16 and 4096, got {}",
+                s.resolution
+            )));
+        }
+        check_range("shadows.sigma", s.sigma, 0.0, 100.0)?;
         if let Some(b) = &self.braids {
             let c = &b.curve;
             for (what, v, lo, hi) in [

@@ -115,6 +115,7 @@ pub fn preset(name: &str) -> Result<Style> {
         straight: None,
         curly: None,
         braids: None,
+        shadows: Default::default(),
         seed: 1,
     };
     // Braided hair is packed and matte next to relaxed hair: a softer, broader highlight.

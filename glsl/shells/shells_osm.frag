@@ -1,0 +1,8 @@
+#version 460
+// Shells into the opacity shadow map, as opaque as their opacity maps say.
+#include "shell_common.glsl"
+#include "../common/osm_write.glsl"
+layout(location = 3) in vec2 st;
+layout(location = 4) in float mask;
+layout(location = 5) flat in float layer;
+void main() { osm_write(coil_volume(st, layer).w * clamp(mask, 0.0, 1.0)); }

@@ -1,0 +1,193 @@
+//! Pass: opacity shadow maps (Kim & Neumann 2001) for the key light. K slices perpendicular
+//! to the light, packed four to an RGBA16F layer, accumulated additively in one geometry
+//! pass per OSM_TARGETS_PER_PASS layers (multiple render targets, "four slices per RGBA
+//! target"). Every form of hair adds its opacity; the head and cap only receive.
+
+use crate::error::{Result, VkContext};
+use crate::gpu::{self, Access, Blend, Gpu, GraphicsDesc, Image, ImageDesc, Sampler};
+use crate::shared::{OSM_PER_TARGET, OSM_TARGETS_PER_PASS};
+use ash::vk;
+
+/// Texel format of the opacity slices.
+pub const OSM_FORMAT: vk::Format = vk::Format::R16G16B16A16_SFLOAT;
+
+/// A pipeline description turned into its opacity-map variant: same vertices, `fragment`
+/// writing opacity, OSM_TARGETS_PER_PASS additive RGBA16F targets, no depth, no MSAA.
+pub fn osm_desc<'a>(d: GraphicsDesc<'a>, fragment: &'a str) -> GraphicsDesc<'a> {
+    GraphicsDesc {
+        fragment,
+        color_format: OSM_FORMAT,
+        color_count: OSM_TARGETS_PER_PASS,
+        depth_format: vk::Format::UNDEFINED,
+        samples: vk::SampleCountFlags::TYPE_1,
+        blend: Blend::Additive,
+        depth_write: false,
+        alpha_to_coverage: false,
+        ..d
+    }
+}
+
+/// The slices of one light, and a view of each layer for rendering into.
+pub struct OsmTargets {
+    gpu: Gpu,
+    /// All layers, sampled as a 2D array.
+    pub image: Image,
+    layer_views: Vec<vk::ImageView>,
+    /// Slices K.
+    pub slices: u32,
+    /// Texels per side.
+    pub resolution: u32,
+}
+
+impl OsmTargets {
+    /// Maps for `slices` slices at `resolution`², rounded up to whole accumulation passes.
+    pub fn new(gpu: &Gpu, slices: u32, resolution: u32) -> Result<OsmTargets> {
+        let per_pass = OSM_PER_TARGET * OSM_TARGETS_PER_PASS;
+        let layers = slices.div_ceil(per_pass) * OSM_TARGETS_PER_PASS;
+        let image = Image::new(
+            gpu,
+            "opacity shadow maps",
+            ImageDesc {
+                width: resolution,
+                height: resolution,
+                layers,
+                mips: 1,
+                format: OSM_FORMAT,
+                usage: vk::ImageUsageFlags::COLOR_ATTACHMENT
+                    | vk::ImageUsageFlags::SAMPLED
+                    | vk::ImageUsageFlags::TRANSFER_SRC,
+                samples: vk::SampleCountFlags::TYPE_1,
+            },
+        )?;
+        let mut layer_views = Vec::new();
+        for l in 0..layers {
+            let range = vk::ImageSubresourceRange {
+                base_array_layer: l,
+                layer_count: 1,
+                ..image.range()
+            };
+            let info = vk::ImageViewCreateInfo::default()
+                .image(image.raw)
+                .view_type(vk::ImageViewType::TYPE_2D)
+                .format(OSM_FORMAT)
+                .subresource_range(range);
+            layer_views.push(
+                unsafe { gpu.device.create_image_view(&info, None) }
+                    .vk("creating an opacity layer view")?,
+            );
+        }
+        Ok(OsmTargets {
+            gpu: gpu.clone(),
+            image,
+            layer_views,
+            slices,
+            resolution,
+        })
+    }
+
+    /// Accumulation passes needed.
+    pub fn passes(&self) -> u32 {
+        self.layer_views.len() as u32 / OSM_TARGETS_PER_PASS
+    }
+
+    /// For sampling, once recorded.
+    pub fn descriptor(&self, sampler: &Sampler) -> vk::DescriptorImageInfo {
+        vk::DescriptorImageInfo {
+            sampler: sampler.raw,
+            image_view: self.image.view,
+            image_layout: vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
+        }
+    }
+
+    /// Clears and records accumulation pass `pass` around `draw`, which draws every form
+    /// of hair with the opacity pipelines.
+    pub fn record_pass(&self, gpu: &Gpu, cmd: vk::CommandBuffer, pass: u32, draw: impl FnOnce()) {
+        let n = OSM_TARGETS_PER_PASS as usize;
+        let views = &self.layer_views[pass as usize * n..(pass as usize + 1) * n];
+        let atts: Vec<_> = views
+            .iter()
+            .map(|&v| {
+                vk::RenderingAttachmentInfo::default()
+                    .image_view(v)
+                    .image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL)
+                    .load_op(vk::AttachmentLoadOp::CLEAR)
+                    .store_op(vk::AttachmentStoreOp::STORE)
+                    .clear_value(vk::ClearValue {
+                        color: vk::ClearColorValue { float32: [0.0; 4] },
+                    })
+            })
+            .collect();
+        let extent = vk::Extent2D {
+            width: self.resolution,
+            height: self.resolution,
+        };
+        let info = vk::RenderingInfo::default()
+            .render_area(vk::Rect2D {
+                offset: vk::Offset2D::default(),
+                extent,
+            })
+            .layer_count(1)
+            .color_attachments(&atts);
+        unsafe {
+            gpu.device.cmd_begin_rendering(cmd, &info);
+            let vp = vk::Viewport {
+                x: 0.0,
+                y: 0.0,
+                width: extent.width as f32,
+                height: extent.height as f32,
+                min_depth: 0.0,
+                max_depth: 1.0,
+            };
+            gpu.device.cmd_set_viewport(cmd, 0, &[vp]);
+            gpu.device.cmd_set_scissor(
+                cmd,
+                0,
+                &[vk::Rect2D {
+                    offset: vk::Offset2D::default(),
+                    extent,
+                }],
+            );
+        }
+        draw();
+        unsafe { gpu.device.cmd_end_rendering(cmd) };
+    }
+
+    /// Layout transitions before accumulation and before sampling.
+    pub fn to_attachment(&self, gpu: &Gpu, cmd: vk::CommandBuffer) {
+        gpu::image_barrier(
+            gpu,
+            cmd,
+            &self.image,
+            (Access::NONE, vk::ImageLayout::UNDEFINED),
+            (
+                Access::COLOR_ATTACHMENT,
+                vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
+            ),
+        );
+    }
+
+    /// After accumulation: ready for fragment shaders.
+    pub fn to_sampled(&self, gpu: &Gpu, cmd: vk::CommandBuffer) {
+        gpu::image_barrier(
+            gpu,
+            cmd,
+            &self.image,
+            (
+                Access::COLOR_ATTACHMENT,
+                vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
+            ),
+            (
+                Access::FRAGMENT_SAMPLE,
+                vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
+            ),
+        );
+    }
+}
+
+impl Drop for OsmTargets {
+    fn drop(&mut self) {
+        for &v in &self.layer_views {
+            unsafe { self.gpu.device.destroy_image_view(v, None) };
+        }
+    }
+}

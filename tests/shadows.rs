@@ -1,0 +1,137 @@
+//! Opacity shadow maps: where hair shadows fall, and how they converge.
+
+mod common;
+
+use afrohair::render::Camera;
+use afrohair::style::presets::{preset, straight_hair};
+use afrohair::style::{Light, ShadowMode, Style};
+use glam::Vec3;
+
+const W: u32 = 320;
+const H: u32 = 240;
+
+fn render(style: &Style, camera: Camera) -> image::RgbaImage {
+    let gpu = common::gpu();
+    let img = common::render(&gpu, style, W, H, Some(camera));
+    common::assert_clean(&gpu);
+    img
+}
+
+/// Light from straight above; the camera behind and above, looking down the back.
+fn overhead(shadows: ShadowMode, hair: bool) -> image::RgbaImage {
+    let mut style = preset("straight").unwrap();
+    if !hair {
+        style.straight = None;
+    }
+    style.look.lights = vec![Light {
+        direction: Vec3::new(0.0, 1.0, -0.15),
+        point: false,
+        color: Vec3::splat(2.5),
+    }];
+    style.shadows.mode = shadows;
+    render(
+        &style,
+        Camera {
+            yaw: 180.0,
+            pitch: 35.0,
+            distance: 0.9,
+            ..Camera::default()
+        },
+    )
+}
+
+#[test]
+fn hair_shadows_fall_on_the_body_under_it_and_only_there() {
+    let (lit, shadowed) = (
+        overhead(ShadowMode::None, true),
+        overhead(ShadowMode::Osm, true),
+    );
+    let bald_none = overhead(ShadowMode::None, false);
+    let bald_osm = overhead(ShadowMode::Osm, false);
+    // Without hair, the maps are empty: OSM changes nothing at all.
+    assert_eq!(
+        bald_none, bald_osm,
+        "empty opacity maps must not darken anything"
+    );
+    // With hair, skin pixels visible in both images (not covered by hair) get darker only
+    // where hair is between them and the light.
+    let (mut darker, mut same) = (0, 0);
+    for ((a, b), c) in lit.pixels().zip(shadowed.pixels()).zip(bald_none.pixels()) {
+        let skin = |p: &image::Rgba<u8>| p[0] as i32 - p[2] as i32 > 25;
+        if skin(a) && skin(c) && a == c {
+            // Skin that hair does not cover in this view.
+            if common::luma(b) + 4.0 < common::luma(a) {
+                darker += 1;
+            } else if b == a {
+                same += 1;
+            }
+        }
+    }
+    assert!(
+        darker > 200,
+        "only {darker} skin pixels fell into hair shadow"
+    );
+    assert!(same > 2000, "only {same} skin pixels kept their light");
+    assert_ne!(
+        lit, shadowed,
+        "osm and none differ where hair occludes the light"
+    );
+}
+
+#[test]
+fn doubling_the_slices_changes_a_converged_image_little() {
+    let mut style = preset("straight").unwrap();
+    let camera = Camera {
+        yaw: 150.0,
+        pitch: 12.0,
+        ..Camera::default()
+    };
+    style.shadows.slices = 16;
+    let k16 = render(&style, camera);
+    style.shadows.slices = 32;
+    let k32 = render(&style, camera);
+    let rgb = |i: &image::RgbaImage| image::DynamicImage::ImageRgba8(i.clone()).to_rgb8();
+    let e = nv_flip::flip(
+        nv_flip::FlipImageRgb8::with_data(W, H, rgb(&k16).as_raw()),
+        nv_flip::FlipImageRgb8::with_data(W, H, rgb(&k32).as_raw()),
+        nv_flip::DEFAULT_PIXELS_PER_DEGREE,
+    );
+    let mean = nv_flip::FlipPool::from_image(&e).mean();
+    eprintln!("FLIP mean, 16 vs 32 slices: {mean:.4}");
+    assert!(
+        mean < 0.03,
+        "16 → 32 slices changed the image by FLIP {mean}"
+    );
+}
+
+#[test]
+fn transmittance_falls_monotonically_through_the_slices() {
+    let gpu = common::gpu();
+    let mut style = preset("bald").unwrap();
+    style.straight = Some(straight_hair());
+    let renderer = afrohair::render::Renderer::new(&gpu).unwrap();
+    let scene = renderer.prepare(&style).unwrap();
+    let slices = renderer.opacity_slices(&scene).unwrap();
+    assert_eq!(slices.len(), 16);
+    let texels = slices[0].len();
+    let mut covered = 0;
+    for t in 0..texels {
+        for k in 1..slices.len() {
+            assert!(
+                slices[k][t] >= slices[k - 1][t] - 1e-3,
+                "opacity falls from slice {} to {k} at texel {t}",
+                k - 1
+            );
+        }
+        if slices[15][t] > 0.5 {
+            covered += 1;
+        }
+    }
+    assert!(
+        covered > texels / 50,
+        "hair covers only {covered} of {texels} texels"
+    );
+    drop(scene);
+    drop(renderer);
+    common::assert_clean(&gpu);
+}
