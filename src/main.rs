@@ -279,6 +279,21 @@ fn parse_move(s: &str) -> std::result::Result<PointMove, String> {
     })
 }
 
+/// The context for `--device` (or AFROHAIR_DEVICE), validation per AFROHAIR_VALIDATION.
+fn open_gpu(device: Option<String>) -> Result<afrohair::gpu::Gpu> {
+    let mut options = GpuOptions::from_env();
+    options.device = device.or(options.device);
+    GpuShared::new(&options)
+}
+
+/// A run fails if the validation layer reported anything (their messages are on stderr).
+fn validation_result(gpu: &afrohair::gpu::Gpu) -> Result<()> {
+    match gpu.validation_errors().len() {
+        0 => Ok(()),
+        n => Err(Error::Validation(n)),
+    }
+}
+
 fn count(flag: &str, v: i64, max: u32) -> Result<u32> {
     if v <= 0 || v > max as i64 {
         return Err(Error::Input(format!(
@@ -449,9 +464,7 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
         }
     }
 
-    let mut options = GpuOptions::from_env();
-    options.device = device.or(options.device);
-    let gpu = GpuShared::new(&options)?;
+    let gpu = open_gpu(device)?;
     let mut renderer = Renderer::new(&gpu)?;
     eprintln!("afrohair: preparing '{}' ...", style.name);
     let t = Instant::now();
@@ -502,11 +515,7 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
     );
     drop(scene);
     drop(renderer);
-    let errors = gpu.validation_errors();
-    if !errors.is_empty() {
-        return Err(Error::Validation(errors.len()));
-    }
-    Ok(())
+    validation_result(&gpu)
 }
 
 fn textures(
@@ -534,9 +543,7 @@ fn textures(
         path: out.clone(),
         source,
     })?;
-    let mut options = GpuOptions::from_env();
-    options.device = device.or(options.device);
-    let gpu = GpuShared::new(&options)?;
+    let gpu = open_gpu(device)?;
     let renderer = Renderer::new(&gpu)?;
     let scene = renderer.prepare(&style)?;
     let maps = renderer.shell_maps(&scene)?.unwrap_or_default();
@@ -552,11 +559,7 @@ fn textures(
     );
     drop(scene);
     drop(renderer);
-    let errors = gpu.validation_errors();
-    if !errors.is_empty() {
-        return Err(Error::Validation(errors.len()));
-    }
-    Ok(())
+    validation_result(&gpu)
 }
 
 fn bench(device: Option<String>, a: BenchArgs) -> Result<()> {
@@ -586,9 +589,7 @@ fn bench(device: Option<String>, a: BenchArgs) -> Result<()> {
     for f in &a.style_files {
         styles.push(style::file::load(f)?);
     }
-    let mut options = GpuOptions::from_env();
-    options.device = device.or(options.device);
-    let gpu = GpuShared::new(&options)?;
+    let gpu = open_gpu(device)?;
     let o = afrohair::bench::BenchOptions {
         frames: a.frames,
         warmup: a.warmup,
@@ -627,11 +628,7 @@ fn bench(device: Option<String>, a: BenchArgs) -> Result<()> {
             p.display()
         );
     }
-    let errors = gpu.validation_errors();
-    if !errors.is_empty() {
-        return Err(Error::Validation(errors.len()));
-    }
-    Ok(())
+    validation_result(&gpu)
 }
 
 fn html_escape(s: &str) -> String {
@@ -653,9 +650,7 @@ fn gallery(device: Option<String>, out: PathBuf, width: u32, height: u32) -> Res
         source,
     })?;
     // One device and one set of pipelines for every preset; the GPU serializes the work.
-    let mut options = GpuOptions::from_env();
-    options.device = device.or(options.device);
-    let gpu = GpuShared::new(&options)?;
+    let gpu = open_gpu(device)?;
     let mut renderer = Renderer::new(&gpu)?;
     let bar = indicatif::ProgressBar::new(presets::PRESETS.len() as u64);
     bar.set_style(
@@ -712,11 +707,7 @@ fn gallery(device: Option<String>, out: PathBuf, width: u32, height: u32) -> Res
         started.elapsed().as_secs_f64()
     );
     drop(renderer);
-    let errors = gpu.validation_errors();
-    if !errors.is_empty() {
-        return Err(Error::Validation(errors.len()));
-    }
-    Ok(())
+    validation_result(&gpu)
 }
 
 fn devices() -> Result<()> {

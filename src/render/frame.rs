@@ -121,6 +121,81 @@ impl FrameUniforms {
     }
 }
 
+/// One uniform buffer per opacity accumulation pass, seen from the key light.
+fn light_frames(
+    gpu: &Gpu,
+    style: &Style,
+    uniforms: &FrameUniforms,
+    t: &OsmTargets,
+) -> Result<Vec<Buffer>> {
+    (0..t.passes())
+        .map(|pass| {
+            let size = std::mem::size_of::<FrameUniforms>() as u64;
+            let mut b = Buffer::new(
+                gpu,
+                "light uniforms",
+                size,
+                vk::BufferUsageFlags::UNIFORM_BUFFER,
+                MemoryLocation::CpuToGpu,
+            )?;
+            b.write(std::slice::from_ref(&uniforms.for_light(
+                style,
+                pass,
+                t.resolution,
+            )));
+            Ok(b)
+        })
+        .collect()
+}
+
+/// Every form of hair in `scene` drawn into the opacity slices, pass by pass; leaves the
+/// maps as colour attachments.
+fn record_opacity(
+    gpu: &Gpu,
+    cmd: vk::CommandBuffer,
+    (strand_pass, braid_pass, shell_pass): (&StrandPass, &BraidPass, &ShellPass),
+    scene: &PreparedScene,
+    t: &OsmTargets,
+    frames: &[Buffer],
+    blank: vk::DescriptorImageInfo,
+) {
+    t.to_attachment(gpu, cmd);
+    for (pass, light_frame) in frames.iter().enumerate() {
+        let inputs = FrameInputs {
+            frame: light_frame,
+            osm: blank,
+        };
+        t.record_pass(gpu, cmd, pass as u32, || {
+            if let Some(s) = &scene.strands {
+                let width = scene.style.straight.as_ref().map_or(0.0, |h| h.width);
+                strand_pass.record(
+                    gpu,
+                    cmd,
+                    &inputs,
+                    (&s.strands, s.count, width),
+                    StrandGeometry::Opacity,
+                );
+            }
+            if let (Some(c), Some(curly)) = (&scene.coils, &scene.style.curly) {
+                let width = curly.thickness / 1000.0;
+                strand_pass.record(
+                    gpu,
+                    cmd,
+                    &inputs,
+                    (&c.strands, c.count, width),
+                    StrandGeometry::Opacity,
+                );
+            }
+            if let Some((b, _)) = &scene.braids {
+                braid_pass.record_osm(gpu, cmd, &inputs, b);
+            }
+            if let Some((buffers, textures)) = &scene.shells {
+                shell_pass.record_osm(gpu, cmd, &inputs, buffers, textures);
+            }
+        });
+    }
+}
+
 /// IEEE half to f32 (for reading opacity maps back).
 fn half_to_f32(h: u16) -> f32 {
     let sign = if h & 0x8000 != 0 { -1.0 } else { 1.0 };
@@ -470,47 +545,15 @@ impl Renderer {
         let s = scene.style.shadows;
         let t = OsmTargets::new(&self.gpu, s.slices, s.resolution)?;
         let uniforms = FrameUniforms::new(&scene.style, &scene.style.camera, 1, 1, 1);
-        let mut frames = Vec::new();
-        for pass in 0..t.passes() {
-            let mut b = Buffer::new(
-                &self.gpu,
-                "light uniforms",
-                std::mem::size_of::<FrameUniforms>() as u64,
-                vk::BufferUsageFlags::UNIFORM_BUFFER,
-                MemoryLocation::CpuToGpu,
-            )?;
-            b.write(std::slice::from_ref(&uniforms.for_light(
-                &scene.style,
-                pass,
-                t.resolution,
-            )));
-            frames.push(b);
-        }
         let gpu = &self.gpu;
+        let frames = light_frames(gpu, &scene.style, &uniforms, &t)?;
         let blank = self.blank_osm.descriptor(&self.osm_sampler);
         let host = gpu::submit_once(gpu, |cmd| {
             if let Some(st) = &scene.strands {
                 self.expand.record(gpu, cmd, st);
             }
-            t.to_attachment(gpu, cmd);
-            for (pass, f) in frames.iter().enumerate() {
-                let inputs = FrameInputs {
-                    frame: f,
-                    osm: blank,
-                };
-                t.record_pass(gpu, cmd, pass as u32, || {
-                    if let Some(st) = &scene.strands {
-                        let width = scene.style.straight.as_ref().map_or(0.0, |h| h.width);
-                        self.strands.record(
-                            gpu,
-                            cmd,
-                            &inputs,
-                            (&st.strands, st.count, width),
-                            StrandGeometry::Opacity,
-                        );
-                    }
-                });
-            }
+            let passes = (&self.strands, &self.braid_pass, &self.shells);
+            record_opacity(gpu, cmd, passes, scene, &t, &frames, blank);
             gpu::image_barrier(
                 gpu,
                 cmd,
@@ -610,24 +653,10 @@ impl Renderer {
             ShadowMode::Osm => Some(OsmTargets::new(&gpu, shadows.slices, shadows.resolution)?),
             ShadowMode::None => None,
         };
-        let mut light_frames = Vec::new();
-        if let Some(t) = &osm {
-            for pass in 0..t.passes() {
-                let mut b = Buffer::new(
-                    &gpu,
-                    "light uniforms",
-                    std::mem::size_of::<FrameUniforms>() as u64,
-                    vk::BufferUsageFlags::UNIFORM_BUFFER,
-                    MemoryLocation::CpuToGpu,
-                )?;
-                b.write(std::slice::from_ref(&uniforms.for_light(
-                    &scene.style,
-                    pass,
-                    t.resolution,
-                )));
-                light_frames.push(b);
-            }
-        }
+        let light_frames = match &osm {
+            Some(t) => light_frames(&gpu, &scene.style, &uniforms, t)?,
+            None => Vec::new(),
+        };
         let blank = self.blank_osm.descriptor(&self.osm_sampler);
         let main_inputs = FrameInputs {
             frame: &frame,
@@ -687,41 +716,8 @@ impl Renderer {
             }
             if let Some(t) = &osm {
                 profiler.pass(cmd, "opacity shadow maps", |cmd| {
-                    t.to_attachment(&gpu, cmd);
-                    for (pass, light_frame) in light_frames.iter().enumerate() {
-                        let inputs = FrameInputs {
-                            frame: light_frame,
-                            osm: blank,
-                        };
-                        t.record_pass(&gpu, cmd, pass as u32, || {
-                            if let Some(s) = &scene.strands {
-                                let width = scene.style.straight.as_ref().map_or(0.0, |h| h.width);
-                                strand_pass.record(
-                                    &gpu,
-                                    cmd,
-                                    &inputs,
-                                    (&s.strands, s.count, width),
-                                    StrandGeometry::Opacity,
-                                );
-                            }
-                            if let (Some(c), Some(curly)) = (&scene.coils, &scene.style.curly) {
-                                let width = curly.thickness / 1000.0;
-                                strand_pass.record(
-                                    &gpu,
-                                    cmd,
-                                    &inputs,
-                                    (&c.strands, c.count, width),
-                                    StrandGeometry::Opacity,
-                                );
-                            }
-                            if let Some((b, _)) = &scene.braids {
-                                braid_pass.record_osm(&gpu, cmd, &inputs, b);
-                            }
-                            if let Some((buffers, textures)) = &scene.shells {
-                                shell_pass.record_osm(&gpu, cmd, &inputs, buffers, textures);
-                            }
-                        });
-                    }
+                    let passes = (strand_pass, braid_pass, shell_pass);
+                    record_opacity(&gpu, cmd, passes, scene, t, &light_frames, blank);
                     t.to_sampled(&gpu, cmd);
                 });
             }
