@@ -184,3 +184,24 @@ fn box_braids_golden() {
 fn twists_golden() {
     common::check_golden("twists", &render("twists"), 0.03, 0.95, 0.2);
 }
+
+#[test]
+fn loose_ends_fray_into_separate_strands_only_at_the_tip() {
+    use afrohair::model::braids::EndStyle;
+    let curve = CurveParams {
+        end: EndStyle::Loose,
+        ..CurveParams::braid(0.01)
+    };
+    let (v, _, _) = mesh(&straight(curve));
+    let per_wisp = v.len() / 3;
+    for (i, p) in v[..per_wisp].iter().enumerate() {
+        let t = (i / RING) as f32 / (per_wisp / RING - 1) as f32;
+        let fray = p[11].fract();
+        if t < 0.84 {
+            assert_eq!(fray, 0.0, "sample at {t} frays");
+        }
+        if t > 0.95 {
+            assert!(fray > 0.5, "tip at {t} frays only {fray}");
+        }
+    }
+}

@@ -116,11 +116,13 @@ void main() {
         vec3 u = normalize(n - wt * dot(n, wt));
         vec3 v = cross(wt, u);
         float radius = p.wisp_radius * width * end_profile(t);
+        // How far a loose end has frayed (0..0.99), carried in the wisp index's fraction.
+        float fray = p.end_style == END_LOOSE ? 0.99 * smoothstep(0.85, 1.0, t) : 0.0;
         for (uint j = 0u; j < uint(BRAID_RING); ++j) {
             float a = TAU * float(j) / float(BRAID_RING);
             vec3 rn = cos(a) * u + sin(a) * v;
             vertices[vbase + s * uint(BRAID_RING) + j] =
-                Vertex(vec4(centre + rn * radius, z), vec4(rn, float(j) / float(BRAID_RING)), vec4(wt, float(w)));
+                Vertex(vec4(centre + rn * radius, z), vec4(rn, float(j) / float(BRAID_RING)), vec4(wt, float(w) + fray));
             // The quad from this ring to the next; the last ring closes nothing.
             uint q = (vbase + s * uint(BRAID_RING) + j) * 6u;
             if (s + 1u < b.sample_count) {

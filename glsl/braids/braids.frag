@@ -12,6 +12,7 @@ layout(location = 1) in vec3 normal;
 layout(location = 2) in vec3 tangent;
 layout(location = 3) in vec2 coord;
 layout(location = 4) flat in float wisp;
+layout(location = 5) in float fray;
 layout(location = 0) out vec4 out_color;
 
 const float STRANDS = 18.0;  // strands visible around one wisp
@@ -26,6 +27,8 @@ void main() {
     float f = fract(around);
     uint h = pcg(uint(id + 64.0) * 747u + uint(wisp) * 31u);
     float jitter = float(h & 0xffffu) / 65535.0 - 0.5;
+    // A loose end frays: the gaps between its strands open up towards the tip.
+    if (fray > 0.0 && abs(f - 0.5) > 0.5 - 0.42 * fray) discard;
     float groove = smoothstep(0.0, 0.3, f) * smoothstep(1.0, 0.7, f);
     vec3 ts = normalize(t + b * (0.35 * jitter) + n * (0.25 * (groove - 0.5)));
     HairMaterial m = HairMaterial(frame.material0.x, frame.material0.y, frame.material0.z,
