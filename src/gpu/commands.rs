@@ -325,3 +325,22 @@ pub fn generate_mips(gpu: &Gpu, cmd: vk::CommandBuffer, image: &Image, src: Acce
         )
     };
 }
+
+/// Begins dynamic rendering and sets the viewport and scissor to the whole render area
+/// (every pipeline here keeps both dynamic).
+pub fn begin_rendering(gpu: &Gpu, cmd: vk::CommandBuffer, info: &vk::RenderingInfo) {
+    let area = info.render_area;
+    let vp = vk::Viewport {
+        x: area.offset.x as f32,
+        y: area.offset.y as f32,
+        width: area.extent.width as f32,
+        height: area.extent.height as f32,
+        min_depth: 0.0,
+        max_depth: 1.0,
+    };
+    unsafe {
+        gpu.device.cmd_begin_rendering(cmd, info);
+        gpu.device.cmd_set_viewport(cmd, 0, &[vp]);
+        gpu.device.cmd_set_scissor(cmd, 0, &[area]);
+    }
+}

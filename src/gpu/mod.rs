@@ -11,8 +11,8 @@ pub mod shaders;
 
 pub use buffer::Buffer;
 pub use commands::{
-    copy_buffer_to_host, copy_image_to_buffer, generate_mips, image_barrier, memory_barrier,
-    submit_once, Access,
+    begin_rendering, copy_buffer_to_host, copy_image_to_buffer, generate_mips, image_barrier,
+    memory_barrier, submit_once, Access,
 };
 pub use context::{list_devices, Gpu, GpuOptions, GpuShared};
 pub use gpu_allocator::MemoryLocation;

@@ -770,26 +770,7 @@ impl Renderer {
                     .layer_count(1)
                     .color_attachments(&cs)
                     .depth_attachment(&d);
-                unsafe {
-                    gpu.device.cmd_begin_rendering(cmd, &info);
-                    let vp = vk::Viewport {
-                        x: 0.0,
-                        y: 0.0,
-                        width: w as f32,
-                        height: h as f32,
-                        min_depth: 0.0,
-                        max_depth: 1.0,
-                    };
-                    gpu.device.cmd_set_viewport(cmd, 0, &[vp]);
-                    gpu.device.cmd_set_scissor(
-                        cmd,
-                        0,
-                        &[vk::Rect2D {
-                            offset: vk::Offset2D::default(),
-                            extent,
-                        }],
-                    );
-                }
+                gpu::begin_rendering(&gpu, cmd, &info);
             };
             let end = || unsafe { gpu.device.cmd_end_rendering(cmd) };
             profiler.pass(cmd, "head", |_| {
