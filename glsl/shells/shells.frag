@@ -14,7 +14,10 @@ void main() {
     vec3 n = normalize(normal);
     vec4 volume = coil_volume(st, layer);
     float o = volume.w * clamp(mask, 0.0, 1.0);
-    float facing = abs(dot(n, normalize(frame.eye.xyz - world_pos)));
+    float facing = dot(n, normalize(frame.eye.xyz - world_pos));
+    // Blending within one shell is unordered: the far side of a tall shell, seen from
+    // inside past the skull, would be laid over the near side. It is hidden anyway.
+    if (facing < 0.0) discard;
     // Seen obliquely, a shell's slab is crossed over a longer path: more opaque.
     o = 1.0 - pow(1.0 - min(o, 0.999), min(1.0 / max(facing, 1e-3), 4.0));
     if (draw.fins != 0u) {

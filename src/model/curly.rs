@@ -2,7 +2,7 @@
 //! the fins at its edges, and the per-style shape map. The textures themselves are grown on
 //! the GPU (`glsl/shell_gen/shell_gen.comp`); the CPU only sets parameters.
 
-use super::scalp::Scalp;
+use super::scalp::{Scalp, ScalpPoint};
 use glam::{Vec2, Vec3};
 
 /// Type-4 curl patterns. Coil sizes follow Lifted Curls (Shi et al., SCA 2023: type-4 coil
@@ -234,15 +234,70 @@ pub struct ShellMesh {
 /// Grid resolution of the shell mesh over scalp coordinates.
 pub const SHELL_GRID: usize = 160;
 
-/// Local hair height (m) of a shape at a scalp point. Near the hairline the hair is
-/// shorter, so a tall style slopes down to the skin instead of ending in a wall.
-pub fn shape_height(shape: CurlyShape, height_m: f32, scalp: &Scalp, uv: Vec2) -> f32 {
-    let near = [Vec2::X, Vec2::NEG_X, Vec2::Y, Vec2::NEG_Y]
-        .iter()
-        .map(|d| scalp.sample(uv + *d * 0.05).mask)
-        .fold(1.0f32, f32::min);
-    let edge = 0.35 + 0.65 * near;
+/// Distance over the head from the hairline (m) at which a style reaches its full height.
+pub const HAIRLINE_RAMP: f32 = 0.03;
+
+/// Local hair height (m) of a shape at a scalp point `hairline_m` metres inside the hairline.
+/// Near the hairline the hair is shorter, so a tall style slopes down to the skin instead of
+/// ending in a wall or a step.
+pub fn shape_height(
+    shape: CurlyShape,
+    height_m: f32,
+    scalp: &Scalp,
+    uv: Vec2,
+    hairline_m: f32,
+) -> f32 {
+    let t = (hairline_m / HAIRLINE_RAMP).clamp(0.0, 1.0);
+    let edge = 0.2 + 0.8 * t * t * (3.0 - 2.0 * t);
     edge * shape_profile(shape, height_m, scalp, uv)
+}
+
+/// The direction shells are offset along at a scalp point. The surface normal alone folds
+/// the offset surface over the temples and behind the ears, where the head is concave;
+/// leaning towards the ray from the cranium's centre keeps tall styles fold-free, because
+/// the cranium is star-shaped about its centre.
+fn shell_direction(p: &ScalpPoint, centre: Vec3, height_m: f32) -> Vec3 {
+    let radial = (p.position - centre).normalize_or(p.normal);
+    let lean = (height_m / 0.02).clamp(0.0, 1.0) * 0.7;
+    p.normal.lerp(radial, lean).normalize_or(p.normal)
+}
+
+/// Geodesic distance (m) of every grid point to the nearest bald one, by chamfer passes
+/// over the grid with world-space edge lengths (the scalp's (u, v) is far from isometric).
+fn hairline_distance(points: &[ScalpPoint], n: usize) -> Vec<f32> {
+    let at = |i: usize, j: usize| j * (n + 1) + i;
+    let mut d: Vec<f32> = points
+        .iter()
+        .map(|p| if p.mask < 0.5 { 0.0 } else { f32::MAX })
+        .collect();
+    let relax = |d: &mut Vec<f32>, i: usize, j: usize, di: isize, dj: isize| {
+        let (ni, nj) = (i as isize + di, j as isize + dj);
+        if ni < 0 || nj < 0 || ni > n as isize || nj > n as isize {
+            return;
+        }
+        let (a, b) = (at(i, j), at(ni as usize, nj as usize));
+        let via = d[b] + points[a].position.distance(points[b].position);
+        if via < d[a] {
+            d[a] = via;
+        }
+    };
+    for _ in 0..2 {
+        for j in 0..=n {
+            for i in 0..=n {
+                for (di, dj) in [(-1, 0), (0, -1), (-1, -1), (1, -1)] {
+                    relax(&mut d, i, j, di, dj);
+                }
+            }
+        }
+        for j in (0..=n).rev() {
+            for i in (0..=n).rev() {
+                for (di, dj) in [(1, 0), (0, 1), (1, 1), (-1, 1)] {
+                    relax(&mut d, i, j, di, dj);
+                }
+            }
+        }
+    }
+    d
 }
 
 fn shape_profile(shape: CurlyShape, height_m: f32, scalp: &Scalp, uv: Vec2) -> f32 {
@@ -304,13 +359,15 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
                     .distance(points[at(i, j + 1)].position);
         }
     }
+    let hairline = hairline_distance(&points, n);
+    let centre = scalp.head.cranium_center();
     let mut mesh = ShellMesh::default();
     for (k, p) in points.iter().enumerate() {
         let (i, j) = (k % (n + 1), k / (n + 1));
-        let h = shape_height(params.shape, height_m, scalp, uv(i, j));
+        let h = shape_height(params.shape, height_m, scalp, uv(i, j), hairline[k]);
         let v = ShellVertex {
             position: p.position.extend(p.mask).to_array(),
-            normal: p.normal.extend(h).to_array(),
+            normal: shell_direction(p, centre, h).extend(h).to_array(),
             tangent: p.tangent_u.extend(0.0).to_array(),
         };
         let scalp_uv = uv(i, j);

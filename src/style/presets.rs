@@ -188,14 +188,10 @@ pub fn preset(name: &str) -> Result<Style> {
             ..base
         }),
         "afro" => Ok(Style {
-            // Fins stand on the head's silhouette line, so on a 40 mm volume they would be
-            // drawn over the shells in front of them (they are not depth-sorted with the
-            // shells); the oblique-path opacity of 32 shells closes this silhouette instead.
             curly: Some(CurlyParams {
                 height: 40.0,
                 shells: 32,
                 shape: CurlyShape::Afro,
-                fins: false,
                 ..CoilType::T4b.params()
             }),
             look: {
