@@ -83,6 +83,10 @@ struct BenchArgs {
     /// Measure every preset.
     #[arg(long)]
     all: bool,
+    /// Shadow mode to measure each style in (repeatable, e.g. `--shadows none --shadows osm`
+    /// for the OSM overhead). Default: each style's own.
+    #[arg(long, value_enum)]
+    shadows: Vec<style::ShadowMode>,
     /// Frames measured per style, after the warm-up.
     #[arg(long, default_value_t = 20)]
     frames: usize,
@@ -182,7 +186,8 @@ struct RenderArgs {
     /// Hair length in centimetres.
     #[arg(long, allow_hyphen_values = true)]
     length_cm: Option<f32>,
-    /// Hair shadows: opacity shadow maps for the key light, or none.
+    /// Hair shadows of the key light: opacity shadow maps (default), a classic 2048² shadow
+    /// map with PCF (the paper's), deep opacity maps, or none.
     #[arg(long, value_enum)]
     shadows: Option<style::ShadowMode>,
     /// Opacity shadow map slices K (4..=64, default 16).
@@ -588,6 +593,19 @@ fn bench(device: Option<String>, a: BenchArgs) -> Result<()> {
     }
     for f in &a.style_files {
         styles.push(style::file::load(f)?);
+    }
+    if !a.shadows.is_empty() {
+        styles = styles
+            .iter()
+            .flat_map(|s| {
+                a.shadows.iter().map(move |&mode| {
+                    let mut s = s.clone();
+                    s.name = format!("{} (shadows {})", s.name, mode.name());
+                    s.shadows.mode = mode;
+                    s
+                })
+            })
+            .collect();
     }
     let gpu = open_gpu(device)?;
     let o = afrohair::bench::BenchOptions {

@@ -1,4 +1,4 @@
-//! Opacity shadow maps: where hair shadows fall, and how they converge.
+//! Hair shadows in every mode: where they fall, and how opacity maps converge.
 
 mod common;
 
@@ -40,18 +40,14 @@ fn overhead(shadows: ShadowMode, hair: bool) -> image::RgbaImage {
     )
 }
 
-#[test]
-fn hair_shadows_fall_on_the_body_under_it_and_only_there() {
-    let (lit, shadowed) = (
-        overhead(ShadowMode::None, true),
-        overhead(ShadowMode::Osm, true),
-    );
+fn hair_shadows_fall_on_the_body_under_it_and_only_there(mode: ShadowMode) {
+    let (lit, shadowed) = (overhead(ShadowMode::None, true), overhead(mode, true));
     let bald_none = overhead(ShadowMode::None, false);
-    let bald_osm = overhead(ShadowMode::Osm, false);
-    // Without hair, the maps are empty: OSM changes nothing at all.
+    let bald_shadowed = overhead(mode, false);
+    // Without hair, the maps are empty: shadows change nothing at all.
     assert_eq!(
-        bald_none, bald_osm,
-        "empty opacity maps must not darken anything"
+        bald_none, bald_shadowed,
+        "empty {mode:?} maps must not darken anything"
     );
     // With hair, skin pixels visible in both images (not covered by hair) get darker only
     // where hair is between them and the light.
@@ -69,13 +65,80 @@ fn hair_shadows_fall_on_the_body_under_it_and_only_there() {
     }
     assert!(
         darker > 200,
-        "only {darker} skin pixels fell into hair shadow"
+        "{mode:?}: only {darker} skin pixels fell into hair shadow"
     );
-    assert!(same > 2000, "only {same} skin pixels kept their light");
+    assert!(
+        same > 2000,
+        "{mode:?}: only {same} skin pixels kept their light"
+    );
     assert_ne!(
         lit, shadowed,
-        "osm and none differ where hair occludes the light"
+        "{mode:?} and none differ where hair occludes the light"
     );
+}
+
+#[test]
+fn opacity_shadow_maps_fall_on_the_body_under_the_hair_and_only_there() {
+    hair_shadows_fall_on_the_body_under_it_and_only_there(ShadowMode::Osm);
+}
+
+#[test]
+fn classic_shadow_maps_fall_on_the_body_under_the_hair_and_only_there() {
+    hair_shadows_fall_on_the_body_under_it_and_only_there(ShadowMode::ShadowMap);
+}
+
+#[test]
+fn deep_opacity_maps_fall_on_the_body_under_the_hair_and_only_there() {
+    hair_shadows_fall_on_the_body_under_it_and_only_there(ShadowMode::DeepOpacity);
+}
+
+/// Slices of the straight style's hair on a bald head, in `mode`.
+fn slices(mode: ShadowMode) -> Vec<Vec<f32>> {
+    let gpu = common::gpu();
+    let mut style = preset("bald").unwrap();
+    style.straight = Some(straight_hair());
+    style.shadows.mode = mode;
+    let renderer = afrohair::render::Renderer::new(&gpu).unwrap();
+    let scene = renderer.prepare(&style).unwrap();
+    let slices = renderer.opacity_slices(&scene).unwrap();
+    drop(scene);
+    drop(renderer);
+    common::assert_clean(&gpu);
+    slices
+}
+
+#[test]
+fn deep_opacity_layers_start_at_each_texels_nearest_hair() {
+    // Where hair covers a texel, the first deep layer already holds the hair nearest the
+    // light; the first of K slices over the whole head's depth holds almost none of it.
+    let (osm, deep) = (slices(ShadowMode::Osm), slices(ShadowMode::DeepOpacity));
+    assert_eq!(deep.len(), 16);
+    let last = |s: &Vec<Vec<f32>>| s.len() - 1;
+    let covered: Vec<usize> = (0..deep[0].len())
+        .filter(|&t| deep[last(&deep)][t] > 0.5)
+        .collect();
+    assert!(covered.len() > 1000, "hair covers {} texels", covered.len());
+    let share = |s: &Vec<Vec<f32>>| {
+        covered.iter().filter(|&&t| s[0][t] > 0.05).count() as f64 / covered.len() as f64
+    };
+    let (d, o) = (share(&deep), share(&osm));
+    eprintln!("first layer holds hair in {d:.3} (deep) vs {o:.3} (OSM) of covered texels");
+    assert!(
+        d > 0.9,
+        "deep layer 0 holds hair in only {d:.3} of covered texels"
+    );
+    assert!(
+        o < 0.1,
+        "OSM slice 0 holds hair in {o:.3} of covered texels"
+    );
+    for t in covered {
+        for k in 1..deep.len() {
+            assert!(
+                deep[k][t] >= deep[k - 1][t] - 1e-3,
+                "deep opacity falls at {t}"
+            );
+        }
+    }
 }
 
 #[test]

@@ -101,6 +101,21 @@
 #define OSM_MAX_SLICES 64
 // Colour attachments per opacity accumulation pass.
 #define OSM_TARGETS_PER_PASS 4
+// The key light's hair depth map (classic shadow maps and deep opacity maps).
+#define BIND_SHADOW_DEPTH 8
+// Specialization constant of every raster pipeline: its SHADOW_* mode.
+#define SPEC_SHADOW_MODE 0
+// Shadow modes (frame.shadow.x, and SPEC_SHADOW_MODE).
+#define SHADOW_NONE 0
+#define SHADOW_OSM 1
+#define SHADOW_MAP 2
+#define SHADOW_DEEP 3
+// Texels per side of the classic shadow map (the paper's 2048²).
+#define SHADOW_MAP_RES 2048
+// A fragment writes the light's depth map where it is at least this opaque.
+#define SHADOW_DEPTH_ALPHA 0.1
+// Depth-map texels either side of the centre in the classic map's PCF (a 3×3 kernel).
+#define SHADOW_PCF_RADIUS 1
 
 // Illumination modes (the paper's comparison figures).
 #define ILLUM_HAIR 0

@@ -182,6 +182,23 @@ pub struct Sampler {
 }
 
 impl Sampler {
+    /// Nearest texel, clamped: for depth maps compared by hand.
+    pub fn nearest(gpu: &Gpu, name: &str) -> Result<Sampler> {
+        let info = vk::SamplerCreateInfo::default()
+            .mag_filter(vk::Filter::NEAREST)
+            .min_filter(vk::Filter::NEAREST)
+            .mipmap_mode(vk::SamplerMipmapMode::NEAREST)
+            .address_mode_u(vk::SamplerAddressMode::CLAMP_TO_EDGE)
+            .address_mode_v(vk::SamplerAddressMode::CLAMP_TO_EDGE)
+            .address_mode_w(vk::SamplerAddressMode::CLAMP_TO_EDGE);
+        let raw = unsafe { gpu.device.create_sampler(&info, None) }.vk("creating a sampler")?;
+        gpu.name(raw, name);
+        Ok(Sampler {
+            gpu: gpu.clone(),
+            raw,
+        })
+    }
+
     /// Trilinear filtering; `repeat` wraps (tiling textures), otherwise clamps.
     pub fn new(gpu: &Gpu, name: &str, repeat: bool) -> Result<Sampler> {
         let mode = if repeat {

@@ -87,7 +87,10 @@ pub struct GraphicsDesc<'a> {
     pub cull_back: bool,
     /// Alpha to coverage (order-independent thin-strand coverage under MSAA).
     pub alpha_to_coverage: bool,
-    /// Colour attachments, all of `color_format` (several for packed opacity slices).
+    /// Specialization constants of both stages: value i has `constant_id` i.
+    pub specialization: &'a [u32],
+    /// Colour attachments, all of `color_format` (several for packed opacity slices, none
+    /// for depth-only passes).
     pub color_count: u32,
 }
 
@@ -200,15 +203,32 @@ impl Pipeline {
         let (set_layout, layout) = layouts(gpu, name, d.bindings, d.push_size)?;
         let vs = module(gpu, d.vertex)?;
         let fs = module(gpu, d.fragment)?;
+        let entries: Vec<_> = (0..d.specialization.len() as u32)
+            .map(|i| vk::SpecializationMapEntry {
+                constant_id: i,
+                offset: 4 * i,
+                size: 4,
+            })
+            .collect();
+        let data: Vec<u8> = d
+            .specialization
+            .iter()
+            .flat_map(|v| v.to_ne_bytes())
+            .collect();
+        let spec = vk::SpecializationInfo::default()
+            .map_entries(&entries)
+            .data(&data);
         let stages = [
             vk::PipelineShaderStageCreateInfo::default()
                 .stage(vk::ShaderStageFlags::VERTEX)
                 .module(vs)
-                .name(c"main"),
+                .name(c"main")
+                .specialization_info(&spec),
             vk::PipelineShaderStageCreateInfo::default()
                 .stage(vk::ShaderStageFlags::FRAGMENT)
                 .module(fs)
-                .name(c"main"),
+                .name(c"main")
+                .specialization_info(&spec),
         ];
         let vertex_input = vk::PipelineVertexInputStateCreateInfo::default()
             .vertex_binding_descriptions(d.vertex_bindings)
@@ -259,11 +279,11 @@ impl Pipeline {
         } else {
             attachment
         };
-        let attachments = vec![attachment; d.color_count.max(1) as usize];
+        let attachments = vec![attachment; d.color_count as usize];
         let blend = vk::PipelineColorBlendStateCreateInfo::default().attachments(&attachments);
         let dynamic_states = [vk::DynamicState::VIEWPORT, vk::DynamicState::SCISSOR];
         let dynamic = vk::PipelineDynamicStateCreateInfo::default().dynamic_states(&dynamic_states);
-        let color_formats = vec![d.color_format; d.color_count.max(1) as usize];
+        let color_formats = vec![d.color_format; d.color_count as usize];
         let mut rendering = vk::PipelineRenderingCreateInfo::default()
             .color_attachment_formats(&color_formats)
             .depth_attachment_format(d.depth_format);

@@ -2,11 +2,11 @@
 
 use super::braid_extrude::BraidBuffers;
 use super::frame::FrameInputs;
-use super::osm_pass::osm_desc;
+use super::osm_pass::{osm_desc, shadow_depth_desc, LightTarget};
 use super::shell_pass::ShellMeshBuffers;
 use crate::error::Result;
 use crate::gpu::{Binding, Blend, Gpu, GraphicsDesc, Pipeline};
-use crate::shared::{BIND_FRAME, BIND_OSM};
+use crate::shared::{BIND_FRAME, BIND_OSM, BIND_SHADOW_DEPTH};
 use ash::vk;
 
 /// Push constants of the cap: how the parts are laid out in scalp coordinates (32 bytes).
@@ -36,6 +36,7 @@ pub struct BraidPass {
     braids: Pipeline,
     cap: Pipeline,
     osm: Pipeline,
+    depth: Pipeline,
 }
 
 impl BraidPass {
@@ -45,7 +46,10 @@ impl BraidPass {
         color: vk::Format,
         depth: vk::Format,
         samples: vk::SampleCountFlags,
+        shadow: crate::style::ShadowMode,
     ) -> Result<BraidPass> {
+        // Every raster pipeline is built for one shadow mode (see glsl/common/osm.glsl).
+        let spec: &[u32] = &[shadow.shader_value()];
         let attr = |location, binding, offset| vk::VertexInputAttributeDescription {
             location,
             binding,
@@ -61,7 +65,11 @@ impl BraidPass {
         let braid_va = [attr(0, 0, 0), attr(1, 0, 16), attr(2, 0, 32)];
         let cap_vb = [binding(0, 48), binding(1, 16)];
         let cap_va = [attr(0, 0, 0), attr(1, 0, 16), attr(2, 0, 32), attr(3, 1, 0)];
-        let uniforms = [Binding::uniform(BIND_FRAME), Binding::sampler(BIND_OSM)];
+        let uniforms = [
+            Binding::uniform(BIND_FRAME),
+            Binding::sampler(BIND_OSM),
+            Binding::sampler(BIND_SHADOW_DEPTH),
+        ];
         let desc = |vertex, fragment, vb, va, push_size| GraphicsDesc {
             vertex,
             fragment,
@@ -77,6 +85,7 @@ impl BraidPass {
             depth_write: true,
             cull_back: false,
             alpha_to_coverage: false,
+            specialization: spec,
             color_count: 1,
         };
         let cap_push = std::mem::size_of::<CapLayout>() as u32;
@@ -106,6 +115,20 @@ impl BraidPass {
                     "braids/braids_osm.frag",
                 ),
             )?,
+            depth: Pipeline::graphics(
+                gpu,
+                "braid shadow depth",
+                &shadow_depth_desc(
+                    desc(
+                        "braids/braids.vert",
+                        "braids/braids.frag",
+                        &braid_vb,
+                        &braid_va,
+                        0,
+                    ),
+                    "braids/braids_osm.frag",
+                ),
+            )?,
             cap: Pipeline::graphics(
                 gpu,
                 "scalp cap",
@@ -114,15 +137,20 @@ impl BraidPass {
         })
     }
 
-    /// Draws the wisps into the opacity shadow maps.
+    /// Draws the wisps into one of the light's maps.
     pub fn record_osm(
         &self,
         gpu: &Gpu,
         cmd: vk::CommandBuffer,
         frame: &FrameInputs,
         braids: &BraidBuffers,
+        target: LightTarget,
     ) {
-        self.osm.bind(cmd, &frame.bound());
+        let pipeline = match target {
+            LightTarget::Slices => &self.osm,
+            LightTarget::Depth => &self.depth,
+        };
+        pipeline.bind(cmd, &frame.bound());
         Self::draw_wisps(gpu, cmd, braids);
     }
 

@@ -79,6 +79,7 @@ impl Floors {
                 depth_write: false,
                 cull_back: false,
                 alpha_to_coverage: false,
+                specialization: &[],
                 color_count: 1,
             },
         )?;

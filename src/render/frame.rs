@@ -7,7 +7,7 @@ use super::braid_pass::{BraidPass, CapLayout};
 use super::camera::Camera;
 use super::coil_expand::{CoilExpandPass, CoilStrands};
 use super::head_pass::{HeadBuffers, HeadPass};
-use super::osm_pass::OsmTargets;
+use super::osm_pass::{LightTarget, OsmTargets, ShadowDepth};
 use super::scene::{self, HeadModel, StraightModel};
 use super::shell_gen::{ShellGenPass, ShellTextures};
 use super::shell_pass::ShellMeshBuffers;
@@ -49,10 +49,11 @@ pub struct FrameUniforms {
     options: Vec4,
     light_view_proj: Mat4,
     osm: Vec4,
+    shadow: Vec4,
 }
 
 const _: () =
-    assert!(std::mem::size_of::<FrameUniforms>() == 128 + 16 * (1 + 2 * MAX_LIGHTS as usize + 9));
+    assert!(std::mem::size_of::<FrameUniforms>() == 128 + 16 * (1 + 2 * MAX_LIGHTS as usize + 10));
 
 impl FrameUniforms {
     /// Uniforms for `style` seen through `camera` at `width`×`height` with `samples` MSAA.
@@ -71,6 +72,7 @@ impl FrameUniforms {
             light_color[i] = l.color.extend(0.0);
         }
         let m = &look.illumination;
+        let s = &style.shadows;
         FrameUniforms {
             view_proj: camera.view_proj(width as f32 / height as f32),
             eye: camera.eye().extend(camera.pixel_angle(height)),
@@ -97,39 +99,75 @@ impl FrameUniforms {
             ),
             options: Vec4::new(samples as f32, 0.0, 0.0, 0.0),
             light_view_proj: light_space(style).0,
-            osm: Vec4::new(
-                style.shadows.slices as f32,
-                style.shadows.sigma,
-                (style.shadows.mode == ShadowMode::Osm) as u32 as f32,
+            osm: Vec4::new(s.slices_used() as f32, s.sigma, 0.0, 0.0),
+            shadow: Vec4::new(
+                s.mode.shader_value() as f32,
                 0.0,
+                s.deep_layer_mm / 1000.0 / light_depth_span(style),
+                SHADOW_BIAS_M / light_depth_span(style),
             ),
         }
     }
 
     /// The uniforms of opacity accumulation pass `pass`: seen from the key light, for
     /// slices starting at `pass` × 16, with ribbons one map texel wide.
-    pub fn for_light(&self, style: &Style, pass: u32, resolution: u32) -> FrameUniforms {
+    /// With `target` Depth the uniforms draw the light's depth map instead.
+    pub fn for_light(
+        &self,
+        style: &Style,
+        pass: u32,
+        resolution: u32,
+        target: LightTarget,
+    ) -> FrameUniforms {
         let (view_proj, eye, distance) = light_space(style);
         let per_pass = (crate::shared::OSM_PER_TARGET * crate::shared::OSM_TARGETS_PER_PASS) as f32;
+        let r = resolution as f32;
         FrameUniforms {
             view_proj,
-            eye: eye.extend(2.0 * LIGHT_RADIUS / resolution as f32 / distance),
+            eye: eye.extend(2.0 * LIGHT_RADIUS / r / distance),
+            viewport: Vec4::new(r, r, 1.0 / r, 1.0 / r),
             options: Vec4::new(1.0, 0.0, 0.0, 0.0),
             osm: Vec4::new(self.osm.x, self.osm.y, 0.0, pass as f32 * per_pass),
+            shadow: Vec4::new(
+                self.shadow.x,
+                (target == LightTarget::Depth) as u32 as f32,
+                self.shadow.z,
+                self.shadow.w,
+            ),
             ..*self
         }
     }
 }
 
-/// One uniform buffer per opacity accumulation pass, seen from the key light.
+/// Light depth (m) that the shadow maps' depth 0..1 spans.
+fn light_depth_span(style: &Style) -> f32 {
+    light_space(style).2
+}
+
+/// Depth bias of the classic shadow map, m: a few texels of 0.3 mm, so that a strand does
+/// not shadow itself.
+const SHADOW_BIAS_M: f32 = 0.002;
+
+/// One uniform buffer per light pass, seen from the key light: the depth map (if any)
+/// first, then each opacity accumulation pass.
 fn light_frames(
     gpu: &Gpu,
     style: &Style,
     uniforms: &FrameUniforms,
-    t: &OsmTargets,
+    shadows: &LightShadows,
 ) -> Result<Vec<Buffer>> {
-    (0..t.passes())
-        .map(|pass| {
+    let depth = shadows
+        .depth
+        .as_ref()
+        .map(|d| (0, d.resolution, LightTarget::Depth));
+    let slices = shadows
+        .slices
+        .iter()
+        .flat_map(|t| (0..t.passes()).map(|pass| (pass, t.resolution, LightTarget::Slices)));
+    depth
+        .into_iter()
+        .chain(slices)
+        .map(|(pass, resolution, target)| {
             let size = std::mem::size_of::<FrameUniforms>() as u64;
             let mut b = Buffer::new(
                 gpu,
@@ -138,61 +176,144 @@ fn light_frames(
                 vk::BufferUsageFlags::UNIFORM_BUFFER,
                 MemoryLocation::CpuToGpu,
             )?;
-            b.write(std::slice::from_ref(&uniforms.for_light(
-                style,
-                pass,
-                t.resolution,
-            )));
+            b.write(std::slice::from_ref(
+                &uniforms.for_light(style, pass, resolution, target),
+            ));
             Ok(b)
         })
         .collect()
 }
 
-/// Every form of hair in `scene` drawn into the opacity slices, pass by pass; leaves the
-/// maps as colour attachments.
-fn record_opacity(
+/// The key light's maps for one frame, as its shadow mode needs them.
+pub struct LightShadows {
+    /// Depth map (classic shadow maps and deep opacity maps).
+    pub depth: Option<ShadowDepth>,
+    /// Opacity slices (OSM and deep opacity maps).
+    pub slices: Option<OsmTargets>,
+    frames: Vec<Buffer>,
+}
+
+impl LightShadows {
+    /// Allocates the maps of `style`'s shadow mode and the light's uniforms.
+    pub fn new(gpu: &Gpu, style: &Style, uniforms: &FrameUniforms) -> Result<LightShadows> {
+        let s = style.shadows;
+        let (depth, slices) = match s.mode {
+            ShadowMode::None => (None, None),
+            ShadowMode::Osm => (None, Some(OsmTargets::new(gpu, s.slices, s.resolution)?)),
+            ShadowMode::ShadowMap => (
+                Some(ShadowDepth::new(gpu, crate::shared::SHADOW_MAP_RES)?),
+                None,
+            ),
+            ShadowMode::DeepOpacity => (
+                Some(ShadowDepth::new(gpu, s.resolution)?),
+                Some(OsmTargets::new(gpu, s.slices_used(), s.resolution)?),
+            ),
+        };
+        let mut shadows = LightShadows {
+            depth,
+            slices,
+            frames: Vec::new(),
+        };
+        shadows.frames = light_frames(gpu, style, uniforms, &shadows)?;
+        Ok(shadows)
+    }
+
+    /// Whether the mode draws anything.
+    pub fn any(&self) -> bool {
+        self.depth.is_some() || self.slices.is_some()
+    }
+
+    /// Records the depth map, then the opacity slices; leaves the slices as colour
+    /// attachments (see `OsmTargets::to_sampled`) and the depth map ready for sampling.
+    fn record(
+        &self,
+        gpu: &Gpu,
+        cmd: vk::CommandBuffer,
+        passes: (&StrandPass, &BraidPass, &ShellPass),
+        scene: &PreparedScene,
+        blank: &FrameMaps,
+    ) {
+        let mut frames = self.frames.iter();
+        let blank_inputs = |frame| FrameInputs {
+            frame,
+            osm: blank.osm,
+            shadow_depth: blank.depth,
+        };
+        if let Some(d) = &self.depth {
+            let inputs = blank_inputs(frames.next().expect("a depth-map frame"));
+            d.record(gpu, cmd, || {
+                record_hair(gpu, cmd, passes, scene, &inputs, LightTarget::Depth)
+            });
+        }
+        if let Some(t) = &self.slices {
+            t.to_attachment(gpu, cmd);
+            for (pass, frame) in frames.enumerate() {
+                let inputs = FrameInputs {
+                    frame,
+                    osm: blank.osm,
+                    shadow_depth: self
+                        .depth
+                        .as_ref()
+                        .map_or(blank.depth, |d| d.descriptor(blank.depth_sampler)),
+                };
+                t.record_pass(gpu, cmd, pass as u32, || {
+                    record_hair(gpu, cmd, passes, scene, &inputs, LightTarget::Slices)
+                });
+            }
+        }
+    }
+
+    /// The maps as the main passes bind them.
+    fn inputs<'a>(&self, frame: &'a Buffer, blank: &FrameMaps) -> FrameInputs<'a> {
+        FrameInputs {
+            frame,
+            osm: self
+                .slices
+                .as_ref()
+                .map_or(blank.osm, |t| t.descriptor(blank.osm_sampler)),
+            shadow_depth: self
+                .depth
+                .as_ref()
+                .map_or(blank.depth, |d| d.descriptor(blank.depth_sampler)),
+        }
+    }
+}
+
+/// Samplers, and the blank maps bound where a mode has none, so every pipeline always has
+/// both of its shadow inputs.
+struct FrameMaps<'a> {
+    osm: vk::DescriptorImageInfo,
+    depth: vk::DescriptorImageInfo,
+    osm_sampler: &'a Sampler,
+    depth_sampler: &'a Sampler,
+}
+
+/// Every form of hair in `scene` drawn into one of the light's maps.
+fn record_hair(
     gpu: &Gpu,
     cmd: vk::CommandBuffer,
     (strand_pass, braid_pass, shell_pass): (&StrandPass, &BraidPass, &ShellPass),
     scene: &PreparedScene,
-    t: &OsmTargets,
-    frames: &[Buffer],
-    blank: vk::DescriptorImageInfo,
+    inputs: &FrameInputs,
+    target: LightTarget,
 ) {
-    t.to_attachment(gpu, cmd);
-    for (pass, light_frame) in frames.iter().enumerate() {
-        let inputs = FrameInputs {
-            frame: light_frame,
-            osm: blank,
-        };
-        t.record_pass(gpu, cmd, pass as u32, || {
-            if let Some(s) = &scene.strands {
-                let width = scene.style.straight.as_ref().map_or(0.0, |h| h.width);
-                strand_pass.record(
-                    gpu,
-                    cmd,
-                    &inputs,
-                    (&s.strands, s.count, width),
-                    StrandGeometry::Opacity,
-                );
-            }
-            if let (Some(c), Some(curly)) = (&scene.coils, &scene.style.curly) {
-                let width = curly.thickness / 1000.0;
-                strand_pass.record(
-                    gpu,
-                    cmd,
-                    &inputs,
-                    (&c.strands, c.count, width),
-                    StrandGeometry::Opacity,
-                );
-            }
-            if let Some((b, _)) = &scene.braids {
-                braid_pass.record_osm(gpu, cmd, &inputs, b);
-            }
-            if let Some((buffers, textures)) = &scene.shells {
-                shell_pass.record_osm(gpu, cmd, &inputs, buffers, textures);
-            }
-        });
+    let geometry = match target {
+        LightTarget::Slices => StrandGeometry::Opacity,
+        LightTarget::Depth => StrandGeometry::ShadowDepth,
+    };
+    if let Some(s) = &scene.strands {
+        let width = scene.style.straight.as_ref().map_or(0.0, |h| h.width);
+        strand_pass.record(gpu, cmd, inputs, (&s.strands, s.count, width), geometry);
+    }
+    if let (Some(c), Some(curly)) = (&scene.coils, &scene.style.curly) {
+        let width = curly.thickness / 1000.0;
+        strand_pass.record(gpu, cmd, inputs, (&c.strands, c.count, width), geometry);
+    }
+    if let Some((b, _)) = &scene.braids {
+        braid_pass.record_osm(gpu, cmd, inputs, b, target);
+    }
+    if let Some((buffers, textures)) = &scene.shells {
+        shell_pass.record_osm(gpu, cmd, inputs, buffers, textures, target);
     }
 }
 
@@ -296,16 +417,19 @@ pub type BraidMesh = (Vec<[f32; 12]>, Vec<u32>);
 pub struct FrameInputs<'a> {
     /// Per-frame uniforms.
     pub frame: &'a Buffer,
-    /// The opacity shadow maps (a 1×1 blank array when shadows are off).
+    /// The opacity shadow maps (a 1×1 blank array when the mode has none).
     pub osm: vk::DescriptorImageInfo,
+    /// The light's depth map (a 1×1 blank when the mode has none).
+    pub shadow_depth: vk::DescriptorImageInfo,
 }
 
 impl FrameInputs<'_> {
-    /// The two bindings, for pipelines that need nothing else.
-    pub fn bound(&self) -> [crate::gpu::Bound; 2] {
+    /// The three bindings, for pipelines that need nothing else.
+    pub fn bound(&self) -> [crate::gpu::Bound; 3] {
         [
             crate::gpu::Bound::Buffer(crate::shared::BIND_FRAME, self.frame.descriptor()),
             crate::gpu::Bound::Image(crate::shared::BIND_OSM, self.osm),
+            crate::gpu::Bound::Image(crate::shared::BIND_SHADOW_DEPTH, self.shadow_depth),
         ]
     }
 }
@@ -331,20 +455,38 @@ pub struct Rendered {
     pub gpu_bytes: u64,
 }
 
+/// The raster pipelines, built for one shadow mode.
+struct RasterPasses {
+    head: HeadPass,
+    strands: StrandPass,
+    shells: ShellPass,
+    braid_pass: BraidPass,
+}
+
+impl RasterPasses {
+    fn new(gpu: &Gpu, samples: vk::SampleCountFlags, mode: ShadowMode) -> Result<RasterPasses> {
+        Ok(RasterPasses {
+            head: HeadPass::new(gpu, COLOR_FORMAT, DEPTH_FORMAT, samples, mode)?,
+            strands: StrandPass::new(gpu, COLOR_FORMAT, DEPTH_FORMAT, samples, mode)?,
+            shells: ShellPass::new(gpu, COLOR_FORMAT, DEPTH_FORMAT, samples, mode)?,
+            braid_pass: BraidPass::new(gpu, COLOR_FORMAT, DEPTH_FORMAT, samples, mode)?,
+        })
+    }
+}
+
 /// The pipelines of every pass.
 pub struct Renderer {
     gpu: Gpu,
     samples: vk::SampleCountFlags,
     expand: StrandExpandPass,
-    head: HeadPass,
-    strands: StrandPass,
     shell_gen: ShellGenPass,
-    shells: ShellPass,
     coil_expand: CoilExpandPass,
     braid_extrude: BraidExtrudePass,
-    braid_pass: BraidPass,
+    raster: std::sync::Mutex<Vec<(ShadowMode, Arc<RasterPasses>)>>,
     osm_sampler: Sampler,
+    depth_sampler: Sampler,
     blank_osm: OsmTargets,
+    blank_depth: ShadowDepth,
     profiler: Profiler,
 }
 
@@ -356,14 +498,23 @@ impl Renderer {
             gpu: gpu.clone(),
             samples,
             expand: StrandExpandPass::new(gpu)?,
-            head: HeadPass::new(gpu, COLOR_FORMAT, DEPTH_FORMAT, samples)?,
-            strands: StrandPass::new(gpu, COLOR_FORMAT, DEPTH_FORMAT, samples)?,
             shell_gen: ShellGenPass::new(gpu)?,
-            shells: ShellPass::new(gpu, COLOR_FORMAT, DEPTH_FORMAT, samples)?,
             coil_expand: CoilExpandPass::new(gpu)?,
             braid_extrude: BraidExtrudePass::new(gpu)?,
-            braid_pass: BraidPass::new(gpu, COLOR_FORMAT, DEPTH_FORMAT, samples)?,
+            raster: std::sync::Mutex::new(vec![(
+                ShadowMode::Osm,
+                Arc::new(RasterPasses::new(gpu, samples, ShadowMode::Osm)?),
+            )]),
             osm_sampler: Sampler::new(gpu, "opacity map sampler", false)?,
+            depth_sampler: Sampler::nearest(gpu, "light depth sampler")?,
+            blank_depth: {
+                let blank = ShadowDepth::new(gpu, 1)?;
+                gpu::submit_once(gpu, |cmd| {
+                    blank.record(gpu, cmd, || {});
+                    Ok(())
+                })?;
+                blank
+            },
             blank_osm: {
                 // Bound where shadows are off, so every pipeline always has its map.
                 let blank = OsmTargets::new(gpu, 4, 1)?;
@@ -377,6 +528,26 @@ impl Renderer {
             },
             profiler: Profiler::new(gpu, 24)?,
         })
+    }
+
+    /// The raster pipelines for shadow mode `mode`, built on first use.
+    fn raster(&self, mode: ShadowMode) -> Result<Arc<RasterPasses>> {
+        let mut cache = self.raster.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some((_, r)) = cache.iter().find(|(m, _)| *m == mode) {
+            return Ok(r.clone());
+        }
+        let r = Arc::new(RasterPasses::new(&self.gpu, self.samples, mode)?);
+        cache.push((mode, r.clone()));
+        Ok(r)
+    }
+
+    fn blank_maps(&self) -> FrameMaps<'_> {
+        FrameMaps {
+            osm: self.blank_osm.descriptor(&self.osm_sampler),
+            depth: self.blank_depth.descriptor(&self.depth_sampler),
+            osm_sampler: &self.osm_sampler,
+            depth_sampler: &self.depth_sampler,
+        }
     }
 
     /// The context.
@@ -542,18 +713,23 @@ impl Renderer {
     /// Builds the key light's opacity maps alone and reads them back: one Vec of
     /// accumulated opacity per slice, texels row by row.
     pub fn opacity_slices(&self, scene: &PreparedScene) -> Result<Vec<Vec<f32>>> {
-        let s = scene.style.shadows;
-        let t = OsmTargets::new(&self.gpu, s.slices, s.resolution)?;
-        let uniforms = FrameUniforms::new(&scene.style, &scene.style.camera, 1, 1, 1);
+        let mut style = scene.style.clone();
+        if style.shadows.slices_used() == 0 {
+            style.shadows.mode = ShadowMode::Osm;
+        }
+        let s = style.shadows;
+        let uniforms = FrameUniforms::new(&style, &style.camera, 1, 1, 1);
         let gpu = &self.gpu;
-        let frames = light_frames(gpu, &scene.style, &uniforms, &t)?;
-        let blank = self.blank_osm.descriptor(&self.osm_sampler);
+        let shadows = LightShadows::new(gpu, &style, &uniforms)?;
+        let t = shadows.slices.as_ref().expect("a mode with slices");
+        let raster = self.raster(style.shadows.mode)?;
+        let blank = self.blank_maps();
         let host = gpu::submit_once(gpu, |cmd| {
             if let Some(st) = &scene.strands {
                 self.expand.record(gpu, cmd, st);
             }
-            let passes = (&self.strands, &self.braid_pass, &self.shells);
-            record_opacity(gpu, cmd, passes, scene, &t, &frames, blank);
+            let passes = (&raster.strands, &raster.braid_pass, &raster.shells);
+            shadows.record(gpu, cmd, passes, scene, &blank);
             gpu::image_barrier(
                 gpu,
                 cmd,
@@ -569,7 +745,7 @@ impl Renderer {
         let halves: Vec<u16> = host.read();
         let texels = (t.resolution * t.resolution) as usize;
         let per = crate::shared::OSM_PER_TARGET as usize;
-        Ok((0..s.slices as usize)
+        Ok((0..s.slices_used() as usize)
             .map(|k| {
                 let (layer, channel) = (k / per, k % per);
                 (0..texels)
@@ -647,23 +823,16 @@ impl Renderer {
             MemoryLocation::CpuToGpu,
         )?;
         frame.write(std::slice::from_ref(&uniforms));
-        // The key light's opacity maps, and one uniform buffer per accumulation pass.
-        let shadows = scene.style.shadows;
-        let osm = match shadows.mode {
-            ShadowMode::Osm => Some(OsmTargets::new(&gpu, shadows.slices, shadows.resolution)?),
-            ShadowMode::None => None,
+        // The key light's maps, and one uniform buffer per light pass.
+        let shadows = LightShadows::new(&gpu, &scene.style, &uniforms)?;
+        let raster = self.raster(scene.style.shadows.mode)?;
+        let blank = FrameMaps {
+            osm: self.blank_osm.descriptor(&self.osm_sampler),
+            depth: self.blank_depth.descriptor(&self.depth_sampler),
+            osm_sampler: &self.osm_sampler,
+            depth_sampler: &self.depth_sampler,
         };
-        let light_frames = match &osm {
-            Some(t) => light_frames(&gpu, &scene.style, &uniforms, t)?,
-            None => Vec::new(),
-        };
-        let blank = self.blank_osm.descriptor(&self.osm_sampler);
-        let main_inputs = FrameInputs {
-            frame: &frame,
-            osm: osm
-                .as_ref()
-                .map_or(blank, |t| t.descriptor(&self.osm_sampler)),
-        };
+        let main_inputs = shadows.inputs(&frame, &blank);
         let frame = &main_inputs;
         let bg = scene.style.look.background;
         let clear = vk::ClearValue {
@@ -683,12 +852,12 @@ impl Renderer {
         };
         let profiler = &mut self.profiler;
         let (shell_gen, shell_pass, coil_expand) =
-            (&self.shell_gen, &self.shells, &self.coil_expand);
-        let (braid_extrude, braid_pass) = (&self.braid_extrude, &self.braid_pass);
+            (&self.shell_gen, &raster.shells, &self.coil_expand);
+        let (braid_extrude, braid_pass) = (&self.braid_extrude, &raster.braid_pass);
         let (expand, head_pass, strand_pass, resolve_mode) = (
             &self.expand,
-            &self.head,
-            &self.strands,
+            &raster.head,
+            &raster.strands,
             self.samples != vk::SampleCountFlags::TYPE_1,
         );
 
@@ -714,11 +883,18 @@ impl Renderer {
                     braid_extrude.record(&gpu, cmd, braids)
                 });
             }
-            if let Some(t) = &osm {
-                profiler.pass(cmd, "opacity shadow maps", |cmd| {
+            if shadows.any() {
+                let name = match scene.style.shadows.mode {
+                    ShadowMode::ShadowMap => "shadow map",
+                    ShadowMode::DeepOpacity => "deep opacity maps",
+                    _ => "opacity shadow maps",
+                };
+                profiler.pass(cmd, name, |cmd| {
                     let passes = (strand_pass, braid_pass, shell_pass);
-                    record_opacity(&gpu, cmd, passes, scene, t, &light_frames, blank);
-                    t.to_sampled(&gpu, cmd);
+                    shadows.record(&gpu, cmd, passes, scene, &blank);
+                    if let Some(t) = &shadows.slices {
+                        t.to_sampled(&gpu, cmd);
+                    }
                 });
             }
             let to_attachment = |img: &Image, access| {

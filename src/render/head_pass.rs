@@ -4,7 +4,7 @@ use super::frame::FrameInputs;
 use super::scene::HeadModel;
 use crate::error::Result;
 use crate::gpu::{Binding, Blend, Buffer, Gpu, GraphicsDesc, Pipeline};
-use crate::shared::{BIND_FRAME, BIND_OSM};
+use crate::shared::{BIND_FRAME, BIND_OSM, BIND_SHADOW_DEPTH};
 use ash::vk;
 
 /// The head pipeline.
@@ -54,7 +54,10 @@ impl HeadPass {
         color: vk::Format,
         depth: vk::Format,
         samples: vk::SampleCountFlags,
+        shadow: crate::style::ShadowMode,
     ) -> Result<HeadPass> {
+        // Every raster pipeline is built for one shadow mode (see glsl/common/osm.glsl).
+        let spec: &[u32] = &[shadow.shader_value()];
         let vb = [vk::VertexInputBindingDescription {
             binding: 0,
             stride: 32,
@@ -80,7 +83,11 @@ impl HeadPass {
             &GraphicsDesc {
                 vertex: "head/head.vert",
                 fragment: "head/head.frag",
-                bindings: &[Binding::uniform(BIND_FRAME), Binding::sampler(BIND_OSM)],
+                bindings: &[
+                    Binding::uniform(BIND_FRAME),
+                    Binding::sampler(BIND_OSM),
+                    Binding::sampler(BIND_SHADOW_DEPTH),
+                ],
                 push_size: 0,
                 vertex_bindings: &vb,
                 vertex_attributes: &va,
@@ -92,6 +99,7 @@ impl HeadPass {
                 depth_write: true,
                 cull_back: true,
                 alpha_to_coverage: false,
+                specialization: spec,
                 color_count: 1,
             },
         )?;

@@ -1,7 +1,9 @@
-//! Pass: opacity shadow maps (Kim & Neumann 2001) for the key light. K slices perpendicular
-//! to the light, packed four to an RGBA16F layer, accumulated additively in one geometry
-//! pass per OSM_TARGETS_PER_PASS layers (multiple render targets, "four slices per RGBA
-//! target"). Every form of hair adds its opacity; the head and cap only receive.
+//! Pass: the key light's hair shadows. Opacity shadow maps (Kim & Neumann 2001): K slices
+//! perpendicular to the light, packed four to an RGBA16F layer, accumulated additively in
+//! one geometry pass per OSM_TARGETS_PER_PASS layers (multiple render targets, "four slices
+//! per RGBA target"). The light's depth map of the hair serves the classic shadow map and
+//! deep opacity maps (Yuksel & Keyser 2008), whose slices start at each texel's depth.
+//! Every form of hair adds its opacity; the head and cap only receive.
 
 use crate::error::{Result, VkContext};
 use crate::gpu::{self, Access, Blend, Gpu, GraphicsDesc, Image, ImageDesc, Sampler};
@@ -24,6 +26,123 @@ pub fn osm_desc<'a>(d: GraphicsDesc<'a>, fragment: &'a str) -> GraphicsDesc<'a> 
         depth_write: false,
         alpha_to_coverage: false,
         ..d
+    }
+}
+
+/// Texel format of the light's depth map.
+pub const SHADOW_DEPTH_FORMAT: vk::Format = vk::Format::D32_SFLOAT;
+
+/// A pipeline description turned into its depth-map variant: same vertices, `fragment`
+/// discarding what is too faint to block the light, depth only, no MSAA.
+pub fn shadow_depth_desc<'a>(d: GraphicsDesc<'a>, fragment: &'a str) -> GraphicsDesc<'a> {
+    GraphicsDesc {
+        fragment,
+        color_format: vk::Format::UNDEFINED,
+        color_count: 0,
+        depth_format: SHADOW_DEPTH_FORMAT,
+        samples: vk::SampleCountFlags::TYPE_1,
+        blend: Blend::Opaque,
+        depth_write: true,
+        alpha_to_coverage: false,
+        ..d
+    }
+}
+
+/// Which of the light's maps a hair pass draws into.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LightTarget {
+    /// The opacity slices (additive).
+    Slices,
+    /// The depth map (nearest hair).
+    Depth,
+}
+
+/// The key light's depth map of the hair.
+pub struct ShadowDepth {
+    /// The map, sampled as a 2D depth texture.
+    pub image: Image,
+    /// Texels per side.
+    pub resolution: u32,
+}
+
+impl ShadowDepth {
+    /// A `resolution`² map.
+    pub fn new(gpu: &Gpu, resolution: u32) -> Result<ShadowDepth> {
+        let image = Image::new(
+            gpu,
+            "light depth map",
+            ImageDesc {
+                width: resolution,
+                height: resolution,
+                layers: 1,
+                mips: 1,
+                format: SHADOW_DEPTH_FORMAT,
+                usage: vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT | vk::ImageUsageFlags::SAMPLED,
+                samples: vk::SampleCountFlags::TYPE_1,
+            },
+        )?;
+        Ok(ShadowDepth { image, resolution })
+    }
+
+    /// For sampling, once recorded.
+    pub fn descriptor(&self, sampler: &Sampler) -> vk::DescriptorImageInfo {
+        vk::DescriptorImageInfo {
+            sampler: sampler.raw,
+            image_view: self.image.view,
+            image_layout: vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
+        }
+    }
+
+    /// Clears the map to the far plane, records `draw` (the hair with the depth
+    /// pipelines), and leaves the map ready for fragment shaders.
+    pub fn record(&self, gpu: &Gpu, cmd: vk::CommandBuffer, draw: impl FnOnce()) {
+        gpu::image_barrier(
+            gpu,
+            cmd,
+            &self.image,
+            (Access::NONE, vk::ImageLayout::UNDEFINED),
+            (
+                Access::DEPTH_ATTACHMENT,
+                vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
+            ),
+        );
+        let depth = vk::RenderingAttachmentInfo::default()
+            .image_view(self.image.view)
+            .image_layout(vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL)
+            .load_op(vk::AttachmentLoadOp::CLEAR)
+            .store_op(vk::AttachmentStoreOp::STORE)
+            .clear_value(vk::ClearValue {
+                depth_stencil: vk::ClearDepthStencilValue {
+                    depth: 1.0,
+                    stencil: 0,
+                },
+            });
+        let info = vk::RenderingInfo::default()
+            .render_area(vk::Rect2D {
+                offset: vk::Offset2D::default(),
+                extent: vk::Extent2D {
+                    width: self.resolution,
+                    height: self.resolution,
+                },
+            })
+            .layer_count(1)
+            .depth_attachment(&depth);
+        gpu::begin_rendering(gpu, cmd, &info);
+        draw();
+        unsafe { gpu.device.cmd_end_rendering(cmd) };
+        gpu::image_barrier(
+            gpu,
+            cmd,
+            &self.image,
+            (
+                Access::DEPTH_ATTACHMENT,
+                vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
+            ),
+            (
+                Access::FRAGMENT_SAMPLE,
+                vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
+            ),
+        );
     }
 }
 

@@ -1,12 +1,14 @@
 //! Pass: curly hair as alpha-blended shells and silhouette fins (`glsl/shells/`).
 
 use super::frame::FrameInputs;
-use super::osm_pass::osm_desc;
+use super::osm_pass::{osm_desc, shadow_depth_desc, LightTarget};
 use super::shell_gen::ShellTextures;
 use crate::error::Result;
 use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, GraphicsDesc, Pipeline, Sampler};
 use crate::model::curly::{CurlyParams, ShellMesh, ShellTexcoord, ShellVertex};
-use crate::shared::{BIND_FRAME, BIND_OSM, BIND_SHELL_OPACITY, BIND_SHELL_TANGENT};
+use crate::shared::{
+    BIND_FRAME, BIND_OSM, BIND_SHADOW_DEPTH, BIND_SHELL_OPACITY, BIND_SHELL_TANGENT,
+};
 use ash::vk;
 
 /// Push constants of both pipelines (32 bytes).
@@ -107,6 +109,7 @@ pub struct ShellPass {
     shells: Pipeline,
     fins: Pipeline,
     osm: Pipeline,
+    depth: Pipeline,
     sampler: Sampler,
 }
 
@@ -117,7 +120,10 @@ impl ShellPass {
         color: vk::Format,
         depth: vk::Format,
         samples: vk::SampleCountFlags,
+        shadow: crate::style::ShadowMode,
     ) -> Result<ShellPass> {
+        // Every raster pipeline is built for one shadow mode (see glsl/common/osm.glsl).
+        let spec: &[u32] = &[shadow.shader_value()];
         let vb = [
             vk::VertexInputBindingDescription {
                 binding: 0,
@@ -140,6 +146,7 @@ impl ShellPass {
         let bindings = [
             Binding::uniform(BIND_FRAME),
             Binding::sampler(BIND_OSM),
+            Binding::sampler(BIND_SHADOW_DEPTH),
             Binding::sampler(BIND_SHELL_OPACITY),
             Binding::sampler(BIND_SHELL_TANGENT),
         ];
@@ -158,6 +165,7 @@ impl ShellPass {
             depth_write: false,
             cull_back: false,
             alpha_to_coverage: false,
+            specialization: spec,
             color_count: 1,
         };
         Ok(ShellPass {
@@ -175,6 +183,14 @@ impl ShellPass {
                     "shells/shells_osm.frag",
                 ),
             )?,
+            depth: Pipeline::graphics(
+                gpu,
+                "shell shadow depth",
+                &shadow_depth_desc(
+                    desc("shells/shells.vert", "shells/shells.frag"),
+                    "shells/shells_osm.frag",
+                ),
+            )?,
             sampler: Sampler::new(gpu, "shell sampler", true)?,
         })
     }
@@ -187,13 +203,18 @@ impl ShellPass {
         frame: &FrameInputs,
         b: &ShellBuffers,
         t: &ShellTextures,
+        target: LightTarget,
     ) {
-        self.osm.bind(cmd, &self.bound(frame, t));
-        self.osm.push(cmd, &b.draw);
+        let pipeline = match target {
+            LightTarget::Slices => &self.osm,
+            LightTarget::Depth => &self.depth,
+        };
+        pipeline.bind(cmd, &self.bound(frame, t));
+        pipeline.push(cmd, &b.draw);
         b.shells.draw(gpu, cmd, b.draw.shells);
     }
 
-    fn bound(&self, frame: &FrameInputs, t: &ShellTextures) -> [Bound; 4] {
+    fn bound(&self, frame: &FrameInputs, t: &ShellTextures) -> [Bound; 5] {
         let image = |img: &crate::gpu::Image, binding| {
             Bound::Image(
                 binding,
@@ -207,6 +228,7 @@ impl ShellPass {
         [
             Bound::Buffer(BIND_FRAME, frame.frame.descriptor()),
             Bound::Image(BIND_OSM, frame.osm),
+            Bound::Image(BIND_SHADOW_DEPTH, frame.shadow_depth),
             image(&t.opacity, BIND_SHELL_OPACITY),
             image(&t.tangent, BIND_SHELL_TANGENT),
         ]

@@ -1,10 +1,12 @@
 //! Pass: strands as lit ribbons, or as tubes for Lambert/Phong (`glsl/strands/`).
 
 use super::frame::FrameInputs;
-use super::osm_pass::osm_desc;
+use super::osm_pass::{osm_desc, shadow_depth_desc};
 use crate::error::Result;
 use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, GraphicsDesc, Pipeline};
-use crate::shared::{BIND_FRAME, BIND_OSM, BIND_STRANDS, STRAND_POINTS, TUBE_SIDES};
+use crate::shared::{
+    BIND_FRAME, BIND_OSM, BIND_SHADOW_DEPTH, BIND_STRANDS, STRAND_POINTS, TUBE_SIDES,
+};
 use ash::vk;
 
 /// How strands are turned into triangles.
@@ -16,6 +18,8 @@ pub enum StrandGeometry {
     Tubes,
     /// Ribbons into the opacity shadow maps.
     Opacity,
+    /// Ribbons into the light's depth map.
+    ShadowDepth,
 }
 
 /// The strand pipelines.
@@ -23,6 +27,7 @@ pub struct StrandPass {
     ribbons: Pipeline,
     tubes: Pipeline,
     osm: Pipeline,
+    depth: Pipeline,
 }
 
 impl StrandPass {
@@ -32,11 +37,15 @@ impl StrandPass {
         color: vk::Format,
         depth: vk::Format,
         samples: vk::SampleCountFlags,
+        shadow: crate::style::ShadowMode,
     ) -> Result<StrandPass> {
+        // Every raster pipeline is built for one shadow mode (see glsl/common/osm.glsl).
+        let spec: &[u32] = &[shadow.shader_value()];
         let bindings = [
             Binding::uniform(BIND_FRAME),
             Binding::storage(BIND_STRANDS),
             Binding::sampler(BIND_OSM),
+            Binding::sampler(BIND_SHADOW_DEPTH),
         ];
         let desc = |vertex| GraphicsDesc {
             vertex,
@@ -53,6 +62,7 @@ impl StrandPass {
             depth_write: true,
             cull_back: false,
             alpha_to_coverage: false,
+            specialization: spec,
             color_count: 1,
         };
         Ok(StrandPass {
@@ -62,6 +72,11 @@ impl StrandPass {
                 gpu,
                 "strand opacity",
                 &osm_desc(desc("strands/ribbons.vert"), "strands/strands_osm.frag"),
+            )?,
+            depth: Pipeline::graphics(
+                gpu,
+                "strand shadow depth",
+                &shadow_depth_desc(desc("strands/ribbons.vert"), "strands/strands_osm.frag"),
             )?,
         })
     }
@@ -80,12 +95,14 @@ impl StrandPass {
             StrandGeometry::Ribbons => (&self.ribbons, 1),
             StrandGeometry::Tubes => (&self.tubes, TUBE_SIDES),
             StrandGeometry::Opacity => (&self.osm, 1),
+            StrandGeometry::ShadowDepth => (&self.depth, 1),
         };
         pipeline.bind(
             cmd,
             &[
                 Bound::Buffer(BIND_FRAME, frame.frame.descriptor()),
                 Bound::Image(BIND_OSM, frame.osm),
+                Bound::Image(BIND_SHADOW_DEPTH, frame.shadow_depth),
                 Bound::Buffer(BIND_STRANDS, strands.descriptor()),
             ],
         );

@@ -44,7 +44,7 @@ pub struct StyleFile {
 #[derive(Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ShadowsTable {
-    /// `osm` or `none`.
+    /// `osm`, `shadow-map`, `deep-opacity` or `none`.
     pub mode: Option<String>,
     /// Opacity slices K.
     pub slices: Option<u32>,
@@ -52,6 +52,8 @@ pub struct ShadowsTable {
     pub resolution: Option<u32>,
     /// Extinction per unit opacity.
     pub sigma: Option<f32>,
+    /// Deep opacity layer thickness, mm.
+    pub deep_layer_mm: Option<f32>,
 }
 
 /// `[braids]`.
@@ -474,12 +476,13 @@ impl StyleFile {
         if let Some(t) = self.shadows {
             let s = &mut style.shadows;
             if let Some(m) = t.mode {
-                s.mode = match m.as_str() {
-                    "osm" => super::ShadowMode::Osm,
-                    "none" => super::ShadowMode::None,
-                    _ => {
+                use super::ShadowMode as M;
+                let modes = [M::Osm, M::ShadowMap, M::DeepOpacity, M::None];
+                s.mode = match modes.iter().find(|x| x.name() == m) {
+                    Some(&x) => x,
+                    None => {
                         return Err(Error::Input(format!(
-                            "shadows.mode: '{m}' is not a shadow mode; use osm or none"
+                            "shadows.mode: '{m}' is not a shadow mode; use osm, shadow-map, deep-opacity or none"
                         )))
                     }
                 };
@@ -487,6 +490,7 @@ impl StyleFile {
             s.slices = t.slices.unwrap_or(s.slices);
             s.resolution = t.resolution.unwrap_or(s.resolution);
             s.sigma = t.sigma.unwrap_or(s.sigma);
+            s.deep_layer_mm = t.deep_layer_mm.unwrap_or(s.deep_layer_mm);
         }
         if let Some(t) = self.braids {
             style.braids = Some(braids_from(t, style.braids.take())?);

@@ -124,8 +124,36 @@ pub struct BraidHair {
 pub enum ShadowMode {
     /// Opacity shadow maps (Kim & Neumann 2001) for the key light.
     Osm,
+    /// A classic 2048² depth shadow map with 3×3 PCF, as the paper used (§4, Fig. 6c).
+    ShadowMap,
+    /// Deep opacity maps (Yuksel & Keyser 2008): a depth map, then opacity layers that
+    /// start at each texel's nearest hair.
+    DeepOpacity,
     /// No hair shadows.
     None,
+}
+
+impl ShadowMode {
+    /// The mode's value in `frame.shadow.x` (`SHADOW_*` in `glsl/common/shared.glsl`).
+    pub fn shader_value(self) -> u32 {
+        use crate::shared::{SHADOW_DEEP, SHADOW_MAP, SHADOW_NONE, SHADOW_OSM};
+        match self {
+            ShadowMode::Osm => SHADOW_OSM,
+            ShadowMode::ShadowMap => SHADOW_MAP,
+            ShadowMode::DeepOpacity => SHADOW_DEEP,
+            ShadowMode::None => SHADOW_NONE,
+        }
+    }
+
+    /// The name used on the command line and in style files.
+    pub fn name(self) -> &'static str {
+        match self {
+            ShadowMode::Osm => "osm",
+            ShadowMode::ShadowMap => "shadow-map",
+            ShadowMode::DeepOpacity => "deep-opacity",
+            ShadowMode::None => "none",
+        }
+    }
 }
 
 /// Hair shadows.
@@ -139,6 +167,22 @@ pub struct Shadows {
     pub resolution: u32,
     /// Extinction σ per unit of accumulated opacity: transmittance = exp(−σ·opacity).
     pub sigma: f32,
+    /// Thickness of each deep opacity layer, mm.
+    pub deep_layer_mm: f32,
+}
+
+impl Shadows {
+    /// Opacity slices the mode accumulates: K for OSM; for deep opacity maps one pass of
+    /// layers (they follow the hair, so a few suffice); none otherwise.
+    pub fn slices_used(&self) -> u32 {
+        match self.mode {
+            ShadowMode::Osm => self.slices,
+            ShadowMode::DeepOpacity => {
+                crate::shared::OSM_PER_TARGET * crate::shared::OSM_TARGETS_PER_PASS
+            }
+            ShadowMode::ShadowMap | ShadowMode::None => 0,
+        }
+    }
 }
 
 impl Default for Shadows {
@@ -150,6 +194,7 @@ impl Default for Shadows {
             slices: 16,
             resolution: 1024,
             sigma: 1.2,
+            deep_layer_mm: 4.0,
         }
     }
 }
@@ -260,6 +305,7 @@ impl Style {
             )));
         }
         check_range("shadows.sigma", s.sigma, 0.0, 100.0)?;
+        check_range("shadows.deep_layer_mm", s.deep_layer_mm, 0.25, 50.0)?;
         if let Some(b) = &self.braids {
             let c = &b.curve;
             for (what, v, lo, hi) in [
