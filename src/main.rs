@@ -54,6 +54,10 @@ enum Command {
         #[arg(long, default_value_t = 540)]
         height: u32,
     },
+    /// Open a window on a hairstyle: orbit it, move the light, switch layers and modes, and
+    /// watch the style file and glsl/ for changes (hot reload).
+    #[command(after_help = afrohair::view::CONTROLS)]
+    View(ViewArgs),
     /// Write every shell's opacity and tangent maps of a curly style as PNGs
     /// (shell-NN-opacity.png, shell-NN-tangent.png) for inspection.
     Textures {
@@ -105,6 +109,40 @@ struct BenchArgs {
     /// Also write a Chrome-trace / Perfetto JSON of every measured frame's passes.
     #[arg(long)]
     trace: Option<PathBuf>,
+}
+
+#[derive(clap::Args)]
+struct ViewArgs {
+    /// Preset to show first (Tab cycles through the others; see `afrohair presets`).
+    #[arg(long, conflicts_with = "style_file")]
+    style: Option<String>,
+    /// A TOML hairstyle file; saving it updates the view.
+    #[arg(long)]
+    style_file: Option<PathBuf>,
+    /// Window width in pixels.
+    #[arg(long, default_value_t = 1280)]
+    width: u32,
+    /// Window height in pixels.
+    #[arg(long, default_value_t = 720)]
+    height: u32,
+    /// Present without waiting for vertical blank (vsync is on by default).
+    #[arg(long)]
+    no_vsync: bool,
+    /// Scripted run: render this many frames through the window, then exit 0.
+    #[arg(long)]
+    frames: Option<u64>,
+    /// Scripted run: save the last frame to this PNG.
+    #[arg(long, requires = "frames")]
+    screenshot: Option<PathBuf>,
+    /// Scripted run: turn the camera by this many degrees per frame (turntables).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    orbit: f32,
+    /// Scripted run: reload the style file and recompile glsl/ every N frames (soak tests).
+    #[arg(long, requires = "frames")]
+    reload_every: Option<u64>,
+    /// Shader sources to watch for hot reload (compiled with glslc).
+    #[arg(long, default_value = concat!(env!("CARGO_MANIFEST_DIR"), "/glsl"))]
+    glsl_dir: PathBuf,
 }
 
 #[derive(clap::Args)]
@@ -297,6 +335,60 @@ fn validation_result(gpu: &afrohair::gpu::Gpu) -> Result<()> {
         0 => Ok(()),
         n => Err(Error::Validation(n)),
     }
+}
+
+fn view(device: Option<String>, a: ViewArgs) -> Result<()> {
+    let (w, h) = (a.width, a.height);
+    if w == 0 || h == 0 || w > 8192 || h > 8192 {
+        return Err(Error::Input(format!(
+            "--width and --height must be between 1 and 8192, got {w}x{h}"
+        )));
+    }
+    if a.frames == Some(0) || a.reload_every == Some(0) || !a.orbit.is_finite() {
+        return Err(Error::Input(
+            "--frames and --reload-every must be at least 1, and --orbit a finite number".into(),
+        ));
+    }
+    if let Some(f) = &a.style_file {
+        // Fail before opening a window on a file that does not load.
+        style::file::load(f)?;
+    }
+    let gpu = open_gpu(device)?;
+    let report = afrohair::view::run(
+        &gpu,
+        afrohair::view::ViewOptions {
+            preset: a.style,
+            style_file: a.style_file,
+            size: (w, h),
+            vsync: !a.no_vsync,
+            frames: a.frames,
+            screenshot: a.screenshot,
+            orbit: a.orbit,
+            reload_every: a.reload_every,
+            glsl_dir: a.glsl_dir,
+        },
+    )?;
+    let mb = |b: u64| b as f64 / 1e6;
+    eprintln!(
+        "afrohair view: {} frames in {:.1} s ({:.2} fps), {} reloads; GPU memory {:.1} → {:.1} MB, \
+         RSS {:.1} → {:.1} MB; GPU memory at exit: {} bytes",
+        report.frames,
+        report.seconds,
+        report.frames as f64 / report.seconds.max(1e-9),
+        report.reloads,
+        mb(report.gpu_bytes.0),
+        mb(report.gpu_bytes.1),
+        mb(report.rss.0),
+        mb(report.rss.1),
+        report.gpu_bytes_at_exit
+    );
+    if report.gpu_bytes_at_exit != 0 {
+        return Err(Error::Input(format!(
+            "{} bytes of GPU memory were still allocated at exit (a leak)",
+            report.gpu_bytes_at_exit
+        )));
+    }
+    validation_result(&gpu)
 }
 
 fn count(flag: &str, v: i64, max: u32) -> Result<u32> {
@@ -762,6 +854,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Render(a) => render(cli.device, a),
         Command::Devices => devices(),
+        Command::View(a) => view(cli.device, a),
         Command::Bench(a) => bench(cli.device, a),
         Command::Gallery { out, width, height } => gallery(cli.device, out, width, height),
         Command::Textures {

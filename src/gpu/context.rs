@@ -68,6 +68,8 @@ pub struct GpuShared {
     pub timestamp_period: Option<f32>,
     /// Whether pipeline-statistics queries are available.
     pub pipeline_statistics: bool,
+    /// Whether VK_KHR_swapchain is on (the viewer needs it; offscreen work does not).
+    pub swapchain: bool,
     allocator: Mutex<Option<Allocator>>,
     pool: Mutex<vk::CommandPool>,
 }
@@ -336,7 +338,15 @@ impl GpuShared {
         let qinfo = [vk::DeviceQueueCreateInfo::default()
             .queue_family_index(queue_family)
             .queue_priorities(&priorities)];
-        let dev_exts = [khr::push_descriptor::NAME.as_ptr()];
+        let dev_ext_props = unsafe { instance.enumerate_device_extension_properties(physical) }
+            .vk("listing device extensions")?;
+        let swapchain = dev_ext_props
+            .iter()
+            .any(|e| cstr(&e.extension_name) == khr::swapchain::NAME.to_string_lossy());
+        let mut dev_exts = vec![khr::push_descriptor::NAME.as_ptr()];
+        if swapchain {
+            dev_exts.push(khr::swapchain::NAME.as_ptr());
+        }
         let dinfo = vk::DeviceCreateInfo::default()
             .queue_create_infos(&qinfo)
             .enabled_extension_names(&dev_exts)
@@ -385,6 +395,7 @@ impl GpuShared {
             queue_family,
             timestamp_period,
             pipeline_statistics: base.pipeline_statistics_query != 0,
+            swapchain,
             allocator: Mutex::new(Some(allocator)),
             pool: Mutex::new(pool),
         }))

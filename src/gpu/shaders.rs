@@ -1,11 +1,25 @@
-//! SPIR-V compiled from `glsl/` by `build.rs` and embedded in the binary.
+//! SPIR-V compiled from `glsl/` by `build.rs` and embedded in the binary, and the viewer's
+//! hot-reload overrides: the same tree recompiled at run time with `glslc`.
 
 use crate::error::{Error, Result};
+use std::collections::HashMap;
+use std::path::Path;
+use std::sync::RwLock;
 
 include!(concat!(env!("OUT_DIR"), "/shaders.rs"));
 
+/// SPIR-V that replaces the embedded shaders (hot reload); empty when not reloading.
+static OVERRIDES: RwLock<Option<HashMap<String, Vec<u32>>>> = RwLock::new(None);
+
 /// The SPIR-V words of `glsl/<path>` (e.g. `"strands/strands.vert"`).
 pub fn spirv(path: &str) -> Result<Vec<u32>> {
+    if let Some(words) = OVERRIDES
+        .read()
+        .ok()
+        .and_then(|o| o.as_ref().and_then(|m| m.get(path).cloned()))
+    {
+        return Ok(words);
+    }
     let bytes = SHADERS
         .iter()
         .find(|(p, _)| *p == path)
@@ -13,4 +27,54 @@ pub fn spirv(path: &str) -> Result<Vec<u32>> {
         .ok_or_else(|| Error::Input(format!("no embedded shader glsl/{path}")))?;
     ash::util::read_spv(&mut std::io::Cursor::new(bytes))
         .map_err(|e| Error::Input(format!("bad SPIR-V for glsl/{path}: {e}")))
+}
+
+/// Makes `spirv` answer with `shaders` (path under `glsl/` → words) from now on.
+pub fn set_overrides(shaders: HashMap<String, Vec<u32>>) {
+    if let Ok(mut o) = OVERRIDES.write() {
+        *o = Some(shaders);
+    }
+}
+
+/// Recompiles every embedded shader from the source tree `glsl` with `glslc` (Debian's
+/// `glslc` package), as `build.rs` does with shaderc. An error carries glslc's own
+/// `file:line: error: ...` messages.
+pub fn compile_tree(glsl: &Path) -> Result<HashMap<String, Vec<u32>>> {
+    let jobs: Vec<_> = SHADERS
+        .iter()
+        .map(|(rel, _)| {
+            let (rel, src) = (rel.to_string(), glsl.join(rel));
+            std::thread::spawn(move || -> std::result::Result<(String, Vec<u32>), String> {
+                let out = std::process::Command::new("glslc")
+                    .args(["--target-env=vulkan1.3", "-O", "-g", "-o", "-"])
+                    .arg(&src)
+                    .output()
+                    .map_err(|e| format!("cannot run glslc (apt-get install glslc): {e}"))?;
+                if !out.status.success() {
+                    return Err(String::from_utf8_lossy(&out.stderr).trim().to_string());
+                }
+                let words = ash::util::read_spv(&mut std::io::Cursor::new(&out.stdout))
+                    .map_err(|e| format!("glslc wrote bad SPIR-V for {}: {e}", src.display()))?;
+                Ok((rel, words))
+            })
+        })
+        .collect();
+    let mut shaders = HashMap::new();
+    let mut errors = Vec::new();
+    for j in jobs {
+        match j.join() {
+            Ok(Ok((rel, words))) => {
+                shaders.insert(rel, words);
+            }
+            Ok(Err(e)) => errors.push(e),
+            Err(_) => errors.push("a shader compile thread panicked".into()),
+        }
+    }
+    if errors.is_empty() {
+        Ok(shaders)
+    } else {
+        errors.sort();
+        errors.dedup();
+        Err(Error::Input(errors.join("\n")))
+    }
 }

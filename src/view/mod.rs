@@ -1,0 +1,635 @@
+//! The native viewer: a winit window showing a hairstyle, with orbit controls, layer and
+//! mode toggles, live GPU timings in the title bar, and hot reload of the style file and of
+//! `glsl/`. A scripted mode renders a fixed number of frames through the real swapchain.
+
+mod present;
+mod watch;
+
+use crate::error::{Error, Result};
+use crate::gpu::Gpu;
+use crate::model::curly::ShellShading;
+use crate::render::{Camera, PreparedScene, RenderSettings, Renderer};
+use crate::style::{presets, IlluminationMode, ShadowMode, Style};
+use glam::{Mat3, Vec3};
+use present::{Presented, Presenter};
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+use watch::Watcher;
+use winit::application::ApplicationHandler;
+use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
+use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
+use winit::keyboard::{Key, NamedKey};
+use winit::window::{Window, WindowId};
+
+/// The controls, as `--help` and the `H` key show them.
+pub const CONTROLS: &str = "\
+Controls:
+  left drag      orbit the camera        right drag   pan
+  wheel          zoom                    R            reset the camera
+  arrow keys     move the key light      Tab / S-Tab  next / previous preset
+  1 2 3          toggle straight / curly / braided layers
+  I              cycle illumination (hair, Kajiya-Kay, Lambert/Phong = Fig. 6a-b, unlit)
+  U              cycle shell shading (Fig. 7a unlit, 7b self-shadow, 7c full)
+  M              cycle shadow mode (osm, deep-opacity, shadow-map, none)
+  + / -          more / fewer shells     ] / [        denser / sparser curls
+  P              screenshot to afrohair-view-N.png   V  vsync on / off
+  H              help in the title bar   Esc / Q      quit";
+
+/// What to show and how.
+#[derive(Debug, Clone)]
+pub struct ViewOptions {
+    /// A preset name, shown first (Tab cycles through the others).
+    pub preset: Option<String>,
+    /// A style file, watched for changes.
+    pub style_file: Option<PathBuf>,
+    /// Window size in pixels.
+    pub size: (u32, u32),
+    /// FIFO presentation.
+    pub vsync: bool,
+    /// Scripted: render this many frames, then exit.
+    pub frames: Option<u64>,
+    /// Scripted: save the last frame here.
+    pub screenshot: Option<PathBuf>,
+    /// Scripted: degrees of yaw added per frame.
+    pub orbit: f32,
+    /// Scripted: reload the style and shaders every this many frames (soak tests).
+    pub reload_every: Option<u64>,
+    /// Shader sources watched for hot reload.
+    pub glsl_dir: PathBuf,
+}
+
+/// What a run measured, for soak reports.
+#[derive(Debug, Clone, Default)]
+pub struct ViewReport {
+    /// Frames presented.
+    pub frames: u64,
+    /// Reloads done.
+    pub reloads: u64,
+    /// GPU bytes allocated after the first frame and after the last.
+    pub gpu_bytes: (u64, u64),
+    /// Resident set size (bytes) after the first frame and after the last.
+    pub rss: (u64, u64),
+    /// GPU bytes still allocated once everything was dropped.
+    pub gpu_bytes_at_exit: u64,
+    /// Wall time.
+    pub seconds: f64,
+}
+
+/// Opens the window and runs until it closes (or the scripted frames are done).
+pub fn run(gpu: &Gpu, options: ViewOptions) -> Result<ViewReport> {
+    let event_loop = EventLoop::new()
+        .map_err(|e| Error::NoDevice(format!("cannot open a window (no display?): {e}")))?;
+    event_loop.set_control_flow(ControlFlow::Poll);
+    let mut app = App::new(gpu, options)?;
+    event_loop
+        .run_app(&mut app)
+        .map_err(|e| Error::NoDevice(format!("the window's event loop failed: {e}")))?;
+    if let Some(e) = app.fatal.take() {
+        return Err(e);
+    }
+    let mut report = std::mem::take(&mut app.report);
+    report.seconds = app.started.elapsed().as_secs_f64();
+    drop(app);
+    report.gpu_bytes_at_exit = gpu.allocated_bytes();
+    Ok(report)
+}
+
+/// Hair layers that can be switched off.
+#[derive(Debug, Clone, Copy)]
+struct Layers {
+    straight: bool,
+    curly: bool,
+    braids: bool,
+}
+
+/// What the user changed on top of the style.
+#[derive(Debug, Clone, Copy, Default)]
+struct Tweaks {
+    illumination: Option<IlluminationMode>,
+    shell_shading: Option<ShellShading>,
+    shadows: Option<ShadowMode>,
+    shells: Option<u32>,
+    density_scale: f32,
+    light: Option<Vec3>,
+}
+
+struct App {
+    gpu: Gpu,
+    options: ViewOptions,
+    window: Option<Arc<Window>>,
+    presenter: Option<Presenter>,
+    renderer: Renderer,
+    /// The style as loaded, the one shown (with layers and tweaks), and its GPU scene.
+    base: Style,
+    shown: Option<(Style, PreparedScene)>,
+    preset_index: usize,
+    layers: Layers,
+    tweaks: Tweaks,
+    camera: Camera,
+    drag: Option<(MouseButton, (f64, f64))>,
+    cursor: (f64, f64),
+    watcher: Watcher,
+    error: Option<String>,
+    help: bool,
+    frames: u64,
+    screenshots: u32,
+    pending_screenshot: bool,
+    modifiers: winit::keyboard::ModifiersState,
+    stats: Stats,
+    report: ViewReport,
+    fatal: Option<Error>,
+    started: Instant,
+}
+
+/// Timings gathered between title updates.
+#[derive(Default)]
+struct Stats {
+    since: Option<Instant>,
+    frames: u32,
+    passes: Vec<(String, f64)>,
+    cpu_ms: f64,
+    title: String,
+}
+
+fn load_style(options: &ViewOptions, preset_index: usize) -> Result<Style> {
+    match &options.style_file {
+        Some(f) if preset_index == usize::MAX => crate::style::file::load(f),
+        _ => presets::preset(presets::PRESETS[preset_index % presets::PRESETS.len()].0),
+    }
+}
+
+impl App {
+    fn new(gpu: &Gpu, options: ViewOptions) -> Result<App> {
+        let preset_index = match (&options.style_file, &options.preset) {
+            (Some(_), _) => usize::MAX,
+            (None, Some(name)) => presets::PRESETS
+                .iter()
+                .position(|p| p.0 == name)
+                .ok_or_else(|| {
+                    Error::Input(format!(
+                        "unknown preset '{name}'; `afrohair presets` lists them"
+                    ))
+                })?,
+            (None, None) => 0,
+        };
+        let base = load_style(&options, preset_index)?;
+        let mut watched = vec![options.glsl_dir.clone()];
+        watched.extend(options.style_file.clone());
+        Ok(App {
+            gpu: gpu.clone(),
+            renderer: Renderer::new(gpu)?,
+            camera: base.camera,
+            base,
+            shown: None,
+            preset_index,
+            layers: Layers {
+                straight: true,
+                curly: true,
+                braids: true,
+            },
+            tweaks: Tweaks {
+                density_scale: 1.0,
+                ..Tweaks::default()
+            },
+            drag: None,
+            cursor: (0.0, 0.0),
+            watcher: Watcher::new(watched),
+            error: None,
+            help: false,
+            frames: 0,
+            screenshots: 0,
+            pending_screenshot: false,
+            modifiers: Default::default(),
+            stats: Stats::default(),
+            report: ViewReport::default(),
+            fatal: None,
+            started: Instant::now(),
+            window: None,
+            presenter: None,
+            options,
+        })
+    }
+
+    /// The style with the layer switches and tweaks applied.
+    fn effective_style(&self) -> Style {
+        let mut s = self.base.clone();
+        let t = &self.tweaks;
+        if !self.layers.straight {
+            s.straight = None;
+        }
+        if !self.layers.curly {
+            s.curly = None;
+        }
+        if !self.layers.braids {
+            s.braids = None;
+        }
+        if let Some(m) = t.illumination {
+            s.look.mode = m;
+        }
+        if let Some(m) = t.shadows {
+            s.shadows.mode = m;
+        }
+        if let Some(c) = s.curly.as_mut() {
+            if let Some(sh) = t.shell_shading {
+                c.shading = sh;
+            }
+            if let Some(n) = t.shells {
+                c.shells = n;
+            }
+            c.density *= t.density_scale;
+        }
+        if let (Some(l), Some(first)) = (t.light, s.look.lights.first_mut()) {
+            first.direction = l;
+            first.point = false;
+        }
+        s
+    }
+
+    /// Prepares the shown style if it changed; an invalid one keeps the last good scene.
+    fn refresh_scene(&mut self) {
+        let style = self.effective_style();
+        if self.shown.as_ref().is_some_and(|(s, _)| *s == style) {
+            return;
+        }
+        match self.renderer.prepare(&style) {
+            Ok(scene) => {
+                self.shown = None;
+                self.shown = Some((style, scene));
+                self.error = None;
+            }
+            Err(e) => self.report_error(format!("{e}")),
+        }
+    }
+
+    fn report_error(&mut self, message: String) {
+        if self.error.as_deref() != Some(message.as_str()) {
+            eprintln!("afrohair view: {message}");
+        }
+        self.error = Some(message);
+    }
+
+    /// Re-reads the style file and recompiles `glsl/`; failures keep the last good state.
+    fn reload(&mut self, style: bool, shaders: bool) {
+        self.report.reloads += 1;
+        if style {
+            match load_style(&self.options, self.preset_index) {
+                Ok(s) => {
+                    self.base = s;
+                    self.error = None;
+                }
+                Err(e) => return self.report_error(format!("{e}")),
+            }
+        }
+        if shaders {
+            let compiled = crate::gpu::shaders::compile_tree(&self.options.glsl_dir);
+            match compiled {
+                Ok(map) => {
+                    crate::gpu::shaders::set_overrides(map);
+                    match Renderer::new(&self.gpu) {
+                        Ok(r) => {
+                            self.shown = None;
+                            self.renderer = r;
+                            self.error = None;
+                        }
+                        Err(e) => return self.report_error(format!("{e}")),
+                    }
+                }
+                Err(e) => return self.report_error(format!("shader error:\n{e}")),
+            }
+        }
+        self.shown = None;
+    }
+
+    fn frame(&mut self, event_loop: &ActiveEventLoop) -> Result<()> {
+        let Some(presenter) = self.presenter.as_mut() else {
+            return Ok(());
+        };
+        let (w, h) = presenter.extent();
+        if w == 0 || h == 0 {
+            std::thread::sleep(Duration::from_millis(50));
+            return Ok(());
+        }
+        let started = Instant::now();
+        self.refresh_scene();
+        let Some((_, scene)) = &self.shown else {
+            std::thread::sleep(Duration::from_millis(50));
+            self.update_title(true);
+            return Ok(());
+        };
+        let settings = RenderSettings {
+            width: w,
+            height: h,
+            camera: self.camera,
+        };
+        let rendered = self.renderer.render(scene, &settings)?;
+        let presenter = self.presenter.as_mut().expect("a presenter");
+        if presenter.present(&rendered.image)? == Presented::Rebuilt {
+            return Ok(());
+        }
+        self.frames += 1;
+        self.report.frames = self.frames;
+        let s = &mut self.stats;
+        s.frames += 1;
+        s.cpu_ms += started.elapsed().as_secs_f64() * 1000.0;
+        for p in &rendered.passes {
+            match s.passes.iter_mut().find(|(n, _)| *n == p.name) {
+                Some((_, t)) => *t += p.micros / 1000.0,
+                None => s.passes.push((p.name.clone(), p.micros / 1000.0)),
+            }
+        }
+        self.update_title(false);
+        if self.frames == 1 {
+            self.report.gpu_bytes.0 = self.gpu.allocated_bytes();
+            self.report.rss.0 = resident_bytes();
+        }
+        self.report.gpu_bytes.1 = self.gpu.allocated_bytes();
+        self.report.rss.1 = resident_bytes();
+        // Scripted runs.
+        self.camera.yaw += self.options.orbit;
+        if let Some(n) = self.options.reload_every {
+            if self.frames.is_multiple_of(n) {
+                self.reload(self.options.style_file.is_some(), true);
+            }
+        }
+        if let Some(n) = self.options.frames {
+            if self.frames >= n {
+                if let Some(path) = &self.options.screenshot {
+                    crate::output::write_png(path, &rendered.image)?;
+                    eprintln!("afrohair view: wrote {}", path.display());
+                }
+                event_loop.exit();
+            }
+        }
+        if std::mem::take(&mut self.pending_screenshot) {
+            self.screenshots += 1;
+            let path = PathBuf::from(format!("afrohair-view-{}.png", self.screenshots));
+            crate::output::write_png(&path, &rendered.image)?;
+            eprintln!("afrohair view: wrote {}", path.display());
+        }
+        Ok(())
+    }
+
+    /// Twice a second: frame rate, CPU frame time and per-pass GPU times in the title bar.
+    fn update_title(&mut self, force: bool) {
+        let now = Instant::now();
+        let since = *self.stats.since.get_or_insert(now);
+        if !force && now.duration_since(since) < Duration::from_millis(500) {
+            return;
+        }
+        let s = &mut self.stats;
+        let n = s.frames.max(1) as f64;
+        let secs = now.duration_since(since).as_secs_f64().max(1e-6);
+        let style = self
+            .shown
+            .as_ref()
+            .map_or(self.base.name.as_str(), |(st, _)| st.name.as_str());
+        let mut title = if self.help {
+            format!("afrohair — {}", CONTROLS.replace('\n', " · "))
+        } else {
+            let passes: Vec<String> = s
+                .passes
+                .iter()
+                .map(|(name, t)| format!("{name} {:.1}", t / n))
+                .collect();
+            format!(
+                "afrohair — {style} — {:.1} fps, frame {:.0} ms — GPU ms: {} — H: help",
+                s.frames as f64 / secs,
+                s.cpu_ms / n,
+                passes.join(", ")
+            )
+        };
+        if let Some(e) = &self.error {
+            title = format!("afrohair — ERROR: {} — {title}", e.replace('\n', " | "));
+        }
+        if title != s.title {
+            if let Some(w) = &self.window {
+                w.set_title(&title);
+            }
+            s.title = title;
+        }
+        *s = Stats {
+            since: Some(now),
+            title: std::mem::take(&mut s.title),
+            ..Stats::default()
+        };
+    }
+
+    fn key(&mut self, event_loop: &ActiveEventLoop, key: &Key, shift: bool) {
+        let key_light = self.key_light();
+        let t = &mut self.tweaks;
+        let cycle = |i: usize, n: usize| if shift { (i + n - 1) % n } else { (i + 1) % n };
+        match key {
+            Key::Named(NamedKey::Escape) => event_loop.exit(),
+            Key::Named(NamedKey::Tab) => {
+                let n = presets::PRESETS.len();
+                let i = if self.preset_index == usize::MAX {
+                    0
+                } else {
+                    cycle(self.preset_index, n)
+                };
+                self.preset_index = i;
+                self.reload(true, false);
+                self.camera = self.base.camera;
+            }
+            Key::Named(NamedKey::ArrowLeft | NamedKey::ArrowRight) => {
+                let angle = if matches!(key, Key::Named(NamedKey::ArrowLeft)) {
+                    -10f32
+                } else {
+                    10.0
+                };
+                let l = t.light.unwrap_or(key_light);
+                t.light = Some(Mat3::from_rotation_y(angle.to_radians()) * l);
+            }
+            Key::Named(NamedKey::ArrowUp | NamedKey::ArrowDown) => {
+                let l = t.light.unwrap_or(key_light);
+                let up = matches!(key, Key::Named(NamedKey::ArrowUp));
+                let axis = Vec3::Y.cross(l).normalize_or(Vec3::X);
+                let angle = if up { -10f32 } else { 10.0 };
+                t.light = Some(Mat3::from_axis_angle(axis, angle.to_radians()) * l);
+            }
+            Key::Character(ch) => match ch.as_str() {
+                "q" | "Q" => event_loop.exit(),
+                "h" | "H" => {
+                    self.help = !self.help;
+                    if self.help {
+                        println!("{CONTROLS}");
+                    }
+                    self.update_title(true);
+                }
+                "r" | "R" => self.camera = self.base.camera,
+                "1" => self.layers.straight = !self.layers.straight,
+                "2" => self.layers.curly = !self.layers.curly,
+                "3" => self.layers.braids = !self.layers.braids,
+                "i" | "I" => {
+                    use IlluminationMode as M;
+                    let all = [M::Hair, M::KajiyaKay, M::LambertPhong, M::Unlit];
+                    let now = t.illumination.unwrap_or(self.base.look.mode);
+                    let i = all.iter().position(|m| *m == now).unwrap_or(0);
+                    t.illumination = Some(all[cycle(i, all.len())]);
+                }
+                "u" | "U" => {
+                    use ShellShading as S;
+                    let all = [S::Unlit, S::SelfShadow, S::Full];
+                    let now = t
+                        .shell_shading
+                        .or(self.base.curly.map(|c| c.shading))
+                        .unwrap_or(S::Full);
+                    let i = all.iter().position(|m| *m == now).unwrap_or(2);
+                    t.shell_shading = Some(all[cycle(i, all.len())]);
+                }
+                "m" | "M" => {
+                    use ShadowMode as M;
+                    let all = [M::Osm, M::DeepOpacity, M::ShadowMap, M::None];
+                    let now = t.shadows.unwrap_or(self.base.shadows.mode);
+                    let i = all.iter().position(|m| *m == now).unwrap_or(0);
+                    t.shadows = Some(all[cycle(i, all.len())]);
+                }
+                "+" | "=" | "-" => {
+                    if let Some(c) = self.base.curly {
+                        let n = t.shells.unwrap_or(c.shells) as i64;
+                        let step = if ch == "-" { -2 } else { 2 };
+                        t.shells = Some((n + step).clamp(2, 64) as u32);
+                    }
+                }
+                "]" => t.density_scale = (t.density_scale * 1.25).min(8.0),
+                "[" => t.density_scale = (t.density_scale / 1.25).max(0.125),
+                "p" | "P" => self.pending_screenshot = true,
+                "v" | "V" => {
+                    if let Some(p) = self.presenter.as_mut() {
+                        let on = !p.vsync();
+                        if let Err(e) = p.set_vsync(on) {
+                            self.fatal = Some(e);
+                            event_loop.exit();
+                        }
+                    }
+                }
+                _ => {}
+            },
+            _ => {}
+        }
+    }
+
+    fn key_light(&self) -> Vec3 {
+        self.base
+            .look
+            .lights
+            .first()
+            .map_or(Vec3::Y, |l| l.direction.normalize_or(Vec3::Y))
+    }
+
+    fn mouse_moved(&mut self, x: f64, y: f64) {
+        let (dx, dy) = ((x - self.cursor.0) as f32, (y - self.cursor.1) as f32);
+        self.cursor = (x, y);
+        match self.drag {
+            Some((MouseButton::Left, _)) => {
+                self.camera.yaw -= dx * 0.4;
+                self.camera.pitch = (self.camera.pitch + dy * 0.3).clamp(-85.0, 85.0);
+            }
+            Some((MouseButton::Right, _)) => {
+                let c = self.camera;
+                let forward = (c.target - c.eye()).normalize_or(Vec3::NEG_Z);
+                let right = forward.cross(Vec3::Y).normalize_or(Vec3::X);
+                let up = right.cross(forward);
+                let scale = c.distance * 0.0015;
+                self.camera.target += (-right * dx + up * dy) * scale;
+            }
+            _ => {}
+        }
+    }
+}
+
+impl ApplicationHandler for App {
+    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
+        if self.window.is_some() {
+            return;
+        }
+        let (w, h) = self.options.size;
+        let attributes = Window::default_attributes()
+            .with_title(format!("afrohair — {}", self.base.name))
+            .with_inner_size(winit::dpi::PhysicalSize::new(w, h));
+        let window = match event_loop.create_window(attributes) {
+            Ok(w) => Arc::new(w),
+            Err(e) => {
+                self.fatal = Some(Error::NoDevice(format!("cannot create a window: {e}")));
+                return event_loop.exit();
+            }
+        };
+        let size = window.inner_size();
+        match Presenter::new(
+            &self.gpu,
+            &window,
+            (size.width, size.height),
+            self.options.vsync,
+        ) {
+            Ok(p) => self.presenter = Some(p),
+            Err(e) => {
+                self.fatal = Some(e);
+                return event_loop.exit();
+            }
+        }
+        self.window = Some(window);
+    }
+
+    fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
+        match event {
+            WindowEvent::CloseRequested => event_loop.exit(),
+            WindowEvent::Resized(size) => {
+                if let Some(p) = self.presenter.as_mut() {
+                    if size.width > 0 && size.height > 0 {
+                        if let Err(e) = p.rebuild((size.width, size.height)) {
+                            self.fatal = Some(e);
+                            event_loop.exit();
+                        }
+                    }
+                }
+            }
+            WindowEvent::KeyboardInput { event, .. } if event.state == ElementState::Pressed => {
+                let shift = self.modifiers.shift_key();
+                self.key(event_loop, &event.logical_key, shift);
+            }
+            WindowEvent::ModifiersChanged(m) => self.modifiers = m.state(),
+            WindowEvent::MouseInput { state, button, .. } => {
+                self.drag = (state == ElementState::Pressed).then_some((button, self.cursor));
+            }
+            WindowEvent::CursorMoved { position, .. } => self.mouse_moved(position.x, position.y),
+            WindowEvent::MouseWheel { delta, .. } => {
+                let lines = match delta {
+                    MouseScrollDelta::LineDelta(_, y) => y,
+                    MouseScrollDelta::PixelDelta(p) => p.y as f32 / 40.0,
+                };
+                self.camera.distance = (self.camera.distance * 0.9f32.powf(lines)).clamp(0.15, 5.0);
+            }
+            WindowEvent::RedrawRequested => {
+                if let Some(changed) = self.watcher.poll() {
+                    let shaders = changed
+                        .iter()
+                        .any(|p| p.starts_with(&self.options.glsl_dir));
+                    let style = changed
+                        .iter()
+                        .any(|p| !p.starts_with(&self.options.glsl_dir));
+                    self.reload(style, shaders);
+                }
+                if let Err(e) = self.frame(event_loop) {
+                    self.fatal = Some(e);
+                    event_loop.exit();
+                }
+            }
+            _ => {}
+        }
+    }
+
+    fn about_to_wait(&mut self, _event_loop: &ActiveEventLoop) {
+        if let Some(w) = &self.window {
+            w.request_redraw();
+        }
+    }
+}
+
+/// This process's resident set size in bytes (Linux; 0 elsewhere).
+pub fn resident_bytes() -> u64 {
+    std::fs::read_to_string("/proc/self/statm")
+        .ok()
+        .and_then(|s| s.split_whitespace().nth(1)?.parse::<u64>().ok())
+        .map_or(0, |pages| pages * 4096)
+}

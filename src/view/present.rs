@@ -1,0 +1,432 @@
+//! The window's swapchain: each finished frame (read back from the renderer) is copied into
+//! the next swapchain image and presented. One frame in flight; a lost or resized surface
+//! rebuilds the swapchain.
+
+use crate::error::{Error, Result, VkContext};
+use crate::gpu::{Buffer, Gpu, MemoryLocation};
+use ash::{khr, vk};
+use raw_window_handle::{HasDisplayHandle, HasWindowHandle};
+
+/// Swapchain formats taken, best first; all are byte copies of the renderer's sRGB output.
+const FORMATS: [vk::Format; 4] = [
+    vk::Format::B8G8R8A8_SRGB,
+    vk::Format::B8G8R8A8_UNORM,
+    vk::Format::R8G8B8A8_SRGB,
+    vk::Format::R8G8B8A8_UNORM,
+];
+
+/// What presenting a frame found out.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Presented {
+    /// Shown.
+    Shown,
+    /// The surface changed (resize, lost surface): the swapchain was rebuilt, show again.
+    Rebuilt,
+}
+
+/// A window surface and its swapchain.
+pub struct Presenter {
+    gpu: Gpu,
+    surface_fn: khr::surface::Instance,
+    swapchain_fn: khr::swapchain::Device,
+    surface: vk::SurfaceKHR,
+    swapchain: vk::SwapchainKHR,
+    images: Vec<vk::Image>,
+    format: vk::Format,
+    extent: vk::Extent2D,
+    vsync: bool,
+    pool: vk::CommandPool,
+    cmd: vk::CommandBuffer,
+    fence: vk::Fence,
+    acquired: vk::Semaphore,
+    rendered: Vec<vk::Semaphore>,
+    staging: Option<Buffer>,
+}
+
+impl Presenter {
+    /// A surface for `window`, and a swapchain of `size` pixels (the window's).
+    pub fn new(
+        gpu: &Gpu,
+        window: &winit::window::Window,
+        size: (u32, u32),
+        vsync: bool,
+    ) -> Result<Presenter> {
+        if !gpu.swapchain {
+            return Err(Error::NoDevice(format!(
+                "{} has no VK_KHR_swapchain, so it cannot show a window; use `afrohair render`",
+                gpu.info.name
+            )));
+        }
+        let display = window
+            .display_handle()
+            .map_err(|e| Error::NoDevice(format!("no display handle: {e}")))?;
+        let handle = window
+            .window_handle()
+            .map_err(|e| Error::NoDevice(format!("no window handle: {e}")))?;
+        let surface = unsafe {
+            ash_window::create_surface(
+                &gpu.entry,
+                &gpu.instance,
+                display.as_raw(),
+                handle.as_raw(),
+                None,
+            )
+        }
+        .vk("creating the window surface")?;
+        let surface_fn = khr::surface::Instance::new(&gpu.entry, &gpu.instance);
+        let supported = unsafe {
+            surface_fn.get_physical_device_surface_support(gpu.physical, gpu.queue_family, surface)
+        }
+        .unwrap_or(false);
+        if !supported {
+            unsafe { surface_fn.destroy_surface(surface, None) };
+            return Err(Error::NoDevice(format!(
+                "{} cannot present to this window's surface",
+                gpu.info.name
+            )));
+        }
+        let d = &gpu.device;
+        let pool = unsafe {
+            d.create_command_pool(
+                &vk::CommandPoolCreateInfo::default()
+                    .queue_family_index(gpu.queue_family)
+                    .flags(vk::CommandPoolCreateFlags::RESET_COMMAND_BUFFER),
+                None,
+            )
+        }
+        .vk("creating the viewer's command pool")?;
+        let cmd = unsafe {
+            d.allocate_command_buffers(
+                &vk::CommandBufferAllocateInfo::default()
+                    .command_pool(pool)
+                    .command_buffer_count(1),
+            )
+        }
+        .vk("allocating the viewer's command buffer")?[0];
+        let fence = unsafe {
+            d.create_fence(
+                &vk::FenceCreateInfo::default().flags(vk::FenceCreateFlags::SIGNALED),
+                None,
+            )
+        }
+        .vk("creating the viewer's fence")?;
+        let acquired = unsafe { d.create_semaphore(&vk::SemaphoreCreateInfo::default(), None) }
+            .vk("creating a semaphore")?;
+        let mut p = Presenter {
+            gpu: gpu.clone(),
+            swapchain_fn: khr::swapchain::Device::new(&gpu.instance, &gpu.device),
+            surface_fn,
+            surface,
+            swapchain: vk::SwapchainKHR::null(),
+            images: Vec::new(),
+            format: vk::Format::UNDEFINED,
+            extent: vk::Extent2D::default(),
+            vsync,
+            pool,
+            cmd,
+            fence,
+            acquired,
+            rendered: Vec::new(),
+            staging: None,
+        };
+        p.rebuild(size)?;
+        Ok(p)
+    }
+
+    /// The swapchain's size: what frames must be rendered at.
+    pub fn extent(&self) -> (u32, u32) {
+        (self.extent.width, self.extent.height)
+    }
+
+    /// Vsync (FIFO presentation) on or off; rebuilds the swapchain.
+    pub fn set_vsync(&mut self, vsync: bool) -> Result<()> {
+        self.vsync = vsync;
+        self.rebuild(self.extent())
+    }
+
+    /// Whether vsync is on.
+    pub fn vsync(&self) -> bool {
+        self.vsync
+    }
+
+    /// (Re)creates the swapchain for a window of `size` pixels.
+    pub fn rebuild(&mut self, size: (u32, u32)) -> Result<()> {
+        let gpu = self.gpu.clone();
+        unsafe { gpu.device.device_wait_idle() }.vk("waiting for the device")?;
+        let sf = &self.surface_fn;
+        let caps =
+            unsafe { sf.get_physical_device_surface_capabilities(gpu.physical, self.surface) }
+                .vk("reading the surface's capabilities")?;
+        let formats = unsafe { sf.get_physical_device_surface_formats(gpu.physical, self.surface) }
+            .vk("listing surface formats")?;
+        let format = FORMATS
+            .iter()
+            .find_map(|f| formats.iter().find(|s| s.format == *f))
+            .copied()
+            .ok_or_else(|| {
+                Error::NoDevice("the window surface offers no 8-bit RGBA/BGRA format".into())
+            })?;
+        let modes =
+            unsafe { sf.get_physical_device_surface_present_modes(gpu.physical, self.surface) }
+                .vk("listing present modes")?;
+        let mode = if self.vsync {
+            vk::PresentModeKHR::FIFO
+        } else {
+            [vk::PresentModeKHR::MAILBOX, vk::PresentModeKHR::IMMEDIATE]
+                .into_iter()
+                .find(|m| modes.contains(m))
+                .unwrap_or(vk::PresentModeKHR::FIFO)
+        };
+        let extent = if caps.current_extent.width != u32::MAX {
+            caps.current_extent
+        } else {
+            vk::Extent2D {
+                width: size
+                    .0
+                    .clamp(caps.min_image_extent.width, caps.max_image_extent.width),
+                height: size
+                    .1
+                    .clamp(caps.min_image_extent.height, caps.max_image_extent.height),
+            }
+        };
+        let mut count = caps.min_image_count + 1;
+        if caps.max_image_count > 0 {
+            count = count.min(caps.max_image_count);
+        }
+        let old = self.swapchain;
+        let info = vk::SwapchainCreateInfoKHR::default()
+            .surface(self.surface)
+            .min_image_count(count)
+            .image_format(format.format)
+            .image_color_space(format.color_space)
+            .image_extent(extent)
+            .image_array_layers(1)
+            .image_usage(vk::ImageUsageFlags::TRANSFER_DST)
+            .image_sharing_mode(vk::SharingMode::EXCLUSIVE)
+            .pre_transform(caps.current_transform)
+            .composite_alpha(vk::CompositeAlphaFlagsKHR::OPAQUE)
+            .present_mode(mode)
+            .clipped(true)
+            .old_swapchain(old);
+        self.swapchain = unsafe { self.swapchain_fn.create_swapchain(&info, None) }
+            .vk("creating the swapchain")?;
+        unsafe {
+            if old != vk::SwapchainKHR::null() {
+                self.swapchain_fn.destroy_swapchain(old, None);
+            }
+            for s in self.rendered.drain(..) {
+                gpu.device.destroy_semaphore(s, None);
+            }
+        }
+        self.images = unsafe { self.swapchain_fn.get_swapchain_images(self.swapchain) }
+            .vk("listing swapchain images")?;
+        for _ in &self.images {
+            self.rendered.push(
+                unsafe {
+                    gpu.device
+                        .create_semaphore(&vk::SemaphoreCreateInfo::default(), None)
+                }
+                .vk("creating a semaphore")?,
+            );
+        }
+        self.format = format.format;
+        self.extent = extent;
+        Ok(())
+    }
+
+    /// Copies `frame` (RGBA8, sRGB-encoded, the swapchain's size) into the next image and
+    /// presents it.
+    pub fn present(&mut self, frame: &image::RgbaImage) -> Result<Presented> {
+        let (w, h) = self.extent();
+        if frame.width() != w || frame.height() != h {
+            self.rebuild((w, h))?;
+            return Ok(Presented::Rebuilt);
+        }
+        let gpu = self.gpu.clone();
+        let d = &gpu.device;
+        unsafe {
+            d.wait_for_fences(&[self.fence], true, u64::MAX)
+                .vk("waiting for the last frame")?;
+        }
+        let index = match unsafe {
+            self.swapchain_fn.acquire_next_image(
+                self.swapchain,
+                u64::MAX,
+                self.acquired,
+                vk::Fence::null(),
+            )
+        } {
+            Ok((i, _)) => i,
+            Err(vk::Result::ERROR_OUT_OF_DATE_KHR) => {
+                self.rebuild((w, h))?;
+                return Ok(Presented::Rebuilt);
+            }
+            Err(vk::Result::ERROR_SURFACE_LOST_KHR) => {
+                return Err(Error::NoDevice("the window's surface was lost".into()))
+            }
+            Err(e) => {
+                return Err(Error::Vulkan {
+                    context: "acquiring a swapchain image",
+                    result: e,
+                })
+            }
+        };
+        unsafe { d.reset_fences(&[self.fence]) }.vk("resetting the viewer's fence")?;
+        let bytes = (w * h * 4) as u64;
+        if self.staging.as_ref().is_none_or(|s| s.size < bytes) {
+            self.staging = None;
+            self.staging = Some(Buffer::new(
+                &gpu,
+                "swapchain staging",
+                bytes,
+                vk::BufferUsageFlags::TRANSFER_SRC,
+                MemoryLocation::CpuToGpu,
+            )?);
+        }
+        let staging = self.staging.as_mut().expect("a staging buffer");
+        let bgra = matches!(
+            self.format,
+            vk::Format::B8G8R8A8_SRGB | vk::Format::B8G8R8A8_UNORM
+        );
+        if bgra {
+            let swapped: Vec<u8> = frame
+                .as_raw()
+                .chunks_exact(4)
+                .flat_map(|p| [p[2], p[1], p[0], 255])
+                .collect();
+            staging.write(&swapped);
+        } else {
+            staging.write(frame.as_raw());
+        }
+        let image = self.images[index as usize];
+        let range = vk::ImageSubresourceRange {
+            aspect_mask: vk::ImageAspectFlags::COLOR,
+            base_mip_level: 0,
+            level_count: 1,
+            base_array_layer: 0,
+            layer_count: 1,
+        };
+        let barrier =
+            |src: (vk::PipelineStageFlags2, vk::AccessFlags2, vk::ImageLayout),
+             dst: (vk::PipelineStageFlags2, vk::AccessFlags2, vk::ImageLayout)| {
+                vk::ImageMemoryBarrier2::default()
+                    .src_stage_mask(src.0)
+                    .src_access_mask(src.1)
+                    .old_layout(src.2)
+                    .dst_stage_mask(dst.0)
+                    .dst_access_mask(dst.1)
+                    .new_layout(dst.2)
+                    .image(image)
+                    .subresource_range(range)
+            };
+        let transfer = (
+            vk::PipelineStageFlags2::COPY,
+            vk::AccessFlags2::TRANSFER_WRITE,
+            vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+        );
+        let cmd = self.cmd;
+        unsafe {
+            d.reset_command_buffer(cmd, vk::CommandBufferResetFlags::empty())
+                .vk("resetting the viewer's command buffer")?;
+            d.begin_command_buffer(
+                cmd,
+                &vk::CommandBufferBeginInfo::default()
+                    .flags(vk::CommandBufferUsageFlags::ONE_TIME_SUBMIT),
+            )
+            .vk("recording the present copy")?;
+            let to_dst = [barrier(
+                (
+                    vk::PipelineStageFlags2::COPY,
+                    vk::AccessFlags2::NONE,
+                    vk::ImageLayout::UNDEFINED,
+                ),
+                transfer,
+            )];
+            d.cmd_pipeline_barrier2(
+                cmd,
+                &vk::DependencyInfo::default().image_memory_barriers(&to_dst),
+            );
+            let region = vk::BufferImageCopy::default()
+                .image_subresource(vk::ImageSubresourceLayers {
+                    aspect_mask: vk::ImageAspectFlags::COLOR,
+                    mip_level: 0,
+                    base_array_layer: 0,
+                    layer_count: 1,
+                })
+                .image_extent(vk::Extent3D {
+                    width: w,
+                    height: h,
+                    depth: 1,
+                });
+            d.cmd_copy_buffer_to_image(
+                cmd,
+                staging.raw,
+                image,
+                vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+                &[region],
+            );
+            let to_present = [barrier(
+                transfer,
+                (
+                    vk::PipelineStageFlags2::NONE,
+                    vk::AccessFlags2::NONE,
+                    vk::ImageLayout::PRESENT_SRC_KHR,
+                ),
+            )];
+            d.cmd_pipeline_barrier2(
+                cmd,
+                &vk::DependencyInfo::default().image_memory_barriers(&to_present),
+            );
+            d.end_command_buffer(cmd).vk("recording the present copy")?;
+        }
+        let waits = [vk::SemaphoreSubmitInfo::default()
+            .semaphore(self.acquired)
+            .stage_mask(vk::PipelineStageFlags2::COPY)];
+        let signals = [vk::SemaphoreSubmitInfo::default()
+            .semaphore(self.rendered[index as usize])
+            .stage_mask(vk::PipelineStageFlags2::ALL_COMMANDS)];
+        let cmds = [vk::CommandBufferSubmitInfo::default().command_buffer(cmd)];
+        let submit = [vk::SubmitInfo2::default()
+            .wait_semaphore_infos(&waits)
+            .command_buffer_infos(&cmds)
+            .signal_semaphore_infos(&signals)];
+        let queue = *gpu.queue.lock().unwrap_or_else(|e| e.into_inner());
+        unsafe { d.queue_submit2(queue, &submit, self.fence) }.vk("submitting the present copy")?;
+        let swapchains = [self.swapchain];
+        let indices = [index];
+        let wait = [self.rendered[index as usize]];
+        let info = vk::PresentInfoKHR::default()
+            .wait_semaphores(&wait)
+            .swapchains(&swapchains)
+            .image_indices(&indices);
+        match unsafe { self.swapchain_fn.queue_present(queue, &info) } {
+            Ok(false) => Ok(Presented::Shown),
+            Ok(true) | Err(vk::Result::ERROR_OUT_OF_DATE_KHR) => {
+                self.rebuild((w, h))?;
+                Ok(Presented::Shown)
+            }
+            Err(e) => Err(Error::Vulkan {
+                context: "presenting",
+                result: e,
+            }),
+        }
+    }
+}
+
+impl Drop for Presenter {
+    fn drop(&mut self) {
+        let d = &self.gpu.device;
+        unsafe {
+            let _ = d.device_wait_idle();
+            self.staging = None;
+            for &s in &self.rendered {
+                d.destroy_semaphore(s, None);
+            }
+            d.destroy_semaphore(self.acquired, None);
+            d.destroy_fence(self.fence, None);
+            d.destroy_command_pool(self.pool, None);
+            self.swapchain_fn.destroy_swapchain(self.swapchain, None);
+            self.surface_fn.destroy_surface(self.surface, None);
+        }
+    }
+}

@@ -1,0 +1,173 @@
+//! The viewer's scripted mode through a real X window and swapchain (Xvfb on CI): it shows
+//! hair where hair should be, exits cleanly, leaks nothing and validates clean.
+
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command};
+use std::time::Duration;
+
+/// An X display: the one in $DISPLAY, or a private Xvfb. None (with the reason printed)
+/// where neither can be had.
+struct Display {
+    name: String,
+    server: Option<Child>,
+}
+
+impl Drop for Display {
+    fn drop(&mut self) {
+        if let Some(s) = self.server.as_mut() {
+            let _ = s.kill();
+            let _ = s.wait();
+        }
+    }
+}
+
+fn display() -> Option<Display> {
+    if let Ok(name) = std::env::var("DISPLAY") {
+        if !name.is_empty() {
+            return Some(Display { name, server: None });
+        }
+    }
+    // One private server per test: tests run in parallel.
+    static NEXT: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(0);
+    let k = NEXT.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+    let name = format!(":{}", 60 + (std::process::id() * 4 + k) % 400);
+    match Command::new("Xvfb")
+        .args([
+            name.as_str(),
+            "-screen",
+            "0",
+            "1024x768x24",
+            "-nolisten",
+            "tcp",
+        ])
+        .spawn()
+    {
+        Ok(server) => {
+            let socket = format!("/tmp/.X11-unix/X{}", &name[1..]);
+            for _ in 0..50 {
+                if Path::new(&socket).exists() {
+                    break;
+                }
+                std::thread::sleep(Duration::from_millis(100));
+            }
+            Some(Display {
+                name,
+                server: Some(server),
+            })
+        }
+        Err(e) => {
+            eprintln!("SKIPPED: no $DISPLAY and no Xvfb ({e}); run tools/bootstrap");
+            None
+        }
+    }
+}
+
+fn out_dir() -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("viewer");
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Runs `afrohair view ARGS` on `display` with validation on; returns stderr.
+fn view(display: &Display, args: &[&str]) -> String {
+    let runtime = out_dir().join("xdg");
+    std::fs::create_dir_all(&runtime).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_afrohair"))
+        .arg("view")
+        .args(args)
+        .env("DISPLAY", &display.name)
+        .env("AFROHAIR_VALIDATION", "1")
+        .env("XDG_RUNTIME_DIR", &runtime)
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .expect("the afrohair binary runs");
+    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+    assert!(
+        out.status.success(),
+        "afrohair view {args:?} exited with {:?} (4 = validation errors):\n{stderr}",
+        out.status.code()
+    );
+    assert!(
+        stderr.contains("GPU memory at exit: 0 bytes"),
+        "the allocator did not come back to zero:\n{stderr}"
+    );
+    stderr
+}
+
+#[test]
+fn scripted_view_shows_the_hair_and_exits_cleanly() {
+    let Some(display) = display() else { return };
+    let shot = out_dir().join("straight.png");
+    let _ = std::fs::remove_file(&shot);
+    let shot_arg = shot.to_string_lossy().to_string();
+    view(
+        &display,
+        &[
+            "--style",
+            "straight",
+            "--width",
+            "320",
+            "--height",
+            "240",
+            "--frames",
+            "3",
+            "--orbit",
+            "120",
+            "--screenshot",
+            &shot_arg,
+        ],
+    );
+    let img = image::open(&shot).expect("a screenshot").to_rgba8();
+    assert_eq!(img.dimensions(), (320, 240));
+    // Three frames at 120° per frame end on the head's right side (yaw 35 + 240 = 275°):
+    // grey-black hair (neither skin nor background) over the middle, background in the
+    // corners.
+    let luma =
+        |p: &image::Rgba<u8>| 0.2126 * p[0] as f32 + 0.7152 * p[1] as f32 + 0.0722 * p[2] as f32;
+    let bg = *img.get_pixel(2, 2);
+    let mut hair = 0;
+    for y in 50..170 {
+        for x in 90..190 {
+            let p = img.get_pixel(x, y);
+            let neutral = (p[0] as i32 - p[2] as i32).abs() < 20;
+            if neutral && luma(p) + 25.0 < luma(&bg) {
+                hair += 1;
+            }
+        }
+    }
+    assert!(
+        hair > 6000,
+        "only {hair} of 12000 pixels in the middle are hair"
+    );
+    assert!(luma(&bg) > 150.0, "the corner is not background: {bg:?}");
+    assert_eq!(*img.get_pixel(317, 2), bg, "corners differ");
+}
+
+#[test]
+fn scripted_view_survives_reloads_of_style_and_shaders() {
+    let Some(display) = display() else { return };
+    if Command::new("glslc").arg("--version").output().is_err() {
+        eprintln!("SKIPPED: glslc is not installed (tools/bootstrap installs it)");
+        return;
+    }
+    let style = out_dir().join("reload.toml");
+    std::fs::write(&style, "base = \"bald\"\nname = \"reload test\"\n").unwrap();
+    let style_arg = style.to_string_lossy().to_string();
+    let stderr = view(
+        &display,
+        &[
+            "--style-file",
+            &style_arg,
+            "--width",
+            "160",
+            "--height",
+            "120",
+            "--frames",
+            "4",
+            "--reload-every",
+            "2",
+        ],
+    );
+    assert!(stderr.contains("4 frames"), "{stderr}");
+    assert!(stderr.contains("2 reloads"), "{stderr}");
+}
