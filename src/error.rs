@@ -11,6 +11,9 @@ pub enum Error {
     /// No usable Vulkan device, loader or layer.
     #[error("no usable Vulkan device: {0}")]
     NoDevice(String),
+    /// No window can be opened (no X11 or Wayland display, or the window system refused).
+    #[error("cannot open a window: {0}")]
+    NoWindow(String),
     /// A Vulkan call failed.
     #[error("Vulkan error in {context}: {result}")]
     Vulkan {
@@ -43,11 +46,12 @@ pub enum Error {
 }
 
 impl Error {
-    /// Exit code for the CLI: 2 for bad input, 3 for a missing device, 1 otherwise.
+    /// Exit code for the CLI: 2 for bad input, 3 for a missing device or display, 4 for
+    /// validation errors, 1 otherwise.
     pub fn exit_code(&self) -> i32 {
         match self {
             Error::Input(_) => 2,
-            Error::NoDevice(_) => 3,
+            Error::NoDevice(_) | Error::NoWindow(_) => 3,
             Error::Validation(_) => 4,
             _ => 1,
         }

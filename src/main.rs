@@ -339,19 +339,11 @@ fn validation_result(gpu: &afrohair::gpu::Gpu) -> Result<()> {
 
 fn view(device: Option<String>, a: ViewArgs) -> Result<()> {
     let (w, h) = (a.width, a.height);
-    if w == 0 || h == 0 || w > 8192 || h > 8192 {
-        return Err(Error::Input(format!(
-            "--width and --height must be between 1 and 8192, got {w}x{h}"
-        )));
-    }
+    check_size(w, h)?;
     if a.frames == Some(0) || a.reload_every == Some(0) || !a.orbit.is_finite() {
         return Err(Error::Input(
             "--frames and --reload-every must be at least 1, and --orbit a finite number".into(),
         ));
-    }
-    if let Some(f) = &a.style_file {
-        // Fail before opening a window on a file that does not load.
-        style::file::load(f)?;
     }
     let gpu = open_gpu(device)?;
     let report = afrohair::view::run(
@@ -389,6 +381,17 @@ fn view(device: Option<String>, a: ViewArgs) -> Result<()> {
         )));
     }
     validation_result(&gpu)
+}
+
+/// `--width` and `--height` within what the renderer accepts.
+fn check_size(width: u32, height: u32) -> Result<()> {
+    let max = afrohair::render::frame::MAX_SIDE;
+    if width == 0 || height == 0 || width > max || height > max {
+        return Err(Error::Input(format!(
+            "--width and --height must be between 1 and {max}, got {width}x{height}"
+        )));
+    }
+    Ok(())
 }
 
 fn count(flag: &str, v: i64, max: u32) -> Result<u32> {
@@ -540,12 +543,7 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
         c.fins &= !a.no_fins;
         c.explicit |= a.explicit_coils;
     }
-    if a.width == 0 || a.height == 0 || a.width > 8192 || a.height > 8192 {
-        return Err(Error::Input(format!(
-            "--width and --height must be between 1 and 8192, got {}x{}",
-            a.width, a.height
-        )));
-    }
+    check_size(a.width, a.height)?;
     style.validate()?;
     let out = a
         .out
@@ -666,12 +664,7 @@ fn bench(device: Option<String>, a: BenchArgs) -> Result<()> {
             a.frames, a.warmup
         )));
     }
-    if a.width == 0 || a.height == 0 || a.width > 8192 || a.height > 8192 {
-        return Err(Error::Input(format!(
-            "--width and --height must be between 1 and 8192, got {}x{}",
-            a.width, a.height
-        )));
-    }
+    check_size(a.width, a.height)?;
     let mut styles = Vec::new();
     let names: Vec<String> = if a.all {
         presets::PRESETS.iter().map(|p| p.0.to_string()).collect()
@@ -748,11 +741,7 @@ fn html_escape(s: &str) -> String {
 }
 
 fn gallery(device: Option<String>, out: PathBuf, width: u32, height: u32) -> Result<()> {
-    if width == 0 || height == 0 || width > 8192 || height > 8192 {
-        return Err(Error::Input(format!(
-            "--width and --height must be between 1 and 8192, got {width}x{height}"
-        )));
-    }
+    check_size(width, height)?;
     let started = Instant::now();
     std::fs::create_dir_all(&out).map_err(|source| Error::Io {
         action: "create",

@@ -18,7 +18,7 @@ layout(std140, binding = BIND_FRAME) uniform Frame {
     vec4 options;                  // x = MSAA samples per pixel
     mat4 light_view_proj;          // world to the key light's opacity-map space (z 0..1 over the hair)
     vec4 osm;                      // x = slices K, y = σ (extinction per unit opacity), z unused, w = first slice of this pass
-    vec4 shadow;                   // x = SHADOW_* mode, y = 1 while drawing the light's depth map, z = deep layer thickness (light depth units), w = depth bias
+    vec4 shadow;                   // x = 1 while drawing the light's depth map, y = deep layer thickness (light depth units), z = depth bias, w unused
 } frame;
 
 vec3 light_vector(int i, vec3 p) {

@@ -1,9 +1,9 @@
-// Hair shadows of the key light (light 0), in one of four modes (frame.shadow.x):
+// Hair shadows of the key light (light 0), in one of four modes (SHADOW_MODE, fixed per pipeline):
 // - opacity shadow maps (Kim & Neumann 2001): K slices perpendicular to the light between
 //   the hair's near and far bounds; slice k holds the opacity of all hair in front of its
 //   far boundary (k+1)/K, four slices per RGBA texel;
 // - deep opacity maps (Yuksel & Keyser 2008): the same slices, but starting at each texel's
-//   own nearest-hair depth from the depth map, each frame.shadow.z thick;
+//   own nearest-hair depth from the depth map, each frame.shadow.y thick;
 // - a classic depth shadow map (the paper's §4), filtered with PCF;
 // - none.
 #ifndef AFROHAIR_OSM_GLSL
@@ -36,7 +36,7 @@ float osm_opacity(vec2 uv, float s) {
 float osm_slice_coord(vec2 uv, float z) {
     if (SHADOW_MODE == SHADOW_DEEP) {
         float z0 = textureLod(shadow_depth, uv, 0.0).r;
-        return max(z - z0, 0.0) / frame.shadow.z;
+        return max(z - z0, 0.0) / frame.shadow.y;
     }
     return z * frame.osm.x;
 }
@@ -48,7 +48,7 @@ float shadow_map_lit(vec2 uv, float z) {
     for (int y = -SHADOW_PCF_RADIUS; y <= SHADOW_PCF_RADIUS; ++y) {
         for (int x = -SHADOW_PCF_RADIUS; x <= SHADOW_PCF_RADIUS; ++x) {
             float d = textureLod(shadow_depth, uv + vec2(x, y) * texel, 0.0).r;
-            lit += z - frame.shadow.w <= d ? 1.0 : 0.0;
+            lit += z - frame.shadow.z <= d ? 1.0 : 0.0;
         }
     }
     float side = float(2 * SHADOW_PCF_RADIUS + 1);

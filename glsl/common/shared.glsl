@@ -105,7 +105,7 @@
 #define BIND_SHADOW_DEPTH 8
 // Specialization constant of every raster pipeline: its SHADOW_* mode.
 #define SPEC_SHADOW_MODE 0
-// Shadow modes (frame.shadow.x, and SPEC_SHADOW_MODE).
+// Shadow modes (SPEC_SHADOW_MODE).
 #define SHADOW_NONE 0
 #define SHADOW_OSM 1
 #define SHADOW_MAP 2

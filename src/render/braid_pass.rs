@@ -1,7 +1,7 @@
 //! Pass: braid and twist wisps (`glsl/braids/`) and the parted-hair scalp cap (`glsl/cap/`).
 
 use super::braid_extrude::BraidBuffers;
-use super::frame::FrameInputs;
+use super::frame::{FrameInputs, RasterTargets};
 use super::osm_pass::{osm_desc, shadow_depth_desc, LightTarget};
 use super::shell_pass::ShellMeshBuffers;
 use crate::error::Result;
@@ -41,15 +41,8 @@ pub struct BraidPass {
 
 impl BraidPass {
     /// Builds both pipelines for the given targets.
-    pub fn new(
-        gpu: &Gpu,
-        color: vk::Format,
-        depth: vk::Format,
-        samples: vk::SampleCountFlags,
-        shadow: crate::style::ShadowMode,
-    ) -> Result<BraidPass> {
-        // Every raster pipeline is built for one shadow mode (see glsl/common/osm.glsl).
-        let spec: &[u32] = &[shadow.shader_value()];
+    pub fn new(gpu: &Gpu, targets: RasterTargets) -> Result<BraidPass> {
+        let spec = targets.specialization();
         let attr = |location, binding, offset| vk::VertexInputAttributeDescription {
             location,
             binding,
@@ -78,56 +71,35 @@ impl BraidPass {
             vertex_bindings: vb,
             vertex_attributes: va,
             topology: vk::PrimitiveTopology::TRIANGLE_LIST,
-            color_format: color,
-            depth_format: depth,
-            samples,
+            color_format: targets.color,
+            depth_format: targets.depth,
+            samples: targets.samples,
             blend: Blend::Opaque,
             depth_write: true,
             cull_back: false,
             alpha_to_coverage: false,
-            specialization: spec,
+            specialization: &spec,
             color_count: 1,
         };
         let cap_push = std::mem::size_of::<CapLayout>() as u32;
+        let wisps = desc(
+            "braids/braids.vert",
+            "braids/braids.frag",
+            &braid_vb,
+            &braid_va,
+            0,
+        );
         Ok(BraidPass {
-            braids: Pipeline::graphics(
-                gpu,
-                "braids",
-                &desc(
-                    "braids/braids.vert",
-                    "braids/braids.frag",
-                    &braid_vb,
-                    &braid_va,
-                    0,
-                ),
-            )?,
+            braids: Pipeline::graphics(gpu, "braids", &wisps)?,
             osm: Pipeline::graphics(
                 gpu,
                 "braid opacity",
-                &osm_desc(
-                    desc(
-                        "braids/braids.vert",
-                        "braids/braids.frag",
-                        &braid_vb,
-                        &braid_va,
-                        0,
-                    ),
-                    "braids/braids_osm.frag",
-                ),
+                &osm_desc(wisps, "braids/braids_osm.frag"),
             )?,
             depth: Pipeline::graphics(
                 gpu,
                 "braid shadow depth",
-                &shadow_depth_desc(
-                    desc(
-                        "braids/braids.vert",
-                        "braids/braids.frag",
-                        &braid_vb,
-                        &braid_va,
-                        0,
-                    ),
-                    "braids/braids_osm.frag",
-                ),
+                &shadow_depth_desc(wisps, "braids/braids_osm.frag"),
             )?,
             cap: Pipeline::graphics(
                 gpu,

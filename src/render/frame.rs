@@ -73,6 +73,7 @@ impl FrameUniforms {
         }
         let m = &look.illumination;
         let s = &style.shadows;
+        let (light_view_proj, _, depth_span) = light_space(style);
         FrameUniforms {
             view_proj: camera.view_proj(width as f32 / height as f32),
             eye: camera.eye().extend(camera.pixel_angle(height)),
@@ -98,13 +99,13 @@ impl FrameUniforms {
                 1.0 / height as f32,
             ),
             options: Vec4::new(samples as f32, 0.0, 0.0, 0.0),
-            light_view_proj: light_space(style).0,
+            light_view_proj,
             osm: Vec4::new(s.slices_used() as f32, s.sigma, 0.0, 0.0),
             shadow: Vec4::new(
-                s.mode.shader_value() as f32,
                 0.0,
-                s.deep_layer_mm / 1000.0 / light_depth_span(style),
-                SHADOW_BIAS_M / light_depth_span(style),
+                s.deep_layer_mm / 1000.0 / depth_span,
+                SHADOW_BIAS_M / depth_span,
+                0.0,
             ),
         }
     }
@@ -128,20 +129,12 @@ impl FrameUniforms {
             viewport: Vec4::new(r, r, 1.0 / r, 1.0 / r),
             options: Vec4::new(1.0, 0.0, 0.0, 0.0),
             osm: Vec4::new(self.osm.x, self.osm.y, 0.0, pass as f32 * per_pass),
-            shadow: Vec4::new(
-                self.shadow.x,
-                (target == LightTarget::Depth) as u32 as f32,
-                self.shadow.z,
-                self.shadow.w,
-            ),
+            shadow: self
+                .shadow
+                .with_x((target == LightTarget::Depth) as u32 as f32),
             ..*self
         }
     }
-}
-
-/// Light depth (m) that the shadow maps' depth 0..1 spans.
-fn light_depth_span(style: &Style) -> f32 {
-    light_space(style).2
 }
 
 /// Depth bias of the classic shadow map, m: a few texels of 0.3 mm, so that a strand does
@@ -281,11 +274,11 @@ impl LightShadows {
 
 /// Samplers, and the blank maps bound where a mode has none, so every pipeline always has
 /// both of its shadow inputs.
-struct FrameMaps<'a> {
+struct FrameMaps {
     osm: vk::DescriptorImageInfo,
     depth: vk::DescriptorImageInfo,
-    osm_sampler: &'a Sampler,
-    depth_sampler: &'a Sampler,
+    osm_sampler: vk::Sampler,
+    depth_sampler: vk::Sampler,
 }
 
 /// Every form of hair in `scene` drawn into one of the light's maps.
@@ -455,6 +448,26 @@ pub struct Rendered {
     pub gpu_bytes: u64,
 }
 
+/// What a raster pass's pipelines are built for: the frame's targets and its shadow mode.
+#[derive(Debug, Clone, Copy)]
+pub struct RasterTargets {
+    /// Colour target format.
+    pub color: vk::Format,
+    /// Depth target format.
+    pub depth: vk::Format,
+    /// MSAA samples.
+    pub samples: vk::SampleCountFlags,
+    /// Shadow mode the shading code is specialized for (see `glsl/common/osm.glsl`).
+    pub shadow: ShadowMode,
+}
+
+impl RasterTargets {
+    /// The pipelines' specialization constants (SPEC_SHADOW_MODE).
+    pub fn specialization(&self) -> [u32; 1] {
+        [self.shadow.shader_value()]
+    }
+}
+
 /// The raster pipelines, built for one shadow mode.
 struct RasterPasses {
     head: HeadPass,
@@ -464,12 +477,18 @@ struct RasterPasses {
 }
 
 impl RasterPasses {
-    fn new(gpu: &Gpu, samples: vk::SampleCountFlags, mode: ShadowMode) -> Result<RasterPasses> {
+    fn new(gpu: &Gpu, samples: vk::SampleCountFlags, shadow: ShadowMode) -> Result<RasterPasses> {
+        let t = RasterTargets {
+            color: COLOR_FORMAT,
+            depth: DEPTH_FORMAT,
+            samples,
+            shadow,
+        };
         Ok(RasterPasses {
-            head: HeadPass::new(gpu, COLOR_FORMAT, DEPTH_FORMAT, samples, mode)?,
-            strands: StrandPass::new(gpu, COLOR_FORMAT, DEPTH_FORMAT, samples, mode)?,
-            shells: ShellPass::new(gpu, COLOR_FORMAT, DEPTH_FORMAT, samples, mode)?,
-            braid_pass: BraidPass::new(gpu, COLOR_FORMAT, DEPTH_FORMAT, samples, mode)?,
+            head: HeadPass::new(gpu, t)?,
+            strands: StrandPass::new(gpu, t)?,
+            shells: ShellPass::new(gpu, t)?,
+            braid_pass: BraidPass::new(gpu, t)?,
         })
     }
 }
@@ -541,12 +560,12 @@ impl Renderer {
         Ok(r)
     }
 
-    fn blank_maps(&self) -> FrameMaps<'_> {
+    fn blank_maps(&self) -> FrameMaps {
         FrameMaps {
-            osm: self.blank_osm.descriptor(&self.osm_sampler),
-            depth: self.blank_depth.descriptor(&self.depth_sampler),
-            osm_sampler: &self.osm_sampler,
-            depth_sampler: &self.depth_sampler,
+            osm: self.blank_osm.descriptor(self.osm_sampler.raw),
+            depth: self.blank_depth.descriptor(self.depth_sampler.raw),
+            osm_sampler: self.osm_sampler.raw,
+            depth_sampler: self.depth_sampler.raw,
         }
     }
 
@@ -826,12 +845,7 @@ impl Renderer {
         // The key light's maps, and one uniform buffer per light pass.
         let shadows = LightShadows::new(&gpu, &scene.style, &uniforms)?;
         let raster = self.raster(scene.style.shadows.mode)?;
-        let blank = FrameMaps {
-            osm: self.blank_osm.descriptor(&self.osm_sampler),
-            depth: self.blank_depth.descriptor(&self.depth_sampler),
-            osm_sampler: &self.osm_sampler,
-            depth_sampler: &self.depth_sampler,
-        };
+        let blank = self.blank_maps();
         let main_inputs = shadows.inputs(&frame, &blank);
         let frame = &main_inputs;
         let bg = scene.style.look.background;

@@ -1,6 +1,6 @@
 //! Pass: the head mesh with skin shading (`glsl/head/`).
 
-use super::frame::FrameInputs;
+use super::frame::{FrameInputs, RasterTargets};
 use super::scene::HeadModel;
 use crate::error::Result;
 use crate::gpu::{Binding, Blend, Buffer, Gpu, GraphicsDesc, Pipeline};
@@ -49,15 +49,8 @@ impl HeadBuffers {
 
 impl HeadPass {
     /// Builds the pipeline for the given targets.
-    pub fn new(
-        gpu: &Gpu,
-        color: vk::Format,
-        depth: vk::Format,
-        samples: vk::SampleCountFlags,
-        shadow: crate::style::ShadowMode,
-    ) -> Result<HeadPass> {
-        // Every raster pipeline is built for one shadow mode (see glsl/common/osm.glsl).
-        let spec: &[u32] = &[shadow.shader_value()];
+    pub fn new(gpu: &Gpu, targets: RasterTargets) -> Result<HeadPass> {
+        let spec = targets.specialization();
         let vb = [vk::VertexInputBindingDescription {
             binding: 0,
             stride: 32,
@@ -92,14 +85,14 @@ impl HeadPass {
                 vertex_bindings: &vb,
                 vertex_attributes: &va,
                 topology: vk::PrimitiveTopology::TRIANGLE_LIST,
-                color_format: color,
-                depth_format: depth,
-                samples,
+                color_format: targets.color,
+                depth_format: targets.depth,
+                samples: targets.samples,
                 blend: Blend::Opaque,
                 depth_write: true,
                 cull_back: true,
                 alpha_to_coverage: false,
-                specialization: spec,
+                specialization: &spec,
                 color_count: 1,
             },
         )?;

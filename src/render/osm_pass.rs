@@ -6,7 +6,7 @@
 //! Every form of hair adds its opacity; the head and cap only receive.
 
 use crate::error::{Result, VkContext};
-use crate::gpu::{self, Access, Blend, Gpu, GraphicsDesc, Image, ImageDesc, Sampler};
+use crate::gpu::{self, Access, Blend, Gpu, GraphicsDesc, Image, ImageDesc};
 use crate::shared::{OSM_PER_TARGET, OSM_TARGETS_PER_PASS};
 use ash::vk;
 
@@ -85,9 +85,9 @@ impl ShadowDepth {
     }
 
     /// For sampling, once recorded.
-    pub fn descriptor(&self, sampler: &Sampler) -> vk::DescriptorImageInfo {
+    pub fn descriptor(&self, sampler: vk::Sampler) -> vk::DescriptorImageInfo {
         vk::DescriptorImageInfo {
-            sampler: sampler.raw,
+            sampler,
             image_view: self.image.view,
             image_layout: vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
         }
@@ -210,9 +210,9 @@ impl OsmTargets {
     }
 
     /// For sampling, once recorded.
-    pub fn descriptor(&self, sampler: &Sampler) -> vk::DescriptorImageInfo {
+    pub fn descriptor(&self, sampler: vk::Sampler) -> vk::DescriptorImageInfo {
         vk::DescriptorImageInfo {
-            sampler: sampler.raw,
+            sampler,
             image_view: self.image.view,
             image_layout: vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
         }

@@ -1,6 +1,6 @@
 //! Pass: curly hair as alpha-blended shells and silhouette fins (`glsl/shells/`).
 
-use super::frame::FrameInputs;
+use super::frame::{FrameInputs, RasterTargets};
 use super::osm_pass::{osm_desc, shadow_depth_desc, LightTarget};
 use super::shell_gen::ShellTextures;
 use crate::error::Result;
@@ -115,15 +115,8 @@ pub struct ShellPass {
 
 impl ShellPass {
     /// Builds both pipelines for the given targets.
-    pub fn new(
-        gpu: &Gpu,
-        color: vk::Format,
-        depth: vk::Format,
-        samples: vk::SampleCountFlags,
-        shadow: crate::style::ShadowMode,
-    ) -> Result<ShellPass> {
-        // Every raster pipeline is built for one shadow mode (see glsl/common/osm.glsl).
-        let spec: &[u32] = &[shadow.shader_value()];
+    pub fn new(gpu: &Gpu, targets: RasterTargets) -> Result<ShellPass> {
+        let spec = targets.specialization();
         let vb = [
             vk::VertexInputBindingDescription {
                 binding: 0,
@@ -158,38 +151,29 @@ impl ShellPass {
             vertex_bindings: &vb,
             vertex_attributes: &va,
             topology: vk::PrimitiveTopology::TRIANGLE_LIST,
-            color_format: color,
-            depth_format: depth,
-            samples,
+            color_format: targets.color,
+            depth_format: targets.depth,
+            samples: targets.samples,
             blend: Blend::PremultipliedOver,
             depth_write: false,
             cull_back: false,
             alpha_to_coverage: false,
-            specialization: spec,
+            specialization: &spec,
             color_count: 1,
         };
+        let shells = desc("shells/shells.vert", "shells/shells.frag");
         Ok(ShellPass {
-            shells: Pipeline::graphics(
-                gpu,
-                "shells",
-                &desc("shells/shells.vert", "shells/shells.frag"),
-            )?,
+            shells: Pipeline::graphics(gpu, "shells", &shells)?,
             fins: Pipeline::graphics(gpu, "fins", &desc("shells/fins.vert", "shells/fins.frag"))?,
             osm: Pipeline::graphics(
                 gpu,
                 "shell opacity",
-                &osm_desc(
-                    desc("shells/shells.vert", "shells/shells.frag"),
-                    "shells/shells_osm.frag",
-                ),
+                &osm_desc(shells, "shells/shells_osm.frag"),
             )?,
             depth: Pipeline::graphics(
                 gpu,
                 "shell shadow depth",
-                &shadow_depth_desc(
-                    desc("shells/shells.vert", "shells/shells.frag"),
-                    "shells/shells_osm.frag",
-                ),
+                &shadow_depth_desc(shells, "shells/shells_osm.frag"),
             )?,
             sampler: Sampler::new(gpu, "shell sampler", true)?,
         })

@@ -1,6 +1,6 @@
 //! Pass: strands as lit ribbons, or as tubes for Lambert/Phong (`glsl/strands/`).
 
-use super::frame::FrameInputs;
+use super::frame::{FrameInputs, RasterTargets};
 use super::osm_pass::{osm_desc, shadow_depth_desc};
 use crate::error::Result;
 use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, GraphicsDesc, Pipeline};
@@ -32,15 +32,8 @@ pub struct StrandPass {
 
 impl StrandPass {
     /// Builds the pipelines for the given targets.
-    pub fn new(
-        gpu: &Gpu,
-        color: vk::Format,
-        depth: vk::Format,
-        samples: vk::SampleCountFlags,
-        shadow: crate::style::ShadowMode,
-    ) -> Result<StrandPass> {
-        // Every raster pipeline is built for one shadow mode (see glsl/common/osm.glsl).
-        let spec: &[u32] = &[shadow.shader_value()];
+    pub fn new(gpu: &Gpu, targets: RasterTargets) -> Result<StrandPass> {
+        let spec = targets.specialization();
         let bindings = [
             Binding::uniform(BIND_FRAME),
             Binding::storage(BIND_STRANDS),
@@ -55,28 +48,29 @@ impl StrandPass {
             vertex_bindings: &[],
             vertex_attributes: &[],
             topology: vk::PrimitiveTopology::TRIANGLE_LIST,
-            color_format: color,
-            depth_format: depth,
-            samples,
+            color_format: targets.color,
+            depth_format: targets.depth,
+            samples: targets.samples,
             blend: Blend::Opaque,
             depth_write: true,
             cull_back: false,
             alpha_to_coverage: false,
-            specialization: spec,
+            specialization: &spec,
             color_count: 1,
         };
+        let ribbons = desc("strands/ribbons.vert");
         Ok(StrandPass {
-            ribbons: Pipeline::graphics(gpu, "strand ribbons", &desc("strands/ribbons.vert"))?,
+            ribbons: Pipeline::graphics(gpu, "strand ribbons", &ribbons)?,
             tubes: Pipeline::graphics(gpu, "strand tubes", &desc("strands/tubes.vert"))?,
             osm: Pipeline::graphics(
                 gpu,
                 "strand opacity",
-                &osm_desc(desc("strands/ribbons.vert"), "strands/strands_osm.frag"),
+                &osm_desc(ribbons, "strands/strands_osm.frag"),
             )?,
             depth: Pipeline::graphics(
                 gpu,
                 "strand shadow depth",
-                &shadow_depth_desc(desc("strands/ribbons.vert"), "strands/strands_osm.frag"),
+                &shadow_depth_desc(ribbons, "strands/strands_osm.frag"),
             )?,
         })
     }

@@ -289,15 +289,20 @@ pub fn named_hair_color(name: &str) -> Option<(Vec3, Vec3)> {
     Some((a.as_vec3(), s.as_vec3()))
 }
 
-/// Parses an illumination mode name.
-pub fn parse_mode(name: &str) -> Option<IlluminationMode> {
-    match name {
-        "hair" => Some(IlluminationMode::Hair),
-        "kajiya-kay" => Some(IlluminationMode::KajiyaKay),
-        "lambert-phong" => Some(IlluminationMode::LambertPhong),
-        "unlit" => Some(IlluminationMode::Unlit),
-        _ => None,
-    }
+/// The value of a mode enum named as on the command line (`kajiya-kay`, `shadow-map`),
+/// or an error for `key` that lists the names allowed.
+fn enum_value<T: clap::ValueEnum>(key: &str, name: &str) -> Result<T> {
+    T::from_str(name, false).map_err(|_| {
+        let names: Vec<String> = T::value_variants()
+            .iter()
+            .filter_map(|v| v.to_possible_value())
+            .map(|v| v.get_name().to_string())
+            .collect();
+        Error::Input(format!(
+            "{key}: '{name}' is not allowed; use one of {}",
+            names.join(", ")
+        ))
+    })
 }
 
 fn edit_distance(a: &str, b: &str) -> usize {
@@ -373,11 +378,7 @@ impl StyleFile {
         let look = &mut style.look;
         if let Some(i) = self.illumination {
             if let Some(m) = i.mode {
-                look.mode = parse_mode(&m).ok_or_else(|| {
-                    Error::Input(format!(
-                        "illumination.mode: '{m}' is not a mode; use hair, kajiya-kay, lambert-phong or unlit"
-                    ))
-                })?;
+                look.mode = enum_value::<IlluminationMode>("illumination.mode", &m)?;
             }
             let m = &mut look.illumination;
             m.ka = i.ka.unwrap_or(m.ka);
@@ -476,16 +477,7 @@ impl StyleFile {
         if let Some(t) = self.shadows {
             let s = &mut style.shadows;
             if let Some(m) = t.mode {
-                use super::ShadowMode as M;
-                let modes = [M::Osm, M::ShadowMap, M::DeepOpacity, M::None];
-                s.mode = match modes.iter().find(|x| x.name() == m) {
-                    Some(&x) => x,
-                    None => {
-                        return Err(Error::Input(format!(
-                            "shadows.mode: '{m}' is not a shadow mode; use osm, shadow-map, deep-opacity or none"
-                        )))
-                    }
-                };
+                s.mode = enum_value::<super::ShadowMode>("shadows.mode", &m)?;
             }
             s.slices = t.slices.unwrap_or(s.slices);
             s.resolution = t.resolution.unwrap_or(s.resolution);
@@ -520,28 +512,10 @@ impl StyleFile {
                 }
             };
             if let Some(shape) = t.shape {
-                c.shape = match shape.as_str() {
-                    "short" => CurlyShape::Short,
-                    "afro" => CurlyShape::Afro,
-                    "fade" => CurlyShape::Fade,
-                    _ => {
-                        return Err(Error::Input(format!(
-                            "curly.shape: '{shape}' is not a shape; use short, afro or fade"
-                        )))
-                    }
-                };
+                c.shape = enum_value::<CurlyShape>("curly.shape", &shape)?;
             }
             if let Some(shading) = t.shading {
-                c.shading = match shading.as_str() {
-                    "unlit" => ShellShading::Unlit,
-                    "self-shadow" => ShellShading::SelfShadow,
-                    "full" => ShellShading::Full,
-                    _ => {
-                        return Err(Error::Input(format!(
-                            "curly.shading: '{shading}' is not a shading; use unlit, self-shadow or full"
-                        )))
-                    }
-                };
+                c.shading = enum_value::<ShellShading>("curly.shading", &shading)?;
             }
             let set = |slot: &mut f32, v: Option<f32>| *slot = v.unwrap_or(*slot);
             set(&mut c.coil_radius, t.coil_radius_mm);

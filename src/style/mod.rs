@@ -146,13 +146,10 @@ impl ShadowMode {
     }
 
     /// The name used on the command line and in style files.
-    pub fn name(self) -> &'static str {
-        match self {
-            ShadowMode::Osm => "osm",
-            ShadowMode::ShadowMap => "shadow-map",
-            ShadowMode::DeepOpacity => "deep-opacity",
-            ShadowMode::None => "none",
-        }
+    pub fn name(self) -> String {
+        use clap::ValueEnum;
+        self.to_possible_value()
+            .map_or_else(String::new, |v| v.get_name().to_string())
     }
 }
 

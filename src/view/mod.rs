@@ -78,13 +78,13 @@ pub struct ViewReport {
 
 /// Opens the window and runs until it closes (or the scripted frames are done).
 pub fn run(gpu: &Gpu, options: ViewOptions) -> Result<ViewReport> {
-    let event_loop = EventLoop::new()
-        .map_err(|e| Error::NoDevice(format!("cannot open a window (no display?): {e}")))?;
-    event_loop.set_control_flow(ControlFlow::Poll);
+    // The style first: a bad preset or file is reported as such, display or not.
     let mut app = App::new(gpu, options)?;
+    let event_loop = EventLoop::new().map_err(|e| Error::NoWindow(e.to_string()))?;
+    event_loop.set_control_flow(ControlFlow::Poll);
     event_loop
         .run_app(&mut app)
-        .map_err(|e| Error::NoDevice(format!("the window's event loop failed: {e}")))?;
+        .map_err(|e| Error::NoWindow(format!("the event loop failed: {e}")))?;
     if let Some(e) = app.fatal.take() {
         return Err(e);
     }
@@ -132,7 +132,6 @@ struct App {
     watcher: Watcher,
     error: Option<String>,
     help: bool,
-    frames: u64,
     screenshots: u32,
     pending_screenshot: bool,
     modifiers: winit::keyboard::ModifiersState,
@@ -197,7 +196,6 @@ impl App {
             watcher: Watcher::new(watched),
             error: None,
             help: false,
-            frames: 0,
             screenshots: 0,
             pending_screenshot: false,
             modifiers: Default::default(),
@@ -288,7 +286,6 @@ impl App {
                     crate::gpu::shaders::set_overrides(map);
                     match Renderer::new(&self.gpu) {
                         Ok(r) => {
-                            self.shown = None;
                             self.renderer = r;
                             self.error = None;
                         }
@@ -327,8 +324,8 @@ impl App {
         if presenter.present(&rendered.image)? == Presented::Rebuilt {
             return Ok(());
         }
-        self.frames += 1;
-        self.report.frames = self.frames;
+        self.report.frames += 1;
+        let frames = self.report.frames;
         let s = &mut self.stats;
         s.frames += 1;
         s.cpu_ms += started.elapsed().as_secs_f64() * 1000.0;
@@ -339,7 +336,7 @@ impl App {
             }
         }
         self.update_title(false);
-        if self.frames == 1 {
+        if frames == 1 {
             self.report.gpu_bytes.0 = self.gpu.allocated_bytes();
             self.report.rss.0 = resident_bytes();
         }
@@ -348,12 +345,12 @@ impl App {
         // Scripted runs.
         self.camera.yaw += self.options.orbit;
         if let Some(n) = self.options.reload_every {
-            if self.frames.is_multiple_of(n) {
+            if frames.is_multiple_of(n) {
                 self.reload(self.options.style_file.is_some(), true);
             }
         }
         if let Some(n) = self.options.frames {
-            if self.frames >= n {
+            if frames >= n {
                 if let Some(path) = &self.options.screenshot {
                     crate::output::write_png(path, &rendered.image)?;
                     eprintln!("afrohair view: wrote {}", path.display());
@@ -551,7 +548,7 @@ impl ApplicationHandler for App {
         let window = match event_loop.create_window(attributes) {
             Ok(w) => Arc::new(w),
             Err(e) => {
-                self.fatal = Some(Error::NoDevice(format!("cannot create a window: {e}")));
+                self.fatal = Some(Error::NoWindow(e.to_string()));
                 return event_loop.exit();
             }
         };
