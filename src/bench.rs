@@ -102,6 +102,7 @@ pub fn run(
             width: o.width,
             height: o.height,
             camera: style.camera,
+            regenerate: true,
         };
         let bytes = scene.bytes_written();
         let shells = scene.shell_count();

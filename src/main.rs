@@ -362,11 +362,11 @@ fn view(device: Option<String>, a: ViewArgs) -> Result<()> {
     )?;
     let mb = |b: u64| b as f64 / 1e6;
     eprintln!(
-        "afrohair view: {} frames in {:.1} s ({:.2} fps), {} reloads; GPU memory {:.1} → {:.1} MB, \
-         RSS {:.1} → {:.1} MB; GPU memory at exit: {} bytes",
+        "afrohair view: {} frames in {:.1} s ({:.2} fps after the first), {} reloads; GPU memory \
+         {:.1} → {:.1} MB, RSS {:.1} → {:.1} MB; GPU memory at exit: {} bytes",
         report.frames,
         report.seconds,
-        report.frames as f64 / report.seconds.max(1e-9),
+        report.frames.saturating_sub(1) as f64 / report.frame_seconds.max(1e-9),
         report.reloads,
         mb(report.gpu_bytes.0),
         mb(report.gpu_bytes.1),
@@ -586,6 +586,7 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
         width: a.width,
         height: a.height,
         camera: style.camera,
+        regenerate: false,
     };
     let t = Instant::now();
     let rendered = renderer.render(&scene, &settings)?;
@@ -767,6 +768,7 @@ fn gallery(device: Option<String>, out: PathBuf, width: u32, height: u32) -> Res
             width,
             height,
             camera: style.camera,
+            regenerate: false,
         };
         let rendered = renderer.render(&scene, &settings)?;
         let file = format!("{name}.png");

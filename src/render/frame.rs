@@ -19,9 +19,10 @@ use crate::gpu::{
     self, Access, Buffer, Gpu, Image, ImageDesc, MemoryLocation, PassTime, Profiler, Sampler,
 };
 use crate::shared::{MAX_LIGHTS, STRAND_POINTS};
-use crate::style::{IlluminationMode, ShadowMode, Style};
+use crate::style::{IlluminationMode, ShadowMode, Shadows, Style};
 use ash::vk;
 use glam::{Mat4, Vec4};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 
 /// Colour format of every target (linear shading, sRGB storage).
@@ -141,44 +142,11 @@ impl FrameUniforms {
 /// not shadow itself.
 const SHADOW_BIAS_M: f32 = 0.002;
 
-/// One uniform buffer per light pass, seen from the key light: the depth map (if any)
-/// first, then each opacity accumulation pass.
-fn light_frames(
-    gpu: &Gpu,
-    style: &Style,
-    uniforms: &FrameUniforms,
-    shadows: &LightShadows,
-) -> Result<Vec<Buffer>> {
-    let depth = shadows
-        .depth
-        .as_ref()
-        .map(|d| (0, d.resolution, LightTarget::Depth));
-    let slices = shadows
-        .slices
-        .iter()
-        .flat_map(|t| (0..t.passes()).map(|pass| (pass, t.resolution, LightTarget::Slices)));
-    depth
-        .into_iter()
-        .chain(slices)
-        .map(|(pass, resolution, target)| {
-            let size = std::mem::size_of::<FrameUniforms>() as u64;
-            let mut b = Buffer::new(
-                gpu,
-                "light uniforms",
-                size,
-                vk::BufferUsageFlags::UNIFORM_BUFFER,
-                MemoryLocation::CpuToGpu,
-            )?;
-            b.write(std::slice::from_ref(
-                &uniforms.for_light(style, pass, resolution, target),
-            ));
-            Ok(b)
-        })
-        .collect()
-}
-
-/// The key light's maps for one frame, as its shadow mode needs them.
+/// The key light's maps, as its shadow mode needs them, and one uniform buffer per light
+/// pass. Kept across frames while the shadow settings stay the same.
 pub struct LightShadows {
+    /// The settings the maps were made for.
+    pub settings: Shadows,
     /// Depth map (classic shadow maps and deep opacity maps).
     pub depth: Option<ShadowDepth>,
     /// Opacity slices (OSM and deep opacity maps).
@@ -187,9 +155,8 @@ pub struct LightShadows {
 }
 
 impl LightShadows {
-    /// Allocates the maps of `style`'s shadow mode and the light's uniforms.
-    pub fn new(gpu: &Gpu, style: &Style, uniforms: &FrameUniforms) -> Result<LightShadows> {
-        let s = style.shadows;
+    /// Allocates the maps of shadow settings `s` and the light passes' uniform buffers.
+    pub fn new(gpu: &Gpu, s: Shadows) -> Result<LightShadows> {
         let (depth, slices) = match s.mode {
             ShadowMode::None => (None, None),
             ShadowMode::Osm => (None, Some(OsmTargets::new(gpu, s.slices, s.resolution)?)),
@@ -203,12 +170,47 @@ impl LightShadows {
             ),
         };
         let mut shadows = LightShadows {
+            settings: s,
             depth,
             slices,
             frames: Vec::new(),
         };
-        shadows.frames = light_frames(gpu, style, uniforms, &shadows)?;
+        shadows.frames = (0..shadows.light_passes().len())
+            .map(|_| {
+                Buffer::new(
+                    gpu,
+                    "light uniforms",
+                    std::mem::size_of::<FrameUniforms>() as u64,
+                    vk::BufferUsageFlags::UNIFORM_BUFFER,
+                    MemoryLocation::CpuToGpu,
+                )
+            })
+            .collect::<Result<_>>()?;
         Ok(shadows)
+    }
+
+    /// The light passes in recording order: the depth map (if any) first, then each opacity
+    /// accumulation pass, as (pass, resolution, target).
+    fn light_passes(&self) -> Vec<(u32, u32, LightTarget)> {
+        let depth = self
+            .depth
+            .as_ref()
+            .map(|d| (0, d.resolution, LightTarget::Depth));
+        let slices = self
+            .slices
+            .iter()
+            .flat_map(|t| (0..t.passes()).map(|pass| (pass, t.resolution, LightTarget::Slices)));
+        depth.into_iter().chain(slices).collect()
+    }
+
+    /// Writes the light passes' uniforms for a frame of `style` with `uniforms`.
+    fn write(&mut self, style: &Style, uniforms: &FrameUniforms) {
+        for ((pass, resolution, target), b) in self.light_passes().into_iter().zip(&mut self.frames)
+        {
+            b.write(std::slice::from_ref(
+                &uniforms.for_light(style, pass, resolution, target),
+            ));
+        }
     }
 
     /// Whether the mode draws anything.
@@ -362,6 +364,8 @@ pub struct PreparedScene {
     shells: Option<(ShellBuffers, ShellTextures)>,
     coils: Option<CoilStrands>,
     braids: Option<(BraidBuffers, Option<(ShellMeshBuffers, CapLayout)>)>,
+    /// Whether a render has run the generation passes into the buffers above.
+    generated: AtomicBool,
 }
 
 impl PreparedScene {
@@ -436,6 +440,10 @@ pub struct RenderSettings {
     pub height: u32,
     /// Camera.
     pub camera: Camera,
+    /// Run the generation passes (strand expansion, shell generation, coil expansion, braid
+    /// extrusion) even when this scene already has their output: benchmarks measure them
+    /// every frame, a viewer only once per scene.
+    pub regenerate: bool,
 }
 
 /// A finished render.
@@ -506,7 +514,68 @@ pub struct Renderer {
     depth_sampler: Sampler,
     blank_osm: OsmTargets,
     blank_depth: ShadowDepth,
+    targets: Option<FrameTargets>,
+    light: Option<LightShadows>,
     profiler: Profiler,
+}
+
+/// The render targets of one frame size and its uniform buffer, kept across frames.
+struct FrameTargets {
+    width: u32,
+    height: u32,
+    color: Image,
+    depth: Image,
+    resolved: Image,
+    frame: Buffer,
+}
+
+impl FrameTargets {
+    fn new(gpu: &Gpu, w: u32, h: u32, samples: vk::SampleCountFlags) -> Result<FrameTargets> {
+        let attach = |usage| ImageDesc {
+            width: w,
+            height: h,
+            layers: 1,
+            mips: 1,
+            format: COLOR_FORMAT,
+            usage,
+            samples,
+        };
+        let color_usage = if samples == vk::SampleCountFlags::TYPE_1 {
+            vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::TRANSFER_SRC
+        } else {
+            vk::ImageUsageFlags::COLOR_ATTACHMENT
+        };
+        Ok(FrameTargets {
+            width: w,
+            height: h,
+            color: Image::new(gpu, "msaa colour", attach(color_usage))?,
+            depth: Image::new(
+                gpu,
+                "depth",
+                ImageDesc {
+                    format: DEPTH_FORMAT,
+                    ..attach(vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT)
+                },
+            )?,
+            resolved: Image::new(
+                gpu,
+                "resolved colour",
+                ImageDesc {
+                    samples: vk::SampleCountFlags::TYPE_1,
+                    ..attach(
+                        vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::TRANSFER_SRC,
+                    )
+                },
+            )?,
+            frame: Buffer::new(
+                gpu,
+                "frame uniforms",
+                std::mem::size_of::<FrameUniforms>() as u64,
+                vk::BufferUsageFlags::UNIFORM_BUFFER,
+                MemoryLocation::CpuToGpu,
+            )?,
+        })
+    }
 }
 
 impl Renderer {
@@ -545,6 +614,8 @@ impl Renderer {
                 })?;
                 blank
             },
+            targets: None,
+            light: None,
             profiler: Profiler::new(gpu, 24)?,
         })
     }
@@ -617,6 +688,7 @@ impl Renderer {
             shells,
             coils,
             braids,
+            generated: AtomicBool::new(false),
         })
     }
 
@@ -739,7 +811,8 @@ impl Renderer {
         let s = style.shadows;
         let uniforms = FrameUniforms::new(&style, &style.camera, 1, 1, 1);
         let gpu = &self.gpu;
-        let shadows = LightShadows::new(gpu, &style, &uniforms)?;
+        let mut shadows = LightShadows::new(gpu, s)?;
+        shadows.write(&style, &uniforms);
         let t = shadows.slices.as_ref().expect("a mode with slices");
         let raster = self.raster(style.shadows.mode)?;
         let blank = self.blank_maps();
@@ -799,54 +872,24 @@ impl Renderer {
             )));
         }
         let gpu = self.gpu.clone();
-        let attach = |usage| ImageDesc {
-            width: w,
-            height: h,
-            layers: 1,
-            mips: 1,
-            format: COLOR_FORMAT,
-            usage,
-            samples: self.samples,
+        // Targets and light maps are kept while the size and shadow settings stay the same.
+        let mut targets = match self.targets.take() {
+            Some(t) if (t.width, t.height) == (w, h) => t,
+            _ => FrameTargets::new(&gpu, w, h, self.samples)?,
         };
-        let single = self.samples == vk::SampleCountFlags::TYPE_1;
-        let color_usage = if single {
-            vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::TRANSFER_SRC
-        } else {
-            vk::ImageUsageFlags::COLOR_ATTACHMENT
+        let mut shadows = match self.light.take() {
+            Some(l) if l.settings == scene.style.shadows => l,
+            _ => LightShadows::new(&gpu, scene.style.shadows)?,
         };
-        let color = Image::new(&gpu, "msaa colour", attach(color_usage))?;
-        let depth = Image::new(
-            &gpu,
-            "depth",
-            ImageDesc {
-                format: DEPTH_FORMAT,
-                ..attach(vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT)
-            },
-        )?;
-        let resolved = Image::new(
-            &gpu,
-            "resolved colour",
-            ImageDesc {
-                samples: vk::SampleCountFlags::TYPE_1,
-                ..attach(vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::TRANSFER_SRC)
-            },
-        )?;
         let gpu_bytes = gpu.allocated_bytes();
         let uniforms =
             FrameUniforms::new(&scene.style, &settings.camera, w, h, self.samples.as_raw());
-        let mut frame = Buffer::new(
-            &gpu,
-            "frame uniforms",
-            std::mem::size_of::<FrameUniforms>() as u64,
-            vk::BufferUsageFlags::UNIFORM_BUFFER,
-            MemoryLocation::CpuToGpu,
-        )?;
-        frame.write(std::slice::from_ref(&uniforms));
-        // The key light's maps, and one uniform buffer per light pass.
-        let shadows = LightShadows::new(&gpu, &scene.style, &uniforms)?;
+        targets.frame.write(std::slice::from_ref(&uniforms));
+        shadows.write(&scene.style, &uniforms);
+        let (color, depth, resolved) = (&targets.color, &targets.depth, &targets.resolved);
         let raster = self.raster(scene.style.shadows.mode)?;
         let blank = self.blank_maps();
-        let main_inputs = shadows.inputs(&frame, &blank);
+        let main_inputs = shadows.inputs(&targets.frame, &blank);
         let frame = &main_inputs;
         let bg = scene.style.look.background;
         let clear = vk::ClearValue {
@@ -875,24 +918,25 @@ impl Renderer {
             self.samples != vk::SampleCountFlags::TYPE_1,
         );
 
+        let generate = settings.regenerate || !scene.generated.load(Ordering::Acquire);
         let readback = gpu::submit_once(&gpu, |cmd| {
             profiler.begin_frame(cmd);
-            if let Some(strands) = &scene.strands {
+            if let (true, Some(strands)) = (generate, &scene.strands) {
                 profiler.pass(cmd, "strand expansion", |cmd| {
                     expand.record(&gpu, cmd, strands)
                 });
             }
-            if let Some((_, textures)) = &scene.shells {
+            if let (true, Some((_, textures))) = (generate, &scene.shells) {
                 profiler.pass(cmd, "shell generation", |cmd| {
                     shell_gen.record(&gpu, cmd, textures)
                 });
             }
-            if let Some(coils) = &scene.coils {
+            if let (true, Some(coils)) = (generate, &scene.coils) {
                 profiler.pass(cmd, "coil expansion", |cmd| {
                     coil_expand.record(&gpu, cmd, coils)
                 });
             }
-            if let Some((braids, _)) = &scene.braids {
+            if let (true, Some((braids, _))) = (generate, &scene.braids) {
                 profiler.pass(cmd, "braid extrusion", |cmd| {
                     braid_extrude.record(&gpu, cmd, braids)
                 });
@@ -1036,6 +1080,9 @@ impl Renderer {
                 gpu::copy_image_to_buffer(&gpu, cmd, src, 4)
             })
         })?;
+        scene.generated.store(true, Ordering::Release);
+        self.targets = Some(targets);
+        self.light = Some(shadows);
         let passes = self.profiler.results()?;
         let pixels: Vec<u8> = readback.read();
         let image = image::RgbaImage::from_raw(w, h, pixels[..(w * h * 4) as usize].to_vec())

@@ -74,6 +74,9 @@ pub struct ViewReport {
     pub gpu_bytes_at_exit: u64,
     /// Wall time.
     pub seconds: f64,
+    /// Seconds from the first frame presented to the last (the steady frame rate's span,
+    /// without start-up).
+    pub frame_seconds: f64,
 }
 
 /// Opens the window and runs until it closes (or the scripted frames are done).
@@ -139,6 +142,7 @@ struct App {
     report: ViewReport,
     fatal: Option<Error>,
     started: Instant,
+    first_frame: Option<Instant>,
 }
 
 /// Timings gathered between title updates.
@@ -203,6 +207,7 @@ impl App {
             report: ViewReport::default(),
             fatal: None,
             started: Instant::now(),
+            first_frame: None,
             window: None,
             presenter: None,
             options,
@@ -318,6 +323,7 @@ impl App {
             width: w,
             height: h,
             camera: self.camera,
+            regenerate: false,
         };
         let rendered = self.renderer.render(scene, &settings)?;
         let presenter = self.presenter.as_mut().expect("a presenter");
@@ -339,7 +345,9 @@ impl App {
         if frames == 1 {
             self.report.gpu_bytes.0 = self.gpu.allocated_bytes();
             self.report.rss.0 = resident_bytes();
+            self.first_frame = Some(Instant::now());
         }
+        self.report.frame_seconds = self.first_frame.map_or(0.0, |t| t.elapsed().as_secs_f64());
         self.report.gpu_bytes.1 = self.gpu.allocated_bytes();
         self.report.rss.1 = resident_bytes();
         // Scripted runs.

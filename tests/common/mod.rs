@@ -37,6 +37,7 @@ pub fn render(
         width: w,
         height: h,
         camera: camera.unwrap_or(style.camera),
+        regenerate: false,
     };
     renderer.render(&scene, &settings).expect("render").image
 }
