@@ -969,9 +969,9 @@ impl Renderer {
                     (access, layout),
                 );
             };
-            to_attachment(&color, Access::COLOR_ATTACHMENT);
-            to_attachment(&depth, Access::DEPTH_ATTACHMENT);
-            to_attachment(&resolved, Access::COLOR_ATTACHMENT);
+            to_attachment(color, Access::COLOR_ATTACHMENT);
+            to_attachment(depth, Access::DEPTH_ATTACHMENT);
+            to_attachment(resolved, Access::COLOR_ATTACHMENT);
             let begin = |load: vk::AttachmentLoadOp, resolve: bool| {
                 let mut c = vk::RenderingAttachmentInfo::default()
                     .image_view(color.view)
@@ -1066,7 +1066,7 @@ impl Renderer {
                 }
             });
             profiler.pass(cmd, "readback", |_| {
-                let src = if resolve_mode { &resolved } else { &color };
+                let src = if resolve_mode { resolved } else { color };
                 gpu::image_barrier(
                     &gpu,
                     cmd,
