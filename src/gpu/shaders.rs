@@ -3,7 +3,7 @@
 
 use crate::error::{Error, Result};
 use std::collections::HashMap;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::RwLock;
 
 include!(concat!(env!("OUT_DIR"), "/shaders.rs"));
@@ -29,19 +29,59 @@ pub fn spirv(path: &str) -> Result<Vec<u32>> {
         .map_err(|e| Error::Input(format!("bad SPIR-V for glsl/{path}: {e}")))
 }
 
-/// Makes `spirv` answer with `shaders` (path under `glsl/` → words) from now on.
+/// Makes `spirv` answer with `shaders` (path under `glsl/` → words) from now on, on top
+/// of the overrides already set.
 pub fn set_overrides(shaders: HashMap<String, Vec<u32>>) {
     if let Ok(mut o) = OVERRIDES.write() {
-        *o = Some(shaders);
+        o.get_or_insert_with(HashMap::new).extend(shaders);
     }
 }
 
-/// Recompiles every embedded shader from the source tree `glsl` with `glslc` (Debian's
-/// `glslc` package), as `build.rs` does with shaderc. An error carries glslc's own
+/// `file` and every file it `#include`s, transitively, canonicalized.
+fn sources_of(file: &Path, out: &mut Vec<PathBuf>) {
+    let Ok(canonical) = std::fs::canonicalize(file) else {
+        return;
+    };
+    if out.contains(&canonical) {
+        return;
+    }
+    out.push(canonical);
+    let text = std::fs::read_to_string(file).unwrap_or_default();
+    for line in text.lines() {
+        let Some(rest) = line.trim().strip_prefix("#include") else {
+            continue;
+        };
+        if let Some(name) = rest
+            .trim()
+            .strip_prefix('"')
+            .and_then(|r| r.split('"').next())
+        {
+            if let Some(dir) = file.parent() {
+                sources_of(&dir.join(name), out);
+            }
+        }
+    }
+}
+
+/// Recompiles the embedded shaders from the source tree `glsl` with `glslc` (Debian's
+/// `glslc` package), as `build.rs` does with shaderc: all of them, or with `changed` only
+/// those that are or include one of those files. An error carries glslc's own
 /// `file:line: error: ...` messages.
-pub fn compile_tree(glsl: &Path) -> Result<HashMap<String, Vec<u32>>> {
+pub fn compile_tree(glsl: &Path, changed: Option<&[PathBuf]>) -> Result<HashMap<String, Vec<u32>>> {
+    let changed: Option<Vec<PathBuf>> = changed.map(|c| {
+        c.iter()
+            .filter_map(|p| std::fs::canonicalize(p).ok())
+            .collect()
+    });
     let jobs: Vec<_> = SHADERS
         .iter()
+        .filter(|(rel, _)| {
+            changed.as_ref().is_none_or(|c| {
+                let mut sources = Vec::new();
+                sources_of(&glsl.join(rel), &mut sources);
+                sources.iter().any(|s| c.contains(s))
+            })
+        })
         .map(|(rel, _)| {
             let (rel, src) = (rel.to_string(), glsl.join(rel));
             std::thread::spawn(move || -> std::result::Result<(String, Vec<u32>), String> {

@@ -369,6 +369,11 @@ pub struct PreparedScene {
 }
 
 impl PreparedScene {
+    /// Makes the next render run the generation passes again (their shaders changed).
+    pub fn regenerate(&self) {
+        self.generated.store(false, Ordering::Release);
+    }
+
     /// Number of explicit coiled strands, when curly hair is drawn as strands.
     pub fn coiled_strands(&self) -> Option<u32> {
         self.coils.as_ref().map(|c| c.count)

@@ -273,7 +273,8 @@ impl App {
     }
 
     /// Re-reads the style file and recompiles `glsl/`; failures keep the last good state.
-    fn reload(&mut self, style: bool, shaders: bool) {
+    /// `shaders` lists the changed files under `glsl/`, or is empty to recompile them all.
+    fn reload(&mut self, style: bool, shaders: Option<&[PathBuf]>) {
         self.report.reloads += 1;
         if style {
             match load_style(&self.options, self.preset_index) {
@@ -284,23 +285,32 @@ impl App {
                 Err(e) => return self.report_error(format!("{e}")),
             }
         }
-        if shaders {
-            let compiled = crate::gpu::shaders::compile_tree(&self.options.glsl_dir);
-            match compiled {
+        if let Some(changed) = shaders {
+            let started = Instant::now();
+            let changed = (!changed.is_empty()).then_some(changed);
+            match crate::gpu::shaders::compile_tree(&self.options.glsl_dir, changed) {
                 Ok(map) => {
+                    let stages = map.len();
                     crate::gpu::shaders::set_overrides(map);
                     match Renderer::new(&self.gpu) {
                         Ok(r) => {
                             self.renderer = r;
                             self.error = None;
+                            // Compute shaders may have changed what the scene generates.
+                            if let Some((_, scene)) = &self.shown {
+                                scene.regenerate();
+                            }
+                            eprintln!(
+                                "afrohair view: {stages} shader stage(s) recompiled, pipelines rebuilt in {:.0} ms",
+                                started.elapsed().as_secs_f64() * 1000.0
+                            );
                         }
-                        Err(e) => return self.report_error(format!("{e}")),
+                        Err(e) => self.report_error(format!("{e}")),
                     }
                 }
-                Err(e) => return self.report_error(format!("shader error:\n{e}")),
+                Err(e) => self.report_error(format!("shader error:\n{e}")),
             }
         }
-        self.shown = None;
     }
 
     fn frame(&mut self, event_loop: &ActiveEventLoop) -> Result<()> {
@@ -354,7 +364,7 @@ impl App {
         self.camera.yaw += self.options.orbit;
         if let Some(n) = self.options.reload_every {
             if frames.is_multiple_of(n) {
-                self.reload(self.options.style_file.is_some(), true);
+                self.reload(self.options.style_file.is_some(), Some(&[]));
             }
         }
         if let Some(n) = self.options.frames {
@@ -434,7 +444,7 @@ impl App {
                     cycle(self.preset_index, n)
                 };
                 self.preset_index = i;
-                self.reload(true, false);
+                self.reload(true, None);
                 self.camera = self.base.camera;
             }
             Key::Named(NamedKey::ArrowLeft | NamedKey::ArrowRight) => {
@@ -607,13 +617,11 @@ impl ApplicationHandler for App {
             }
             WindowEvent::RedrawRequested => {
                 if let Some(changed) = self.watcher.poll() {
-                    let shaders = changed
-                        .iter()
-                        .any(|p| p.starts_with(&self.options.glsl_dir));
-                    let style = changed
-                        .iter()
-                        .any(|p| !p.starts_with(&self.options.glsl_dir));
-                    self.reload(style, shaders);
+                    let glsl = &self.options.glsl_dir;
+                    let (shaders, style): (Vec<PathBuf>, Vec<PathBuf>) =
+                        changed.into_iter().partition(|p| p.starts_with(glsl));
+                    let shaders = (!shaders.is_empty()).then_some(shaders);
+                    self.reload(!style.is_empty(), shaders.as_deref());
                 }
                 if let Err(e) = self.frame(event_loop) {
                     self.fatal = Some(e);
