@@ -37,7 +37,7 @@ void main() {
     Strand c = coil_strand(p, s % p.strands);
     vec2 start = coil(p, c, 0.0).xy;
     for (int j = 0; j < STRAND_POINTS; ++j) {
-        float z = p.height * float(j) / float(STRAND_POINTS - 1);
+        float z = c.end * float(j) / float(STRAND_POINTS - 1);
         vec3 q = coil(p, c, z);
         vec2 d = (q.xy - start) * 0.001;
         vec3 pos = root + tu * d.x + tv * d.y + n * (z * 0.001);

@@ -4,6 +4,7 @@
 #ifndef AFROHAIR_COILS_GLSL
 #define AFROHAIR_COILS_GLSL
 #include "hash.glsl"
+#include "shared.glsl"
 
 struct CoilParams {
     float tile;          // tile side, mm
@@ -30,6 +31,7 @@ struct Strand {
     vec2 lean;
     float radius, pitch, phase, hand;
     float skip_at, switch_at;
+    float end;  // mm: strands end unevenly, so the outer shells thin out
 };
 
 Strand coil_strand(CoilParams p, uint i) {
@@ -55,6 +57,7 @@ Strand coil_strand(CoilParams p, uint i) {
     s.hand = rng_uniform(c) < 0.5 ? 1.0 : -1.0;
     s.skip_at = rng_uniform(r) < p.skip ? rng_uniform(r) * p.height : 1e9;
     s.switch_at = rng_uniform(r) < p.switchback ? rng_uniform(r) * p.height : 1e9;
+    s.end = p.height * (1.0 - COIL_TIP_SPREAD * rng_uniform(r));
     return s;
 }
 

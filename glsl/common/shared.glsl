@@ -50,6 +50,9 @@
 #define SHELLGEN_LOCAL 8
 // Sub-segments per strand and slab when slicing the coils.
 #define SHELLGEN_STEPS 8
+// Natural hair is uneven in length: each coiled strand ends between (1 − this) and 1 of
+// the hair height, so the outer shells thin out into a soft, broken silhouette.
+#define COIL_TIP_SPREAD 0.35
 // Opacity array image written by shell generation.
 #define BIND_SHELLGEN_OPACITY 0
 // Tangent array image written by shell generation.

@@ -30,12 +30,15 @@ void main() {
     vec3 best_t = vec3(0.0, 0.0, 1.0);
     for (uint i = 0u; i < p.strands; ++i) {
         Strand s = coil_strand(p, i);
+        if (z0 >= s.end) continue;
         // Skip strands whose coil cannot reach this texel within the slab.
         float reach = s.radius + half_width + length(s.lean) * slab + aa;
         if (length(wrap(texel - s.root - s.lean * z0)) > reach) continue;
         vec3 a = coil(p, s, z0);
         for (int k = 1; k <= SHELLGEN_STEPS; ++k) {
-            vec3 b = coil(p, s, z0 + slab * float(k) / float(SHELLGEN_STEPS));
+            float z = z0 + slab * float(k) / float(SHELLGEN_STEPS);
+            if (z > s.end + slab / float(SHELLGEN_STEPS)) break;
+            vec3 b = coil(p, s, z);
             // Distance from the texel to segment ab, projected on the slab (toroidally).
             vec2 ab = b.xy - a.xy;
             vec2 ap = wrap(texel - a.xy);
