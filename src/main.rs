@@ -6,7 +6,7 @@ use afrohair::render::{Camera, RenderSettings, Renderer};
 use afrohair::style::{self, presets, IlluminationMode, Light, PointMove};
 use clap::{Parser, Subcommand};
 use glam::Vec3;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
@@ -109,6 +109,15 @@ struct BenchArgs {
     /// Also write a Chrome-trace / Perfetto JSON of every measured frame's passes.
     #[arg(long)]
     trace: Option<PathBuf>,
+    /// Repeat the benchmark over one variable: strands=1000,4000,16000 (straight hair),
+    /// shells=8,16,32 or density=100,200,400 (curly), resolution=360,720,1080 (image
+    /// height at 16:9) or slices=4,16,64 (OSM). Writes sweep-STYLE-VAR.csv and .png (median
+    /// GPU time of each pass against the value) and prints a linear fit per pass.
+    #[arg(long, value_name = "VAR=V1,V2,...")]
+    sweep: Option<String>,
+    /// Folder for the sweep's CSV and PNG files.
+    #[arg(long, default_value = ".")]
+    sweep_dir: PathBuf,
 }
 
 #[derive(clap::Args)]
@@ -693,16 +702,33 @@ fn bench(device: Option<String>, a: BenchArgs) -> Result<()> {
             })
             .collect();
     }
-    let gpu = open_gpu(device)?;
+    let sweep = a
+        .sweep
+        .as_deref()
+        .map(afrohair::sweep::Sweep::parse)
+        .transpose()?;
     let o = afrohair::bench::BenchOptions {
         frames: a.frames,
         warmup: a.warmup,
         width: a.width,
         height: a.height,
     };
+    if let Some(sw) = &sweep {
+        // Check every point before any GPU work.
+        for s in &styles {
+            for &v in &sw.values {
+                sw.apply(s, &o, v)?;
+            }
+        }
+    }
+    let gpu = open_gpu(device)?;
     eprintln!("afrohair: measuring floors ...");
     let samples = gpu.msaa_samples(4);
     let floors = afrohair::bench::floors(samples, &gpu, &o)?;
+    if let Some(sw) = &sweep {
+        bench_sweep(&gpu, sw, &styles, &o, &floors, &a.sweep_dir)?;
+        return validation_result(&gpu);
+    }
     let bar = indicatif::ProgressBar::new(styles.len() as u64);
     let mut reports = Vec::new();
     for s in &styles {
@@ -733,6 +759,73 @@ fn bench(device: Option<String>, a: BenchArgs) -> Result<()> {
         );
     }
     validation_result(&gpu)
+}
+
+/// Runs `sweep` over each style; writes its CSV and plot and prints a linear fit per pass.
+fn bench_sweep(
+    gpu: &afrohair::gpu::Gpu,
+    sweep: &afrohair::sweep::Sweep,
+    styles: &[style::Style],
+    o: &afrohair::bench::BenchOptions,
+    floors: &afrohair::render::floors::Floors,
+    dir: &Path,
+) -> Result<()> {
+    std::fs::create_dir_all(dir).map_err(|source| Error::Io {
+        action: "create",
+        path: dir.to_path_buf(),
+        source,
+    })?;
+    let bar = indicatif::ProgressBar::new((styles.len() * sweep.values.len()) as u64);
+    for s in styles {
+        let mut reports = Vec::new();
+        for &v in &sweep.values {
+            let (style, options) = sweep.apply(s, o, v)?;
+            bar.set_message(style.name.clone());
+            reports.extend(afrohair::bench::run(
+                gpu,
+                std::slice::from_ref(&style),
+                &options,
+                floors,
+            )?);
+            bar.inc(1);
+        }
+        let stem: String = s
+            .name
+            .chars()
+            .map(|c| if c.is_ascii_alphanumeric() { c } else { '-' })
+            .collect();
+        let base = dir.join(format!("sweep-{stem}-{}", sweep.name()));
+        let (csv, png) = (base.with_extension("csv"), base.with_extension("png"));
+        afrohair::output::write_atomic(&csv, afrohair::sweep::csv(sweep, &reports).as_bytes())?;
+        let title = format!(
+            "{}: GPU time against {} ({})",
+            s.name,
+            sweep.name(),
+            gpu.info.name
+        );
+        afrohair::sweep::plot(&png, &title, sweep, &reports)?;
+        bar.suspend(|| {
+            println!(
+                "sweep of {} over {} on {}",
+                s.name,
+                sweep.name(),
+                gpu.info.name
+            );
+            println!(
+                "{:<24} {:>14} {:>14} {:>8}",
+                "pass", "µs per unit", "intercept µs", "R²"
+            );
+            for (name, pts) in afrohair::sweep::series(&sweep.values, &reports) {
+                if pts.len() == sweep.values.len() {
+                    let (slope, icpt, r2) = afrohair::sweep::linear_fit(&pts);
+                    println!("{name:<24} {slope:>14.4} {icpt:>14.1} {r2:>8.4}");
+                }
+            }
+            println!("wrote {} and {}\n", csv.display(), png.display());
+        });
+    }
+    bar.finish_and_clear();
+    Ok(())
 }
 
 fn html_escape(s: &str) -> String {

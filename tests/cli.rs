@@ -251,3 +251,63 @@ fn bench_refuses_zero_frames() {
         "--frames must be 1..=100000",
     );
 }
+
+#[test]
+fn bench_sweep_writes_a_csv_row_per_value_and_pass_and_a_plot() {
+    let dir = tmp("sweep");
+    let _ = std::fs::remove_dir_all(&dir);
+    let dir_arg = dir.to_string_lossy().to_string();
+    let o = afrohair(&[
+        "bench",
+        "--style",
+        "bald",
+        "--sweep",
+        "resolution=36,72",
+        "--frames",
+        "1",
+        "--warmup",
+        "0",
+        "--sweep-dir",
+        &dir_arg,
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = std::fs::read_to_string(dir.join("sweep-bald-resolution.csv")).expect("a CSV");
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next(),
+        Some("resolution,pass,median_us,min_us,max_us")
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    for value in ["36", "72"] {
+        let of_value: Vec<_> = rows.iter().filter(|r| r[0] == value).collect();
+        assert!(
+            of_value.iter().any(|r| r[1] == "head") && of_value.iter().any(|r| r[1] == "frame"),
+            "value {value} lacks the head pass or the frame: {csv}"
+        );
+        for r in of_value {
+            let us: f64 = r[2].parse().expect("a number");
+            assert!(us > 0.0, "non-positive time in {r:?}");
+        }
+    }
+    let plot = image::open(dir.join("sweep-bald-resolution.png")).expect("a PNG plot");
+    assert_eq!((plot.width(), plot.height()), (960, 600));
+}
+
+#[test]
+fn bench_sweep_refuses_bad_specs_before_using_the_gpu() {
+    assert_fails(
+        &["bench", "--sweep", "hairs=1,2"],
+        2,
+        "'hairs' cannot be swept; use one of strands",
+    );
+    assert_fails(
+        &["bench", "--sweep", "strands=100,lots"],
+        2,
+        "'lots' is not a positive number",
+    );
+    assert_fails(
+        &["bench", "--style", "bald", "--sweep", "shells=8,16"],
+        2,
+        "style 'bald' has no curly hair",
+    );
+}
