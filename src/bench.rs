@@ -3,7 +3,7 @@
 //! speed claims come from here.
 
 use crate::error::{Error, Result};
-use crate::gpu::{select, Gpu};
+use crate::gpu::{select, Gpu, PipelineStatistics};
 use crate::render::floors::Floors;
 use crate::render::frame::COLOR_FORMAT;
 use crate::render::{RenderSettings, Renderer};
@@ -62,6 +62,8 @@ pub struct PassReport {
     pub stats: Stats,
     /// What the device could do at best for this pass, if a floor applies.
     pub floor_us: Option<f64>,
+    /// The last measured frame's pipeline-statistics counters, where the device has them.
+    pub statistics: Option<PipelineStatistics>,
 }
 
 /// One style's results.
@@ -107,6 +109,7 @@ pub fn run(
         let bytes = scene.bytes_written();
         let shells = scene.shell_count();
         let mut series: Vec<(String, Vec<f64>)> = Vec::new();
+        let mut counters: Vec<(String, PipelineStatistics)> = Vec::new();
         let (mut frames, mut cpu, mut timeline, mut peak) =
             (Vec::new(), Vec::new(), Vec::new(), 0u64);
         for i in 0..o.warmup + o.frames {
@@ -130,6 +133,10 @@ pub fn run(
                     Some((_, v)) => v.push(p.micros),
                     None => series.push((p.name.clone(), vec![p.micros])),
                 }
+                if let Some(s) = p.statistics {
+                    counters.retain(|(n, _)| *n != p.name);
+                    counters.push((p.name.clone(), s));
+                }
             }
         }
         let passes = series
@@ -146,6 +153,7 @@ pub fn run(
                 };
                 PassReport {
                     stats: Stats::of(&v),
+                    statistics: counters.iter().find(|(n, _)| *n == name).map(|(_, s)| *s),
                     name,
                     floor_us,
                 }
@@ -206,6 +214,25 @@ pub fn table(gpu: &Gpu, o: &BenchOptions, floors: &Floors, reports: &[StyleRepor
             r.cpu_frame.max,
             r.peak_gpu_bytes as f64 / 1e6
         );
+        if r.passes.iter().any(|p| p.statistics.is_some()) {
+            s += &format!(
+                "pipeline statistics (last frame)\n{:<20} {:>12} {:>12} {:>12} {:>14} {:>14}\n",
+                "pass", "primitives", "vertices", "clipped", "fragments", "compute"
+            );
+            for p in &r.passes {
+                if let Some(c) = p.statistics {
+                    s += &format!(
+                        "{:<20} {:>12} {:>12} {:>12} {:>14} {:>14}\n",
+                        p.name,
+                        c.input_primitives,
+                        c.vertex_invocations,
+                        c.clipping_primitives,
+                        c.fragment_invocations,
+                        c.compute_invocations
+                    );
+                }
+            }
+        }
     }
     s
 }
@@ -222,6 +249,13 @@ fn style_json(r: &StyleReport) -> Value {
             json!({
                 "name": p.name, "median_us": p.stats.median, "min_us": p.stats.min, "max_us": p.stats.max,
                 "floor_us": p.floor_us, "ratio": p.floor_us.map(|f| p.stats.median / f),
+                "pipeline_statistics": p.statistics.map(|c| json!({
+                    "input_primitives": c.input_primitives,
+                    "vertex_invocations": c.vertex_invocations,
+                    "clipping_primitives": c.clipping_primitives,
+                    "fragment_invocations": c.fragment_invocations,
+                    "compute_invocations": c.compute_invocations,
+                })),
             })
         })
         .collect();

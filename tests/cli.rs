@@ -311,3 +311,42 @@ fn bench_sweep_refuses_bad_specs_before_using_the_gpu() {
         "style 'bald' has no curly hair",
     );
 }
+
+#[test]
+fn bench_reports_pipeline_statistics_where_they_are_on() {
+    // Forced on for lavapipe, where they are off by default; the bald head is the frame
+    // lavapipe counts without crashing.
+    let json = tmp("stats.json");
+    let json_arg = json.to_string_lossy().to_string();
+    let o = Command::new(env!("CARGO_BIN_EXE_afrohair"))
+        .args(["bench", "--style", "bald", "--frames", "1", "--warmup", "0"])
+        .args(["--width", "64", "--height", "48", "--json", &json_arg])
+        .env("AFROHAIR_VALIDATION", "1")
+        .env("AFROHAIR_PIPELINE_STATISTICS", "1")
+        .output()
+        .expect("the binary runs");
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let head = v["passes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["name"] == "head")
+        .expect("a head pass");
+    let s = &head["pipeline_statistics"];
+    let n = |k: &str| s[k].as_u64().unwrap_or_else(|| panic!("no {k} in {s}"));
+    // The head mesh is thousands of triangles, each with three vertex invocations at
+    // most (indexed vertices are shared), and it covers pixels.
+    assert!(n("input_primitives") > 1000, "{s}");
+    assert!(n("vertex_invocations") <= 3 * n("input_primitives"), "{s}");
+    assert!(
+        n("vertex_invocations") > 0 && n("fragment_invocations") > 0,
+        "{s}"
+    );
+    assert_eq!(
+        n("compute_invocations"),
+        0,
+        "the head pass runs no compute: {s}"
+    );
+}

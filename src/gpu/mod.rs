@@ -18,4 +18,4 @@ pub use context::{list_devices, Gpu, GpuOptions, GpuShared};
 pub use gpu_allocator::MemoryLocation;
 pub use image::{aspect_of, Image, ImageDesc, Sampler};
 pub use pipeline::{Binding, Blend, Bound, GraphicsDesc, Pipeline};
-pub use profiler::{PassTime, Profiler};
+pub use profiler::{PassTime, PipelineStatistics, Profiler};

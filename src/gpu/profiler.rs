@@ -1,4 +1,5 @@
-//! The one pass recorder: every pass gets a debug-utils label and a timestamp pair.
+//! The one pass recorder: every pass gets a debug-utils label, a timestamp pair and, where
+//! the device has them, pipeline-statistics counters.
 
 use super::Gpu;
 use crate::error::{Result, VkContext};
@@ -14,12 +15,40 @@ pub struct PassTime {
     pub micros: f64,
     /// Microseconds from the frame's first timestamp to this pass's start.
     pub start_micros: f64,
+    /// What the pass made the pipeline do, where the device counts it.
+    pub statistics: Option<PipelineStatistics>,
 }
+
+/// Pipeline-statistics counters of one pass.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct PipelineStatistics {
+    /// Primitives the input assembler read.
+    pub input_primitives: u64,
+    /// Vertex shader invocations.
+    pub vertex_invocations: u64,
+    /// Primitives that reached the clipper.
+    pub clipping_primitives: u64,
+    /// Fragment shader invocations.
+    pub fragment_invocations: u64,
+    /// Compute shader invocations.
+    pub compute_invocations: u64,
+}
+
+/// The counters asked for, in the order the query writes them (bit order).
+const STATISTICS: vk::QueryPipelineStatisticFlags = vk::QueryPipelineStatisticFlags::from_raw(
+    vk::QueryPipelineStatisticFlags::INPUT_ASSEMBLY_PRIMITIVES.as_raw()
+        | vk::QueryPipelineStatisticFlags::VERTEX_SHADER_INVOCATIONS.as_raw()
+        | vk::QueryPipelineStatisticFlags::CLIPPING_PRIMITIVES.as_raw()
+        | vk::QueryPipelineStatisticFlags::FRAGMENT_SHADER_INVOCATIONS.as_raw()
+        | vk::QueryPipelineStatisticFlags::COMPUTE_SHADER_INVOCATIONS.as_raw(),
+);
+const STATISTIC_COUNT: usize = 5;
 
 /// Records passes into a command buffer and reads their timestamps back.
 pub struct Profiler {
     gpu: Gpu,
     pool: vk::QueryPool,
+    statistics: vk::QueryPool,
     capacity: u32,
     names: Vec<String>,
 }
@@ -38,9 +67,31 @@ impl Profiler {
         } else {
             vk::QueryPool::null()
         };
+        // lavapipe (Mesa 22.3) advertises pipeline-statistics queries but crashes in its
+        // execution thread on our hair passes (any mix of counters), so CPU devices go
+        // without them; the head-only frame works, which is how far that was narrowed.
+        // AFROHAIR_PIPELINE_STATISTICS=1 or 0 overrides the choice.
+        let counts_work = match std::env::var("AFROHAIR_PIPELINE_STATISTICS").as_deref() {
+            Ok("1") => true,
+            Ok("0") => false,
+            _ => gpu.info.device_type != vk::PhysicalDeviceType::CPU,
+        };
+        let statistics = if gpu.pipeline_statistics && counts_work {
+            let info = vk::QueryPoolCreateInfo::default()
+                .query_type(vk::QueryType::PIPELINE_STATISTICS)
+                .pipeline_statistics(STATISTICS)
+                .query_count(max_passes);
+            let p = unsafe { gpu.device.create_query_pool(&info, None) }
+                .vk("creating a pipeline-statistics pool")?;
+            gpu.name(p, "pass pipeline statistics");
+            p
+        } else {
+            vk::QueryPool::null()
+        };
         Ok(Profiler {
             gpu: gpu.clone(),
             pool,
+            statistics,
             capacity: max_passes,
             names: Vec::new(),
         })
@@ -54,6 +105,13 @@ impl Profiler {
                 self.gpu
                     .device
                     .cmd_reset_query_pool(cmd, self.pool, 0, self.capacity * 2)
+            };
+        }
+        if self.statistics != vk::QueryPool::null() {
+            unsafe {
+                self.gpu
+                    .device
+                    .cmd_reset_query_pool(cmd, self.statistics, 0, self.capacity)
             };
         }
     }
@@ -89,9 +147,16 @@ impl Profiler {
                     index * 2,
                 );
             }
+            // Begun and ended outside the pass's rendering, as queries must be.
+            if self.statistics != vk::QueryPool::null() {
+                device.cmd_begin_query(cmd, self.statistics, index, vk::QueryControlFlags::empty());
+            }
         }
         let out = body(cmd);
         unsafe {
+            if self.statistics != vk::QueryPool::null() {
+                device.cmd_end_query(cmd, self.statistics, index);
+            }
             if self.pool != vk::QueryPool::null() {
                 device.cmd_write_timestamp2(
                     cmd,
@@ -125,6 +190,33 @@ impl Profiler {
             )
         }
         .vk("reading timestamps")?;
+        let statistics = if self.statistics != vk::QueryPool::null() {
+            // One element per query: ash takes the query count and stride from the slice.
+            let mut counts = vec![[0u64; STATISTIC_COUNT]; self.names.len()];
+            unsafe {
+                self.gpu.device.get_query_pool_results(
+                    self.statistics,
+                    0,
+                    &mut counts,
+                    vk::QueryResultFlags::TYPE_64 | vk::QueryResultFlags::WAIT,
+                )
+            }
+            .vk("reading pipeline statistics")?;
+            counts
+                .iter()
+                .map(|c| {
+                    Some(PipelineStatistics {
+                        input_primitives: c[0],
+                        vertex_invocations: c[1],
+                        clipping_primitives: c[2],
+                        fragment_invocations: c[3],
+                        compute_invocations: c[4],
+                    })
+                })
+                .collect()
+        } else {
+            vec![None; self.names.len()]
+        };
         Ok(self
             .names
             .iter()
@@ -135,6 +227,7 @@ impl Profiler {
                     name: n.clone(),
                     micros: us(ticks[2 * i + 1].saturating_sub(ticks[2 * i])),
                     start_micros: us(ticks[2 * i].saturating_sub(ticks[0])),
+                    statistics: statistics[i],
                 }
             })
             .collect())
@@ -143,8 +236,10 @@ impl Profiler {
 
 impl Drop for Profiler {
     fn drop(&mut self) {
-        if self.pool != vk::QueryPool::null() {
-            unsafe { self.gpu.device.destroy_query_pool(self.pool, None) };
+        for pool in [self.pool, self.statistics] {
+            if pool != vk::QueryPool::null() {
+                unsafe { self.gpu.device.destroy_query_pool(pool, None) };
+            }
         }
     }
 }
