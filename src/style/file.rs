@@ -333,21 +333,52 @@ fn suggest(message: &str) -> Option<String> {
 }
 
 /// 1-based line and column of `table.key` in the source, by a light scan of the text.
+/// Line and column of key path `path` in `text`: `camera.pitch`, `lights[1].color` (the
+/// second `[[lights]]` table) or `straight.move[0].point`; a path naming a table alone
+/// (`straight.move[0]`) points at that table's header.
 fn locate(text: &str, path: &str) -> Option<(usize, usize)> {
+    // `name[i]` → (name, Some(i)).
+    let indexed = |p: &str| match p.split_once('[') {
+        Some((name, rest)) => (
+            name.to_string(),
+            rest.trim_end_matches(']').parse::<usize>().ok(),
+        ),
+        None => (p.to_string(), None),
+    };
+    let find = |table: &str, index: Option<usize>, key: Option<&str>| {
+        let (mut current, mut seen) = (String::new(), 0usize);
+        for (i, line) in text.lines().enumerate() {
+            let t = line.trim();
+            if t.starts_with('[') {
+                current = t.trim_matches(|c| c == '[' || c == ']').trim().to_string();
+                if current == table {
+                    seen += 1;
+                    if key.is_none() && index.is_none_or(|n| seen == n + 1) {
+                        return Some((i + 1, 1));
+                    }
+                }
+                continue;
+            }
+            let here = current == table && index.is_none_or(|n| seen == n + 1);
+            if let Some(k) = key {
+                if here && t.split('=').next().is_some_and(|x| x.trim() == k) {
+                    return Some((i + 1, line.find(k).unwrap_or(0) + 1));
+                }
+            }
+        }
+        None
+    };
+    // `lights[1].color.y` is a component of the `color` key.
+    let path = ["x", "y", "z"]
+        .iter()
+        .find_map(|c| path.strip_suffix(&format!(".{c}")))
+        .unwrap_or(path);
     let (table, key) = path.rsplit_once('.').unwrap_or(("", path));
-    let table = table.split('[').next().unwrap_or(table);
-    let mut current = String::new();
-    for (i, line) in text.lines().enumerate() {
-        let t = line.trim();
-        if t.starts_with('[') {
-            current = t.trim_matches(|c| c == '[' || c == ']').trim().to_string();
-            continue;
-        }
-        if current == table && t.split('=').next().is_some_and(|k| k.trim() == key) {
-            return Some((i + 1, line.find(key).unwrap_or(0) + 1));
-        }
-    }
-    None
+    let (table, index) = indexed(table);
+    find(&table, index, Some(key)).or_else(|| {
+        let (whole, index) = indexed(path);
+        find(&whole, index, None)
+    })
 }
 
 fn rgb(v: [f32; 3]) -> Vec3 {

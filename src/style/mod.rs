@@ -432,23 +432,28 @@ impl Style {
                     h.moves.len()
                 )));
             }
-            for mv in &h.moves {
+            for (i, mv) in h.moves.iter().enumerate() {
                 if mv.strand >= h.strands {
                     return Err(Error::Input(format!(
-                        "straight.move: cannot move a point of strand {}: strand indices run from 0 to {}",
+                        "straight.move[{i}].strand: cannot move a point of strand {}: strand indices run from 0 to {}",
                         mv.strand,
                         h.strands - 1
                     )));
                 }
                 if mv.point == 0 || mv.point >= CONTROL_POINTS {
                     return Err(Error::Input(format!(
-                        "straight.move: cannot move point {} of strand {}: points run from 1 to {} (the root, 0, stays on the scalp)",
+                        "straight.move[{i}].point: cannot move point {} of strand {}: points run from 1 to {} (the root, 0, stays on the scalp)",
                         mv.point,
                         mv.strand,
                         CONTROL_POINTS - 1
                     )));
                 }
-                check_vec("straight.move.offset_mm", mv.offset * 1000.0, -500.0, 500.0)?;
+                check_vec(
+                    &format!("straight.move[{i}].offset_mm"),
+                    mv.offset * 1000.0,
+                    -500.0,
+                    500.0,
+                )?;
             }
         }
         Ok(())
