@@ -350,3 +350,25 @@ fn bench_reports_pipeline_statistics_where_they_are_on() {
         "the head pass runs no compute: {s}"
     );
 }
+
+#[test]
+fn counts_past_the_memory_limit_are_refused_before_allocation() {
+    let out = tmp("too-big.png");
+    let _ = std::fs::remove_file(&out);
+    let out_arg = out.to_string_lossy().to_string();
+    let o = Command::new(env!("CARGO_BIN_EXE_afrohair"))
+        .args(["render", "--style", "straight", "--strands", "400000"])
+        .args(["--width", "64", "--height", "48", "--out", &out_arg])
+        .env("AFROHAIR_VALIDATION", "1")
+        .env("AFROHAIR_GPU_MEMORY_MB", "64")
+        .output()
+        .expect("the binary runs");
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    // 400,000 strands × 32 points × 16 bytes = 195.3 MiB, past a 64 MiB limit.
+    assert!(
+        err.contains("'strands' needs 195.3 MB") && err.contains("limit of 64.0 MB"),
+        "{err}"
+    );
+    assert!(!out.exists(), "a refused render left {}", out.display());
+}

@@ -35,6 +35,10 @@ impl Buffer {
         }
         .vk("creating a buffer")?;
         let requirements = unsafe { device.get_buffer_memory_requirements(raw) };
+        if let Err(e) = gpu.check_fits(name, requirements.size) {
+            unsafe { device.destroy_buffer(raw, None) };
+            return Err(e);
+        }
         let allocation = gpu
             .allocator()
             .as_mut()

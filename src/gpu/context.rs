@@ -68,6 +68,9 @@ pub struct GpuShared {
     pub timestamp_period: Option<f32>,
     /// Whether pipeline-statistics queries are available.
     pub pipeline_statistics: bool,
+    /// Bytes of GPU memory afrohair lets itself use: the largest device-local heap, or
+    /// `AFROHAIR_GPU_MEMORY_MB` when set (to try a smaller card's limit).
+    pub memory_limit: u64,
     /// Whether VK_KHR_swapchain is on (the viewer needs it; offscreen work does not).
     pub swapchain: bool,
     allocator: Mutex<Option<Allocator>>,
@@ -338,6 +341,24 @@ impl GpuShared {
         let qinfo = [vk::DeviceQueueCreateInfo::default()
             .queue_family_index(queue_family)
             .queue_priorities(&priorities)];
+        let heaps = unsafe { instance.get_physical_device_memory_properties(physical) };
+        let largest_heap = heaps.memory_heaps[..heaps.memory_heap_count as usize]
+            .iter()
+            .filter(|h| h.flags.contains(vk::MemoryHeapFlags::DEVICE_LOCAL))
+            .map(|h| h.size)
+            .max()
+            .unwrap_or(u64::MAX);
+        let memory_limit = match std::env::var("AFROHAIR_GPU_MEMORY_MB") {
+            Ok(v) => match v.trim().parse::<u64>() {
+                Ok(mb) if mb > 0 => (mb << 20).min(largest_heap),
+                _ => {
+                    return Err(Error::Input(format!(
+                        "AFROHAIR_GPU_MEMORY_MB must be a positive whole number of MB, got '{v}'"
+                    )))
+                }
+            },
+            Err(_) => largest_heap,
+        };
         let dev_ext_props = unsafe { instance.enumerate_device_extension_properties(physical) }
             .vk("listing device extensions")?;
         let swapchain = dev_ext_props
@@ -395,6 +416,7 @@ impl GpuShared {
             queue_family,
             timestamp_period,
             pipeline_statistics: base.pipeline_statistics_query != 0,
+            memory_limit,
             swapchain,
             allocator: Mutex::new(Some(allocator)),
             pool: Mutex::new(pool),
@@ -420,6 +442,26 @@ impl GpuShared {
         self.allocator()
             .as_ref()
             .map_or(0, |a| a.generate_report().total_allocated_bytes)
+    }
+
+    /// Refuses an allocation of `bytes` for `name` that would take GPU memory in use past
+    /// `memory_limit`, before anything is allocated, with the estimate and the limit.
+    pub fn check_fits(&self, name: &str, bytes: u64) -> Result<()> {
+        let used = self.allocated_bytes();
+        if used.saturating_add(bytes) <= self.memory_limit {
+            return Ok(());
+        }
+        let mb = |b: u64| b as f64 / (1u64 << 20) as f64;
+        Err(Error::Input(format!(
+            "'{name}' needs {:.1} MB of GPU memory; with {:.1} MB already in use that exceeds \
+             the limit of {:.1} MB on {} (its largest device-local heap, or \
+             AFROHAIR_GPU_MEMORY_MB); lower the counts (strands, shells, curl density, braid length, \
+             shadow-map resolution or image size)",
+            mb(bytes),
+            mb(used),
+            mb(self.memory_limit),
+            self.info.name
+        )))
     }
 
     /// Names a Vulkan object so RenderDoc, Nsight and validation messages show it.

@@ -70,6 +70,10 @@ impl Image {
             .initial_layout(vk::ImageLayout::UNDEFINED);
         let raw = unsafe { device.create_image(&info, None) }.vk("creating an image")?;
         let requirements = unsafe { device.get_image_memory_requirements(raw) };
+        if let Err(e) = gpu.check_fits(name, requirements.size) {
+            unsafe { device.destroy_image(raw, None) };
+            return Err(e);
+        }
         let allocation =
             gpu.allocator()
                 .as_mut()
