@@ -25,7 +25,7 @@ pub const PRESETS: &[(&str, &str, &str)] = &[
     (
         "afro",
         "",
-        "A rounded afro of 4b coils, 40 mm on the crown, as 24 shells",
+        "A rounded afro of 4b coils, 40 mm on the crown, as 32 shells with fins",
     ),
     (
         "fade",
