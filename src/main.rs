@@ -37,8 +37,12 @@ enum Command {
     Render(RenderArgs),
     /// List the Vulkan devices, their type and driver, and whether afrohair can use them.
     Devices,
-    /// List the built-in hairstyles.
-    Presets,
+    /// List the built-in hairstyles, or print one as a complete style file.
+    Presets {
+        /// Print preset NAME as a TOML style file to copy and edit (`--style-file`).
+        #[arg(long, value_name = "NAME")]
+        show: Option<String>,
+    },
     /// Benchmark offscreen frames: per-pass GPU timestamps (median, min, max) against floors
     /// measured in the same run (buffer-copy bandwidth, a full-screen blended quad).
     Bench(BenchArgs),
@@ -947,7 +951,10 @@ fn main() -> ExitCode {
             out,
             seed,
         } => textures(cli.device, &style, style_file, out, seed),
-        Command::Presets => {
+        Command::Presets { show: Some(name) } => presets::preset(&name).map(|s| {
+            print!("{}", style::print::to_toml(&s));
+        }),
+        Command::Presets { show: None } => {
             for (name, figure, about) in presets::PRESETS {
                 let tag = if figure.is_empty() {
                     String::new()

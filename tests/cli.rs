@@ -372,3 +372,17 @@ fn counts_past_the_memory_limit_are_refused_before_allocation() {
     );
     assert!(!out.exists(), "a refused render left {}", out.display());
 }
+
+#[test]
+fn presets_show_prints_a_file_that_renders_the_same_style() {
+    let o = afrohair(&["presets", "--show", "afro"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    let back = afrohair::style::file::parse(&text, "afro.toml").expect("it parses");
+    assert_eq!(back, afrohair::style::presets::preset("afro").unwrap());
+    assert_fails(
+        &["presets", "--show", "mohawk"],
+        2,
+        "unknown style 'mohawk'",
+    );
+}

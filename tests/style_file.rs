@@ -158,3 +158,16 @@ fn braids_table_sets_layout_and_curve() {
         "{e}"
     );
 }
+
+#[test]
+fn every_preset_prints_as_a_file_that_parses_back_to_it() {
+    for (name, _, _) in afrohair::style::presets::PRESETS {
+        let style = afrohair::style::presets::preset(name).unwrap();
+        let text = afrohair::style::print::to_toml(&style);
+        let back = parse(&text, &format!("{name}.toml"))
+            .unwrap_or_else(|e| panic!("{name} does not parse back: {e}\n{text}"));
+        assert_eq!(back, style, "{name} changed on the way through:\n{text}");
+        // And printing is stable.
+        assert_eq!(afrohair::style::print::to_toml(&back), text);
+    }
+}

@@ -5,11 +5,11 @@ use super::{presets, IlluminationMode, Light, PointMove, Style};
 use crate::error::{Error, Result};
 use crate::shading::melanin_color;
 use glam::Vec3;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 /// The file's top level.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Debug, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct StyleFile {
     /// Preset the file starts from.
@@ -41,7 +41,7 @@ pub struct StyleFile {
 }
 
 /// `[shadows]`.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Debug, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct ShadowsTable {
     /// `osm`, `shadow-map`, `deep-opacity` or `none`.
@@ -57,7 +57,7 @@ pub struct ShadowsTable {
 }
 
 /// `[braids]`.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Debug, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct BraidsTable {
     /// `cornrows`, `hanging` (box braids or twists) or `free`.
@@ -99,7 +99,7 @@ pub struct BraidsTable {
 }
 
 /// `[curly]`.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Debug, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct CurlyTable {
     /// `4a`, `4b` or `4c`: starts from that pattern's measured coils and density.
@@ -145,7 +145,7 @@ pub struct CurlyTable {
 }
 
 /// `[head]`.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Debug, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct HeadTable {
     /// Overall scale.
@@ -153,7 +153,7 @@ pub struct HeadTable {
 }
 
 /// `[camera]`.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Debug, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct CameraTable {
     /// Degrees; 0 faces the face.
@@ -164,10 +164,12 @@ pub struct CameraTable {
     pub distance: Option<f32>,
     /// Vertical field of view, degrees.
     pub fov: Option<f32>,
+    /// The point looked at, metres.
+    pub target: Option<[f32; 3]>,
 }
 
 /// `[illumination]`: the combined model's parameters and the mode.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Debug, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct IlluminationTable {
     /// `hair`, `kajiya-kay`, `lambert-phong` or `unlit`.
@@ -189,7 +191,7 @@ pub struct IlluminationTable {
 }
 
 /// A hair colour: a named preset, linear RGB, or melanin concentrations.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Serialize)]
 #[serde(untagged)]
 pub enum HairColor {
     /// `"black"`, `"dark-brown"` or `"auburn"`.
@@ -207,7 +209,7 @@ pub enum HairColor {
 }
 
 /// `[color]`.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Debug, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct ColorTable {
     /// Hair colour.
@@ -223,7 +225,7 @@ pub struct ColorTable {
 }
 
 /// `[[lights]]`.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct LightTable {
     /// `directional` (default) or `point`.
@@ -235,7 +237,7 @@ pub struct LightTable {
 }
 
 /// `[straight]`.
-#[derive(Debug, Default, Deserialize)]
+#[derive(Debug, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct StraightTable {
     /// Control hairs.
@@ -266,7 +268,7 @@ pub struct StraightTable {
 }
 
 /// `[[straight.move]]`.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct MoveTable {
     /// Strand index.
@@ -405,6 +407,7 @@ impl StyleFile {
             cam.pitch = c.pitch.unwrap_or(cam.pitch);
             cam.distance = c.distance.unwrap_or(cam.distance);
             cam.fov = c.fov.unwrap_or(cam.fov);
+            cam.target = c.target.map_or(cam.target, rgb);
         }
         let look = &mut style.look;
         if let Some(i) = self.illumination {

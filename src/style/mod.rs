@@ -2,6 +2,7 @@
 
 pub mod file;
 pub mod presets;
+pub mod print;
 
 use crate::error::{Error, Result};
 use crate::model::braids::{CurveParams, Layout};
@@ -249,6 +250,7 @@ impl Style {
         check_range("camera.pitch", c.pitch, -89.0, 89.0)?;
         check_range("camera.distance", c.distance, 0.1, 20.0)?;
         check_range("camera.fov", c.fov, 1.0, 150.0)?;
+        check_vec("camera.target", c.target, -5.0, 5.0)?;
         let l = &self.look;
         check_vec("color.hair", l.hair_color, 0.0, 1.0)?;
         check_vec("color.specular", l.spec_color, 0.0, 16.0)?;

@@ -1,0 +1,237 @@
+//! A style written back as a complete TOML style file (`afrohair presets --show NAME`),
+//! through the same tables the parser reads, so that parsing the text gives the style back.
+
+use super::file::{
+    BraidsTable, CameraTable, ColorTable, CurlyTable, HairColor, HeadTable, IlluminationTable,
+    LightTable, MoveTable, ShadowsTable, StraightTable, StyleFile,
+};
+use super::Style;
+use crate::model::braids::{CurveKind, EndStyle, Layout};
+use glam::Vec3;
+
+/// The f32 that, divided by `scale` as the parser does, gives `v` back exactly (a value in
+/// mm or cm for one stored in metres), written as briefly as it can be.
+fn scaled(v: f32, scale: f32) -> f32 {
+    let mut c = v * scale;
+    // The product can be an ulp off; step towards the value that divides back exactly.
+    for _ in 0..8 {
+        let back = c / scale;
+        if back == v {
+            return c;
+        }
+        c = if back < v { c.next_up() } else { c.next_down() };
+    }
+    v * scale
+}
+
+fn mm(v: f32) -> Option<f32> {
+    Some(scaled(v, 1000.0))
+}
+
+fn cm(v: f32) -> Option<f32> {
+    Some(scaled(v, 100.0))
+}
+
+fn arr(v: Vec3) -> [f32; 3] {
+    v.to_array()
+}
+
+/// The names the file uses for an enum value (the command line's names).
+fn name_of<T: clap::ValueEnum>(v: T) -> Option<String> {
+    v.to_possible_value().map(|p| p.get_name().to_string())
+}
+
+/// The tables that describe `style` completely, over the `bald` base.
+pub fn to_file(style: &Style) -> StyleFile {
+    let look = &style.look;
+    let m = &look.illumination;
+    let c = &style.camera;
+    StyleFile {
+        base: Some("bald".into()),
+        name: Some(style.name.clone()),
+        seed: Some(style.seed),
+        head: Some(HeadTable {
+            scale: Some(style.head.scale),
+        }),
+        camera: Some(CameraTable {
+            yaw: Some(c.yaw),
+            pitch: Some(c.pitch),
+            distance: Some(c.distance),
+            fov: Some(c.fov),
+            target: Some(arr(c.target)),
+        }),
+        illumination: Some(IlluminationTable {
+            mode: name_of(look.mode),
+            ka: Some(m.ka),
+            kd: Some(m.kd),
+            ks: Some(m.ks),
+            n: Some(m.n),
+            k: Some(m.k),
+            rho_reflect: Some(m.rho_reflect),
+            rho_transmit: Some(m.rho_transmit),
+        }),
+        color: Some(ColorTable {
+            hair: Some(HairColor::Rgb(arr(look.hair_color))),
+            specular: Some(arr(look.spec_color)),
+            skin: Some(arr(look.skin_color)),
+            background: Some(arr(look.background)),
+            scalp_tint: Some(look.scalp_tint),
+        }),
+        ambient: Some(arr(look.ambient)),
+        lights: Some(
+            look.lights
+                .iter()
+                .map(|l| LightTable {
+                    kind: Some(if l.point { "point" } else { "directional" }.into()),
+                    direction: arr(l.direction),
+                    color: Some(arr(l.color)),
+                })
+                .collect(),
+        ),
+        straight: style.straight.as_ref().map(|h| StraightTable {
+            control_hairs: Some(h.comb.count),
+            strands: Some(h.strands),
+            length_cm: cm(h.comb.length),
+            part: Some(h.comb.part),
+            lift: Some(h.comb.lift),
+            gravity: Some(h.comb.gravity),
+            width_mm: mm(h.width),
+            length_jitter: Some(h.length_jitter),
+            frizz_mm: mm(h.frizz),
+            taper_start: Some(h.taper_start),
+            delete: Some(h.deleted.clone()),
+            moves: Some(
+                h.moves
+                    .iter()
+                    .map(|mv| MoveTable {
+                        strand: mv.strand,
+                        point: mv.point,
+                        offset_mm: [mv.offset.x, mv.offset.y, mv.offset.z]
+                            .map(|v| scaled(v, 1000.0)),
+                    })
+                    .collect(),
+            ),
+        }),
+        curly: style.curly.map(|p| CurlyTable {
+            coil: None,
+            shape: name_of(p.shape),
+            shading: name_of(p.shading),
+            coil_radius_mm: Some(p.coil_radius),
+            pitch_mm: Some(p.pitch),
+            thickness_mm: Some(p.thickness),
+            density: Some(p.density),
+            tile_mm: Some(p.tile),
+            height_mm: Some(p.height),
+            randomness: Some(p.randomness),
+            spongy_mm: Some(p.spongy),
+            clumping: Some(p.clumping),
+            clump_size: Some(p.clump_size),
+            skip: Some(p.skip),
+            switchback: Some(p.switchback),
+            shells: Some(p.shells),
+            shadow_floor: Some(p.shadow_floor),
+            shadow_gamma: Some(p.shadow_gamma),
+            fins: Some(p.fins),
+            explicit: Some(p.explicit),
+        }),
+        braids: style.braids.as_ref().map(|b| {
+            let cv = &b.curve;
+            let mut t = BraidsTable {
+                curve: Some(
+                    match cv.kind {
+                        CurveKind::Braid => "braid",
+                        CurveKind::Twist => "twist",
+                    }
+                    .into(),
+                ),
+                r_mm: mm(cv.r),
+                k_mm: mm(cv.k),
+                f: Some(cv.f),
+                wisps: Some(cv.wisps),
+                wisp_radius_mm: mm(cv.wisp_radius),
+                taper_start: Some(cv.taper_start),
+                end: Some(
+                    match cv.end {
+                        EndStyle::Tapered => "tapered",
+                        EndStyle::Sealed => "sealed",
+                        EndStyle::Loose => "loose",
+                    }
+                    .into(),
+                ),
+                cap: Some(b.cap),
+                ..BraidsTable::default()
+            };
+            match &b.layout {
+                Layout::Cornrows {
+                    rows,
+                    wave,
+                    feed_in,
+                    tail,
+                } => {
+                    t.layout = Some("cornrows".into());
+                    t.rows = Some(*rows);
+                    t.wave = Some(*wave);
+                    t.feed_in = Some(*feed_in);
+                    t.tail_cm = cm(*tail);
+                }
+                Layout::Hanging {
+                    rows,
+                    columns,
+                    length,
+                } => {
+                    t.layout = Some("hanging".into());
+                    t.rows = Some(*rows);
+                    t.columns = Some(*columns);
+                    t.length_cm = cm(*length);
+                }
+                Layout::Free(spines) => {
+                    t.layout = Some("free".into());
+                    t.spines = Some(
+                        spines
+                            .iter()
+                            .map(|s| s.iter().map(|p| p.to_array()).collect())
+                            .collect(),
+                    );
+                }
+            }
+            t
+        }),
+        shadows: Some(ShadowsTable {
+            mode: Some(style.shadows.mode.name()),
+            slices: Some(style.shadows.slices),
+            resolution: Some(style.shadows.resolution),
+            sigma: Some(style.shadows.sigma),
+            deep_layer_mm: Some(style.shadows.deep_layer_mm),
+        }),
+    }
+}
+
+/// Shortens every float that holds an f32 to the briefest decimal that reads back as the
+/// same f32 (the serializer writes f32 fields through f64: 0.1 would print as
+/// 0.10000000149011612).
+fn tidy(v: &mut toml::Value) {
+    match v {
+        toml::Value::Float(x) => {
+            let f = *x as f32;
+            if f64::from(f) == *x {
+                if let Ok(short) = format!("{f}").parse::<f64>() {
+                    *x = short;
+                }
+            }
+        }
+        toml::Value::Array(a) => a.iter_mut().for_each(tidy),
+        toml::Value::Table(t) => t.iter_mut().for_each(|(_, v)| tidy(v)),
+        _ => {}
+    }
+}
+
+/// `style` as the text of a style file that parses back to it.
+pub fn to_toml(style: &Style) -> String {
+    let mut value = toml::Value::try_from(to_file(style)).expect("style tables serialize");
+    tidy(&mut value);
+    let body = toml::to_string(&value).expect("a TOML table prints");
+    format!(
+        "# afrohair style '{}', complete (see docs/STYLE_FORMAT.md); every key may be edited.\n{body}",
+        style.name
+    )
+}
