@@ -171,3 +171,55 @@ fn every_preset_prints_as_a_file_that_parses_back_to_it() {
         assert_eq!(afrohair::style::print::to_toml(&back), text);
     }
 }
+
+#[test]
+fn control_hairs_given_by_hand_replace_the_combed_ones() {
+    let text = "base = \"straight\"\n\
+        [straight]\n\
+        strands = 80\n\
+        [[straight.control]]\n\
+        root = [0.3, 0.4]\n\
+        points_mm = [[0, -50, 20], [0, -150, 40]]\n\
+        [[straight.control]]\n\
+        root = [0.5, 0.6]\n\
+        points_mm = [[0, -100, -30]]\n";
+    let style = parse(text, "hand.toml").unwrap();
+    let head = afrohair::render::scene::head_model(style.head);
+    let model = afrohair::render::scene::straight_model(&style, &head).expect("straight hair");
+    assert_eq!(model.controls.len(), 2);
+    let first = &model.controls[0];
+    let root = head.scalp.sample(glam::Vec2::new(0.3, 0.4)).position;
+    let n = first.points.len();
+    assert_eq!(n, afrohair::shared::CONTROL_POINTS as usize);
+    // Root and tip are where the file puts them; the length is the polyline's.
+    assert!(first.points[0].distance(root) < 1e-6);
+    let tip = root + glam::Vec3::new(0.0, -0.150, 0.040);
+    assert!(
+        first.points[n - 1].distance(tip) < 1e-5,
+        "{:?}",
+        first.points[n - 1]
+    );
+    let length =
+        (0.05f32.powi(2) + 0.02f32.powi(2)).sqrt() + (0.1f32.powi(2) + 0.02f32.powi(2)).sqrt();
+    assert!(
+        (first.length - length).abs() < 1e-5,
+        "{} vs {length}",
+        first.length
+    );
+    // Evenly spaced along the curve.
+    let seg = first.points[0].distance(first.points[1]);
+    assert!((seg - length / (n - 1) as f32).abs() < 1e-5);
+    // A bad root names its entry and line.
+    let e = parse(
+        "[straight]\n[[straight.control]]\nroot = [0.3, 0.4]\npoints_mm = [[0, -50, 0]]\n\
+         [[straight.control]]\nroot = [1.5, 0.4]\npoints_mm = [[0, -50, 0]]\n",
+        "hand.toml",
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.starts_with("hand.toml:6:1")
+            && e.contains("straight.control[1].root must be between 0 and 1"),
+        "{e}"
+    );
+}

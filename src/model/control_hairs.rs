@@ -147,6 +147,65 @@ pub fn comb(head: &Head, scalp: &Scalp, uv: Vec2, params: &CombParams) -> Vec<Ve
 /// The paper's control hairs for a straightened style.
 pub fn generate(head: &Head, scalp: &Scalp, params: &CombParams) -> Vec<ControlHair> {
     let roots = spread_roots(scalp, params.count as usize);
+    assemble(scalp, &roots, |_, uv| {
+        (comb(head, scalp, uv, params), params.length)
+    })
+}
+
+/// A control hair given by hand, as the paper's authors designed styles: its root in scalp
+/// coordinates and the points of its curve after the root, as offsets from the root
+/// (metres, head axes).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExplicitControl {
+    /// Root in scalp coordinates.
+    pub root_uv: Vec2,
+    /// The curve's points after the root, relative to the root.
+    pub offsets: Vec<Vec3>,
+}
+
+/// Control hairs from explicit curves, each resampled to [`CONTROL_POINTS`] points evenly
+/// spaced along its length.
+pub fn explicit(scalp: &Scalp, controls: &[ExplicitControl]) -> Vec<ControlHair> {
+    let roots: Vec<Vec2> = controls.iter().map(|c| c.root_uv).collect();
+    assemble(scalp, &roots, |i, uv| {
+        let c = &controls[i];
+        let root = scalp.sample(uv).position;
+        let polyline: Vec<Vec3> = std::iter::once(root)
+            .chain(c.offsets.iter().map(|o| root + *o))
+            .collect();
+        let points = resample(&polyline, CONTROL_POINTS as usize);
+        let length = polyline.windows(2).map(|w| w[0].distance(w[1])).sum();
+        (points, length)
+    })
+}
+
+/// `n` points along `polyline`, evenly spaced by arc length, first and last kept.
+fn resample(polyline: &[Vec3], n: usize) -> Vec<Vec3> {
+    let mut along = vec![0.0f32];
+    for w in polyline.windows(2) {
+        along.push(along.last().copied().unwrap_or(0.0) + w[0].distance(w[1]));
+    }
+    let total = along.last().copied().unwrap_or(0.0);
+    (0..n)
+        .map(|j| {
+            let s = total * j as f32 / (n - 1) as f32;
+            let k = along
+                .partition_point(|&a| a < s)
+                .clamp(1, polyline.len() - 1);
+            let span = (along[k] - along[k - 1]).max(1e-9);
+            let t = ((s - along[k - 1]) / span).clamp(0.0, 1.0);
+            polyline[k - 1].lerp(polyline[k], t)
+        })
+        .collect()
+}
+
+/// Control hairs rooted at `roots` with `curve(i, root)` = (points, length): each gets its
+/// nearest neighbours and a root disc for its copies from the spacing of the roots.
+fn assemble(
+    scalp: &Scalp,
+    roots: &[Vec2],
+    curve: impl Fn(usize, Vec2) -> (Vec<Vec3>, f32),
+) -> Vec<ControlHair> {
     let positions: Vec<Vec3> = roots.iter().map(|&uv| scalp.sample(uv).position).collect();
     roots
         .iter()
@@ -165,11 +224,12 @@ pub fn generate(head: &Head, scalp: &Scalp, params: &CombParams) -> Vec<ControlH
             }
             let spacing = others.first().map_or(0.02, |o| o.0);
             let jitter_uv = Vec2::splat(0.75 * spacing) / scalp.metres_per_uv(uv);
+            let (points, length) = curve(i, uv);
             ControlHair {
                 root_uv: uv,
                 jitter_uv,
-                points: comb(head, scalp, uv, params),
-                length: params.length,
+                points,
+                length,
                 neighbours,
             }
         })

@@ -61,7 +61,11 @@ pub struct StraightModel {
 /// Computes the control hairs of `style` (the only hair work done on the CPU).
 pub fn straight_model(style: &Style, head: &HeadModel) -> Option<StraightModel> {
     let hair = style.straight.as_ref()?;
-    let controls = control_hairs::generate(&head.head, &head.scalp, &hair.comb);
+    let controls = if hair.controls.is_empty() {
+        control_hairs::generate(&head.head, &head.scalp, &hair.comb)
+    } else {
+        control_hairs::explicit(&head.scalp, &hair.controls)
+    };
     let count = controls.len() as u32;
     if count == 0 {
         return None;

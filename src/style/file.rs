@@ -265,6 +265,18 @@ pub struct StraightTable {
     /// Point moves.
     #[serde(rename = "move")]
     pub moves: Option<Vec<MoveTable>>,
+    /// `[[straight.control]]`: control hairs given by hand.
+    pub control: Option<Vec<ControlTable>>,
+}
+
+/// `[[straight.control]]`: one control hair.
+#[derive(Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControlTable {
+    /// Root in scalp coordinates (u from the forehead to the nape, v from ear to ear).
+    pub root: [f32; 2],
+    /// The curve's points after the root, as offsets from the root in mm.
+    pub points_mm: Vec<[f32; 3]>,
 }
 
 /// `[[straight.move]]`.
@@ -496,6 +508,15 @@ impl StyleFile {
             hair.length_jitter = t.length_jitter.unwrap_or(hair.length_jitter);
             hair.frizz = t.frizz_mm.map_or(hair.frizz, |mm| mm / 1000.0);
             hair.taper_start = t.taper_start.unwrap_or(hair.taper_start);
+            if let Some(controls) = t.control {
+                hair.controls = controls
+                    .into_iter()
+                    .map(|c| crate::model::control_hairs::ExplicitControl {
+                        root_uv: c.root.into(),
+                        offsets: c.points_mm.into_iter().map(|p| rgb(p) / 1000.0).collect(),
+                    })
+                    .collect();
+            }
             hair.deleted = t.delete.unwrap_or_default();
             hair.moves = t
                 .moves

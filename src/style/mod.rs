@@ -107,6 +107,8 @@ pub struct StraightHair {
     pub deleted: Vec<u32>,
     /// Control points to move.
     pub moves: Vec<PointMove>,
+    /// Control hairs given by hand; when there are any they replace the combed ones.
+    pub controls: Vec<crate::model::control_hairs::ExplicitControl>,
 }
 
 /// Braids or twists as generalized cylinders (paper §3.3), over a parted-hair scalp cap.
@@ -425,6 +427,36 @@ impl Style {
                     return Err(Error::Input(format!(
                         "straight.delete: cannot delete strand {s}: strand indices run from 0 to {}",
                         h.strands - 1
+                    )));
+                }
+            }
+            if h.controls.len() > 10_000 {
+                return Err(Error::Input(format!(
+                    "straight.control: at most 10000 control hairs, got {}",
+                    h.controls.len()
+                )));
+            }
+            for (i, c) in h.controls.iter().enumerate() {
+                for v in [c.root_uv.x, c.root_uv.y] {
+                    check_range(&format!("straight.control[{i}].root"), v, 0.0, 1.0)?;
+                }
+                if c.offsets.is_empty() || c.offsets.len() > 64 {
+                    return Err(Error::Input(format!(
+                        "straight.control[{i}].points_mm: give 1 to 64 points after the root, got {}",
+                        c.offsets.len()
+                    )));
+                }
+                for o in &c.offsets {
+                    check_vec(
+                        &format!("straight.control[{i}].points_mm"),
+                        *o * 1000.0,
+                        -2000.0,
+                        2000.0,
+                    )?;
+                }
+                if c.offsets.iter().all(|o| o.length() < 1e-4) {
+                    return Err(Error::Input(format!(
+                        "straight.control[{i}].points_mm: the hair has no length"
                     )));
                 }
             }

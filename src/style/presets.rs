@@ -102,6 +102,7 @@ pub fn straight_hair() -> StraightHair {
         taper_start: 0.7,
         deleted: Vec::new(),
         moves: Vec::new(),
+        controls: Vec::new(),
     }
 }
 

@@ -2,8 +2,8 @@
 //! through the same tables the parser reads, so that parsing the text gives the style back.
 
 use super::file::{
-    BraidsTable, CameraTable, ColorTable, CurlyTable, HairColor, HeadTable, IlluminationTable,
-    LightTable, MoveTable, ShadowsTable, StraightTable, StyleFile,
+    BraidsTable, CameraTable, ColorTable, ControlTable, CurlyTable, HairColor, HeadTable,
+    IlluminationTable, LightTable, MoveTable, ShadowsTable, StraightTable, StyleFile,
 };
 use super::Style;
 use crate::model::braids::{CurveKind, EndStyle, Layout};
@@ -111,6 +111,19 @@ pub fn to_file(style: &Style) -> StyleFile {
                     })
                     .collect(),
             ),
+            control: (!h.controls.is_empty()).then(|| {
+                h.controls
+                    .iter()
+                    .map(|c| ControlTable {
+                        root: c.root_uv.to_array(),
+                        points_mm: c
+                            .offsets
+                            .iter()
+                            .map(|o| o.to_array().map(|v| scaled(v, 1000.0)))
+                            .collect(),
+                    })
+                    .collect()
+            }),
         }),
         curly: style.curly.map(|p| CurlyTable {
             coil: None,
