@@ -961,7 +961,7 @@ fn main() -> ExitCode {
                 } else {
                     format!(" [{figure}]")
                 };
-                println!("{name:<12} {about}{tag}");
+                println!("{name:<20} {about}{tag}");
             }
             Ok(())
         }

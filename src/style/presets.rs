@@ -1,10 +1,10 @@
 //! Built-in hairstyles.
 
-use super::{BraidHair, IlluminationMode, Light, Look, StraightHair, Style};
+use super::{BraidHair, IlluminationMode, Light, Look, ShadowMode, StraightHair, Style};
 use crate::error::{Error, Result};
 use crate::model::braids::{CurveParams, EndStyle, Layout};
 use crate::model::control_hairs::CombParams;
-use crate::model::curly::{CoilType, CurlyParams, CurlyShape};
+use crate::model::curly::{CoilType, CurlyParams, CurlyShape, ShellShading};
 use crate::model::head::Head;
 use crate::render::camera::Camera;
 use crate::shading::Illumination;
@@ -14,7 +14,7 @@ use glam::Vec3;
 pub const PRESETS: &[(&str, &str, &str)] = &[
     (
         "straight",
-        "Fig. 4b",
+        "Fig. 1b, 3b, 4b",
         "Straightened (relaxed) hair from 68 control hairs × 40 copies, side parting (paper §3.2)",
     ),
     (
@@ -34,17 +34,17 @@ pub const PRESETS: &[(&str, &str, &str)] = &[
     ),
     (
         "twists",
-        "Fig. 1c",
+        "Fig. 1c, 5a",
         "Two-strand twists rooted in square parts, over a parted-hair cap (paper §3.3)",
     ),
     (
         "braids",
-        "Fig. 1d",
+        "Fig. 1d, 3c, 5b",
         "Box braids, three wisps each, hanging past the shoulders",
     ),
     (
         "cornrows",
-        "Fig. 5",
+        "Fig. 5c",
         "Straight-back cornrows with a feed-in start, partings on the cap",
     ),
     (
@@ -58,6 +58,36 @@ pub const PRESETS: &[(&str, &str, &str)] = &[
         "Cornrows that end in hanging braids at the nape",
     ),
     ("bald", "", "The head alone, no hair"),
+    (
+        "fig4a-control-hairs",
+        "Fig. 4a",
+        "The straight style's 68 control hairs alone, one wide strand each",
+    ),
+    (
+        "fig6a-lambert-phong",
+        "Fig. 6a",
+        "Straight hair from behind, standard Lambert/Phong on cylinders, no shadows",
+    ),
+    (
+        "fig6b-hair-model",
+        "Fig. 6b",
+        "Straight hair from behind, the paper's hair model on line primitives, no shadows",
+    ),
+    (
+        "fig6c-shadow-map",
+        "Fig. 6c",
+        "Straight hair from behind with a 2048² shadow map, as the paper did",
+    ),
+    (
+        "fig7a-unlit",
+        "Fig. 7a",
+        "Short curly shells close up, no illumination",
+    ),
+    (
+        "fig7b-self-shadow",
+        "Fig. 7b",
+        "Short curly shells close up, self-shadowing only",
+    ),
 ];
 
 /// The default look: black hair, white highlights, deep brown skin, three lights.
@@ -103,6 +133,14 @@ pub fn straight_hair() -> StraightHair {
         deleted: Vec::new(),
         moves: Vec::new(),
         controls: Vec::new(),
+    }
+}
+
+/// `s` renamed.
+fn named(s: Style, name: &str) -> Style {
+    Style {
+        name: name.to_string(),
+        ..s
     }
 }
 
@@ -291,6 +329,44 @@ pub fn preset(name: &str) -> Result<Style> {
             },
             ..base
         }),
+        "fig4a-control-hairs" => {
+            let mut s = preset("straight")?;
+            let h = s.straight.as_mut().expect("straight hair");
+            (h.strands, h.width, h.length_jitter, h.frizz) = (h.comb.count, 0.0015, 0.0, 0.0);
+            Ok(named(s, name))
+        }
+        "fig6a-lambert-phong" | "fig6b-hair-model" | "fig6c-shadow-map" => {
+            // The view of the paper's Fig. 6: the straight style from behind.
+            let mut s = preset("straight")?;
+            s.camera = Camera {
+                yaw: 150.0,
+                pitch: 12.0,
+                ..Camera::default()
+            };
+            (s.look.mode, s.shadows.mode) = match name {
+                "fig6a-lambert-phong" => (IlluminationMode::LambertPhong, ShadowMode::None),
+                "fig6b-hair-model" => (IlluminationMode::Hair, ShadowMode::None),
+                _ => (IlluminationMode::Hair, ShadowMode::ShadowMap),
+            };
+            Ok(named(s, name))
+        }
+        "fig7a-unlit" | "fig7b-self-shadow" => {
+            // The close view of the paper's Fig. 7 (7c is the `curly` preset's shading).
+            let mut s = preset("curly")?;
+            s.camera = Camera {
+                yaw: 30.0,
+                pitch: 25.0,
+                distance: 0.55,
+                ..Camera::default()
+            };
+            let c = s.curly.as_mut().expect("curly hair");
+            c.shading = if name == "fig7a-unlit" {
+                ShellShading::Unlit
+            } else {
+                ShellShading::SelfShadow
+            };
+            Ok(named(s, name))
+        }
         _ => {
             let names: Vec<&str> = PRESETS.iter().map(|p| p.0).collect();
             Err(Error::Input(format!(
