@@ -516,7 +516,7 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
     }
     let wants_hair = a.strands.is_some() || a.control_hairs.is_some() || a.length_cm.is_some();
     if wants_hair || !a.delete.is_empty() || !a.moves.is_empty() {
-        let Some(hair) = style.straight.as_mut() else {
+        let Some(hair) = style.straight_mut() else {
             return Err(Error::Input(format!(
                 "style '{}' has no straightened hair, so strand options do not apply",
                 style.name
@@ -541,7 +541,7 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
         || a.no_fins
         || a.explicit_coils;
     if curly_flags {
-        let Some(c) = style.curly.as_mut() else {
+        let Some(c) = style.curly_mut() else {
             return Err(Error::Input(format!(
                 "style '{}' has no curly hair, so shell options do not apply",
                 style.name
@@ -577,7 +577,7 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
     eprintln!("afrohair: preparing '{}' ...", style.name);
     let t = Instant::now();
     let scene = renderer.prepare(&style)?;
-    if let Some(s) = &scene.straight {
+    if let Some(s) = scene.straight() {
         eprintln!(
             "afrohair: {} control hairs, {} strands (CPU model {:.0} ms)",
             s.controls.len(),
@@ -641,7 +641,7 @@ fn textures(
     if let Some(s) = seed {
         style.seed = s;
     }
-    if style.curly.is_none() {
+    if style.curly().is_none() {
         return Err(Error::Input(format!(
             "style '{}' has no curly hair, so it has no shell textures",
             style.name

@@ -104,16 +104,15 @@ impl Sweep {
         let whole = |v: f64| v.round().clamp(1.0, u32::MAX as f64) as u32;
         match self.variable {
             Variable::Strands => {
-                s.straight
-                    .as_mut()
+                s.straight_mut()
                     .ok_or_else(|| needs("straight hair"))?
                     .strands = whole(value)
             }
             Variable::Shells => {
-                s.curly.as_mut().ok_or_else(|| needs("curly hair"))?.shells = whole(value)
+                s.curly_mut().ok_or_else(|| needs("curly hair"))?.shells = whole(value)
             }
             Variable::Density => {
-                s.curly.as_mut().ok_or_else(|| needs("curly hair"))?.density = value as f32
+                s.curly_mut().ok_or_else(|| needs("curly hair"))?.density = value as f32
             }
             Variable::Slices => {
                 s.shadows.mode = ShadowMode::Osm;

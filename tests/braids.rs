@@ -28,11 +28,12 @@ fn mesh(style: &Style) -> (Vec<[f32; 12]>, Vec<u32>, Option<u64>) {
 fn straight(curve: CurveParams) -> Style {
     let mut style = preset("bald").unwrap();
     let spine = vec![Vec3::new(-0.1, 0.3, 0.3), Vec3::new(0.1, 0.3, 0.3)];
-    style.braids = Some(BraidHair {
+    style.remove_form("braids");
+    style.add(afrohair::style::Hair::Braids(BraidHair {
         layout: Layout::Free(vec![spine]),
         curve,
         cap: false,
-    });
+    }));
     style
 }
 
@@ -139,7 +140,7 @@ fn rings_are_closed() {
 fn cornrows_lie_on_the_scalp_and_box_braids_stay_out_of_the_head() {
     let head = afrohair::model::head::Head::default();
     let style = preset("cornrows").unwrap();
-    let curve = style.braids.as_ref().unwrap().curve;
+    let curve = style.braids().unwrap().curve;
     let (v, _, _) = mesh(&style);
     let reach = curve.r / curve.f + 2.0 * curve.wisp_radius + curve.r;
     for p in &v {

@@ -58,7 +58,7 @@ fn covered_fraction_rises_with_density() {
     let mut style = preset("curly").unwrap();
     let mut last = 0.0;
     for density in [60.0, 150.0, 300.0] {
-        style.curly.as_mut().unwrap().density = density;
+        style.curly_mut().unwrap().density = density;
         let cover = mean_opacity(&maps(&gpu, &style));
         assert!(
             cover > last + 0.03,
@@ -73,7 +73,7 @@ fn covered_fraction_rises_with_density() {
 fn tangents_are_unit_and_follow_a_pure_helix() {
     let gpu = common::gpu();
     let mut style = preset("curly").unwrap();
-    let c = style.curly.as_mut().unwrap();
+    let c = style.curly_mut().unwrap();
     // A pure helix: no variation, no spongy root, no skips or switchbacks.
     (c.randomness, c.spongy, c.skip, c.switchback) = (0.0, 0.0, 0.0, 0.0);
     let (r, p) = (c.coil_radius, c.pitch);
@@ -102,7 +102,7 @@ fn tangents_are_unit_and_follow_a_pure_helix() {
 fn render_curly(shells: u32, shading: ShellShading) -> image::RgbaImage {
     let gpu = common::gpu();
     let mut style = preset("curly").unwrap();
-    let c = style.curly.as_mut().unwrap();
+    let c = style.curly_mut().unwrap();
     c.shells = shells;
     c.shading = shading;
     let camera = Camera {
@@ -182,7 +182,7 @@ fn fig7c_full() {
 fn explicit_coils_render_through_the_strand_path() {
     let gpu = common::gpu();
     let mut style = preset("curly").unwrap();
-    let c = style.curly.as_mut().unwrap();
+    let c = style.curly_mut().unwrap();
     c.explicit = true;
     c.density = 8.0; // a few thousand strands keep lavapipe quick
     let renderer = Renderer::new(&gpu).unwrap();
@@ -199,7 +199,7 @@ fn explicit_coils_render_through_the_strand_path() {
         ..Camera::default()
     };
     let with = common::render(&gpu, &style, 320, 240, Some(camera));
-    style.curly = None;
+    style.remove_form("curly");
     let without = common::render(&gpu, &style, 320, 240, Some(camera));
     let changed = with
         .pixels()

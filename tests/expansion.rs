@@ -15,7 +15,7 @@ fn gpu_strands_match_cpu_and_keep_root_length_and_continuity() {
     let style = preset("straight").unwrap();
     let scene = renderer.prepare(&style).unwrap();
     let strands = renderer.expand_and_read(&scene).unwrap();
-    let straight = scene.straight.as_ref().unwrap();
+    let straight = scene.straight().unwrap();
     let n = straight.inputs.params.strand_count as usize;
     assert_eq!(n, 68 * 40);
     assert_eq!(strands.len(), n * STRAND_POINTS as usize);
@@ -45,7 +45,7 @@ fn gpu_strands_match_cpu_and_keep_root_length_and_continuity() {
             let l = (w[1] - w[0]).truncate().length();
             assert!((l - seg).abs() < 1e-5, "strand {s}: segment {l} vs {seg}");
         }
-        let nominal = style.straight.as_ref().unwrap().comb.length;
+        let nominal = style.straight().unwrap().comb.length;
         assert!(
             (length / nominal - 1.0).abs() <= 0.081,
             "strand {s} length {length} vs {nominal}"
@@ -74,7 +74,7 @@ fn deleting_and_moving_stray_strands() {
     let base = renderer
         .expand_and_read(&renderer.prepare(&style).unwrap())
         .unwrap();
-    let hair = style.straight.as_mut().unwrap();
+    let hair = style.straight_mut().unwrap();
     hair.deleted = vec![7, 100];
     hair.moves = vec![PointMove {
         strand: 200,
@@ -103,11 +103,11 @@ fn deleting_and_moving_stray_strands() {
 #[test]
 fn out_of_range_edits_are_refused_with_the_allowed_range() {
     let mut style = preset("straight").unwrap();
-    let hair = style.straight.as_mut().unwrap();
+    let hair = style.straight_mut().unwrap();
     hair.deleted = vec![2720];
     let e = style.validate().unwrap_err().to_string();
     assert!(e.contains("2720") && e.contains("0 to 2719"), "{e}");
-    let hair = style.straight.as_mut().unwrap();
+    let hair = style.straight_mut().unwrap();
     hair.deleted.clear();
     hair.moves = vec![PointMove {
         strand: 1,

@@ -21,7 +21,7 @@ fn render(style: &Style, camera: Camera) -> image::RgbaImage {
 fn overhead(shadows: ShadowMode, hair: bool) -> image::RgbaImage {
     let mut style = preset("straight").unwrap();
     if !hair {
-        style.straight = None;
+        style.remove_form("straight");
     }
     style.look.lights = vec![Light {
         direction: Vec3::new(0.0, 1.0, -0.15),
@@ -96,7 +96,8 @@ fn deep_opacity_maps_fall_on_the_body_under_the_hair_and_only_there() {
 fn slices(mode: ShadowMode) -> Vec<Vec<f32>> {
     let gpu = common::gpu();
     let mut style = preset("bald").unwrap();
-    style.straight = Some(straight_hair());
+    style.remove_form("straight");
+    style.add(afrohair::style::Hair::Straight(straight_hair()));
     style.shadows.mode = mode;
     let renderer = afrohair::render::Renderer::new(&gpu).unwrap();
     let scene = renderer.prepare(&style).unwrap();
@@ -171,7 +172,8 @@ fn doubling_the_slices_changes_a_converged_image_little() {
 fn transmittance_falls_monotonically_through_the_slices() {
     let gpu = common::gpu();
     let mut style = preset("bald").unwrap();
-    style.straight = Some(straight_hair());
+    style.remove_form("straight");
+    style.add(afrohair::style::Hair::Straight(straight_hair()));
     let renderer = afrohair::render::Renderer::new(&gpu).unwrap();
     let scene = renderer.prepare(&style).unwrap();
     let slices = renderer.opacity_slices(&scene).unwrap();

@@ -16,7 +16,7 @@ fn the_example_file_sets_what_it_says() {
     assert_eq!(style.camera.yaw, 150.0);
     assert_eq!(style.look.mode, IlluminationMode::Hair);
     assert_eq!(style.look.lights.len(), 2);
-    let hair = style.straight.unwrap();
+    let hair = style.straight().unwrap().clone();
     assert_eq!(hair.strands, 4000);
     assert!((hair.comb.length - 0.2).abs() < 1e-6);
     assert_eq!(hair.deleted, vec![12]);
@@ -100,7 +100,7 @@ fn a_missing_file_is_an_error_not_a_panic() {
 #[test]
 fn curly_table_sets_the_coils() {
     let s = parse("base = \"curly\"\n[curly]\ncoil = \"4a\"\nshells = 24\nshape = \"afro\"\nheight_mm = 30.0\n", "c.toml").unwrap();
-    let c = s.curly.unwrap();
+    let c = *s.curly().unwrap();
     assert_eq!((c.coil_radius, c.pitch), (2.5, 6.0), "4a's measured coil");
     assert_eq!(c.shells, 24);
     assert_eq!(c.shape, afrohair::model::curly::CurlyShape::Afro);
@@ -122,7 +122,7 @@ fn curly_table_sets_the_coils() {
     );
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/styles/short-4b.toml");
     let s = afrohair::style::file::load(std::path::Path::new(path)).unwrap();
-    assert_eq!(s.curly.unwrap().shells, 20);
+    assert_eq!(s.curly().unwrap().shells, 20);
 }
 
 #[test]
@@ -130,7 +130,7 @@ fn braids_table_sets_layout_and_curve() {
     use afrohair::model::braids::{CurveKind, EndStyle, Layout};
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/styles/feed-in-cornrows.toml");
     let s = afrohair::style::file::load(std::path::Path::new(path)).unwrap();
-    let b = s.braids.unwrap();
+    let b = s.braids().unwrap().clone();
     assert_eq!(
         b.layout,
         Layout::Cornrows {
@@ -144,7 +144,7 @@ fn braids_table_sets_layout_and_curve() {
     assert_eq!(b.curve.end, EndStyle::Tapered);
     assert!((b.curve.r - 0.003).abs() < 1e-6, "r follows the width");
     let s = parse("base = \"bald\"\n[braids]\nlayout = \"free\"\ncurve = \"twist\"\nspines = [[[0.0, 0.1, 0.0], [0.0, 0.12, -0.05]]]\n", "f.toml").unwrap();
-    assert!(matches!(s.braids.unwrap().layout, Layout::Free(ref v) if v.len() == 1));
+    assert!(matches!(s.braids().unwrap().clone().layout, Layout::Free(ref v) if v.len() == 1));
     let e = err("[braids]\nlayout = \"dreads\"\n");
     assert!(
         e.contains("braids.layout: 'dreads' is not a layout; use cornrows, hanging or free"),
@@ -185,7 +185,13 @@ fn control_hairs_given_by_hand_replace_the_combed_ones() {
         points_mm = [[0, -100, -30]]\n";
     let style = parse(text, "hand.toml").unwrap();
     let head = afrohair::render::scene::head_model(style.head);
-    let model = afrohair::render::scene::straight_model(&style, &head).expect("straight hair");
+    let model = afrohair::render::scene::straight_model(
+        style.straight().unwrap(),
+        style.seed,
+        &head.head,
+        &head.scalp,
+    )
+    .expect("straight hair");
     assert_eq!(model.controls.len(), 2);
     let first = &model.controls[0];
     let root = head.scalp.sample(glam::Vec2::new(0.3, 0.4)).position;

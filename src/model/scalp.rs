@@ -195,6 +195,21 @@ impl Scalp {
         Vec2::new(su.max(1e-4), sv.max(1e-4))
     }
 
+    /// The same scalp with its hair mask limited to `weight(uv)` (a layer's region), so
+    /// everything grown from it stays inside the region.
+    pub fn restricted(&self, weight: impl Fn(Vec2) -> f32) -> Scalp {
+        let res = SCALP_MAP_RES as usize;
+        let mut map = self.map.clone();
+        for (k, t) in map.iter_mut().enumerate() {
+            let uv = Vec2::new((k % res) as f32, (k / res) as f32) / (res - 1) as f32;
+            t.position_mask[3] *= weight(uv);
+        }
+        Scalp {
+            head: self.head,
+            map,
+        }
+    }
+
     /// Hair mask of a point on the head (0 off the scalp), for shading the mesh.
     pub fn mask_at(&self, p: Vec3) -> f32 {
         let dir = p - self.head.scalp_center();

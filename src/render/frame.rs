@@ -19,7 +19,7 @@ use crate::gpu::{
     self, Access, Buffer, Gpu, Image, ImageDesc, MemoryLocation, PassTime, Profiler, Sampler,
 };
 use crate::shared::{MAX_LIGHTS, STRAND_POINTS};
-use crate::style::{IlluminationMode, ShadowMode, Shadows, Style};
+use crate::style::{Hair, IlluminationMode, ShadowMode, Shadows, Style};
 use ash::vk;
 use glam::{Mat4, Vec4};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -296,20 +296,42 @@ fn record_hair(
         LightTarget::Slices => StrandGeometry::Opacity,
         LightTarget::Depth => StrandGeometry::ShadowDepth,
     };
-    if let Some(s) = &scene.strands {
-        let width = scene.style.straight.as_ref().map_or(0.0, |h| h.width);
+    for (s, width) in scene.strands() {
         strand_pass.record(gpu, cmd, inputs, (&s.strands, s.count, width), geometry);
     }
-    if let (Some(c), Some(curly)) = (&scene.coils, &scene.style.curly) {
-        let width = curly.thickness / 1000.0;
+    for (c, width) in scene.coils() {
         strand_pass.record(gpu, cmd, inputs, (&c.strands, c.count, width), geometry);
     }
-    if let Some((b, _)) = &scene.braids {
+    for (b, _) in scene.braids() {
         braid_pass.record_osm(gpu, cmd, inputs, b, target);
     }
-    if let Some((buffers, textures)) = &scene.shells {
+    for (buffers, textures) in scene.shells() {
         shell_pass.record_osm(gpu, cmd, inputs, buffers, textures, target);
     }
+}
+
+/// The hair mask of every head vertex: the hairline, limited to the union of the layers'
+/// regions, so the scalp takes the hair colour only where some layer grows.
+fn scalp_mask(style: &Style, head: &HeadModel) -> Vec<f32> {
+    if style.layers.is_empty() || style.layers.iter().any(|l| l.region.is_all()) {
+        return head.mask.clone();
+    }
+    let centre = head.head.scalp_center();
+    head.mesh
+        .positions
+        .iter()
+        .zip(&head.mask)
+        .map(|(&p, &m)| {
+            let inside = crate::model::scalp::coordinates(p - centre).map_or(0.0, |uv| {
+                style
+                    .layers
+                    .iter()
+                    .map(|l| l.region.weight(uv))
+                    .fold(0.0, f32::max)
+            });
+            m * inside
+        })
+        .collect()
 }
 
 /// IEEE half to f32 (for reading opacity maps back).
@@ -351,19 +373,29 @@ pub fn light_space(style: &Style) -> (Mat4, glam::Vec3, f32) {
     (proj * view, eye, 2.0 * r)
 }
 
+/// One layer made ready for the GPU.
+enum LayerGpu {
+    /// Straightened hair: its control hairs and expansion buffers, and the strand width.
+    Straight(Box<StraightModel>, StrandBuffers, f32),
+    /// Curly hair drawn as explicit coiled strands, and their width.
+    Coils(CoilStrands, f32),
+    /// Curly hair drawn as shells.
+    Shells(ShellBuffers, ShellTextures),
+    /// Braids or twists, and the cap with partings laid out like them.
+    Braids(BraidBuffers, Option<(ShellMeshBuffers, CapLayout)>),
+}
+
+/// The cap of a braided layer, as the braid pass draws it.
+type Cap = (ShellMeshBuffers, CapLayout);
+
 /// A style made ready for the GPU.
 pub struct PreparedScene {
     /// The style.
     pub style: Style,
     /// Its head model.
     pub head: Arc<HeadModel>,
-    /// Its control hairs, if it has straight hair.
-    pub straight: Option<StraightModel>,
     head_buffers: HeadBuffers,
-    strands: Option<StrandBuffers>,
-    shells: Option<(ShellBuffers, ShellTextures)>,
-    coils: Option<CoilStrands>,
-    braids: Option<(BraidBuffers, Option<(ShellMeshBuffers, CapLayout)>)>,
+    layers: Vec<LayerGpu>,
     /// Whether a render has run the generation passes into the buffers above.
     generated: AtomicBool,
 }
@@ -374,38 +406,82 @@ impl PreparedScene {
         self.generated.store(false, Ordering::Release);
     }
 
+    /// The control hairs of the first straight layer, if there is one.
+    pub fn straight(&self) -> Option<&StraightModel> {
+        self.layers.iter().find_map(|l| match l {
+            LayerGpu::Straight(m, _, _) => Some(&**m),
+            _ => None,
+        })
+    }
+
+    /// Every straight layer's strands, with their width.
+    fn strands(&self) -> impl Iterator<Item = (&StrandBuffers, f32)> {
+        self.layers.iter().filter_map(|l| match l {
+            LayerGpu::Straight(_, s, w) => Some((s, *w)),
+            _ => None,
+        })
+    }
+
+    /// Every curly layer drawn as coiled strands, with their width.
+    fn coils(&self) -> impl Iterator<Item = (&CoilStrands, f32)> {
+        self.layers.iter().filter_map(|l| match l {
+            LayerGpu::Coils(c, w) => Some((c, *w)),
+            _ => None,
+        })
+    }
+
+    /// Every curly layer drawn as shells.
+    fn shells(&self) -> impl Iterator<Item = (&ShellBuffers, &ShellTextures)> {
+        self.layers.iter().filter_map(|l| match l {
+            LayerGpu::Shells(b, t) => Some((b, t)),
+            _ => None,
+        })
+    }
+
+    /// Every braided layer, with its cap.
+    fn braids(&self) -> impl Iterator<Item = (&BraidBuffers, Option<&Cap>)> {
+        self.layers.iter().filter_map(|l| match l {
+            LayerGpu::Braids(b, c) => Some((b, c.as_ref())),
+            _ => None,
+        })
+    }
+
     /// Number of explicit coiled strands, when curly hair is drawn as strands.
     pub fn coiled_strands(&self) -> Option<u32> {
-        self.coils.as_ref().map(|c| c.count)
+        self.coils().map(|(c, _)| c.count).reduce(|a, b| a + b)
     }
 
     /// Triangles of the braid and twist wisps, if any.
     pub fn braid_triangles(&self) -> Option<u64> {
-        self.braids.as_ref().map(|(b, _)| b.triangles)
+        self.braids().map(|(b, _)| b.triangles).reduce(|a, b| a + b)
     }
 
-    /// Number of shells, when curly hair is drawn as shells.
+    /// Number of shells of the first curly layer drawn as shells.
     pub fn shell_count(&self) -> Option<u32> {
-        self.shells.as_ref().map(|(_, t)| t.params.shells)
+        self.shells().next().map(|(_, t)| t.params.shells)
     }
 
     /// Bytes each compute pass writes per frame, by pass name: what the copy floor is for.
     pub fn bytes_written(&self) -> Vec<(&'static str, u64)> {
         let strand_bytes = |n: u32| n as u64 * STRAND_POINTS as u64 * 16;
-        let mut out = Vec::new();
-        if let Some(s) = &self.strands {
-            out.push(("strand expansion", strand_bytes(s.count)));
+        let mut out: Vec<(&'static str, u64)> = Vec::new();
+        let mut add = |name: &'static str, bytes: u64| match out.iter_mut().find(|o| o.0 == name) {
+            Some(o) => o.1 += bytes,
+            None => out.push((name, bytes)),
+        };
+        for (s, _) in self.strands() {
+            add("strand expansion", strand_bytes(s.count));
         }
-        if let Some((_, t)) = &self.shells {
+        for (_, t) in self.shells() {
             // Two RGBA8 maps per shell, plus a third more for their mips.
             let texels = (crate::shared::SHELL_TEXELS as u64).pow(2) * t.params.shells as u64;
-            out.push(("shell generation", texels * 4 * 2 * 4 / 3));
+            add("shell generation", texels * 4 * 2 * 4 / 3);
         }
-        if let Some(c) = &self.coils {
-            out.push(("coil expansion", strand_bytes(c.count)));
+        for (c, _) in self.coils() {
+            add("coil expansion", strand_bytes(c.count));
         }
-        if let Some((b, _)) = &self.braids {
-            out.push(("braid extrusion", b.bytes_written()));
+        for (b, _) in self.braids() {
+            add("braid extrusion", b.bytes_written());
         }
         out
     }
@@ -655,44 +731,50 @@ impl Renderer {
         self.samples
     }
 
-    /// Validates `style`, computes its CPU model and uploads it.
+    /// Validates `style`, computes its CPU model and uploads it, layer by layer.
     pub fn prepare(&self, style: &Style) -> Result<PreparedScene> {
         style.validate()?;
         let head = scene::head_model(style.head);
-        let straight = scene::straight_model(style, &head);
-        let head_buffers = HeadBuffers::new(&self.gpu, &head)?;
-        let strands = match &straight {
-            Some(s) => Some(StrandBuffers::new(&self.gpu, &s.inputs, &head.scalp)?),
-            None => None,
-        };
-        let coils = match &style.curly {
-            Some(c) if c.explicit => Some(CoilStrands::new(&self.gpu, &head.scalp, c, style.seed)?),
-            _ => None,
-        };
-        let shells = match &style.curly {
-            Some(c) if !c.explicit => {
-                let mesh = crate::model::curly::shell_mesh(&head.scalp, c);
-                let buffers = ShellBuffers::new(&self.gpu, &mesh, c)?;
-                Some((
-                    buffers,
-                    ShellTextures::new(&self.gpu, c.gen_params(style.seed))?,
-                ))
-            }
-            _ => None,
-        };
-        let braids = match &style.braids {
-            Some(b) => Some(self.prepare_braids(b, &head)?),
-            None => None,
-        };
+        let head_buffers = HeadBuffers::new(&self.gpu, &head, &scalp_mask(style, &head))?;
+        let mut layers = Vec::new();
+        for layer in &style.layers {
+            let scalp = if layer.region.is_all() {
+                head.scalp.clone()
+            } else {
+                head.scalp.restricted(|uv| layer.region.weight(uv))
+            };
+            let gpu = match &layer.hair {
+                Hair::Straight(h) => {
+                    let Some(model) = scene::straight_model(h, style.seed, &head.head, &scalp)
+                    else {
+                        continue;
+                    };
+                    let buffers = StrandBuffers::new(&self.gpu, &model.inputs, &scalp)?;
+                    LayerGpu::Straight(Box::new(model), buffers, h.width)
+                }
+                Hair::Curly(c) if c.explicit => LayerGpu::Coils(
+                    CoilStrands::new(&self.gpu, &scalp, c, style.seed)?,
+                    c.thickness / 1000.0,
+                ),
+                Hair::Curly(c) => {
+                    let mesh = crate::model::curly::shell_mesh(&scalp, c);
+                    LayerGpu::Shells(
+                        ShellBuffers::new(&self.gpu, &mesh, c)?,
+                        ShellTextures::new(&self.gpu, c.gen_params(style.seed))?,
+                    )
+                }
+                Hair::Braids(b) => {
+                    let (buffers, cap) = self.prepare_braids(b, &head.head, &scalp)?;
+                    LayerGpu::Braids(buffers, cap)
+                }
+            };
+            layers.push(gpu);
+        }
         Ok(PreparedScene {
             style: style.clone(),
             head,
-            straight,
             head_buffers,
-            strands,
-            shells,
-            coils,
-            braids,
+            layers,
             generated: AtomicBool::new(false),
         })
     }
@@ -701,10 +783,11 @@ impl Renderer {
     fn prepare_braids(
         &self,
         b: &crate::style::BraidHair,
-        head: &HeadModel,
-    ) -> Result<(BraidBuffers, Option<(ShellMeshBuffers, CapLayout)>)> {
+        head: &crate::model::head::Head,
+        scalp: &crate::model::scalp::Scalp,
+    ) -> Result<(BraidBuffers, Option<Cap>)> {
         use crate::model::braids::Layout;
-        let spines = crate::model::braids::spines(&head.head, &head.scalp, &b.layout, &b.curve);
+        let spines = crate::model::braids::spines(head, scalp, &b.layout, &b.curve);
         let buffers = BraidBuffers::new(&self.gpu, &spines, &b.curve)?;
         let layout = match (&b.layout, b.cap) {
             (Layout::Cornrows { rows, wave, .. }, true) => {
@@ -735,7 +818,7 @@ impl Renderer {
         let cap = match layout {
             Some(layout) => {
                 let grid = crate::model::curly::shell_mesh(
-                    &head.scalp,
+                    scalp,
                     &crate::model::curly::CoilType::T4c.params(),
                 );
                 Some((
@@ -748,21 +831,42 @@ impl Renderer {
         Ok((buffers, cap))
     }
 
-    /// Runs only the expansion pass and reads every strand back (for tests and export).
+    /// Runs only the expansion pass and reads every straight layer's strands back, layer
+    /// after layer, [`STRAND_POINTS`] points each (for tests and export).
     pub fn expand_and_read(&self, scene: &PreparedScene) -> Result<Vec<Vec4>> {
-        let Some(strands) = &scene.strands else {
-            return Ok(Vec::new());
-        };
-        let host = gpu::submit_once(&self.gpu, |cmd| {
-            self.expand.record(&self.gpu, cmd, strands);
-            gpu::copy_buffer_to_host(&self.gpu, cmd, &strands.strands)
-        })?;
-        let raw: Vec<[f32; 4]> = host.read();
-        Ok(raw
-            .into_iter()
-            .take(strands.count as usize * STRAND_POINTS as usize)
-            .map(Vec4::from)
-            .collect())
+        let mut out = Vec::new();
+        for (strands, _) in scene.strands() {
+            let host = gpu::submit_once(&self.gpu, |cmd| {
+                self.expand.record(&self.gpu, cmd, strands);
+                gpu::copy_buffer_to_host(&self.gpu, cmd, &strands.strands)
+            })?;
+            let raw: Vec<[f32; 4]> = host.read();
+            out.extend(
+                raw.into_iter()
+                    .take(strands.count as usize * STRAND_POINTS as usize)
+                    .map(Vec4::from),
+            );
+        }
+        Ok(out)
+    }
+
+    /// Runs the coil expansion of every curly layer drawn as strands and reads the coiled
+    /// strands back, [`STRAND_POINTS`] points each.
+    pub fn coils_and_read(&self, scene: &PreparedScene) -> Result<Vec<Vec4>> {
+        let mut out = Vec::new();
+        for (coils, _) in scene.coils() {
+            let host = gpu::submit_once(&self.gpu, |cmd| {
+                self.coil_expand.record(&self.gpu, cmd, coils);
+                gpu::copy_buffer_to_host(&self.gpu, cmd, &coils.strands)
+            })?;
+            let raw: Vec<[f32; 4]> = host.read();
+            out.extend(
+                raw.into_iter()
+                    .take(coils.count as usize * STRAND_POINTS as usize)
+                    .map(Vec4::from),
+            );
+        }
+        Ok(out)
     }
 
     /// Runs the shell generation pass and reads mip 0 of every shell back: (opacity,
@@ -771,7 +875,7 @@ impl Renderer {
         &self,
         scene: &PreparedScene,
     ) -> Result<Option<Vec<(image::RgbaImage, image::RgbaImage)>>> {
-        let Some((_, textures)) = &scene.shells else {
+        let Some((_, textures)) = scene.shells().next() else {
             return Ok(None);
         };
         let gpu = &self.gpu;
@@ -822,8 +926,11 @@ impl Renderer {
         let raster = self.raster(style.shadows.mode)?;
         let blank = self.blank_maps();
         let host = gpu::submit_once(gpu, |cmd| {
-            if let Some(st) = &scene.strands {
+            for (st, _) in scene.strands() {
                 self.expand.record(gpu, cmd, st);
+            }
+            for (c, _) in scene.coils() {
+                self.coil_expand.record(gpu, cmd, c);
             }
             let passes = (&raster.strands, &raster.braid_pass, &raster.shells);
             shadows.record(gpu, cmd, passes, scene, &blank);
@@ -852,20 +959,26 @@ impl Renderer {
             .collect())
     }
 
-    /// Runs the braid extrusion and reads its vertices (12 floats each) and indices back.
+    /// Runs the braid extrusion of every braided layer and reads the vertices (12 floats
+    /// each) and indices back as one mesh, or `None` without braids.
     pub fn braid_mesh(&self, scene: &PreparedScene) -> Result<Option<BraidMesh>> {
-        let Some((braids, _)) = &scene.braids else {
-            return Ok(None);
-        };
         let gpu = &self.gpu;
-        let (v, i) = gpu::submit_once(gpu, |cmd| {
-            self.braid_extrude.record(gpu, cmd, braids);
-            Ok((
-                gpu::copy_buffer_to_host(gpu, cmd, &braids.vertices)?,
-                gpu::copy_buffer_to_host(gpu, cmd, &braids.indices)?,
-            ))
-        })?;
-        Ok(Some((v.read(), i.read())))
+        let mut mesh: Option<BraidMesh> = None;
+        for (braids, _) in scene.braids() {
+            let (v, i) = gpu::submit_once(gpu, |cmd| {
+                self.braid_extrude.record(gpu, cmd, braids);
+                Ok((
+                    gpu::copy_buffer_to_host(gpu, cmd, &braids.vertices)?,
+                    gpu::copy_buffer_to_host(gpu, cmd, &braids.indices)?,
+                ))
+            })?;
+            let (verts, idx): (Vec<[f32; 12]>, Vec<u32>) = (v.read(), i.read());
+            let m = mesh.get_or_insert_with(Default::default);
+            let base = m.0.len() as u32;
+            m.0.extend(verts);
+            m.1.extend(idx.into_iter().map(|k| k + base));
+        }
+        Ok(mesh)
     }
 
     /// Renders one frame offscreen and reads it back.
@@ -926,24 +1039,33 @@ impl Renderer {
         let generate = settings.regenerate || !scene.generated.load(Ordering::Acquire);
         let readback = gpu::submit_once(&gpu, |cmd| {
             profiler.begin_frame(cmd);
-            if let (true, Some(strands)) = (generate, &scene.strands) {
+            // One timed pass per form, over all of its layers.
+            if generate && scene.strands().next().is_some() {
                 profiler.pass(cmd, "strand expansion", |cmd| {
-                    expand.record(&gpu, cmd, strands)
+                    scene
+                        .strands()
+                        .for_each(|(s, _)| expand.record(&gpu, cmd, s))
                 });
             }
-            if let (true, Some((_, textures))) = (generate, &scene.shells) {
+            if generate && scene.shells().next().is_some() {
                 profiler.pass(cmd, "shell generation", |cmd| {
-                    shell_gen.record(&gpu, cmd, textures)
+                    scene
+                        .shells()
+                        .for_each(|(_, t)| shell_gen.record(&gpu, cmd, t))
                 });
             }
-            if let (true, Some(coils)) = (generate, &scene.coils) {
+            if generate && scene.coils().next().is_some() {
                 profiler.pass(cmd, "coil expansion", |cmd| {
-                    coil_expand.record(&gpu, cmd, coils)
+                    scene
+                        .coils()
+                        .for_each(|(c, _)| coil_expand.record(&gpu, cmd, c))
                 });
             }
-            if let (true, Some((braids, _))) = (generate, &scene.braids) {
+            if generate && scene.braids().next().is_some() {
                 profiler.pass(cmd, "braid extrusion", |cmd| {
-                    braid_extrude.record(&gpu, cmd, braids)
+                    scene
+                        .braids()
+                        .for_each(|(b, _)| braid_extrude.record(&gpu, cmd, b))
                 });
             }
             if shadows.any() {
@@ -1017,50 +1139,56 @@ impl Renderer {
                 head_pass.record(&gpu, cmd, frame, &scene.head_buffers);
                 end();
             });
-            if let Some(strands) = &scene.strands {
+            if scene.strands().next().is_some() {
                 let geometry = if scene.style.look.mode == IlluminationMode::LambertPhong {
                     StrandGeometry::Tubes
                 } else {
                     StrandGeometry::Ribbons
                 };
-                let width = scene.style.straight.as_ref().map_or(0.0, |h| h.width);
                 profiler.pass(cmd, "strands", |_| {
                     begin(vk::AttachmentLoadOp::LOAD, false);
-                    strand_pass.record(
-                        &gpu,
-                        cmd,
-                        frame,
-                        (&strands.strands, strands.count, width),
-                        geometry,
-                    );
+                    for (s, width) in scene.strands() {
+                        strand_pass.record(
+                            &gpu,
+                            cmd,
+                            frame,
+                            (&s.strands, s.count, width),
+                            geometry,
+                        );
+                    }
                     end();
                 });
             }
-            if let (Some(coils), Some(curly)) = (&scene.coils, &scene.style.curly) {
+            if scene.coils().next().is_some() {
                 profiler.pass(cmd, "coiled strands", |_| {
                     begin(vk::AttachmentLoadOp::LOAD, false);
-                    let width = curly.thickness / 1000.0;
-                    strand_pass.record(
-                        &gpu,
-                        cmd,
-                        frame,
-                        (&coils.strands, coils.count, width),
-                        StrandGeometry::Ribbons,
-                    );
+                    for (c, width) in scene.coils() {
+                        strand_pass.record(
+                            &gpu,
+                            cmd,
+                            frame,
+                            (&c.strands, c.count, width),
+                            StrandGeometry::Ribbons,
+                        );
+                    }
                     end();
                 });
             }
-            if let Some((braids, cap)) = &scene.braids {
+            if scene.braids().next().is_some() {
                 profiler.pass(cmd, "braids", |_| {
                     begin(vk::AttachmentLoadOp::LOAD, false);
-                    braid_pass.record(&gpu, cmd, frame, braids, cap.as_ref().map(|(m, l)| (m, l)));
+                    for (b, cap) in scene.braids() {
+                        braid_pass.record(&gpu, cmd, frame, b, cap.map(|(m, l)| (m, l)));
+                    }
                     end();
                 });
             }
-            if let Some((buffers, textures)) = &scene.shells {
+            if scene.shells().next().is_some() {
                 profiler.pass(cmd, "shells", |_| {
                     begin(vk::AttachmentLoadOp::LOAD, false);
-                    shell_pass.record(&gpu, cmd, frame, buffers, textures);
+                    for (buffers, textures) in scene.shells() {
+                        shell_pass.record(&gpu, cmd, frame, buffers, textures);
+                    }
                     end();
                 });
             }

@@ -21,12 +21,13 @@ pub struct HeadBuffers {
 
 impl HeadBuffers {
     /// Uploads the mesh, with the hairline mask in each position's w.
-    pub fn new(gpu: &Gpu, model: &HeadModel) -> Result<HeadBuffers> {
+    /// `mask` is the hair mask per vertex (where the scalp takes the hair colour).
+    pub fn new(gpu: &Gpu, model: &HeadModel, mask: &[f32]) -> Result<HeadBuffers> {
         let m = &model.mesh;
         let vertices: Vec<[f32; 8]> = (0..m.positions.len())
             .map(|i| {
                 let (p, n) = (m.positions[i], m.normals[i]);
-                [p.x, p.y, p.z, model.mask[i], n.x, n.y, n.z, 0.0]
+                [p.x, p.y, p.z, mask[i], n.x, n.y, n.z, 0.0]
             })
             .collect();
         Ok(HeadBuffers {

@@ -4,7 +4,7 @@ use crate::model::control_hairs::{self, ControlHair};
 use crate::model::head::{Head, Mesh};
 use crate::model::scalp::Scalp;
 use crate::model::strands::{ExpandInputs, ExpandParams, StrandEdit};
-use crate::style::Style;
+use crate::style::StraightHair;
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 
@@ -58,13 +58,19 @@ pub struct StraightModel {
     pub inputs: ExpandInputs,
 }
 
-/// Computes the control hairs of `style` (the only hair work done on the CPU).
-pub fn straight_model(style: &Style, head: &HeadModel) -> Option<StraightModel> {
-    let hair = style.straight.as_ref()?;
+/// Computes the control hairs of a straight layer over `scalp` (the head's, limited to the
+/// layer's region), the only hair work done on the CPU. Explicit control hairs stand where
+/// they are given; combed ones are spread over the region.
+pub fn straight_model(
+    hair: &StraightHair,
+    seed: u32,
+    head: &Head,
+    scalp: &Scalp,
+) -> Option<StraightModel> {
     let controls = if hair.controls.is_empty() {
-        control_hairs::generate(&head.head, &head.scalp, &hair.comb)
+        control_hairs::generate(head, scalp, &hair.comb)
     } else {
-        control_hairs::explicit(&head.scalp, &hair.controls)
+        control_hairs::explicit(scalp, &hair.controls)
     };
     let count = controls.len() as u32;
     if count == 0 {
@@ -73,7 +79,7 @@ pub fn straight_model(style: &Style, head: &HeadModel) -> Option<StraightModel> 
     let spacing = controls
         .iter()
         .map(|c| {
-            let s = head.scalp.metres_per_uv(c.root_uv);
+            let s = scalp.metres_per_uv(c.root_uv);
             (c.jitter_uv * s).x / 0.75
         })
         .sum::<f32>()
@@ -82,7 +88,7 @@ pub fn straight_model(style: &Style, head: &HeadModel) -> Option<StraightModel> 
         strand_count: hair.strands,
         copies: hair.strands.div_ceil(count),
         control_count: count,
-        seed: style.seed,
+        seed,
         blend_radius: 1.6 * spacing,
         length_jitter: hair.length_jitter,
         frizz: hair.frizz,

@@ -1,7 +1,7 @@
 //! Hairstyle files (TOML): every key optional, laid over a preset (`base`, default
 //! "straight"). Errors name the file, line, column and key, and say what is allowed.
 
-use super::{presets, IlluminationMode, Light, PointMove, Style};
+use super::{presets, Hair, HairLayer, IlluminationMode, Light, PointMove, Region, Style};
 use crate::error::{Error, Result};
 use crate::shading::melanin_color;
 use glam::Vec3;
@@ -38,6 +38,35 @@ pub struct StyleFile {
     pub braids: Option<BraidsTable>,
     /// `[shadows]`: hair shadows.
     pub shadows: Option<ShadowsTable>,
+    /// `[[layer]]`: further hair layers, each of one form, added after the base's.
+    pub layer: Option<Vec<LayerTable>>,
+}
+
+/// `[[layer]]`: one hair layer, holding exactly one of `[layer.straight]`,
+/// `[layer.curly]` or `[layer.braids]`.
+#[derive(Debug, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct LayerTable {
+    /// Display name (default: the form's name).
+    pub name: Option<String>,
+    /// Straightened hair.
+    pub straight: Option<StraightTable>,
+    /// Natural curly hair.
+    pub curly: Option<CurlyTable>,
+    /// Braids or twists.
+    pub braids: Option<BraidsTable>,
+}
+
+/// `region = { u = [from, to], v = [from, to], feather = .. }`: where a layer grows.
+#[derive(Debug, Default, Deserialize, Serialize, Clone, Copy)]
+#[serde(deny_unknown_fields)]
+pub struct RegionTable {
+    /// Scalp u range, forehead (0) to nape (1).
+    pub u: Option<[f32; 2]>,
+    /// Scalp v range, left ear (0) to right (1).
+    pub v: Option<[f32; 2]>,
+    /// Soft edge width, scalp units.
+    pub feather: Option<f32>,
 }
 
 /// `[shadows]`.
@@ -60,6 +89,8 @@ pub struct ShadowsTable {
 #[derive(Debug, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct BraidsTable {
+    /// Where on the scalp this hair grows (default: all of it).
+    pub region: Option<RegionTable>,
     /// `cornrows`, `hanging` (box braids or twists) or `free`.
     pub layout: Option<String>,
     /// `braid` (eq. 3, three wisps) or `twist` (eq. 2, two wisps).
@@ -102,6 +133,8 @@ pub struct BraidsTable {
 #[derive(Debug, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct CurlyTable {
+    /// Where on the scalp this hair grows (default: all of it).
+    pub region: Option<RegionTable>,
     /// `4a`, `4b` or `4c`: starts from that pattern's measured coils and density.
     pub coil: Option<String>,
     /// `short`, `afro` or `fade`.
@@ -240,6 +273,8 @@ pub struct LightTable {
 #[derive(Debug, Default, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct StraightTable {
+    /// Where on the scalp this hair grows (default: all of it).
+    pub region: Option<RegionTable>,
     /// Control hairs.
     pub control_hairs: Option<u32>,
     /// Total strands.
@@ -382,6 +417,50 @@ fn locate(text: &str, path: &str) -> Option<(usize, usize)> {
         }
         None
     };
+    // `layer[2].straight.width_mm`: look inside the third `[[layer]]` block, whose
+    // sub-tables are headed `[layer.straight]`, `[[layer.straight.control]]`.
+    if let Some(rest) = path.strip_prefix("layer[") {
+        let (k, inner) = match rest.split_once("].") {
+            Some((k, inner)) => (k, Some(inner)),
+            None => (rest.trim_end_matches(']'), None),
+        };
+        let k: usize = k.parse().ok()?;
+        let lines: Vec<&str> = text.lines().collect();
+        let starts: Vec<usize> = (0..lines.len())
+            .filter(|&i| {
+                lines[i]
+                    .trim()
+                    .trim_matches(|c| c == '[' || c == ']')
+                    .trim()
+                    == "layer"
+                    && lines[i].trim().starts_with("[[")
+            })
+            .collect();
+        let first = *starts.get(k)?;
+        let block: Vec<String> = lines[first + 1..]
+            .iter()
+            .take_while(|l| {
+                let t = l.trim();
+                !t.starts_with('[')
+                    || t.trim_matches(|c| c == '[' || c == ']')
+                        .trim()
+                        .starts_with("layer.")
+            })
+            .map(|l| {
+                let t = l.trim_start();
+                if t.starts_with('[') {
+                    l.replacen("layer.", "", 1)
+                } else {
+                    l.to_string()
+                }
+            })
+            .collect();
+        let sub = block.join("\n");
+        return match inner.and_then(|inner| locate(&sub, inner)) {
+            Some((line, col)) => Some((first + 1 + line, col)),
+            None => Some((first + 1, 1)),
+        };
+    }
     // `lights[1].color.y` is a component of the `color` key.
     let path = ["x", "y", "z"]
         .iter()
@@ -400,8 +479,9 @@ fn rgb(v: [f32; 3]) -> Vec3 {
 }
 
 impl StyleFile {
-    /// Lays the file over its base preset.
-    fn apply(self) -> Result<Style> {
+    /// Lays the file over its base preset. Also gives, per layer, the key path of the
+    /// table that set it (`straight`, `layer[2].braids`), for error messages.
+    fn apply(self) -> Result<(Style, Vec<Option<String>>)> {
         let base = self.base.as_deref().unwrap_or("straight");
         let mut style = presets::preset(base).map_err(|e| Error::Input(format!("base: {e}")))?;
         if let Some(n) = self.name {
@@ -495,40 +575,6 @@ impl StyleFile {
                 })
                 .collect::<Result<_>>()?;
         }
-        if let Some(t) = self.straight {
-            let hair = style.straight.get_or_insert_with(presets::straight_hair);
-            let comb = &mut hair.comb;
-            comb.count = t.control_hairs.unwrap_or(comb.count);
-            comb.length = t.length_cm.map_or(comb.length, |cm| cm / 100.0);
-            comb.part = t.part.unwrap_or(comb.part);
-            comb.lift = t.lift.unwrap_or(comb.lift);
-            comb.gravity = t.gravity.unwrap_or(comb.gravity);
-            hair.strands = t.strands.unwrap_or(hair.strands);
-            hair.width = t.width_mm.map_or(hair.width, |mm| mm / 1000.0);
-            hair.length_jitter = t.length_jitter.unwrap_or(hair.length_jitter);
-            hair.frizz = t.frizz_mm.map_or(hair.frizz, |mm| mm / 1000.0);
-            hair.taper_start = t.taper_start.unwrap_or(hair.taper_start);
-            if let Some(controls) = t.control {
-                hair.controls = controls
-                    .into_iter()
-                    .map(|c| crate::model::control_hairs::ExplicitControl {
-                        root_uv: c.root.into(),
-                        offsets: c.points_mm.into_iter().map(|p| rgb(p) / 1000.0).collect(),
-                    })
-                    .collect();
-            }
-            hair.deleted = t.delete.unwrap_or_default();
-            hair.moves = t
-                .moves
-                .unwrap_or_default()
-                .into_iter()
-                .map(|m| PointMove {
-                    strand: m.strand,
-                    point: m.point,
-                    offset: rgb(m.offset_mm) / 1000.0,
-                })
-                .collect();
-        }
         if let Some(t) = self.shadows {
             let s = &mut style.shadows;
             if let Some(m) = t.mode {
@@ -539,64 +585,212 @@ impl StyleFile {
             s.sigma = t.sigma.unwrap_or(s.sigma);
             s.deep_layer_mm = t.deep_layer_mm.unwrap_or(s.deep_layer_mm);
         }
-        if let Some(t) = self.braids {
-            style.braids = Some(braids_from(t, style.braids.take())?);
+        let mut paths: Vec<Option<String>> = vec![None; style.layers.len()];
+        if let Some(mut t) = self.straight {
+            let region = t.region.take();
+            set_top(&mut style, &mut paths, "straight", region, |h| {
+                Ok(Hair::Straight(straight_from(
+                    t,
+                    match h {
+                        Some(Hair::Straight(x)) => Some(x),
+                        _ => None,
+                    },
+                )))
+            })?;
         }
-        if let Some(t) = self.curly {
-            use crate::model::curly::{CoilType, CurlyShape, ShellShading};
-            let mut c = match t.coil.as_deref() {
-                None => style.curly.unwrap_or_else(|| CoilType::T4c.params()),
-                Some(name) => {
-                    let coil = match name {
-                        "4a" => CoilType::T4a,
-                        "4b" => CoilType::T4b,
-                        "4c" => CoilType::T4c,
-                        _ => {
-                            return Err(Error::Input(format!(
-                                "curly.coil: '{name}' is not a coil type; use 4a, 4b or 4c"
-                            )))
-                        }
-                    };
-                    let base = style.curly.unwrap_or_else(|| coil.params());
-                    crate::model::curly::CurlyParams {
-                        shape: base.shape,
-                        height: base.height,
-                        shells: base.shells,
-                        ..coil.params()
-                    }
-                }
+        if let Some(mut t) = self.braids {
+            let region = t.region.take();
+            set_top(&mut style, &mut paths, "braids", region, |h| {
+                let base = match h {
+                    Some(Hair::Braids(x)) => Some(x),
+                    _ => None,
+                };
+                Ok(Hair::Braids(braids_from(t, base, "braids")?))
+            })?;
+        }
+        if let Some(mut t) = self.curly {
+            let region = t.region.take();
+            set_top(&mut style, &mut paths, "curly", region, |h| {
+                let base = match h {
+                    Some(Hair::Curly(x)) => Some(x),
+                    _ => None,
+                };
+                Ok(Hair::Curly(curly_from(t, base, "curly")?))
+            })?;
+        }
+        for (k, l) in self.layer.unwrap_or_default().into_iter().enumerate() {
+            let forms = [l.straight.is_some(), l.curly.is_some(), l.braids.is_some()];
+            if forms.iter().filter(|&&f| f).count() != 1 {
+                return Err(Error::Input(format!(
+                    "layer[{k}]: a layer holds exactly one of [layer.straight], [layer.curly] or [layer.braids], got {}",
+                    forms.iter().filter(|&&f| f).count()
+                )));
+            }
+            let (hair, region, form) = if let Some(mut t) = l.straight {
+                let region = t.region.take();
+                (Hair::Straight(straight_from(t, None)), region, "straight")
+            } else if let Some(mut t) = l.curly {
+                let region = t.region.take();
+                let p = format!("layer[{k}].curly");
+                (Hair::Curly(curly_from(t, None, &p)?), region, "curly")
+            } else if let Some(mut t) = l.braids {
+                let region = t.region.take();
+                let p = format!("layer[{k}].braids");
+                (Hair::Braids(braids_from(t, None, &p)?), region, "braids")
+            } else {
+                unreachable!("exactly one form was checked above")
             };
-            if let Some(shape) = t.shape {
-                c.shape = enum_value::<CurlyShape>("curly.shape", &shape)?;
-            }
-            if let Some(shading) = t.shading {
-                c.shading = enum_value::<ShellShading>("curly.shading", &shading)?;
-            }
-            let set = |slot: &mut f32, v: Option<f32>| *slot = v.unwrap_or(*slot);
-            set(&mut c.coil_radius, t.coil_radius_mm);
-            set(&mut c.pitch, t.pitch_mm);
-            set(&mut c.thickness, t.thickness_mm);
-            set(&mut c.density, t.density);
-            set(&mut c.tile, t.tile_mm);
-            set(&mut c.height, t.height_mm);
-            set(&mut c.randomness, t.randomness);
-            set(&mut c.spongy, t.spongy_mm);
-            set(&mut c.clumping, t.clumping);
-            set(&mut c.clump_size, t.clump_size);
-            set(&mut c.skip, t.skip);
-            set(&mut c.switchback, t.switchback);
-            set(&mut c.shadow_floor, t.shadow_floor);
-            set(&mut c.shadow_gamma, t.shadow_gamma);
-            c.shells = t.shells.unwrap_or(c.shells);
-            c.fins = t.fins.unwrap_or(c.fins);
-            c.explicit = t.explicit.unwrap_or(c.explicit);
-            style.curly = Some(c);
+            let region = match region {
+                Some(r) => region_from(r, Region::ALL),
+                None => Region::ALL,
+            };
+            style.layers.push(HairLayer {
+                name: l.name.unwrap_or_else(|| form.to_string()),
+                region,
+                hair,
+            });
+            paths.push(Some(format!("layer[{k}].{form}")));
         }
-        Ok(style)
+        Ok((style, paths))
     }
 }
 
-fn braids_from(t: BraidsTable, base: Option<super::BraidHair>) -> Result<super::BraidHair> {
+/// Lays a top-level `[straight]`, `[curly]` or `[braids]` table over the first layer of its
+/// form, or adds a whole-scalp layer when the base has none.
+fn set_top(
+    style: &mut Style,
+    paths: &mut Vec<Option<String>>,
+    form: &str,
+    region: Option<RegionTable>,
+    make: impl FnOnce(Option<Hair>) -> Result<Hair>,
+) -> Result<()> {
+    let i = match style.layers.iter().position(|l| l.hair.form() == form) {
+        Some(i) => {
+            let old = style.layers[i].hair.clone();
+            style.layers[i].hair = make(Some(old))?;
+            i
+        }
+        None => {
+            style.layers.push(HairLayer::new(make(None)?));
+            paths.push(None);
+            style.layers.len() - 1
+        }
+    };
+    if let Some(r) = region {
+        style.layers[i].region = region_from(r, style.layers[i].region);
+    }
+    paths[i] = Some(form.to_string());
+    Ok(())
+}
+
+/// A region from its table, over `base`.
+fn region_from(t: RegionTable, base: Region) -> Region {
+    Region {
+        u: t.u.unwrap_or(base.u),
+        v: t.v.unwrap_or(base.v),
+        feather: t.feather.unwrap_or(base.feather),
+    }
+}
+
+/// Straight hair from its table, over `base` (or the straight preset's hair).
+fn straight_from(t: StraightTable, base: Option<super::StraightHair>) -> super::StraightHair {
+    let mut hair = base.unwrap_or_else(presets::straight_hair);
+    let hair = &mut hair;
+    let comb = &mut hair.comb;
+    comb.count = t.control_hairs.unwrap_or(comb.count);
+    comb.length = t.length_cm.map_or(comb.length, |cm| cm / 100.0);
+    comb.part = t.part.unwrap_or(comb.part);
+    comb.lift = t.lift.unwrap_or(comb.lift);
+    comb.gravity = t.gravity.unwrap_or(comb.gravity);
+    hair.strands = t.strands.unwrap_or(hair.strands);
+    hair.width = t.width_mm.map_or(hair.width, |mm| mm / 1000.0);
+    hair.length_jitter = t.length_jitter.unwrap_or(hair.length_jitter);
+    hair.frizz = t.frizz_mm.map_or(hair.frizz, |mm| mm / 1000.0);
+    hair.taper_start = t.taper_start.unwrap_or(hair.taper_start);
+    if let Some(controls) = t.control {
+        hair.controls = controls
+            .into_iter()
+            .map(|c| crate::model::control_hairs::ExplicitControl {
+                root_uv: c.root.into(),
+                offsets: c.points_mm.into_iter().map(|p| rgb(p) / 1000.0).collect(),
+            })
+            .collect();
+    }
+    hair.deleted = t.delete.unwrap_or_default();
+    hair.moves = t
+        .moves
+        .unwrap_or_default()
+        .into_iter()
+        .map(|m| PointMove {
+            strand: m.strand,
+            point: m.point,
+            offset: rgb(m.offset_mm) / 1000.0,
+        })
+        .collect();
+    hair.clone()
+}
+
+/// Curly hair from its table, over `base` (or the 4c pattern); `p` is the table's key path.
+fn curly_from(
+    t: CurlyTable,
+    base: Option<crate::model::curly::CurlyParams>,
+    p: &str,
+) -> Result<crate::model::curly::CurlyParams> {
+    use crate::model::curly::{CoilType, CurlyShape, ShellShading};
+    let mut c = match t.coil.as_deref() {
+        None => base.unwrap_or_else(|| CoilType::T4c.params()),
+        Some(name) => {
+            let coil = match name {
+                "4a" => CoilType::T4a,
+                "4b" => CoilType::T4b,
+                "4c" => CoilType::T4c,
+                _ => {
+                    return Err(Error::Input(format!(
+                        "{p}.coil: '{name}' is not a coil type; use 4a, 4b or 4c"
+                    )))
+                }
+            };
+            let base = base.unwrap_or_else(|| coil.params());
+            crate::model::curly::CurlyParams {
+                shape: base.shape,
+                height: base.height,
+                shells: base.shells,
+                ..coil.params()
+            }
+        }
+    };
+    if let Some(shape) = t.shape {
+        c.shape = enum_value::<CurlyShape>(&format!("{p}.shape"), &shape)?;
+    }
+    if let Some(shading) = t.shading {
+        c.shading = enum_value::<ShellShading>(&format!("{p}.shading"), &shading)?;
+    }
+    let set = |slot: &mut f32, v: Option<f32>| *slot = v.unwrap_or(*slot);
+    set(&mut c.coil_radius, t.coil_radius_mm);
+    set(&mut c.pitch, t.pitch_mm);
+    set(&mut c.thickness, t.thickness_mm);
+    set(&mut c.density, t.density);
+    set(&mut c.tile, t.tile_mm);
+    set(&mut c.height, t.height_mm);
+    set(&mut c.randomness, t.randomness);
+    set(&mut c.spongy, t.spongy_mm);
+    set(&mut c.clumping, t.clumping);
+    set(&mut c.clump_size, t.clump_size);
+    set(&mut c.skip, t.skip);
+    set(&mut c.switchback, t.switchback);
+    set(&mut c.shadow_floor, t.shadow_floor);
+    set(&mut c.shadow_gamma, t.shadow_gamma);
+    c.shells = t.shells.unwrap_or(c.shells);
+    c.fins = t.fins.unwrap_or(c.fins);
+    c.explicit = t.explicit.unwrap_or(c.explicit);
+    Ok(c)
+}
+
+fn braids_from(
+    t: BraidsTable,
+    base: Option<super::BraidHair>,
+    p: &str,
+) -> Result<super::BraidHair> {
     use crate::model::braids::{CurveParams, EndStyle, Layout};
     let mut b = base.unwrap_or(super::BraidHair {
         layout: Layout::Hanging {
@@ -625,7 +819,7 @@ fn braids_from(t: BraidsTable, base: Option<super::BraidHair>) -> Result<super::
         Some("twist") => b.curve = CurveParams::twist(width.unwrap_or(0.011)),
         Some(c) => {
             return Err(Error::Input(format!(
-                "braids.curve: '{c}' is not a curve; use braid or twist"
+                "{p}.curve: '{c}' is not a curve; use braid or twist"
             )))
         }
     }
@@ -643,7 +837,7 @@ fn braids_from(t: BraidsTable, base: Option<super::BraidHair>) -> Result<super::
             "loose" => EndStyle::Loose,
             _ => {
                 return Err(Error::Input(format!(
-                    "braids.end: '{e}' is not an end; use tapered, sealed or loose"
+                    "{p}.end: '{e}' is not an end; use tapered, sealed or loose"
                 )))
             }
         };
@@ -685,9 +879,9 @@ fn braids_from(t: BraidsTable, base: Option<super::BraidHair>) -> Result<super::
         }
         (Some("free"), _) | (None, Layout::Free(_)) => {
             let spines = t.spines.ok_or_else(|| {
-                Error::Input(
-                    "braids.spines: a free layout needs spines = [[[x, y, z], ...], ...]".into(),
-                )
+                Error::Input(format!(
+                    "{p}.spines: a free layout needs spines = [[[x, y, z], ...], ...]"
+                ))
             })?;
             Layout::Free(
                 spines
@@ -698,7 +892,7 @@ fn braids_from(t: BraidsTable, base: Option<super::BraidHair>) -> Result<super::
         }
         (Some(l), _) => {
             return Err(Error::Input(format!(
-                "braids.layout: '{l}' is not a layout; use cornrows, hanging or free"
+                "{p}.layout: '{l}' is not a layout; use cornrows, hanging or free"
             )))
         }
     };
@@ -733,8 +927,10 @@ pub fn parse(text: &str, origin: &str) -> Result<Style> {
         }
         other => other,
     };
-    let style = file.apply().map_err(with_place)?;
-    style.validate().map_err(with_place)?;
+    let (style, paths) = file.apply().map_err(with_place)?;
+    style
+        .validate_with(|i, form| paths[i].clone().unwrap_or_else(|| form.to_string()))
+        .map_err(with_place)?;
     Ok(style)
 }
 

@@ -199,6 +199,108 @@ impl Default for Shadows {
     }
 }
 
+/// Where on the scalp a layer grows: a (u, v) rectangle with soft edges. u runs from the
+/// forehead (0) to the nape (1), v from the left ear (0) to the right (1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Region {
+    /// u from, to.
+    pub u: [f32; 2],
+    /// v from, to.
+    pub v: [f32; 2],
+    /// Width of the soft edge, in scalp units, on each side of a bound inside (0, 1).
+    pub feather: f32,
+}
+
+impl Region {
+    /// The whole scalp.
+    pub const ALL: Region = Region {
+        u: [0.0, 1.0],
+        v: [0.0, 1.0],
+        feather: 0.02,
+    };
+
+    /// Whether the region is the whole scalp.
+    pub fn is_all(&self) -> bool {
+        self.u[0] <= 0.0 && self.v[0] <= 0.0 && self.u[1] >= 1.0 && self.v[1] >= 1.0
+    }
+
+    /// How much of the layer grows at `uv`: 1 inside, 0 outside, smooth across the edge.
+    /// Bounds at 0 or 1 have no edge (the scalp ends there anyway).
+    pub fn weight(&self, uv: glam::Vec2) -> f32 {
+        let f = self.feather.max(1e-4);
+        let side = |x: f32, [lo, hi]: [f32; 2]| {
+            let up = if lo <= 0.0 {
+                1.0
+            } else {
+                smoothstep(lo - f, lo + f, x)
+            };
+            let down = if hi >= 1.0 {
+                1.0
+            } else {
+                1.0 - smoothstep(hi - f, hi + f, x)
+            };
+            up * down
+        };
+        side(uv.x, self.u) * side(uv.y, self.v)
+    }
+}
+
+impl Default for Region {
+    fn default() -> Self {
+        Region::ALL
+    }
+}
+
+fn smoothstep(e0: f32, e1: f32, x: f32) -> f32 {
+    let t = ((x - e0) / (e1 - e0)).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}
+
+/// One of the paper's three forms of hair.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Hair {
+    /// Straightened hair grown from control hairs (§3.2).
+    Straight(StraightHair),
+    /// Natural curly hair as textured shells, or as explicit coils (§3.1).
+    Curly(CurlyParams),
+    /// Braids or twists as generalized cylinders over a parted-hair cap (§3.3).
+    Braids(BraidHair),
+}
+
+impl Hair {
+    /// The form's name, as the style file's table is called.
+    pub fn form(&self) -> &'static str {
+        match self {
+            Hair::Straight(_) => "straight",
+            Hair::Curly(_) => "curly",
+            Hair::Braids(_) => "braids",
+        }
+    }
+}
+
+/// A layer of hair: one form, grown over one region of the scalp. A style has any number,
+/// of any form; they draw over each other in order within each form's pass.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HairLayer {
+    /// Shown in the viewer and in messages.
+    pub name: String,
+    /// Where on the scalp it grows.
+    pub region: Region,
+    /// What grows there.
+    pub hair: Hair,
+}
+
+impl HairLayer {
+    /// A layer over the whole scalp, named for its form.
+    pub fn new(hair: Hair) -> HairLayer {
+        HairLayer {
+            name: hair.form().to_string(),
+            region: Region::ALL,
+            hair,
+        }
+    }
+}
+
 /// Everything needed to render one hairstyle.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Style {
@@ -210,12 +312,8 @@ pub struct Style {
     pub camera: Camera,
     /// Colours and lights.
     pub look: Look,
-    /// Straightened hair, if any.
-    pub straight: Option<StraightHair>,
-    /// Natural curly hair as shells, if any.
-    pub curly: Option<CurlyParams>,
-    /// Braids or twists, if any.
-    pub braids: Option<BraidHair>,
+    /// The hair, layer by layer (none for a bald head).
+    pub layers: Vec<HairLayer>,
     /// Hair shadows.
     pub shadows: Shadows,
     /// Seed of all random variation.
@@ -244,8 +342,15 @@ fn check_vec(what: &str, v: Vec3, lo: f32, hi: f32) -> Result<()> {
 }
 
 impl Style {
-    /// Checks every value; the message names the field and what is allowed.
+    /// Checks every value; the message names the field and what is allowed. Layer `i`'s
+    /// keys are named `layer[i].<form>.<key>`.
     pub fn validate(&self) -> Result<()> {
+        self.validate_with(|i, form| format!("layer[{i}].{form}"))
+    }
+
+    /// [`Style::validate`], with layer `i`'s key path (as `straight` or `layer[2].braids`)
+    /// given by `path(i, form)`, so that a file's errors name the table that set it.
+    pub fn validate_with(&self, path: impl Fn(usize, &str) -> String) -> Result<()> {
         check_range("head.scale", self.head.scale, 0.5, 2.0)?;
         let c = &self.camera;
         check_range("camera.yaw", c.yaw, -3600.0, 3600.0)?;
@@ -307,189 +412,275 @@ impl Style {
         }
         check_range("shadows.sigma", s.sigma, 0.0, 100.0)?;
         check_range("shadows.deep_layer_mm", s.deep_layer_mm, 0.25, 50.0)?;
-        if let Some(b) = &self.braids {
-            let c = &b.curve;
-            for (what, v, lo, hi) in [
-                ("braids.r_mm", c.r * 1000.0, 0.2, 50.0),
-                ("braids.k_mm", c.k * 1000.0, 0.1, 100.0),
-                ("braids.f", c.f, 0.2, 10.0),
-                ("braids.wisp_radius_mm", c.wisp_radius * 1000.0, 0.2, 50.0),
-                ("braids.taper_start", c.taper_start, 0.0, 0.99),
-            ] {
-                check_range(what, v, lo, hi)?;
-            }
-            if !(2..=8).contains(&c.wisps) {
-                return Err(Error::Input(format!(
-                    "braids.wisps must be between 2 and 8, got {}",
-                    c.wisps
-                )));
-            }
-            match &b.layout {
-                Layout::Cornrows {
-                    rows,
-                    wave,
-                    feed_in,
-                    tail,
-                } => {
-                    if *rows == 0 || *rows > 60 {
-                        return Err(Error::Input(format!(
-                            "braids.rows must be between 1 and 60, got {rows}"
-                        )));
-                    }
-                    check_range("braids.wave", *wave, -0.2, 0.2)?;
-                    check_range("braids.feed_in", *feed_in, 0.1, 1.0)?;
-                    check_range("braids.tail_cm", *tail * 100.0, 0.0, 150.0)?;
-                }
-                Layout::Hanging {
-                    rows,
-                    columns,
-                    length,
-                } => {
-                    if *rows == 0 || *columns == 0 || rows * columns > 2000 {
-                        return Err(Error::Input(format!(
-                            "braids.rows × braids.columns must be between 1 and 2000, got {rows} × {columns}"
-                        )));
-                    }
-                    check_range("braids.length_cm", *length * 100.0, 1.0, 150.0)?;
-                }
-                Layout::Free(spines) => {
-                    for (i, s) in spines.iter().enumerate() {
-                        if s.len() < 2 || s.len() > 1000 {
-                            return Err(Error::Input(format!(
-                                "braids.spines[{i}] needs 2 to 1000 points, got {}",
-                                s.len()
-                            )));
-                        }
-                        for p in s {
-                            check_vec(&format!("braids.spines[{i}]"), *p, -2.0, 2.0)?;
-                        }
-                    }
-                }
-            }
-        }
-        if let Some(c) = &self.curly {
-            for (what, v, lo, hi) in [
-                ("curly.coil_radius_mm", c.coil_radius, 0.05, 10.0),
-                ("curly.pitch_mm", c.pitch, 0.2, 50.0),
-                ("curly.thickness_mm", c.thickness, 0.01, 0.5),
-                ("curly.density", c.density, 1.0, 1000.0),
-                ("curly.tile_mm", c.tile, 2.0, 40.0),
-                ("curly.height_mm", c.height, 1.0, 150.0),
-                ("curly.randomness", c.randomness, 0.0, 1.0),
-                ("curly.spongy_mm", c.spongy, 0.0, 50.0),
-                ("curly.clumping", c.clumping, 0.0, 1.0),
-                ("curly.clump_size", c.clump_size, 1.0, 100.0),
-                ("curly.skip", c.skip, 0.0, 1.0),
-                ("curly.switchback", c.switchback, 0.0, 1.0),
-                ("curly.shadow_floor", c.shadow_floor, 0.0, 1.0),
-                ("curly.shadow_gamma", c.shadow_gamma, 0.05, 10.0),
-            ] {
-                check_range(what, v, lo, hi)?;
-            }
-            if c.shells == 0 || c.shells > crate::shared::MAX_SHELLS {
-                return Err(Error::Input(format!(
-                    "curly.shells must be between 1 and {}, got {}",
-                    crate::shared::MAX_SHELLS,
-                    c.shells
-                )));
-            }
-            let strands = c.strands_per_tile();
-            if strands > 20_000 {
-                return Err(Error::Input(format!(
-                    "curly.density {} over a {} mm tile gives {strands} strands per tile; at most 20000 are allowed (lower the density or the tile)",
-                    c.density, c.tile
-                )));
-            }
-        }
-        if let Some(h) = &self.straight {
-            if h.comb.count == 0 || h.comb.count > 10_000 {
-                return Err(Error::Input(format!(
-                    "straight.control_hairs must be between 1 and 10000, got {}",
-                    h.comb.count
-                )));
-            }
-            if h.strands == 0 || h.strands > MAX_STRANDS {
-                return Err(Error::Input(format!(
-                    "straight.strands must be between 1 and {MAX_STRANDS}, got {}",
-                    h.strands
-                )));
-            }
-            check_range("straight.length_cm", h.comb.length * 100.0, 0.5, 150.0)?;
-            check_range("straight.part", h.comb.part, 0.0, 1.0)?;
-            check_range("straight.lift", h.comb.lift, 0.0, 1.0)?;
-            check_range("straight.gravity", h.comb.gravity, 0.0, 1.0)?;
-            check_range("straight.width_mm", h.width * 1000.0, 0.001, 10.0)?;
-            check_range("straight.length_jitter", h.length_jitter, 0.0, 0.5)?;
-            check_range("straight.frizz_mm", h.frizz * 1000.0, 0.0, 50.0)?;
-            check_range("straight.taper_start", h.taper_start, 0.0, 0.99)?;
-            for &s in &h.deleted {
-                if s >= h.strands {
-                    return Err(Error::Input(format!(
-                        "straight.delete: cannot delete strand {s}: strand indices run from 0 to {}",
-                        h.strands - 1
-                    )));
-                }
-            }
-            if h.controls.len() > 10_000 {
-                return Err(Error::Input(format!(
-                    "straight.control: at most 10000 control hairs, got {}",
-                    h.controls.len()
-                )));
-            }
-            for (i, c) in h.controls.iter().enumerate() {
-                for v in [c.root_uv.x, c.root_uv.y] {
-                    check_range(&format!("straight.control[{i}].root"), v, 0.0, 1.0)?;
-                }
-                if c.offsets.is_empty() || c.offsets.len() > 64 {
-                    return Err(Error::Input(format!(
-                        "straight.control[{i}].points_mm: give 1 to 64 points after the root, got {}",
-                        c.offsets.len()
-                    )));
-                }
-                for o in &c.offsets {
-                    check_vec(
-                        &format!("straight.control[{i}].points_mm"),
-                        *o * 1000.0,
-                        -2000.0,
-                        2000.0,
-                    )?;
-                }
-                if c.offsets.iter().all(|o| o.length() < 1e-4) {
-                    return Err(Error::Input(format!(
-                        "straight.control[{i}].points_mm: the hair has no length"
-                    )));
-                }
-            }
-            if h.moves.len() > MAX_STRAND_EDITS as usize {
-                return Err(Error::Input(format!(
-                    "at most {MAX_STRAND_EDITS} point moves are allowed, got {}",
-                    h.moves.len()
-                )));
-            }
-            for (i, mv) in h.moves.iter().enumerate() {
-                if mv.strand >= h.strands {
-                    return Err(Error::Input(format!(
-                        "straight.move[{i}].strand: cannot move a point of strand {}: strand indices run from 0 to {}",
-                        mv.strand,
-                        h.strands - 1
-                    )));
-                }
-                if mv.point == 0 || mv.point >= CONTROL_POINTS {
-                    return Err(Error::Input(format!(
-                        "straight.move[{i}].point: cannot move point {} of strand {}: points run from 1 to {} (the root, 0, stays on the scalp)",
-                        mv.point,
-                        mv.strand,
-                        CONTROL_POINTS - 1
-                    )));
-                }
-                check_vec(
-                    &format!("straight.move[{i}].offset_mm"),
-                    mv.offset * 1000.0,
-                    -500.0,
-                    500.0,
-                )?;
+        for (i, layer) in self.layers.iter().enumerate() {
+            let p = path(i, layer.hair.form());
+            validate_region(&p, &layer.region)?;
+            match &layer.hair {
+                Hair::Straight(h) => validate_straight(&p, h)?,
+                Hair::Curly(c) => validate_curly(&p, c)?,
+                Hair::Braids(b) => validate_braids(&p, b)?,
             }
         }
         Ok(())
     }
+
+    /// The first straight layer's hair, if any.
+    pub fn straight(&self) -> Option<&StraightHair> {
+        self.layers.iter().find_map(|l| match &l.hair {
+            Hair::Straight(h) => Some(h),
+            _ => None,
+        })
+    }
+
+    /// The first straight layer's hair, to edit.
+    pub fn straight_mut(&mut self) -> Option<&mut StraightHair> {
+        self.layers.iter_mut().find_map(|l| match &mut l.hair {
+            Hair::Straight(h) => Some(h),
+            _ => None,
+        })
+    }
+
+    /// The first curly layer's parameters, if any.
+    pub fn curly(&self) -> Option<&CurlyParams> {
+        self.layers.iter().find_map(|l| match &l.hair {
+            Hair::Curly(c) => Some(c),
+            _ => None,
+        })
+    }
+
+    /// The first curly layer's parameters, to edit.
+    pub fn curly_mut(&mut self) -> Option<&mut CurlyParams> {
+        self.layers.iter_mut().find_map(|l| match &mut l.hair {
+            Hair::Curly(c) => Some(c),
+            _ => None,
+        })
+    }
+
+    /// The first braided layer, if any.
+    pub fn braids(&self) -> Option<&BraidHair> {
+        self.layers.iter().find_map(|l| match &l.hair {
+            Hair::Braids(b) => Some(b),
+            _ => None,
+        })
+    }
+
+    /// The first braided layer, to edit.
+    pub fn braids_mut(&mut self) -> Option<&mut BraidHair> {
+        self.layers.iter_mut().find_map(|l| match &mut l.hair {
+            Hair::Braids(b) => Some(b),
+            _ => None,
+        })
+    }
+
+    /// Removes every layer of `form` (`straight`, `curly` or `braids`).
+    pub fn remove_form(&mut self, form: &str) {
+        self.layers.retain(|l| l.hair.form() != form);
+    }
+
+    /// Adds a layer of `hair` over the whole scalp.
+    pub fn add(&mut self, hair: Hair) {
+        self.layers.push(HairLayer::new(hair));
+    }
+}
+
+fn validate_region(p: &str, r: &Region) -> Result<()> {
+    for (what, [lo, hi]) in [("u", r.u), ("v", r.v)] {
+        check_range(&format!("{p}.region.{what}"), lo, 0.0, 1.0)?;
+        check_range(&format!("{p}.region.{what}"), hi, 0.0, 1.0)?;
+        if hi <= lo {
+            return Err(Error::Input(format!(
+                "{p}.region.{what}: give [from, to] with from < to, got [{lo}, {hi}]"
+            )));
+        }
+    }
+    check_range(&format!("{p}.region.feather"), r.feather, 0.0, 0.5)
+}
+
+fn validate_braids(p: &str, b: &BraidHair) -> Result<()> {
+    let c = &b.curve;
+    for (what, v, lo, hi) in [
+        ("r_mm", c.r * 1000.0, 0.2, 50.0),
+        ("k_mm", c.k * 1000.0, 0.1, 100.0),
+        ("f", c.f, 0.2, 10.0),
+        ("wisp_radius_mm", c.wisp_radius * 1000.0, 0.2, 50.0),
+        ("taper_start", c.taper_start, 0.0, 0.99),
+    ] {
+        check_range(&format!("{p}.{what}"), v, lo, hi)?;
+    }
+    if !(2..=8).contains(&c.wisps) {
+        return Err(Error::Input(format!(
+            "{p}.wisps must be between 2 and 8, got {}",
+            c.wisps
+        )));
+    }
+    match &b.layout {
+        Layout::Cornrows {
+            rows,
+            wave,
+            feed_in,
+            tail,
+        } => {
+            if *rows == 0 || *rows > 60 {
+                return Err(Error::Input(format!(
+                    "{p}.rows must be between 1 and 60, got {rows}"
+                )));
+            }
+            check_range(&format!("{p}.wave"), *wave, -0.2, 0.2)?;
+            check_range(&format!("{p}.feed_in"), *feed_in, 0.1, 1.0)?;
+            check_range(&format!("{p}.tail_cm"), *tail * 100.0, 0.0, 150.0)?;
+        }
+        Layout::Hanging {
+            rows,
+            columns,
+            length,
+        } => {
+            if *rows == 0 || *columns == 0 || rows * columns > 2000 {
+                return Err(Error::Input(format!(
+                    "{p}.rows × braids.columns must be between 1 and 2000, got {rows} × {columns}"
+                )));
+            }
+            check_range(&format!("{p}.length_cm"), *length * 100.0, 1.0, 150.0)?;
+        }
+        Layout::Free(spines) => {
+            for (i, s) in spines.iter().enumerate() {
+                if s.len() < 2 || s.len() > 1000 {
+                    return Err(Error::Input(format!(
+                        "{p}.spines[{i}] needs 2 to 1000 points, got {}",
+                        s.len()
+                    )));
+                }
+                for p in s {
+                    check_vec(&format!("{p}.spines[{i}]"), *p, -2.0, 2.0)?;
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+fn validate_curly(p: &str, c: &CurlyParams) -> Result<()> {
+    for (what, v, lo, hi) in [
+        ("coil_radius_mm", c.coil_radius, 0.05, 10.0),
+        ("pitch_mm", c.pitch, 0.2, 50.0),
+        ("thickness_mm", c.thickness, 0.01, 0.5),
+        ("density", c.density, 1.0, 1000.0),
+        ("tile_mm", c.tile, 2.0, 40.0),
+        ("height_mm", c.height, 1.0, 150.0),
+        ("randomness", c.randomness, 0.0, 1.0),
+        ("spongy_mm", c.spongy, 0.0, 50.0),
+        ("clumping", c.clumping, 0.0, 1.0),
+        ("clump_size", c.clump_size, 1.0, 100.0),
+        ("skip", c.skip, 0.0, 1.0),
+        ("switchback", c.switchback, 0.0, 1.0),
+        ("shadow_floor", c.shadow_floor, 0.0, 1.0),
+        ("shadow_gamma", c.shadow_gamma, 0.05, 10.0),
+    ] {
+        check_range(&format!("{p}.{what}"), v, lo, hi)?;
+    }
+    if c.shells == 0 || c.shells > crate::shared::MAX_SHELLS {
+        return Err(Error::Input(format!(
+            "{p}.shells must be between 1 and {}, got {}",
+            crate::shared::MAX_SHELLS,
+            c.shells
+        )));
+    }
+    let strands = c.strands_per_tile();
+    if strands > 20_000 {
+        return Err(Error::Input(format!(
+                "{p}.density {} over a {} mm tile gives {strands} strands per tile; at most 20000 are allowed (lower the density or the tile)",
+                c.density, c.tile
+            )));
+    }
+    Ok(())
+}
+
+fn validate_straight(p: &str, h: &StraightHair) -> Result<()> {
+    if h.comb.count == 0 || h.comb.count > 10_000 {
+        return Err(Error::Input(format!(
+            "{p}.control_hairs must be between 1 and 10000, got {}",
+            h.comb.count
+        )));
+    }
+    if h.strands == 0 || h.strands > MAX_STRANDS {
+        return Err(Error::Input(format!(
+            "{p}.strands must be between 1 and {MAX_STRANDS}, got {}",
+            h.strands
+        )));
+    }
+    check_range(&format!("{p}.length_cm"), h.comb.length * 100.0, 0.5, 150.0)?;
+    check_range(&format!("{p}.part"), h.comb.part, 0.0, 1.0)?;
+    check_range(&format!("{p}.lift"), h.comb.lift, 0.0, 1.0)?;
+    check_range(&format!("{p}.gravity"), h.comb.gravity, 0.0, 1.0)?;
+    check_range(&format!("{p}.width_mm"), h.width * 1000.0, 0.001, 10.0)?;
+    check_range(&format!("{p}.length_jitter"), h.length_jitter, 0.0, 0.5)?;
+    check_range(&format!("{p}.frizz_mm"), h.frizz * 1000.0, 0.0, 50.0)?;
+    check_range(&format!("{p}.taper_start"), h.taper_start, 0.0, 0.99)?;
+    for &s in &h.deleted {
+        if s >= h.strands {
+            return Err(Error::Input(format!(
+                "{p}.delete: cannot delete strand {s}: strand indices run from 0 to {}",
+                h.strands - 1
+            )));
+        }
+    }
+    if h.controls.len() > 10_000 {
+        return Err(Error::Input(format!(
+            "{p}.control: at most 10000 control hairs, got {}",
+            h.controls.len()
+        )));
+    }
+    for (i, c) in h.controls.iter().enumerate() {
+        for v in [c.root_uv.x, c.root_uv.y] {
+            check_range(&format!("{p}.control[{i}].root"), v, 0.0, 1.0)?;
+        }
+        if c.offsets.is_empty() || c.offsets.len() > 64 {
+            return Err(Error::Input(format!(
+                "{p}.control[{i}].points_mm: give 1 to 64 points after the root, got {}",
+                c.offsets.len()
+            )));
+        }
+        for o in &c.offsets {
+            check_vec(
+                &format!("{p}.control[{i}].points_mm"),
+                *o * 1000.0,
+                -2000.0,
+                2000.0,
+            )?;
+        }
+        if c.offsets.iter().all(|o| o.length() < 1e-4) {
+            return Err(Error::Input(format!(
+                "{p}.control[{i}].points_mm: the hair has no length"
+            )));
+        }
+    }
+    if h.moves.len() > MAX_STRAND_EDITS as usize {
+        return Err(Error::Input(format!(
+            "{p}.move: at most {MAX_STRAND_EDITS} point moves are allowed, got {}",
+            h.moves.len()
+        )));
+    }
+    for (i, mv) in h.moves.iter().enumerate() {
+        if mv.strand >= h.strands {
+            return Err(Error::Input(format!(
+                    "{p}.move[{i}].strand: cannot move a point of strand {}: strand indices run from 0 to {}",
+                    mv.strand,
+                    h.strands - 1
+                )));
+        }
+        if mv.point == 0 || mv.point >= CONTROL_POINTS {
+            return Err(Error::Input(format!(
+                    "{p}.move[{i}].point: cannot move point {} of strand {}: points run from 1 to {} (the root, 0, stays on the scalp)",
+                    mv.point,
+                    mv.strand,
+                    CONTROL_POINTS - 1
+                )));
+        }
+        check_vec(
+            &format!("{p}.move[{i}].offset_mm"),
+            mv.offset * 1000.0,
+            -500.0,
+            500.0,
+        )?;
+    }
+    Ok(())
 }

@@ -1,6 +1,8 @@
 //! Built-in hairstyles.
 
-use super::{BraidHair, IlluminationMode, Light, Look, ShadowMode, StraightHair, Style};
+use super::{
+    BraidHair, Hair, HairLayer, IlluminationMode, Light, Look, ShadowMode, StraightHair, Style,
+};
 use crate::error::{Error, Result};
 use crate::model::braids::{CurveParams, EndStyle, Layout};
 use crate::model::control_hairs::CombParams;
@@ -151,9 +153,7 @@ pub fn preset(name: &str) -> Result<Style> {
         head: Head::default(),
         camera: Camera::default(),
         look: default_look(),
-        straight: None,
-        curly: None,
-        braids: None,
+        layers: Vec::new(),
         shadows: Default::default(),
         seed: 1,
     };
@@ -167,11 +167,11 @@ pub fn preset(name: &str) -> Result<Style> {
         ..base.look.clone()
     };
     let braided = |layout: Layout, curve: CurveParams, camera: Camera| Style {
-        braids: Some(BraidHair {
+        layers: vec![HairLayer::new(Hair::Braids(BraidHair {
             layout,
             curve,
             cap: true,
-        }),
+        }))],
         camera,
         look: braid_look.clone(),
         ..base.clone()
@@ -212,11 +212,11 @@ pub fn preset(name: &str) -> Result<Style> {
     };
     match name {
         "straight" => Ok(Style {
-            straight: Some(straight_hair()),
+            layers: vec![HairLayer::new(Hair::Straight(straight_hair()))],
             ..base
         }),
         "curly" => Ok(Style {
-            curly: Some(CoilType::T4c.params()),
+            layers: vec![HairLayer::new(Hair::Curly(CoilType::T4c.params()))],
             look: dark_brown(&base.look),
             camera: Camera {
                 yaw: 40.0,
@@ -227,12 +227,12 @@ pub fn preset(name: &str) -> Result<Style> {
             ..base
         }),
         "afro" => Ok(Style {
-            curly: Some(CurlyParams {
+            layers: vec![HairLayer::new(Hair::Curly(CurlyParams {
                 height: 40.0,
                 shells: 32,
                 shape: CurlyShape::Afro,
                 ..CoilType::T4b.params()
-            }),
+            }))],
             look: {
                 let (hair_color, spec_color) =
                     super::file::named_hair_color("black").expect("a named colour");
@@ -251,11 +251,11 @@ pub fn preset(name: &str) -> Result<Style> {
             ..base
         }),
         "fade" => Ok(Style {
-            curly: Some(CurlyParams {
+            layers: vec![HairLayer::new(Hair::Curly(CurlyParams {
                 height: 18.0,
                 shape: CurlyShape::Fade,
                 ..CoilType::T4c.params()
-            }),
+            }))],
             look: dark_brown(&base.look),
             camera: Camera {
                 yaw: 60.0,
@@ -331,7 +331,7 @@ pub fn preset(name: &str) -> Result<Style> {
         }),
         "fig4a-control-hairs" => {
             let mut s = preset("straight")?;
-            let h = s.straight.as_mut().expect("straight hair");
+            let h = s.straight_mut().expect("straight hair");
             (h.strands, h.width, h.length_jitter, h.frizz) = (h.comb.count, 0.0015, 0.0, 0.0);
             Ok(named(s, name))
         }
@@ -359,7 +359,7 @@ pub fn preset(name: &str) -> Result<Style> {
                 distance: 0.55,
                 ..Camera::default()
             };
-            let c = s.curly.as_mut().expect("curly hair");
+            let c = s.curly_mut().expect("curly hair");
             c.shading = if name == "fig7a-unlit" {
                 ShellShading::Unlit
             } else {

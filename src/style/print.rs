@@ -5,8 +5,10 @@ use super::file::{
     BraidsTable, CameraTable, ColorTable, ControlTable, CurlyTable, HairColor, HeadTable,
     IlluminationTable, LightTable, MoveTable, ShadowsTable, StraightTable, StyleFile,
 };
-use super::Style;
+use super::file::{LayerTable, RegionTable};
+use super::{BraidHair, Hair, StraightHair, Style};
 use crate::model::braids::{CurveKind, EndStyle, Layout};
+use crate::model::curly::CurlyParams;
 use glam::Vec3;
 
 /// The f32 that, divided by `scale` as the parser does, gives `v` back exactly (a value in
@@ -88,127 +90,9 @@ pub fn to_file(style: &Style) -> StyleFile {
                 })
                 .collect(),
         ),
-        straight: style.straight.as_ref().map(|h| StraightTable {
-            control_hairs: Some(h.comb.count),
-            strands: Some(h.strands),
-            length_cm: cm(h.comb.length),
-            part: Some(h.comb.part),
-            lift: Some(h.comb.lift),
-            gravity: Some(h.comb.gravity),
-            width_mm: mm(h.width),
-            length_jitter: Some(h.length_jitter),
-            frizz_mm: mm(h.frizz),
-            taper_start: Some(h.taper_start),
-            delete: Some(h.deleted.clone()),
-            moves: Some(
-                h.moves
-                    .iter()
-                    .map(|mv| MoveTable {
-                        strand: mv.strand,
-                        point: mv.point,
-                        offset_mm: [mv.offset.x, mv.offset.y, mv.offset.z]
-                            .map(|v| scaled(v, 1000.0)),
-                    })
-                    .collect(),
-            ),
-            control: (!h.controls.is_empty()).then(|| {
-                h.controls
-                    .iter()
-                    .map(|c| ControlTable {
-                        root: c.root_uv.to_array(),
-                        points_mm: c
-                            .offsets
-                            .iter()
-                            .map(|o| o.to_array().map(|v| scaled(v, 1000.0)))
-                            .collect(),
-                    })
-                    .collect()
-            }),
-        }),
-        curly: style.curly.map(|p| CurlyTable {
-            coil: None,
-            shape: name_of(p.shape),
-            shading: name_of(p.shading),
-            coil_radius_mm: Some(p.coil_radius),
-            pitch_mm: Some(p.pitch),
-            thickness_mm: Some(p.thickness),
-            density: Some(p.density),
-            tile_mm: Some(p.tile),
-            height_mm: Some(p.height),
-            randomness: Some(p.randomness),
-            spongy_mm: Some(p.spongy),
-            clumping: Some(p.clumping),
-            clump_size: Some(p.clump_size),
-            skip: Some(p.skip),
-            switchback: Some(p.switchback),
-            shells: Some(p.shells),
-            shadow_floor: Some(p.shadow_floor),
-            shadow_gamma: Some(p.shadow_gamma),
-            fins: Some(p.fins),
-            explicit: Some(p.explicit),
-        }),
-        braids: style.braids.as_ref().map(|b| {
-            let cv = &b.curve;
-            let mut t = BraidsTable {
-                curve: Some(
-                    match cv.kind {
-                        CurveKind::Braid => "braid",
-                        CurveKind::Twist => "twist",
-                    }
-                    .into(),
-                ),
-                r_mm: mm(cv.r),
-                k_mm: mm(cv.k),
-                f: Some(cv.f),
-                wisps: Some(cv.wisps),
-                wisp_radius_mm: mm(cv.wisp_radius),
-                taper_start: Some(cv.taper_start),
-                end: Some(
-                    match cv.end {
-                        EndStyle::Tapered => "tapered",
-                        EndStyle::Sealed => "sealed",
-                        EndStyle::Loose => "loose",
-                    }
-                    .into(),
-                ),
-                cap: Some(b.cap),
-                ..BraidsTable::default()
-            };
-            match &b.layout {
-                Layout::Cornrows {
-                    rows,
-                    wave,
-                    feed_in,
-                    tail,
-                } => {
-                    t.layout = Some("cornrows".into());
-                    t.rows = Some(*rows);
-                    t.wave = Some(*wave);
-                    t.feed_in = Some(*feed_in);
-                    t.tail_cm = cm(*tail);
-                }
-                Layout::Hanging {
-                    rows,
-                    columns,
-                    length,
-                } => {
-                    t.layout = Some("hanging".into());
-                    t.rows = Some(*rows);
-                    t.columns = Some(*columns);
-                    t.length_cm = cm(*length);
-                }
-                Layout::Free(spines) => {
-                    t.layout = Some("free".into());
-                    t.spines = Some(
-                        spines
-                            .iter()
-                            .map(|s| s.iter().map(|p| p.to_array()).collect())
-                            .collect(),
-                    );
-                }
-            }
-            t
-        }),
+        straight: None,
+        curly: None,
+        braids: None,
         shadows: Some(ShadowsTable {
             mode: Some(style.shadows.mode.name()),
             slices: Some(style.shadows.slices),
@@ -216,7 +100,160 @@ pub fn to_file(style: &Style) -> StyleFile {
             sigma: Some(style.shadows.sigma),
             deep_layer_mm: Some(style.shadows.deep_layer_mm),
         }),
+        layer: Some(
+            style
+                .layers
+                .iter()
+                .map(|l| {
+                    let region = (!l.region.is_all()).then_some(RegionTable {
+                        u: Some(l.region.u),
+                        v: Some(l.region.v),
+                        feather: Some(l.region.feather),
+                    });
+                    let mut t = LayerTable {
+                        name: Some(l.name.clone()),
+                        ..LayerTable::default()
+                    };
+                    match &l.hair {
+                        Hair::Straight(h) => t.straight = Some(straight_table(h, region)),
+                        Hair::Curly(c) => t.curly = Some(curly_table(c, region)),
+                        Hair::Braids(b) => t.braids = Some(braids_table(b, region)),
+                    }
+                    t
+                })
+                .collect(),
+        ),
     }
+}
+
+fn straight_table(h: &StraightHair, region: Option<RegionTable>) -> StraightTable {
+    StraightTable {
+        region,
+        control_hairs: Some(h.comb.count),
+        strands: Some(h.strands),
+        length_cm: cm(h.comb.length),
+        part: Some(h.comb.part),
+        lift: Some(h.comb.lift),
+        gravity: Some(h.comb.gravity),
+        width_mm: mm(h.width),
+        length_jitter: Some(h.length_jitter),
+        frizz_mm: mm(h.frizz),
+        taper_start: Some(h.taper_start),
+        delete: Some(h.deleted.clone()),
+        moves: Some(
+            h.moves
+                .iter()
+                .map(|mv| MoveTable {
+                    strand: mv.strand,
+                    point: mv.point,
+                    offset_mm: [mv.offset.x, mv.offset.y, mv.offset.z].map(|v| scaled(v, 1000.0)),
+                })
+                .collect(),
+        ),
+        control: (!h.controls.is_empty()).then(|| {
+            h.controls
+                .iter()
+                .map(|c| ControlTable {
+                    root: c.root_uv.to_array(),
+                    points_mm: c
+                        .offsets
+                        .iter()
+                        .map(|o| o.to_array().map(|v| scaled(v, 1000.0)))
+                        .collect(),
+                })
+                .collect()
+        }),
+    }
+}
+
+fn curly_table(p: &CurlyParams, region: Option<RegionTable>) -> CurlyTable {
+    CurlyTable {
+        region,
+        coil: None,
+        shape: name_of(p.shape),
+        shading: name_of(p.shading),
+        coil_radius_mm: Some(p.coil_radius),
+        pitch_mm: Some(p.pitch),
+        thickness_mm: Some(p.thickness),
+        density: Some(p.density),
+        tile_mm: Some(p.tile),
+        height_mm: Some(p.height),
+        randomness: Some(p.randomness),
+        spongy_mm: Some(p.spongy),
+        clumping: Some(p.clumping),
+        clump_size: Some(p.clump_size),
+        skip: Some(p.skip),
+        switchback: Some(p.switchback),
+        shells: Some(p.shells),
+        shadow_floor: Some(p.shadow_floor),
+        shadow_gamma: Some(p.shadow_gamma),
+        fins: Some(p.fins),
+        explicit: Some(p.explicit),
+    }
+}
+
+fn braids_table(b: &BraidHair, region: Option<RegionTable>) -> BraidsTable {
+    let cv = &b.curve;
+    let mut t = BraidsTable {
+        curve: Some(
+            match cv.kind {
+                CurveKind::Braid => "braid",
+                CurveKind::Twist => "twist",
+            }
+            .into(),
+        ),
+        r_mm: mm(cv.r),
+        k_mm: mm(cv.k),
+        f: Some(cv.f),
+        wisps: Some(cv.wisps),
+        wisp_radius_mm: mm(cv.wisp_radius),
+        taper_start: Some(cv.taper_start),
+        end: Some(
+            match cv.end {
+                EndStyle::Tapered => "tapered",
+                EndStyle::Sealed => "sealed",
+                EndStyle::Loose => "loose",
+            }
+            .into(),
+        ),
+        cap: Some(b.cap),
+        region,
+        ..BraidsTable::default()
+    };
+    match &b.layout {
+        Layout::Cornrows {
+            rows,
+            wave,
+            feed_in,
+            tail,
+        } => {
+            t.layout = Some("cornrows".into());
+            t.rows = Some(*rows);
+            t.wave = Some(*wave);
+            t.feed_in = Some(*feed_in);
+            t.tail_cm = cm(*tail);
+        }
+        Layout::Hanging {
+            rows,
+            columns,
+            length,
+        } => {
+            t.layout = Some("hanging".into());
+            t.rows = Some(*rows);
+            t.columns = Some(*columns);
+            t.length_cm = cm(*length);
+        }
+        Layout::Free(spines) => {
+            t.layout = Some("free".into());
+            t.spines = Some(
+                spines
+                    .iter()
+                    .map(|s| s.iter().map(|p| p.to_array()).collect())
+                    .collect(),
+            );
+        }
+    }
+    t
 }
 
 /// Shortens every float that holds an f32 to the briefest decimal that reads back as the

@@ -28,7 +28,7 @@ Controls:
   left drag      orbit the camera        right drag   pan
   wheel          zoom                    R            reset the camera
   arrow keys     move the key light      Tab / S-Tab  next / previous preset
-  1 2 3          toggle straight / curly / braided layers
+  1 … 9          toggle hair layer 1 … 9 (the style's layers, in order)
   I              cycle illumination (hair, Kajiya-Kay, Lambert/Phong = Fig. 6a-b, unlit)
   U              cycle shell shading (Fig. 7a unlit, 7b self-shadow, 7c full)
   M              cycle shadow mode (osm, deep-opacity, shadow-map, none)
@@ -98,12 +98,10 @@ pub fn run(gpu: &Gpu, options: ViewOptions) -> Result<ViewReport> {
     Ok(report)
 }
 
-/// Hair layers that can be switched off.
-#[derive(Debug, Clone, Copy)]
+/// Hair layers switched off, by index into the style's layers.
+#[derive(Debug, Clone, Default)]
 struct Layers {
-    straight: bool,
-    curly: bool,
-    braids: bool,
+    hidden: Vec<usize>,
 }
 
 /// What the user changed on top of the style.
@@ -186,11 +184,7 @@ impl App {
             base,
             shown: None,
             preset_index,
-            layers: Layers {
-                straight: true,
-                curly: true,
-                braids: true,
-            },
+            layers: Layers::default(),
             tweaks: Tweaks {
                 density_scale: 1.0,
                 ..Tweaks::default()
@@ -218,22 +212,21 @@ impl App {
     fn effective_style(&self) -> Style {
         let mut s = self.base.clone();
         let t = &self.tweaks;
-        if !self.layers.straight {
-            s.straight = None;
-        }
-        if !self.layers.curly {
-            s.curly = None;
-        }
-        if !self.layers.braids {
-            s.braids = None;
-        }
+        let mut index = 0;
+        s.layers.retain(|_| {
+            index += 1;
+            !self.layers.hidden.contains(&(index - 1))
+        });
         if let Some(m) = t.illumination {
             s.look.mode = m;
         }
         if let Some(m) = t.shadows {
             s.shadows.mode = m;
         }
-        if let Some(c) = s.curly.as_mut() {
+        for c in s.layers.iter_mut().filter_map(|l| match &mut l.hair {
+            crate::style::Hair::Curly(c) => Some(c),
+            _ => None,
+        }) {
             if let Some(sh) = t.shell_shading {
                 c.shading = sh;
             }
@@ -473,9 +466,17 @@ impl App {
                     self.update_title(true);
                 }
                 "r" | "R" => self.camera = self.base.camera,
-                "1" => self.layers.straight = !self.layers.straight,
-                "2" => self.layers.curly = !self.layers.curly,
-                "3" => self.layers.braids = !self.layers.braids,
+                "1" | "2" | "3" | "4" | "5" | "6" | "7" | "8" | "9" => {
+                    let i = ch.parse::<usize>().unwrap_or(1) - 1;
+                    if i < self.base.layers.len() {
+                        match self.layers.hidden.iter().position(|&h| h == i) {
+                            Some(k) => {
+                                self.layers.hidden.remove(k);
+                            }
+                            None => self.layers.hidden.push(i),
+                        }
+                    }
+                }
                 "i" | "I" => {
                     use IlluminationMode as M;
                     let all = [M::Hair, M::KajiyaKay, M::LambertPhong, M::Unlit];
@@ -488,7 +489,7 @@ impl App {
                     let all = [S::Unlit, S::SelfShadow, S::Full];
                     let now = t
                         .shell_shading
-                        .or(self.base.curly.map(|c| c.shading))
+                        .or(self.base.curly().map(|c| c.shading))
                         .unwrap_or(S::Full);
                     let i = all.iter().position(|m| *m == now).unwrap_or(2);
                     t.shell_shading = Some(all[cycle(i, all.len())]);
@@ -501,7 +502,7 @@ impl App {
                     t.shadows = Some(all[cycle(i, all.len())]);
                 }
                 "+" | "=" | "-" => {
-                    if let Some(c) = self.base.curly {
+                    if let Some(c) = self.base.curly() {
                         let n = t.shells.unwrap_or(c.shells) as i64;
                         let step = if ch == "-" { -2 } else { 2 };
                         t.shells = Some((n + step).clamp(2, 64) as u32);
