@@ -256,8 +256,13 @@ pub fn spines(head: &Head, scalp: &Scalp, layout: &Layout, curve: &CurveParams) 
                         continue;
                     }
                     let root = s.position + s.normal * (0.5 * raise);
-                    // Braids leave the part along the scalp, downhill, then hang.
-                    let down = Vec3::NEG_Y - s.normal * Vec3::NEG_Y.dot(s.normal);
+                    // Braids leave the part along the scalp, downhill and away from the
+                    // face (back, and out to their own side), then hang: the front ones
+                    // frame the face instead of falling over it.
+                    let away = Vec3::new(1.0 - 2.0 * uv.y, 0.0, -1.0);
+                    let tangent = |v: Vec3| v - s.normal * v.dot(s.normal);
+                    let down = tangent(Vec3::NEG_Y).normalize_or(s.tangent_u)
+                        + tangent(away).normalize_or_zero() * 0.8;
                     let start = (down.normalize_or(s.tangent_u) + s.normal * 0.25).normalize();
                     // Keep the whole braid, not just its axis, off the head and shoulders.
                     let clear = curve.r + curve.wisp_radius + 0.001;

@@ -49,6 +49,9 @@ pub enum CurlyShape {
     Afro,
     /// A tapered fade: full on top, down to a few millimetres at the sides and nape.
     Fade,
+    /// An afro puff: hair gathered into a ball on the back of the crown, `height` thick
+    /// at its fullest (give the layer a region over the back of the head).
+    Puff,
 }
 
 /// Parameters of curly hair, in millimetres where they are lengths.
@@ -300,6 +303,15 @@ fn hairline_distance(points: &[ScalpPoint], n: usize) -> Vec<f32> {
     d
 }
 
+/// Distance from `p` along unit `d` to where the ray leaves the ellipsoid (centre `c`,
+/// `radii`); 0 where it misses.
+fn exit_distance(p: Vec3, d: Vec3, c: Vec3, radii: Vec3) -> f32 {
+    let (o, d) = ((p - c) / radii, d / radii);
+    let (a, b, cc) = (d.dot(d), 2.0 * o.dot(d), o.dot(o) - 1.0);
+    let disc = (b * b - 4.0 * a * cc).max(0.0);
+    (-b + disc.sqrt()) / (2.0 * a)
+}
+
 fn shape_profile(shape: CurlyShape, height_m: f32, scalp: &Scalp, uv: Vec2) -> f32 {
     let p = scalp.sample(uv);
     match shape {
@@ -309,10 +321,15 @@ fn shape_profile(shape: CurlyShape, height_m: f32, scalp: &Scalp, uv: Vec2) -> f
             // is round; `height` is the thickness on top of the crown.
             let c = scalp.head.cranium_center() + Vec3::new(0.0, 0.01, -0.01);
             let radii = Vec3::new(0.074, 0.086, 0.098) * scalp.head.scale + Vec3::splat(height_m);
-            let (o, d) = ((p.position - c) / radii, p.normal / radii);
-            let (a, b, cc) = (d.dot(d), 2.0 * o.dot(d), o.dot(o) - 1.0);
-            let disc = (b * b - 4.0 * a * cc).max(0.0);
-            ((-b + disc.sqrt()) / (2.0 * a)).clamp(0.003, 1.5 * height_m)
+            exit_distance(p.position, p.normal, c, radii).clamp(0.003, 1.5 * height_m)
+        }
+        CurlyShape::Puff => {
+            // A ball centred behind and above the occiput: the hair rises steeply from the
+            // gathered edge and rounds off at the back.
+            let s = scalp.head.scale;
+            let c = scalp.head.cranium_center() + Vec3::new(0.0, 0.03, -0.085) * s;
+            let r = 0.035 * s + height_m;
+            exit_distance(p.position, p.normal, c, Vec3::splat(r)).clamp(0.003, 2.0 * height_m)
         }
         CurlyShape::Fade => {
             // Full above the temples, fading to 3 mm at the sides and nape.

@@ -468,10 +468,16 @@ fn locate(text: &str, path: &str) -> Option<(usize, usize)> {
         .unwrap_or(path);
     let (table, key) = path.rsplit_once('.').unwrap_or(("", path));
     let (table, index) = indexed(table);
-    find(&table, index, Some(key)).or_else(|| {
-        let (whole, index) = indexed(path);
-        find(&whole, index, None)
-    })
+    find(&table, index, Some(key))
+        .or_else(|| {
+            let (whole, index) = indexed(path);
+            find(&whole, index, None)
+        })
+        // `straight.region.u` is a field of the inline table `region`: try its parent.
+        .or_else(|| {
+            path.rsplit_once('.')
+                .and_then(|(parent, _)| locate(text, parent))
+        })
 }
 
 fn rgb(v: [f32; 3]) -> Vec3 {

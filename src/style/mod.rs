@@ -536,7 +536,7 @@ fn validate_braids(p: &str, b: &BraidHair) -> Result<()> {
         } => {
             if *rows == 0 || *columns == 0 || rows * columns > 2000 {
                 return Err(Error::Input(format!(
-                    "{p}.rows × braids.columns must be between 1 and 2000, got {rows} × {columns}"
+                    "{p}.rows × {p}.columns must be between 1 and 2000, got {rows} × {columns}"
                 )));
             }
             check_range(&format!("{p}.length_cm"), *length * 100.0, 1.0, 150.0)?;

@@ -1,7 +1,8 @@
 //! Built-in hairstyles.
 
 use super::{
-    BraidHair, Hair, HairLayer, IlluminationMode, Light, Look, ShadowMode, StraightHair, Style,
+    BraidHair, Hair, HairLayer, IlluminationMode, Light, Look, Region, ShadowMode, StraightHair,
+    Style,
 };
 use crate::error::{Error, Result};
 use crate::model::braids::{CurveParams, EndStyle, Layout};
@@ -58,6 +59,21 @@ pub const PRESETS: &[(&str, &str, &str)] = &[
         "cornrows-tails",
         "",
         "Cornrows that end in hanging braids at the nape",
+    ),
+    (
+        "cornrows-puff",
+        "",
+        "Layers: cornrows over the front half, ending in an afro puff of 4b coils at the back",
+    ),
+    (
+        "fringe-braids",
+        "",
+        "Layers: a straightened fringe over the forehead, box braids behind it",
+    ),
+    (
+        "twists-over-curly",
+        "",
+        "Layers: two-strand twists hanging from a short 4c curly base",
     ),
     ("bald", "", "The head alone, no hair"),
     (
@@ -135,6 +151,15 @@ pub fn straight_hair() -> StraightHair {
         deleted: Vec::new(),
         moves: Vec::new(),
         controls: Vec::new(),
+    }
+}
+
+/// A layer region from u = `from` to `to` (forehead to nape), across the whole head.
+fn front_back(from: f32, to: f32) -> Region {
+    Region {
+        u: [from, to],
+        v: [0.0, 1.0],
+        feather: 0.03,
     }
 }
 
@@ -322,6 +347,76 @@ pub fn preset(name: &str) -> Result<Style> {
                 ..base.camera
             },
         )),
+        "cornrows-puff" => {
+            let mut s = preset("cornrows")?;
+            s.layers[0].region = front_back(0.0, 0.5);
+            s.layers.push(HairLayer {
+                name: "puff".into(),
+                region: front_back(0.5, 1.0),
+                hair: Hair::Curly(CurlyParams {
+                    height: 45.0,
+                    shells: 32,
+                    shape: CurlyShape::Puff,
+                    ..CoilType::T4b.params()
+                }),
+            });
+            s.layers[0].name = "cornrows".into();
+            s.camera = Camera {
+                yaw: 115.0,
+                pitch: 15.0,
+                distance: 0.9,
+                ..base.camera
+            };
+            Ok(named(s, name))
+        }
+        "fringe-braids" => {
+            let mut s = preset("braids")?;
+            s.layers[0].region = front_back(0.2, 1.0);
+            s.layers.push(HairLayer {
+                name: "fringe".into(),
+                region: front_back(0.0, 0.2),
+                hair: Hair::Straight(StraightHair {
+                    comb: CombParams {
+                        length: 0.1,
+                        ..CombParams::default()
+                    },
+                    ..straight_hair()
+                }),
+            });
+            s.camera = Camera {
+                yaw: 25.0,
+                pitch: 8.0,
+                distance: 1.0,
+                target: glam::Vec3::new(0.0, -0.1, 0.0),
+                ..base.camera
+            };
+            Ok(named(s, name))
+        }
+        "twists-over-curly" => {
+            let mut s = preset("curly")?;
+            s.layers[0].name = "curly base".into();
+            s.layers.push(HairLayer {
+                name: "twists".into(),
+                region: Region::ALL,
+                hair: Hair::Braids(BraidHair {
+                    layout: Layout::Hanging {
+                        rows: 6,
+                        columns: 8,
+                        length: 0.15,
+                    },
+                    curve: CurveParams::twist(0.011),
+                    cap: false,
+                }),
+            });
+            s.camera = Camera {
+                yaw: 125.0,
+                pitch: 12.0,
+                distance: 0.85,
+                target: glam::Vec3::new(0.0, -0.07, 0.0),
+                ..base.camera
+            };
+            Ok(named(s, name))
+        }
         "bald" => Ok(Style {
             look: Look {
                 scalp_tint: 0.0,
