@@ -6,6 +6,7 @@
 pub mod bench;
 pub mod error;
 pub mod gpu;
+pub mod interchange;
 pub mod model;
 pub mod output;
 pub mod render;

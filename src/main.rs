@@ -78,6 +78,24 @@ enum Command {
         #[arg(long)]
         seed: Option<u32>,
     },
+    /// Export a hairstyle's geometry for other tools: the GPU-expanded strands (read back)
+    /// as Cem Yuksel's .hair format and as OBJ polylines (strands.hair, strands.obj), the
+    /// braid and twist wisps (braids.obj), the parted-hair caps (cap.obj) and the head
+    /// (head.obj), in metres with +y up and +z towards the face.
+    Export {
+        /// Preset hairstyle.
+        #[arg(long, default_value = "straight", conflicts_with = "style_file")]
+        style: String,
+        /// A TOML hairstyle file instead of a preset.
+        #[arg(long)]
+        style_file: Option<PathBuf>,
+        /// Folder to write into (created if missing).
+        #[arg(long)]
+        out: PathBuf,
+        /// Seed of all random variation.
+        #[arg(long)]
+        seed: Option<u32>,
+    },
 }
 
 #[derive(clap::Args)]
@@ -627,6 +645,32 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
     validation_result(&gpu)
 }
 
+fn export(
+    device: Option<String>,
+    style: &str,
+    file: Option<PathBuf>,
+    out: PathBuf,
+    seed: Option<u32>,
+) -> Result<()> {
+    let mut style = match &file {
+        Some(path) => style::file::load(path)?,
+        None => presets::preset(style)?,
+    };
+    if let Some(s) = seed {
+        style.seed = s;
+    }
+    let gpu = open_gpu(device)?;
+    let renderer = Renderer::new(&gpu)?;
+    let scene = renderer.prepare(&style)?;
+    let written = afrohair::interchange::export::export(&renderer, &scene, &out)?;
+    for (path, what) in &written {
+        eprintln!("afrohair: wrote {} ({what})", path.display());
+    }
+    drop(scene);
+    drop(renderer);
+    validation_result(&gpu)
+}
+
 fn textures(
     device: Option<String>,
     style: &str,
@@ -951,6 +995,12 @@ fn main() -> ExitCode {
             out,
             seed,
         } => textures(cli.device, &style, style_file, out, seed),
+        Command::Export {
+            style,
+            style_file,
+            out,
+            seed,
+        } => export(cli.device, &style, style_file, out, seed),
         Command::Presets { show: Some(name) } => presets::preset(&name).map(|s| {
             print!("{}", style::print::to_toml(&s));
         }),

@@ -181,6 +181,16 @@ pub fn explicit(scalp: &Scalp, controls: &[ExplicitControl]) -> Vec<ControlHair>
 
 /// `n` points along `polyline`, evenly spaced by arc length, first and last kept.
 fn resample(polyline: &[Vec3], n: usize) -> Vec<Vec3> {
+    arc_samples(polyline, n)
+        .into_iter()
+        .map(|(k, t)| polyline[k - 1].lerp(polyline[k], t))
+        .collect()
+}
+
+/// Where `n` points evenly spaced by arc length fall along `polyline` (at least two
+/// points): for each, the segment's end index k (1..len) and the fraction t along
+/// segment k − 1 → k, so callers can interpolate anything carried per point.
+pub fn arc_samples(polyline: &[Vec3], n: usize) -> Vec<(usize, f32)> {
     let mut along = vec![0.0f32];
     for w in polyline.windows(2) {
         along.push(along.last().copied().unwrap_or(0.0) + w[0].distance(w[1]));
@@ -193,8 +203,7 @@ fn resample(polyline: &[Vec3], n: usize) -> Vec<Vec3> {
                 .partition_point(|&a| a < s)
                 .clamp(1, polyline.len() - 1);
             let span = (along[k] - along[k - 1]).max(1e-9);
-            let t = ((s - along[k - 1]) / span).clamp(0.0, 1.0);
-            polyline[k - 1].lerp(polyline[k], t)
+            (k, ((s - along[k - 1]) / span).clamp(0.0, 1.0))
         })
         .collect()
 }

@@ -296,8 +296,8 @@ fn record_hair(
         LightTarget::Slices => StrandGeometry::Opacity,
         LightTarget::Depth => StrandGeometry::ShadowDepth,
     };
-    for (s, width) in scene.strands() {
-        strand_pass.record(gpu, cmd, inputs, (&s.strands, s.count, width), geometry);
+    for strands in scene.drawn_strands() {
+        strand_pass.record(gpu, cmd, inputs, strands, geometry);
     }
     for (c, width) in scene.coils() {
         strand_pass.record(gpu, cmd, inputs, (&c.strands, c.count, width), geometry);
@@ -383,6 +383,8 @@ enum LayerGpu {
     Shells(ShellBuffers, ShellTextures),
     /// Braids or twists, and the cap with partings laid out like them.
     Braids(BraidBuffers, Option<(ShellMeshBuffers, CapLayout)>),
+    /// Strands from a `.hair` file: the strand buffer, strand count and width.
+    Imported(Buffer, u32, f32),
 }
 
 /// The cap of a braided layer, as the braid pass draws it.
@@ -418,6 +420,16 @@ impl PreparedScene {
     fn strands(&self) -> impl Iterator<Item = (&StrandBuffers, f32)> {
         self.layers.iter().filter_map(|l| match l {
             LayerGpu::Straight(_, s, w) => Some((s, *w)),
+            _ => None,
+        })
+    }
+
+    /// Every strand the strand pass draws as hair of its own layer: straight layers' and
+    /// imported ones, as (buffer, strands, width).
+    fn drawn_strands(&self) -> impl Iterator<Item = (&Buffer, u32, f32)> {
+        self.layers.iter().filter_map(|l| match l {
+            LayerGpu::Straight(_, s, w) => Some((&s.strands, s.count, *w)),
+            LayerGpu::Imported(b, n, w) => Some((b, *n, *w)),
             _ => None,
         })
     }
@@ -766,6 +778,17 @@ impl Renderer {
                 Hair::Braids(b) => {
                     let (buffers, cap) = self.prepare_braids(b, &head.head, &scalp)?;
                     LayerGpu::Braids(buffers, cap)
+                }
+                Hair::Imported(h) => {
+                    let (points, count) =
+                        crate::interchange::import::gpu_strands(h, &layer.region, &head)?;
+                    let buffer = Buffer::with_data(
+                        &self.gpu,
+                        "imported strands",
+                        &points,
+                        vk::BufferUsageFlags::STORAGE_BUFFER,
+                    )?;
+                    LayerGpu::Imported(buffer, count, h.width)
                 }
             };
             layers.push(gpu);
@@ -1139,7 +1162,7 @@ impl Renderer {
                 head_pass.record(&gpu, cmd, frame, &scene.head_buffers);
                 end();
             });
-            if scene.strands().next().is_some() {
+            if scene.drawn_strands().next().is_some() {
                 let geometry = if scene.style.look.mode == IlluminationMode::LambertPhong {
                     StrandGeometry::Tubes
                 } else {
@@ -1147,14 +1170,8 @@ impl Renderer {
                 };
                 profiler.pass(cmd, "strands", |_| {
                     begin(vk::AttachmentLoadOp::LOAD, false);
-                    for (s, width) in scene.strands() {
-                        strand_pass.record(
-                            &gpu,
-                            cmd,
-                            frame,
-                            (&s.strands, s.count, width),
-                            geometry,
-                        );
+                    for strands in scene.drawn_strands() {
+                        strand_pass.record(&gpu, cmd, frame, strands, geometry);
                     }
                     end();
                 });

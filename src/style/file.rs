@@ -55,6 +55,28 @@ pub struct LayerTable {
     pub curly: Option<CurlyTable>,
     /// Braids or twists.
     pub braids: Option<BraidsTable>,
+    /// Strands from a `.hair` file.
+    pub imported: Option<ImportedTable>,
+}
+
+/// `[layer.imported]`: strands read from a `.hair` file.
+#[derive(Debug, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct ImportedTable {
+    /// The `.hair` file, relative to the style file.
+    pub file: Option<String>,
+    /// Metres per file unit.
+    pub scale: Option<f32>,
+    /// `y` or `z`: the file's up axis.
+    pub up: Option<String>,
+    /// Offset after scaling, mm.
+    pub offset_mm: Option<[f32; 3]>,
+    /// Drawn strand width, mm.
+    pub width_mm: Option<f32>,
+    /// Keep every n-th strand.
+    pub every: Option<u32>,
+    /// Keep strands rooted in this region of the scalp.
+    pub region: Option<RegionTable>,
 }
 
 /// `region = { u = [from, to], v = [from, to], feather = .. }`: where a layer grows.
@@ -625,10 +647,15 @@ impl StyleFile {
             })?;
         }
         for (k, l) in self.layer.unwrap_or_default().into_iter().enumerate() {
-            let forms = [l.straight.is_some(), l.curly.is_some(), l.braids.is_some()];
+            let forms = [
+                l.straight.is_some(),
+                l.curly.is_some(),
+                l.braids.is_some(),
+                l.imported.is_some(),
+            ];
             if forms.iter().filter(|&&f| f).count() != 1 {
                 return Err(Error::Input(format!(
-                    "layer[{k}]: a layer holds exactly one of [layer.straight], [layer.curly] or [layer.braids], got {}",
+                    "layer[{k}]: a layer holds exactly one of [layer.straight], [layer.curly], [layer.braids] or [layer.imported], got {}",
                     forms.iter().filter(|&&f| f).count()
                 )));
             }
@@ -643,6 +670,10 @@ impl StyleFile {
                 let region = t.region.take();
                 let p = format!("layer[{k}].braids");
                 (Hair::Braids(braids_from(t, None, &p)?), region, "braids")
+            } else if let Some(mut t) = l.imported {
+                let region = t.region.take();
+                let p = format!("layer[{k}].imported");
+                (Hair::Imported(imported_from(t, &p)?), region, "imported")
             } else {
                 unreachable!("exactly one form was checked above")
             };
@@ -687,6 +718,30 @@ fn set_top(
     }
     paths[i] = Some(form.to_string());
     Ok(())
+}
+
+/// Imported strands from their table; `p` is the table's key path.
+fn imported_from(t: ImportedTable, p: &str) -> Result<super::ImportedHair> {
+    let file = t
+        .file
+        .ok_or_else(|| Error::Input(format!("{p}.file: give the path of a .hair file")))?;
+    let z_up = match t.up.as_deref() {
+        None | Some("z") => true,
+        Some("y") => false,
+        Some(u) => {
+            return Err(Error::Input(format!(
+                "{p}.up: '{u}' is not an axis; use y or z"
+            )))
+        }
+    };
+    Ok(super::ImportedHair {
+        file: file.into(),
+        scale: t.scale.unwrap_or(0.01),
+        z_up,
+        offset: t.offset_mm.map_or(Vec3::ZERO, |o| rgb(o) / 1000.0),
+        width: t.width_mm.map_or(0.0002, |w| w / 1000.0),
+        every: t.every.unwrap_or(1),
+    })
 }
 
 /// A region from its table, over `base`.
@@ -948,6 +1003,15 @@ pub fn load(path: &Path) -> Result<Style> {
         source,
     })?;
     let mut style = parse(&text, &path.display().to_string())?;
+    // Imported hair files are found next to the style file.
+    let dir = path.parent().unwrap_or(Path::new(""));
+    for l in &mut style.layers {
+        if let Hair::Imported(h) = &mut l.hair {
+            if h.file.is_relative() {
+                h.file = dir.join(&h.file);
+            }
+        }
+    }
     if style.name == "straight" || style.name.is_empty() {
         style.name = path
             .file_stem()

@@ -265,6 +265,26 @@ pub enum Hair {
     Curly(CurlyParams),
     /// Braids or twists as generalized cylinders over a parted-hair cap (§3.3).
     Braids(BraidHair),
+    /// Explicit strands read from a `.hair` file (someone else's hair model).
+    Imported(ImportedHair),
+}
+
+/// Strands imported from a `.hair` file, drawn as they are (resampled to the strand pass's
+/// points), through the same strand pass and shadows as straightened hair.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImportedHair {
+    /// The `.hair` file.
+    pub file: std::path::PathBuf,
+    /// Metres per unit of the file (Yuksel's models are in centimetres: 0.01).
+    pub scale: f32,
+    /// The file's up axis is +z (as in Yuksel's models), not +y.
+    pub z_up: bool,
+    /// Moved by this after scaling, metres.
+    pub offset: Vec3,
+    /// Drawn strand width, metres (per-point thickness in the file scales it).
+    pub width: f32,
+    /// Keep every n-th strand (1: all).
+    pub every: u32,
 }
 
 impl Hair {
@@ -274,6 +294,7 @@ impl Hair {
             Hair::Straight(_) => "straight",
             Hair::Curly(_) => "curly",
             Hair::Braids(_) => "braids",
+            Hair::Imported(_) => "imported",
         }
     }
 }
@@ -419,6 +440,7 @@ impl Style {
                 Hair::Straight(h) => validate_straight(&p, h)?,
                 Hair::Curly(c) => validate_curly(&p, c)?,
                 Hair::Braids(b) => validate_braids(&p, b)?,
+                Hair::Imported(h) => validate_imported(&p, h)?,
             }
         }
         Ok(())
@@ -494,6 +516,29 @@ fn validate_region(p: &str, r: &Region) -> Result<()> {
         }
     }
     check_range(&format!("{p}.region.feather"), r.feather, 0.0, 0.5)
+}
+
+fn validate_imported(p: &str, h: &ImportedHair) -> Result<()> {
+    check_range(&format!("{p}.scale"), h.scale, 1e-6, 1000.0)?;
+    check_vec(
+        &format!("{p}.offset_mm"),
+        h.offset * 1000.0,
+        -5000.0,
+        5000.0,
+    )?;
+    check_range(&format!("{p}.width_mm"), h.width * 1000.0, 0.001, 10.0)?;
+    if h.every == 0 || h.every > 1_000_000 {
+        return Err(Error::Input(format!(
+            "{p}.every must be between 1 and 1000000, got {}",
+            h.every
+        )));
+    }
+    if h.file.as_os_str().is_empty() {
+        return Err(Error::Input(format!(
+            "{p}.file: give the path of a .hair file"
+        )));
+    }
+    Ok(())
 }
 
 fn validate_braids(p: &str, b: &BraidHair) -> Result<()> {

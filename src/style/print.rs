@@ -5,7 +5,7 @@ use super::file::{
     BraidsTable, CameraTable, ColorTable, ControlTable, CurlyTable, HairColor, HeadTable,
     IlluminationTable, LightTable, MoveTable, ShadowsTable, StraightTable, StyleFile,
 };
-use super::file::{LayerTable, RegionTable};
+use super::file::{ImportedTable, LayerTable, RegionTable};
 use super::{BraidHair, Hair, StraightHair, Style};
 use crate::model::braids::{CurveKind, EndStyle, Layout};
 use crate::model::curly::CurlyParams;
@@ -118,6 +118,17 @@ pub fn to_file(style: &Style) -> StyleFile {
                         Hair::Straight(h) => t.straight = Some(straight_table(h, region)),
                         Hair::Curly(c) => t.curly = Some(curly_table(c, region)),
                         Hair::Braids(b) => t.braids = Some(braids_table(b, region)),
+                        Hair::Imported(h) => {
+                            t.imported = Some(ImportedTable {
+                                file: Some(h.file.display().to_string()),
+                                scale: Some(h.scale),
+                                up: Some(if h.z_up { "z" } else { "y" }.into()),
+                                offset_mm: Some(h.offset.to_array().map(|v| scaled(v, 1000.0))),
+                                width_mm: mm(h.width),
+                                every: Some(h.every),
+                                region,
+                            })
+                        }
                     }
                     t
                 })

@@ -1,0 +1,7 @@
+//! Hair and meshes in and out: Cem Yuksel's `.hair` format and Wavefront OBJ, so that hair
+//! made here reaches other tools and other people's hair models render here.
+
+pub mod export;
+pub mod hair_file;
+pub mod import;
+pub mod obj;

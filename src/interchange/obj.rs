@@ -1,0 +1,78 @@
+//! Wavefront OBJ text: polylines (`l` elements) for strands, triangle meshes with normals
+//! for heads, caps and braid wisps. Units are metres; +y is up and +z the face.
+
+use glam::Vec3;
+use std::fmt::Write;
+
+/// A triangle mesh to write.
+#[derive(Debug, Clone, Default)]
+pub struct ObjMesh {
+    /// Vertex positions.
+    pub positions: Vec<Vec3>,
+    /// Unit normals, one per position (or empty).
+    pub normals: Vec<Vec3>,
+    /// Triangle indices, counter-clockwise seen from outside.
+    pub indices: Vec<u32>,
+}
+
+/// The OBJ text of polylines, one `l` element per strand, grouped as `name`.
+pub fn polylines(name: &str, strands: &[Vec<Vec3>]) -> String {
+    let points: usize = strands.iter().map(Vec::len).sum();
+    let mut out = String::with_capacity(points * 40);
+    let _ = writeln!(
+        out,
+        "# afrohair strands: {} polylines, {points} points",
+        strands.len()
+    );
+    let _ = writeln!(out, "o {name}");
+    for p in strands.iter().flatten() {
+        let _ = writeln!(out, "v {:.6} {:.6} {:.6}", p.x, p.y, p.z);
+    }
+    let mut first = 1usize;
+    for s in strands {
+        out.push('l');
+        for k in 0..s.len() {
+            let _ = write!(out, " {}", first + k);
+        }
+        out.push('\n');
+        first += s.len();
+    }
+    out
+}
+
+/// The OBJ text of `meshes`, each an object of its own name.
+pub fn meshes(meshes: &[(&str, &ObjMesh)]) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "# afrohair meshes, metres, +y up, +z towards the face");
+    let (mut base, mut base_n) = (1usize, 1usize);
+    for (name, m) in meshes {
+        let _ = writeln!(out, "o {name}");
+        for p in &m.positions {
+            let _ = writeln!(out, "v {:.6} {:.6} {:.6}", p.x, p.y, p.z);
+        }
+        for n in &m.normals {
+            let _ = writeln!(out, "vn {:.5} {:.5} {:.5}", n.x, n.y, n.z);
+        }
+        let with_normals = m.normals.len() == m.positions.len();
+        for t in m.indices.chunks_exact(3) {
+            let (a, b, c) = (t[0] as usize, t[1] as usize, t[2] as usize);
+            if with_normals {
+                let _ = writeln!(
+                    out,
+                    "f {}//{} {}//{} {}//{}",
+                    base + a,
+                    base_n + a,
+                    base + b,
+                    base_n + b,
+                    base + c,
+                    base_n + c
+                );
+            } else {
+                let _ = writeln!(out, "f {} {} {}", base + a, base + b, base + c);
+            }
+        }
+        base += m.positions.len();
+        base_n += m.normals.len();
+    }
+    out
+}

@@ -1,0 +1,228 @@
+//! Interchange: `.hair` files by the published layout, strands exported and imported back,
+//! OBJ meshes of every form.
+
+mod common;
+
+use afrohair::interchange::export::{export, strands_of};
+use afrohair::interchange::hair_file::{HairModel, HEADER_BYTES};
+use afrohair::render::Renderer;
+use afrohair::style::presets::preset;
+use afrohair::style::{Hair, HairLayer, ImportedHair};
+use glam::Vec3;
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!(
+        "afrohair-interchange-{name}-{}",
+        std::process::id()
+    ));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn sample() -> HairModel {
+    HairModel {
+        strands: vec![
+            vec![
+                Vec3::ZERO,
+                Vec3::new(0.0, -1.0, 0.0),
+                Vec3::new(0.5, -2.0, 0.0),
+            ],
+            vec![Vec3::new(1.0, 0.0, 0.0), Vec3::new(1.0, -1.5, 0.25)],
+        ],
+        thickness: vec![vec![0.1, 0.08, 0.02], vec![0.1, 0.05]],
+        color: vec![vec![Vec3::X; 3], vec![Vec3::Y; 2]],
+        default_thickness: 0.1,
+        default_color: Vec3::new(0.1, 0.2, 0.3),
+        info: "test model".into(),
+    }
+}
+
+#[test]
+fn hair_file_header_follows_the_published_layout() {
+    let bytes = sample().to_bytes().unwrap();
+    // Header, 2 segment counts, 5 points, 5 thicknesses, 5 colours.
+    assert_eq!(bytes.len(), 128 + 2 * 2 + 5 * 12 + 5 * 4 + 5 * 12);
+    assert_eq!(HEADER_BYTES, 128);
+    let u32_at = |o: usize| u32::from_le_bytes(bytes[o..o + 4].try_into().unwrap());
+    let f32_at = |o: usize| f32::from_le_bytes(bytes[o..o + 4].try_into().unwrap());
+    assert_eq!(&bytes[0..4], b"HAIR");
+    assert_eq!(u32_at(4), 2, "strand count");
+    assert_eq!(u32_at(8), 5, "point count");
+    assert_eq!(
+        u32_at(12),
+        1 | 2 | 4 | 16,
+        "segments, points, thickness and colour arrays"
+    );
+    assert_eq!(u32_at(16), 2, "default segments");
+    assert_eq!(f32_at(20), 0.1, "default thickness");
+    assert_eq!(f32_at(24), 1.0, "default transparency");
+    assert_eq!([f32_at(28), f32_at(32), f32_at(36)], [0.1, 0.2, 0.3]);
+    assert_eq!(&bytes[40..50], b"test model");
+    assert_eq!(bytes[50], 0, "information is NUL-terminated");
+    // Segment counts (points − 1), then the first point of the second strand.
+    assert_eq!(u16::from_le_bytes([bytes[128], bytes[129]]), 2);
+    assert_eq!(u16::from_le_bytes([bytes[130], bytes[131]]), 1);
+    assert_eq!(f32_at(132 + 3 * 12), 1.0);
+}
+
+#[test]
+fn hair_files_round_trip() {
+    let m = sample();
+    let back = HairModel::from_bytes(&m.to_bytes().unwrap(), "x.hair").unwrap();
+    assert_eq!(back, m);
+}
+
+#[test]
+fn malformed_hair_files_are_refused_with_the_reason() {
+    let good = sample().to_bytes().unwrap();
+    let e = |b: &[u8]| {
+        HairModel::from_bytes(b, "bad.hair")
+            .unwrap_err()
+            .to_string()
+    };
+    assert!(e(&good[..100]).contains("shorter than the 128-byte header"));
+    let mut magic = good.clone();
+    magic[0] = b'X';
+    assert!(e(&magic).contains("does not start with \"HAIR\""));
+    assert!(e(&good[..good.len() - 4]).contains("announces 2 strands and 5 points"));
+    let mut counts = good.clone();
+    counts[8] = 6;
+    let msg = e(&counts);
+    assert!(msg.starts_with("bad.hair:"), "{msg}");
+    let mut nan = good;
+    nan[132..136].copy_from_slice(&f32::NAN.to_le_bytes());
+    assert!(e(&nan).contains("not a finite number"));
+}
+
+#[test]
+fn exported_strands_import_back_to_the_same_picture() {
+    let gpu = common::gpu();
+    let straight = preset("straight").unwrap();
+    let width = straight.straight().unwrap().width;
+    let renderer = Renderer::new(&gpu).unwrap();
+    let scene = renderer.prepare(&straight).unwrap();
+    let model = strands_of(&renderer.expand_and_read(&scene).unwrap(), width);
+    assert_eq!(model.strands.len(), 2720);
+    drop(scene);
+    drop(renderer);
+    let dir = tmp("roundtrip");
+    let file = dir.join("straight.hair");
+    std::fs::write(&file, model.to_bytes().unwrap()).unwrap();
+
+    let mut imported = preset("bald").unwrap();
+    imported.look.scalp_tint = straight.look.scalp_tint;
+    imported
+        .layers
+        .push(HairLayer::new(Hair::Imported(ImportedHair {
+            file,
+            scale: 1.0,
+            z_up: false,
+            offset: Vec3::ZERO,
+            width,
+            every: 1,
+        })));
+    imported.camera = straight.camera;
+    let a = common::render(&gpu, &straight, 200, 150, None);
+    let b = common::render(&gpu, &imported, 200, 150, None);
+    let bald = common::render(&gpu, &preset("bald").unwrap(), 200, 150, None);
+    common::assert_clean(&gpu);
+    let differ = |x: &image::RgbaImage, y: &image::RgbaImage| {
+        x.pixels()
+            .zip(y.pixels())
+            .filter(|(p, q)| {
+                (0..3)
+                    .map(|c| (p[c] as i32 - q[c] as i32).abs())
+                    .sum::<i32>()
+                    > 60
+            })
+            .count()
+    };
+    let hair = differ(&a, &bald);
+    let changed = differ(&a, &b);
+    assert!(hair > 2500, "the straight style covers {hair} pixels");
+    // Resampling by arc length moves points a little; the picture stays the same hair.
+    assert!(changed * 8 < hair, "{changed} of {hair} hair pixels differ");
+}
+
+#[test]
+fn export_writes_strands_wisps_caps_and_head() {
+    let gpu = common::gpu();
+    let style = preset("fringe-braids").unwrap();
+    let renderer = Renderer::new(&gpu).unwrap();
+    let scene = renderer.prepare(&style).unwrap();
+    let dir = tmp("export");
+    let written = export(&renderer, &scene, &dir).unwrap();
+    let names: Vec<String> = written
+        .iter()
+        .map(|(p, _)| p.file_name().unwrap().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "strands.hair",
+            "strands.obj",
+            "braids.obj",
+            "cap.obj",
+            "head.obj"
+        ]
+    );
+    let hair = HairModel::load(&dir.join("strands.hair")).unwrap();
+    let obj = std::fs::read_to_string(dir.join("strands.obj")).unwrap();
+    assert_eq!(
+        obj.lines().filter(|l| l.starts_with("l ")).count(),
+        hair.strands.len()
+    );
+    // Every fringe strand is rooted on the front of the head (+z, above the eyes).
+    for s in &hair.strands {
+        assert!(s[0].z > 0.0 && s[0].y > 0.0, "a root at {:?}", s[0]);
+    }
+    let braids = std::fs::read_to_string(dir.join("braids.obj")).unwrap();
+    let faces = braids.lines().filter(|l| l.starts_with("f ")).count() as u64;
+    assert_eq!(Some(faces), scene.braid_triangles());
+    let cap = std::fs::read_to_string(dir.join("cap.obj")).unwrap();
+    assert!(cap.lines().filter(|l| l.starts_with("f ")).count() > 1000);
+    drop(scene);
+    drop(renderer);
+    common::assert_clean(&gpu);
+}
+
+#[test]
+fn a_missing_or_broken_hair_file_is_an_error_that_names_it() {
+    let gpu = common::gpu();
+    let renderer = Renderer::new(&gpu).unwrap();
+    let mut style = preset("bald").unwrap();
+    let dir = tmp("missing");
+    let hair = |file: std::path::PathBuf| {
+        Hair::Imported(ImportedHair {
+            file,
+            scale: 0.01,
+            z_up: true,
+            offset: Vec3::ZERO,
+            width: 0.0002,
+            every: 1,
+        })
+    };
+    style
+        .layers
+        .push(HairLayer::new(hair(dir.join("nowhere.hair"))));
+    let e = renderer
+        .prepare(&style)
+        .err()
+        .expect("an error")
+        .to_string();
+    assert!(e.contains("nowhere.hair"), "{e}");
+    std::fs::write(dir.join("broken.hair"), b"HAIR but far too short").unwrap();
+    style.layers[0] = HairLayer::new(hair(dir.join("broken.hair")));
+    let e = renderer
+        .prepare(&style)
+        .err()
+        .expect("an error")
+        .to_string();
+    assert!(
+        e.contains("broken.hair") && e.contains("128-byte header"),
+        "{e}"
+    );
+    drop(renderer);
+    common::assert_clean(&gpu);
+}
