@@ -226,3 +226,115 @@ fn a_missing_or_broken_hair_file_is_an_error_that_names_it() {
     drop(renderer);
     common::assert_clean(&gpu);
 }
+
+/// The built-in head exported as OBJ (texture coordinates = scalp coordinates).
+fn exported_head(dir: &std::path::Path) -> std::path::PathBuf {
+    let gpu = common::gpu();
+    let renderer = Renderer::new(&gpu).unwrap();
+    let scene = renderer.prepare(&preset("bald").unwrap()).unwrap();
+    export(&renderer, &scene, dir).unwrap();
+    dir.join("head.obj")
+}
+
+fn obj_head(
+    obj: std::path::PathBuf,
+    mask: Option<std::path::PathBuf>,
+) -> afrohair::model::obj_head::HeadMesh {
+    afrohair::model::obj_head::HeadMesh {
+        obj,
+        mask,
+        scale: 1.0,
+        offset: Vec3::ZERO,
+        z_up: false,
+    }
+}
+
+#[test]
+fn an_obj_head_renders_like_the_built_in_one() {
+    let dir = tmp("objhead");
+    let obj = exported_head(&dir);
+    let gpu = common::gpu();
+    let builtin = preset("straight").unwrap();
+    let mut imported = builtin.clone();
+    imported.head_mesh = Some(obj_head(obj, None));
+    let a = common::render(&gpu, &builtin, 200, 150, None);
+    let b = common::render(&gpu, &imported, 200, 150, None);
+    common::assert_clean(&gpu);
+    // The scalp map is rasterized from the mesh, not ray cast, so roots move by a fraction
+    // of a millimetre and single strands shift by a pixel: compare 5×5 pixel means.
+    let small = |img: &image::RgbaImage| {
+        image::imageops::resize(img, 40, 30, image::imageops::FilterType::Triangle)
+    };
+    let (a, b) = (small(&a), small(&b));
+    let differ = a
+        .pixels()
+        .zip(b.pixels())
+        .filter(|(p, q)| {
+            (0..3)
+                .map(|c| (p[c] as i32 - q[c] as i32).abs())
+                .sum::<i32>()
+                > 45
+        })
+        .count();
+    // Hair covers about 300 of the 1200 blocks; a misplaced scalp would change most.
+    assert!(differ < 60, "{differ} of 1200 blocks differ");
+}
+
+#[test]
+fn an_obj_heads_scalp_mask_decides_where_hair_grows() {
+    let dir = tmp("objmask");
+    let obj = exported_head(&dir);
+    // White over the front half of the scalp (u < 0.45), inside the built-in hairline.
+    let (w, h) = (128u32, 128u32);
+    let mask = image::GrayImage::from_fn(w, h, |x, y| {
+        let uv = glam::Vec2::new(
+            (x as f32 + 0.5) / w as f32,
+            1.0 - (y as f32 + 0.5) / h as f32,
+        );
+        let on = uv.x < 0.45 && afrohair::model::scalp::hairline_mask(uv) > 0.5;
+        image::Luma([if on { 255 } else { 0 }])
+    });
+    let mask_path = dir.join("front.png");
+    mask.save(&mask_path).unwrap();
+    let mut style = preset("straight").unwrap();
+    style.head_mesh = Some(obj_head(obj, Some(mask_path)));
+    let gpu = common::gpu();
+    let renderer = Renderer::new(&gpu).unwrap();
+    let scene = renderer.prepare(&style).unwrap();
+    let points = renderer.expand_and_read(&scene).unwrap();
+    let centre = scene.head.head.scalp_center();
+    let uvs: Vec<glam::Vec2> = points
+        .chunks(afrohair::shared::STRAND_POINTS as usize)
+        .filter_map(|s| afrohair::model::scalp::coordinates(s[0].truncate() - centre))
+        .collect();
+    assert!(uvs.len() > 2000, "{} strands", uvs.len());
+    let worst = uvs.iter().map(|uv| uv.x).fold(0.0, f32::max);
+    assert!(worst < 0.5, "a root at u = {worst}, behind the mask's edge");
+    drop(scene);
+    drop(renderer);
+    common::assert_clean(&gpu);
+}
+
+#[test]
+fn a_broken_obj_head_is_an_error_that_names_it() {
+    let dir = tmp("objbad");
+    let bad = dir.join("bad.obj");
+    std::fs::write(&bad, "v 0 0 0\nf 1 2 3\n").unwrap();
+    let gpu = common::gpu();
+    let renderer = Renderer::new(&gpu).unwrap();
+    let mut style = preset("straight").unwrap();
+    style.head_mesh = Some(obj_head(bad, None));
+    let e = renderer
+        .prepare(&style)
+        .err()
+        .expect("an error")
+        .to_string();
+    assert!(e.contains("bad.obj"), "{e}");
+    style.head_mesh = Some(obj_head(dir.join("none.obj"), None));
+    let e = renderer
+        .prepare(&style)
+        .err()
+        .expect("an error")
+        .to_string();
+    assert!(e.contains("none.obj"), "{e}");
+}

@@ -61,6 +61,11 @@ pub fn cap_meshes(scene: &PreparedScene) -> Vec<ObjMesh> {
                     .iter()
                     .map(|v| Vec3::from_slice(&v.normal[..3]).normalize_or(Vec3::Y))
                     .collect(),
+                texcoords: grid
+                    .texcoords
+                    .iter()
+                    .map(|t| glam::Vec2::new(t.st[2], t.st[3]))
+                    .collect(),
                 indices: grid
                     .indices
                     .chunks_exact(3)
@@ -129,6 +134,7 @@ pub fn export(
                 .map(|v| Vec3::new(v[4], v[5], v[6]).normalize_or(Vec3::Y))
                 .collect(),
             // The last ring of every wisp closes no quad: its triangles are degenerate.
+            texcoords: Vec::new(),
             indices: indices
                 .chunks_exact(3)
                 .filter(|t| t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
@@ -155,9 +161,20 @@ pub fn export(
         )?;
     }
     let m = &scene.head.mesh;
+    // Texture coordinates are scalp coordinates (u, v), so a scalp mask can be painted
+    // over them and brought back with `[head] scalp_mask`; points off the scalp map lie
+    // outside the unit square.
+    let centre = scene.head.head.scalp_center();
     let head = ObjMesh {
         positions: m.positions.clone(),
         normals: m.normals.clone(),
+        texcoords: m
+            .positions
+            .iter()
+            .map(|&p| {
+                crate::model::scalp::coordinates(p - centre).unwrap_or(glam::Vec2::splat(-1.0))
+            })
+            .collect(),
         indices: m.indices.clone(),
     };
     write(

@@ -11,6 +11,8 @@ pub struct ObjMesh {
     pub positions: Vec<Vec3>,
     /// Unit normals, one per position (or empty).
     pub normals: Vec<Vec3>,
+    /// Texture coordinates, one per position (or empty).
+    pub texcoords: Vec<glam::Vec2>,
     /// Triangle indices, counter-clockwise seen from outside.
     pub indices: Vec<u32>,
 }
@@ -44,35 +46,38 @@ pub fn polylines(name: &str, strands: &[Vec<Vec3>]) -> String {
 pub fn meshes(meshes: &[(&str, &ObjMesh)]) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "# afrohair meshes, metres, +y up, +z towards the face");
-    let (mut base, mut base_n) = (1usize, 1usize);
+    let (mut base, mut base_n, mut base_t) = (1usize, 1usize, 1usize);
     for (name, m) in meshes {
         let _ = writeln!(out, "o {name}");
         for p in &m.positions {
             let _ = writeln!(out, "v {:.6} {:.6} {:.6}", p.x, p.y, p.z);
         }
+        for t in &m.texcoords {
+            let _ = writeln!(out, "vt {:.6} {:.6}", t.x, t.y);
+        }
         for n in &m.normals {
             let _ = writeln!(out, "vn {:.5} {:.5} {:.5}", n.x, n.y, n.z);
         }
-        let with_normals = m.normals.len() == m.positions.len();
+        let has_n = m.normals.len() == m.positions.len();
+        let has_t = m.texcoords.len() == m.positions.len();
+        let corner = |k: usize| match (has_t, has_n) {
+            (true, true) => format!("{}/{}/{}", base + k, base_t + k, base_n + k),
+            (false, true) => format!("{}//{}", base + k, base_n + k),
+            (true, false) => format!("{}/{}", base + k, base_t + k),
+            (false, false) => format!("{}", base + k),
+        };
         for t in m.indices.chunks_exact(3) {
-            let (a, b, c) = (t[0] as usize, t[1] as usize, t[2] as usize);
-            if with_normals {
-                let _ = writeln!(
-                    out,
-                    "f {}//{} {}//{} {}//{}",
-                    base + a,
-                    base_n + a,
-                    base + b,
-                    base_n + b,
-                    base + c,
-                    base_n + c
-                );
-            } else {
-                let _ = writeln!(out, "f {} {} {}", base + a, base + b, base + c);
-            }
+            let _ = writeln!(
+                out,
+                "f {} {} {}",
+                corner(t[0] as usize),
+                corner(t[1] as usize),
+                corner(t[2] as usize)
+            );
         }
         base += m.positions.len();
         base_n += m.normals.len();
+        base_t += m.texcoords.len();
     }
     out
 }

@@ -746,7 +746,7 @@ impl Renderer {
     /// Validates `style`, computes its CPU model and uploads it, layer by layer.
     pub fn prepare(&self, style: &Style) -> Result<PreparedScene> {
         style.validate()?;
-        let head = scene::head_model(style.head);
+        let head = scene::head_model_for(style)?;
         let head_buffers = HeadBuffers::new(&self.gpu, &head, &scalp_mask(style, &head))?;
         let mut layers = Vec::new();
         for layer in &style.layers {

@@ -50,6 +50,45 @@ pub fn head_model(head: Head) -> Arc<HeadModel> {
     model
 }
 
+/// The head model of `style`: the built-in head, or its OBJ mesh with a scalp map
+/// rasterized from it (cached by file and placement).
+pub fn head_model_for(style: &crate::style::Style) -> crate::error::Result<Arc<HeadModel>> {
+    let Some(m) = &style.head_mesh else {
+        return Ok(head_model(style.head));
+    };
+    type Cache = Mutex<Vec<(String, Arc<HeadModel>)>>;
+    static CACHE: OnceLock<Cache> = OnceLock::new();
+    let cache = CACHE.get_or_init(Default::default);
+    let modified = |p: &std::path::Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    let key = format!(
+        "{m:?} {:?} {:?} {}",
+        modified(&m.obj),
+        m.mask.as_deref().map(modified),
+        style.head.scale
+    );
+    if let Some((_, model)) = cache
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .iter()
+        .find(|(k, _)| *k == key)
+    {
+        return Ok(model.clone());
+    }
+    let (mesh, mask, scalp) = crate::model::obj_head::load(m, style.head)?;
+    let model = Arc::new(HeadModel {
+        head: style.head,
+        mesh,
+        mask,
+        scalp,
+    });
+    let mut c = cache.lock().unwrap_or_else(|e| e.into_inner());
+    if c.len() >= 4 {
+        c.remove(0);
+    }
+    c.push((key, model.clone()));
+    Ok(model)
+}
+
 /// Control hairs and the packed inputs of the expansion pass for a style's straight hair.
 pub struct StraightModel {
     /// The control hairs (CPU, paper §3.2).

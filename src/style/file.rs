@@ -205,6 +205,16 @@ pub struct CurlyTable {
 pub struct HeadTable {
     /// Overall scale.
     pub scale: Option<f32>,
+    /// A head mesh (Wavefront OBJ) in place of the built-in one, relative to the file.
+    pub obj: Option<String>,
+    /// Greyscale scalp mask over the OBJ's texture coordinates.
+    pub scalp_mask: Option<String>,
+    /// Metres per OBJ unit.
+    pub obj_scale: Option<f32>,
+    /// Offset of the OBJ after scaling, mm.
+    pub obj_offset_mm: Option<[f32; 3]>,
+    /// `y` or `z`: the OBJ's up axis.
+    pub obj_up: Option<String>,
 }
 
 /// `[camera]`.
@@ -520,6 +530,36 @@ impl StyleFile {
         }
         if let Some(h) = self.head {
             style.head.scale = h.scale.unwrap_or(style.head.scale);
+            let others = h.scalp_mask.is_some()
+                || h.obj_scale.is_some()
+                || h.obj_offset_mm.is_some()
+                || h.obj_up.is_some();
+            match h.obj {
+                Some(obj) => {
+                    let z_up = match h.obj_up.as_deref() {
+                        None | Some("y") => false,
+                        Some("z") => true,
+                        Some(u) => {
+                            return Err(Error::Input(format!(
+                                "head.obj_up: '{u}' is not an axis; use y or z"
+                            )))
+                        }
+                    };
+                    style.head_mesh = Some(crate::model::obj_head::HeadMesh {
+                        obj: obj.into(),
+                        mask: h.scalp_mask.map(Into::into),
+                        scale: h.obj_scale.unwrap_or(1.0),
+                        offset: h.obj_offset_mm.map_or(Vec3::ZERO, |o| rgb(o) / 1000.0),
+                        z_up,
+                    });
+                }
+                None if others => {
+                    return Err(Error::Input(
+                        "head: scalp_mask, obj_scale, obj_offset_mm and obj_up go with obj = \"head.obj\"".into(),
+                    ))
+                }
+                None => {}
+            }
         }
         if let Some(c) = self.camera {
             let cam = &mut style.camera;
@@ -1003,8 +1043,15 @@ pub fn load(path: &Path) -> Result<Style> {
         source,
     })?;
     let mut style = parse(&text, &path.display().to_string())?;
-    // Imported hair files are found next to the style file.
+    // Imported hair files and head meshes are found next to the style file.
     let dir = path.parent().unwrap_or(Path::new(""));
+    if let Some(m) = &mut style.head_mesh {
+        for p in std::iter::once(&mut m.obj).chain(m.mask.as_mut()) {
+            if p.is_relative() {
+                *p = dir.join(&*p);
+            }
+        }
+    }
     for l in &mut style.layers {
         if let Hair::Imported(h) = &mut l.hair {
             if h.file.is_relative() {

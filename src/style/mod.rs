@@ -329,6 +329,8 @@ pub struct Style {
     pub name: String,
     /// The head.
     pub head: Head,
+    /// A head mesh from an OBJ file in place of the built-in head's, if any.
+    pub head_mesh: Option<crate::model::obj_head::HeadMesh>,
     /// The default camera.
     pub camera: Camera,
     /// Colours and lights.
@@ -373,6 +375,10 @@ impl Style {
     /// given by `path(i, form)`, so that a file's errors name the table that set it.
     pub fn validate_with(&self, path: impl Fn(usize, &str) -> String) -> Result<()> {
         check_range("head.scale", self.head.scale, 0.5, 2.0)?;
+        if let Some(m) = &self.head_mesh {
+            check_range("head.obj_scale", m.scale, 1e-6, 1000.0)?;
+            check_vec("head.obj_offset_mm", m.offset * 1000.0, -5000.0, 5000.0)?;
+        }
         let c = &self.camera;
         check_range("camera.yaw", c.yaw, -3600.0, 3600.0)?;
         check_range("camera.pitch", c.pitch, -89.0, 89.0)?;

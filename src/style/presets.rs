@@ -176,6 +176,7 @@ pub fn preset(name: &str) -> Result<Style> {
     let base = Style {
         name: name.to_string(),
         head: Head::default(),
+        head_mesh: None,
         camera: Camera::default(),
         look: default_look(),
         layers: Vec::new(),

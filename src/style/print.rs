@@ -54,6 +54,23 @@ pub fn to_file(style: &Style) -> StyleFile {
         seed: Some(style.seed),
         head: Some(HeadTable {
             scale: Some(style.head.scale),
+            obj: style
+                .head_mesh
+                .as_ref()
+                .map(|m| m.obj.display().to_string()),
+            scalp_mask: style
+                .head_mesh
+                .as_ref()
+                .and_then(|m| m.mask.as_ref().map(|p| p.display().to_string())),
+            obj_scale: style.head_mesh.as_ref().map(|m| m.scale),
+            obj_offset_mm: style
+                .head_mesh
+                .as_ref()
+                .map(|m| m.offset.to_array().map(|v| scaled(v, 1000.0))),
+            obj_up: style
+                .head_mesh
+                .as_ref()
+                .map(|m| if m.z_up { "z" } else { "y" }.to_string()),
         }),
         camera: Some(CameraTable {
             yaw: Some(c.yaw),
