@@ -400,8 +400,21 @@ impl App {
                 .iter()
                 .map(|(name, t)| format!("{name} {:.1}", t / n))
                 .collect();
+            // Layers by key, those switched off struck through with a minus.
+            let layers: Vec<String> = self
+                .base
+                .layers
+                .iter()
+                .enumerate()
+                .take(9)
+                .map(|(i, l)| {
+                    let off = if self.layers.hidden.contains(&i) { "-" } else { "" };
+                    format!("{}:{off}{}", i + 1, l.name)
+                })
+                .collect();
             format!(
-                "afrohair — {style} — {:.1} fps, frame {:.0} ms — GPU ms: {} — H: help",
+                "afrohair — {style} [{}] — {:.1} fps, frame {:.0} ms — GPU ms: {} — H: help",
+                layers.join(" "),
                 s.frames as f64 / secs,
                 s.cpu_ms / n,
                 passes.join(", ")
@@ -439,6 +452,7 @@ impl App {
                 self.preset_index = i;
                 self.reload(true, None);
                 self.camera = self.base.camera;
+                self.layers.hidden.clear();
             }
             Key::Named(NamedKey::ArrowLeft | NamedKey::ArrowRight) => {
                 let angle = if matches!(key, Key::Named(NamedKey::ArrowLeft)) {
