@@ -255,10 +255,14 @@ struct RenderArgs {
     /// Hair length in centimetres.
     #[arg(long, allow_hyphen_values = true)]
     length_cm: Option<f32>,
-    /// Hair shadows of the key light: opacity shadow maps (default), a classic 2048² shadow
-    /// map with PCF (the paper's), deep opacity maps, or none.
+    /// Hair shadows: opacity shadow maps (default), a classic 2048² shadow map with PCF
+    /// (the paper's), deep opacity maps, or none.
     #[arg(long, value_enum)]
     shadows: Option<style::ShadowMode>,
+    /// How many lights cast hair shadows, each with its own maps (1..=4, default 1: the
+    /// key light).
+    #[arg(long, allow_hyphen_values = true)]
+    shadow_lights: Option<i64>,
     /// Opacity shadow map slices K (4..=64, default 16).
     #[arg(long, allow_hyphen_values = true)]
     osm_slices: Option<i64>,
@@ -477,6 +481,9 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
     }
     if let Some(r) = a.osm_resolution {
         style.shadows.resolution = count("osm-resolution", r, 4096)?;
+    }
+    if let Some(n) = a.shadow_lights {
+        style.shadows.lights = count("shadow-lights", n, afrohair::shared::MAX_LIGHTS)?;
     }
     if !a.lights.is_empty() {
         style.look.lights = a.lights.clone();

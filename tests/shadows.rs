@@ -200,3 +200,58 @@ fn transmittance_falls_monotonically_through_the_slices() {
     drop(renderer);
     common::assert_clean(&gpu);
 }
+
+#[test]
+fn every_shadowed_light_has_its_own_maps() {
+    // Light 0 from straight below lights nothing the camera sees; light 1 from above casts
+    // the hair's shadow on the back. Only with two shadowed lights does that shadow fall.
+    let mut style = preset("straight").unwrap();
+    style.look.lights = vec![
+        Light {
+            direction: Vec3::new(0.0, -1.0, 0.0),
+            point: false,
+            color: Vec3::splat(0.2),
+        },
+        Light {
+            direction: Vec3::new(0.0, 1.0, -0.15),
+            point: false,
+            color: Vec3::splat(2.5),
+        },
+    ];
+    let camera = Camera {
+        yaw: 180.0,
+        pitch: 35.0,
+        distance: 0.9,
+        ..Camera::default()
+    };
+    for mode in [
+        ShadowMode::Osm,
+        ShadowMode::DeepOpacity,
+        ShadowMode::ShadowMap,
+    ] {
+        style.shadows.mode = mode;
+        style.shadows.lights = 1;
+        let one = render(&style, camera);
+        style.shadows.lights = 2;
+        let two = render(&style, camera);
+        let (mut darker, mut brighter) = (0, 0);
+        for (a, b) in one.pixels().zip(two.pixels()) {
+            let (la, lb) = (common::luma(a), common::luma(b));
+            if lb < la - 8.0 {
+                darker += 1;
+            }
+            if lb > la + 8.0 {
+                brighter += 1;
+            }
+        }
+        // Shadows only take light away.
+        assert!(
+            darker > 2000,
+            "{mode:?}: light 1's shadow darkens {darker} pixels"
+        );
+        assert!(
+            brighter * 50 < darker,
+            "{mode:?}: {brighter} pixels got brighter"
+        );
+    }
+}

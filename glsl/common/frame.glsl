@@ -15,10 +15,10 @@ layout(std140, binding = BIND_FRAME) uniform Frame {
     vec4 material1;                // k (excess brightness), rho_reflect, rho_transmit, mode
     vec4 skin_color;               // rgb skin albedo
     vec4 viewport;                 // width, height, 1/width, 1/height
-    vec4 options;                  // x = MSAA samples per pixel
-    mat4 light_view_proj;          // world to the key light's opacity-map space (z 0..1 over the hair)
-    vec4 osm;                      // x = slices K, y = σ (extinction per unit opacity), z unused, w = first slice of this pass
-    vec4 shadow;                   // x = 1 while drawing the light's depth map, y = deep layer thickness (light depth units), z = depth bias, w unused
+    vec4 options;                  // x = MSAA samples per pixel; y = the light drawn (light passes)
+    mat4 light_view_proj[MAX_LIGHTS]; // world to each light's map space (z 0..1 over the hair)
+    vec4 osm;                      // x = slices K, y = σ (extinction per unit opacity), z = array layers per light, w = first slice of this pass
+    vec4 shadow;                   // x = 1 while drawing a light's depth map, y = deep layer thickness (light depth units), z = depth bias, w = lights with maps
 } frame;
 
 vec3 light_vector(int i, vec3 p) {

@@ -1,4 +1,6 @@
-// Hair shadows of the key light (light 0), in one of four modes (SHADOW_MODE, fixed per pipeline):
+// Hair shadows of the first frame.shadow.w lights, each with its own maps (light i's
+// opacity layers follow light i − 1's, its depth map is layer i), in one of four modes
+// (SHADOW_MODE, fixed per pipeline):
 // - opacity shadow maps (Kim & Neumann 2001): K slices perpendicular to the light between
 //   the hair's near and far bounds; slice k holds the opacity of all hair in front of its
 //   far boundary (k+1)/K, four slices per RGBA texel;
@@ -15,39 +17,40 @@
 layout(constant_id = SPEC_SHADOW_MODE) const int SHADOW_MODE = SHADOW_OSM;
 
 layout(binding = BIND_OSM) uniform sampler2DArray osm_map;
-layout(binding = BIND_SHADOW_DEPTH) uniform sampler2D shadow_depth;
+layout(binding = BIND_SHADOW_DEPTH) uniform sampler2DArray shadow_depth;
 
-float osm_slice(vec2 uv, int k) {
+float osm_slice(int light, vec2 uv, int k) {
     if (k < 0) return 0.0;
     k = min(k, int(frame.osm.x) - 1);
-    return texture(osm_map, vec3(uv, float(k / OSM_PER_TARGET)))[k % OSM_PER_TARGET];
+    float layer = float(light * int(frame.osm.z) + k / OSM_PER_TARGET);
+    return texture(osm_map, vec3(uv, layer))[k % OSM_PER_TARGET];
 }
 
 // Accumulated opacity at slice coordinate s (slice k ends at s = k + 1), interpolated
 // between the slices around it.
-float osm_opacity(vec2 uv, float s) {
+float osm_opacity(int light, vec2 uv, float s) {
     s -= 1.0;
     int k = int(floor(s));
-    return mix(osm_slice(uv, k), osm_slice(uv, k + 1), fract(s));
+    return mix(osm_slice(light, uv, k), osm_slice(light, uv, k + 1), fract(s));
 }
 
 // Slice coordinate of light depth z at map position uv: linear over the hair's bounds for
 // OSM, from the texel's nearest hair for deep opacity maps.
-float osm_slice_coord(vec2 uv, float z) {
+float osm_slice_coord(int light, vec2 uv, float z) {
     if (SHADOW_MODE == SHADOW_DEEP) {
-        float z0 = textureLod(shadow_depth, uv, 0.0).r;
+        float z0 = textureLod(shadow_depth, vec3(uv, float(light)), 0.0).r;
         return max(z - z0, 0.0) / frame.shadow.y;
     }
     return z * frame.osm.x;
 }
 
-// Fraction of the PCF kernel around uv that the depth map leaves lit at depth z.
-float shadow_map_lit(vec2 uv, float z) {
-    vec2 texel = 1.0 / vec2(textureSize(shadow_depth, 0));
+// Fraction of the PCF kernel around uv that light `light`'s depth map leaves lit at depth z.
+float shadow_map_lit(int light, vec2 uv, float z) {
+    vec2 texel = 1.0 / vec2(textureSize(shadow_depth, 0).xy);
     float lit = 0.0;
     for (int y = -SHADOW_PCF_RADIUS; y <= SHADOW_PCF_RADIUS; ++y) {
         for (int x = -SHADOW_PCF_RADIUS; x <= SHADOW_PCF_RADIUS; ++x) {
-            float d = textureLod(shadow_depth, uv + vec2(x, y) * texel, 0.0).r;
+            float d = textureLod(shadow_depth, vec3(uv + vec2(x, y) * texel, float(light)), 0.0).r;
             lit += z - frame.shadow.z <= d ? 1.0 : 0.0;
         }
     }
@@ -55,18 +58,20 @@ float shadow_map_lit(vec2 uv, float z) {
     return lit / (side * side);
 }
 
-// Transmittance of the key light to world position p.
-float osm_transmittance(vec3 p) {
+// Transmittance of light `light` to world position p.
+float osm_transmittance(int light, vec3 p) {
     if (SHADOW_MODE == SHADOW_NONE) return 1.0;
-    vec4 c = frame.light_view_proj * vec4(p, 1.0);
+    vec4 c = frame.light_view_proj[light] * vec4(p, 1.0);
     vec2 uv = c.xy * 0.5 + 0.5;
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return 1.0;
     float z = clamp(c.z, 0.0, 1.0);
-    if (SHADOW_MODE == SHADOW_MAP) return shadow_map_lit(uv, z);
-    return exp(-frame.osm.y * osm_opacity(uv, osm_slice_coord(uv, z)));
+    if (SHADOW_MODE == SHADOW_MAP) return shadow_map_lit(light, uv, z);
+    return exp(-frame.osm.y * osm_opacity(light, uv, osm_slice_coord(light, uv, z)));
 }
 
-// Light i's share after hair shadows: only the key light has a map.
-float light_shadow(int i, vec3 p) { return i == 0 ? osm_transmittance(p) : 1.0; }
+// Light i's share after hair shadows; lights past frame.shadow.w have no maps.
+float light_shadow(int i, vec3 p) {
+    return i < int(frame.shadow.w) ? osm_transmittance(i, p) : 1.0;
+}
 
 #endif

@@ -21,7 +21,7 @@ void osm_write(float opacity, float solid) {
     float first = frame.osm.w;
     // Slice k (boundary k + 1) gets this fragment when its slice coordinate s < k + 1.
     vec2 uv = gl_FragCoord.xy / vec2(textureSize(osm_map, 0).xy);
-    float s = osm_slice_coord(uv, gl_FragCoord.z);
+    float s = osm_slice_coord(int(frame.options.y), uv, gl_FragCoord.z);
     vec4 base = vec4(0.0, 1.0, 2.0, 3.0);
     osm_out0 = opacity * step(s, first + base + 1.0);
     osm_out1 = opacity * step(s, first + base + 5.0);

@@ -48,13 +48,15 @@ pub struct FrameUniforms {
     skin_color: Vec4,
     viewport: Vec4,
     options: Vec4,
-    light_view_proj: Mat4,
+    light_view_proj: [Mat4; MAX_LIGHTS as usize],
     osm: Vec4,
     shadow: Vec4,
 }
 
-const _: () =
-    assert!(std::mem::size_of::<FrameUniforms>() == 128 + 16 * (1 + 2 * MAX_LIGHTS as usize + 10));
+const _: () = assert!(
+    std::mem::size_of::<FrameUniforms>()
+        == 64 * (1 + MAX_LIGHTS as usize) + 16 * (1 + 2 * MAX_LIGHTS as usize + 10)
+);
 
 impl FrameUniforms {
     /// Uniforms for `style` seen through `camera` at `width`×`height` with `samples` MSAA.
@@ -74,7 +76,8 @@ impl FrameUniforms {
         }
         let m = &look.illumination;
         let s = &style.shadows;
-        let (light_view_proj, _, depth_span) = light_space(style);
+        let depth_span = light_space(style, 0).2;
+        let light_view_proj = std::array::from_fn(|i| light_space(style, i).0);
         FrameUniforms {
             view_proj: camera.view_proj(width as f32 / height as f32),
             eye: camera.eye().extend(camera.pixel_angle(height)),
@@ -101,35 +104,40 @@ impl FrameUniforms {
             ),
             options: Vec4::new(samples as f32, 0.0, 0.0, 0.0),
             light_view_proj,
-            osm: Vec4::new(s.slices_used() as f32, s.sigma, 0.0, 0.0),
+            osm: Vec4::new(
+                s.slices_used() as f32,
+                s.sigma,
+                s.layers_per_light() as f32,
+                0.0,
+            ),
             shadow: Vec4::new(
                 0.0,
                 s.deep_layer_mm / 1000.0 / depth_span,
                 SHADOW_BIAS_M / depth_span,
-                0.0,
+                shadowed_lights(style) as f32,
             ),
         }
     }
 
-    /// The uniforms of opacity accumulation pass `pass`: seen from the key light, for
-    /// slices starting at `pass` × 16, with ribbons one map texel wide.
+    /// The uniforms of light `light`'s opacity accumulation pass `pass`: seen from that
+    /// light, for its slices starting at `pass` × 16, with ribbons one map texel wide.
     /// With `target` Depth the uniforms draw the light's depth map instead.
     pub fn for_light(
         &self,
         style: &Style,
-        pass: u32,
+        (light, pass): (u32, u32),
         resolution: u32,
         target: LightTarget,
     ) -> FrameUniforms {
-        let (view_proj, eye, distance) = light_space(style);
+        let (view_proj, eye, distance) = light_space(style, light as usize);
         let per_pass = (crate::shared::OSM_PER_TARGET * crate::shared::OSM_TARGETS_PER_PASS) as f32;
         let r = resolution as f32;
         FrameUniforms {
             view_proj,
             eye: eye.extend(2.0 * LIGHT_RADIUS / r / distance),
             viewport: Vec4::new(r, r, 1.0 / r, 1.0 / r),
-            options: Vec4::new(1.0, 0.0, 0.0, 0.0),
-            osm: Vec4::new(self.osm.x, self.osm.y, 0.0, pass as f32 * per_pass),
+            options: Vec4::new(1.0, light as f32, 0.0, 0.0),
+            osm: self.osm.with_w(pass as f32 * per_pass),
             shadow: self
                 .shadow
                 .with_x((target == LightTarget::Depth) as u32 as f32),
@@ -142,11 +150,22 @@ impl FrameUniforms {
 /// not shadow itself.
 const SHADOW_BIAS_M: f32 = 0.002;
 
-/// The key light's maps, as its shadow mode needs them, and one uniform buffer per light
-/// pass. Kept across frames while the shadow settings stay the same.
+/// How many of `style`'s lights cast hair shadows: the first `shadows.lights` of them.
+pub fn shadowed_lights(style: &Style) -> u32 {
+    style
+        .shadows
+        .lights
+        .min(style.look.lights.len() as u32)
+        .clamp(1, MAX_LIGHTS)
+}
+
+/// The shadowed lights' maps, as the shadow mode needs them, and one uniform buffer per
+/// light pass. Kept across frames while the shadow settings stay the same.
 pub struct LightShadows {
     /// The settings the maps were made for.
     pub settings: Shadows,
+    /// Lights with maps.
+    pub lights: u32,
     /// Depth map (classic shadow maps and deep opacity maps).
     pub depth: Option<ShadowDepth>,
     /// Opacity slices (OSM and deep opacity maps).
@@ -155,22 +174,31 @@ pub struct LightShadows {
 }
 
 impl LightShadows {
-    /// Allocates the maps of shadow settings `s` and the light passes' uniform buffers.
-    pub fn new(gpu: &Gpu, s: Shadows) -> Result<LightShadows> {
+    /// Allocates the maps of shadow settings `s` for `lights` lights and the light
+    /// passes' uniform buffers.
+    pub fn new(gpu: &Gpu, s: Shadows, lights: u32) -> Result<LightShadows> {
         let (depth, slices) = match s.mode {
             ShadowMode::None => (None, None),
-            ShadowMode::Osm => (None, Some(OsmTargets::new(gpu, s.slices, s.resolution)?)),
+            ShadowMode::Osm => (
+                None,
+                Some(OsmTargets::new(gpu, s.slices, s.resolution, lights)?),
+            ),
             ShadowMode::ShadowMap => (
-                Some(ShadowDepth::new(gpu, crate::shared::SHADOW_MAP_RES)?),
+                Some(ShadowDepth::new(
+                    gpu,
+                    crate::shared::SHADOW_MAP_RES,
+                    lights,
+                )?),
                 None,
             ),
             ShadowMode::DeepOpacity => (
-                Some(ShadowDepth::new(gpu, s.resolution)?),
-                Some(OsmTargets::new(gpu, s.slices_used(), s.resolution)?),
+                Some(ShadowDepth::new(gpu, s.resolution, lights)?),
+                Some(OsmTargets::new(gpu, s.slices_used(), s.resolution, lights)?),
             ),
         };
         let mut shadows = LightShadows {
             settings: s,
+            lights,
             depth,
             slices,
             frames: Vec::new(),
@@ -189,18 +217,23 @@ impl LightShadows {
         Ok(shadows)
     }
 
-    /// The light passes in recording order: the depth map (if any) first, then each opacity
-    /// accumulation pass, as (pass, resolution, target).
-    fn light_passes(&self) -> Vec<(u32, u32, LightTarget)> {
-        let depth = self
-            .depth
-            .as_ref()
-            .map(|d| (0, d.resolution, LightTarget::Depth));
-        let slices = self
-            .slices
-            .iter()
-            .flat_map(|t| (0..t.passes()).map(|pass| (pass, t.resolution, LightTarget::Slices)));
-        depth.into_iter().chain(slices).collect()
+    /// The light passes in recording order: every light's depth map (if any) first, then
+    /// each light's opacity accumulation passes, as ((light, pass), resolution, target).
+    fn light_passes(&self) -> Vec<((u32, u32), u32, LightTarget)> {
+        let depth = self.depth.iter().flat_map(|d| {
+            (0..d.lights()).map(|light| ((light, 0), d.resolution, LightTarget::Depth))
+        });
+        let slices = self.slices.iter().flat_map(|t| {
+            let per_light = t.passes() / t.lights;
+            (0..t.passes()).map(move |p| {
+                (
+                    (p / per_light, p % per_light),
+                    t.resolution,
+                    LightTarget::Slices,
+                )
+            })
+        });
+        depth.chain(slices).collect()
     }
 
     /// Writes the light passes' uniforms for a frame of `style` with `uniforms`.
@@ -235,8 +268,9 @@ impl LightShadows {
             shadow_depth: blank.depth,
         };
         if let Some(d) = &self.depth {
-            let inputs = blank_inputs(frames.next().expect("a depth-map frame"));
-            d.record(gpu, cmd, || {
+            let depth_frames: Vec<&Buffer> = frames.by_ref().take(d.lights() as usize).collect();
+            d.record(gpu, cmd, |light| {
+                let inputs = blank_inputs(depth_frames[light as usize]);
                 record_hair(gpu, cmd, passes, scene, &inputs, LightTarget::Depth)
             });
         }
@@ -346,15 +380,15 @@ fn half_to_f32(h: u16) -> f32 {
     }
 }
 
-/// Radius (m) of the sphere around the head that the key light's maps cover.
+/// Radius (m) of the sphere around the head that the lights' maps cover.
 pub const LIGHT_RADIUS: f32 = 0.32;
 
-/// The key light's orthographic view of the hair: depth 0..1 spans the sphere of
-/// LIGHT_RADIUS around the head, so the K slices lie between the hair's near and far
-/// bounds. Returns the matrix, an eye point on the light side, and its distance.
-pub fn light_space(style: &Style) -> (Mat4, glam::Vec3, f32) {
+/// Light `i`'s orthographic view of the hair: depth 0..1 spans the sphere of LIGHT_RADIUS
+/// around the head, so the K slices lie between the hair's near and far bounds. Returns
+/// the matrix, an eye point on the light side, and its distance.
+pub fn light_space(style: &Style, i: usize) -> (Mat4, glam::Vec3, f32) {
     let centre = glam::Vec3::new(0.0, -0.07, -0.01) * style.head.scale;
-    let to_light = style.look.lights.first().map_or(glam::Vec3::Y, |l| {
+    let to_light = style.look.lights.get(i).map_or(glam::Vec3::Y, |l| {
         if l.point {
             (l.direction - centre).normalize_or(glam::Vec3::Y)
         } else {
@@ -689,16 +723,16 @@ impl Renderer {
             osm_sampler: Sampler::new(gpu, "opacity map sampler", false)?,
             depth_sampler: Sampler::nearest(gpu, "light depth sampler")?,
             blank_depth: {
-                let blank = ShadowDepth::new(gpu, 1)?;
+                let blank = ShadowDepth::new(gpu, 1, 1)?;
                 gpu::submit_once(gpu, |cmd| {
-                    blank.record(gpu, cmd, || {});
+                    blank.record(gpu, cmd, |_| {});
                     Ok(())
                 })?;
                 blank
             },
             blank_osm: {
                 // Bound where shadows are off, so every pipeline always has its map.
-                let blank = OsmTargets::new(gpu, 4, 1)?;
+                let blank = OsmTargets::new(gpu, 4, 1, 1)?;
                 gpu::submit_once(gpu, |cmd| {
                     blank.to_attachment(gpu, cmd);
                     blank.record_pass(gpu, cmd, 0, || {});
@@ -943,7 +977,7 @@ impl Renderer {
         let s = style.shadows;
         let uniforms = FrameUniforms::new(&style, &style.camera, 1, 1, 1);
         let gpu = &self.gpu;
-        let mut shadows = LightShadows::new(gpu, s)?;
+        let mut shadows = LightShadows::new(gpu, s, shadowed_lights(&style))?;
         shadows.write(&style, &uniforms);
         let t = shadows.slices.as_ref().expect("a mode with slices");
         let raster = self.raster(style.shadows.mode)?;
@@ -1018,9 +1052,10 @@ impl Renderer {
             Some(t) if (t.width, t.height) == (w, h) => t,
             _ => FrameTargets::new(&gpu, w, h, self.samples)?,
         };
+        let lights = shadowed_lights(&scene.style);
         let mut shadows = match self.light.take() {
-            Some(l) if l.settings == scene.style.shadows => l,
-            _ => LightShadows::new(&gpu, scene.style.shadows)?,
+            Some(l) if l.settings == scene.style.shadows && l.lights == lights => l,
+            _ => LightShadows::new(&gpu, scene.style.shadows, lights)?,
         };
         let gpu_bytes = gpu.allocated_bytes();
         let uniforms =

@@ -1,4 +1,4 @@
-//! Pass: the key light's hair shadows. Opacity shadow maps (Kim & Neumann 2001): K slices
+//! Pass: the hair shadows of the shadowed lights, each with its own maps. Opacity shadow maps (Kim & Neumann 2001): K slices
 //! perpendicular to the light, packed four to an RGBA16F layer, accumulated additively in
 //! one geometry pass per OSM_TARGETS_PER_PASS layers (multiple render targets, "four slices
 //! per RGBA target"). The light's depth map of the hair serves the classic shadow map and
@@ -57,45 +57,89 @@ pub enum LightTarget {
     Depth,
 }
 
-/// The key light's depth map of the hair.
+/// The lights' depth maps of the hair, one layer per light.
 pub struct ShadowDepth {
-    /// The map, sampled as a 2D depth texture.
+    gpu: Gpu,
+    /// The maps, one array layer per light.
     pub image: Image,
+    /// All layers as a 2D array, for sampling.
+    array_view: vk::ImageView,
+    /// One view per layer, for rendering.
+    layer_views: Vec<vk::ImageView>,
     /// Texels per side.
     pub resolution: u32,
 }
 
+/// Views of `image` as a whole 2D array and layer by layer.
+fn array_views(
+    gpu: &Gpu,
+    image: &Image,
+    format: vk::Format,
+    layers: u32,
+) -> Result<(vk::ImageView, Vec<vk::ImageView>)> {
+    let view = |base: u32, count: u32, ty| {
+        let range = vk::ImageSubresourceRange {
+            base_array_layer: base,
+            layer_count: count,
+            ..image.range()
+        };
+        let info = vk::ImageViewCreateInfo::default()
+            .image(image.raw)
+            .view_type(ty)
+            .format(format)
+            .subresource_range(range);
+        unsafe { gpu.device.create_image_view(&info, None) }.vk("creating a light map view")
+    };
+    let all = view(0, layers, vk::ImageViewType::TYPE_2D_ARRAY)?;
+    let each = (0..layers)
+        .map(|l| view(l, 1, vk::ImageViewType::TYPE_2D))
+        .collect::<Result<_>>()?;
+    Ok((all, each))
+}
+
 impl ShadowDepth {
-    /// A `resolution`² map.
-    pub fn new(gpu: &Gpu, resolution: u32) -> Result<ShadowDepth> {
+    /// `lights` maps of `resolution`².
+    pub fn new(gpu: &Gpu, resolution: u32, lights: u32) -> Result<ShadowDepth> {
         let image = Image::new(
             gpu,
-            "light depth map",
+            "light depth maps",
             ImageDesc {
                 width: resolution,
                 height: resolution,
-                layers: 1,
+                layers: lights,
                 mips: 1,
                 format: SHADOW_DEPTH_FORMAT,
                 usage: vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT | vk::ImageUsageFlags::SAMPLED,
                 samples: vk::SampleCountFlags::TYPE_1,
             },
         )?;
-        Ok(ShadowDepth { image, resolution })
+        let (array_view, layer_views) = array_views(gpu, &image, SHADOW_DEPTH_FORMAT, lights)?;
+        Ok(ShadowDepth {
+            gpu: gpu.clone(),
+            image,
+            array_view,
+            layer_views,
+            resolution,
+        })
+    }
+
+    /// Number of lights (layers).
+    pub fn lights(&self) -> u32 {
+        self.layer_views.len() as u32
     }
 
     /// For sampling, once recorded.
     pub fn descriptor(&self, sampler: vk::Sampler) -> vk::DescriptorImageInfo {
         vk::DescriptorImageInfo {
             sampler,
-            image_view: self.image.view,
+            image_view: self.array_view,
             image_layout: vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
         }
     }
 
-    /// Clears the map to the far plane, records `draw` (the hair with the depth
-    /// pipelines), and leaves the map ready for fragment shaders.
-    pub fn record(&self, gpu: &Gpu, cmd: vk::CommandBuffer, draw: impl FnOnce()) {
+    /// Clears every light's map to the far plane, records `draw(light)` into each (the hair
+    /// with the depth pipelines), and leaves the maps ready for fragment shaders.
+    pub fn record(&self, gpu: &Gpu, cmd: vk::CommandBuffer, mut draw: impl FnMut(u32)) {
         gpu::image_barrier(
             gpu,
             cmd,
@@ -106,30 +150,32 @@ impl ShadowDepth {
                 vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
             ),
         );
-        let depth = vk::RenderingAttachmentInfo::default()
-            .image_view(self.image.view)
-            .image_layout(vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL)
-            .load_op(vk::AttachmentLoadOp::CLEAR)
-            .store_op(vk::AttachmentStoreOp::STORE)
-            .clear_value(vk::ClearValue {
-                depth_stencil: vk::ClearDepthStencilValue {
-                    depth: 1.0,
-                    stencil: 0,
-                },
-            });
-        let info = vk::RenderingInfo::default()
-            .render_area(vk::Rect2D {
-                offset: vk::Offset2D::default(),
-                extent: vk::Extent2D {
-                    width: self.resolution,
-                    height: self.resolution,
-                },
-            })
-            .layer_count(1)
-            .depth_attachment(&depth);
-        gpu::begin_rendering(gpu, cmd, &info);
-        draw();
-        unsafe { gpu.device.cmd_end_rendering(cmd) };
+        for (light, &view) in self.layer_views.iter().enumerate() {
+            let depth = vk::RenderingAttachmentInfo::default()
+                .image_view(view)
+                .image_layout(vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL)
+                .load_op(vk::AttachmentLoadOp::CLEAR)
+                .store_op(vk::AttachmentStoreOp::STORE)
+                .clear_value(vk::ClearValue {
+                    depth_stencil: vk::ClearDepthStencilValue {
+                        depth: 1.0,
+                        stencil: 0,
+                    },
+                });
+            let info = vk::RenderingInfo::default()
+                .render_area(vk::Rect2D {
+                    offset: vk::Offset2D::default(),
+                    extent: vk::Extent2D {
+                        width: self.resolution,
+                        height: self.resolution,
+                    },
+                })
+                .layer_count(1)
+                .depth_attachment(&depth);
+            gpu::begin_rendering(gpu, cmd, &info);
+            draw(light as u32);
+            unsafe { gpu.device.cmd_end_rendering(cmd) };
+        }
         gpu::image_barrier(
             gpu,
             cmd,
@@ -146,23 +192,36 @@ impl ShadowDepth {
     }
 }
 
-/// The slices of one light, and a view of each layer for rendering into.
+impl Drop for ShadowDepth {
+    fn drop(&mut self) {
+        for &v in self.layer_views.iter().chain([&self.array_view]) {
+            unsafe { self.gpu.device.destroy_image_view(v, None) };
+        }
+    }
+}
+
+/// The slices of every shadowed light, and a view of each layer for rendering into.
 pub struct OsmTargets {
     gpu: Gpu,
-    /// All layers, sampled as a 2D array.
+    /// All layers.
     pub image: Image,
+    /// All layers as a 2D array, for sampling.
+    array_view: vk::ImageView,
     layer_views: Vec<vk::ImageView>,
-    /// Slices K.
+    /// Slices K per light.
     pub slices: u32,
     /// Texels per side.
     pub resolution: u32,
+    /// Lights with maps.
+    pub lights: u32,
 }
 
 impl OsmTargets {
-    /// Maps for `slices` slices at `resolution`², rounded up to whole accumulation passes.
-    pub fn new(gpu: &Gpu, slices: u32, resolution: u32) -> Result<OsmTargets> {
+    /// Maps for `slices` slices at `resolution`² for each of `lights` lights, rounded up to
+    /// whole accumulation passes; light i's layers follow light i − 1's.
+    pub fn new(gpu: &Gpu, slices: u32, resolution: u32, lights: u32) -> Result<OsmTargets> {
         let per_pass = OSM_PER_TARGET * OSM_TARGETS_PER_PASS;
-        let layers = slices.div_ceil(per_pass) * OSM_TARGETS_PER_PASS;
+        let layers = slices.div_ceil(per_pass) * OSM_TARGETS_PER_PASS * lights;
         let image = Image::new(
             gpu,
             "opacity shadow maps",
@@ -178,33 +237,25 @@ impl OsmTargets {
                 samples: vk::SampleCountFlags::TYPE_1,
             },
         )?;
-        let mut layer_views = Vec::new();
-        for l in 0..layers {
-            let range = vk::ImageSubresourceRange {
-                base_array_layer: l,
-                layer_count: 1,
-                ..image.range()
-            };
-            let info = vk::ImageViewCreateInfo::default()
-                .image(image.raw)
-                .view_type(vk::ImageViewType::TYPE_2D)
-                .format(OSM_FORMAT)
-                .subresource_range(range);
-            layer_views.push(
-                unsafe { gpu.device.create_image_view(&info, None) }
-                    .vk("creating an opacity layer view")?,
-            );
-        }
+        let (array_view, layer_views) = array_views(gpu, &image, OSM_FORMAT, layers)?;
         Ok(OsmTargets {
             gpu: gpu.clone(),
             image,
+            array_view,
             layer_views,
             slices,
             resolution,
+            lights,
         })
     }
 
-    /// Accumulation passes needed.
+    /// Array layers of one light's slices.
+    pub fn layers_per_light(&self) -> u32 {
+        self.layer_views.len() as u32 / self.lights
+    }
+
+    /// Accumulation passes needed, all lights together (light i's are passes
+    /// i·P .. (i+1)·P for P passes per light).
     pub fn passes(&self) -> u32 {
         self.layer_views.len() as u32 / OSM_TARGETS_PER_PASS
     }
@@ -213,7 +264,7 @@ impl OsmTargets {
     pub fn descriptor(&self, sampler: vk::Sampler) -> vk::DescriptorImageInfo {
         vk::DescriptorImageInfo {
             sampler,
-            image_view: self.image.view,
+            image_view: self.array_view,
             image_layout: vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
         }
     }
@@ -286,7 +337,7 @@ impl OsmTargets {
 
 impl Drop for OsmTargets {
     fn drop(&mut self) {
-        for &v in &self.layer_views {
+        for &v in self.layer_views.iter().chain([&self.array_view]) {
             unsafe { self.gpu.device.destroy_image_view(v, None) };
         }
     }

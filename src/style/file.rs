@@ -105,6 +105,8 @@ pub struct ShadowsTable {
     pub sigma: Option<f32>,
     /// Deep opacity layer thickness, mm.
     pub deep_layer_mm: Option<f32>,
+    /// How many lights cast hair shadows.
+    pub lights: Option<u32>,
 }
 
 /// `[braids]`.
@@ -652,6 +654,7 @@ impl StyleFile {
             s.resolution = t.resolution.unwrap_or(s.resolution);
             s.sigma = t.sigma.unwrap_or(s.sigma);
             s.deep_layer_mm = t.deep_layer_mm.unwrap_or(s.deep_layer_mm);
+            s.lights = t.lights.unwrap_or(s.lights);
         }
         let mut paths: Vec<Option<String>> = vec![None; style.layers.len()];
         if let Some(mut t) = self.straight {

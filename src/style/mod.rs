@@ -169,6 +169,9 @@ pub struct Shadows {
     pub sigma: f32,
     /// Thickness of each deep opacity layer, mm.
     pub deep_layer_mm: f32,
+    /// How many lights cast hair shadows, each with its own maps: the first this many of
+    /// `[[lights]]` (1 = the key light only).
+    pub lights: u32,
 }
 
 impl Shadows {
@@ -183,6 +186,15 @@ impl Shadows {
             ShadowMode::ShadowMap | ShadowMode::None => 0,
         }
     }
+
+    /// Array layers of one light's opacity slices (four slices to an RGBA layer, in whole
+    /// accumulation passes), as `glsl/common/osm.glsl` indexes them.
+    pub fn layers_per_light(&self) -> u32 {
+        use crate::shared::{OSM_PER_TARGET, OSM_TARGETS_PER_PASS};
+        self.slices_used()
+            .div_ceil(OSM_PER_TARGET * OSM_TARGETS_PER_PASS)
+            * OSM_TARGETS_PER_PASS
+    }
 }
 
 impl Default for Shadows {
@@ -195,6 +207,7 @@ impl Default for Shadows {
             resolution: 1024,
             sigma: 1.2,
             deep_layer_mm: 4.0,
+            lights: 1,
         }
     }
 }
@@ -439,6 +452,12 @@ impl Style {
         }
         check_range("shadows.sigma", s.sigma, 0.0, 100.0)?;
         check_range("shadows.deep_layer_mm", s.deep_layer_mm, 0.25, 50.0)?;
+        if !(1..=MAX_LIGHTS).contains(&s.lights) {
+            return Err(Error::Input(format!(
+                "shadows.lights must be between 1 and {MAX_LIGHTS}, got {}",
+                s.lights
+            )));
+        }
         for (i, layer) in self.layers.iter().enumerate() {
             let p = path(i, layer.hair.form());
             validate_region(&p, &layer.region)?;

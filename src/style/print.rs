@@ -116,6 +116,7 @@ pub fn to_file(style: &Style) -> StyleFile {
             resolution: Some(style.shadows.resolution),
             sigma: Some(style.shadows.sigma),
             deep_layer_mm: Some(style.shadows.deep_layer_mm),
+            lights: Some(style.shadows.lights),
         }),
         layer: Some(
             style

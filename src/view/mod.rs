@@ -408,7 +408,11 @@ impl App {
                 .enumerate()
                 .take(9)
                 .map(|(i, l)| {
-                    let off = if self.layers.hidden.contains(&i) { "-" } else { "" };
+                    let off = if self.layers.hidden.contains(&i) {
+                        "-"
+                    } else {
+                        ""
+                    };
                     format!("{}:{off}{}", i + 1, l.name)
                 })
                 .collect();
