@@ -9,12 +9,17 @@ layout(location = 2) in vec3 tangent_u;
 layout(location = 3) in vec2 st;
 layout(location = 4) in float mask;
 layout(location = 5) in float height_frac;
+layout(location = 6) in vec3 fin_normal;
 layout(location = 0) out vec4 out_color;
 
 void main() {
     vec3 n = normalize(normal);
-    float facing = abs(dot(n, normalize(frame.eye.xyz - world_pos)));
-    float show = 1.0 - smoothstep(0.0, 0.12, facing);
+    vec3 v = normalize(frame.eye.xyz - world_pos);
+    float facing = abs(dot(n, v));
+    // Only near the silhouette, and only fins seen broadside: one seen edge-on would
+    // draw as a hard line across the rim.
+    float broadside = smoothstep(0.25, 0.6, abs(dot(normalize(fin_normal), v)));
+    float show = (1.0 - smoothstep(0.0, 0.12, facing)) * broadside;
     float layer = clamp(height_frac * float(draw.shells) - 0.5, 0.0, float(draw.shells) - 1.0);
     layer = floor(layer + 0.5);
     // A fin stands for the slab of volume between grid lines: gather a few columns of it.

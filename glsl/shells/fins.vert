@@ -5,7 +5,7 @@
 
 layout(location = 0) in vec4 in_position_mask;
 layout(location = 1) in vec4 in_normal_height;
-layout(location = 2) in vec4 in_tangent;  // w: 0 at the root, 1 at the top
+layout(location = 2) in vec4 in_tangent;  // w: 0 at the root, 1 at the top; + 2 on fins along v
 layout(location = 3) in vec4 in_st;
 
 layout(location = 0) out vec3 world_pos;
@@ -14,10 +14,15 @@ layout(location = 2) out vec3 tangent_u;
 layout(location = 3) out vec2 st;
 layout(location = 4) out float mask;
 layout(location = 5) out float height_frac;
+layout(location = 6) out vec3 fin_normal;
 
 void main() {
     normal = in_normal_height.xyz;
-    height_frac = in_tangent.w;
+    bool along_v = in_tangent.w > 1.5;
+    height_frac = in_tangent.w - (along_v ? 2.0 : 0.0);
+    // The fin's plane holds the scalp normal and its edge: along u, or along v.
+    vec3 tv = cross(normal, in_tangent.xyz);
+    fin_normal = along_v ? in_tangent.xyz : tv;
     world_pos = in_position_mask.xyz + normal * (in_normal_height.w * height_frac);
     tangent_u = in_tangent.xyz;
     st = in_st.xy;

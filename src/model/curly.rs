@@ -205,7 +205,8 @@ pub struct ShellVertex {
     pub position: [f32; 4],
     /// Scalp normal, w = local hair height in metres.
     pub normal: [f32; 4],
-    /// Tangent along +u (xyz), w = how far up the fin this vertex is (0 or 1).
+    /// Tangent along +u (xyz); w = how far up the fin this vertex is (0 or 1), plus 2 on
+    /// fins that run along v.
     pub tangent: [f32; 4],
 }
 
@@ -226,7 +227,7 @@ pub struct ShellMesh {
     pub texcoords: Vec<ShellTexcoord>,
     /// Shell triangles.
     pub indices: Vec<u32>,
-    /// Fin vertices (two per grid vertex: root and top).
+    /// Fin vertices (four per grid vertex: root and top, for fins along u and along v).
     pub fin_vertices: Vec<ShellVertex>,
     /// Their tile coordinates.
     pub fin_texcoords: Vec<ShellTexcoord>,
@@ -393,14 +394,15 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
         };
         mesh.vertices.push(v);
         mesh.texcoords.push(tc);
-        // Fins: the same point at the root and at the top.
-        mesh.fin_vertices.push(v);
-        mesh.fin_vertices.push(ShellVertex {
-            tangent: p.tangent_u.extend(1.0).to_array(),
-            ..v
-        });
-        mesh.fin_texcoords.push(tc);
-        mesh.fin_texcoords.push(tc);
+        // Fins: the same point at the root and at the top (tangent.w 0 and 1), once for
+        // fins along u and once for fins along v (w + 2), so a fin knows its own plane.
+        for w in [0.0, 1.0, 2.0, 3.0] {
+            mesh.fin_vertices.push(ShellVertex {
+                tangent: p.tangent_u.extend(w).to_array(),
+                ..v
+            });
+            mesh.fin_texcoords.push(tc);
+        }
     }
     let hairy = |k: usize| points[k].mask > 0.02;
     for j in 0..n {
@@ -418,14 +420,14 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
         for i in 0..=n {
             let along_u = (i < n && j % 2 == 0).then(|| at(i + 1, j));
             let along_v = (j < n && i % 2 == 0).then(|| at(i, j + 1));
-            for (a, b) in [(at(i, j), along_u), (at(i, j), along_v)] {
+            for (first, a, b) in [(0, at(i, j), along_u), (2, at(i, j), along_v)] {
                 let Some(b) = b else { continue };
                 if hairy(a) && hairy(b) {
                     let (a0, a1, b0, b1) = (
-                        2 * a as u32,
-                        2 * a as u32 + 1,
-                        2 * b as u32,
-                        2 * b as u32 + 1,
+                        4 * a as u32 + first,
+                        4 * a as u32 + first + 1,
+                        4 * b as u32 + first,
+                        4 * b as u32 + first + 1,
                     );
                     mesh.fin_indices
                         .extend_from_slice(&[a0, b0, b1, a0, b1, a1]);

@@ -414,7 +414,7 @@ enum LayerGpu {
     /// Curly hair drawn as explicit coiled strands, and their width.
     Coils(CoilStrands, f32),
     /// Curly hair drawn as shells.
-    Shells(ShellBuffers, ShellTextures),
+    Shells(Box<ShellBuffers>, ShellTextures),
     /// Braids or twists, and the cap with partings laid out like them.
     Braids(BraidBuffers, Option<(ShellMeshBuffers, CapLayout)>),
     /// Strands from a `.hair` file: the strand buffer, strand count and width.
@@ -479,7 +479,7 @@ impl PreparedScene {
     /// Every curly layer drawn as shells.
     fn shells(&self) -> impl Iterator<Item = (&ShellBuffers, &ShellTextures)> {
         self.layers.iter().filter_map(|l| match l {
-            LayerGpu::Shells(b, t) => Some((b, t)),
+            LayerGpu::Shells(b, t) => Some((&**b, t)),
             _ => None,
         })
     }
@@ -805,7 +805,7 @@ impl Renderer {
                 Hair::Curly(c) => {
                     let mesh = crate::model::curly::shell_mesh(&scalp, c);
                     LayerGpu::Shells(
-                        ShellBuffers::new(&self.gpu, &mesh, c)?,
+                        Box::new(ShellBuffers::new(&self.gpu, &mesh, c)?),
                         ShellTextures::new(&self.gpu, c.gen_params(style.seed))?,
                     )
                 }
@@ -1094,6 +1094,9 @@ impl Renderer {
             self.samples != vk::SampleCountFlags::TYPE_1,
         );
 
+        for (b, _) in scene.shells() {
+            b.sort_fins(settings.camera.eye());
+        }
         let generate = settings.regenerate || !scene.generated.load(Ordering::Acquire);
         let readback = gpu::submit_once(&gpu, |cmd| {
             profiler.begin_frame(cmd);

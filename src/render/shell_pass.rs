@@ -73,25 +73,50 @@ impl ShellMeshBuffers {
     }
 }
 
+/// The fins' quads, kept on the CPU so they can be drawn back to front: blending has no
+/// order of its own, and at the silhouette near and far fins overlap.
+struct FinOrder {
+    /// Each quad's six indices and its centre.
+    quads: Vec<([u32; 6], glam::Vec3)>,
+    /// The eye the index buffer is sorted for.
+    eye: Option<glam::Vec3>,
+}
+
 /// The shell and fin meshes on the GPU.
 pub struct ShellBuffers {
     shells: ShellMeshBuffers,
-    fins: ShellMeshBuffers,
+    fins: std::sync::Mutex<(ShellMeshBuffers, FinOrder)>,
     draw: ShellDraw,
 }
 
 impl ShellBuffers {
     /// Uploads the meshes.
     pub fn new(gpu: &Gpu, mesh: &ShellMesh, p: &CurlyParams) -> Result<ShellBuffers> {
+        let quads = mesh
+            .fin_indices
+            .chunks_exact(6)
+            .map(|q| {
+                let centre = q[..3]
+                    .iter()
+                    .chain(&q[4..5])
+                    .map(|&k| glam::Vec3::from_slice(&mesh.fin_vertices[k as usize].position[..3]))
+                    .sum::<glam::Vec3>()
+                    / 4.0;
+                (<[u32; 6]>::try_from(q).expect("six indices"), centre)
+            })
+            .collect();
         Ok(ShellBuffers {
             shells: ShellMeshBuffers::scalp(gpu, "shell", mesh)?,
-            fins: ShellMeshBuffers::new(
-                gpu,
-                "fin",
-                &mesh.fin_vertices,
-                &mesh.fin_texcoords,
-                &mesh.fin_indices,
-            )?,
+            fins: std::sync::Mutex::new((
+                ShellMeshBuffers::new(
+                    gpu,
+                    "fin",
+                    &mesh.fin_vertices,
+                    &mesh.fin_texcoords,
+                    &mesh.fin_indices,
+                )?,
+                FinOrder { quads, eye: None },
+            )),
             draw: ShellDraw {
                 shells: p.shells,
                 shading: p.shading.shader_value(),
@@ -101,6 +126,29 @@ impl ShellBuffers {
                 pad: [0; 3],
             },
         })
+    }
+}
+
+impl ShellBuffers {
+    /// Orders the fins back to front as seen from `eye` (when it has moved), rewriting
+    /// their host-visible index buffer. Renders wait for their frame, so no draw still
+    /// reads it.
+    pub fn sort_fins(&self, eye: glam::Vec3) {
+        if self.draw.fins == 0 {
+            return;
+        }
+        let mut guard = self.fins.lock().unwrap_or_else(|e| e.into_inner());
+        let (buffers, order) = &mut *guard;
+        if order.eye.is_some_and(|e| e.distance(eye) < 1e-4) {
+            return;
+        }
+        order.quads.sort_by(|a, b| {
+            b.1.distance_squared(eye)
+                .total_cmp(&a.1.distance_squared(eye))
+        });
+        let indices: Vec<u32> = order.quads.iter().flat_map(|q| q.0).collect();
+        buffers.indices.write(&indices);
+        order.eye = Some(eye);
     }
 }
 
@@ -234,7 +282,11 @@ impl ShellPass {
         if b.draw.fins != 0 {
             self.fins.bind(cmd, &bound);
             self.fins.push(cmd, &b.draw);
-            b.fins.draw(gpu, cmd, 1);
+            b.fins
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .0
+                .draw(gpu, cmd, 1);
         }
     }
 }
