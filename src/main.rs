@@ -98,6 +98,15 @@ enum Command {
     },
 }
 
+/// Ways to accumulate opacity shadow map slices.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum OsmAccumulate {
+    /// Four RGBA16F render targets per pass, 16 slices per geometry pass.
+    Mrt,
+    /// Layered rendering: instance i draws into array layer i through gl_Layer.
+    Layered,
+}
+
 #[derive(clap::Args)]
 struct BenchArgs {
     /// Preset to measure (repeatable). Default: straight.
@@ -113,6 +122,11 @@ struct BenchArgs {
     /// for the OSM overhead). Default: each style's own.
     #[arg(long, value_enum)]
     shadows: Vec<style::ShadowMode>,
+    /// How opacity slices are accumulated (repeatable): `mrt`, four RGBA targets per pass
+    /// (the renderer's way), or `layered`, one instance per RGBA layer writing gl_Layer
+    /// from the vertex stage (straight hair only; for comparison).
+    #[arg(long, value_enum)]
+    osm_accumulate: Vec<OsmAccumulate>,
     /// Frames measured per style, after the warm-up.
     #[arg(long, default_value_t = 20)]
     frames: usize,
@@ -752,6 +766,19 @@ fn bench(device: Option<String>, a: BenchArgs) -> Result<()> {
                     let mut s = s.clone();
                     s.name = format!("{} (shadows {})", s.name, mode.name());
                     s.shadows.mode = mode;
+                    s
+                })
+            })
+            .collect();
+    }
+    if !a.osm_accumulate.is_empty() {
+        styles = styles
+            .iter()
+            .flat_map(|s| {
+                a.osm_accumulate.iter().map(move |&way| {
+                    let mut s = s.clone();
+                    s.shadows.layered = way == OsmAccumulate::Layered;
+                    s.name = format!("{} ({way:?} accumulation)", s.name).to_lowercase();
                     s
                 })
             })

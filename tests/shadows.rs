@@ -94,11 +94,19 @@ fn deep_opacity_maps_fall_on_the_body_under_the_hair_and_only_there() {
 
 /// Slices of the straight style's hair on a bald head, in `mode`.
 fn slices(mode: ShadowMode) -> Vec<Vec<f32>> {
+    slices_with(mode, false, 16)
+}
+
+/// Slices as [`slices`], accumulated by layered rendering or with four targets per pass,
+/// for K slices.
+fn slices_with(mode: ShadowMode, layered: bool, k: u32) -> Vec<Vec<f32>> {
     let gpu = common::gpu();
     let mut style = preset("bald").unwrap();
     style.remove_form("straight");
     style.add(afrohair::style::Hair::Straight(straight_hair()));
     style.shadows.mode = mode;
+    style.shadows.layered = layered;
+    style.shadows.slices = k;
     let renderer = afrohair::render::Renderer::new(&gpu).unwrap();
     let scene = renderer.prepare(&style).unwrap();
     let slices = renderer.opacity_slices(&scene).unwrap();
@@ -253,5 +261,31 @@ fn every_shadowed_light_has_its_own_maps() {
             brighter * 50 < darker,
             "{mode:?}: {brighter} pixels got brighter"
         );
+    }
+}
+
+#[test]
+fn layered_and_multiple_target_accumulation_agree() {
+    // The two ways of filling the slices draw the same strands into the same texels.
+    if !common::gpu().output_layer {
+        eprintln!("skipped: the device cannot write gl_Layer from vertex shaders");
+        return;
+    }
+    for k in [16, 32] {
+        let (mrt, layered) = (
+            slices_with(ShadowMode::Osm, false, k),
+            slices_with(ShadowMode::Osm, true, k),
+        );
+        assert_eq!(mrt.len(), k as usize);
+        assert_eq!(layered.len(), k as usize);
+        let total: f32 = mrt[k as usize - 1].iter().sum();
+        assert!(total > 1000.0, "the last slice holds {total}");
+        let worst = mrt
+            .iter()
+            .flatten()
+            .zip(layered.iter().flatten())
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f32::max);
+        assert!(worst < 1e-3, "K = {k}: slices differ by up to {worst}");
     }
 }

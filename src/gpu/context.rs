@@ -68,6 +68,8 @@ pub struct GpuShared {
     pub timestamp_period: Option<f32>,
     /// Whether pipeline-statistics queries are available.
     pub pipeline_statistics: bool,
+    /// Vertex shaders may write gl_Layer (layered opacity-map accumulation).
+    pub output_layer: bool,
     /// Bytes of GPU memory afrohair lets itself use: the largest device-local heap, or
     /// `AFROHAIR_GPU_MEMORY_MB` when set (to try a smaller card's limit).
     pub memory_limit: u64,
@@ -416,6 +418,7 @@ impl GpuShared {
             queue_family,
             timestamp_period,
             pipeline_statistics: base.pipeline_statistics_query != 0,
+            output_layer: have12.shader_output_layer != 0,
             memory_limit,
             swapchain,
             allocator: Mutex::new(Some(allocator)),

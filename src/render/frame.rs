@@ -223,9 +223,12 @@ impl LightShadows {
         let depth = self.depth.iter().flat_map(|d| {
             (0..d.lights()).map(|light| ((light, 0), d.resolution, LightTarget::Depth))
         });
-        let slices = self.slices.iter().flat_map(|t| {
-            let per_light = t.passes() / t.lights;
-            (0..t.passes()).map(move |p| {
+        let layered = self.settings.layered;
+        let slices = self.slices.iter().flat_map(move |t| {
+            // Layered rendering fills a light's layers in one pass.
+            let per_light = if layered { 1 } else { t.passes() / t.lights };
+            let passes = per_light * t.lights;
+            (0..passes).map(move |p| {
                 (
                     (p / per_light, p % per_light),
                     t.resolution,
@@ -276,6 +279,8 @@ impl LightShadows {
         }
         if let Some(t) = &self.slices {
             t.to_attachment(gpu, cmd);
+            let layered = self.settings.layered;
+            let per_light = if layered { 1 } else { t.passes() / t.lights };
             for (pass, frame) in frames.enumerate() {
                 let inputs = FrameInputs {
                     frame,
@@ -285,6 +290,15 @@ impl LightShadows {
                         .as_ref()
                         .map_or(blank.depth, |d| d.descriptor(blank.depth_sampler)),
                 };
+                if layered {
+                    let layers = StrandGeometry::OpacityLayers(t.layers_per_light());
+                    t.record_layered(gpu, cmd, pass as u32 / per_light, || {
+                        for strands in scene.drawn_strands() {
+                            passes.0.record(gpu, cmd, &inputs, strands, layers);
+                        }
+                    });
+                    continue;
+                }
                 t.record_pass(gpu, cmd, pass as u32, || {
                     record_hair(gpu, cmd, passes, scene, &inputs, LightTarget::Slices)
                 });

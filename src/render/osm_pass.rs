@@ -208,6 +208,8 @@ pub struct OsmTargets {
     /// All layers as a 2D array, for sampling.
     array_view: vk::ImageView,
     layer_views: Vec<vk::ImageView>,
+    /// Each light's layers as a 2D array, for layered rendering.
+    light_views: Vec<vk::ImageView>,
     /// Slices K per light.
     pub slices: u32,
     /// Texels per side.
@@ -238,11 +240,29 @@ impl OsmTargets {
             },
         )?;
         let (array_view, layer_views) = array_views(gpu, &image, OSM_FORMAT, layers)?;
+        let per_light = layers / lights;
+        let light_views = (0..lights)
+            .map(|l| {
+                let range = vk::ImageSubresourceRange {
+                    base_array_layer: l * per_light,
+                    layer_count: per_light,
+                    ..image.range()
+                };
+                let info = vk::ImageViewCreateInfo::default()
+                    .image(image.raw)
+                    .view_type(vk::ImageViewType::TYPE_2D_ARRAY)
+                    .format(OSM_FORMAT)
+                    .subresource_range(range);
+                unsafe { gpu.device.create_image_view(&info, None) }
+                    .vk("creating a light's opacity layers view")
+            })
+            .collect::<Result<_>>()?;
         Ok(OsmTargets {
             gpu: gpu.clone(),
             image,
             array_view,
             layer_views,
+            light_views,
             slices,
             resolution,
             lights,
@@ -303,6 +323,38 @@ impl OsmTargets {
         unsafe { gpu.device.cmd_end_rendering(cmd) };
     }
 
+    /// Clears light `light`'s layers and records `draw` into all of them at once as one
+    /// layered attachment: the draw's instance i writes layer i through gl_Layer.
+    pub fn record_layered(
+        &self,
+        gpu: &Gpu,
+        cmd: vk::CommandBuffer,
+        light: u32,
+        draw: impl FnOnce(),
+    ) {
+        let att = [vk::RenderingAttachmentInfo::default()
+            .image_view(self.light_views[light as usize])
+            .image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL)
+            .load_op(vk::AttachmentLoadOp::CLEAR)
+            .store_op(vk::AttachmentStoreOp::STORE)
+            .clear_value(vk::ClearValue {
+                color: vk::ClearColorValue { float32: [0.0; 4] },
+            })];
+        let info = vk::RenderingInfo::default()
+            .render_area(vk::Rect2D {
+                offset: vk::Offset2D::default(),
+                extent: vk::Extent2D {
+                    width: self.resolution,
+                    height: self.resolution,
+                },
+            })
+            .layer_count(self.layers_per_light())
+            .color_attachments(&att);
+        gpu::begin_rendering(gpu, cmd, &info);
+        draw();
+        unsafe { gpu.device.cmd_end_rendering(cmd) };
+    }
+
     /// Layout transitions before accumulation and before sampling.
     pub fn to_attachment(&self, gpu: &Gpu, cmd: vk::CommandBuffer) {
         gpu::image_barrier(
@@ -337,7 +389,8 @@ impl OsmTargets {
 
 impl Drop for OsmTargets {
     fn drop(&mut self) {
-        for &v in self.layer_views.iter().chain([&self.array_view]) {
+        let views = self.layer_views.iter().chain(&self.light_views);
+        for &v in views.chain([&self.array_view]) {
             unsafe { self.gpu.device.destroy_image_view(v, None) };
         }
     }

@@ -20,6 +20,9 @@ pub enum StrandGeometry {
     Opacity,
     /// Ribbons into the light's depth map.
     ShadowDepth,
+    /// Ribbons into this many array layers of the opacity maps at once, one instance per
+    /// layer writing gl_Layer (the layered alternative to four render targets).
+    OpacityLayers(u32),
 }
 
 /// The strand pipelines.
@@ -27,6 +30,8 @@ pub struct StrandPass {
     ribbons: Pipeline,
     tubes: Pipeline,
     osm: Pipeline,
+    /// Only where the device lets vertex shaders write gl_Layer.
+    osm_layered: Option<Pipeline>,
     depth: Pipeline,
 }
 
@@ -72,6 +77,20 @@ impl StrandPass {
                 "strand shadow depth",
                 &shadow_depth_desc(ribbons, "strands/strands_osm.frag"),
             )?,
+            osm_layered: match gpu.output_layer {
+                true => Some(Pipeline::graphics(
+                    gpu,
+                    "strand opacity (layered)",
+                    &GraphicsDesc {
+                        color_count: 1,
+                        ..osm_desc(
+                            desc("strands/ribbons_layered.vert"),
+                            "strands/strands_osm_layered.frag",
+                        )
+                    },
+                )?),
+                false => None,
+            },
         })
     }
 
@@ -85,11 +104,15 @@ impl StrandPass {
         (strands, count, width): (&Buffer, u32, f32),
         geometry: StrandGeometry,
     ) {
-        let (pipeline, quads) = match geometry {
-            StrandGeometry::Ribbons => (&self.ribbons, 1),
-            StrandGeometry::Tubes => (&self.tubes, TUBE_SIDES),
-            StrandGeometry::Opacity => (&self.osm, 1),
-            StrandGeometry::ShadowDepth => (&self.depth, 1),
+        let (pipeline, quads, instances) = match geometry {
+            StrandGeometry::Ribbons => (&self.ribbons, 1, 1),
+            StrandGeometry::Tubes => (&self.tubes, TUBE_SIDES, 1),
+            StrandGeometry::Opacity => (&self.osm, 1, 1),
+            StrandGeometry::ShadowDepth => (&self.depth, 1, 1),
+            StrandGeometry::OpacityLayers(n) => match &self.osm_layered {
+                Some(p) => (p, 1, n),
+                None => return,
+            },
         };
         pipeline.bind(
             cmd,
@@ -102,6 +125,6 @@ impl StrandPass {
         );
         pipeline.push(cmd, &width);
         let vertices = count * (STRAND_POINTS - 1) * quads * 6;
-        unsafe { gpu.device.cmd_draw(cmd, vertices, 1, 0, 0) };
+        unsafe { gpu.device.cmd_draw(cmd, vertices, instances, 0, 0) };
     }
 }

@@ -172,6 +172,10 @@ pub struct Shadows {
     /// How many lights cast hair shadows, each with its own maps: the first this many of
     /// `[[lights]]` (1 = the key light only).
     pub lights: u32,
+    /// Accumulate opacity slices by layered rendering (gl_Layer from the vertex stage, one
+    /// instance per RGBA layer) instead of four render targets per pass. Strands only; a
+    /// measurement for `afrohair bench --osm-accumulate layered`.
+    pub layered: bool,
 }
 
 impl Shadows {
@@ -208,6 +212,7 @@ impl Default for Shadows {
             sigma: 1.2,
             deep_layer_mm: 4.0,
             lights: 1,
+            layered: false,
         }
     }
 }
@@ -452,6 +457,17 @@ impl Style {
         }
         check_range("shadows.sigma", s.sigma, 0.0, 100.0)?;
         check_range("shadows.deep_layer_mm", s.deep_layer_mm, 0.25, 50.0)?;
+        if s.layered
+            && self
+                .layers
+                .iter()
+                .any(|l| !matches!(l.hair, Hair::Straight(_) | Hair::Imported(_)))
+        {
+            return Err(Error::Input(
+                "shadows: layered accumulation draws strands only; this style has other hair"
+                    .into(),
+            ));
+        }
         if !(1..=MAX_LIGHTS).contains(&s.lights) {
             return Err(Error::Input(format!(
                 "shadows.lights must be between 1 and {MAX_LIGHTS}, got {}",

@@ -1,0 +1,14 @@
+#version 460
+// Ribbons into layered opacity maps: instance i draws into array layer i (gl_Layer from the
+// vertex stage), which holds four slices. The alternative to four render targets per pass
+// that `afrohair bench --osm-accumulate layered` measures (docs/PERFORMANCE.md).
+#extension GL_ARB_shader_viewport_layer_array : require
+#include "strand_common.glsl"
+
+layout(location = 6) flat out int osm_layer;
+
+void main() {
+    ribbon_vertex();
+    gl_Layer = gl_InstanceIndex;
+    osm_layer = gl_InstanceIndex;
+}
