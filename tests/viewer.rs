@@ -171,3 +171,70 @@ fn scripted_view_survives_reloads_of_style_and_shaders() {
     assert!(stderr.contains("4 frames"), "{stderr}");
     assert!(stderr.contains("2 reloads"), "{stderr}");
 }
+
+#[test]
+fn scripted_view_runs_on_wayland_too() {
+    // A private headless Weston; skipped (with the reason) where Weston is not installed.
+    let runtime = out_dir().join(format!("wayland-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&runtime);
+    std::fs::create_dir_all(&runtime).unwrap();
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::set_permissions(&runtime, std::fs::Permissions::from_mode(0o700)).unwrap();
+    let socket = "afrohair-test";
+    let server = Command::new("weston")
+        .args([
+            "--backend=headless-backend.so",
+            &format!("--socket={socket}"),
+            "--width=640",
+            "--height=480",
+            "--idle-time=0",
+        ])
+        .env("XDG_RUNTIME_DIR", &runtime)
+        .env_remove("DISPLAY")
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn();
+    let Ok(mut server) = server else {
+        eprintln!("SKIPPED: weston is not installed (tools/bootstrap installs it)");
+        return;
+    };
+    for _ in 0..50 {
+        if runtime.join(socket).exists() {
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    let shot = out_dir().join("wayland.png");
+    let _ = std::fs::remove_file(&shot);
+    let out = Command::new(env!("CARGO_BIN_EXE_afrohair"))
+        .args([
+            "view", "--style", "curly", "--width", "240", "--height", "180",
+        ])
+        .args(["--frames", "3", "--screenshot", &shot.to_string_lossy()])
+        .env("WAYLAND_DISPLAY", socket)
+        .env("XDG_RUNTIME_DIR", &runtime)
+        .env("AFROHAIR_VALIDATION", "1")
+        .env_remove("DISPLAY")
+        .output()
+        .expect("the afrohair binary runs");
+    let _ = server.kill();
+    let _ = server.wait();
+    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+    assert!(
+        out.status.success(),
+        "exit {:?}:\n{stderr}",
+        out.status.code()
+    );
+    assert!(stderr.contains("window on Wayland"), "{stderr}");
+    assert!(stderr.contains("GPU memory at exit: 0 bytes"), "{stderr}");
+    let img = image::open(&shot).expect("a screenshot").to_rgba8();
+    assert_eq!(img.dimensions(), (240, 180));
+    // Dark-brown curls on the crown, background in the corner.
+    let (top, corner) = (img.get_pixel(110, 40), img.get_pixel(2, 2));
+    let luma =
+        |p: &image::Rgba<u8>| 0.2126 * p[0] as f32 + 0.7152 * p[1] as f32 + 0.0722 * p[2] as f32;
+    assert!(
+        luma(top) + 60.0 < luma(corner),
+        "crown {top:?} vs background {corner:?}"
+    );
+}

@@ -656,6 +656,13 @@ impl ApplicationHandler for App {
             w.request_redraw();
         }
     }
+
+    fn exiting(&mut self, _event_loop: &ActiveEventLoop) {
+        // The swapchain and surface go while the window and its display connection still
+        // exist: on Wayland the connection closes with the event loop.
+        self.presenter = None;
+        self.window = None;
+    }
 }
 
 /// This process's resident set size in bytes (Linux; 0 elsewhere).

@@ -63,6 +63,13 @@ impl Presenter {
         let handle = window
             .window_handle()
             .map_err(|e| Error::NoDevice(format!("no window handle: {e}")))?;
+        use raw_window_handle::RawDisplayHandle as D;
+        let system = match display.as_raw() {
+            D::Wayland(_) => "Wayland",
+            D::Xlib(_) | D::Xcb(_) => "X11",
+            _ => "another window system",
+        };
+        eprintln!("afrohair view: a {}x{} window on {system}", size.0, size.1);
         let surface = unsafe {
             ash_window::create_surface(
                 &gpu.entry,
