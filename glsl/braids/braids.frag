@@ -13,6 +13,7 @@ layout(location = 2) in vec3 tangent;
 layout(location = 3) in vec2 coord;
 layout(location = 4) flat in float wisp;
 layout(location = 5) in float fray;
+layout(location = 6) in vec4 shadows;
 layout(location = 0) out vec4 out_color;
 
 const float STRANDS = 18.0;  // strands visible around one wisp
@@ -43,7 +44,8 @@ void main() {
         vec2 ds = mode == ILLUM_LAMBERT_PHONG ? lambert_phong(m, n, l, v) : hair_direct(m, ts, l, v);
         // The wisp's own body shadows the side turned from the light.
         float body = 0.35 + 0.65 * smoothstep(-0.3, 0.4, dot(n, l));
-        color += (ds.x * base + ds.y * groove * frame.spec_color.rgb) * frame.light_color[i].rgb * body * light_shadow(i, world_pos);
+        color += (ds.x * base + ds.y * groove * frame.spec_color.rgb) * frame.light_color[i].rgb * body
+               * (SHADOWS_PER_VERTEX ? shadows[min(i, 3)] : light_shadow(i, world_pos));
     }
     if (mode == ILLUM_UNLIT) color = frame.hair_color.rgb;
     out_color = vec4(color, 1.0);

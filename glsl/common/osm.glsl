@@ -74,4 +74,15 @@ float light_shadow(int i, vec3 p) {
     return i < int(frame.shadow.w) ? osm_transmittance(i, p) : 1.0;
 }
 
+// Every light's share at p (component i: light i), for lookups made per vertex.
+vec4 light_shadows(vec3 p) {
+    vec4 t = vec4(1.0);
+    for (int i = 0; i < min(int(frame.shadow.w), MAX_LIGHTS); ++i) t[i] = osm_transmittance(i, p);
+    return t;
+}
+
+// Whether the soft modes are looked up per vertex on smooth surfaces: opacity maps vary
+// over several millimetres, a classic shadow map's hard edge would not survive it.
+const bool SHADOWS_PER_VERTEX = SHADOW_MODE == SHADOW_OSM || SHADOW_MODE == SHADOW_DEEP;
+
 #endif

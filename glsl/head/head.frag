@@ -7,6 +7,7 @@
 layout(location = 0) in vec3 world_pos;
 layout(location = 1) in vec3 world_normal;
 layout(location = 2) in float hair_mask;
+layout(location = 3) in vec4 shadows;
 layout(location = 0) out vec4 out_color;
 
 void main() {
@@ -22,7 +23,8 @@ void main() {
         float diffuse = max((dot(n, l) + wrap) / (1.0 + wrap), 0.0);
         vec3 h = normalize(l + v);
         float sheen = pow(max(dot(n, h), 0.0), 24.0) * 0.06 * (1.0 - tint);
-        color += (albedo * diffuse + vec3(sheen)) * frame.light_color[i].rgb * light_shadow(i, world_pos);
+        color += (albedo * diffuse + vec3(sheen)) * frame.light_color[i].rgb
+               * (SHADOWS_PER_VERTEX ? shadows[min(i, 3)] : light_shadow(i, world_pos));
     }
     if (int(frame.material1.w) == ILLUM_UNLIT) color = albedo;
     out_color = vec4(color, 1.0);

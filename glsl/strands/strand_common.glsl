@@ -2,6 +2,7 @@
 #ifndef AFROHAIR_STRAND_COMMON_GLSL
 #define AFROHAIR_STRAND_COMMON_GLSL
 #include "../common/frame.glsl"
+#include "../common/osm.glsl"
 
 layout(std430, binding = BIND_STRANDS) readonly buffer Strands { vec4 points[]; };
 // Strand width in metres, per draw: straightened and coiled strands differ.
@@ -13,6 +14,10 @@ layout(location = 2) out float coverage;
 layout(location = 3) out float along;
 layout(location = 4) flat out uint strand_id;
 layout(location = 5) out vec3 normal;
+// Each light's hair-shadow transmittance at this vertex. A ribbon is about one opacity-map
+// texel wide, so looking the maps up per vertex loses nothing and costs a lookup per
+// point instead of per fragment.
+layout(location = 7) out vec4 shadows;
 
 const int SEGMENTS = STRAND_POINTS - 1;
 // Two triangles per quad: (end of segment, side) per corner.
@@ -48,6 +53,7 @@ void ribbon_vertex() {
     normal = normalize(to_eye);
     along = float(j) / float(SEGMENTS);
     strand_id = uint(strand);
+    shadows = light_shadows(world_pos);
     gl_Position = frame.view_proj * vec4(world_pos, 1.0);
 }
 

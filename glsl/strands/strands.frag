@@ -14,9 +14,16 @@ layout(location = 2) in float coverage;
 layout(location = 3) in float along;
 layout(location = 4) flat in uint strand_id;
 layout(location = 5) in vec3 normal;
+layout(location = 7) in vec4 shadows;
 layout(location = 0) out vec4 out_color;
 
 void main() {
+    // Which MSAA samples this fragment covers, first: a thin strand leaves most fragments
+    // with none, and those need no shading.
+    int samples = max(int(frame.options.x), 1);
+    uint h = pcg(strand_id * 9781u ^ pcg(uint(gl_FragCoord.x) | (uint(gl_FragCoord.y) << 16u)));
+    int keep = min(int(min(coverage, 1.0) * float(samples) + float(h >> 8u) / 16777216.0), samples);
+    if (keep == 0) discard;
     HairMaterial m = HairMaterial(frame.material0.x, frame.material0.y, frame.material0.z,
                                   frame.material0.w, frame.material1.x, frame.material1.y,
                                   frame.material1.z);
@@ -30,13 +37,10 @@ void main() {
         vec2 ds = mode == ILLUM_KAJIYA_KAY      ? kajiya_kay(m, t, l, v)
                 : mode == ILLUM_LAMBERT_PHONG ? lambert_phong(m, normal, l, v)
                                               : hair_direct(m, t, l, v);
-        color += (ds.x * frame.hair_color.rgb + ds.y * frame.spec_color.rgb) * frame.light_color[i].rgb * light_shadow(i, world_pos);
+        // Hair shadows come per vertex (strand_common.glsl): a ribbon is about a texel wide.
+        color += (ds.x * frame.hair_color.rgb + ds.y * frame.spec_color.rgb) * frame.light_color[i].rgb * shadows[min(i, 3)];
     }
     if (mode == ILLUM_UNLIT) color = frame.hair_color.rgb;
-    int samples = max(int(frame.options.x), 1);
-    uint h = pcg(strand_id * 9781u ^ pcg(uint(gl_FragCoord.x) | (uint(gl_FragCoord.y) << 16u)));
-    int keep = min(int(min(coverage, 1.0) * float(samples) + float(h >> 8u) / 16777216.0), samples);
-    if (keep == 0) discard;
     uint full = (1u << uint(samples)) - 1u;
     uint bits = (1u << uint(keep)) - 1u;
     uint rot = pcg(h) % uint(samples);

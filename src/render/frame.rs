@@ -138,9 +138,11 @@ impl FrameUniforms {
             viewport: Vec4::new(r, r, 1.0 / r, 1.0 / r),
             options: Vec4::new(1.0, light as f32, 0.0, 0.0),
             osm: self.osm.with_w(pass as f32 * per_pass),
+            // No light looks up its own maps while they are drawn.
             shadow: self
                 .shadow
-                .with_x((target == LightTarget::Depth) as u32 as f32),
+                .with_x((target == LightTarget::Depth) as u32 as f32)
+                .with_w(0.0),
             ..*self
         }
     }
