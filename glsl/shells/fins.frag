@@ -10,6 +10,7 @@ layout(location = 3) in vec2 st;
 layout(location = 4) in float mask;
 layout(location = 5) in float height_frac;
 layout(location = 6) in vec3 fin_normal;
+layout(location = 7) in vec4 shadows;
 layout(location = 0) out vec4 out_color;
 
 void main() {
@@ -32,5 +33,5 @@ void main() {
     float o = (1.0 - clear) * show * clamp(mask, 0.0, 1.0);
     if (o < 1.0 / 255.0) discard;
     vec3 t = world_tangent(volume.xyz, normalize(tangent_u), n);
-    out_color = shade_hair(world_pos, t, o, height_frac);
+    out_color = shade_hair(world_pos, t, o, height_frac, SHADOWS_PER_VERTEX ? shadows : light_shadows(world_pos));
 }

@@ -22,8 +22,9 @@ float self_shadow(float frac) {
     return mix(draw.shadow_floor, 1.0, pow(clamp(frac, 0.0, 1.0), draw.shadow_gamma));
 }
 
-// Premultiplied colour of hair with opacity `o`, strand tangent `t`, at `p`.
-vec4 shade_hair(vec3 p, vec3 t, float o, float frac) {
+// Premultiplied colour of hair with opacity `o`, strand tangent `t`, at `p`, where each
+// light's hair shadow lets `shadows[i]` through.
+vec4 shade_hair(vec3 p, vec3 t, float o, float frac, vec4 shadows) {
     vec3 base = frame.hair_color.rgb;
     if (draw.shading == SHELL_UNLIT) return vec4(base * o, o);
     float ramp = self_shadow(frac);
@@ -35,7 +36,7 @@ vec4 shade_hair(vec3 p, vec3 t, float o, float frac) {
     vec3 color = m.ka * frame.ambient.rgb * base;
     for (int i = 0; i < int(frame.ambient.w); ++i) {
         vec2 ds = hair_direct(m, t, light_vector(i, p), v);
-        color += (ds.x * base + ds.y * frame.spec_color.rgb) * frame.light_color[i].rgb * light_shadow(i, p);
+        color += (ds.x * base + ds.y * frame.spec_color.rgb) * frame.light_color[i].rgb * shadows[min(i, 3)];
     }
     return vec4(color * ramp * o, o);
 }

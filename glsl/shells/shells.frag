@@ -8,6 +8,7 @@ layout(location = 2) in vec3 tangent_u;
 layout(location = 3) in vec2 st;
 layout(location = 4) in float mask;
 layout(location = 5) flat in float layer;
+layout(location = 7) in vec4 shadows;
 layout(location = 0) out vec4 out_color;
 
 void main() {
@@ -26,5 +27,5 @@ void main() {
     }
     if (o < 1.0 / 255.0) discard;
     vec3 t = world_tangent(volume.xyz, normalize(tangent_u), n);
-    out_color = shade_hair(world_pos, t, o, (layer + 1.0) / float(draw.shells));
+    out_color = shade_hair(world_pos, t, o, (layer + 1.0) / float(draw.shells), SHADOWS_PER_VERTEX ? shadows : light_shadows(world_pos));
 }

@@ -13,6 +13,7 @@ layout(location = 2) out vec3 tangent_u;
 layout(location = 3) out vec2 st;
 layout(location = 4) out float mask;
 layout(location = 5) flat out float layer;
+layout(location = 7) out vec4 shadows;
 
 void main() {
     layer = float(gl_InstanceIndex);
@@ -22,5 +23,7 @@ void main() {
     tangent_u = in_tangent.xyz;
     st = in_st.xy;
     mask = in_position_mask.w;
+    // Hair shadows per vertex in the soft modes (the grid is about 2 mm; see osm.glsl).
+    shadows = SHADOWS_PER_VERTEX ? light_shadows(world_pos) : vec4(1.0);
     gl_Position = frame.view_proj * vec4(world_pos, 1.0);
 }
