@@ -666,6 +666,22 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
     validation_result(&gpu)
 }
 
+/// The style file `file` if given, else preset `name`, with `seed` if given.
+fn style_or_preset(
+    name: &str,
+    file: Option<&std::path::Path>,
+    seed: Option<u32>,
+) -> Result<style::Style> {
+    let mut style = match file {
+        Some(path) => style::file::load(path)?,
+        None => presets::preset(name)?,
+    };
+    if let Some(s) = seed {
+        style.seed = s;
+    }
+    Ok(style)
+}
+
 fn export(
     device: Option<String>,
     style: &str,
@@ -673,13 +689,7 @@ fn export(
     out: PathBuf,
     seed: Option<u32>,
 ) -> Result<()> {
-    let mut style = match &file {
-        Some(path) => style::file::load(path)?,
-        None => presets::preset(style)?,
-    };
-    if let Some(s) = seed {
-        style.seed = s;
-    }
+    let style = style_or_preset(style, file.as_deref(), seed)?;
     let gpu = open_gpu(device)?;
     let renderer = Renderer::new(&gpu)?;
     let scene = renderer.prepare(&style)?;
@@ -699,13 +709,7 @@ fn textures(
     out: PathBuf,
     seed: Option<u32>,
 ) -> Result<()> {
-    let mut style = match &file {
-        Some(path) => style::file::load(path)?,
-        None => presets::preset(style)?,
-    };
-    if let Some(s) = seed {
-        style.seed = s;
-    }
+    let style = style_or_preset(style, file.as_deref(), seed)?;
     if style.curly().is_none() {
         return Err(Error::Input(format!(
             "style '{}' has no curly hair, so it has no shell textures",
