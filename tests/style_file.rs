@@ -229,3 +229,22 @@ fn control_hairs_given_by_hand_replace_the_combed_ones() {
         "{e}"
     );
 }
+
+#[test]
+fn imported_hair_and_obj_heads_print_back_to_the_same_style() {
+    let text = "base = \"cornrows-puff\"\n\
+        [head]\nobj = \"/data/their-head.obj\"\nscalp_mask = \"/data/mask.png\"\nobj_scale = 0.01\nobj_offset_mm = [0, 5, -2]\nobj_up = \"z\"\n\
+        [shadows]\nlights = 2\n\
+        [[layer]]\nname = \"theirs\"\n[layer.imported]\nfile = \"/data/wCurly.hair\"\nscale = 0.01\nup = \"z\"\noffset_mm = [1, 2, 3]\nwidth_mm = 0.25\nevery = 4\nregion = { u = [0.1, 0.9], v = [0.2, 0.8], feather = 0.05 }\n";
+    let style = parse(text, "theirs.toml").unwrap();
+    assert_eq!(style.layers.len(), 3);
+    assert_eq!(style.shadows.lights, 2);
+    let m = style.head_mesh.as_ref().expect("an OBJ head");
+    assert!(m.z_up && m.scale == 0.01);
+    let printed = afrohair::style::print::to_toml(&style);
+    let back = parse(&printed, "printed.toml").unwrap_or_else(|e| panic!("{e}\n{printed}"));
+    assert_eq!(back, style, "changed on the way through:\n{printed}");
+    assert!(
+        printed.contains("[layer.imported]") && printed.contains("obj = \"/data/their-head.obj\"")
+    );
+}
