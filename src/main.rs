@@ -65,37 +65,54 @@ enum Command {
     /// Write every shell's opacity and tangent maps of a curly style as PNGs
     /// (shell-NN-opacity.png, shell-NN-tangent.png) for inspection.
     Textures {
-        /// Preset hairstyle with curly hair.
-        #[arg(long, default_value = "curly", conflicts_with = "style_file")]
-        style: String,
-        /// A TOML hairstyle file instead of a preset.
-        #[arg(long)]
-        style_file: Option<PathBuf>,
+        /// The style (default: the `curly` preset).
+        #[command(flatten)]
+        source: StyleSource,
         /// Folder to write into (created if missing).
         #[arg(long)]
         out: PathBuf,
-        /// Seed of the coils.
-        #[arg(long)]
-        seed: Option<u32>,
     },
     /// Export a hairstyle's geometry for other tools: the GPU-expanded strands (read back)
     /// as Cem Yuksel's .hair format and as OBJ polylines (strands.hair, strands.obj), the
     /// braid and twist wisps (braids.obj), the parted-hair caps (cap.obj) and the head
     /// (head.obj), in metres with +y up and +z towards the face.
     Export {
-        /// Preset hairstyle.
-        #[arg(long, default_value = "straight", conflicts_with = "style_file")]
-        style: String,
-        /// A TOML hairstyle file instead of a preset.
-        #[arg(long)]
-        style_file: Option<PathBuf>,
+        /// The style (default: the `straight` preset).
+        #[command(flatten)]
+        source: StyleSource,
         /// Folder to write into (created if missing).
         #[arg(long)]
         out: PathBuf,
-        /// Seed of all random variation.
-        #[arg(long)]
-        seed: Option<u32>,
     },
+}
+
+/// Which style a command works on: a preset or a style file, and a seed.
+#[derive(clap::Args)]
+struct StyleSource {
+    /// Preset hairstyle (`afrohair presets`).
+    #[arg(long, conflicts_with = "style_file")]
+    style: Option<String>,
+    /// A TOML hairstyle file instead of a preset.
+    #[arg(long)]
+    style_file: Option<PathBuf>,
+    /// Seed of all random variation.
+    #[arg(long)]
+    seed: Option<u32>,
+}
+
+impl StyleSource {
+    /// The style file if given, else the preset (`default` when none is named), with the
+    /// seed if given.
+    fn load(&self, default: &str) -> Result<style::Style> {
+        let mut style = match &self.style_file {
+            Some(path) => style::file::load(path)?,
+            None => presets::preset(self.style.as_deref().unwrap_or(default))?,
+        };
+        if let Some(s) = self.seed {
+            style.seed = s;
+        }
+        Ok(style)
+    }
 }
 
 /// Ways to accumulate opacity shadow map slices.
@@ -666,30 +683,8 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
     validation_result(&gpu)
 }
 
-/// The style file `file` if given, else preset `name`, with `seed` if given.
-fn style_or_preset(
-    name: &str,
-    file: Option<&std::path::Path>,
-    seed: Option<u32>,
-) -> Result<style::Style> {
-    let mut style = match file {
-        Some(path) => style::file::load(path)?,
-        None => presets::preset(name)?,
-    };
-    if let Some(s) = seed {
-        style.seed = s;
-    }
-    Ok(style)
-}
-
-fn export(
-    device: Option<String>,
-    style: &str,
-    file: Option<PathBuf>,
-    out: PathBuf,
-    seed: Option<u32>,
-) -> Result<()> {
-    let style = style_or_preset(style, file.as_deref(), seed)?;
+fn export(device: Option<String>, source: &StyleSource, out: PathBuf) -> Result<()> {
+    let style = source.load("straight")?;
     let gpu = open_gpu(device)?;
     let renderer = Renderer::new(&gpu)?;
     let scene = renderer.prepare(&style)?;
@@ -702,14 +697,8 @@ fn export(
     validation_result(&gpu)
 }
 
-fn textures(
-    device: Option<String>,
-    style: &str,
-    file: Option<PathBuf>,
-    out: PathBuf,
-    seed: Option<u32>,
-) -> Result<()> {
-    let style = style_or_preset(style, file.as_deref(), seed)?;
+fn textures(device: Option<String>, source: &StyleSource, out: PathBuf) -> Result<()> {
+    let style = source.load("curly")?;
     if style.curly().is_none() {
         return Err(Error::Input(format!(
             "style '{}' has no curly hair, so it has no shell textures",
@@ -1027,18 +1016,8 @@ fn main() -> ExitCode {
         Command::View(a) => view(cli.device, a),
         Command::Bench(a) => bench(cli.device, a),
         Command::Gallery { out, width, height } => gallery(cli.device, out, width, height),
-        Command::Textures {
-            style,
-            style_file,
-            out,
-            seed,
-        } => textures(cli.device, &style, style_file, out, seed),
-        Command::Export {
-            style,
-            style_file,
-            out,
-            seed,
-        } => export(cli.device, &style, style_file, out, seed),
+        Command::Textures { source, out } => textures(cli.device, &source, out),
+        Command::Export { source, out } => export(cli.device, &source, out),
         Command::Presets { show: Some(name) } => presets::preset(&name).map(|s| {
             print!("{}", style::print::to_toml(&s));
         }),

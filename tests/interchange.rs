@@ -90,6 +90,15 @@ fn malformed_hair_files_are_refused_with_the_reason() {
     counts[8] = 6;
     let msg = e(&counts);
     assert!(msg.starts_with("bad.hair:"), "{msg}");
+    // No segment array, and a strand count that would not fit in memory.
+    let mut huge = good.clone();
+    huge[12] = 2 | 4 | 16;
+    huge[4..8].copy_from_slice(&u32::MAX.to_le_bytes());
+    assert!(
+        e(&huge).contains("are not the header's 5 points"),
+        "{}",
+        e(&huge)
+    );
     let mut nan = good;
     nan[132..136].copy_from_slice(&f32::NAN.to_le_bytes());
     assert!(e(&nan).contains("not a finite number"));

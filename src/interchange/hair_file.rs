@@ -167,6 +167,14 @@ impl HairModel {
             at += 2 * strands;
             l
         } else {
+            // Without a segment array every strand has the default length: check the
+            // counts agree before allocating one length per strand.
+            if strands as u64 * (default_segments as u64 + 1) != points as u64 {
+                return Err(bad(format!(
+                    "{strands} strands of {} points each are not the header's {points} points",
+                    default_segments + 1
+                )));
+            }
             vec![default_segments + 1; strands]
         };
         let total: usize = lengths.iter().sum();

@@ -18,7 +18,11 @@ pub fn gpu_strands(
 ) -> Result<(Vec<Vec4>, u32)> {
     let model = HairModel::load(&h.file)?;
     let place = |p: Vec3| {
-        let p = if h.z_up { Vec3::new(p.x, p.z, -p.y) } else { p };
+        let p = if h.z_up {
+            crate::model::z_up_to_y_up(p)
+        } else {
+            p
+        };
         p * h.scale + h.offset
     };
     let centre = head.head.scalp_center();

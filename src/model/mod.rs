@@ -10,6 +10,12 @@ pub mod scalp;
 pub mod sdf;
 pub mod strands;
 
+/// A point or direction from a file whose up axis is +z (as Yuksel's hair models are) in
+/// afrohair's frame, +y up: the file's −y becomes +z, the face side.
+pub fn z_up_to_y_up(p: glam::Vec3) -> glam::Vec3 {
+    glam::Vec3::new(p.x, p.z, -p.y)
+}
+
 /// Computes `f(0..n)` on all cores, in order. The CPU model is built once per head, and
 /// its signed-distance sampling is the slow part.
 pub(crate) fn parallel_rows<T: Send>(n: usize, f: impl Fn(usize) -> T + Sync) -> Vec<T> {

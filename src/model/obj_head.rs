@@ -43,10 +43,10 @@ pub fn load(h: &HeadMesh, head: Head) -> Result<(Mesh, Vec<f32>, Scalp)> {
         e => Error::Input(format!("{origin}: not a readable OBJ mesh: {e}")),
     })?;
     let place = |p: Vec3| {
-        let p = if h.z_up { Vec3::new(p.x, p.z, -p.y) } else { p };
+        let p = if h.z_up { super::z_up_to_y_up(p) } else { p };
         p * h.scale + h.offset
     };
-    let turn = |n: Vec3| if h.z_up { Vec3::new(n.x, n.z, -n.y) } else { n };
+    let turn = |n: Vec3| if h.z_up { super::z_up_to_y_up(n) } else { n };
     let mut mesh = Mesh::default();
     let mut texcoords = Vec::new();
     let mut has_normals = true;

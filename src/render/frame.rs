@@ -219,16 +219,24 @@ impl LightShadows {
         Ok(shadows)
     }
 
+    /// Opacity accumulation passes of each light: layered rendering fills a light's
+    /// layers in one.
+    fn passes_per_light(&self, t: &OsmTargets) -> u32 {
+        if self.settings.layered {
+            1
+        } else {
+            t.passes() / t.lights
+        }
+    }
+
     /// The light passes in recording order: every light's depth map (if any) first, then
     /// each light's opacity accumulation passes, as ((light, pass), resolution, target).
     fn light_passes(&self) -> Vec<((u32, u32), u32, LightTarget)> {
         let depth = self.depth.iter().flat_map(|d| {
             (0..d.lights()).map(|light| ((light, 0), d.resolution, LightTarget::Depth))
         });
-        let layered = self.settings.layered;
-        let slices = self.slices.iter().flat_map(move |t| {
-            // Layered rendering fills a light's layers in one pass.
-            let per_light = if layered { 1 } else { t.passes() / t.lights };
+        let slices = self.slices.iter().flat_map(|t| {
+            let per_light = self.passes_per_light(t);
             let passes = per_light * t.lights;
             (0..passes).map(move |p| {
                 (
@@ -282,7 +290,7 @@ impl LightShadows {
         if let Some(t) = &self.slices {
             t.to_attachment(gpu, cmd);
             let layered = self.settings.layered;
-            let per_light = if layered { 1 } else { t.passes() / t.lights };
+            let per_light = self.passes_per_light(t);
             for (pass, frame) in frames.enumerate() {
                 let inputs = FrameInputs {
                     frame,
@@ -801,9 +809,9 @@ impl Renderer {
         let mut layers = Vec::new();
         for layer in &style.layers {
             let scalp = if layer.region.is_all() {
-                head.scalp.clone()
+                std::borrow::Cow::Borrowed(&head.scalp)
             } else {
-                head.scalp.restricted(|uv| layer.region.weight(uv))
+                std::borrow::Cow::Owned(head.scalp.restricted(|uv| layer.region.weight(uv)))
             };
             let gpu = match &layer.hair {
                 Hair::Straight(h) => {

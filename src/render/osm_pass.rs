@@ -70,6 +70,27 @@ pub struct ShadowDepth {
     pub resolution: u32,
 }
 
+/// A view of `count` layers of `image` from `base`, as `ty`.
+fn layer_view(
+    gpu: &Gpu,
+    image: &Image,
+    format: vk::Format,
+    (base, count): (u32, u32),
+    ty: vk::ImageViewType,
+) -> Result<vk::ImageView> {
+    let range = vk::ImageSubresourceRange {
+        base_array_layer: base,
+        layer_count: count,
+        ..image.range()
+    };
+    let info = vk::ImageViewCreateInfo::default()
+        .image(image.raw)
+        .view_type(ty)
+        .format(format)
+        .subresource_range(range);
+    unsafe { gpu.device.create_image_view(&info, None) }.vk("creating a light map view")
+}
+
 /// Views of `image` as a whole 2D array and layer by layer.
 fn array_views(
     gpu: &Gpu,
@@ -77,22 +98,15 @@ fn array_views(
     format: vk::Format,
     layers: u32,
 ) -> Result<(vk::ImageView, Vec<vk::ImageView>)> {
-    let view = |base: u32, count: u32, ty| {
-        let range = vk::ImageSubresourceRange {
-            base_array_layer: base,
-            layer_count: count,
-            ..image.range()
-        };
-        let info = vk::ImageViewCreateInfo::default()
-            .image(image.raw)
-            .view_type(ty)
-            .format(format)
-            .subresource_range(range);
-        unsafe { gpu.device.create_image_view(&info, None) }.vk("creating a light map view")
-    };
-    let all = view(0, layers, vk::ImageViewType::TYPE_2D_ARRAY)?;
+    let all = layer_view(
+        gpu,
+        image,
+        format,
+        (0, layers),
+        vk::ImageViewType::TYPE_2D_ARRAY,
+    )?;
     let each = (0..layers)
-        .map(|l| view(l, 1, vk::ImageViewType::TYPE_2D))
+        .map(|l| layer_view(gpu, image, format, (l, 1), vk::ImageViewType::TYPE_2D))
         .collect::<Result<_>>()?;
     Ok((all, each))
 }
@@ -243,18 +257,14 @@ impl OsmTargets {
         let per_light = layers / lights;
         let light_views = (0..lights)
             .map(|l| {
-                let range = vk::ImageSubresourceRange {
-                    base_array_layer: l * per_light,
-                    layer_count: per_light,
-                    ..image.range()
-                };
-                let info = vk::ImageViewCreateInfo::default()
-                    .image(image.raw)
-                    .view_type(vk::ImageViewType::TYPE_2D_ARRAY)
-                    .format(OSM_FORMAT)
-                    .subresource_range(range);
-                unsafe { gpu.device.create_image_view(&info, None) }
-                    .vk("creating a light's opacity layers view")
+                let layers = (l * per_light, per_light);
+                layer_view(
+                    gpu,
+                    &image,
+                    OSM_FORMAT,
+                    layers,
+                    vk::ImageViewType::TYPE_2D_ARRAY,
+                )
             })
             .collect::<Result<_>>()?;
         Ok(OsmTargets {
