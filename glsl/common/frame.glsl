@@ -1,9 +1,12 @@
 // Per-frame uniforms shared by every raster pass. Mirrors FrameUniforms in src/render/frame.rs.
+// A read-only storage buffer, not a uniform buffer: lavapipe (Mesa 22.3) "inlines" uniform-
+// buffer values that steer loops and branches, recompiling the shader at every bind and never
+// freeing the old code, which grew the viewer's memory by about 0.4 MB a frame.
 #ifndef AFROHAIR_FRAME_GLSL
 #define AFROHAIR_FRAME_GLSL
 #include "shared.glsl"
 
-layout(std140, binding = BIND_FRAME) uniform Frame {
+layout(std140, binding = BIND_FRAME) readonly buffer Frame {
     mat4 view_proj;
     vec4 eye;                      // xyz eye position; w = metres per pixel at 1 m
     vec4 light_dir[MAX_LIGHTS];    // xyz towards the light (or its position); w = 1 for a point light
@@ -18,7 +21,7 @@ layout(std140, binding = BIND_FRAME) uniform Frame {
     vec4 options;                  // x = MSAA samples per pixel; y = the light drawn (light passes)
     mat4 light_view_proj[MAX_LIGHTS]; // world to each light's map space (z 0..1 over the hair)
     vec4 osm;                      // x = slices K, y = σ (extinction per unit opacity), z = array layers per light, w = first slice of this pass
-    vec4 shadow;                   // x = 1 while drawing a light's depth map, y = deep layer thickness (light depth units), z = depth bias, w = lights with maps
+    vec4 shadow;                   // x unused, y = deep layer thickness (light depth units), z = depth bias, w = lights with maps
 } frame;
 
 vec3 light_vector(int i, vec3 p) {

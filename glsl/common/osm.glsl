@@ -15,6 +15,7 @@
 // The mode is fixed per pipeline: llvmpipe runs both sides of every branch under a lane
 // mask, so a uniform `if` would pay for all four lookups.
 layout(constant_id = SPEC_SHADOW_MODE) const int SHADOW_MODE = SHADOW_OSM;
+layout(constant_id = SPEC_LIGHT_PASS) const int LIGHT_PASS = LIGHT_PASS_NONE;
 
 layout(binding = BIND_OSM) uniform sampler2DArray osm_map;
 layout(binding = BIND_SHADOW_DEPTH) uniform sampler2DArray shadow_depth;
@@ -60,7 +61,8 @@ float shadow_map_lit(int light, vec2 uv, float z) {
 
 // Transmittance of light `light` to world position p.
 float osm_transmittance(int light, vec3 p) {
-    if (SHADOW_MODE == SHADOW_NONE) return 1.0;
+    // No light looks up its own maps while they are drawn.
+    if (SHADOW_MODE == SHADOW_NONE || LIGHT_PASS != LIGHT_PASS_NONE) return 1.0;
     vec4 c = frame.light_view_proj[light] * vec4(p, 1.0);
     vec2 uv = c.xy * 0.5 + 0.5;
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return 1.0;
@@ -77,6 +79,7 @@ float light_shadow(int i, vec3 p) {
 // Every light's share at p (component i: light i), for lookups made per vertex.
 vec4 light_shadows(vec3 p) {
     vec4 t = vec4(1.0);
+    if (LIGHT_PASS != LIGHT_PASS_NONE) return t;
     for (int i = 0; i < min(int(frame.shadow.w), MAX_LIGHTS); ++i) t[i] = osm_transmittance(i, p);
     return t;
 }

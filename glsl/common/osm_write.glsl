@@ -1,4 +1,4 @@
-// What the hair's light passes write. Drawing the light's depth map (frame.shadow.x = 1),
+// What the hair's light passes write. Drawing the light's depth map (LIGHT_PASS_DEPTH),
 // a fragment only counts if it is at least SHADOW_DEPTH_ALPHA opaque. Accumulating the
 // opacity slices (additive blending), it adds to every slice whose far boundary lies
 // beyond its depth; this pass holds slices [frame.osm.w, frame.osm.w + 4·OSM_TARGETS_PER_PASS).
@@ -14,7 +14,7 @@ layout(location = 3) out vec4 osm_out3;
 // `opacity` goes into the slices; `solid` decides whether the fragment writes depth (a
 // strand is thinner than a texel but blocks a classic shadow map's ray as a line would).
 void osm_write(float opacity, float solid) {
-    if (frame.shadow.x > 0.5) {
+    if (LIGHT_PASS == LIGHT_PASS_DEPTH) {
         if (solid < SHADOW_DEPTH_ALPHA) discard;
         return;
     }

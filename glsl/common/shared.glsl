@@ -108,6 +108,16 @@
 #define BIND_SHADOW_DEPTH 8
 // Specialization constant of every raster pipeline: its SHADOW_* mode.
 #define SPEC_SHADOW_MODE 0
+// Specialization constant of every raster pipeline: which view it draws (LIGHT_PASS_*). A
+// constant, not a uniform, so that light passes carry no shadow lookups and the opacity
+// passes no discard.
+#define SPEC_LIGHT_PASS 1
+// The camera's view.
+#define LIGHT_PASS_NONE 0
+// A light's opacity slices (additive).
+#define LIGHT_PASS_SLICES 1
+// A light's depth map.
+#define LIGHT_PASS_DEPTH 2
 // Shadow modes (SPEC_SHADOW_MODE).
 #define SHADOW_NONE 0
 #define SHADOW_OSM 1

@@ -87,8 +87,9 @@ pub struct GraphicsDesc<'a> {
     pub cull_back: bool,
     /// Alpha to coverage (order-independent thin-strand coverage under MSAA).
     pub alpha_to_coverage: bool,
-    /// Specialization constants of both stages: value i has `constant_id` i.
-    pub specialization: &'a [u32],
+    /// Specialization constants of both stages: value i has `constant_id` i
+    /// (`SPEC_SHADOW_MODE` and `SPEC_LIGHT_PASS` in `glsl/common/shared.glsl`).
+    pub specialization: [u32; 2],
     /// Colour attachments, all of `color_format` (several for packed opacity slices, none
     /// for depth-only passes).
     pub color_count: u32,

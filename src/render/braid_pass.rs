@@ -59,7 +59,7 @@ impl BraidPass {
         let cap_vb = [binding(0, 48), binding(1, 16)];
         let cap_va = [attr(0, 0, 0), attr(1, 0, 16), attr(2, 0, 32), attr(3, 1, 0)];
         let uniforms = [
-            Binding::uniform(BIND_FRAME),
+            Binding::storage(BIND_FRAME),
             Binding::sampler(BIND_OSM),
             Binding::sampler(BIND_SHADOW_DEPTH),
         ];
@@ -78,7 +78,7 @@ impl BraidPass {
             depth_write: true,
             cull_back: false,
             alpha_to_coverage: false,
-            specialization: &spec,
+            specialization: spec,
             color_count: 1,
         };
         let cap_push = std::mem::size_of::<CapLayout>() as u32;

@@ -79,7 +79,7 @@ impl Floors {
                 depth_write: false,
                 cull_back: false,
                 alpha_to_coverage: false,
-                specialization: &[],
+                specialization: [0, 0],
                 color_count: 1,
             },
         )?;

@@ -120,14 +120,13 @@ impl FrameUniforms {
     }
 
     /// The uniforms of light `light`'s opacity accumulation pass `pass`: seen from that
-    /// light, for its slices starting at `pass` × 16, with ribbons one map texel wide.
-    /// With `target` Depth the uniforms draw the light's depth map instead.
+    /// light, for its slices starting at `pass` × 16, with ribbons one map texel wide. The
+    /// depth-map pipelines take the same uniforms (they are specialized by SPEC_LIGHT_PASS).
     pub fn for_light(
         &self,
         style: &Style,
         (light, pass): (u32, u32),
         resolution: u32,
-        target: LightTarget,
     ) -> FrameUniforms {
         let (view_proj, eye, distance) = light_space(style, light as usize);
         let per_pass = (crate::shared::OSM_PER_TARGET * crate::shared::OSM_TARGETS_PER_PASS) as f32;
@@ -139,10 +138,7 @@ impl FrameUniforms {
             options: Vec4::new(1.0, light as f32, 0.0, 0.0),
             osm: self.osm.with_w(pass as f32 * per_pass),
             // No light looks up its own maps while they are drawn.
-            shadow: self
-                .shadow
-                .with_x((target == LightTarget::Depth) as u32 as f32)
-                .with_w(0.0),
+            shadow: self.shadow.with_w(0.0),
             ..*self
         }
     }
@@ -211,7 +207,7 @@ impl LightShadows {
                     gpu,
                     "light uniforms",
                     std::mem::size_of::<FrameUniforms>() as u64,
-                    vk::BufferUsageFlags::UNIFORM_BUFFER,
+                    vk::BufferUsageFlags::STORAGE_BUFFER,
                     MemoryLocation::CpuToGpu,
                 )
             })
@@ -251,10 +247,9 @@ impl LightShadows {
 
     /// Writes the light passes' uniforms for a frame of `style` with `uniforms`.
     fn write(&mut self, style: &Style, uniforms: &FrameUniforms) {
-        for ((pass, resolution, target), b) in self.light_passes().into_iter().zip(&mut self.frames)
-        {
+        for ((pass, resolution, _), b) in self.light_passes().into_iter().zip(&mut self.frames) {
             b.write(std::slice::from_ref(
-                &uniforms.for_light(style, pass, resolution, target),
+                &uniforms.for_light(style, pass, resolution),
             ));
         }
     }
@@ -621,9 +616,10 @@ pub struct RasterTargets {
 }
 
 impl RasterTargets {
-    /// The pipelines' specialization constants (SPEC_SHADOW_MODE).
-    pub fn specialization(&self) -> [u32; 1] {
-        [self.shadow.shader_value()]
+    /// The pipelines' specialization constants: SPEC_SHADOW_MODE, and SPEC_LIGHT_PASS for
+    /// the camera's view (`osm_desc` and `shadow_depth_desc` set the light's).
+    pub fn specialization(&self) -> [u32; 2] {
+        [self.shadow.shader_value(), crate::shared::LIGHT_PASS_NONE]
     }
 }
 
@@ -722,7 +718,7 @@ impl FrameTargets {
                 gpu,
                 "frame uniforms",
                 std::mem::size_of::<FrameUniforms>() as u64,
-                vk::BufferUsageFlags::UNIFORM_BUFFER,
+                vk::BufferUsageFlags::STORAGE_BUFFER,
                 MemoryLocation::CpuToGpu,
             )?,
         })

@@ -78,7 +78,7 @@ impl HeadPass {
                 vertex: "head/head.vert",
                 fragment: "head/head.frag",
                 bindings: &[
-                    Binding::uniform(BIND_FRAME),
+                    Binding::storage(BIND_FRAME),
                     Binding::sampler(BIND_OSM),
                     Binding::sampler(BIND_SHADOW_DEPTH),
                 ],
@@ -93,7 +93,7 @@ impl HeadPass {
                 depth_write: true,
                 cull_back: true,
                 alpha_to_coverage: false,
-                specialization: &spec,
+                specialization: spec,
                 color_count: 1,
             },
         )?;

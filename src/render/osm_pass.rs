@@ -25,8 +25,16 @@ pub fn osm_desc<'a>(d: GraphicsDesc<'a>, fragment: &'a str) -> GraphicsDesc<'a> 
         blend: Blend::Additive,
         depth_write: false,
         alpha_to_coverage: false,
+        specialization: light_pass(d, crate::shared::LIGHT_PASS_SLICES),
         ..d
     }
+}
+
+/// `d`'s specialization constants with SPEC_LIGHT_PASS set to `pass`.
+fn light_pass(d: GraphicsDesc, pass: u32) -> [u32; 2] {
+    let mut spec = d.specialization;
+    spec[crate::shared::SPEC_LIGHT_PASS as usize] = pass;
+    spec
 }
 
 /// Texel format of the light's depth map.
@@ -44,6 +52,7 @@ pub fn shadow_depth_desc<'a>(d: GraphicsDesc<'a>, fragment: &'a str) -> Graphics
         blend: Blend::Opaque,
         depth_write: true,
         alpha_to_coverage: false,
+        specialization: light_pass(d, crate::shared::LIGHT_PASS_DEPTH),
         ..d
     }
 }

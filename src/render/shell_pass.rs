@@ -185,7 +185,7 @@ impl ShellPass {
         };
         let va = [attr(0, 0, 0), attr(1, 0, 16), attr(2, 0, 32), attr(3, 1, 0)];
         let bindings = [
-            Binding::uniform(BIND_FRAME),
+            Binding::storage(BIND_FRAME),
             Binding::sampler(BIND_OSM),
             Binding::sampler(BIND_SHADOW_DEPTH),
             Binding::sampler(BIND_SHELL_OPACITY),
@@ -206,7 +206,7 @@ impl ShellPass {
             depth_write: false,
             cull_back: false,
             alpha_to_coverage: false,
-            specialization: &spec,
+            specialization: spec,
             color_count: 1,
         };
         let shells = desc("shells/shells.vert", "shells/shells.frag");

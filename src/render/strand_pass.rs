@@ -40,7 +40,7 @@ impl StrandPass {
     pub fn new(gpu: &Gpu, targets: RasterTargets) -> Result<StrandPass> {
         let spec = targets.specialization();
         let bindings = [
-            Binding::uniform(BIND_FRAME),
+            Binding::storage(BIND_FRAME),
             Binding::storage(BIND_STRANDS),
             Binding::sampler(BIND_OSM),
             Binding::sampler(BIND_SHADOW_DEPTH),
@@ -60,7 +60,7 @@ impl StrandPass {
             depth_write: true,
             cull_back: false,
             alpha_to_coverage: false,
-            specialization: &spec,
+            specialization: spec,
             color_count: 1,
         };
         let ribbons = desc("strands/ribbons.vert");

@@ -294,8 +294,9 @@ impl App {
                                 scene.regenerate();
                             }
                             eprintln!(
-                                "afrohair view: {stages} shader stage(s) recompiled, pipelines rebuilt in {:.0} ms",
-                                started.elapsed().as_secs_f64() * 1000.0
+                                "afrohair view: {stages} shader stage(s) recompiled, pipelines rebuilt in {:.0} ms; RSS {:.1} MB",
+                                started.elapsed().as_secs_f64() * 1000.0,
+                                resident_bytes() as f64 / 1e6
                             );
                         }
                         Err(e) => self.report_error(format!("{e}")),

@@ -1,0 +1,65 @@
+//! Frame after frame, a scene compiles no new code and allocates no new memory: what the
+//! viewer's long sessions and soak runs stand on.
+
+mod common;
+
+use afrohair::render::{RenderSettings, Renderer};
+use afrohair::style::presets::preset;
+use afrohair::style::ShadowMode;
+
+/// Anonymous executable mappings of this process: where a JIT (lavapipe's LLVM) puts the
+/// code it compiles. None on platforms without /proc.
+fn jit_mappings() -> Option<usize> {
+    let maps = std::fs::read_to_string("/proc/self/maps").ok()?;
+    Some(
+        maps.lines()
+            .filter(|l| {
+                let f: Vec<&str> = l.split_whitespace().collect();
+                f.len() == 5 && f[1] == "r-xp" && f[4] == "0"
+            })
+            .count(),
+    )
+}
+
+#[test]
+fn repeated_frames_compile_and_allocate_nothing_new() {
+    let gpu = common::gpu();
+    let mut renderer = Renderer::new(&gpu).expect("pipelines");
+    // Every form, and every shadow mode's light passes.
+    let cases = [
+        ("cornrows-puff", ShadowMode::Osm),
+        ("twists", ShadowMode::Osm),
+        ("straight", ShadowMode::DeepOpacity),
+        ("curly", ShadowMode::ShadowMap),
+    ];
+    for (name, mode) in cases {
+        let mut style = preset(name).unwrap();
+        style.shadows.mode = mode;
+        let scene = renderer.prepare(&style).expect("scene");
+        let settings = RenderSettings {
+            width: 96,
+            height: 64,
+            camera: style.camera,
+            regenerate: true,
+        };
+        // Warm-up: targets, light maps and each shader's first compile.
+        for _ in 0..2 {
+            renderer.render(&scene, &settings).expect("render");
+        }
+        let (code, bytes) = (jit_mappings(), gpu.allocated_bytes());
+        for _ in 0..3 {
+            renderer.render(&scene, &settings).expect("render");
+        }
+        assert_eq!(
+            jit_mappings(),
+            code,
+            "{name} ({mode:?}): the driver compiled new shader code on later frames"
+        );
+        assert_eq!(
+            gpu.allocated_bytes(),
+            bytes,
+            "{name} ({mode:?}): device memory changed on later frames"
+        );
+    }
+    common::assert_clean(&gpu);
+}
