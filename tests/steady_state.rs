@@ -7,6 +7,9 @@ use afrohair::render::{RenderSettings, Renderer};
 use afrohair::style::presets::preset;
 use afrohair::style::ShadowMode;
 
+/// The tests here count process-wide things (mappings, pipelines): one at a time.
+static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 /// Anonymous executable mappings of this process: where a JIT (lavapipe's LLVM) puts the
 /// code it compiles. None on platforms without /proc.
 fn jit_mappings() -> Option<usize> {
@@ -23,6 +26,7 @@ fn jit_mappings() -> Option<usize> {
 
 #[test]
 fn repeated_frames_compile_and_allocate_nothing_new() {
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let gpu = common::gpu();
     let mut renderer = Renderer::new(&gpu).expect("pipelines");
     // Every form, and every shadow mode's light passes.
@@ -61,5 +65,40 @@ fn repeated_frames_compile_and_allocate_nothing_new() {
             "{name} ({mode:?}): device memory changed on later frames"
         );
     }
+    common::assert_clean(&gpu);
+}
+
+/// A hot reload builds a new renderer while the old one lives: unchanged pipelines are
+/// shared, not created again (creating them is what a reload pays for, in time and memory).
+#[test]
+fn a_second_renderer_shares_the_live_pipelines() {
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let gpu = common::gpu();
+    let style = preset("cornrows-puff").unwrap();
+    let settings = RenderSettings {
+        width: 64,
+        height: 48,
+        camera: style.camera,
+        regenerate: false,
+    };
+    let mut first = Renderer::new(&gpu).expect("pipelines");
+    let scene = first.prepare(&style).expect("scene");
+    let image = first.render(&scene, &settings).expect("render").image;
+
+    let (asked, created) = afrohair::gpu::pipeline_counts();
+    let mut second = Renderer::new(&gpu).expect("pipelines");
+    let again = second.render(&scene, &settings).expect("render").image;
+    let (asked2, created2) = afrohair::gpu::pipeline_counts();
+    assert!(
+        asked2 > asked,
+        "the second renderer asked for its pipelines"
+    );
+    assert_eq!(created2, created, "no pipeline was created again");
+    assert_eq!(image, again, "the shared pipelines draw the same picture");
+
+    // Once no renderer holds them, they are gone, and the next renderer creates its own.
+    drop((first, second, scene));
+    let _third = Renderer::new(&gpu).expect("pipelines");
+    assert!(afrohair::gpu::pipeline_counts().1 > created2);
     common::assert_clean(&gpu);
 }

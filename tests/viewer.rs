@@ -172,6 +172,78 @@ fn scripted_view_survives_reloads_of_style_and_shaders() {
     assert!(stderr.contains("2 reloads"), "{stderr}");
 }
 
+fn copy_tree(from: &std::path::Path, to: &std::path::Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap() {
+        let e = e.unwrap();
+        if e.file_type().unwrap().is_dir() {
+            copy_tree(&e.path(), &to.join(e.file_name()));
+        } else {
+            std::fs::copy(e.path(), to.join(e.file_name())).unwrap();
+        }
+    }
+}
+
+/// Hot reload rebuilds what a changed shader feeds (and only that; the rest is shared).
+#[test]
+fn an_edited_shader_shows_after_a_reload() {
+    let Some(display) = display() else { return };
+    if Command::new("glslc").arg("--version").output().is_err() {
+        eprintln!("SKIPPED: glslc is not installed (tools/bootstrap installs it)");
+        return;
+    }
+    let glsl = out_dir().join("glsl-edited");
+    let _ = std::fs::remove_dir_all(&glsl);
+    copy_tree(
+        &PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("glsl"),
+        &glsl,
+    );
+    let head = glsl.join("head/head.frag");
+    let source = std::fs::read_to_string(&head).unwrap();
+    let edited = source.replace(
+        "out_color = vec4(color, 1.0);",
+        "out_color = vec4(1.0, 0.0, 1.0, 1.0);",
+    );
+    assert_ne!(
+        source, edited,
+        "head.frag no longer ends as the test expects"
+    );
+    std::fs::write(&head, edited).unwrap();
+    let shot = out_dir().join("edited.png");
+    let _ = std::fs::remove_file(&shot);
+    let (glsl_arg, shot_arg) = (
+        glsl.to_string_lossy().to_string(),
+        shot.to_string_lossy().to_string(),
+    );
+    let stderr = view(
+        &display,
+        &[
+            "--style",
+            "bald",
+            "--width",
+            "96",
+            "--height",
+            "72",
+            "--frames",
+            "3",
+            "--reload-every",
+            "1",
+            "--glsl-dir",
+            &glsl_arg,
+            "--screenshot",
+            &shot_arg,
+        ],
+    );
+    // The second reload finds nothing new to build.
+    assert!(stderr.contains(" 0 of "), "{stderr}");
+    let img = image::open(&shot).expect("a screenshot").to_rgba8();
+    let p = img.get_pixel(48, 36);
+    assert!(
+        p[0] > 240 && p[1] < 15 && p[2] > 240,
+        "the head is not drawn by the edited shader: {p:?}"
+    );
+}
+
 #[test]
 fn scripted_view_runs_on_wayland_too() {
     // A private headless Weston; skipped (with the reason) where Weston is not installed.

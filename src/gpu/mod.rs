@@ -17,5 +17,5 @@ pub use commands::{
 pub use context::{list_devices, Gpu, GpuOptions, GpuShared};
 pub use gpu_allocator::MemoryLocation;
 pub use image::{aspect_of, Image, ImageDesc, Sampler};
-pub use pipeline::{Binding, Blend, Bound, GraphicsDesc, Pipeline};
+pub use pipeline::{pipeline_counts, Binding, Blend, Bound, GraphicsDesc, Pipeline};
 pub use profiler::{PassTime, PipelineStatistics, Profiler};

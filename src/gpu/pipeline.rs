@@ -1,11 +1,20 @@
 //! Compute and graphics pipelines (dynamic rendering) with push descriptors.
+//!
+//! A pipeline built again from the same SPIR-V and description, while the first is still
+//! alive, shares it: a hot reload rebuilds only what changed. Creating pipelines is the
+//! costly part of a reload, and on lavapipe every pipeline created leaves some memory behind.
 
 use super::{shaders, Gpu};
 use crate::error::{Result, VkContext};
 use ash::vk;
+use ash::vk::Handle;
+use std::collections::HashMap;
+use std::hash::{Hash, Hasher};
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Arc, Mutex, Weak};
 
 /// One descriptor binding of a pipeline's single push-descriptor set.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Hash)]
 pub struct Binding {
     /// Binding index (from `glsl/common/shared.glsl`).
     pub binding: u32,
@@ -46,7 +55,7 @@ pub enum Bound {
 }
 
 /// Colour blending of a graphics pipeline.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Hash)]
 pub enum Blend {
     /// Overwrite.
     Opaque,
@@ -102,17 +111,94 @@ pub struct Pipeline {
     pub raw: vk::Pipeline,
     /// Its layout.
     pub layout: vk::PipelineLayout,
-    set_layout: vk::DescriptorSetLayout,
     types: Vec<(u32, vk::DescriptorType)>,
     /// Compute or graphics.
     pub bind_point: vk::PipelineBindPoint,
+    /// The Vulkan objects, destroyed when the last pipeline sharing them goes.
+    _handles: Arc<Handles>,
 }
 
-fn module(gpu: &Gpu, path: &str) -> Result<vk::ShaderModule> {
-    let words = shaders::spirv(path)?;
+/// The Vulkan objects of a pipeline.
+struct Handles {
+    gpu: Gpu,
+    raw: vk::Pipeline,
+    layout: vk::PipelineLayout,
+    set_layout: vk::DescriptorSetLayout,
+}
+
+impl Drop for Handles {
+    fn drop(&mut self) {
+        unsafe {
+            self.gpu.device.destroy_pipeline(self.raw, None);
+            self.gpu.device.destroy_pipeline_layout(self.layout, None);
+            self.gpu
+                .device
+                .destroy_descriptor_set_layout(self.set_layout, None);
+        }
+    }
+}
+
+/// Live pipelines by a hash of the device, the name, the SPIR-V and the description.
+static LIVE: Mutex<Option<HashMap<u64, Weak<Handles>>>> = Mutex::new(None);
+
+/// Pipelines asked for and pipelines actually created, since the process started.
+static ASKED: AtomicU64 = AtomicU64::new(0);
+static CREATED: AtomicU64 = AtomicU64::new(0);
+
+/// How many pipelines were asked for, and how many of them were created rather than shared
+/// with a live one, since the process started.
+pub fn pipeline_counts() -> (u64, u64) {
+    (
+        ASKED.load(Ordering::Relaxed),
+        CREATED.load(Ordering::Relaxed),
+    )
+}
+
+/// The live pipeline built from the same inputs as `key`, or a new one from `build`.
+fn shared(
+    gpu: &Gpu,
+    key: u64,
+    bindings: &[Binding],
+    bind_point: vk::PipelineBindPoint,
+    build: impl FnOnce() -> Result<Handles>,
+) -> Result<Pipeline> {
+    let mut live = LIVE.lock().unwrap_or_else(|e| e.into_inner());
+    let live = live.get_or_insert_with(HashMap::new);
+    ASKED.fetch_add(1, Ordering::Relaxed);
+    let handles = match live.get(&key).and_then(Weak::upgrade) {
+        Some(h) => h,
+        None => {
+            let h = Arc::new(build()?);
+            CREATED.fetch_add(1, Ordering::Relaxed);
+            live.retain(|_, w| w.strong_count() > 0);
+            live.insert(key, Arc::downgrade(&h));
+            h
+        }
+    };
+    Ok(Pipeline {
+        gpu: gpu.clone(),
+        raw: handles.raw,
+        layout: handles.layout,
+        types: types(bindings),
+        bind_point,
+        _handles: handles,
+    })
+}
+
+/// A hash of everything a pipeline is built from.
+fn key(gpu: &Gpu, name: &str, words: &[&[u32]], hash_rest: impl FnOnce(&mut dyn Hasher)) -> u64 {
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    gpu.device.handle().as_raw().hash(&mut h);
+    name.hash(&mut h);
+    words.hash(&mut h);
+    hash_rest(&mut h);
+    h.finish()
+}
+
+fn module(gpu: &Gpu, path: &str, words: &[u32]) -> Result<vk::ShaderModule> {
     let m = unsafe {
         gpu.device
-            .create_shader_module(&vk::ShaderModuleCreateInfo::default().code(&words), None)
+            .create_shader_module(&vk::ShaderModuleCreateInfo::default().code(words), None)
     }
     .vk("creating a shader module")?;
     gpu.name(m, path);
@@ -173,8 +259,26 @@ impl Pipeline {
         bindings: &[Binding],
         push_size: u32,
     ) -> Result<Pipeline> {
+        let words = shaders::spirv(shader)?;
+        let key = key(gpu, name, &[&words], |h| {
+            bindings.hash(&mut HashAdapter(h));
+            h.write_u32(push_size);
+        });
+        shared(gpu, key, bindings, vk::PipelineBindPoint::COMPUTE, || {
+            Self::build_compute(gpu, name, shader, &words, bindings, push_size)
+        })
+    }
+
+    fn build_compute(
+        gpu: &Gpu,
+        name: &str,
+        shader: &str,
+        words: &[u32],
+        bindings: &[Binding],
+        push_size: u32,
+    ) -> Result<Handles> {
         let (set_layout, layout) = layouts(gpu, name, bindings, push_size)?;
-        let m = module(gpu, shader)?;
+        let m = module(gpu, shader, words)?;
         let stage = vk::PipelineShaderStageCreateInfo::default()
             .stage(vk::ShaderStageFlags::COMPUTE)
             .module(m)
@@ -189,21 +293,37 @@ impl Pipeline {
         unsafe { gpu.device.destroy_shader_module(m, None) };
         let raw = raw.map_err(|(_, e)| e).vk("creating a compute pipeline")?[0];
         gpu.name(raw, name);
-        Ok(Pipeline {
+        Ok(Handles {
             gpu: gpu.clone(),
             raw,
             layout,
             set_layout,
-            types: types(bindings),
-            bind_point: vk::PipelineBindPoint::COMPUTE,
         })
     }
 
     /// A graphics pipeline for dynamic rendering, with dynamic viewport and scissor.
     pub fn graphics(gpu: &Gpu, name: &str, d: &GraphicsDesc) -> Result<Pipeline> {
+        let (vs_words, fs_words) = (shaders::spirv(d.vertex)?, shaders::spirv(d.fragment)?);
+        let key = key(gpu, name, &[&vs_words, &fs_words], |h| d.hash(h));
+        shared(
+            gpu,
+            key,
+            d.bindings,
+            vk::PipelineBindPoint::GRAPHICS,
+            || Self::build_graphics(gpu, name, d, &vs_words, &fs_words),
+        )
+    }
+
+    fn build_graphics(
+        gpu: &Gpu,
+        name: &str,
+        d: &GraphicsDesc,
+        vs_words: &[u32],
+        fs_words: &[u32],
+    ) -> Result<Handles> {
         let (set_layout, layout) = layouts(gpu, name, d.bindings, d.push_size)?;
-        let vs = module(gpu, d.vertex)?;
-        let fs = module(gpu, d.fragment)?;
+        let vs = module(gpu, d.vertex, vs_words)?;
+        let fs = module(gpu, d.fragment, fs_words)?;
         let entries: Vec<_> = (0..d.specialization.len() as u32)
             .map(|i| vk::SpecializationMapEntry {
                 constant_id: i,
@@ -310,13 +430,11 @@ impl Pipeline {
         }
         let raw = raw.map_err(|(_, e)| e).vk("creating a graphics pipeline")?[0];
         gpu.name(raw, name);
-        Ok(Pipeline {
+        Ok(Handles {
             gpu: gpu.clone(),
             raw,
             layout,
             set_layout,
-            types: types(d.bindings),
-            bind_point: vk::PipelineBindPoint::GRAPHICS,
         })
     }
 
@@ -390,14 +508,44 @@ impl Pipeline {
     }
 }
 
-impl Drop for Pipeline {
-    fn drop(&mut self) {
-        unsafe {
-            self.gpu.device.destroy_pipeline(self.raw, None);
-            self.gpu.device.destroy_pipeline_layout(self.layout, None);
-            self.gpu
-                .device
-                .destroy_descriptor_set_layout(self.set_layout, None);
+/// Lets `#[derive(Hash)]` types hash into a `dyn Hasher`.
+struct HashAdapter<'a>(&'a mut dyn Hasher);
+
+impl Hasher for HashAdapter<'_> {
+    fn finish(&self) -> u64 {
+        self.0.finish()
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        self.0.write(bytes)
+    }
+}
+
+impl GraphicsDesc<'_> {
+    /// Hashes every field but the shader paths (their SPIR-V is hashed instead).
+    fn hash(&self, h: &mut dyn Hasher) {
+        let mut h = HashAdapter(h);
+        self.bindings.hash(&mut h);
+        self.push_size.hash(&mut h);
+        for b in self.vertex_bindings {
+            (b.binding, b.stride, b.input_rate).hash(&mut h);
         }
+        for a in self.vertex_attributes {
+            (a.location, a.binding, a.format, a.offset).hash(&mut h);
+        }
+        (
+            self.topology,
+            self.color_format,
+            self.depth_format,
+            self.samples,
+        )
+            .hash(&mut h);
+        (
+            self.blend,
+            self.depth_write,
+            self.cull_back,
+            self.alpha_to_coverage,
+        )
+            .hash(&mut h);
+        (self.specialization, self.color_count).hash(&mut h);
     }
 }

@@ -280,6 +280,7 @@ impl App {
         }
         if let Some(changed) = shaders {
             let started = Instant::now();
+            let (asked, created) = crate::gpu::pipeline_counts();
             let changed = (!changed.is_empty()).then_some(changed);
             match crate::gpu::shaders::compile_tree(&self.options.glsl_dir, changed) {
                 Ok(map) => {
@@ -293,8 +294,11 @@ impl App {
                             if let Some((_, scene)) = &self.shown {
                                 scene.regenerate();
                             }
+                            let (a, c) = crate::gpu::pipeline_counts();
                             eprintln!(
-                                "afrohair view: {stages} shader stage(s) recompiled, pipelines rebuilt in {:.0} ms; RSS {:.1} MB",
+                                "afrohair view: {stages} shader stage(s) recompiled, {} of {} pipelines rebuilt (the rest unchanged) in {:.0} ms; RSS {:.1} MB",
+                                c - created,
+                                a - asked,
                                 started.elapsed().as_secs_f64() * 1000.0,
                                 resident_bytes() as f64 / 1e6
                             );
