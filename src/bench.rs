@@ -62,6 +62,8 @@ pub struct PassReport {
     pub stats: Stats,
     /// What the device could do at best for this pass, if a floor applies.
     pub floor_us: Option<f64>,
+    /// Bytes the pass writes, for passes that write geometry or textures.
+    pub bytes_written: Option<f64>,
     /// The last measured frame's pipeline-statistics counters, where the device has them.
     pub statistics: Option<PipelineStatistics>,
 }
@@ -156,6 +158,7 @@ pub fn run(
                     statistics: counters.iter().find(|(n, _)| *n == name).map(|(_, s)| *s),
                     name,
                     floor_us,
+                    bytes_written: written,
                 }
             })
             .collect();
@@ -183,6 +186,11 @@ pub fn table(gpu: &Gpu, o: &BenchOptions, floors: &Floors, reports: &[StyleRepor
         o.width,
         o.height
     );
+    s += &format!(
+        "                   compute shader that only stores {:.2} GB/s ({:.0} % of the copy)\n",
+        floors.store_bytes_per_us / 1e3,
+        100.0 * floors.store_bytes_per_us / floors.copy_bytes_per_us
+    );
     for r in reports {
         s += &format!(
             "\nstyle {} ({}x{}, {} frames after {} warm-up)\n",
@@ -201,6 +209,19 @@ pub fn table(gpu: &Gpu, o: &BenchOptions, floors: &Floors, reports: &[StyleRepor
                 "{:<20} {:>12.1} {:>12.1} {:>12.1} {:>12} {:>9}\n",
                 p.name, p.stats.median, p.stats.min, p.stats.max, floor, ratio
             );
+        }
+        for p in &r.passes {
+            if let Some(b) = p.bytes_written {
+                let rate = b / p.stats.median;
+                s += &format!(
+                    "  {} writes {:.2} MB at {:.2} GB/s: {:.1} % of the copy, {:.1} % of the store floor\n",
+                    p.name,
+                    b / 1e6,
+                    rate / 1e3,
+                    100.0 * rate / floors.copy_bytes_per_us,
+                    100.0 * rate / floors.store_bytes_per_us
+                );
+            }
         }
         s += &format!(
             "{:<20} {:>12.1} {:>12.1} {:>12.1}\n",
@@ -249,6 +270,7 @@ fn style_json(r: &StyleReport) -> Value {
             json!({
                 "name": p.name, "median_us": p.stats.median, "min_us": p.stats.min, "max_us": p.stats.max,
                 "floor_us": p.floor_us, "ratio": p.floor_us.map(|f| p.stats.median / f),
+                "bytes_written": p.bytes_written,
                 "pipeline_statistics": p.statistics.map(|c| json!({
                     "input_primitives": c.input_primitives,
                     "vertex_invocations": c.vertex_invocations,
@@ -277,7 +299,11 @@ pub fn to_json(gpu: &Gpu, o: &BenchOptions, floors: &Floors, reports: &[StyleRep
         "driver": gpu.info.driver,
         "api_version": format!("{}.{}.{}", ash::vk::api_version_major(api), ash::vk::api_version_minor(api), ash::vk::api_version_patch(api)),
         "width": o.width, "height": o.height, "frames": o.frames, "warmup": o.warmup,
-        "floors": { "copy_gb_per_s": floors.copy_bytes_per_us / 1e3, "blend_quad_us": floors.blend_quad_us },
+        "floors": {
+            "copy_gb_per_s": floors.copy_bytes_per_us / 1e3,
+            "store_gb_per_s": floors.store_bytes_per_us / 1e3,
+            "blend_quad_us": floors.blend_quad_us,
+        },
         "passes": first["passes"], "frame": first["frame"],
         "styles": styles,
     })

@@ -231,6 +231,13 @@ fn bench_reports_passes_floors_and_json() {
         v["passes"][0]["ratio"].as_f64().unwrap() > 0.0,
         "expansion has a copy-floor ratio"
     );
+    // The strand buffer: STRAND_POINTS (32) vec4 per strand.
+    let written = v["passes"][0]["bytes_written"].as_f64().unwrap();
+    assert!(written > 0.0 && written % 512.0 == 0.0, "{written}");
+    for floor in ["copy_gb_per_s", "store_gb_per_s", "blend_quad_us"] {
+        assert!(v["floors"][floor].as_f64().unwrap() > 0.0, "{floor}");
+    }
+    assert!(table.contains("compute shader that only stores"), "{table}");
     assert!(v["frame"]["median_us"].as_f64().unwrap() > 0.0);
     let t: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&trace).unwrap()).unwrap();

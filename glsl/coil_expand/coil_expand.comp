@@ -7,7 +7,7 @@
 #include "../common/coils.glsl"
 
 layout(local_size_x = EXPAND_LOCAL_SIZE) in;
-layout(std430, binding = BIND_COIL_SCALP) readonly buffer ScalpMap { ScalpTexel scalp[]; };
+layout(binding = BIND_COIL_SCALP) uniform samplerBuffer scalp;
 layout(std430, binding = BIND_COIL_STRANDS) writeonly buffer Strands { vec4 strands[]; };
 
 layout(push_constant) uniform Params {

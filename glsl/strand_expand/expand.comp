@@ -1,4 +1,5 @@
 #version 460
+#extension GL_EXT_control_flow_attributes : require
 // Strand expansion (paper §3.2): each invocation grows one strand from the control hairs.
 // src/model/strands.rs (ExpandInputs::expand) is the CPU twin of this shader.
 #include "../common/shared.glsl"
@@ -11,8 +12,10 @@ struct Control { vec4 root_uv; vec4 info; int neighbours[CONTROL_NEIGHBOURS]; };
 struct Edit { uint strand; uint point; uint pad0; uint pad1; vec4 offset; };
 
 layout(std430, binding = BIND_EXPAND_CONTROLS) readonly buffer Controls { Control controls[]; };
-layout(std430, binding = BIND_EXPAND_POINTS) readonly buffer Points { vec4 control_points[]; };
-layout(std430, binding = BIND_EXPAND_SCALP) readonly buffer ScalpMap { ScalpTexel scalp[]; };
+// A texel buffer, not a storage buffer: llvmpipe fetches texels for all lanes at once but
+// reads storage buffers lane by lane, and these are most of the pass's reads.
+layout(binding = BIND_EXPAND_POINTS) uniform samplerBuffer control_points;
+layout(binding = BIND_EXPAND_SCALP) uniform samplerBuffer scalp;
 layout(std430, binding = BIND_EXPAND_DELETED) readonly buffer Deleted { uint deleted[]; };
 layout(std430, binding = BIND_EXPAND_EDITS) readonly buffer Edits { Edit edits[]; };
 layout(std430, binding = BIND_EXPAND_STRANDS) writeonly buffer Strands { vec4 strands[]; };
@@ -70,13 +73,13 @@ void main() {
     for (int n = 0; n <= CONTROL_NEIGHBOURS; ++n) {
         int idx = n == 0 ? int(c) : ctrl.neighbours[n - 1];
         if (idx < 0) continue;
-        vec3 r0 = control_points[idx * CONTROL_POINTS].xyz;
+        vec3 r0 = texelFetch(control_points, idx * CONTROL_POINTS).xyz;
         float q = min(distance(root, r0) / params.blend_radius, 1.0);
         float w = (1.0 - q * q) * (1.0 - q * q);
         if (n == 0) w += 1e-3;
         if (w <= 0.0) continue;
         for (int j = 0; j < CONTROL_POINTS; ++j)
-            shape[j] += (control_points[idx * CONTROL_POINTS + j].xyz - r0) * w;
+            shape[j] += (texelFetch(control_points, idx * CONTROL_POINTS + j).xyz - r0) * w;
         len += controls[idx].info.x * w;
         wsum += w;
     }
@@ -101,7 +104,9 @@ void main() {
     vec3 prev_sample = catmull_rom(0.0);
     vec3 pos = root;
     vec3 dir = vec3(0.0, -1.0, 0.0);
-    for (int j = 0; j < STRAND_POINTS; ++j) {
+    // Unrolled, every point's spline segment is a constant, so the control curve stays in
+    // registers rather than being indexed per lane.
+    [[unroll]] for (int j = 0; j < STRAND_POINTS; ++j) {
         float t = float(j) / float(STRAND_POINTS - 1);
         if (j > 0) {
             vec3 cur = catmull_rom(t);

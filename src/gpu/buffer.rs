@@ -126,6 +126,47 @@ impl Buffer {
     }
 }
 
+/// A buffer read in shaders as a `samplerBuffer` of RGBA32F texels. llvmpipe gathers such
+/// texel fetches across lanes in one go, where it reads a storage buffer lane by lane.
+pub struct TexelBuffer {
+    /// The buffer.
+    pub buffer: Buffer,
+    /// Its RGBA32F view.
+    pub view: vk::BufferView,
+}
+
+impl TexelBuffer {
+    /// A host-visible texel buffer holding `data`, whose type must be a whole number of
+    /// RGBA32F texels (16 bytes each).
+    pub fn with_data<T: Copy>(gpu: &Gpu, name: &str, data: &[T]) -> Result<TexelBuffer> {
+        assert!(
+            std::mem::size_of::<T>().is_multiple_of(16),
+            "{name}: not whole RGBA32F texels"
+        );
+        let buffer =
+            Buffer::with_data(gpu, name, data, vk::BufferUsageFlags::UNIFORM_TEXEL_BUFFER)?;
+        let view = unsafe {
+            gpu.device.create_buffer_view(
+                &vk::BufferViewCreateInfo::default()
+                    .buffer(buffer.raw)
+                    .format(vk::Format::R32G32B32A32_SFLOAT)
+                    .offset(0)
+                    .range(vk::WHOLE_SIZE),
+                None,
+            )
+        }
+        .vk("creating a texel buffer view")?;
+        gpu.name(view, name);
+        Ok(TexelBuffer { buffer, view })
+    }
+}
+
+impl Drop for TexelBuffer {
+    fn drop(&mut self) {
+        unsafe { self.buffer.gpu.device.destroy_buffer_view(self.view, None) };
+    }
+}
+
 impl Drop for Buffer {
     fn drop(&mut self) {
         unsafe { self.gpu.device.destroy_buffer(self.raw, None) };

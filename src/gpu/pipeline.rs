@@ -37,6 +37,13 @@ impl Binding {
             ty: vk::DescriptorType::UNIFORM_BUFFER,
         }
     }
+    /// A uniform texel buffer (`samplerBuffer`).
+    pub const fn texels(binding: u32) -> Binding {
+        Binding {
+            binding,
+            ty: vk::DescriptorType::UNIFORM_TEXEL_BUFFER,
+        }
+    }
     /// A combined image sampler.
     pub const fn sampler(binding: u32) -> Binding {
         Binding {
@@ -52,6 +59,8 @@ pub enum Bound {
     Buffer(u32, vk::DescriptorBufferInfo),
     /// An image at a binding.
     Image(u32, vk::DescriptorImageInfo),
+    /// A texel buffer view at a binding.
+    Texels(u32, vk::BufferView),
 }
 
 /// Colour blending of a graphics pipeline.
@@ -444,14 +453,21 @@ impl Pipeline {
             .iter()
             .map(|b| match b {
                 Bound::Buffer(_, info) => [*info],
-                Bound::Image(..) => [vk::DescriptorBufferInfo::default()],
+                _ => [vk::DescriptorBufferInfo::default()],
             })
             .collect();
         let images: Vec<[vk::DescriptorImageInfo; 1]> = bound
             .iter()
             .map(|b| match b {
                 Bound::Image(_, info) => [*info],
-                Bound::Buffer(..) => [vk::DescriptorImageInfo::default()],
+                _ => [vk::DescriptorImageInfo::default()],
+            })
+            .collect();
+        let views: Vec<[vk::BufferView; 1]> = bound
+            .iter()
+            .map(|b| match b {
+                Bound::Texels(_, view) => [*view],
+                _ => [vk::BufferView::null()],
             })
             .collect();
         let writes: Vec<vk::WriteDescriptorSet> = bound
@@ -466,6 +482,10 @@ impl Pipeline {
                     .dst_binding(*binding)
                     .descriptor_type(self.binding_type(*binding))
                     .image_info(&images[i]),
+                Bound::Texels(binding, _) => vk::WriteDescriptorSet::default()
+                    .dst_binding(*binding)
+                    .descriptor_type(self.binding_type(*binding))
+                    .texel_buffer_view(&views[i]),
             })
             .collect();
         unsafe {

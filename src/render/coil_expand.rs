@@ -2,7 +2,7 @@
 //! by the strand pass, to compare with the shells at the same density.
 
 use crate::error::Result;
-use crate::gpu::{Access, Binding, Bound, Buffer, Gpu, MemoryLocation, Pipeline};
+use crate::gpu::{Access, Binding, Bound, Buffer, Gpu, MemoryLocation, Pipeline, TexelBuffer};
 use crate::model::curly::{CurlyParams, ShellGenParams};
 use crate::model::scalp::Scalp;
 use crate::shared::{BIND_COIL_SCALP, BIND_COIL_STRANDS, EXPAND_LOCAL_SIZE, STRAND_POINTS};
@@ -25,7 +25,7 @@ pub struct CoilExpandPass {
 
 /// The scalp map and the strand buffer it grows.
 pub struct CoilStrands {
-    scalp: Buffer,
+    scalp: TexelBuffer,
     /// STRAND_POINTS vec4 per strand, as the strand pass reads them.
     pub strands: Buffer,
     /// Strand count.
@@ -55,12 +55,7 @@ impl CoilStrands {
     pub fn new(gpu: &Gpu, scalp: &Scalp, curly: &CurlyParams, seed: u32) -> Result<CoilStrands> {
         let count = (curly.density * hair_area_cm2(scalp)).round().max(1.0) as u32;
         Ok(CoilStrands {
-            scalp: Buffer::with_data(
-                gpu,
-                "scalp map",
-                &scalp.map,
-                vk::BufferUsageFlags::STORAGE_BUFFER,
-            )?,
+            scalp: TexelBuffer::with_data(gpu, "scalp map", &scalp.map)?,
             strands: Buffer::new(
                 gpu,
                 "coiled strands",
@@ -82,7 +77,7 @@ impl CoilExpandPass {
     /// Builds the pipeline.
     pub fn new(gpu: &Gpu) -> Result<CoilExpandPass> {
         let bindings = [
-            Binding::storage(BIND_COIL_SCALP),
+            Binding::texels(BIND_COIL_SCALP),
             Binding::storage(BIND_COIL_STRANDS),
         ];
         let push = std::mem::size_of::<CoilExpandParams>() as u32;
@@ -102,7 +97,7 @@ impl CoilExpandPass {
         self.pipeline.bind(
             cmd,
             &[
-                Bound::Buffer(BIND_COIL_SCALP, c.scalp.descriptor()),
+                Bound::Texels(BIND_COIL_SCALP, c.scalp.view),
                 Bound::Buffer(BIND_COIL_STRANDS, c.strands.descriptor()),
             ],
         );

@@ -1,12 +1,14 @@
 //! Floors measured on the device itself, in the same run as the benchmark (DESIGN.md §6):
-//! buffer-copy bandwidth for the passes that write geometry or textures, and a full-screen
-//! alpha-blended quad for each shell layer.
+//! buffer-copy bandwidth for the passes that write geometry or textures, the bandwidth of a
+//! compute shader that only stores (what any compute pass can reach at best), and a
+//! full-screen alpha-blended quad for each shell layer.
 
 use crate::error::Result;
 use crate::gpu::{
-    self, Access, Blend, Buffer, Gpu, GraphicsDesc, Image, ImageDesc, MemoryLocation, Pipeline,
-    Profiler,
+    self, Access, Binding, Blend, Bound, Buffer, Gpu, GraphicsDesc, Image, ImageDesc,
+    MemoryLocation, Pipeline, Profiler,
 };
+use crate::shared::EXPAND_LOCAL_SIZE;
 use ash::vk;
 
 /// What the device can do at best, as measured.
@@ -14,6 +16,9 @@ use ash::vk;
 pub struct Floors {
     /// Bytes per microsecond that `vkCmdCopyBuffer` moves (read + write counted once).
     pub copy_bytes_per_us: f64,
+    /// Bytes per microsecond that a compute shader writes when it does nothing but store
+    /// one vec4 per invocation (`glsl/floors/store.comp`).
+    pub store_bytes_per_us: f64,
     /// Microseconds for one full-screen alpha-blended quad at the benchmark's size and MSAA.
     pub blend_quad_us: f64,
 }
@@ -33,7 +38,9 @@ impl Floors {
         color: vk::Format,
         runs: usize,
     ) -> Result<Floors> {
-        let usage = vk::BufferUsageFlags::TRANSFER_SRC | vk::BufferUsageFlags::TRANSFER_DST;
+        let usage = vk::BufferUsageFlags::TRANSFER_SRC
+            | vk::BufferUsageFlags::TRANSFER_DST
+            | vk::BufferUsageFlags::STORAGE_BUFFER;
         let src = Buffer::new(
             gpu,
             "floor copy source",
@@ -83,8 +90,15 @@ impl Floors {
                 color_count: 1,
             },
         )?;
-        let mut profiler = Profiler::new(gpu, 2)?;
-        let (mut copies, mut quads) = (Vec::new(), Vec::new());
+        let store = Pipeline::compute(
+            gpu,
+            "floor compute store",
+            "floors/store.comp",
+            &[Binding::storage(0)],
+            0,
+        )?;
+        let mut profiler = Profiler::new(gpu, 3)?;
+        let (mut copies, mut quads, mut stores) = (Vec::new(), Vec::new(), Vec::new());
         for _ in 0..runs.max(1) {
             gpu::submit_once(gpu, |cmd| {
                 profiler.begin_frame(cmd);
@@ -115,6 +129,12 @@ impl Floors {
                             size: COPY_BYTES,
                         }],
                     );
+                });
+                gpu::memory_barrier(gpu, cmd, Access::TRANSFER_WRITE, Access::COMPUTE_WRITE);
+                profiler.pass(cmd, "floor: compute store", |cmd| unsafe {
+                    store.bind(cmd, &[Bound::Buffer(0, dst.descriptor())]);
+                    let groups = (COPY_BYTES / 16) as u32 / EXPAND_LOCAL_SIZE;
+                    gpu.device.cmd_dispatch(cmd, 1024, groups / 1024, 1);
                 });
                 gpu::image_barrier(
                     gpu,
@@ -148,9 +168,10 @@ impl Floors {
                 Ok(())
             })?;
             let t = profiler.results()?;
-            if t.len() == 2 {
+            if t.len() == 3 {
                 copies.push(t[0].micros);
-                quads.push(t[1].micros / QUADS as f64);
+                stores.push(t[1].micros);
+                quads.push(t[2].micros / QUADS as f64);
             }
         }
         let median = |v: &mut Vec<f64>| {
@@ -183,6 +204,7 @@ impl Floors {
         let copy_us = median(&mut copies).max(wall_us);
         Ok(Floors {
             copy_bytes_per_us: COPY_BYTES as f64 / copy_us,
+            store_bytes_per_us: COPY_BYTES as f64 / median(&mut stores),
             blend_quad_us: median(&mut quads),
         })
     }

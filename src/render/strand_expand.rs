@@ -1,7 +1,7 @@
 //! Pass: strand expansion on the GPU (`glsl/strand_expand/expand.comp`).
 
 use crate::error::Result;
-use crate::gpu::{Access, Binding, Bound, Buffer, Gpu, MemoryLocation, Pipeline};
+use crate::gpu::{Access, Binding, Bound, Buffer, Gpu, MemoryLocation, Pipeline, TexelBuffer};
 use crate::model::scalp::Scalp;
 use crate::model::strands::ExpandInputs;
 use crate::shared::*;
@@ -15,8 +15,8 @@ pub struct StrandExpandPass {
 /// Uploaded inputs and the strand buffer they expand into.
 pub struct StrandBuffers {
     controls: Buffer,
-    points: Buffer,
-    scalp: Buffer,
+    points: TexelBuffer,
+    scalp: TexelBuffer,
     deleted: Buffer,
     edits: Buffer,
     /// STRAND_POINTS vec4 per strand: xyz, w = taper (negative: deleted).
@@ -38,8 +38,8 @@ impl StrandBuffers {
         let count = inputs.params.strand_count;
         Ok(StrandBuffers {
             controls: Buffer::with_data(gpu, "control hairs", &inputs.controls, storage)?,
-            points: Buffer::with_data(gpu, "control points", &inputs.points, storage)?,
-            scalp: Buffer::with_data(gpu, "scalp map", &scalp.map, storage)?,
+            points: TexelBuffer::with_data(gpu, "control points", &inputs.points)?,
+            scalp: TexelBuffer::with_data(gpu, "scalp map", &scalp.map)?,
             deleted: Buffer::with_data(gpu, "deleted strands", &inputs.deleted, storage)?,
             edits: Buffer::with_data(gpu, "strand edits", edits, storage)?,
             strands: Buffer::new(
@@ -60,8 +60,8 @@ impl StrandExpandPass {
     pub fn new(gpu: &Gpu) -> Result<StrandExpandPass> {
         let bindings = [
             Binding::storage(BIND_EXPAND_CONTROLS),
-            Binding::storage(BIND_EXPAND_POINTS),
-            Binding::storage(BIND_EXPAND_SCALP),
+            Binding::texels(BIND_EXPAND_POINTS),
+            Binding::texels(BIND_EXPAND_SCALP),
             Binding::storage(BIND_EXPAND_DELETED),
             Binding::storage(BIND_EXPAND_EDITS),
             Binding::storage(BIND_EXPAND_STRANDS),
@@ -85,8 +85,8 @@ impl StrandExpandPass {
             cmd,
             &[
                 Bound::Buffer(BIND_EXPAND_CONTROLS, b.controls.descriptor()),
-                Bound::Buffer(BIND_EXPAND_POINTS, b.points.descriptor()),
-                Bound::Buffer(BIND_EXPAND_SCALP, b.scalp.descriptor()),
+                Bound::Texels(BIND_EXPAND_POINTS, b.points.view),
+                Bound::Texels(BIND_EXPAND_SCALP, b.scalp.view),
                 Bound::Buffer(BIND_EXPAND_DELETED, b.deleted.descriptor()),
                 Bound::Buffer(BIND_EXPAND_EDITS, b.edits.descriptor()),
                 Bound::Buffer(BIND_EXPAND_STRANDS, b.strands.descriptor()),
