@@ -83,31 +83,38 @@ pub fn compile_tree(glsl: &Path, changed: Option<&[PathBuf]>) -> Result<HashMap<
             })
         })
         .map(|(rel, _)| {
-            let (rel, src) = (rel.to_string(), glsl.join(rel));
-            std::thread::spawn(move || -> std::result::Result<(String, Vec<u32>), String> {
-                let out = std::process::Command::new("glslc")
-                    .args(["--target-env=vulkan1.3", "-O", "-g", "-o", "-"])
-                    .arg(&src)
-                    .output()
-                    .map_err(|e| format!("cannot run glslc (apt-get install glslc): {e}"))?;
-                if !out.status.success() {
-                    return Err(String::from_utf8_lossy(&out.stderr).trim().to_string());
-                }
-                let words = ash::util::read_spv(&mut std::io::Cursor::new(&out.stdout))
-                    .map_err(|e| format!("glslc wrote bad SPIR-V for {}: {e}", src.display()))?;
-                Ok((rel, words))
-            })
+            let src = glsl.join(rel);
+            let child = std::process::Command::new("glslc")
+                .args(["--target-env=vulkan1.3", "-O", "-g", "-o", "-"])
+                .arg(&src)
+                .stdout(std::process::Stdio::piped())
+                .stderr(std::process::Stdio::piped())
+                .spawn();
+            (rel.to_string(), src, child)
         })
         .collect();
+    // The compilers run side by side as processes; their output is collected here, on
+    // this thread: compile threads spawned at every reload left the allocator's
+    // per-thread arenas a little larger each time (a slow creep in the viewer's soak).
     let mut shaders = HashMap::new();
     let mut errors = Vec::new();
-    for j in jobs {
-        match j.join() {
-            Ok(Ok((rel, words))) => {
+    for (rel, src, child) in jobs {
+        let out = match child.and_then(|c| c.wait_with_output()) {
+            Ok(out) => out,
+            Err(e) => {
+                errors.push(format!("cannot run glslc (apt-get install glslc): {e}"));
+                continue;
+            }
+        };
+        if !out.status.success() {
+            errors.push(String::from_utf8_lossy(&out.stderr).trim().to_string());
+            continue;
+        }
+        match ash::util::read_spv(&mut std::io::Cursor::new(&out.stdout)) {
+            Ok(words) => {
                 shaders.insert(rel, words);
             }
-            Ok(Err(e)) => errors.push(e),
-            Err(_) => errors.push("a shader compile thread panicked".into()),
+            Err(e) => errors.push(format!("glslc wrote bad SPIR-V for {}: {e}", src.display())),
         }
     }
     if errors.is_empty() {
