@@ -184,15 +184,9 @@ fn copy_tree(from: &std::path::Path, to: &std::path::Path) {
     }
 }
 
-/// Hot reload rebuilds what a changed shader feeds (and only that; the rest is shared).
-#[test]
-fn an_edited_shader_shows_after_a_reload() {
-    let Some(display) = display() else { return };
-    if Command::new("glslc").arg("--version").output().is_err() {
-        eprintln!("SKIPPED: glslc is not installed (tools/bootstrap installs it)");
-        return;
-    }
-    let glsl = out_dir().join("glsl-edited");
+/// A copy of `glsl/` whose head shader paints the head magenta, and the edited file.
+fn edited_glsl(name: &str) -> (PathBuf, PathBuf, String) {
+    let glsl = out_dir().join(name);
     let _ = std::fs::remove_dir_all(&glsl);
     copy_tree(
         &PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("glsl"),
@@ -208,8 +202,36 @@ fn an_edited_shader_shows_after_a_reload() {
         source, edited,
         "head.frag no longer ends as the test expects"
     );
+    (glsl, head, edited)
+}
+
+fn assert_magenta_head(shot: &Path) {
+    let img = image::open(shot).expect("a screenshot").to_rgba8();
+    let p = img.get_pixel(48, 36);
+    assert!(
+        p[0] > 240 && p[1] < 15 && p[2] > 240,
+        "the head is not drawn by the edited shader: {p:?}"
+    );
+}
+
+fn has_glslc() -> bool {
+    let ok = Command::new("glslc").arg("--version").output().is_ok();
+    if !ok {
+        eprintln!("SKIPPED: glslc is not installed (tools/bootstrap installs it)");
+    }
+    ok
+}
+
+/// The viewer starts from the shader sources, so an edit made before launch shows at once.
+#[test]
+fn the_viewer_starts_from_the_shader_sources() {
+    let Some(display) = display() else { return };
+    if !has_glslc() {
+        return;
+    }
+    let (glsl, head, edited) = edited_glsl("glsl-edited-before");
     std::fs::write(&head, edited).unwrap();
-    let shot = out_dir().join("edited.png");
+    let shot = out_dir().join("edited-before.png");
     let _ = std::fs::remove_file(&shot);
     let (glsl_arg, shot_arg) = (
         glsl.to_string_lossy().to_string(),
@@ -225,23 +247,65 @@ fn an_edited_shader_shows_after_a_reload() {
             "--height",
             "72",
             "--frames",
-            "3",
-            "--reload-every",
-            "1",
+            "2",
             "--glsl-dir",
             &glsl_arg,
             "--screenshot",
             &shot_arg,
         ],
     );
-    // The second reload finds nothing new to build.
+    assert!(stderr.contains("compiled from"), "{stderr}");
+    assert_magenta_head(&shot);
+}
+
+/// Hot reload rebuilds what a changed shader feeds, and only that: the rest is shared.
+#[test]
+fn an_edited_shader_shows_after_a_reload() {
+    let Some(display) = display() else { return };
+    if !has_glslc() {
+        return;
+    }
+    let (glsl, head, edited) = edited_glsl("glsl-edited-during");
+    let shot = out_dir().join("edited-during.png");
+    let _ = std::fs::remove_file(&shot);
+    let runtime = out_dir().join("xdg");
+    std::fs::create_dir_all(&runtime).unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_afrohair"))
+        .args(["view", "--style", "bald", "--width", "96", "--height", "72"])
+        .args(["--frames", "40", "--reload-every", "5", "--glsl-dir"])
+        .arg(&glsl)
+        .arg("--screenshot")
+        .arg(&shot)
+        .env("DISPLAY", &display.name)
+        .env("AFROHAIR_VALIDATION", "1")
+        .env("XDG_RUNTIME_DIR", &runtime)
+        .env_remove("WAYLAND_DISPLAY")
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("the afrohair binary runs");
+    // Edit the shader once the viewer has compiled the unedited tree.
+    let mut lines = std::io::BufRead::lines(std::io::BufReader::new(child.stderr.take().unwrap()));
+    let mut stderr = String::new();
+    for line in lines.by_ref() {
+        let line = line.unwrap();
+        stderr += &line;
+        stderr += "\n";
+        if line.contains("compiled from") {
+            break;
+        }
+    }
+    std::fs::write(&head, edited).unwrap();
+    for line in lines {
+        stderr += &line.unwrap();
+        stderr += "\n";
+    }
+    let status = child.wait().unwrap();
+    assert!(status.success(), "{stderr}");
+    assert!(stderr.contains("GPU memory at exit: 0 bytes"), "{stderr}");
+    // One reload rebuilds the head's pipeline alone; the others rebuild nothing.
+    assert!(stderr.contains(" 1 of "), "{stderr}");
     assert!(stderr.contains(" 0 of "), "{stderr}");
-    let img = image::open(&shot).expect("a screenshot").to_rgba8();
-    let p = img.get_pixel(48, 36);
-    assert!(
-        p[0] > 240 && p[1] < 15 && p[2] > 240,
-        "the head is not drawn by the edited shader: {p:?}"
-    );
+    assert_magenta_head(&shot);
 }
 
 #[test]

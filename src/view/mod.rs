@@ -178,6 +178,7 @@ impl App {
             (None, None) => 0,
         };
         let base = load_style(&options, preset_index)?;
+        start_from_sources(&options.glsl_dir);
         let mut watched = vec![options.glsl_dir.clone()];
         watched.extend(options.style_file.clone());
         Ok(App {
@@ -674,6 +675,33 @@ impl ApplicationHandler for App {
         // exist: on Wayland the connection closes with the event loop.
         self.presenter = None;
         self.window = None;
+    }
+}
+
+/// Starts from the shaders `glsl` holds now, compiled with glslc, rather than those built
+/// into the binary: an edit made before launch shows at once, and reloads then rebuild only
+/// the pipelines whose shaders change (glslc's SPIR-V differs from the built-in shaderc's,
+/// so otherwise the first reload rebuilds them all). Without glslc, or with a broken
+/// shader, the built-in shaders are used and the reason is printed.
+fn start_from_sources(glsl: &std::path::Path) {
+    if !glsl.is_dir() {
+        return;
+    }
+    let started = Instant::now();
+    match crate::gpu::shaders::compile_tree(glsl, None) {
+        Ok(map) => {
+            eprintln!(
+                "afrohair view: {} shader stage(s) compiled from {} in {:.0} ms",
+                map.len(),
+                glsl.display(),
+                started.elapsed().as_secs_f64() * 1000.0
+            );
+            crate::gpu::shaders::set_overrides(map);
+        }
+        Err(e) => eprintln!(
+            "afrohair view: using the built-in shaders; {}:\n{e}",
+            glsl.display()
+        ),
     }
 }
 
