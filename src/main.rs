@@ -429,7 +429,7 @@ fn view(device: Option<String>, a: ViewArgs) -> Result<()> {
     let mb = |b: u64| b as f64 / 1e6;
     eprintln!(
         "afrohair view: {} frames in {:.1} s ({:.2} fps after the first), {} reloads; GPU memory \
-         {:.1} → {:.1} MB, RSS {:.1} → {:.1} MB (after frame 10: {:.1} MB, peak {:.1} MB); GPU memory \
+         {:.1} → {:.1} MB, RSS {:.1} → {:.1} MB (after frame {}: {:.1} MB, peak {:.1} MB); GPU memory \
          at exit: {} bytes",
         report.frames,
         report.seconds,
@@ -439,6 +439,7 @@ fn view(device: Option<String>, a: ViewArgs) -> Result<()> {
         mb(report.gpu_bytes.1),
         mb(report.rss.0),
         mb(report.rss.1),
+        report.frames.min(10),
         mb(report.rss_warm_peak.0),
         mb(report.rss_warm_peak.1),
         report.gpu_bytes_at_exit

@@ -96,6 +96,9 @@
 // End of a braid: loose, fanning out.
 #define END_LOOSE 2
 
+// The store floor's output buffer (glsl/floors/store.comp).
+#define BIND_FLOOR_STORE 0
+
 // Opacity shadow maps sampled by every raster pass that receives hair shadows.
 #define BIND_OSM 7
 // Opacity slices packed per RGBA attachment.

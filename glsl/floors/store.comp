@@ -4,7 +4,7 @@
 #include "../common/shared.glsl"
 
 layout(local_size_x = EXPAND_LOCAL_SIZE) in;
-layout(std430, binding = 0) writeonly buffer Out { vec4 words[]; };
+layout(std430, binding = BIND_FLOOR_STORE) writeonly buffer Out { vec4 words[]; };
 
 void main() {
     // Two-dimensional: 64 MiB of vec4 is more workgroups than one dimension may hold.

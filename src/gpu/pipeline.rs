@@ -1,8 +1,8 @@
 //! Compute and graphics pipelines (dynamic rendering) with push descriptors.
 //!
 //! A pipeline built again from the same SPIR-V and description, while the first is still
-//! alive, shares it: a hot reload rebuilds only what changed. Creating pipelines is the
-//! costly part of a reload, and on lavapipe every pipeline created leaves some memory behind.
+//! alive, shares it: a hot reload rebuilds only what changed, and never holds two copies of
+//! an unchanged pipeline at once (on lavapipe each one holds its JIT-compiled code).
 
 use super::{shaders, Gpu};
 use crate::error::{Result, VkContext};

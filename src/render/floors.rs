@@ -8,7 +8,7 @@ use crate::gpu::{
     self, Access, Binding, Blend, Bound, Buffer, Gpu, GraphicsDesc, Image, ImageDesc,
     MemoryLocation, Pipeline, Profiler,
 };
-use crate::shared::EXPAND_LOCAL_SIZE;
+use crate::shared::{BIND_FLOOR_STORE, EXPAND_LOCAL_SIZE};
 use ash::vk;
 
 /// What the device can do at best, as measured.
@@ -94,7 +94,7 @@ impl Floors {
             gpu,
             "floor compute store",
             "floors/store.comp",
-            &[Binding::storage(0)],
+            &[Binding::storage(BIND_FLOOR_STORE)],
             0,
         )?;
         let mut profiler = Profiler::new(gpu, 3)?;
@@ -132,7 +132,7 @@ impl Floors {
                 });
                 gpu::memory_barrier(gpu, cmd, Access::TRANSFER_WRITE, Access::COMPUTE_WRITE);
                 profiler.pass(cmd, "floor: compute store", |cmd| unsafe {
-                    store.bind(cmd, &[Bound::Buffer(0, dst.descriptor())]);
+                    store.bind(cmd, &[Bound::Buffer(BIND_FLOOR_STORE, dst.descriptor())]);
                     let groups = (COPY_BYTES / 16) as u32 / EXPAND_LOCAL_SIZE;
                     gpu.device.cmd_dispatch(cmd, 1024, groups / 1024, 1);
                 });

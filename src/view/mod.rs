@@ -70,8 +70,8 @@ pub struct ViewReport {
     pub gpu_bytes: (u64, u64),
     /// Resident set size (bytes) after the first frame and after the last.
     pub rss: (u64, u64),
-    /// Resident set size after frame 10 (the device memory touched, every shader built),
-    /// and the most seen after any frame.
+    /// Resident set size after frame 10, or the last if fewer (the device memory touched,
+    /// every shader built), and the most seen after any frame.
     pub rss_warm_peak: (u64, u64),
     /// GPU bytes still allocated once everything was dropped.
     pub gpu_bytes_at_exit: u64,
@@ -362,7 +362,7 @@ impl App {
         self.report.frame_seconds = self.first_frame.map_or(0.0, |t| t.elapsed().as_secs_f64());
         self.report.gpu_bytes.1 = self.gpu.allocated_bytes();
         self.report.rss.1 = resident_bytes();
-        if frames == 10 {
+        if frames <= 10 {
             self.report.rss_warm_peak.0 = self.report.rss.1;
         }
         self.report.rss_warm_peak.1 = self.report.rss_warm_peak.1.max(self.report.rss.1);
