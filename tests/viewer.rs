@@ -68,17 +68,23 @@ fn out_dir() -> PathBuf {
     d
 }
 
-/// Runs `afrohair view ARGS` on `display` with validation on; returns stderr.
-fn view(display: &Display, args: &[&str]) -> String {
+/// `afrohair view ARGS` on X display `display`, with validation on.
+fn view_command(display: &Display, args: &[&str]) -> Command {
     let runtime = out_dir().join("xdg");
     std::fs::create_dir_all(&runtime).unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_afrohair"))
-        .arg("view")
+    let mut c = Command::new(env!("CARGO_BIN_EXE_afrohair"));
+    c.arg("view")
         .args(args)
         .env("DISPLAY", &display.name)
         .env("AFROHAIR_VALIDATION", "1")
         .env("XDG_RUNTIME_DIR", &runtime)
-        .env_remove("WAYLAND_DISPLAY")
+        .env_remove("WAYLAND_DISPLAY");
+    c
+}
+
+/// Runs `afrohair view ARGS` on `display` with validation on; returns stderr.
+fn view(display: &Display, args: &[&str]) -> String {
+    let out = view_command(display, args)
         .output()
         .expect("the afrohair binary runs");
     let stderr = String::from_utf8_lossy(&out.stderr).to_string();
@@ -146,8 +152,7 @@ fn scripted_view_shows_the_hair_and_exits_cleanly() {
 #[test]
 fn scripted_view_survives_reloads_of_style_and_shaders() {
     let Some(display) = display() else { return };
-    if Command::new("glslc").arg("--version").output().is_err() {
-        eprintln!("SKIPPED: glslc is not installed (tools/bootstrap installs it)");
+    if !has_glslc() {
         return;
     }
     let style = out_dir().join("reload.toml");
@@ -268,21 +273,32 @@ fn an_edited_shader_shows_after_a_reload() {
     let (glsl, head, edited) = edited_glsl("glsl-edited-during");
     let shot = out_dir().join("edited-during.png");
     let _ = std::fs::remove_file(&shot);
-    let runtime = out_dir().join("xdg");
-    std::fs::create_dir_all(&runtime).unwrap();
-    let mut child = Command::new(env!("CARGO_BIN_EXE_afrohair"))
-        .args(["view", "--style", "bald", "--width", "96", "--height", "72"])
-        .args(["--frames", "40", "--reload-every", "5", "--glsl-dir"])
-        .arg(&glsl)
-        .arg("--screenshot")
-        .arg(&shot)
-        .env("DISPLAY", &display.name)
-        .env("AFROHAIR_VALIDATION", "1")
-        .env("XDG_RUNTIME_DIR", &runtime)
-        .env_remove("WAYLAND_DISPLAY")
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .expect("the afrohair binary runs");
+    let (glsl_arg, shot_arg) = (
+        glsl.to_string_lossy().to_string(),
+        shot.to_string_lossy().to_string(),
+    );
+    let mut child = view_command(
+        &display,
+        &[
+            "--style",
+            "bald",
+            "--width",
+            "96",
+            "--height",
+            "72",
+            "--frames",
+            "40",
+            "--reload-every",
+            "5",
+            "--glsl-dir",
+            &glsl_arg,
+            "--screenshot",
+            &shot_arg,
+        ],
+    )
+    .stderr(std::process::Stdio::piped())
+    .spawn()
+    .expect("the afrohair binary runs");
     // Edit the shader once the viewer has compiled the unedited tree.
     let mut lines = std::io::BufRead::lines(std::io::BufReader::new(child.stderr.take().unwrap()));
     let mut stderr = String::new();

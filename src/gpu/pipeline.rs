@@ -115,16 +115,11 @@ pub struct GraphicsDesc<'a> {
 
 /// A pipeline, its layout and its push-descriptor set layout.
 pub struct Pipeline {
-    gpu: Gpu,
-    /// The pipeline.
-    pub raw: vk::Pipeline,
-    /// Its layout.
-    pub layout: vk::PipelineLayout,
+    /// The Vulkan objects, destroyed when the last pipeline sharing them goes.
+    handles: Arc<Handles>,
     types: Vec<(u32, vk::DescriptorType)>,
     /// Compute or graphics.
     pub bind_point: vk::PipelineBindPoint,
-    /// The Vulkan objects, destroyed when the last pipeline sharing them goes.
-    _handles: Arc<Handles>,
 }
 
 /// The Vulkan objects of a pipeline.
@@ -165,7 +160,6 @@ pub fn pipeline_counts() -> (u64, u64) {
 
 /// The live pipeline built from the same inputs as `key`, or a new one from `build`.
 fn shared(
-    gpu: &Gpu,
     key: u64,
     bindings: &[Binding],
     bind_point: vk::PipelineBindPoint,
@@ -185,12 +179,9 @@ fn shared(
         }
     };
     Ok(Pipeline {
-        gpu: gpu.clone(),
-        raw: handles.raw,
-        layout: handles.layout,
+        handles,
         types: types(bindings),
         bind_point,
-        _handles: handles,
     })
 }
 
@@ -273,7 +264,7 @@ impl Pipeline {
             bindings.hash(&mut HashAdapter(h));
             h.write_u32(push_size);
         });
-        shared(gpu, key, bindings, vk::PipelineBindPoint::COMPUTE, || {
+        shared(key, bindings, vk::PipelineBindPoint::COMPUTE, || {
             Self::build_compute(gpu, name, shader, &words, bindings, push_size)
         })
     }
@@ -314,13 +305,9 @@ impl Pipeline {
     pub fn graphics(gpu: &Gpu, name: &str, d: &GraphicsDesc) -> Result<Pipeline> {
         let (vs_words, fs_words) = (shaders::spirv(d.vertex)?, shaders::spirv(d.fragment)?);
         let key = key(gpu, name, &[&vs_words, &fs_words], |h| d.hash(h));
-        shared(
-            gpu,
-            key,
-            d.bindings,
-            vk::PipelineBindPoint::GRAPHICS,
-            || Self::build_graphics(gpu, name, d, &vs_words, &fs_words),
-        )
+        shared(key, d.bindings, vk::PipelineBindPoint::GRAPHICS, || {
+            Self::build_graphics(gpu, name, d, &vs_words, &fs_words)
+        })
     }
 
     fn build_graphics(
@@ -489,14 +476,15 @@ impl Pipeline {
             })
             .collect();
         unsafe {
-            self.gpu
+            self.handles
+                .gpu
                 .device
-                .cmd_bind_pipeline(cmd, self.bind_point, self.raw);
+                .cmd_bind_pipeline(cmd, self.bind_point, self.handles.raw);
             if !writes.is_empty() {
-                self.gpu.push_descriptor.cmd_push_descriptor_set(
+                self.handles.gpu.push_descriptor.cmd_push_descriptor_set(
                     cmd,
                     self.bind_point,
-                    self.layout,
+                    self.handles.layout,
                     0,
                     &writes,
                 );
@@ -517,9 +505,9 @@ impl Pipeline {
             std::slice::from_raw_parts(value as *const T as *const u8, std::mem::size_of::<T>())
         };
         unsafe {
-            self.gpu.device.cmd_push_constants(
+            self.handles.gpu.device.cmd_push_constants(
                 cmd,
-                self.layout,
+                self.handles.layout,
                 vk::ShaderStageFlags::ALL,
                 0,
                 bytes,

@@ -37,6 +37,17 @@ fn light_pass(d: GraphicsDesc, pass: u32) -> [u32; 2] {
     spec
 }
 
+/// The whole of a square light map `resolution` texels a side.
+fn square_area(resolution: u32) -> vk::Rect2D {
+    vk::Rect2D {
+        offset: vk::Offset2D::default(),
+        extent: vk::Extent2D {
+            width: resolution,
+            height: resolution,
+        },
+    }
+}
+
 /// Texel format of the light's depth map.
 pub const SHADOW_DEPTH_FORMAT: vk::Format = vk::Format::D32_SFLOAT;
 
@@ -186,13 +197,7 @@ impl ShadowDepth {
                     },
                 });
             let info = vk::RenderingInfo::default()
-                .render_area(vk::Rect2D {
-                    offset: vk::Offset2D::default(),
-                    extent: vk::Extent2D {
-                        width: self.resolution,
-                        height: self.resolution,
-                    },
-                })
+                .render_area(square_area(self.resolution))
                 .layer_count(1)
                 .depth_attachment(&depth);
             gpu::begin_rendering(gpu, cmd, &info);
@@ -326,15 +331,8 @@ impl OsmTargets {
                     })
             })
             .collect();
-        let extent = vk::Extent2D {
-            width: self.resolution,
-            height: self.resolution,
-        };
         let info = vk::RenderingInfo::default()
-            .render_area(vk::Rect2D {
-                offset: vk::Offset2D::default(),
-                extent,
-            })
+            .render_area(square_area(self.resolution))
             .layer_count(1)
             .color_attachments(&atts);
         gpu::begin_rendering(gpu, cmd, &info);
@@ -360,13 +358,7 @@ impl OsmTargets {
                 color: vk::ClearColorValue { float32: [0.0; 4] },
             })];
         let info = vk::RenderingInfo::default()
-            .render_area(vk::Rect2D {
-                offset: vk::Offset2D::default(),
-                extent: vk::Extent2D {
-                    width: self.resolution,
-                    height: self.resolution,
-                },
-            })
+            .render_area(square_area(self.resolution))
             .layer_count(self.layers_per_light())
             .color_attachments(&att);
         gpu::begin_rendering(gpu, cmd, &info);
