@@ -157,3 +157,88 @@ fn control_hairs_spread_fall_and_clear_the_head() {
     let mean = nn.iter().sum::<f32>() / nn.len() as f32;
     assert!(nn.iter().all(|&d| d > mean / 3.0), "roots bunch up");
 }
+
+/// The shell patches skipped for an eye hold no fragment the shell shader would keep: at
+/// every shell and across every skipped triangle the offset direction (the shader's facing
+/// normal) turns away from the eye. From in front, the back of the head is skipped.
+#[test]
+fn shell_patches_skip_only_what_faces_away() {
+    use afrohair::style::Hair;
+    let style = afrohair::style::presets::preset("curly").unwrap();
+    let head = afrohair::render::scene::head_model_for(&style).unwrap();
+    let Hair::Curly(c) = &style.layers[0].hair else {
+        panic!("curly has a curly layer")
+    };
+    let mesh = afrohair::model::curly::shell_mesh(&head.scalp, c);
+    // The patches tile the index list in order.
+    let mut next = 0;
+    for p in &mesh.patches.patches {
+        assert_eq!(p.first, next);
+        next += p.count;
+    }
+    assert_eq!(next as usize, mesh.indices.len());
+
+    let vertex = |k: u32| {
+        let v = &mesh.vertices[k as usize];
+        (
+            Vec3::from_slice(&v.position[..3]),
+            Vec3::from_slice(&v.normal[..3]),
+            v.normal[3],
+        )
+    };
+    let centre = head.head.cranium_center();
+    for (name, dir) in [
+        ("front", Vec3::Z),
+        ("left", Vec3::X),
+        ("back", -Vec3::Z),
+        ("above", Vec3::Y),
+        ("front-left, low", Vec3::new(0.6, -0.3, 0.75)),
+    ] {
+        let eye = centre + dir.normalize() * 0.7;
+        let ranges = mesh.patches.facing_ranges(eye);
+        let drawn = |i: usize| {
+            ranges
+                .iter()
+                .any(|&(f, n)| (f as usize..(f + n) as usize).contains(&i))
+        };
+        let mut skipped = 0;
+        for (t, tri) in mesh.indices.chunks_exact(3).enumerate() {
+            if drawn(3 * t) {
+                continue;
+            }
+            skipped += 1;
+            let [a, b, c] = [0, 1, 2].map(|i| vertex(tri[i]));
+            for (wa, wb) in [
+                (1.0, 0.0),
+                (0.0, 1.0),
+                (0.0, 0.0),
+                (1.0 / 3.0, 1.0 / 3.0),
+                (0.5, 0.5),
+            ] {
+                let wc = 1.0 - wa - wb;
+                let p = a.0 * wa + b.0 * wb + c.0 * wc;
+                let d = a.1 * wa + b.1 * wb + c.1 * wc;
+                let h = a.2 * wa + b.2 * wb + c.2 * wc;
+                for f in [0.0, 0.5, 1.0] {
+                    let world = p + d * h * f;
+                    let facing = d.normalize().dot((eye - world).normalize());
+                    assert!(
+                        facing < 0.0,
+                        "{name}: skipped triangle {t} faces the eye ({facing})"
+                    );
+                }
+            }
+        }
+        let total = mesh.indices.len() / 3;
+        eprintln!(
+            "{name}: {skipped} of {total} shell triangles skipped in {} draws",
+            ranges.len()
+        );
+        if name == "front" {
+            assert!(
+                skipped * 4 > total,
+                "{name}: only {skipped} of {total} skipped"
+            );
+        }
+    }
+}

@@ -233,6 +233,68 @@ pub struct ShellMesh {
     pub fin_texcoords: Vec<ShellTexcoord>,
     /// Fin triangles.
     pub fin_indices: Vec<u32>,
+    /// The shell triangles in patches of the grid, in index order.
+    pub patches: ShellPatches,
+}
+
+/// Quads in a culling patch, a run along one row of the shell grid. Smaller patches cull
+/// closer to the silhouette but cost more draws.
+pub const SHELL_PATCH: usize = 8;
+
+/// Below this cosine between a grid vertex's offset direction and the way to the eye, the
+/// shells there are turned away. The shell shader discards below 0; the margin covers the
+/// interpolation between vertices with room to spare (its error is about the grid spacing
+/// times the normals' change across a cell, microns against centimetres).
+const PATCH_FACING_MARGIN: f32 = 0.05;
+
+/// A patch of the shell grid (a run of quads along a row): triangles `first..first + count`
+/// of the index list, and the grid vertices they use.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ShellPatch {
+    /// First index of its triangles.
+    pub first: u32,
+    /// How many indices.
+    pub count: u32,
+    /// The grid vertices its triangles use, ascending.
+    pub vertices: Vec<u32>,
+}
+
+/// The shell mesh's patches with what culling them needs: each grid vertex's scalp point
+/// and offset direction.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ShellPatches {
+    /// The patches, in index order.
+    pub patches: Vec<ShellPatch>,
+    /// Scalp point and offset direction of every grid vertex.
+    roots: Vec<(Vec3, Vec3)>,
+}
+
+impl ShellPatches {
+    /// Whether any shell over grid vertex `k` can face `eye`. Every shell over a vertex
+    /// faces the eye less than its root does (the offset moves it along the direction
+    /// tested), so testing the scalp point covers all of them.
+    fn may_face(&self, k: u32, eye: Vec3) -> bool {
+        let (p, d) = self.roots[k as usize];
+        let to_eye = eye - p;
+        d.dot(to_eye) >= -PATCH_FACING_MARGIN * to_eye.length()
+    }
+
+    /// Index ranges `(first, count)` of the patches that can face `eye`, runs of adjacent
+    /// patches merged. The shell shader discards every fragment of the others: their offset
+    /// direction (its facing normal) turns away from the eye at every vertex.
+    pub fn facing_ranges(&self, eye: Vec3) -> Vec<(u32, u32)> {
+        let mut ranges: Vec<(u32, u32)> = Vec::new();
+        for p in &self.patches {
+            if !p.vertices.iter().any(|&k| self.may_face(k, eye)) {
+                continue;
+            }
+            match ranges.last_mut() {
+                Some(last) if last.0 + last.1 == p.first => last.1 += p.count,
+                _ => ranges.push((p.first, p.count)),
+            }
+        }
+        ranges
+    }
 }
 
 /// Grid resolution of the shell mesh over scalp coordinates.
@@ -405,16 +467,41 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
         }
     }
     let hairy = |k: usize| points[k].mask > 0.02;
+    // Row by row, each row in patches, so that a patch turned away from the eye can be
+    // skipped without changing the order the others draw (and blend) in.
     for j in 0..n {
-        for i in 0..n {
-            let q = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
-            if q.iter().any(|&k| hairy(k)) {
-                let q = q.map(|k| k as u32);
-                mesh.indices
-                    .extend_from_slice(&[q[0], q[2], q[1], q[0], q[3], q[2]]);
+        for pi in (0..n).step_by(SHELL_PATCH) {
+            let first = mesh.indices.len() as u32;
+            let mut corners = Vec::new();
+            for i in pi..(pi + SHELL_PATCH).min(n) {
+                let q = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
+                if q.iter().any(|&k| hairy(k)) {
+                    let q = q.map(|k| k as u32);
+                    mesh.indices
+                        .extend_from_slice(&[q[0], q[2], q[1], q[0], q[3], q[2]]);
+                    corners.extend_from_slice(&q);
+                }
+            }
+            corners.sort_unstable();
+            corners.dedup();
+            let count = mesh.indices.len() as u32 - first;
+            if count > 0 {
+                mesh.patches.patches.push(ShellPatch {
+                    first,
+                    count,
+                    vertices: corners,
+                });
             }
         }
     }
+    mesh.patches.roots = mesh
+        .vertices
+        .iter()
+        .map(|v| {
+            let p = Vec3::from_slice(&v.position[..3]);
+            (p, Vec3::from_slice(&v.normal[..3]))
+        })
+        .collect();
     // A fin stands on every grid edge of every second grid line inside the hairline.
     for j in 0..=n {
         for i in 0..=n {

@@ -1115,7 +1115,7 @@ impl Renderer {
         );
 
         for (b, _) in scene.shells() {
-            b.sort_fins(settings.camera.eye());
+            b.face(settings.camera.eye());
         }
         let generate = settings.regenerate || !scene.generated.load(Ordering::Acquire);
         let readback = gpu::submit_once(&gpu, |cmd| {

@@ -5,7 +5,7 @@ use super::osm_pass::{osm_desc, shadow_depth_desc, LightTarget};
 use super::shell_gen::ShellTextures;
 use crate::error::Result;
 use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, GraphicsDesc, Pipeline, Sampler};
-use crate::model::curly::{CurlyParams, ShellMesh, ShellTexcoord, ShellVertex};
+use crate::model::curly::{CurlyParams, ShellMesh, ShellPatches, ShellTexcoord, ShellVertex};
 use crate::shared::{
     BIND_FRAME, BIND_OSM, BIND_SHADOW_DEPTH, BIND_SHELL_OPACITY, BIND_SHELL_TANGENT,
 };
@@ -64,11 +64,42 @@ impl ShellMeshBuffers {
         if self.index_count == 0 {
             return;
         }
+        self.bind(gpu, cmd);
+        unsafe {
+            gpu.device
+                .cmd_draw_indexed(cmd, self.index_count, instances, 0, 0, 0);
+        }
+    }
+
+    /// Binds and draws `instances` copies of the index ranges `(first, count)` only, copy
+    /// by copy: copy i of every range before copy i + 1 of any, as one instanced draw of
+    /// the whole mesh would.
+    pub fn draw_ranges(
+        &self,
+        gpu: &Gpu,
+        cmd: vk::CommandBuffer,
+        instances: u32,
+        ranges: &[(u32, u32)],
+    ) {
+        if self.index_count == 0 || ranges.is_empty() {
+            return;
+        }
+        self.bind(gpu, cmd);
+        for instance in 0..instances {
+            for &(first, count) in ranges {
+                unsafe {
+                    gpu.device
+                        .cmd_draw_indexed(cmd, count, 1, first, 0, instance)
+                };
+            }
+        }
+    }
+
+    fn bind(&self, gpu: &Gpu, cmd: vk::CommandBuffer) {
         let d = &gpu.device;
         unsafe {
             d.cmd_bind_vertex_buffers(cmd, 0, &[self.vertices.raw, self.texcoords.raw], &[0, 0]);
             d.cmd_bind_index_buffer(cmd, self.indices.raw, 0, vk::IndexType::UINT32);
-            d.cmd_draw_indexed(cmd, self.index_count, instances, 0, 0, 0);
         }
     }
 }
@@ -85,6 +116,8 @@ struct FinOrder {
 /// The shell and fin meshes on the GPU.
 pub struct ShellBuffers {
     shells: ShellMeshBuffers,
+    /// The shell mesh's patches, and the index ranges of those that face the eye.
+    patches: (ShellPatches, std::sync::Mutex<Vec<(u32, u32)>>),
     fins: std::sync::Mutex<(ShellMeshBuffers, FinOrder)>,
     draw: ShellDraw,
 }
@@ -107,6 +140,10 @@ impl ShellBuffers {
             .collect();
         Ok(ShellBuffers {
             shells: ShellMeshBuffers::scalp(gpu, "shell", mesh)?,
+            patches: (
+                mesh.patches.clone(),
+                std::sync::Mutex::new(vec![(0, mesh.indices.len() as u32)]),
+            ),
             fins: std::sync::Mutex::new((
                 ShellMeshBuffers::new(
                     gpu,
@@ -130,10 +167,18 @@ impl ShellBuffers {
 }
 
 impl ShellBuffers {
+    /// Readies the meshes for a view from `eye`: picks the shell patches that can face it
+    /// and orders the fins back to front.
+    pub fn face(&self, eye: glam::Vec3) {
+        *self.patches.1.lock().unwrap_or_else(|e| e.into_inner()) =
+            self.patches.0.facing_ranges(eye);
+        self.sort_fins(eye);
+    }
+
     /// Orders the fins back to front as seen from `eye` (when it has moved), rewriting
     /// their host-visible index buffer. Renders wait for their frame, so no draw still
     /// reads it.
-    pub fn sort_fins(&self, eye: glam::Vec3) {
+    fn sort_fins(&self, eye: glam::Vec3) {
         if self.draw.fins == 0 {
             return;
         }
@@ -278,7 +323,10 @@ impl ShellPass {
         let bound = self.bound(frame, t);
         self.shells.bind(cmd, &bound);
         self.shells.push(cmd, &b.draw);
-        b.shells.draw(gpu, cmd, b.draw.shells);
+        // Only the patches that can face the eye: the shader would discard all the rest,
+        // but not before lavapipe had set up and rasterized their triangles.
+        let facing = b.patches.1.lock().unwrap_or_else(|e| e.into_inner());
+        b.shells.draw_ranges(gpu, cmd, b.draw.shells, &facing);
         if b.draw.fins != 0 {
             self.fins.bind(cmd, &bound);
             self.fins.push(cmd, &b.draw);
