@@ -242,3 +242,48 @@ fn shell_patches_skip_only_what_faces_away() {
         }
     }
 }
+
+/// The fins skipped for an eye hold no fragment fins.frag would keep: across every skipped
+/// fin the shells' facing stays beyond FIN_FACING, where fins fade out entirely.
+#[test]
+fn fins_skip_only_what_cannot_show() {
+    use afrohair::model::curly::fin_may_show;
+    use afrohair::style::Hair;
+    let style = afrohair::style::presets::preset("afro").unwrap();
+    let head = afrohair::render::scene::head_model_for(&style).unwrap();
+    let Hair::Curly(c) = &style.layers[0].hair else {
+        panic!("afro has a curly layer")
+    };
+    let mesh = afrohair::model::curly::shell_mesh(&head.scalp, c);
+    let centre = head.head.cranium_center();
+    for dir in [Vec3::Z, Vec3::X, Vec3::new(-0.5, 0.4, -0.7)] {
+        let eye = centre + dir.normalize() * 0.7;
+        let mut skipped = 0;
+        let quads = mesh.fin_indices.chunks_exact(6);
+        let total = quads.len();
+        for q in quads {
+            let corners =
+                [q[0], q[1], q[2], q[5]].map(|k| mesh.fin_vertices[k as usize].fin_corner());
+            if fin_may_show(&corners, eye) {
+                continue;
+            }
+            skipped += 1;
+            // Corners a0 b0 b1 a1: bilinear over the quad, as the rasterizer interpolates.
+            for (s, t) in [(0.0, 0.0), (1.0, 1.0), (0.5, 0.5), (0.25, 0.75), (1.0, 0.0)] {
+                let bottom = corners[0].0.lerp(corners[1].0, s);
+                let top = corners[3].0.lerp(corners[2].0, s);
+                let (p, d) = (bottom.lerp(top, t), corners[0].1.lerp(corners[1].1, s));
+                let facing = d.normalize().dot((eye - p).normalize()).abs();
+                assert!(
+                    facing >= afrohair::shared::FIN_FACING,
+                    "a skipped fin shows at {facing}"
+                );
+            }
+        }
+        eprintln!("{dir}: {skipped} of {total} fins skipped");
+        assert!(
+            skipped * 2 > total,
+            "only {skipped} of {total} fins skipped"
+        );
+    }
+}

@@ -67,6 +67,8 @@
 #define SHELL_SELF_SHADOW 1
 // Shell shading: illumination and self-shadowing (Fig. 7c).
 #define SHELL_FULL 2
+// Fins show where the shells' facing (cosine to the eye) is below this, fading in from it.
+#define FIN_FACING 0.12
 
 // Scalp map read by the coil expansion pass.
 #define BIND_COIL_SCALP 0

@@ -14,23 +14,26 @@ layout(location = 7) in vec4 shadows;
 layout(location = 0) out vec4 out_color;
 
 void main() {
+    vec2 dx = dFdx(st), dy = dFdy(st);
     vec3 n = normalize(normal);
     vec3 v = normalize(frame.eye.xyz - world_pos);
     float facing = abs(dot(n, v));
     // Only near the silhouette, and only fins seen broadside: one seen edge-on would
     // draw as a hard line across the rim.
     float broadside = smoothstep(0.25, 0.6, abs(dot(normalize(fin_normal), v)));
-    float show = (1.0 - smoothstep(0.0, 0.12, facing)) * broadside;
+    float show = (1.0 - smoothstep(0.0, FIN_FACING, facing)) * broadside * clamp(mask, 0.0, 1.0);
+    // Most fin fragments are away from the silhouette: leave before the nine lookups.
+    if (show < 1.0 / 255.0) discard;
     float layer = clamp(height_frac * float(draw.shells) - 0.5, 0.0, float(draw.shells) - 1.0);
     layer = floor(layer + 0.5);
     // A fin stands for the slab of volume between grid lines: gather a few columns of it.
     float clear = 1.0;
-    vec4 volume = coil_volume(st, layer);
+    vec4 volume = coil_volume_grad(st, layer, dx, dy);
     for (int k = 0; k < 8; ++k) {
         vec2 off = vec2(float(k) - 3.5, 3.5 - float(k)) * 0.04;
-        clear *= 1.0 - coil_volume(st + off, layer).w;
+        clear *= 1.0 - coil_volume_grad(st + off, layer, dx, dy).w;
     }
-    float o = (1.0 - clear) * show * clamp(mask, 0.0, 1.0);
+    float o = (1.0 - clear) * show;
     if (o < 1.0 / 255.0) discard;
     vec3 t = world_tangent(volume.xyz, normalize(tangent_u), n);
     out_color = shade_hair(world_pos, t, o, height_frac, SHADOWS_PER_VERTEX ? shadows : light_shadows(world_pos));

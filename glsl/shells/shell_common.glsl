@@ -44,11 +44,15 @@ vec4 shade_hair(vec3 p, vec3 t, float o, float frac, vec4 shadows) {
 // The coil volume at tile coordinates st and shell `layer`: tangent (tile frame) and
 // opacity. Two lookups, the second rotated and scaled, hide the tile's repetition; each
 // carries half the strands (see ShellGenParams), so together they give the full density.
+// `dx` and `dy` are st's screen derivatives, taken before any discard (after one they are
+// undefined), so that the lookups may follow an early exit.
 const mat2 SECOND_TILE = mat2(0.7308, 0.4993, -0.4993, 0.7308);  // 0.885 × rotation by 0.6
-vec4 coil_volume(vec2 st, float layer) {
-    vec4 a = vec4(texture(tangent_map, vec3(st, layer)).xyz * 2.0 - 1.0, texture(opacity_map, vec3(st, layer)).r);
-    vec2 st2 = SECOND_TILE * st + vec2(0.37, 0.61);
-    vec4 b = vec4(texture(tangent_map, vec3(st2, layer)).xyz * 2.0 - 1.0, texture(opacity_map, vec3(st2, layer)).r);
+vec4 coil_volume_grad(vec2 st, float layer, vec2 dx, vec2 dy) {
+    vec3 a_at = vec3(st, layer);
+    vec4 a = vec4(textureGrad(tangent_map, a_at, dx, dy).xyz * 2.0 - 1.0, textureGrad(opacity_map, a_at, dx, dy).r);
+    vec3 b_at = vec3(SECOND_TILE * st + vec2(0.37, 0.61), layer);
+    vec2 bx = SECOND_TILE * dx, by = SECOND_TILE * dy;
+    vec4 b = vec4(textureGrad(tangent_map, b_at, bx, by).xyz * 2.0 - 1.0, textureGrad(opacity_map, b_at, bx, by).r);
     // The second tile is rotated: turn its tangents back into the surface frame.
     b.xy = transpose(SECOND_TILE) * b.xy / 0.885;
     float o = 1.0 - (1.0 - a.w) * (1.0 - b.w);

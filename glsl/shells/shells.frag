@@ -13,13 +13,13 @@ layout(location = 0) out vec4 out_color;
 
 void main() {
     vec3 n = normalize(normal);
+    vec4 volume = coil_volume_grad(st, layer, dFdx(st), dFdy(st));
+    float o = volume.w * clamp(mask, 0.0, 1.0);
     float facing = dot(n, normalize(frame.eye.xyz - world_pos));
     // Blending within one shell is unordered: the far side of a tall shell, seen from
     // inside past the skull, would be laid over the near side. It is hidden anyway.
     // (Patches turned away at every vertex are not drawn at all: ShellPatches.)
     if (facing < 0.0) discard;
-    vec4 volume = coil_volume(st, layer);
-    float o = volume.w * clamp(mask, 0.0, 1.0);
     // Seen obliquely, a shell's slab is crossed over a longer path: more opaque.
     o = 1.0 - pow(1.0 - min(o, 0.999), min(1.0 / max(facing, 1e-3), 4.0));
     if (draw.fins != 0u) {

@@ -6,6 +6,6 @@ layout(location = 3) in vec2 st;
 layout(location = 4) in float mask;
 layout(location = 5) flat in float layer;
 void main() {
-    float o = coil_volume(st, layer).w * clamp(mask, 0.0, 1.0);
+    float o = coil_volume_grad(st, layer, dFdx(st), dFdy(st)).w * clamp(mask, 0.0, 1.0);
     osm_write(o, o);
 }

@@ -210,6 +210,18 @@ pub struct ShellVertex {
     pub tangent: [f32; 4],
 }
 
+impl ShellVertex {
+    /// A fin vertex's world position, lifted to its height, and its offset direction, as
+    /// `fins.vert` computes them.
+    pub fn fin_corner(&self) -> (Vec3, Vec3) {
+        let p = Vec3::from_slice(&self.position[..3]);
+        let d = Vec3::from_slice(&self.normal[..3]);
+        let w = self.tangent[3];
+        let frac = if w > 1.5 { w - 2.0 } else { w };
+        (p + d * (self.normal[3] * frac), d)
+    }
+}
+
 /// Texture coordinates in tiles, appended per vertex (16 bytes, second stream).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -246,6 +258,16 @@ pub const SHELL_PATCH: usize = 8;
 /// interpolation between vertices with room to spare (its error is about the grid spacing
 /// times the normals' change across a cell, microns against centimetres).
 const PATCH_FACING_MARGIN: f32 = 0.05;
+
+/// Whether a fin with these corners (world position and offset direction) can show from
+/// `eye`. Fins fade out where the shells' facing (the cosine between the offset direction
+/// and the way to the eye) passes FIN_FACING either way; the margin covers the
+/// interpolation between corners.
+pub fn fin_may_show(corners: &[(Vec3, Vec3); 4], eye: Vec3) -> bool {
+    let limit = crate::shared::FIN_FACING + PATCH_FACING_MARGIN;
+    let facing = corners.map(|(p, d)| d.dot((eye - p).normalize_or_zero()));
+    !(facing.iter().all(|&f| f > limit) || facing.iter().all(|&f| f < -limit))
+}
 
 /// A patch of the shell grid (a run of quads along a row): triangles `first..first + count`
 /// of the index list, and the grid vertices they use.

@@ -5,7 +5,9 @@ use super::osm_pass::{osm_desc, shadow_depth_desc, LightTarget};
 use super::shell_gen::ShellTextures;
 use crate::error::Result;
 use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, GraphicsDesc, Pipeline, Sampler};
-use crate::model::curly::{CurlyParams, ShellMesh, ShellPatches, ShellTexcoord, ShellVertex};
+use crate::model::curly::{
+    fin_may_show, CurlyParams, ShellMesh, ShellPatches, ShellTexcoord, ShellVertex,
+};
 use crate::shared::{
     BIND_FRAME, BIND_OSM, BIND_SHADOW_DEPTH, BIND_SHELL_OPACITY, BIND_SHELL_TANGENT,
 };
@@ -107,10 +109,18 @@ impl ShellMeshBuffers {
 /// The fins' quads, kept on the CPU so they can be drawn back to front: blending has no
 /// order of its own, and at the silhouette near and far fins overlap.
 struct FinOrder {
-    /// Each quad's six indices and its centre.
-    quads: Vec<([u32; 6], glam::Vec3)>,
+    quads: Vec<FinQuad>,
     /// The eye the index buffer is sorted for.
     eye: Option<glam::Vec3>,
+    /// How many indices (of the quads that can show from that eye) it holds.
+    count: u32,
+}
+
+/// One fin: its six indices, its centre and its corners (world position, offset direction).
+struct FinQuad {
+    indices: [u32; 6],
+    centre: glam::Vec3,
+    corners: [(glam::Vec3, glam::Vec3); 4],
 }
 
 /// The shell and fin meshes on the GPU.
@@ -129,13 +139,15 @@ impl ShellBuffers {
             .fin_indices
             .chunks_exact(6)
             .map(|q| {
-                let centre = q[..3]
-                    .iter()
-                    .chain(&q[4..5])
-                    .map(|&k| glam::Vec3::from_slice(&mesh.fin_vertices[k as usize].position[..3]))
-                    .sum::<glam::Vec3>()
-                    / 4.0;
-                (<[u32; 6]>::try_from(q).expect("six indices"), centre)
+                // The quad is a0 b0 b1, a0 b1 a1: its corners are indices 0, 1, 2 and 5.
+                let corners =
+                    [q[0], q[1], q[2], q[5]].map(|k| mesh.fin_vertices[k as usize].fin_corner());
+                let centre = corners.iter().map(|c| c.0).sum::<glam::Vec3>() / 4.0;
+                FinQuad {
+                    indices: <[u32; 6]>::try_from(q).expect("six indices"),
+                    centre,
+                    corners,
+                }
             })
             .collect();
         Ok(ShellBuffers {
@@ -152,7 +164,11 @@ impl ShellBuffers {
                     &mesh.fin_texcoords,
                     &mesh.fin_indices,
                 )?,
-                FinOrder { quads, eye: None },
+                FinOrder {
+                    quads,
+                    eye: None,
+                    count: mesh.fin_indices.len() as u32,
+                },
             )),
             draw: ShellDraw {
                 shells: p.shells,
@@ -188,11 +204,19 @@ impl ShellBuffers {
             return;
         }
         order.quads.sort_by(|a, b| {
-            b.1.distance_squared(eye)
-                .total_cmp(&a.1.distance_squared(eye))
+            b.centre
+                .distance_squared(eye)
+                .total_cmp(&a.centre.distance_squared(eye))
         });
-        let indices: Vec<u32> = order.quads.iter().flat_map(|q| q.0).collect();
+        // Only the fins near the silhouette: fins.frag discards every fragment of the rest.
+        let indices: Vec<u32> = order
+            .quads
+            .iter()
+            .filter(|q| fin_may_show(&q.corners, eye))
+            .flat_map(|q| q.indices)
+            .collect();
         buffers.indices.write(&indices);
+        order.count = indices.len() as u32;
         order.eye = Some(eye);
     }
 }
@@ -330,11 +354,8 @@ impl ShellPass {
         if b.draw.fins != 0 {
             self.fins.bind(cmd, &bound);
             self.fins.push(cmd, &b.draw);
-            b.fins
-                .lock()
-                .unwrap_or_else(|e| e.into_inner())
-                .0
-                .draw(gpu, cmd, 1);
+            let fins = b.fins.lock().unwrap_or_else(|e| e.into_inner());
+            fins.0.draw_ranges(gpu, cmd, 1, &[(0, fins.1.count)]);
         }
     }
 }
