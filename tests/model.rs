@@ -158,18 +158,23 @@ fn control_hairs_spread_fall_and_clear_the_head() {
     assert!(nn.iter().all(|&d| d > mean / 3.0), "roots bunch up");
 }
 
+/// The shell mesh of preset `name`'s first layer, and the cranium's centre.
+fn preset_shell_mesh(name: &str) -> (afrohair::model::curly::ShellMesh, Vec3) {
+    let style = afrohair::style::presets::preset(name).unwrap();
+    let head = afrohair::render::scene::head_model_for(&style).unwrap();
+    let afrohair::style::Hair::Curly(c) = &style.layers[0].hair else {
+        panic!("{name} has no curly first layer")
+    };
+    let mesh = afrohair::model::curly::shell_mesh(&head.scalp, c);
+    (mesh, head.head.cranium_center())
+}
+
 /// The shell patches skipped for an eye hold no fragment the shell shader would keep: at
 /// every shell and across every skipped triangle the offset direction (the shader's facing
 /// normal) turns away from the eye. From in front, the back of the head is skipped.
 #[test]
 fn shell_patches_skip_only_what_faces_away() {
-    use afrohair::style::Hair;
-    let style = afrohair::style::presets::preset("curly").unwrap();
-    let head = afrohair::render::scene::head_model_for(&style).unwrap();
-    let Hair::Curly(c) = &style.layers[0].hair else {
-        panic!("curly has a curly layer")
-    };
-    let mesh = afrohair::model::curly::shell_mesh(&head.scalp, c);
+    let (mesh, centre) = preset_shell_mesh("curly");
     // The patches tile the index list in order.
     let mut next = 0;
     for p in &mesh.patches.patches {
@@ -186,7 +191,6 @@ fn shell_patches_skip_only_what_faces_away() {
             v.normal[3],
         )
     };
-    let centre = head.head.cranium_center();
     for (name, dir) in [
         ("front", Vec3::Z),
         ("left", Vec3::X),
@@ -248,14 +252,7 @@ fn shell_patches_skip_only_what_faces_away() {
 #[test]
 fn fins_skip_only_what_cannot_show() {
     use afrohair::model::curly::fin_may_show;
-    use afrohair::style::Hair;
-    let style = afrohair::style::presets::preset("afro").unwrap();
-    let head = afrohair::render::scene::head_model_for(&style).unwrap();
-    let Hair::Curly(c) = &style.layers[0].hair else {
-        panic!("afro has a curly layer")
-    };
-    let mesh = afrohair::model::curly::shell_mesh(&head.scalp, c);
-    let centre = head.head.cranium_center();
+    let (mesh, centre) = preset_shell_mesh("afro");
     for dir in [Vec3::Z, Vec3::X, Vec3::new(-0.5, 0.4, -0.7)] {
         let eye = centre + dir.normalize() * 0.7;
         let mut skipped = 0;
