@@ -284,3 +284,37 @@ fn fins_skip_only_what_cannot_show() {
         );
     }
 }
+
+/// The light's coarser shell mesh covers every hairy cell of the fine one with a quarter of
+/// the triangles, over the same vertices.
+#[test]
+fn light_shells_cover_the_hair_with_a_quarter_of_the_triangles() {
+    use afrohair::model::curly::SHELL_GRID;
+    let (mesh, _) = preset_shell_mesh("curly");
+    let n = SHELL_GRID as u32;
+    let cell = |k: u32| (k % (n + 1), k / (n + 1));
+    let coarse: std::collections::HashSet<(u32, u32)> = mesh
+        .light_indices
+        .chunks_exact(3)
+        .map(|t| {
+            let (i, j) = t.iter().map(|&k| cell(k)).min().unwrap();
+            assert!(
+                i % 2 == 0 && j % 2 == 0,
+                "a light triangle is off the coarse grid"
+            );
+            (i, j)
+        })
+        .collect();
+    for t in mesh.indices.chunks_exact(3) {
+        let (i, j) = t.iter().map(|&k| cell(k)).min().unwrap();
+        assert!(
+            coarse.contains(&(i / 2 * 2, j / 2 * 2)),
+            "cell ({i}, {j}) has no light triangle over it"
+        );
+    }
+    let ratio = mesh.light_indices.len() as f32 / mesh.indices.len() as f32;
+    assert!(
+        (0.2..0.35).contains(&ratio),
+        "light triangles {ratio} of the fine ones"
+    );
+}

@@ -247,6 +247,9 @@ pub struct ShellMesh {
     pub fin_indices: Vec<u32>,
     /// The shell triangles in patches of the grid, in index order.
     pub patches: ShellPatches,
+    /// Shell triangles over every second grid line, for the light's maps: a quarter of
+    /// the triangles, over the same vertices.
+    pub light_indices: Vec<u32>,
 }
 
 /// Quads in a culling patch, a run along one row of the shell grid. Smaller patches cull
@@ -513,6 +516,19 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
                     count,
                     vertices: corners,
                 });
+            }
+        }
+    }
+    // The light's maps are soft (opacity over slices several millimetres deep), so every
+    // second grid line is detail enough, and each triangle costs lavapipe as much to set up
+    // as it costs to fill.
+    for j in (0..n).step_by(2) {
+        for i in (0..n).step_by(2) {
+            let (i2, j2) = ((i + 2).min(n), (j + 2).min(n));
+            if (j..=j2).any(|jj| (i..=i2).any(|ii| hairy(at(ii, jj)))) {
+                let q = [at(i, j), at(i2, j), at(i2, j2), at(i, j2)].map(|k| k as u32);
+                mesh.light_indices
+                    .extend_from_slice(&[q[0], q[2], q[1], q[0], q[3], q[2]]);
             }
         }
     }

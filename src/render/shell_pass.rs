@@ -97,6 +97,26 @@ impl ShellMeshBuffers {
         }
     }
 
+    /// Binds the vertices with another index list, `count` indices of `indices`, and draws
+    /// `instances` copies.
+    pub fn draw_other(
+        &self,
+        gpu: &Gpu,
+        cmd: vk::CommandBuffer,
+        instances: u32,
+        (indices, count): (&Buffer, u32),
+    ) {
+        if count == 0 {
+            return;
+        }
+        let d = &gpu.device;
+        unsafe {
+            d.cmd_bind_vertex_buffers(cmd, 0, &[self.vertices.raw, self.texcoords.raw], &[0, 0]);
+            d.cmd_bind_index_buffer(cmd, indices.raw, 0, vk::IndexType::UINT32);
+            d.cmd_draw_indexed(cmd, count, instances, 0, 0, 0);
+        }
+    }
+
     fn bind(&self, gpu: &Gpu, cmd: vk::CommandBuffer) {
         let d = &gpu.device;
         unsafe {
@@ -128,6 +148,8 @@ pub struct ShellBuffers {
     shells: ShellMeshBuffers,
     /// The shell mesh's patches, and the index ranges of those that face the eye.
     patches: (ShellPatches, std::sync::Mutex<Vec<(u32, u32)>>),
+    /// The coarser shell triangles of the light's maps, and their index count.
+    light_indices: (Buffer, u32),
     fins: std::sync::Mutex<(ShellMeshBuffers, FinOrder)>,
     draw: ShellDraw,
 }
@@ -155,6 +177,15 @@ impl ShellBuffers {
             patches: (
                 mesh.patches.clone(),
                 std::sync::Mutex::new(vec![(0, mesh.indices.len() as u32)]),
+            ),
+            light_indices: (
+                Buffer::with_data(
+                    gpu,
+                    "shell light indices",
+                    &mesh.light_indices,
+                    vk::BufferUsageFlags::INDEX_BUFFER,
+                )?,
+                mesh.light_indices.len() as u32,
             ),
             fins: std::sync::Mutex::new((
                 ShellMeshBuffers::new(
@@ -312,7 +343,8 @@ impl ShellPass {
         };
         pipeline.bind(cmd, &self.bound(frame, t));
         pipeline.push(cmd, &b.draw);
-        b.shells.draw(gpu, cmd, b.draw.shells);
+        let light = (&b.light_indices.0, b.light_indices.1);
+        b.shells.draw_other(gpu, cmd, b.draw.shells, light);
     }
 
     fn bound(&self, frame: &FrameInputs, t: &ShellTextures) -> [Bound; 5] {
