@@ -147,7 +147,9 @@ struct BenchArgs {
     /// Frames measured per style, after the warm-up.
     #[arg(long, default_value_t = 20)]
     frames: usize,
-    /// Frames rendered first and not counted.
+    /// Frames rendered first and not counted. Keep at least 1 for compute-pass figures: on
+    /// lavapipe the first frame after a style is prepared times strand expansion at about
+    /// 0.1 ms whatever the strand count.
     #[arg(long, default_value_t = 3)]
     warmup: usize,
     /// Target width.
