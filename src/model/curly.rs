@@ -520,8 +520,8 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
         }
     }
     // The light's maps are soft (opacity over slices several millimetres deep), so every
-    // second grid line is detail enough, and each triangle costs lavapipe as much to set up
-    // as it costs to fill.
+    // second grid line is detail enough; lavapipe pays for every triangle's set-up, visible
+    // or not (docs/PERFORMANCE.md, the shell probes).
     for j in (0..n).step_by(2) {
         for i in (0..n).step_by(2) {
             let (i2, j2) = ((i + 2).min(n), (j + 2).min(n));

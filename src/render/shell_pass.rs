@@ -109,19 +109,19 @@ impl ShellMeshBuffers {
         if count == 0 {
             return;
         }
+        self.bind_with(gpu, cmd, indices);
+        unsafe { gpu.device.cmd_draw_indexed(cmd, count, instances, 0, 0, 0) };
+    }
+
+    fn bind(&self, gpu: &Gpu, cmd: vk::CommandBuffer) {
+        self.bind_with(gpu, cmd, &self.indices);
+    }
+
+    fn bind_with(&self, gpu: &Gpu, cmd: vk::CommandBuffer, indices: &Buffer) {
         let d = &gpu.device;
         unsafe {
             d.cmd_bind_vertex_buffers(cmd, 0, &[self.vertices.raw, self.texcoords.raw], &[0, 0]);
             d.cmd_bind_index_buffer(cmd, indices.raw, 0, vk::IndexType::UINT32);
-            d.cmd_draw_indexed(cmd, count, instances, 0, 0, 0);
-        }
-    }
-
-    fn bind(&self, gpu: &Gpu, cmd: vk::CommandBuffer) {
-        let d = &gpu.device;
-        unsafe {
-            d.cmd_bind_vertex_buffers(cmd, 0, &[self.vertices.raw, self.texcoords.raw], &[0, 0]);
-            d.cmd_bind_index_buffer(cmd, self.indices.raw, 0, vk::IndexType::UINT32);
         }
     }
 }
