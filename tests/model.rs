@@ -256,11 +256,8 @@ fn fins_skip_only_what_cannot_show() {
     for dir in [Vec3::Z, Vec3::X, Vec3::new(-0.5, 0.4, -0.7)] {
         let eye = centre + dir.normalize() * 0.7;
         let mut skipped = 0;
-        let quads = mesh.fin_indices.chunks_exact(6);
-        let total = quads.len();
-        for q in quads {
-            let corners =
-                [q[0], q[1], q[2], q[5]].map(|k| mesh.fin_vertices[k as usize].fin_corner());
+        let total = mesh.fin_indices.len() / 6;
+        for (_, corners) in mesh.fin_quads() {
             if fin_may_show(&corners, eye) {
                 continue;
             }

@@ -252,6 +252,19 @@ pub struct ShellMesh {
     pub light_indices: Vec<u32>,
 }
 
+impl ShellMesh {
+    /// Every fin quad: its six indices (a0 b0 b1, a0 b1 a1) and its corners a0 b0 b1 a1,
+    /// each a world position and offset direction ([`ShellVertex::fin_corner`]).
+    pub fn fin_quads(&self) -> impl Iterator<Item = ([u32; 6], [(Vec3, Vec3); 4])> + '_ {
+        self.fin_indices.chunks_exact(6).map(|q| {
+            let indices = <[u32; 6]>::try_from(q).expect("six indices");
+            let corners =
+                [q[0], q[1], q[2], q[5]].map(|k| self.fin_vertices[k as usize].fin_corner());
+            (indices, corners)
+        })
+    }
+}
+
 /// Quads in a culling patch, a run along one row of the shell grid. Smaller patches cull
 /// closer to the silhouette but cost more draws.
 pub const SHELL_PATCH: usize = 8;

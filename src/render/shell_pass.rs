@@ -143,11 +143,17 @@ struct FinQuad {
     corners: [(glam::Vec3, glam::Vec3); 4],
 }
 
+/// The index ranges of the shell patches that can face `eye` (all of them before any).
+struct Facing {
+    eye: Option<glam::Vec3>,
+    ranges: Vec<(u32, u32)>,
+}
+
 /// The shell and fin meshes on the GPU.
 pub struct ShellBuffers {
     shells: ShellMeshBuffers,
-    /// The shell mesh's patches, and the index ranges of those that face the eye.
-    patches: (ShellPatches, std::sync::Mutex<Vec<(u32, u32)>>),
+    /// The shell mesh's patches, and those that face the eye.
+    patches: (ShellPatches, std::sync::Mutex<Facing>),
     /// The coarser shell triangles of the light's maps, and their index count.
     light_indices: (Buffer, u32),
     fins: std::sync::Mutex<(ShellMeshBuffers, FinOrder)>,
@@ -158,25 +164,21 @@ impl ShellBuffers {
     /// Uploads the meshes.
     pub fn new(gpu: &Gpu, mesh: &ShellMesh, p: &CurlyParams) -> Result<ShellBuffers> {
         let quads = mesh
-            .fin_indices
-            .chunks_exact(6)
-            .map(|q| {
-                // The quad is a0 b0 b1, a0 b1 a1: its corners are indices 0, 1, 2 and 5.
-                let corners =
-                    [q[0], q[1], q[2], q[5]].map(|k| mesh.fin_vertices[k as usize].fin_corner());
-                let centre = corners.iter().map(|c| c.0).sum::<glam::Vec3>() / 4.0;
-                FinQuad {
-                    indices: <[u32; 6]>::try_from(q).expect("six indices"),
-                    centre,
-                    corners,
-                }
+            .fin_quads()
+            .map(|(indices, corners)| FinQuad {
+                indices,
+                centre: corners.iter().map(|c| c.0).sum::<glam::Vec3>() / 4.0,
+                corners,
             })
             .collect();
         Ok(ShellBuffers {
             shells: ShellMeshBuffers::scalp(gpu, "shell", mesh)?,
             patches: (
                 mesh.patches.clone(),
-                std::sync::Mutex::new(vec![(0, mesh.indices.len() as u32)]),
+                std::sync::Mutex::new(Facing {
+                    eye: None,
+                    ranges: vec![(0, mesh.indices.len() as u32)],
+                }),
             ),
             light_indices: (
                 Buffer::with_data(
@@ -217,8 +219,14 @@ impl ShellBuffers {
     /// Readies the meshes for a view from `eye`: picks the shell patches that can face it
     /// and orders the fins back to front.
     pub fn face(&self, eye: glam::Vec3) {
-        *self.patches.1.lock().unwrap_or_else(|e| e.into_inner()) =
-            self.patches.0.facing_ranges(eye);
+        let mut facing = self.patches.1.lock().unwrap_or_else(|e| e.into_inner());
+        if !facing.eye.is_some_and(|e| same_eye(e, eye)) {
+            *facing = Facing {
+                eye: Some(eye),
+                ranges: self.patches.0.facing_ranges(eye),
+            };
+        }
+        drop(facing);
         self.sort_fins(eye);
     }
 
@@ -231,7 +239,7 @@ impl ShellBuffers {
         }
         let mut guard = self.fins.lock().unwrap_or_else(|e| e.into_inner());
         let (buffers, order) = &mut *guard;
-        if order.eye.is_some_and(|e| e.distance(eye) < 1e-4) {
+        if order.eye.is_some_and(|e| same_eye(e, eye)) {
             return;
         }
         order.quads.sort_by(|a, b| {
@@ -250,6 +258,11 @@ impl ShellBuffers {
         order.count = indices.len() as u32;
         order.eye = Some(eye);
     }
+}
+
+/// Whether two eye points are the same view for culling and sorting (0.1 mm apart).
+fn same_eye(a: glam::Vec3, b: glam::Vec3) -> bool {
+    a.distance(b) < 1e-4
 }
 
 /// The shell and fin pipelines and their sampler.
@@ -382,7 +395,8 @@ impl ShellPass {
         // Only the patches that can face the eye: the shader would discard all the rest,
         // but not before lavapipe had set up and rasterized their triangles.
         let facing = b.patches.1.lock().unwrap_or_else(|e| e.into_inner());
-        b.shells.draw_ranges(gpu, cmd, b.draw.shells, &facing);
+        b.shells
+            .draw_ranges(gpu, cmd, b.draw.shells, &facing.ranges);
         if b.draw.fins != 0 {
             self.fins.bind(cmd, &bound);
             self.fins.push(cmd, &b.draw);
