@@ -53,6 +53,35 @@ impl Binding {
     }
 }
 
+impl Bound {
+    /// The binding it is bound at.
+    pub fn binding(&self) -> u32 {
+        match *self {
+            Bound::Buffer(b, _) | Bound::Image(b, _) | Bound::Texels(b, _) => b,
+        }
+    }
+}
+
+/// The descriptor info of one [`Bound`], in the slot of its kind (the others unused).
+#[derive(Default)]
+struct BoundInfo {
+    buffer: [vk::DescriptorBufferInfo; 1],
+    image: [vk::DescriptorImageInfo; 1],
+    view: [vk::BufferView; 1],
+}
+
+impl BoundInfo {
+    fn of(b: &Bound) -> BoundInfo {
+        let mut info = BoundInfo::default();
+        match *b {
+            Bound::Buffer(_, buffer) => info.buffer = [buffer],
+            Bound::Image(_, image) => info.image = [image],
+            Bound::Texels(_, view) => info.view = [view],
+        }
+        info
+    }
+}
+
 /// A resource bound by push descriptor.
 pub enum Bound {
     /// A buffer at a binding.
@@ -436,43 +465,20 @@ impl Pipeline {
 
     /// Binds the pipeline and pushes its descriptors.
     pub fn bind(&self, cmd: vk::CommandBuffer, bound: &[Bound]) {
-        let buffers: Vec<[vk::DescriptorBufferInfo; 1]> = bound
-            .iter()
-            .map(|b| match b {
-                Bound::Buffer(_, info) => [*info],
-                _ => [vk::DescriptorBufferInfo::default()],
-            })
-            .collect();
-        let images: Vec<[vk::DescriptorImageInfo; 1]> = bound
-            .iter()
-            .map(|b| match b {
-                Bound::Image(_, info) => [*info],
-                _ => [vk::DescriptorImageInfo::default()],
-            })
-            .collect();
-        let views: Vec<[vk::BufferView; 1]> = bound
-            .iter()
-            .map(|b| match b {
-                Bound::Texels(_, view) => [*view],
-                _ => [vk::BufferView::null()],
-            })
-            .collect();
+        // Each write borrows its info from here; one slot per binding, of its own kind.
+        let infos: Vec<BoundInfo> = bound.iter().map(BoundInfo::of).collect();
         let writes: Vec<vk::WriteDescriptorSet> = bound
             .iter()
-            .enumerate()
-            .map(|(i, b)| match b {
-                Bound::Buffer(binding, _) => vk::WriteDescriptorSet::default()
-                    .dst_binding(*binding)
-                    .descriptor_type(self.binding_type(*binding))
-                    .buffer_info(&buffers[i]),
-                Bound::Image(binding, _) => vk::WriteDescriptorSet::default()
-                    .dst_binding(*binding)
-                    .descriptor_type(self.binding_type(*binding))
-                    .image_info(&images[i]),
-                Bound::Texels(binding, _) => vk::WriteDescriptorSet::default()
-                    .dst_binding(*binding)
-                    .descriptor_type(self.binding_type(*binding))
-                    .texel_buffer_view(&views[i]),
+            .zip(&infos)
+            .map(|(b, info)| {
+                let write = vk::WriteDescriptorSet::default()
+                    .dst_binding(b.binding())
+                    .descriptor_type(self.binding_type(b.binding()));
+                match b {
+                    Bound::Buffer(..) => write.buffer_info(&info.buffer),
+                    Bound::Image(..) => write.image_info(&info.image),
+                    Bound::Texels(..) => write.texel_buffer_view(&info.view),
+                }
             })
             .collect();
         unsafe {
