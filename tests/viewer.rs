@@ -210,6 +210,20 @@ fn edited_glsl(name: &str) -> (PathBuf, PathBuf, String) {
     (glsl, head, edited)
 }
 
+/// The arguments of a shader-edit run on the bald head: `frames` frames (and `extra`),
+/// watching `glsl`, saving the last frame to `shot`.
+fn edit_run_args(frames: &str, extra: &[&str], glsl: &Path, shot: &Path) -> Vec<String> {
+    let mut args: Vec<String> = ["--style", "bald", "--width", "96", "--height", "72"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    args.extend(["--frames".into(), frames.into()]);
+    args.extend(extra.iter().map(|s| s.to_string()));
+    args.extend(["--glsl-dir".into(), glsl.to_string_lossy().to_string()]);
+    args.extend(["--screenshot".into(), shot.to_string_lossy().to_string()]);
+    args
+}
+
 fn assert_magenta_head(shot: &Path) {
     let img = image::open(shot).expect("a screenshot").to_rgba8();
     let p = img.get_pixel(48, 36);
@@ -238,26 +252,10 @@ fn the_viewer_starts_from_the_shader_sources() {
     std::fs::write(&head, edited).unwrap();
     let shot = out_dir().join("edited-before.png");
     let _ = std::fs::remove_file(&shot);
-    let (glsl_arg, shot_arg) = (
-        glsl.to_string_lossy().to_string(),
-        shot.to_string_lossy().to_string(),
-    );
+    let args = edit_run_args("2", &[], &glsl, &shot);
     let stderr = view(
         &display,
-        &[
-            "--style",
-            "bald",
-            "--width",
-            "96",
-            "--height",
-            "72",
-            "--frames",
-            "2",
-            "--glsl-dir",
-            &glsl_arg,
-            "--screenshot",
-            &shot_arg,
-        ],
+        &args.iter().map(String::as_str).collect::<Vec<_>>(),
     );
     assert!(stderr.contains("compiled from"), "{stderr}");
     assert_magenta_head(&shot);
@@ -273,28 +271,10 @@ fn an_edited_shader_shows_after_a_reload() {
     let (glsl, head, edited) = edited_glsl("glsl-edited-during");
     let shot = out_dir().join("edited-during.png");
     let _ = std::fs::remove_file(&shot);
-    let (glsl_arg, shot_arg) = (
-        glsl.to_string_lossy().to_string(),
-        shot.to_string_lossy().to_string(),
-    );
+    let args = edit_run_args("40", &["--reload-every", "5"], &glsl, &shot);
     let mut child = view_command(
         &display,
-        &[
-            "--style",
-            "bald",
-            "--width",
-            "96",
-            "--height",
-            "72",
-            "--frames",
-            "40",
-            "--reload-every",
-            "5",
-            "--glsl-dir",
-            &glsl_arg,
-            "--screenshot",
-            &shot_arg,
-        ],
+        &args.iter().map(String::as_str).collect::<Vec<_>>(),
     )
     .stderr(std::process::Stdio::piped())
     .spawn()
