@@ -137,12 +137,22 @@ pub struct TexelBuffer {
 
 impl TexelBuffer {
     /// A host-visible texel buffer holding `data`, whose type must be a whole number of
-    /// RGBA32F texels (16 bytes each).
+    /// RGBA32F texels (16 bytes each). More texels than the device can address is an input
+    /// error, not a validation error.
     pub fn with_data<T: Copy>(gpu: &Gpu, name: &str, data: &[T]) -> Result<TexelBuffer> {
         assert!(
             std::mem::size_of::<T>().is_multiple_of(16),
             "{name}: not whole RGBA32F texels"
         );
+        let texels = std::mem::size_of_val(data) / 16;
+        let limit = gpu.limits.max_texel_buffer_elements as usize;
+        if texels > limit {
+            return Err(Error::Input(format!(
+                "{name}: {texels} texels, but {} reads at most {limit} through one texel buffer \
+                 (maxTexelBufferElements); use a smaller model",
+                gpu.info.name
+            )));
+        }
         let buffer =
             Buffer::with_data(gpu, name, data, vk::BufferUsageFlags::UNIFORM_TEXEL_BUFFER)?;
         let view = unsafe {
