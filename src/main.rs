@@ -3,6 +3,7 @@
 use afrohair::error::{Error, Result};
 use afrohair::gpu::{self, GpuOptions, GpuShared};
 use afrohair::render::{Camera, RenderSettings, Renderer};
+use afrohair::style::values::{parse_light, parse_move, parse_vec3};
 use afrohair::style::{self, presets, IlluminationMode, Light, PointMove};
 use clap::{Parser, Subcommand};
 use glam::Vec3;
@@ -18,8 +19,19 @@ use std::time::Instant;
     long_about = "afrohair renders African hairstyles after Patrick, Bangay and Lobb, \"Modelling and \
 Rendering Techniques for African Hairstyles\". It runs on any Vulkan 1.3 device, including \
 lavapipe (Mesa's CPU driver) when there is no GPU.\n\n\
-Environment:\n  AFROHAIR_DEVICE=N|NAME   pick a device by index or name substring (as --device)\n  \
-AFROHAIR_VALIDATION=1    load the Khronos validation layer; any error fails the run (exit 4)"
+Environment:\n  \
+AFROHAIR_DEVICE=N|NAME          pick a device by index or name substring (as --device)\n  \
+AFROHAIR_VALIDATION=1           load the Khronos validation layer with synchronization \
+validation; any error or hazard fails the run (exit 4)\n  \
+AFROHAIR_GPU_MEMORY_MB=N        GPU memory afrohair lets itself use (default: the device's \
+memory budget, or its largest device-local heap)\n  \
+AFROHAIR_PIPELINE_STATISTICS=0|1  per-pass pipeline-statistics counters in bench and the \
+viewer (default: on for GPUs, off for CPU devices)\n  \
+AFROHAIR_INJECT_DEVICE_LOST=N   testing: the N-th GPU submission reports \
+VK_ERROR_DEVICE_LOST\n\n\
+Exit codes:\n  0 success   1 a file or the machine failed   2 bad input (the message names \
+the file, line and key)\n  3 no usable Vulkan device or display   4 validation errors or \
+hazards\n  5 the GPU was lost (VK_ERROR_DEVICE_LOST)   6 out of GPU memory"
 )]
 struct Cli {
     /// Device index or name substring (see `afrohair devices`); default: the best-scored device.
@@ -217,7 +229,9 @@ struct RenderArgs {
     /// A TOML hairstyle file (see docs/STYLE_FORMAT.md); it starts from its `base` preset.
     #[arg(long)]
     style_file: Option<PathBuf>,
-    /// Output PNG; written atomically. Default: STYLE.png.
+    /// Output PNG, written atomically; `-` for standard output. An existing device or
+    /// FIFO is written to in place, never replaced. Default: NAME.png after the style's
+    /// `name` key, its file's name, or the preset.
     #[arg(long)]
     out: Option<PathBuf>,
     /// Image width in pixels.
@@ -329,72 +343,22 @@ struct RenderArgs {
     moves: Vec<PointMove>,
 }
 
-fn parse_vec3(s: &str) -> std::result::Result<Vec3, String> {
-    let parts: Vec<&str> = s.split(',').collect();
-    if parts.len() != 3 {
-        return Err(format!("expected three numbers x,y,z, got '{s}'"));
-    }
-    let mut v = [0.0f32; 3];
-    for (slot, p) in v.iter_mut().zip(&parts) {
-        *slot = p
-            .trim()
-            .parse()
-            .map_err(|_| format!("'{p}' is not a number"))?;
-        if !slot.is_finite() {
-            return Err(format!("'{p}' is not a finite number"));
-        }
-    }
-    Ok(Vec3::from(v))
-}
-
-fn parse_light(s: &str) -> std::result::Result<Light, String> {
-    let parts: Vec<&str> = s.split(':').collect();
-    let point = match parts[0] {
-        "dir" | "directional" => false,
-        "point" => true,
-        k => {
-            return Err(format!(
-                "light kind '{k}' is not dir or point (dir:x,y,z[:r,g,b])"
-            ))
-        }
-    };
-    if parts.len() < 2 || parts.len() > 3 {
-        return Err(format!("expected KIND:x,y,z[:r,g,b], got '{s}'"));
-    }
-    let direction = parse_vec3(parts[1])?;
-    let color = parts
-        .get(2)
-        .map_or(Ok(Vec3::splat(2.0)), |c| parse_vec3(c))?;
-    Ok(Light {
-        direction,
-        point,
-        color,
-    })
-}
-
-fn parse_move(s: &str) -> std::result::Result<PointMove, String> {
-    let mut it = s.splitn(3, ':');
-    let (Some(strand), Some(point), Some(offset)) = (it.next(), it.next(), it.next()) else {
-        return Err(format!("expected STRAND:POINT:dx,dy,dz, got '{s}'"));
-    };
-    Ok(PointMove {
-        strand: strand
-            .trim()
-            .parse()
-            .map_err(|_| format!("strand '{strand}' is not an index"))?,
-        point: point
-            .trim()
-            .parse()
-            .map_err(|_| format!("point '{point}' is not an index"))?,
-        offset: parse_vec3(offset)? / 1000.0,
-    })
-}
-
 /// The context for `--device` (or AFROHAIR_DEVICE), validation per AFROHAIR_VALIDATION.
 fn open_gpu(device: Option<String>) -> Result<afrohair::gpu::Gpu> {
+    open_context(device, false)
+}
+
+/// The context; `window` when it must present to a window (the viewer).
+fn open_context(device: Option<String>, window: bool) -> Result<afrohair::gpu::Gpu> {
+    GpuShared::new(&gpu_options(device, window))
+}
+
+/// The environment's context options, with `--device` and the window need applied.
+fn gpu_options(device: Option<String>, window: bool) -> GpuOptions {
     let mut options = GpuOptions::from_env();
     options.device = device.or(options.device);
-    GpuShared::new(&options)
+    options.window = window;
+    options
 }
 
 /// A run fails if the validation layer reported anything (their messages are on stderr).
@@ -413,7 +377,8 @@ fn view(device: Option<String>, a: ViewArgs) -> Result<()> {
             "--frames and --reload-every must be at least 1, and --orbit a finite number".into(),
         ));
     }
-    let gpu = open_gpu(device)?;
+    let device_for_recovery = device.clone();
+    let gpu = open_context(device, true)?;
     let report = afrohair::view::run(
         &gpu,
         afrohair::view::ViewOptions {
@@ -426,6 +391,7 @@ fn view(device: Option<String>, a: ViewArgs) -> Result<()> {
             orbit: a.orbit,
             reload_every: a.reload_every,
             glsl_dir: a.glsl_dir,
+            gpu: gpu_options(device_for_recovery, true),
         },
     )?;
     let mb = |b: u64| b as f64 / 1e6;
@@ -446,11 +412,20 @@ fn view(device: Option<String>, a: ViewArgs) -> Result<()> {
         mb(report.rss_warm_peak.1),
         report.gpu_bytes_at_exit
     );
+    if report.device_losses > 0 {
+        eprintln!(
+            "afrohair view: the GPU was lost {} time(s); each time a new context took over",
+            report.device_losses
+        );
+    }
     if report.gpu_bytes_at_exit != 0 {
-        return Err(Error::Input(format!(
+        return Err(Error::Environment(format!(
             "{} bytes of GPU memory were still allocated at exit (a leak)",
             report.gpu_bytes_at_exit
         )));
+    }
+    if report.later_validation_errors > 0 {
+        return Err(Error::Validation(report.later_validation_errors));
     }
     validation_result(&gpu)
 }
@@ -620,9 +595,12 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
     }
     check_size(a.width, a.height)?;
     style.validate()?;
-    let out = a
-        .out
-        .unwrap_or_else(|| PathBuf::from(format!("{}.png", a.style)));
+    // The default name is the style's: its `name` key, else the style file's stem, else
+    // the preset's name.
+    let out = a.out.unwrap_or_else(|| {
+        PathBuf::from(format!("{}.png", afrohair::output::file_stem(&style.name)))
+    });
+    afrohair::output::check_binary_stdout(&out)?;
     // Fail on an unwritable path before spending time on the render.
     if let Some(dir) = out.parent().filter(|p| !p.as_os_str().is_empty()) {
         if !dir.is_dir() {
@@ -676,10 +654,9 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
         "afrohair: frame {cpu_ms:.0} ms wall, GPU {gpu_total:.2} ms ({})",
         per_pass.join(", ")
     );
-    afrohair::output::write_png(&out, &rendered.image)?;
+    let written = afrohair::output::write_png(&out, &rendered.image)?;
     eprintln!(
-        "afrohair: wrote {} ({}x{}) in {:.1} s",
-        out.display(),
+        "afrohair: wrote {written} ({}x{}) in {:.1} s",
         a.width,
         a.height,
         started.elapsed().as_secs_f64()

@@ -181,32 +181,25 @@ pub fn csv(sweep: &Sweep, reports: &[StyleReport]) -> String {
     text
 }
 
-/// Where the plot labels' font is (Debian's fonts-dejavu-core).
-const FONT: &str = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-
 /// Draws each pass's median time (ms) against the swept value and writes it to `path` as a
-/// PNG (atomically).
+/// PNG (atomically). The labels' font (DejaVu Sans) is built into the binary.
 pub fn plot(path: &Path, title: &str, sweep: &Sweep, reports: &[StyleReport]) -> Result<()> {
     use plotters::prelude::*;
-    use std::sync::Once;
-    static FONT_ONCE: Once = Once::new();
-    let mut font_error = None;
-    FONT_ONCE.call_once(|| match std::fs::read(FONT) {
-        Ok(bytes) => {
-            let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
-            if plotters::style::register_font("sans-serif", FontStyle::Normal, bytes).is_err() {
-                font_error = Some(format!("{FONT} is not a font plotters can read"));
-            }
-        }
-        Err(e) => font_error = Some(format!("{FONT}: {e} (apt-get install fonts-dejavu-core)")),
+    use std::sync::OnceLock;
+    static FONT: OnceLock<bool> = OnceLock::new();
+    let registered = *FONT.get_or_init(|| {
+        plotters::style::register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular())
+            .is_ok()
     });
-    if let Some(e) = font_error {
-        return Err(Error::Input(format!("cannot label the sweep plot: {e}")));
+    if !registered {
+        return Err(Error::Environment(
+            "cannot label the sweep plot: the built-in DejaVu Sans font did not load".into(),
+        ));
     }
     let (w, h) = (960u32, 600u32);
     let mut pixels = vec![0u8; (w * h * 3) as usize];
     let lines = series(&sweep.values, reports);
-    let plot_error = |e: String| Error::Input(format!("drawing the sweep plot failed: {e}"));
+    let plot_error = |e: String| Error::Environment(format!("drawing the sweep plot failed: {e}"));
     {
         let root = BitMapBackend::with_buffer(&mut pixels, (w, h)).into_drawing_area();
         root.fill(&WHITE).map_err(|e| plot_error(e.to_string()))?;
@@ -257,7 +250,8 @@ pub fn plot(path: &Path, title: &str, sweep: &Sweep, reports: &[StyleReport]) ->
     }
     let rgb = image::RgbImage::from_raw(w, h, pixels).expect("a full plot buffer");
     let rgba = image::DynamicImage::ImageRgb8(rgb).to_rgba8();
-    crate::output::write_png(path, &rgba)
+    crate::output::write_png(path, &rgba)?;
+    Ok(())
 }
 
 #[cfg(test)]

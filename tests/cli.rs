@@ -1,9 +1,12 @@
 //! The command line as a user meets it: clear errors, non-zero exits, no half-written files.
 
+mod common;
+
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
 fn afrohair(args: &[&str]) -> Output {
+    common::require_vulkan();
     Command::new(env!("CARGO_BIN_EXE_afrohair"))
         .args(args)
         .env("AFROHAIR_VALIDATION", "1")
@@ -371,7 +374,8 @@ fn counts_past_the_memory_limit_are_refused_before_allocation() {
         .output()
         .expect("the binary runs");
     let err = stderr(&o);
-    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert_eq!(o.status.code(), Some(6), "{err}");
+    assert!(err.contains("out of GPU memory"), "{err}");
     // 400,000 strands × 32 points × 16 bytes = 195.3 MiB, past a 64 MiB limit.
     assert!(
         err.contains("'strands' needs 195.3 MB") && err.contains("limit of 64.0 MB"),
@@ -392,4 +396,200 @@ fn presets_show_prints_a_file_that_renders_the_same_style() {
         2,
         "unknown style 'mohawk'",
     );
+}
+
+/// `afrohair render` of the bald head at 32×24, extra arguments after.
+fn render_small(extra: &[&str]) -> Output {
+    let mut args = vec![
+        "render", "--style", "bald", "--width", "32", "--height", "24",
+    ];
+    args.extend_from_slice(extra);
+    afrohair(&args)
+}
+
+#[test]
+fn out_dash_writes_the_png_to_standard_output() {
+    let o = render_small(&["--out", "-"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let img = image::load_from_memory(&o.stdout).expect("stdout holds a PNG");
+    assert_eq!((img.width(), img.height()), (32, 24));
+    assert!(
+        stderr(&o).contains("wrote standard output"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!std::path::Path::new("-").exists(), "no file named '-'");
+}
+
+#[test]
+fn special_files_are_written_in_place_never_replaced() {
+    use std::os::unix::fs::FileTypeExt;
+    // /dev/null takes the PNG and stays a device.
+    let o = render_small(&["--out", "/dev/null"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let m = std::fs::metadata("/dev/null").unwrap();
+    assert!(
+        m.file_type().is_char_device(),
+        "/dev/null is still a device"
+    );
+    // /dev/full refuses the write: a clear error, a non-zero exit, the device kept.
+    let o = render_small(&["--out", "/dev/full"]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("cannot write /dev/full") && err.contains("No space left"),
+        "{err}"
+    );
+    assert!(std::fs::metadata("/dev/full")
+        .unwrap()
+        .file_type()
+        .is_char_device());
+    // A FIFO gets the bytes through it, and stays a FIFO.
+    let fifo = tmp("out.fifo");
+    let _ = std::fs::remove_file(&fifo);
+    let made = Command::new("mkfifo").arg(&fifo).status().unwrap();
+    assert!(made.success());
+    let reader = {
+        let fifo = fifo.clone();
+        std::thread::spawn(move || std::fs::read(fifo).unwrap())
+    };
+    let o = render_small(&["--out", fifo.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let bytes = reader.join().unwrap();
+    assert_eq!(image::load_from_memory(&bytes).unwrap().width(), 32);
+    assert!(std::fs::metadata(&fifo).unwrap().file_type().is_fifo());
+}
+
+#[test]
+fn a_symlink_stays_a_symlink_and_its_target_is_replaced() {
+    let target = tmp("link-target.png");
+    let link = tmp("link.png");
+    std::fs::write(&target, b"old").unwrap();
+    let _ = std::fs::remove_file(&link);
+    std::os::unix::fs::symlink(&target, &link).unwrap();
+    let o = render_small(&["--out", link.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let m = std::fs::symlink_metadata(&link).unwrap();
+    assert!(
+        m.file_type().is_symlink(),
+        "the link was replaced by a file"
+    );
+    assert_eq!(image::open(&target).unwrap().width(), 32);
+}
+
+#[test]
+fn a_folder_as_out_is_refused() {
+    let dir = tmp("a-folder");
+    std::fs::create_dir_all(&dir).unwrap();
+    let o = render_small(&["--out", dir.to_str().unwrap()]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("is a folder"), "{err}");
+    assert!(dir.is_dir());
+}
+
+#[test]
+fn the_default_output_name_follows_the_style() {
+    let dir = tmp("default-names");
+    std::fs::create_dir_all(&dir).unwrap();
+    let run_in = |args: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_afrohair"))
+            .current_dir(&dir)
+            .args(["render", "--width", "32", "--height", "24"])
+            .args(args)
+            .env("AFROHAIR_VALIDATION", "1")
+            .output()
+            .unwrap()
+    };
+    // A file without a `name` key: its file name.
+    std::fs::write(dir.join("my-look.toml"), "base = \"bald\"\n").unwrap();
+    let o = run_in(&["--style-file", "my-look.toml"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(dir.join("my-look.png").is_file(), "{}", stderr(&o));
+    assert!(
+        !dir.join("straight.png").exists(),
+        "not the --style default"
+    );
+    // A `name` key wins, made safe as a file name.
+    std::fs::write(
+        dir.join("other.toml"),
+        "base = \"bald\"\nname = \"Sunday best/v2\"\n",
+    )
+    .unwrap();
+    let o = run_in(&["--style-file", "other.toml"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(dir.join("Sunday-best-v2.png").is_file(), "{}", stderr(&o));
+    // A preset: its name.
+    let o = run_in(&["--style", "bald"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(dir.join("bald.png").is_file());
+}
+
+#[test]
+fn a_lost_device_has_its_own_exit_code_and_leaves_no_file() {
+    let out = tmp("lost.png");
+    let _ = std::fs::remove_file(&out);
+    // Submission 2 is the frame (1 builds the blank light maps).
+    for at in ["1", "2"] {
+        let o = Command::new(env!("CARGO_BIN_EXE_afrohair"))
+            .args([
+                "render", "--style", "straight", "--width", "32", "--height", "24",
+            ])
+            .args(["--out", out.to_str().unwrap()])
+            .env("AFROHAIR_VALIDATION", "1")
+            .env("AFROHAIR_INJECT_DEVICE_LOST", at)
+            .output()
+            .unwrap();
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(5), "{err}");
+        assert!(
+            err.contains("VK_ERROR_DEVICE_LOST") && err.contains("nothing was written"),
+            "{err}"
+        );
+        assert!(!err.contains("panicked"), "{err}");
+        assert!(!out.exists(), "a lost device left {}", out.display());
+    }
+}
+
+#[test]
+fn help_lists_every_environment_variable_and_exit_code() {
+    let o = afrohair(&["--help"]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    let mut sources = String::new();
+    for dir in ["src", "src/gpu", "src/render", "src/view", "src/style"] {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(dir);
+        for e in std::fs::read_dir(dir).unwrap() {
+            let p = e.unwrap().path();
+            if p.extension().is_some_and(|x| x == "rs") {
+                sources += &std::fs::read_to_string(p).unwrap();
+            }
+        }
+    }
+    // Every AFROHAIR_* the program reads is in --help.
+    let mut read = Vec::new();
+    for (i, _) in sources.match_indices("\"AFROHAIR_") {
+        let name: String = sources[i + 1..]
+            .chars()
+            .take_while(|c| c.is_ascii_uppercase() || *c == '_')
+            .collect();
+        if !read.contains(&name) {
+            read.push(name);
+        }
+    }
+    assert!(read.len() >= 5, "{read:?}");
+    for name in &read {
+        assert!(text.contains(name.as_str()), "--help lacks {name}:\n{text}");
+    }
+    for code in [
+        "2 bad input",
+        "3 no usable",
+        "4 validation",
+        "5 the GPU was lost",
+        "6 out of GPU memory",
+    ] {
+        assert!(
+            text.contains(code),
+            "--help lacks exit code '{code}':\n{text}"
+        );
+    }
 }

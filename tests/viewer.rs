@@ -1,6 +1,8 @@
 //! The viewer's scripted mode through a real X window and swapchain (Xvfb on CI): it shows
 //! hair where hair should be, exits cleanly, leaks nothing and validates clean.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command};
 use std::time::Duration;
@@ -70,6 +72,7 @@ fn out_dir() -> PathBuf {
 
 /// `afrohair view ARGS` on X display `display`, with validation on.
 fn view_command(display: &Display, args: &[&str]) -> Command {
+    common::require_vulkan();
     let runtime = out_dir().join("xdg");
     std::fs::create_dir_all(&runtime).unwrap();
     let mut c = Command::new(env!("CARGO_BIN_EXE_afrohair"));
@@ -368,5 +371,60 @@ fn scripted_view_runs_on_wayland_too() {
     assert!(
         luma(top) + 60.0 < luma(corner),
         "crown {top:?} vs background {corner:?}"
+    );
+}
+
+#[test]
+fn a_lost_device_is_replaced_and_the_view_kept() {
+    let Some(display) = display() else { return };
+    let run = |lost_at: Option<&str>, name: &str| {
+        let shot = out_dir().join(name);
+        let _ = std::fs::remove_file(&shot);
+        let shot_arg = shot.to_string_lossy().to_string();
+        let args = [
+            "--style",
+            "straight",
+            "--width",
+            "160",
+            "--height",
+            "120",
+            "--frames",
+            "3",
+            "--orbit",
+            "100",
+            "--screenshot",
+            &shot_arg,
+        ];
+        let mut c = view_command(&display, &args);
+        if let Some(at) = lost_at {
+            c.env("AFROHAIR_INJECT_DEVICE_LOST", at);
+        }
+        let out = c.output().expect("the afrohair binary runs");
+        let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+        assert!(out.status.success(), "{:?}:\n{stderr}", out.status.code());
+        assert!(stderr.contains("GPU memory at exit: 0 bytes"), "{stderr}");
+        (image::open(&shot).expect("a screenshot").to_rgba8(), stderr)
+    };
+    let (clean, _) = run(None, "not-lost.png");
+    // Submission 4 is the second frame: the first was shown, the orbit has begun.
+    let (recovered, stderr) = run(Some("4"), "lost.png");
+    assert!(
+        stderr.contains("VK_ERROR_DEVICE_LOST")
+            && stderr.contains("the view, style and settings are kept")
+            && stderr.contains("the GPU was lost 1 time(s)"),
+        "{stderr}"
+    );
+    // The same three frames were shown in the end, from the same camera.
+    assert!(stderr.contains("3 frames"), "{stderr}");
+    let diff: u64 = clean
+        .as_raw()
+        .iter()
+        .zip(recovered.as_raw())
+        .map(|(a, b)| a.abs_diff(*b) as u64)
+        .sum();
+    let mean = diff as f64 / clean.as_raw().len() as f64;
+    assert!(
+        mean < 0.5,
+        "the recovered view differs: mean {mean:.2} per channel"
     );
 }

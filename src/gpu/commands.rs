@@ -30,16 +30,6 @@ impl Access {
         stage: vk::PipelineStageFlags2::COMPUTE_SHADER,
         access: vk::AccessFlags2::SHADER_STORAGE_READ,
     };
-    /// Vertex shader storage reads (vertex pulling).
-    pub const VERTEX_READ: Access = Access {
-        stage: vk::PipelineStageFlags2::VERTEX_SHADER,
-        access: vk::AccessFlags2::SHADER_STORAGE_READ,
-    };
-    /// Fragment shader sampling.
-    pub const FRAGMENT_SAMPLE: Access = Access {
-        stage: vk::PipelineStageFlags2::FRAGMENT_SHADER,
-        access: vk::AccessFlags2::SHADER_SAMPLED_READ,
-    };
     /// Colour attachment writes (and blending reads).
     pub const COLOR_ATTACHMENT: Access = Access {
         stage: vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
@@ -116,6 +106,26 @@ pub fn image_barrier(
     };
 }
 
+/// For tests of device loss: `AFROHAIR_INJECT_DEVICE_LOST=N` makes the N-th submission
+/// of this process report `VK_ERROR_DEVICE_LOST` once its work is done, as a driver
+/// reset would (the work itself runs normally, so what is dropped afterwards is sound).
+fn injected_device_loss() -> std::result::Result<(), vk::Result> {
+    use std::sync::atomic::{AtomicU64, Ordering};
+    use std::sync::OnceLock;
+    static AT: OnceLock<Option<u64>> = OnceLock::new();
+    static SUBMITTED: AtomicU64 = AtomicU64::new(0);
+    let at = *AT.get_or_init(|| {
+        std::env::var("AFROHAIR_INJECT_DEVICE_LOST")
+            .ok()
+            .and_then(|v| v.trim().parse().ok())
+    });
+    let n = SUBMITTED.fetch_add(1, Ordering::Relaxed) + 1;
+    match at {
+        Some(at) if at == n => Err(vk::Result::ERROR_DEVICE_LOST),
+        _ => Ok(()),
+    }
+}
+
 /// Records with `record`, submits, and waits for the GPU to finish.
 pub fn submit_once<T>(gpu: &Gpu, record: impl FnOnce(vk::CommandBuffer) -> Result<T>) -> Result<T> {
     let device = &gpu.device;
@@ -151,7 +161,9 @@ pub fn submit_once<T>(gpu: &Gpu, record: impl FnOnce(vk::CommandBuffer) -> Resul
             unsafe { device.queue_submit2(*queue, &submit, fence) }.vk("submitting")
         };
         let waited = submitted.and_then(|_| {
-            unsafe { device.wait_for_fences(&[fence], true, u64::MAX) }.vk("waiting")
+            unsafe { device.wait_for_fences(&[fence], true, u64::MAX) }
+                .and_then(|_| injected_device_loss())
+                .vk("running submitted work")
         });
         unsafe { device.destroy_fence(fence, None) };
         waited.map(|_| value)

@@ -15,10 +15,15 @@ const VALIDATION_LAYER: &CStr = c"VK_LAYER_KHRONOS_validation";
 /// How to create the context.
 #[derive(Debug, Clone, Default)]
 pub struct GpuOptions {
-    /// Load `VK_LAYER_KHRONOS_validation` and record its errors.
+    /// Load `VK_LAYER_KHRONOS_validation`, with synchronization validation, and record
+    /// its errors.
     pub validation: bool,
     /// Device index or name substring; `None` picks the best-scored device.
     pub device: Option<String>,
+    /// Enable the window-system surface extensions (the viewer). Offscreen work leaves
+    /// them off: asking for VK_KHR_wayland_surface makes Mesa's device-select layer
+    /// connect to Wayland, which prints an "error:" line on a headless machine.
+    pub window: bool,
 }
 
 impl GpuOptions {
@@ -29,6 +34,7 @@ impl GpuOptions {
             device: std::env::var("AFROHAIR_DEVICE")
                 .ok()
                 .filter(|s| !s.is_empty()),
+            window: false,
         }
     }
 }
@@ -70,8 +76,9 @@ pub struct GpuShared {
     pub pipeline_statistics: bool,
     /// Vertex shaders may write gl_Layer (layered opacity-map accumulation).
     pub output_layer: bool,
-    /// Bytes of GPU memory afrohair lets itself use: the largest device-local heap, or
-    /// `AFROHAIR_GPU_MEMORY_MB` when set (to try a smaller card's limit).
+    /// Bytes of GPU memory afrohair lets itself use: the budget VK_EXT_memory_budget gives
+    /// for the largest device-local heap (its size where the device lacks the extension),
+    /// or `AFROHAIR_GPU_MEMORY_MB` when set (to try a smaller card's limit).
     pub memory_limit: u64,
     /// Whether VK_KHR_swapchain is on (the viewer needs it; offscreen work does not).
     pub swapchain: bool,
@@ -168,7 +175,11 @@ fn describe(instance: &ash::Instance, index: usize, pd: vk::PhysicalDevice) -> D
     }
 }
 
-fn make_instance(entry: &ash::Entry, validation: bool) -> Result<(ash::Instance, bool)> {
+fn make_instance(
+    entry: &ash::Entry,
+    validation: bool,
+    window: bool,
+) -> Result<(ash::Instance, bool)> {
     let layers = unsafe { entry.enumerate_instance_layer_properties() }.vk("listing layers")?;
     let has_validation = layers
         .iter()
@@ -191,15 +202,20 @@ fn make_instance(entry: &ash::Entry, validation: bool) -> Result<(ash::Instance,
     if debug {
         ext_names.push(ext::debug_utils::NAME.as_ptr());
     }
-    // Surface extensions, so the viewer can share this instance code.
-    for e in [
-        khr::surface::NAME,
-        khr::xlib_surface::NAME,
-        khr::xcb_surface::NAME,
-        khr::wayland_surface::NAME,
-    ] {
-        if has(e) {
-            ext_names.push(e.as_ptr());
+    // Surface extensions for the viewer: only those of a display that is there, as winit
+    // picks Wayland when WAYLAND_DISPLAY is set and X11 when DISPLAY is.
+    if window {
+        let set = |v: &str| std::env::var_os(v).is_some_and(|s| !s.is_empty());
+        let surfaces = [
+            (khr::surface::NAME, true),
+            (khr::xlib_surface::NAME, set("DISPLAY")),
+            (khr::xcb_surface::NAME, set("DISPLAY")),
+            (khr::wayland_surface::NAME, set("WAYLAND_DISPLAY")),
+        ];
+        for (e, wanted) in surfaces {
+            if wanted && has(e) {
+                ext_names.push(e.as_ptr());
+            }
         }
     }
     let layer_names = if validation {
@@ -207,16 +223,50 @@ fn make_instance(entry: &ash::Entry, validation: bool) -> Result<(ash::Instance,
     } else {
         vec![]
     };
+    // Synchronization validation is switched on here, by the program, so that no run with
+    // validation can miss a hazard for want of an environment variable. The layer itself
+    // provides VK_EXT_validation_features.
+    if validation {
+        let layer_exts =
+            unsafe { entry.enumerate_instance_extension_properties(Some(VALIDATION_LAYER)) }
+                .vk("listing the validation layer's extensions")?;
+        let has_features = layer_exts
+            .iter()
+            .any(|e| cstr(&e.extension_name) == ext::validation_features::NAME.to_string_lossy());
+        if !has_features {
+            return Err(Error::NoDevice(
+                "the installed VK_LAYER_KHRONOS_validation lacks VK_EXT_validation_features, so \
+                 synchronization validation cannot be turned on; install vulkan-validationlayers \
+                 1.3.239 or newer (tools/bootstrap)"
+                    .into(),
+            ));
+        }
+        ext_names.push(ext::validation_features::NAME.as_ptr());
+    }
+    let enables = [vk::ValidationFeatureEnableEXT::SYNCHRONIZATION_VALIDATION];
+    let mut features = vk::ValidationFeaturesEXT::default().enabled_validation_features(&enables);
     let app_name = CString::new("afrohair").unwrap();
     let app = vk::ApplicationInfo::default()
         .application_name(&app_name)
         .engine_name(&app_name)
         .api_version(vk::API_VERSION_1_3);
-    let info = vk::InstanceCreateInfo::default()
+    let mut info = vk::InstanceCreateInfo::default()
         .application_info(&app)
         .enabled_layer_names(&layer_names)
         .enabled_extension_names(&ext_names);
-    let instance = unsafe { entry.create_instance(&info, None) }.vk("creating the instance")?;
+    if validation {
+        info = info.push_next(&mut features);
+    }
+    let instance = match unsafe { entry.create_instance(&info, None) } {
+        Err(vk::Result::ERROR_INCOMPATIBLE_DRIVER) => {
+            return Err(Error::NoDevice(
+                "the Vulkan loader found no driver (no ICD); run tools/bootstrap, which \
+                 installs lavapipe (Debian package mesa-vulkan-drivers)"
+                    .into(),
+            ))
+        }
+        r => r.vk("creating the instance")?,
+    };
     Ok((instance, debug))
 }
 
@@ -231,7 +281,7 @@ fn load_entry() -> Result<ash::Entry> {
 /// Lists every device the loader reports, usable or not.
 pub fn list_devices() -> Result<Vec<DeviceInfo>> {
     let entry = load_entry()?;
-    let (instance, _) = make_instance(&entry, false)?;
+    let (instance, _) = make_instance(&entry, false, false)?;
     let pds = unsafe { instance.enumerate_physical_devices() }.vk("listing devices");
     let out = pds.map(|pds| {
         pds.iter()
@@ -247,7 +297,7 @@ impl GpuShared {
     /// Creates the context and picks a device, logging the choice to stderr.
     pub fn new(options: &GpuOptions) -> Result<Gpu> {
         let entry = load_entry()?;
-        let (instance, has_debug) = make_instance(&entry, options.validation)?;
+        let (instance, has_debug) = make_instance(&entry, options.validation, options.window)?;
         let canary = Box::<Canary>::default();
         let (debug_instance, messenger) = if has_debug {
             let di = ext::debug_utils::Instance::new(&entry, &instance);
@@ -343,11 +393,40 @@ impl GpuShared {
         let qinfo = [vk::DeviceQueueCreateInfo::default()
             .queue_family_index(queue_family)
             .queue_priorities(&priorities)];
-        let heaps = unsafe { instance.get_physical_device_memory_properties(physical) };
-        let largest_heap = heaps.memory_heaps[..heaps.memory_heap_count as usize]
-            .iter()
-            .filter(|h| h.flags.contains(vk::MemoryHeapFlags::DEVICE_LOCAL))
-            .map(|h| h.size)
+        let dev_ext_props = unsafe { instance.enumerate_device_extension_properties(physical) }
+            .vk("listing device extensions")?;
+        let has_dev_ext = |n: &CStr| {
+            dev_ext_props
+                .iter()
+                .any(|e| cstr(&e.extension_name) == n.to_string_lossy())
+        };
+        // The cap: what VK_EXT_memory_budget says this process may use of the largest
+        // device-local heap now (other programs' use taken out), else the heap's size.
+        let mut budget = vk::PhysicalDeviceMemoryBudgetPropertiesEXT::default();
+        let has_budget = has_dev_ext(ext::memory_budget::NAME);
+        let heaps = {
+            let mut props2 = vk::PhysicalDeviceMemoryProperties2::default();
+            if has_budget {
+                props2 = props2.push_next(&mut budget);
+            }
+            unsafe { instance.get_physical_device_memory_properties2(physical, &mut props2) };
+            props2.memory_properties
+        };
+        let largest_heap = (0..heaps.memory_heap_count as usize)
+            .filter(|&i| {
+                heaps.memory_heaps[i]
+                    .flags
+                    .contains(vk::MemoryHeapFlags::DEVICE_LOCAL)
+            })
+            .map(|i| {
+                let size = heaps.memory_heaps[i].size;
+                let b = budget.heap_budget[i];
+                if has_budget && b > 0 {
+                    b.min(size)
+                } else {
+                    size
+                }
+            })
             .max()
             .unwrap_or(u64::MAX);
         let memory_limit = match std::env::var("AFROHAIR_GPU_MEMORY_MB") {
@@ -361,11 +440,7 @@ impl GpuShared {
             },
             Err(_) => largest_heap,
         };
-        let dev_ext_props = unsafe { instance.enumerate_device_extension_properties(physical) }
-            .vk("listing device extensions")?;
-        let swapchain = dev_ext_props
-            .iter()
-            .any(|e| cstr(&e.extension_name) == khr::swapchain::NAME.to_string_lossy());
+        let swapchain = options.window && has_dev_ext(khr::swapchain::NAME);
         let mut dev_exts = vec![khr::push_descriptor::NAME.as_ptr()];
         if swapchain {
             dev_exts.push(khr::swapchain::NAME.as_ptr());
@@ -455,9 +530,9 @@ impl GpuShared {
             return Ok(());
         }
         let mb = |b: u64| b as f64 / (1u64 << 20) as f64;
-        Err(Error::Input(format!(
+        Err(Error::OutOfMemory(format!(
             "'{name}' needs {:.1} MB of GPU memory; with {:.1} MB already in use that exceeds \
-             the limit of {:.1} MB on {} (its largest device-local heap, or \
+             the limit of {:.1} MB on {} (its memory budget, or \
              AFROHAIR_GPU_MEMORY_MB); lower the counts (strands, shells, curl density, braid length, \
              shadow-map resolution or image size)",
             mb(bytes),

@@ -24,9 +24,9 @@ pub fn spirv(path: &str) -> Result<Vec<u32>> {
         .iter()
         .find(|(p, _)| *p == path)
         .map(|(_, b)| *b)
-        .ok_or_else(|| Error::Input(format!("no embedded shader glsl/{path}")))?;
+        .ok_or_else(|| Error::Environment(format!("no embedded shader glsl/{path}")))?;
     ash::util::read_spv(&mut std::io::Cursor::new(bytes))
-        .map_err(|e| Error::Input(format!("bad SPIR-V for glsl/{path}: {e}")))
+        .map_err(|e| Error::Environment(format!("bad SPIR-V for glsl/{path}: {e}")))
 }
 
 /// Makes `spirv` answer with `shaders` (path under `glsl/` → words) from now on, on top

@@ -28,20 +28,50 @@ pub struct HeadMesh {
 
 /// The imported head: its mesh, hair mask per vertex and scalp map.
 pub fn load(h: &HeadMesh, head: Head) -> Result<(Mesh, Vec<f32>, Scalp)> {
-    let origin = h.obj.display().to_string();
+    let read = |path: &PathBuf| {
+        std::fs::read(path).map_err(|source| Error::Io {
+            action: "read",
+            path: path.clone(),
+            source,
+        })
+    };
+    let obj = read(&h.obj)?;
+    let mask = h
+        .mask
+        .as_ref()
+        .map(|m| read(m).map(|b| (m, b)))
+        .transpose()?;
+    let mask = mask
+        .as_ref()
+        .map(|(path, bytes)| (path.display().to_string(), bytes.as_slice()));
+    parse(
+        &obj,
+        &h.obj.display().to_string(),
+        mask.as_ref().map(|(o, b)| (o.as_str(), *b)),
+        h,
+        head,
+    )
+}
+
+/// [`load`] from the bytes of the OBJ (named `origin` in messages) and of the mask image,
+/// if any (with its name); `h` gives the placement. Bad bytes give an input error.
+pub fn parse(
+    obj: &[u8],
+    origin: &str,
+    mask: Option<(&str, &[u8])>,
+    h: &HeadMesh,
+    head: Head,
+) -> Result<(Mesh, Vec<f32>, Scalp)> {
     let options = tobj::LoadOptions {
         triangulate: true,
         single_index: true,
         ..Default::default()
     };
-    let (models, _) = tobj::load_obj(&h.obj, &options).map_err(|e| match e {
-        tobj::LoadError::OpenFileFailed => Error::Io {
-            action: "read",
-            path: h.obj.clone(),
-            source: std::io::Error::new(std::io::ErrorKind::NotFound, "cannot open the file"),
-        },
-        e => Error::Input(format!("{origin}: not a readable OBJ mesh: {e}")),
-    })?;
+    // Materials are not used: a head's look comes from the style.
+    let (models, _) = tobj::load_obj_buf(&mut std::io::Cursor::new(obj), &options, |_| {
+        Err(tobj::LoadError::OpenFileFailed)
+    })
+    .map_err(|e| Error::Input(format!("{origin}: not a readable OBJ mesh: {e}")))?;
     let place = |p: Vec3| {
         let p = if h.z_up { super::z_up_to_y_up(p) } else { p };
         p * h.scale + h.offset
@@ -84,12 +114,10 @@ pub fn load(h: &HeadMesh, head: Head) -> Result<(Mesh, Vec<f32>, Scalp)> {
         mesh.normals = vertex_normals(&mesh);
     }
     let centre = head.scalp_center();
-    let mask = match &h.mask {
-        Some(path) => {
-            let img = image::open(path)
-                .map_err(|e| {
-                    Error::Input(format!("{}: not a readable image: {e}", path.display()))
-                })?
+    let mask = match mask {
+        Some((name, bytes)) => {
+            let img = image::load_from_memory(bytes)
+                .map_err(|e| Error::Input(format!("{name}: not a readable image: {e}")))?
                 .to_luma32f();
             let (w, hgt) = img.dimensions();
             texcoords

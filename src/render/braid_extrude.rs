@@ -168,12 +168,6 @@ impl BraidExtrudePass {
             gpu.device
                 .cmd_dispatch(cmd, invocations.div_ceil(BRAID_LOCAL_SIZE), 1, 1)
         };
-        let after = Access {
-            stage: vk::PipelineStageFlags2::VERTEX_INPUT | vk::PipelineStageFlags2::COPY,
-            access: vk::AccessFlags2::VERTEX_ATTRIBUTE_READ
-                | vk::AccessFlags2::INDEX_READ
-                | vk::AccessFlags2::TRANSFER_READ,
-        };
-        crate::gpu::memory_barrier(gpu, cmd, Access::COMPUTE_WRITE, after);
+        crate::gpu::memory_barrier(gpu, cmd, Access::COMPUTE_WRITE, super::readers::BRAID_MESH);
     }
 }

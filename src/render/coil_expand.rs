@@ -106,6 +106,6 @@ impl CoilExpandPass {
             gpu.device
                 .cmd_dispatch(cmd, c.count.div_ceil(EXPAND_LOCAL_SIZE), 1, 1)
         };
-        crate::gpu::memory_barrier(gpu, cmd, Access::COMPUTE_WRITE, Access::VERTEX_READ);
+        crate::gpu::memory_barrier(gpu, cmd, Access::COMPUTE_WRITE, super::readers::COILS);
     }
 }

@@ -964,7 +964,7 @@ impl Renderer {
                     cmd,
                     img,
                     (
-                        Access::FRAGMENT_SAMPLE,
+                        super::readers::SHELL_MAPS,
                         vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
                     ),
                     (Access::TRANSFER_READ, vk::ImageLayout::TRANSFER_SRC_OPTIMAL),

@@ -8,6 +8,7 @@ pub mod floors;
 pub mod frame;
 pub mod head_pass;
 pub mod osm_pass;
+pub mod readers;
 pub mod scene;
 pub mod shell_gen;
 pub mod shell_pass;

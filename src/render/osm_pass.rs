@@ -5,6 +5,7 @@
 //! deep opacity maps (Yuksel & Keyser 2008), whose slices start at each texel's depth.
 //! Every form of hair adds its opacity; the head and cap only receive.
 
+use super::readers;
 use crate::error::{Result, VkContext};
 use crate::gpu::{self, Access, Blend, Gpu, GraphicsDesc, Image, ImageDesc};
 use crate::shared::{OSM_PER_TARGET, OSM_TARGETS_PER_PASS};
@@ -172,7 +173,7 @@ impl ShadowDepth {
     }
 
     /// Clears every light's map to the far plane, records `draw(light)` into each (the hair
-    /// with the depth pipelines), and leaves the maps ready for fragment shaders.
+    /// with the depth pipelines), and leaves the maps ready for their readers ([`readers::LIGHT_MAPS`]).
     pub fn record(&self, gpu: &Gpu, cmd: vk::CommandBuffer, mut draw: impl FnMut(u32)) {
         gpu::image_barrier(
             gpu,
@@ -213,7 +214,7 @@ impl ShadowDepth {
                 vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
             ),
             (
-                Access::FRAGMENT_SAMPLE,
+                readers::LIGHT_MAPS,
                 vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
             ),
         );
@@ -380,7 +381,7 @@ impl OsmTargets {
         );
     }
 
-    /// After accumulation: ready for fragment shaders.
+    /// After accumulation: ready for their readers ([`readers::LIGHT_MAPS`]).
     pub fn to_sampled(&self, gpu: &Gpu, cmd: vk::CommandBuffer) {
         gpu::image_barrier(
             gpu,
@@ -391,7 +392,7 @@ impl OsmTargets {
                 vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
             ),
             (
-                Access::FRAGMENT_SAMPLE,
+                readers::LIGHT_MAPS,
                 vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
             ),
         );

@@ -108,16 +108,14 @@ impl ShellGenPass {
             gpu.device
                 .cmd_dispatch(cmd, groups, groups, t.params.shells)
         };
-        let read = Access {
-            stage: vk::PipelineStageFlags2::FRAGMENT_SHADER,
-            access: vk::AccessFlags2::SHADER_SAMPLED_READ,
-        };
-        let read = Access {
-            stage: read.stage | vk::PipelineStageFlags2::COPY,
-            access: read.access | vk::AccessFlags2::TRANSFER_READ,
-        };
         for img in [&t.opacity, &t.tangent] {
-            gpu::generate_mips(gpu, cmd, img, Access::COMPUTE_WRITE, read);
+            gpu::generate_mips(
+                gpu,
+                cmd,
+                img,
+                Access::COMPUTE_WRITE,
+                super::readers::SHELL_MAPS,
+            );
         }
     }
 }

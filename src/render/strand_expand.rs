@@ -97,10 +97,6 @@ impl StrandExpandPass {
             gpu.device
                 .cmd_dispatch(cmd, b.count.div_ceil(EXPAND_LOCAL_SIZE), 1, 1)
         };
-        let after = Access {
-            stage: Access::VERTEX_READ.stage | Access::TRANSFER_READ.stage,
-            access: Access::VERTEX_READ.access | Access::TRANSFER_READ.access,
-        };
-        crate::gpu::memory_barrier(gpu, cmd, Access::COMPUTE_WRITE, after);
+        crate::gpu::memory_barrier(gpu, cmd, Access::COMPUTE_WRITE, super::readers::STRANDS);
     }
 }

@@ -1062,7 +1062,9 @@ pub fn load(path: &Path) -> Result<Style> {
             }
         }
     }
-    if style.name == "straight" || style.name.is_empty() {
+    // Without a `name` key the style is named after its file, not after its base preset.
+    let named = toml::from_str::<toml::Table>(&text).is_ok_and(|t| t.contains_key("name"));
+    if !named || style.name.is_empty() {
         style.name = path
             .file_stem()
             .map_or(style.name.clone(), |s| s.to_string_lossy().into_owned());

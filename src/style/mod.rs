@@ -3,6 +3,7 @@
 pub mod file;
 pub mod presets;
 pub mod print;
+pub mod values;
 
 use crate::error::{Error, Result};
 use crate::model::braids::{CurveParams, Layout};

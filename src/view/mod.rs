@@ -6,7 +6,7 @@ mod present;
 mod watch;
 
 use crate::error::{Error, Result};
-use crate::gpu::Gpu;
+use crate::gpu::{Gpu, GpuOptions, GpuShared};
 use crate::model::curly::ShellShading;
 use crate::render::{Camera, PreparedScene, RenderSettings, Renderer};
 use crate::style::{presets, IlluminationMode, ShadowMode, Style};
@@ -57,6 +57,8 @@ pub struct ViewOptions {
     pub reload_every: Option<u64>,
     /// Shader sources watched for hot reload.
     pub glsl_dir: PathBuf,
+    /// How the context was made, to make a new one when the device is lost.
+    pub gpu: GpuOptions,
 }
 
 /// What a run measured, for soak reports.
@@ -75,6 +77,11 @@ pub struct ViewReport {
     pub rss_warm_peak: (u64, u64),
     /// GPU bytes still allocated once everything was dropped.
     pub gpu_bytes_at_exit: u64,
+    /// Times the device was lost and a new context taken, the view kept.
+    pub device_losses: u64,
+    /// Validation errors recorded by the contexts made after a loss (the first context's
+    /// are the caller's to read).
+    pub later_validation_errors: usize,
     /// Wall time.
     pub seconds: f64,
     /// Seconds from the first frame presented to the last (the steady frame rate's span,
@@ -96,8 +103,12 @@ pub fn run(gpu: &Gpu, options: ViewOptions) -> Result<ViewReport> {
     }
     let mut report = std::mem::take(&mut app.report);
     report.seconds = app.started.elapsed().as_secs_f64();
+    let current = app.gpu.clone();
     drop(app);
-    report.gpu_bytes_at_exit = gpu.allocated_bytes();
+    report.gpu_bytes_at_exit = gpu.allocated_bytes() + current.allocated_bytes();
+    if !Arc::ptr_eq(gpu, &current) {
+        report.later_validation_errors = current.validation_errors().len();
+    }
     Ok(report)
 }
 
@@ -260,6 +271,31 @@ impl App {
             }
             Err(e) => self.report_error(format!("{e}")),
         }
+    }
+
+    /// After a lost device: a new context, renderer and swapchain on the same window,
+    /// with the style, camera, layers and tweaks kept. The title says so.
+    fn recover(&mut self, lost: &Error) -> Result<()> {
+        eprintln!("afrohair view: {lost}");
+        eprintln!(
+            "afrohair view: starting a new device context; the view, style and settings are kept"
+        );
+        self.presenter = None;
+        self.shown = None;
+        let gpu = GpuShared::new(&self.options.gpu)?;
+        self.renderer = Renderer::new(&gpu)?;
+        self.gpu = gpu;
+        if let Some(window) = &self.window {
+            let size = window.inner_size();
+            self.presenter = Some(Presenter::new(
+                &self.gpu,
+                window,
+                (size.width, size.height),
+                self.options.vsync,
+            )?);
+        }
+        self.report.device_losses += 1;
+        Ok(())
     }
 
     fn report_error(&mut self, message: String) {
@@ -437,6 +473,12 @@ impl App {
                 passes.join(", ")
             )
         };
+        if self.report.device_losses > 0 {
+            title = format!(
+                "{title} — GPU lost and recovered ({}×), view kept",
+                self.report.device_losses
+            );
+        }
         if let Some(e) = &self.error {
             title = format!("afrohair — ERROR: {} — {title}", e.replace('\n', " | "));
         }
@@ -655,7 +697,11 @@ impl ApplicationHandler for App {
                     let shaders = (!shaders.is_empty()).then_some(shaders);
                     self.reload(!style.is_empty(), shaders.as_deref());
                 }
-                if let Err(e) = self.frame(event_loop) {
+                let result = match self.frame(event_loop) {
+                    Err(e) if e.is_device_lost() => self.recover(&e),
+                    other => other,
+                };
+                if let Err(e) = result {
                     self.fatal = Some(e);
                     event_loop.exit();
                 }

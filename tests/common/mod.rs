@@ -6,8 +6,31 @@ use afrohair::render::{Camera, RenderSettings, Renderer};
 use afrohair::style::Style;
 use std::path::PathBuf;
 
+/// Stops the whole test binary, with one message, where there is no Vulkan loader, no
+/// device or no validation layer: every GPU test would fail the same way, and the cure is
+/// one command. Writes past the test harness's capture, which an exit would swallow.
+pub fn require_vulkan() {
+    use std::io::Write;
+    static CHECKED: std::sync::OnceLock<Option<String>> = std::sync::OnceLock::new();
+    let problem = CHECKED.get_or_init(|| {
+        let mut options = GpuOptions::from_env();
+        options.validation = true;
+        GpuShared::new(&options).err().map(|e| e.to_string())
+    });
+    if let Some(problem) = problem {
+        let _ = writeln!(
+            std::io::stderr(),
+            "\n=== afrohair tests need Vulkan with validation layers ===\n{problem}\n\
+             Run tools/bootstrap (it installs the Vulkan loader, lavapipe and the validation \
+             layers on Debian), then cargo test again.\n"
+        );
+        std::process::exit(1);
+    }
+}
+
 /// A context with validation always on. Tests call [`assert_clean`] when done.
 pub fn gpu() -> Gpu {
+    require_vulkan();
     let mut options = GpuOptions::from_env();
     options.validation = true;
     GpuShared::new(&options).expect("a Vulkan device (lavapipe at least) and validation layers")
