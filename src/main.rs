@@ -170,10 +170,12 @@ struct BenchArgs {
     /// Target height.
     #[arg(long, default_value_t = 720)]
     height: u32,
-    /// Also write the results as JSON (device, driver, passes, frame, floors, styles).
+    /// Also write the results as JSON (device, driver, passes, frame, floors, styles);
+    /// `-` for standard output (the table then goes to standard error).
     #[arg(long)]
     json: Option<PathBuf>,
-    /// Also write a Chrome-trace / Perfetto JSON of every measured frame's passes.
+    /// Also write a Chrome-trace / Perfetto JSON of every measured frame's passes (`-`:
+    /// standard output).
     #[arg(long)]
     trace: Option<PathBuf>,
     /// Repeat the benchmark over one variable: strands=1000,4000,16000 (straight hair),
@@ -800,21 +802,25 @@ fn bench(device: Option<String>, a: BenchArgs) -> Result<()> {
         bar.inc(1);
     }
     bar.finish_and_clear();
-    print!("{}", afrohair::bench::table(&gpu, &o, &floors, &reports));
+    // With `--json -` or `--trace -` standard output carries the JSON alone.
+    let table = afrohair::bench::table(&gpu, &o, &floors, &reports);
+    let to_stdout = |p: &Option<PathBuf>| p.as_deref().is_some_and(afrohair::output::is_stdout);
+    if to_stdout(&a.json) || to_stdout(&a.trace) {
+        eprint!("{table}");
+    } else {
+        print!("{table}");
+    }
     let write_json = |path: &PathBuf, v: serde_json::Value| {
         let text = serde_json::to_string_pretty(&v).expect("JSON values serialize");
         afrohair::output::write_atomic(path, text.as_bytes())
     };
     if let Some(p) = &a.json {
-        write_json(p, afrohair::bench::to_json(&gpu, &o, &floors, &reports))?;
-        eprintln!("afrohair: wrote {}", p.display());
+        let written = write_json(p, afrohair::bench::to_json(&gpu, &o, &floors, &reports))?;
+        eprintln!("afrohair: wrote {written}");
     }
     if let Some(p) = &a.trace {
-        write_json(p, afrohair::bench::to_trace(&reports))?;
-        eprintln!(
-            "afrohair: wrote {} (open in ui.perfetto.dev or chrome://tracing)",
-            p.display()
-        );
+        let written = write_json(p, afrohair::bench::to_trace(&reports))?;
+        eprintln!("afrohair: wrote {written} (open in ui.perfetto.dev or chrome://tracing)");
     }
     validation_result(&gpu)
 }

@@ -5,13 +5,17 @@ mod common;
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
-fn afrohair(args: &[&str]) -> Output {
+/// The binary, with validation on (and the run stopped with one message if there is no
+/// Vulkan to validate with).
+fn bin() -> Command {
     common::require_vulkan();
-    Command::new(env!("CARGO_BIN_EXE_afrohair"))
-        .args(args)
-        .env("AFROHAIR_VALIDATION", "1")
-        .output()
-        .expect("the binary runs")
+    let mut c = Command::new(env!("CARGO_BIN_EXE_afrohair"));
+    c.env("AFROHAIR_VALIDATION", "1");
+    c
+}
+
+fn afrohair(args: &[&str]) -> Output {
+    bin().args(args).output().expect("the binary runs")
 }
 
 fn stderr(o: &Output) -> String {
@@ -328,10 +332,9 @@ fn bench_reports_pipeline_statistics_where_they_are_on() {
     // lavapipe counts without crashing.
     let json = tmp("stats.json");
     let json_arg = json.to_string_lossy().to_string();
-    let o = Command::new(env!("CARGO_BIN_EXE_afrohair"))
+    let o = bin()
         .args(["bench", "--style", "bald", "--frames", "1", "--warmup", "0"])
         .args(["--width", "64", "--height", "48", "--json", &json_arg])
-        .env("AFROHAIR_VALIDATION", "1")
         .env("AFROHAIR_PIPELINE_STATISTICS", "1")
         .output()
         .expect("the binary runs");
@@ -366,10 +369,9 @@ fn counts_past_the_memory_limit_are_refused_before_allocation() {
     let out = tmp("too-big.png");
     let _ = std::fs::remove_file(&out);
     let out_arg = out.to_string_lossy().to_string();
-    let o = Command::new(env!("CARGO_BIN_EXE_afrohair"))
+    let o = bin()
         .args(["render", "--style", "straight", "--strands", "400000"])
         .args(["--width", "64", "--height", "48", "--out", &out_arg])
-        .env("AFROHAIR_VALIDATION", "1")
         .env("AFROHAIR_GPU_MEMORY_MB", "64")
         .output()
         .expect("the binary runs");
@@ -444,6 +446,14 @@ fn special_files_are_written_in_place_never_replaced() {
         .unwrap()
         .file_type()
         .is_char_device());
+    // /dev/stdout (a symlink into /proc) reaches the pipe the test reads.
+    let o = render_small(&["--out", "/dev/stdout"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(image::load_from_memory(&o.stdout).unwrap().width(), 32);
+    assert!(std::fs::symlink_metadata("/dev/stdout")
+        .unwrap()
+        .file_type()
+        .is_symlink());
     // A FIFO gets the bytes through it, and stays a FIFO.
     let fifo = tmp("out.fifo");
     let _ = std::fs::remove_file(&fifo);
@@ -493,11 +503,10 @@ fn the_default_output_name_follows_the_style() {
     let dir = tmp("default-names");
     std::fs::create_dir_all(&dir).unwrap();
     let run_in = |args: &[&str]| {
-        Command::new(env!("CARGO_BIN_EXE_afrohair"))
+        bin()
             .current_dir(&dir)
             .args(["render", "--width", "32", "--height", "24"])
             .args(args)
-            .env("AFROHAIR_VALIDATION", "1")
             .output()
             .unwrap()
     };
@@ -531,12 +540,11 @@ fn a_lost_device_has_its_own_exit_code_and_leaves_no_file() {
     let _ = std::fs::remove_file(&out);
     // Submission 2 is the frame (1 builds the blank light maps).
     for at in ["1", "2"] {
-        let o = Command::new(env!("CARGO_BIN_EXE_afrohair"))
+        let o = bin()
             .args([
                 "render", "--style", "straight", "--width", "32", "--height", "24",
             ])
             .args(["--out", out.to_str().unwrap()])
-            .env("AFROHAIR_VALIDATION", "1")
             .env("AFROHAIR_INJECT_DEVICE_LOST", at)
             .output()
             .unwrap();
@@ -592,4 +600,41 @@ fn help_lists_every_environment_variable_and_exit_code() {
             "--help lacks exit code '{code}':\n{text}"
         );
     }
+}
+
+#[test]
+fn a_headless_run_prints_no_error_lines() {
+    let out = tmp("headless.png");
+    let o = bin()
+        .args([
+            "render", "--style", "straight", "--width", "32", "--height", "24",
+        ])
+        .args(["--out", out.to_str().unwrap()])
+        .env_remove("XDG_RUNTIME_DIR")
+        .env_remove("WAYLAND_DISPLAY")
+        .env_remove("DISPLAY")
+        .output()
+        .unwrap();
+    let err = stderr(&o);
+    assert!(o.status.success(), "{err}");
+    let noise: Vec<&str> = err
+        .lines()
+        .filter(|l| l.to_lowercase().contains("error"))
+        .collect();
+    assert!(noise.is_empty(), "a successful run printed {noise:?}");
+}
+
+#[test]
+fn bench_json_to_standard_output_is_json_alone() {
+    let o = afrohair(&[
+        "bench", "--style", "bald", "--frames", "1", "--warmup", "0", "--width", "32", "--height",
+        "24", "--json", "-",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("stdout is JSON alone");
+    assert!(v["device"].is_string(), "{v}");
+    assert!(
+        stderr(&o).contains("floors (same run)"),
+        "the table went to stderr"
+    );
 }
