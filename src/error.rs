@@ -2,8 +2,9 @@
 
 use std::path::PathBuf;
 
-/// Everything that can go wrong, sorted by who must act on it.
+/// Everything that can go wrong, sorted by who must act on it. New kinds may be added.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum Error {
     /// The user gave a value or file that is not allowed; the message says what is.
     #[error("{0}")]

@@ -3,6 +3,7 @@
 use afrohair::error::{Error, Result};
 use afrohair::gpu::{self, GpuOptions, GpuShared};
 use afrohair::render::{Camera, RenderSettings, Renderer};
+use afrohair::style::names::Named;
 use afrohair::style::values::{parse_light, parse_move, parse_vec3};
 use afrohair::style::{self, presets, IlluminationMode, Light, PointMove};
 use clap::{Parser, Subcommand};
@@ -149,7 +150,7 @@ struct BenchArgs {
     all: bool,
     /// Shadow mode to measure each style in (repeatable, e.g. `--shadows none --shadows osm`
     /// for the OSM overhead). Default: each style's own.
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = named::<style::ShadowMode>())]
     shadows: Vec<style::ShadowMode>,
     /// How opacity slices are accumulated (repeatable): `mrt`, four RGBA targets per pass
     /// (the renderer's way), or `layered`, one instance per RGBA layer writing gl_Layer
@@ -259,7 +260,7 @@ struct RenderArgs {
     light_dir: Option<Vec3>,
     /// Illumination model for the hair: the paper's combined model, Kajiya-Kay (eq. 1),
     /// Lambert/Phong on tubes (Fig. 6a) or flat colour.
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = named::<IlluminationMode>())]
     illumination: Option<IlluminationMode>,
     /// A light, replacing the style's lights (repeatable, at most 4):
     /// dir:x,y,z[:r,g,b] (towards the light) or point:x,y,z[:r,g,b] (its position, metres).
@@ -306,7 +307,7 @@ struct RenderArgs {
     length_cm: Option<f32>,
     /// Hair shadows: opacity shadow maps (default), a classic 2048² shadow map with PCF
     /// (the paper's), deep opacity maps, or none.
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = named::<style::ShadowMode>())]
     shadows: Option<style::ShadowMode>,
     /// How many lights cast hair shadows, each with its own maps (1..=4, default 1: the
     /// key light).
@@ -328,7 +329,7 @@ struct RenderArgs {
     #[arg(long, allow_hyphen_values = true)]
     height_mm: Option<f32>,
     /// Curly hair: Fig. 7 shading of the shells.
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = named::<afrohair::model::curly::ShellShading>())]
     shell_shading: Option<afrohair::model::curly::ShellShading>,
     /// Curly hair: no silhouette fins (to see the stacked slices they hide).
     #[arg(long)]
@@ -343,6 +344,17 @@ struct RenderArgs {
     /// Move control point P of strand S by (dx,dy,dz) millimetres: S:P:dx,dy,dz (repeatable).
     #[arg(long = "move-point", value_parser = parse_move, allow_hyphen_values = true)]
     moves: Vec<PointMove>,
+}
+
+/// A parser for a [`Named`] enum of the library: its names, each with its help line.
+fn named<T: Named + Send + Sync + Clone>() -> impl clap::builder::TypedValueParser<Value = T> {
+    use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+    PossibleValuesParser::new(
+        T::ALL
+            .iter()
+            .map(|(n, _, help)| PossibleValue::new(*n).help(*help)),
+    )
+    .map(|s| T::from_name(&s).expect("clap allowed only the names"))
 }
 
 /// The context for `--device` (or AFROHAIR_DEVICE), validation per AFROHAIR_VALIDATION.

@@ -19,7 +19,7 @@ pub enum CoilType {
 }
 
 /// How the shells are shaded (paper Fig. 7).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ShellShading {
     /// Flat colour (Fig. 7a).
     Unlit,
@@ -41,7 +41,7 @@ impl ShellShading {
 }
 
 /// The overall shape of a curly style: where hair grows and how high.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum CurlyShape {
     /// A short natural cut of even height (Fig. 1a).
     Short,

@@ -577,7 +577,7 @@ impl FrameInputs<'_> {
     }
 }
 
-/// Size and view of one render.
+/// Size and view of one render. `Default` is 1280×720 from the default camera.
 #[derive(Debug, Clone, Copy)]
 pub struct RenderSettings {
     /// Width in pixels.
@@ -590,6 +590,24 @@ pub struct RenderSettings {
     /// extrusion) even when this scene already has their output: benchmarks measure them
     /// every frame, a viewer only once per scene.
     pub regenerate: bool,
+}
+
+impl RenderSettings {
+    /// A `width`×`height` render from `camera` (the style's own is `style.camera`).
+    pub fn new(width: u32, height: u32, camera: Camera) -> RenderSettings {
+        RenderSettings {
+            width,
+            height,
+            camera,
+            regenerate: false,
+        }
+    }
+}
+
+impl Default for RenderSettings {
+    fn default() -> RenderSettings {
+        RenderSettings::new(1280, 720, Camera::default())
+    }
 }
 
 /// A finished render.

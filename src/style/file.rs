@@ -374,16 +374,11 @@ pub fn named_hair_color(name: &str) -> Option<(Vec3, Vec3)> {
 
 /// The value of a mode enum named as on the command line (`kajiya-kay`, `shadow-map`),
 /// or an error for `key` that lists the names allowed.
-fn enum_value<T: clap::ValueEnum>(key: &str, name: &str) -> Result<T> {
-    T::from_str(name, false).map_err(|_| {
-        let names: Vec<String> = T::value_variants()
-            .iter()
-            .filter_map(|v| v.to_possible_value())
-            .map(|v| v.get_name().to_string())
-            .collect();
+fn enum_value<T: super::names::Named>(key: &str, name: &str) -> Result<T> {
+    T::from_name(name).ok_or_else(|| {
         Error::Input(format!(
             "{key}: '{name}' is not allowed; use one of {}",
-            names.join(", ")
+            T::names()
         ))
     })
 }

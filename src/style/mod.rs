@@ -1,6 +1,7 @@
 //! Hairstyles: what to render, validated before any GPU work. Presets live in [`presets`].
 
 pub mod file;
+pub mod names;
 pub mod presets;
 pub mod print;
 pub mod values;
@@ -19,7 +20,7 @@ use glam::Vec3;
 pub const MAX_STRANDS: u32 = 2_000_000;
 
 /// Which illumination model shades the hair (the paper's comparison figures).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum IlluminationMode {
     /// The paper's combined model (§4), the default.
     Hair,
@@ -124,7 +125,7 @@ pub struct BraidHair {
 }
 
 /// How hair shadows are computed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ShadowMode {
     /// Opacity shadow maps (Kim & Neumann 2001) for the key light.
     Osm,
@@ -147,13 +148,6 @@ impl ShadowMode {
             ShadowMode::DeepOpacity => SHADOW_DEEP,
             ShadowMode::None => SHADOW_NONE,
         }
-    }
-
-    /// The name used on the command line and in style files.
-    pub fn name(self) -> String {
-        use clap::ValueEnum;
-        self.to_possible_value()
-            .map_or_else(String::new, |v| v.get_name().to_string())
     }
 }
 

@@ -39,8 +39,8 @@ fn arr(v: Vec3) -> [f32; 3] {
 }
 
 /// The names the file uses for an enum value (the command line's names).
-fn name_of<T: clap::ValueEnum>(v: T) -> Option<String> {
-    v.to_possible_value().map(|p| p.get_name().to_string())
+fn name_of<T: super::names::Named>(v: T) -> Option<String> {
+    Some(v.name().to_string())
 }
 
 /// The tables that describe `style` completely, over the `bald` base.
@@ -111,7 +111,7 @@ pub fn to_file(style: &Style) -> StyleFile {
         curly: None,
         braids: None,
         shadows: Some(ShadowsTable {
-            mode: Some(style.shadows.mode.name()),
+            mode: name_of(style.shadows.mode),
             slices: Some(style.shadows.slices),
             resolution: Some(style.shadows.resolution),
             sigma: Some(style.shadows.sigma),
