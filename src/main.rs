@@ -38,6 +38,13 @@ struct Cli {
     /// Device index or name substring (see `afrohair devices`); default: the best-scored device.
     #[arg(long, global = true, env = "AFROHAIR_DEVICE")]
     device: Option<String>,
+    /// More messages on standard error: -v adds debug detail, -vv everything (also from
+    /// the Vulkan allocator and the window system). RUST_LOG overrides both.
+    #[arg(short, long, global = true, action = clap::ArgAction::Count)]
+    verbose: u8,
+    /// Only warnings and errors on standard error.
+    #[arg(short, long, global = true, conflicts_with = "verbose")]
+    quiet: bool,
     #[command(subcommand)]
     command: Command,
 }
@@ -409,8 +416,8 @@ fn view(device: Option<String>, a: ViewArgs) -> Result<()> {
         },
     )?;
     let mb = |b: u64| b as f64 / 1e6;
-    eprintln!(
-        "afrohair view: {} frames in {:.1} s ({:.2} fps after the first), {} reloads; GPU memory \
+    log::info!(
+        "{} frames in {:.1} s ({:.2} fps after the first), {} reloads; GPU memory \
          {:.1} → {:.1} MB, RSS {:.1} → {:.1} MB (after frame {}: {:.1} MB, peak {:.1} MB); GPU memory \
          at exit: {} bytes",
         report.frames,
@@ -427,8 +434,8 @@ fn view(device: Option<String>, a: ViewArgs) -> Result<()> {
         report.gpu_bytes_at_exit
     );
     if report.device_losses > 0 {
-        eprintln!(
-            "afrohair view: the GPU was lost {} time(s); each time a new context took over",
+        log::info!(
+            "the GPU was lost {} time(s); each time a new context took over",
             report.device_losses
         );
     }
@@ -628,26 +635,26 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
 
     let gpu = open_gpu(device)?;
     let mut renderer = Renderer::new(&gpu)?;
-    eprintln!("afrohair: preparing '{}' ...", style.name);
+    log::info!("preparing '{}' ...", style.name);
     let t = Instant::now();
     let scene = renderer.prepare(&style)?;
     if let Some(s) = scene.straight() {
-        eprintln!(
-            "afrohair: {} control hairs, {} strands (CPU model {:.0} ms)",
+        log::info!(
+            "{} control hairs, {} strands (CPU model {:.0} ms)",
             s.controls.len(),
             s.inputs.params.strand_count,
             t.elapsed().as_secs_f64() * 1e3
         );
     }
-    eprintln!(
-        "afrohair: GPU memory in use {:.1} MB",
+    log::info!(
+        "GPU memory in use {:.1} MB",
         gpu.allocated_bytes() as f64 / 1e6
     );
     if let Some(n) = scene.braid_triangles() {
-        eprintln!("afrohair: {n} braid triangles");
+        log::info!("{n} braid triangles");
     }
     if let Some(n) = scene.coiled_strands() {
-        eprintln!("afrohair: {n} explicit coiled strands");
+        log::info!("{n} explicit coiled strands");
     }
     let settings = RenderSettings {
         width: a.width,
@@ -664,13 +671,13 @@ fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
         .iter()
         .map(|p| format!("{} {:.2} ms", p.name, p.micros / 1e3))
         .collect();
-    eprintln!(
-        "afrohair: frame {cpu_ms:.0} ms wall, GPU {gpu_total:.2} ms ({})",
+    log::info!(
+        "frame {cpu_ms:.0} ms wall, GPU {gpu_total:.2} ms ({})",
         per_pass.join(", ")
     );
     let written = afrohair::output::write_png(&out, &rendered.image)?;
-    eprintln!(
-        "afrohair: wrote {written} ({}x{}) in {:.1} s",
+    log::info!(
+        "wrote {written} ({}x{}) in {:.1} s",
         a.width,
         a.height,
         started.elapsed().as_secs_f64()
@@ -687,7 +694,7 @@ fn export(device: Option<String>, source: &StyleSource, out: PathBuf) -> Result<
     let scene = renderer.prepare(&style)?;
     let written = afrohair::interchange::export::export(&renderer, &scene, &out)?;
     for (path, what) in &written {
-        eprintln!("afrohair: wrote {} ({what})", path.display());
+        log::info!("wrote {} ({what})", path.display());
     }
     drop(scene);
     drop(renderer);
@@ -716,8 +723,8 @@ fn textures(device: Option<String>, source: &StyleSource, out: PathBuf) -> Resul
         afrohair::output::write_png(&o, opacity)?;
         afrohair::output::write_png(&out.join(format!("shell-{i:02}-tangent.png")), tangent)?;
     }
-    eprintln!(
-        "afrohair: wrote {} shells' opacity and tangent maps to {}",
+    log::info!(
+        "wrote {} shells' opacity and tangent maps to {}",
         maps.len(),
         out.display()
     );
@@ -736,7 +743,10 @@ fn bench(device: Option<String>, a: BenchArgs) -> Result<()> {
     check_size(a.width, a.height)?;
     let mut styles = Vec::new();
     let names: Vec<String> = if a.all {
-        presets::PRESETS.iter().map(|p| p.0.to_string()).collect()
+        presets::PRESETS
+            .iter()
+            .map(|p| p.name.to_string())
+            .collect()
     } else if a.styles.is_empty() && a.style_files.is_empty() {
         vec!["straight".into()]
     } else {
@@ -794,7 +804,7 @@ fn bench(device: Option<String>, a: BenchArgs) -> Result<()> {
         }
     }
     let gpu = open_gpu(device)?;
-    eprintln!("afrohair: measuring floors ...");
+    log::info!("measuring floors ...");
     let samples = gpu.msaa_samples(4);
     let floors = afrohair::bench::floors(samples, &gpu, &o)?;
     if let Some(sw) = &sweep {
@@ -828,11 +838,11 @@ fn bench(device: Option<String>, a: BenchArgs) -> Result<()> {
     };
     if let Some(p) = &a.json {
         let written = write_json(p, afrohair::bench::to_json(&gpu, &o, &floors, &reports))?;
-        eprintln!("afrohair: wrote {written}");
+        log::info!("wrote {written}");
     }
     if let Some(p) = &a.trace {
         let written = write_json(p, afrohair::bench::to_trace(&reports))?;
-        eprintln!("afrohair: wrote {written} (open in ui.perfetto.dev or chrome://tracing)");
+        log::info!("wrote {written} (open in ui.perfetto.dev or chrome://tracing)");
     }
     validation_result(&gpu)
 }
@@ -928,7 +938,13 @@ fn gallery(device: Option<String>, out: PathBuf, width: u32, height: u32) -> Res
             .progress_chars("=> "),
     );
     let mut cards = String::new();
-    for (name, figure, about) in presets::PRESETS {
+    for presets::Preset {
+        name,
+        figure,
+        about,
+        ..
+    } in presets::PRESETS
+    {
         bar.set_message(format!("rendering {name}"));
         let t = Instant::now();
         let style = presets::preset(name)?;
@@ -970,8 +986,8 @@ fn gallery(device: Option<String>, out: PathBuf, width: u32, height: u32) -> Res
         total = started.elapsed().as_secs_f64(),
     );
     afrohair::output::write_atomic(&out.join("index.html"), html.as_bytes())?;
-    eprintln!(
-        "afrohair: gallery of {} presets in {} ({:.1} s)",
+    log::info!(
+        "gallery of {} presets in {} ({:.1} s)",
         presets::PRESETS.len(),
         out.join("index.html").display(),
         started.elapsed().as_secs_f64()
@@ -1009,8 +1025,51 @@ fn devices() -> Result<()> {
     Ok(())
 }
 
+/// Messages on standard error: afrohair's own at info (or as -v/-q say), other crates'
+/// warnings only, unless RUST_LOG says otherwise.
+fn init_logging(verbose: u8, quiet: bool) {
+    use log::LevelFilter;
+    let ours = match (quiet, verbose) {
+        (true, _) => LevelFilter::Warn,
+        (false, 0) => LevelFilter::Info,
+        (false, 1) => LevelFilter::Debug,
+        (false, _) => LevelFilter::Trace,
+    };
+    let others = if verbose >= 2 {
+        LevelFilter::Debug
+    } else {
+        LevelFilter::Warn
+    };
+    env_logger::Builder::new()
+        .filter_level(others)
+        .filter_module("afrohair", ours)
+        .filter_module("vulkan", ours.max(LevelFilter::Warn))
+        .parse_default_env()
+        .format(|f, record| {
+            use std::io::Write;
+            let target = record.target();
+            match record.level() {
+                log::Level::Info => writeln!(f, "afrohair: {}", record.args()),
+                log::Level::Warn if target == "vulkan" => {
+                    writeln!(f, "[vulkan warning] {}", record.args())
+                }
+                log::Level::Error if target == "vulkan" => {
+                    writeln!(f, "[vulkan error] {}", record.args())
+                }
+                level => writeln!(
+                    f,
+                    "afrohair {}: {} ({target})",
+                    level.as_str().to_lowercase(),
+                    record.args()
+                ),
+            }
+        })
+        .init();
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    init_logging(cli.verbose, cli.quiet);
     let result = match cli.command {
         Command::Render(a) => render(cli.device, a),
         Command::Devices => devices(),
@@ -1023,7 +1082,13 @@ fn main() -> ExitCode {
             print!("{}", style::print::to_toml(&s));
         }),
         Command::Presets { show: None } => {
-            for (name, figure, about) in presets::PRESETS {
+            for presets::Preset {
+                name,
+                figure,
+                about,
+                ..
+            } in presets::PRESETS
+            {
                 let tag = if figure.is_empty() {
                     String::new()
                 } else {

@@ -168,7 +168,7 @@ fn gallery_renders_every_preset_with_an_index() {
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let index = std::fs::read_to_string(dir.join("index.html")).unwrap();
-    for (name, figure, _) in afrohair::style::presets::PRESETS {
+    for afrohair::style::presets::Preset { name, figure, .. } in afrohair::style::presets::PRESETS {
         let img = image::open(dir.join(format!("{name}.png"))).unwrap();
         assert_eq!((img.width(), img.height()), (96, 54));
         assert!(

@@ -161,7 +161,8 @@ fn braids_table_sets_layout_and_curve() {
 
 #[test]
 fn every_preset_prints_as_a_file_that_parses_back_to_it() {
-    for (name, _, _) in afrohair::style::presets::PRESETS {
+    for p in afrohair::style::presets::PRESETS {
+        let name = p.name;
         let style = afrohair::style::presets::preset(name).unwrap();
         let text = afrohair::style::print::to_toml(&style);
         let back = parse(&text, &format!("{name}.toml"))
@@ -247,4 +248,35 @@ fn imported_hair_and_obj_heads_print_back_to_the_same_style() {
     assert!(
         printed.contains("[layer.imported]") && printed.contains("obj = \"/data/their-head.obj\"")
     );
+}
+
+#[test]
+fn every_preset_file_is_a_listed_preset_and_every_preset_but_bald_has_a_file() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("styles/presets");
+    let mut files: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .map(|p| p.file_stem().unwrap().to_string_lossy().into_owned())
+        .collect();
+    files.sort();
+    let mut listed: Vec<String> = afrohair::style::presets::PRESETS
+        .iter()
+        .filter(|p| p.name != "bald")
+        .map(|p| p.name.to_string())
+        .collect();
+    listed.sort();
+    assert_eq!(
+        files, listed,
+        "styles/presets/ and the PRESETS table disagree"
+    );
+    // Each file loads from disk to the same style as the built-in preset.
+    for name in &files {
+        let from_disk = afrohair::style::file::load(&dir.join(format!("{name}.toml"))).unwrap();
+        assert_eq!(
+            from_disk,
+            afrohair::style::presets::preset(name).unwrap(),
+            "{name}"
+        );
+    }
 }

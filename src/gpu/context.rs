@@ -105,7 +105,7 @@ unsafe extern "system" fn on_message(
             .into_owned()
     };
     if severity.contains(vk::DebugUtilsMessageSeverityFlagsEXT::ERROR) {
-        eprintln!("[vulkan error] {msg}");
+        log::error!(target: "vulkan", "{msg}");
         canary
             .errors
             .lock()
@@ -114,7 +114,7 @@ unsafe extern "system" fn on_message(
     } else if severity.contains(vk::DebugUtilsMessageSeverityFlagsEXT::WARNING)
         && kind != vk::DebugUtilsMessageTypeFlagsEXT::GENERAL
     {
-        eprintln!("[vulkan warning] {msg}");
+        log::warn!(target: "vulkan", "{msg}");
     }
     vk::FALSE
 }
@@ -340,8 +340,8 @@ impl GpuShared {
         };
         let physical = pds[chosen];
         let info = infos[chosen].clone();
-        eprintln!(
-            "afrohair: device [{}] {} ({}, {}){}",
+        log::info!(
+            "device [{}] {} ({}, {}){}",
             info.index,
             info.name,
             info.type_name(),
@@ -590,8 +590,8 @@ impl Drop for GpuShared {
             {
                 let report = a.generate_report();
                 if !report.allocations.is_empty() {
-                    eprintln!(
-                        "afrohair: {} GPU allocations leaked ({} bytes)",
+                    log::error!(
+                        "{} GPU allocations leaked ({} bytes)",
                         report.allocations.len(),
                         report.total_allocated_bytes
                     );

@@ -170,7 +170,7 @@ struct Stats {
 fn load_style(options: &ViewOptions, preset_index: usize) -> Result<Style> {
     match &options.style_file {
         Some(f) if preset_index == usize::MAX => crate::style::file::load(f),
-        _ => presets::preset(presets::PRESETS[preset_index % presets::PRESETS.len()].0),
+        _ => presets::preset(presets::PRESETS[preset_index % presets::PRESETS.len()].name),
     }
 }
 
@@ -180,7 +180,7 @@ impl App {
             (Some(_), _) => usize::MAX,
             (None, Some(name)) => presets::PRESETS
                 .iter()
-                .position(|p| p.0 == name)
+                .position(|p| p.name == name)
                 .ok_or_else(|| {
                     Error::Input(format!(
                         "unknown preset '{name}'; `afrohair presets` lists them"
@@ -276,10 +276,8 @@ impl App {
     /// After a lost device: a new context, renderer and swapchain on the same window,
     /// with the style, camera, layers and tweaks kept. The title says so.
     fn recover(&mut self, lost: &Error) -> Result<()> {
-        eprintln!("afrohair view: {lost}");
-        eprintln!(
-            "afrohair view: starting a new device context; the view, style and settings are kept"
-        );
+        log::error!("{lost}");
+        log::warn!("starting a new device context; the view, style and settings are kept");
         self.presenter = None;
         self.shown = None;
         let gpu = GpuShared::new(&self.options.gpu)?;
@@ -300,7 +298,7 @@ impl App {
 
     fn report_error(&mut self, message: String) {
         if self.error.as_deref() != Some(message.as_str()) {
-            eprintln!("afrohair view: {message}");
+            log::error!("{message}");
         }
         self.error = Some(message);
     }
@@ -335,8 +333,8 @@ impl App {
                                 scene.regenerate();
                             }
                             let (a, c) = crate::gpu::pipeline_counts();
-                            eprintln!(
-                                "afrohair view: {stages} shader stage(s) recompiled, {} of {} pipelines rebuilt (the rest unchanged) in {:.0} ms; RSS {:.1} MB",
+                            log::info!(
+                                "{stages} shader stage(s) recompiled, {} of {} pipelines rebuilt (the rest unchanged) in {:.0} ms; RSS {:.1} MB",
                                 c - created,
                                 a - asked,
                                 started.elapsed().as_secs_f64() * 1000.0,
@@ -413,7 +411,7 @@ impl App {
             if frames >= n {
                 if let Some(path) = &self.options.screenshot {
                     crate::output::write_png(path, &rendered.image)?;
-                    eprintln!("afrohair view: wrote {}", path.display());
+                    log::info!("wrote {}", path.display());
                 }
                 event_loop.exit();
             }
@@ -422,7 +420,7 @@ impl App {
             self.screenshots += 1;
             let path = PathBuf::from(format!("afrohair-view-{}.png", self.screenshots));
             crate::output::write_png(&path, &rendered.image)?;
-            eprintln!("afrohair view: wrote {}", path.display());
+            log::info!("wrote {}", path.display());
         }
         Ok(())
     }
@@ -736,18 +734,15 @@ fn start_from_sources(glsl: &std::path::Path) {
     let started = Instant::now();
     match crate::gpu::shaders::compile_tree(glsl, None) {
         Ok(map) => {
-            eprintln!(
-                "afrohair view: {} shader stage(s) compiled from {} in {:.0} ms",
+            log::info!(
+                "{} shader stage(s) compiled from {} in {:.0} ms",
                 map.len(),
                 glsl.display(),
                 started.elapsed().as_secs_f64() * 1000.0
             );
             crate::gpu::shaders::set_overrides(map);
         }
-        Err(e) => eprintln!(
-            "afrohair view: using the built-in shaders; {}:\n{e}",
-            glsl.display()
-        ),
+        Err(e) => log::warn!("using the built-in shaders; {}:\n{e}", glsl.display()),
     }
 }
 

@@ -69,7 +69,7 @@ impl Presenter {
             D::Xlib(_) | D::Xcb(_) => "X11",
             _ => "another window system",
         };
-        eprintln!("afrohair view: a {}x{} window on {system}", size.0, size.1);
+        log::info!("a {}x{} window on {system}", size.0, size.1);
         let surface = unsafe {
             ash_window::create_surface(
                 &gpu.entry,
