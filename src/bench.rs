@@ -1,11 +1,11 @@
 //! `afrohair bench`: offscreen frames timed by GPU timestamps, per pass, against floors
-//! measured in the same run on the same device (DESIGN.md §6). Tests never time anything;
-//! speed claims come from here.
+//! measured in the same run on the same device (docs/ARCHITECTURE.md, "Performance
+//! method"). Tests never time anything; speed claims come from here.
 
 use crate::error::{Error, Result};
 use crate::gpu::{select, Gpu, PipelineStatistics};
 use crate::render::floors::Floors;
-use crate::render::frame::COLOR_FORMAT;
+use crate::render::targets::COLOR_FORMAT;
 use crate::render::{RenderSettings, Renderer};
 use crate::style::Style;
 use serde_json::{json, Value};

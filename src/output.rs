@@ -31,6 +31,15 @@ impl std::fmt::Display for Written {
     }
 }
 
+/// Creates folder `dir` and its parents, if missing, for the files a command writes.
+pub fn create_dir(dir: &Path) -> Result<()> {
+    std::fs::create_dir_all(dir).map_err(|source| Error::Io {
+        action: "create",
+        path: dir.to_path_buf(),
+        source,
+    })
+}
+
 /// Whether `path` names standard output (`-`).
 pub fn is_stdout(path: &Path) -> bool {
     path.as_os_str() == "-"

@@ -75,7 +75,7 @@ pub(crate) fn validation_result(gpu: &afrohair::gpu::Gpu) -> Result<()> {
 
 /// `--width` and `--height` within what the renderer accepts.
 pub(crate) fn check_size(width: u32, height: u32) -> Result<()> {
-    let max = afrohair::render::frame::MAX_SIDE;
+    let max = afrohair::render::targets::MAX_SIDE;
     if width == 0 || height == 0 || width > max || height > max {
         return Err(Error::Input(format!(
             "--width and --height must be between 1 and {max}, got {width}x{height}"

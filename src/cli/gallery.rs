@@ -1,7 +1,7 @@
 //! `afrohair gallery`: every preset into a folder with a contact sheet.
 
 use super::common::{check_size, open_gpu, validation_result};
-use afrohair::error::{Error, Result};
+use afrohair::error::Result;
 use afrohair::render::{RenderSettings, Renderer};
 use afrohair::style::presets;
 use std::path::PathBuf;
@@ -16,11 +16,7 @@ pub(crate) fn html_escape(s: &str) -> String {
 pub(crate) fn gallery(device: Option<String>, out: PathBuf, width: u32, height: u32) -> Result<()> {
     check_size(width, height)?;
     let started = Instant::now();
-    std::fs::create_dir_all(&out).map_err(|source| Error::Io {
-        action: "create",
-        path: out.clone(),
-        source,
-    })?;
+    afrohair::output::create_dir(&out)?;
     // One device and one set of pipelines for every preset; the GPU serializes the work.
     let gpu = open_gpu(device)?;
     let mut renderer = Renderer::new(&gpu)?;

@@ -13,11 +13,7 @@ pub(crate) fn textures(device: Option<String>, source: &StyleSource, out: PathBu
             style.name
         )));
     }
-    std::fs::create_dir_all(&out).map_err(|source| Error::Io {
-        action: "create",
-        path: out.clone(),
-        source,
-    })?;
+    afrohair::output::create_dir(&out)?;
     let gpu = open_gpu(device)?;
     let renderer = Renderer::new(&gpu)?;
     let scene = renderer.prepare(&style)?;

@@ -3,7 +3,7 @@
 
 use super::hair_file::HairModel;
 use super::obj::{self, ObjMesh};
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::output::write_atomic;
 use crate::render::{PreparedScene, Renderer};
 use crate::shared::STRAND_POINTS;
@@ -86,11 +86,7 @@ pub fn export(
     scene: &PreparedScene,
     dir: &Path,
 ) -> Result<Vec<(PathBuf, String)>> {
-    std::fs::create_dir_all(dir).map_err(|source| Error::Io {
-        action: "create",
-        path: dir.to_path_buf(),
-        source,
-    })?;
+    crate::output::create_dir(dir)?;
     let mut written = Vec::new();
     let mut write = |name: &str, bytes: &[u8], what: String| -> Result<()> {
         let path = dir.join(name);

@@ -1,9 +1,9 @@
 //! Pass: braid and twist wisps (`glsl/braids/`) and the parted-hair scalp cap (`glsl/cap/`).
 
 use super::braid_extrude::BraidBuffers;
-use super::frame::{FrameInputs, RasterTargets};
 use super::osm_pass::{osm_desc, shadow_depth_desc, LightTarget};
 use super::shell_pass::ShellMeshBuffers;
+use super::targets::{FrameInputs, RasterTargets};
 use crate::error::Result;
 use crate::gpu::{Binding, Blend, Gpu, GraphicsDesc, Pipeline};
 use crate::shared::{BIND_FRAME, BIND_OSM, BIND_SHADOW_DEPTH};

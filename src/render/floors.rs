@@ -1,5 +1,5 @@
-//! Floors measured on the device itself, in the same run as the benchmark (DESIGN.md §6):
-//! buffer-copy bandwidth for the passes that write geometry or textures, the bandwidth of a
+//! Floors measured on the device itself, in the same run as the benchmark
+//! (docs/ARCHITECTURE.md, "Performance method"): buffer-copy bandwidth for the passes that write geometry or textures, the bandwidth of a
 //! compute shader that only stores (what any compute pass can reach at best), and a
 //! full-screen alpha-blended quad for each shell layer.
 

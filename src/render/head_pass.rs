@@ -1,7 +1,7 @@
 //! Pass: the head mesh with skin shading (`glsl/head/`).
 
-use super::frame::{FrameInputs, RasterTargets};
 use super::scene::HeadModel;
+use super::targets::{FrameInputs, RasterTargets};
 use crate::error::Result;
 use crate::gpu::{Binding, Blend, Buffer, Gpu, GraphicsDesc, Pipeline};
 use crate::shared::{BIND_FRAME, BIND_OSM, BIND_SHADOW_DEPTH};

@@ -1,8 +1,8 @@
 //! Pass: curly hair as alpha-blended shells and silhouette fins (`glsl/shells/`).
 
-use super::frame::{FrameInputs, RasterTargets};
 use super::osm_pass::{osm_desc, shadow_depth_desc, LightTarget};
 use super::shell_gen::ShellTextures;
+use super::targets::{FrameInputs, RasterTargets};
 use crate::error::Result;
 use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, GraphicsDesc, Pipeline, Sampler};
 use crate::model::curly::{

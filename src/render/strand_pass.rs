@@ -1,7 +1,7 @@
 //! Pass: strands as lit ribbons, or as tubes for Lambert/Phong (`glsl/strands/`).
 
-use super::frame::{FrameInputs, RasterTargets};
 use super::osm_pass::{osm_desc, shadow_depth_desc};
+use super::targets::{FrameInputs, RasterTargets};
 use crate::error::Result;
 use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, GraphicsDesc, Pipeline};
 use crate::shared::{

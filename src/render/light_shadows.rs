@@ -1,0 +1,220 @@
+//! The lights' shadow maps: which lights have them, their targets and uniform buffers, and
+//! the recording of every form of hair into them.
+
+use super::braid_pass::BraidPass;
+use super::osm_pass::{LightTarget, OsmTargets, ShadowDepth};
+use super::prepared::PreparedScene;
+use super::shell_pass::ShellPass;
+use super::strand_pass::{StrandGeometry, StrandPass};
+use super::targets::FrameInputs;
+use super::uniforms::FrameUniforms;
+use crate::error::Result;
+use crate::gpu::{Buffer, Gpu, MemoryLocation};
+use crate::style::{ShadowMode, Shadows, Style};
+use ash::vk;
+
+/// The shadowed lights' maps, as the shadow mode needs them, and one uniform buffer per
+/// light pass. Kept across frames while the shadow settings stay the same.
+pub struct LightShadows {
+    /// The settings the maps were made for.
+    pub settings: Shadows,
+    /// Lights with maps.
+    pub lights: u32,
+    /// Depth map (classic shadow maps and deep opacity maps).
+    pub depth: Option<ShadowDepth>,
+    /// Opacity slices (OSM and deep opacity maps).
+    pub slices: Option<OsmTargets>,
+    pub(super) frames: Vec<Buffer>,
+}
+
+impl LightShadows {
+    /// Allocates the maps of shadow settings `s` for `lights` lights and the light
+    /// passes' uniform buffers.
+    pub fn new(gpu: &Gpu, s: Shadows, lights: u32) -> Result<LightShadows> {
+        let (depth, slices) = match s.mode {
+            ShadowMode::None => (None, None),
+            ShadowMode::Osm => (
+                None,
+                Some(OsmTargets::new(gpu, s.slices, s.resolution, lights)?),
+            ),
+            ShadowMode::ShadowMap => (
+                Some(ShadowDepth::new(
+                    gpu,
+                    crate::shared::SHADOW_MAP_RES,
+                    lights,
+                )?),
+                None,
+            ),
+            ShadowMode::DeepOpacity => (
+                Some(ShadowDepth::new(gpu, s.resolution, lights)?),
+                Some(OsmTargets::new(gpu, s.slices_used(), s.resolution, lights)?),
+            ),
+        };
+        let mut shadows = LightShadows {
+            settings: s,
+            lights,
+            depth,
+            slices,
+            frames: Vec::new(),
+        };
+        shadows.frames = (0..shadows.light_passes().len())
+            .map(|_| {
+                Buffer::new(
+                    gpu,
+                    "light uniforms",
+                    std::mem::size_of::<FrameUniforms>() as u64,
+                    vk::BufferUsageFlags::STORAGE_BUFFER,
+                    MemoryLocation::CpuToGpu,
+                )
+            })
+            .collect::<Result<_>>()?;
+        Ok(shadows)
+    }
+
+    /// Opacity accumulation passes of each light: layered rendering fills a light's
+    /// layers in one.
+    pub(super) fn passes_per_light(&self, t: &OsmTargets) -> u32 {
+        if self.settings.layered {
+            1
+        } else {
+            t.passes() / t.lights
+        }
+    }
+
+    /// The light passes in recording order: every light's depth map (if any) first, then
+    /// each light's opacity accumulation passes, as ((light, pass), resolution, target).
+    pub(super) fn light_passes(&self) -> Vec<((u32, u32), u32, LightTarget)> {
+        let depth = self.depth.iter().flat_map(|d| {
+            (0..d.lights()).map(|light| ((light, 0), d.resolution, LightTarget::Depth))
+        });
+        let slices = self.slices.iter().flat_map(|t| {
+            let per_light = self.passes_per_light(t);
+            let passes = per_light * t.lights;
+            (0..passes).map(move |p| {
+                (
+                    (p / per_light, p % per_light),
+                    t.resolution,
+                    LightTarget::Slices,
+                )
+            })
+        });
+        depth.chain(slices).collect()
+    }
+
+    /// Writes the light passes' uniforms for a frame of `style` with `uniforms`.
+    pub(super) fn write(&mut self, style: &Style, uniforms: &FrameUniforms) {
+        for ((pass, resolution, _), b) in self.light_passes().into_iter().zip(&mut self.frames) {
+            b.write(std::slice::from_ref(
+                &uniforms.for_light(style, pass, resolution),
+            ));
+        }
+    }
+
+    /// Whether the mode draws anything.
+    pub fn any(&self) -> bool {
+        self.depth.is_some() || self.slices.is_some()
+    }
+
+    /// Records the depth map, then the opacity slices; leaves the slices as colour
+    /// attachments (see `OsmTargets::to_sampled`) and the depth map ready for sampling.
+    pub(super) fn record(
+        &self,
+        gpu: &Gpu,
+        cmd: vk::CommandBuffer,
+        passes: (&StrandPass, &BraidPass, &ShellPass),
+        scene: &PreparedScene,
+        blank: &FrameMaps,
+    ) {
+        let mut frames = self.frames.iter();
+        let blank_inputs = |frame| FrameInputs {
+            frame,
+            osm: blank.osm,
+            shadow_depth: blank.depth,
+        };
+        if let Some(d) = &self.depth {
+            let depth_frames: Vec<&Buffer> = frames.by_ref().take(d.lights() as usize).collect();
+            d.record(gpu, cmd, |light| {
+                let inputs = blank_inputs(depth_frames[light as usize]);
+                record_hair(gpu, cmd, passes, scene, &inputs, LightTarget::Depth)
+            });
+        }
+        if let Some(t) = &self.slices {
+            t.to_attachment(gpu, cmd);
+            let layered = self.settings.layered;
+            let per_light = self.passes_per_light(t);
+            for (pass, frame) in frames.enumerate() {
+                let inputs = FrameInputs {
+                    frame,
+                    osm: blank.osm,
+                    shadow_depth: self
+                        .depth
+                        .as_ref()
+                        .map_or(blank.depth, |d| d.descriptor(blank.depth_sampler)),
+                };
+                if layered {
+                    let layers = StrandGeometry::OpacityLayers(t.layers_per_light());
+                    t.record_layered(gpu, cmd, pass as u32 / per_light, || {
+                        for strands in scene.drawn_strands() {
+                            passes.0.record(gpu, cmd, &inputs, strands, layers);
+                        }
+                    });
+                    continue;
+                }
+                t.record_pass(gpu, cmd, pass as u32, || {
+                    record_hair(gpu, cmd, passes, scene, &inputs, LightTarget::Slices)
+                });
+            }
+        }
+    }
+
+    /// The maps as the main passes bind them.
+    pub(super) fn inputs<'a>(&self, frame: &'a Buffer, blank: &FrameMaps) -> FrameInputs<'a> {
+        FrameInputs {
+            frame,
+            osm: self
+                .slices
+                .as_ref()
+                .map_or(blank.osm, |t| t.descriptor(blank.osm_sampler)),
+            shadow_depth: self
+                .depth
+                .as_ref()
+                .map_or(blank.depth, |d| d.descriptor(blank.depth_sampler)),
+        }
+    }
+}
+
+/// Samplers, and the blank maps bound where a mode has none, so every pipeline always has
+/// both of its shadow inputs.
+pub(super) struct FrameMaps {
+    pub(super) osm: vk::DescriptorImageInfo,
+    pub(super) depth: vk::DescriptorImageInfo,
+    pub(super) osm_sampler: vk::Sampler,
+    pub(super) depth_sampler: vk::Sampler,
+}
+
+/// Every form of hair in `scene` drawn into one of the light's maps.
+pub(super) fn record_hair(
+    gpu: &Gpu,
+    cmd: vk::CommandBuffer,
+    (strand_pass, braid_pass, shell_pass): (&StrandPass, &BraidPass, &ShellPass),
+    scene: &PreparedScene,
+    inputs: &FrameInputs,
+    target: LightTarget,
+) {
+    let geometry = match target {
+        LightTarget::Slices => StrandGeometry::Opacity,
+        LightTarget::Depth => StrandGeometry::ShadowDepth,
+    };
+    for strands in scene.drawn_strands() {
+        strand_pass.record(gpu, cmd, inputs, strands, geometry);
+    }
+    for (c, width) in scene.coils() {
+        strand_pass.record(gpu, cmd, inputs, (&c.strands, c.count, width), geometry);
+    }
+    for (b, _) in scene.braids() {
+        braid_pass.record_osm(gpu, cmd, inputs, b, target);
+    }
+    for (buffers, textures) in scene.shells() {
+        shell_pass.record_osm(gpu, cmd, inputs, buffers, textures, target);
+    }
+}

@@ -1,0 +1,177 @@
+//! Reading the generation passes' results back (tests, export, `afrohair textures`).
+
+use super::frame::Renderer;
+use super::light_shadows::LightShadows;
+use super::prepared::PreparedScene;
+use super::uniforms::shadowed_lights;
+use super::uniforms::FrameUniforms;
+use crate::error::Result;
+use crate::gpu::{self, Access, Buffer, Image};
+use crate::shared::STRAND_POINTS;
+use crate::style::ShadowMode;
+use ash::vk;
+use glam::Vec4;
+
+/// IEEE half to f32 (for reading opacity maps back).
+pub(super) fn half_to_f32(h: u16) -> f32 {
+    let sign = if h & 0x8000 != 0 { -1.0 } else { 1.0 };
+    let exp = ((h >> 10) & 0x1f) as i32;
+    let frac = (h & 0x3ff) as f32;
+    sign * match exp {
+        0 => frac * 2f32.powi(-24),
+        31 => f32::INFINITY,
+        _ => (1.0 + frac / 1024.0) * 2f32.powi(exp - 15),
+    }
+}
+
+/// Braid vertices as read back (position + arc length, normal + ring, tangent + wisp) and
+/// triangle indices.
+pub type BraidMesh = (Vec<[f32; 12]>, Vec<u32>);
+
+impl Renderer {
+    /// Runs only the expansion pass and reads every straight layer's strands back, layer
+    /// after layer, [`STRAND_POINTS`] points each (for tests and export).
+    pub fn expand_and_read(&self, scene: &PreparedScene) -> Result<Vec<Vec4>> {
+        let layers = scene.strands().map(|(s, _)| (&s.strands, s.count, s));
+        self.generate_and_read(layers, |cmd, s| self.expand.record(&self.gpu, cmd, s))
+    }
+
+    /// Runs the coil expansion of every curly layer drawn as strands and reads the coiled
+    /// strands back, [`STRAND_POINTS`] points each.
+    pub fn coils_and_read(&self, scene: &PreparedScene) -> Result<Vec<Vec4>> {
+        let layers = scene.coils().map(|(c, _)| (&c.strands, c.count, c));
+        self.generate_and_read(layers, |cmd, c| self.coil_expand.record(&self.gpu, cmd, c))
+    }
+
+    /// For each (strand buffer, strand count, layer): records `generate` for the layer and
+    /// reads its strands back, layer after layer.
+    fn generate_and_read<'a, T: 'a>(
+        &self,
+        layers: impl Iterator<Item = (&'a Buffer, u32, &'a T)>,
+        generate: impl Fn(vk::CommandBuffer, &T),
+    ) -> Result<Vec<Vec4>> {
+        let mut out = Vec::new();
+        for (strands, count, layer) in layers {
+            let host = gpu::submit_once(&self.gpu, |cmd| {
+                generate(cmd, layer);
+                gpu::copy_buffer_to_host(&self.gpu, cmd, strands)
+            })?;
+            let raw: Vec<[f32; 4]> = host.read();
+            let points = count as usize * STRAND_POINTS as usize;
+            out.extend(raw.into_iter().take(points).map(Vec4::from));
+        }
+        Ok(out)
+    }
+
+    /// Runs the shell generation pass and reads mip 0 of every shell back: (opacity,
+    /// tangent) images per shell, or `None` for a style without curly hair.
+    pub fn shell_maps(
+        &self,
+        scene: &PreparedScene,
+    ) -> Result<Option<Vec<(image::RgbaImage, image::RgbaImage)>>> {
+        let Some((_, textures)) = scene.shells().next() else {
+            return Ok(None);
+        };
+        let gpu = &self.gpu;
+        let (o, t) = gpu::submit_once(gpu, |cmd| {
+            self.shell_gen.record(gpu, cmd, textures);
+            let read = |img: &Image| {
+                gpu::image_barrier(
+                    gpu,
+                    cmd,
+                    img,
+                    (
+                        super::readers::SHELL_MAPS,
+                        vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
+                    ),
+                    (Access::TRANSFER_READ, vk::ImageLayout::TRANSFER_SRC_OPTIMAL),
+                );
+                gpu::copy_image_to_buffer(gpu, cmd, img, 4)
+            };
+            Ok((read(&textures.opacity)?, read(&textures.tangent)?))
+        })?;
+        let (w, layers) = (crate::shared::SHELL_TEXELS, textures.params.shells);
+        let split = |b: &Buffer| -> Vec<image::RgbaImage> {
+            let bytes: Vec<u8> = b.read();
+            (0..layers as usize)
+                .map(|l| {
+                    let n = (w * w * 4) as usize;
+                    image::RgbaImage::from_raw(w, w, bytes[l * n..(l + 1) * n].to_vec())
+                        .expect("a full layer")
+                })
+                .collect()
+        };
+        Ok(Some(split(&o).into_iter().zip(split(&t)).collect()))
+    }
+
+    /// Builds the key light's opacity maps alone and reads them back: one Vec of
+    /// accumulated opacity per slice, texels row by row.
+    pub fn opacity_slices(&self, scene: &PreparedScene) -> Result<Vec<Vec<f32>>> {
+        let mut style = scene.style.clone();
+        if style.shadows.slices_used() == 0 {
+            style.shadows.mode = ShadowMode::Osm;
+        }
+        let s = style.shadows;
+        let uniforms = FrameUniforms::new(&style, &style.camera, 1, 1, 1);
+        let gpu = &self.gpu;
+        let mut shadows = LightShadows::new(gpu, s, shadowed_lights(&style))?;
+        shadows.write(&style, &uniforms);
+        let t = shadows.slices.as_ref().expect("a mode with slices");
+        let raster = self.raster(style.shadows.mode)?;
+        let blank = self.blank_maps();
+        let host = gpu::submit_once(gpu, |cmd| {
+            for (st, _) in scene.strands() {
+                self.expand.record(gpu, cmd, st);
+            }
+            for (c, _) in scene.coils() {
+                self.coil_expand.record(gpu, cmd, c);
+            }
+            let passes = (&raster.strands, &raster.braid_pass, &raster.shells);
+            shadows.record(gpu, cmd, passes, scene, &blank);
+            gpu::image_barrier(
+                gpu,
+                cmd,
+                &t.image,
+                (
+                    Access::COLOR_ATTACHMENT,
+                    vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
+                ),
+                (Access::TRANSFER_READ, vk::ImageLayout::TRANSFER_SRC_OPTIMAL),
+            );
+            gpu::copy_image_to_buffer(gpu, cmd, &t.image, 8)
+        })?;
+        let halves: Vec<u16> = host.read();
+        let texels = (t.resolution * t.resolution) as usize;
+        let per = crate::shared::OSM_PER_TARGET as usize;
+        Ok((0..s.slices_used() as usize)
+            .map(|k| {
+                let (layer, channel) = (k / per, k % per);
+                (0..texels)
+                    .map(|i| half_to_f32(halves[(layer * texels + i) * 4 + channel]))
+                    .collect()
+            })
+            .collect())
+    }
+
+    /// Runs the braid extrusion of every braided layer and reads the vertices (12 floats
+    /// each) and indices back as one mesh, or `None` without braids.
+    pub fn braid_mesh(&self, scene: &PreparedScene) -> Result<Option<BraidMesh>> {
+        let gpu = &self.gpu;
+        let mut mesh: Option<BraidMesh> = None;
+        for (braids, _) in scene.braids() {
+            let (v, i) = gpu::submit_once(gpu, |cmd| {
+                self.braid_extrude.record(gpu, cmd, braids);
+                Ok((
+                    gpu::copy_buffer_to_host(gpu, cmd, &braids.vertices)?,
+                    gpu::copy_buffer_to_host(gpu, cmd, &braids.indices)?,
+                ))
+            })?;
+            let (verts, idx): (Vec<[f32; 12]>, Vec<u32>) = (v.read(), i.read());
+            let m = mesh.get_or_insert_with(Default::default);
+            let base = m.0.len() as u32;
+            m.0.extend(verts);
+            m.1.extend(idx.into_iter().map(|k| k + base));
+        }
+        Ok(mesh)
+    }
+}

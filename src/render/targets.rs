@@ -1,0 +1,122 @@
+//! What the raster passes draw into and bind: formats, the frame's targets, the inputs
+//! every pass binds, and what its pipelines are built for. The passes import this, not
+//! the frame, so nothing imports back.
+
+use super::uniforms::FrameUniforms;
+use crate::error::Result;
+use crate::gpu::{Buffer, Gpu, Image, ImageDesc, MemoryLocation};
+use crate::style::ShadowMode;
+use ash::vk;
+
+/// Colour format of every target (linear shading, sRGB storage).
+pub const COLOR_FORMAT: vk::Format = vk::Format::R8G8B8A8_SRGB;
+/// Depth format.
+pub const DEPTH_FORMAT: vk::Format = vk::Format::D32_SFLOAT;
+/// Largest image side accepted.
+pub const MAX_SIDE: u32 = 8192;
+
+/// What every raster pass binds: the frame's uniforms and the key light's opacity maps.
+pub struct FrameInputs<'a> {
+    /// Per-frame uniforms.
+    pub frame: &'a Buffer,
+    /// The opacity shadow maps (a 1×1 blank array when the mode has none).
+    pub osm: vk::DescriptorImageInfo,
+    /// The light's depth map (a 1×1 blank when the mode has none).
+    pub shadow_depth: vk::DescriptorImageInfo,
+}
+
+impl FrameInputs<'_> {
+    /// The three bindings, for pipelines that need nothing else.
+    pub fn bound(&self) -> [crate::gpu::Bound; 3] {
+        [
+            crate::gpu::Bound::Buffer(crate::shared::BIND_FRAME, self.frame.descriptor()),
+            crate::gpu::Bound::Image(crate::shared::BIND_OSM, self.osm),
+            crate::gpu::Bound::Image(crate::shared::BIND_SHADOW_DEPTH, self.shadow_depth),
+        ]
+    }
+}
+
+/// What a raster pass's pipelines are built for: the frame's targets and its shadow mode.
+#[derive(Debug, Clone, Copy)]
+pub struct RasterTargets {
+    /// Colour target format.
+    pub color: vk::Format,
+    /// Depth target format.
+    pub depth: vk::Format,
+    /// MSAA samples.
+    pub samples: vk::SampleCountFlags,
+    /// Shadow mode the shading code is specialized for (see `glsl/common/osm.glsl`).
+    pub shadow: ShadowMode,
+}
+
+impl RasterTargets {
+    /// The pipelines' specialization constants: SPEC_SHADOW_MODE, and SPEC_LIGHT_PASS for
+    /// the camera's view (`osm_desc` and `shadow_depth_desc` set the light's).
+    pub fn specialization(&self) -> [u32; 2] {
+        [self.shadow.shader_value(), crate::shared::LIGHT_PASS_NONE]
+    }
+}
+
+/// The render targets of one frame size and its uniform buffer, kept across frames.
+pub(super) struct FrameTargets {
+    pub(super) width: u32,
+    pub(super) height: u32,
+    pub(super) color: Image,
+    pub(super) depth: Image,
+    pub(super) resolved: Image,
+    pub(super) frame: Buffer,
+}
+
+impl FrameTargets {
+    pub(super) fn new(
+        gpu: &Gpu,
+        w: u32,
+        h: u32,
+        samples: vk::SampleCountFlags,
+    ) -> Result<FrameTargets> {
+        let attach = |usage| ImageDesc {
+            width: w,
+            height: h,
+            layers: 1,
+            mips: 1,
+            format: COLOR_FORMAT,
+            usage,
+            samples,
+        };
+        let color_usage = if samples == vk::SampleCountFlags::TYPE_1 {
+            vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::TRANSFER_SRC
+        } else {
+            vk::ImageUsageFlags::COLOR_ATTACHMENT
+        };
+        Ok(FrameTargets {
+            width: w,
+            height: h,
+            color: Image::new(gpu, "msaa colour", attach(color_usage))?,
+            depth: Image::new(
+                gpu,
+                "depth",
+                ImageDesc {
+                    format: DEPTH_FORMAT,
+                    ..attach(vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT)
+                },
+            )?,
+            resolved: Image::new(
+                gpu,
+                "resolved colour",
+                ImageDesc {
+                    samples: vk::SampleCountFlags::TYPE_1,
+                    ..attach(
+                        vk::ImageUsageFlags::COLOR_ATTACHMENT | vk::ImageUsageFlags::TRANSFER_SRC,
+                    )
+                },
+            )?,
+            frame: Buffer::new(
+                gpu,
+                "frame uniforms",
+                std::mem::size_of::<FrameUniforms>() as u64,
+                vk::BufferUsageFlags::STORAGE_BUFFER,
+                MemoryLocation::CpuToGpu,
+            )?,
+        })
+    }
+}

@@ -1,0 +1,158 @@
+//! The frame's uniforms, as the shaders read them, and each light's view of the hair.
+
+use super::camera::Camera;
+use crate::shared::MAX_LIGHTS;
+use crate::style::Style;
+use glam::{Mat4, Vec4};
+
+/// Per-frame uniforms; mirrors `glsl/common/frame.glsl` (std140).
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+pub struct FrameUniforms {
+    pub(super) view_proj: Mat4,
+    pub(super) eye: Vec4,
+    pub(super) light_dir: [Vec4; MAX_LIGHTS as usize],
+    pub(super) light_color: [Vec4; MAX_LIGHTS as usize],
+    pub(super) ambient: Vec4,
+    pub(super) hair_color: Vec4,
+    pub(super) spec_color: Vec4,
+    pub(super) material0: Vec4,
+    pub(super) material1: Vec4,
+    pub(super) skin_color: Vec4,
+    pub(super) viewport: Vec4,
+    pub(super) options: Vec4,
+    pub(super) light_view_proj: [Mat4; MAX_LIGHTS as usize],
+    pub(super) osm: Vec4,
+    pub(super) shadow: Vec4,
+}
+
+const _: () = assert!(
+    std::mem::size_of::<FrameUniforms>()
+        == 64 * (1 + MAX_LIGHTS as usize) + 16 * (1 + 2 * MAX_LIGHTS as usize + 10)
+);
+
+impl FrameUniforms {
+    /// Uniforms for `style` seen through `camera` at `width`×`height` with `samples` MSAA.
+    pub fn new(
+        style: &Style,
+        camera: &Camera,
+        width: u32,
+        height: u32,
+        samples: u32,
+    ) -> FrameUniforms {
+        let look = &style.look;
+        let mut light_dir = [Vec4::ZERO; MAX_LIGHTS as usize];
+        let mut light_color = [Vec4::ZERO; MAX_LIGHTS as usize];
+        for (i, l) in look.lights.iter().take(MAX_LIGHTS as usize).enumerate() {
+            light_dir[i] = l.direction.extend(if l.point { 1.0 } else { 0.0 });
+            light_color[i] = l.color.extend(0.0);
+        }
+        let m = &look.illumination;
+        let s = &style.shadows;
+        let depth_span = light_space(style, 0).2;
+        let light_view_proj = std::array::from_fn(|i| light_space(style, i).0);
+        FrameUniforms {
+            view_proj: camera.view_proj(width as f32 / height as f32),
+            eye: camera.eye().extend(camera.pixel_angle(height)),
+            light_dir,
+            light_color,
+            ambient: look
+                .ambient
+                .extend(look.lights.len().min(MAX_LIGHTS as usize) as f32),
+            hair_color: look.hair_color.extend(0.0),
+            spec_color: look.spec_color.extend(look.scalp_tint),
+            material0: Vec4::new(m.ka as f32, m.kd as f32, m.ks as f32, m.n as f32),
+            material1: Vec4::new(
+                m.k as f32,
+                m.rho_reflect as f32,
+                m.rho_transmit as f32,
+                look.mode.shader_value() as f32,
+            ),
+            skin_color: look.skin_color.extend(0.0),
+            viewport: Vec4::new(
+                width as f32,
+                height as f32,
+                1.0 / width as f32,
+                1.0 / height as f32,
+            ),
+            options: Vec4::new(samples as f32, 0.0, 0.0, 0.0),
+            light_view_proj,
+            osm: Vec4::new(
+                s.slices_used() as f32,
+                s.sigma,
+                s.layers_per_light() as f32,
+                0.0,
+            ),
+            shadow: Vec4::new(
+                0.0,
+                s.deep_layer_mm / 1000.0 / depth_span,
+                SHADOW_BIAS_M / depth_span,
+                shadowed_lights(style) as f32,
+            ),
+        }
+    }
+
+    /// The uniforms of light `light`'s opacity accumulation pass `pass`: seen from that
+    /// light, for its slices starting at `pass` × 16, with ribbons one map texel wide. The
+    /// depth-map pipelines take the same uniforms (they are specialized by SPEC_LIGHT_PASS).
+    pub fn for_light(
+        &self,
+        style: &Style,
+        (light, pass): (u32, u32),
+        resolution: u32,
+    ) -> FrameUniforms {
+        let (view_proj, eye, distance) = light_space(style, light as usize);
+        let per_pass = (crate::shared::OSM_PER_TARGET * crate::shared::OSM_TARGETS_PER_PASS) as f32;
+        let r = resolution as f32;
+        FrameUniforms {
+            view_proj,
+            eye: eye.extend(2.0 * LIGHT_RADIUS / r / distance),
+            viewport: Vec4::new(r, r, 1.0 / r, 1.0 / r),
+            options: Vec4::new(1.0, light as f32, 0.0, 0.0),
+            osm: self.osm.with_w(pass as f32 * per_pass),
+            // No light looks up its own maps while they are drawn.
+            shadow: self.shadow.with_w(0.0),
+            ..*self
+        }
+    }
+}
+
+/// Depth bias of the classic shadow map, m: a few texels of 0.3 mm, so that a strand does
+/// not shadow itself.
+const SHADOW_BIAS_M: f32 = 0.002;
+
+/// Radius (m) of the sphere around the head that the lights' maps cover.
+pub const LIGHT_RADIUS: f32 = 0.32;
+
+/// Light `i`'s orthographic view of the hair: depth 0..1 spans the sphere of LIGHT_RADIUS
+/// around the head, so the K slices lie between the hair's near and far bounds. Returns
+/// the matrix, an eye point on the light side, and its distance.
+pub fn light_space(style: &Style, i: usize) -> (Mat4, glam::Vec3, f32) {
+    let centre = glam::Vec3::new(0.0, -0.07, -0.01) * style.head.scale;
+    let to_light = style.look.lights.get(i).map_or(glam::Vec3::Y, |l| {
+        if l.point {
+            (l.direction - centre).normalize_or(glam::Vec3::Y)
+        } else {
+            l.direction.normalize_or(glam::Vec3::Y)
+        }
+    });
+    let r = LIGHT_RADIUS * style.head.scale;
+    let eye = centre + to_light * (2.0 * r);
+    let up = if to_light.y.abs() > 0.95 {
+        glam::Vec3::Z
+    } else {
+        glam::Vec3::Y
+    };
+    let view = Mat4::look_at_rh(eye, centre, up);
+    let proj = Mat4::orthographic_rh(-r, r, -r, r, r, 3.0 * r);
+    (proj * view, eye, 2.0 * r)
+}
+
+/// How many of `style`'s lights cast hair shadows: the first `shadows.lights` of them.
+pub fn shadowed_lights(style: &Style) -> u32 {
+    style
+        .shadows
+        .lights
+        .min(style.look.lights.len() as u32)
+        .clamp(1, MAX_LIGHTS)
+}
