@@ -2,24 +2,18 @@
 //!
 //! generation (compute) → light maps → head → strands → coils → braids → shells → resolve → readback
 
-use super::braid_extrude::BraidExtrudePass;
-use super::braid_pass::BraidPass;
 use super::camera::Camera;
-use super::coil_expand::CoilExpandPass;
-use super::head_pass::HeadPass;
+use super::forms::{self, Form};
 use super::light_shadows::{FrameMaps, LightShadows};
 use super::osm_pass::{OsmTargets, ShadowDepth};
+use super::pipelines::{ComputePasses, Pipelines, RasterPasses};
 use super::prepared::PreparedScene;
-use super::shell_gen::ShellGenPass;
-use super::shell_pass::ShellPass;
-use super::strand_expand::StrandExpandPass;
-use super::strand_pass::{StrandGeometry, StrandPass};
-use super::targets::{FrameTargets, RasterTargets, COLOR_FORMAT, DEPTH_FORMAT, MAX_SIDE};
+use super::targets::{FrameTargets, MAX_SIDE};
 use super::uniforms::shadowed_lights;
 use super::uniforms::FrameUniforms;
 use crate::error::{Error, Result};
 use crate::gpu::{self, Access, Gpu, Image, PassTime, Profiler, Sampler};
-use crate::style::{IlluminationMode, ShadowMode};
+use crate::style::ShadowMode;
 use ash::vk;
 use std::sync::atomic::Ordering;
 use std::sync::Arc;
@@ -67,43 +61,11 @@ pub struct Rendered {
     pub gpu_bytes: u64,
 }
 
-/// The raster pipelines, built for one shadow mode.
-pub(super) struct RasterPasses {
-    pub(super) head: HeadPass,
-    pub(super) strands: StrandPass,
-    pub(super) shells: ShellPass,
-    pub(super) braid_pass: BraidPass,
-}
-
-impl RasterPasses {
-    pub(super) fn new(
-        gpu: &Gpu,
-        samples: vk::SampleCountFlags,
-        shadow: ShadowMode,
-    ) -> Result<RasterPasses> {
-        let t = RasterTargets {
-            color: COLOR_FORMAT,
-            depth: DEPTH_FORMAT,
-            samples,
-            shadow,
-        };
-        Ok(RasterPasses {
-            head: HeadPass::new(gpu, t)?,
-            strands: StrandPass::new(gpu, t)?,
-            shells: ShellPass::new(gpu, t)?,
-            braid_pass: BraidPass::new(gpu, t)?,
-        })
-    }
-}
-
 /// The pipelines of every pass.
 pub struct Renderer {
     pub(super) gpu: Gpu,
     pub(super) samples: vk::SampleCountFlags,
-    pub(super) expand: StrandExpandPass,
-    pub(super) shell_gen: ShellGenPass,
-    pub(super) coil_expand: CoilExpandPass,
-    pub(super) braid_extrude: BraidExtrudePass,
+    pub(super) compute: ComputePasses,
     pub(super) raster: std::sync::Mutex<Vec<(ShadowMode, Arc<RasterPasses>)>>,
     pub(super) osm_sampler: Sampler,
     pub(super) depth_sampler: Sampler,
@@ -121,10 +83,7 @@ impl Renderer {
         Ok(Renderer {
             gpu: gpu.clone(),
             samples,
-            expand: StrandExpandPass::new(gpu)?,
-            shell_gen: ShellGenPass::new(gpu)?,
-            coil_expand: CoilExpandPass::new(gpu)?,
-            braid_extrude: BraidExtrudePass::new(gpu)?,
+            compute: ComputePasses::new(gpu)?,
             raster: std::sync::Mutex::new(vec![(
                 ShadowMode::Osm,
                 Arc::new(RasterPasses::new(gpu, samples, ShadowMode::Osm)?),
@@ -237,50 +196,29 @@ impl Renderer {
             height: h,
         };
         let profiler = &mut self.profiler;
-        let (shell_gen, shell_pass, coil_expand) =
-            (&self.shell_gen, &raster.shells, &self.coil_expand);
-        let (braid_extrude, braid_pass) = (&self.braid_extrude, &raster.braid_pass);
-        let (expand, head_pass, strand_pass, resolve_mode) = (
-            &self.expand,
-            &raster.head,
-            &raster.strands,
-            self.samples != vk::SampleCountFlags::TYPE_1,
-        );
-
-        for (b, _) in scene.shells() {
-            b.face(settings.camera.eye());
+        let p = Pipelines {
+            gpu: &gpu,
+            compute: &self.compute,
+            raster: &raster,
+        };
+        let resolve_mode = self.samples != vk::SampleCountFlags::TYPE_1;
+        for f in scene.forms() {
+            f.face(settings.camera.eye());
         }
         let generate = settings.regenerate || !scene.generated.load(Ordering::Acquire);
         let readback = gpu::submit_once(&gpu, |cmd| {
             profiler.begin_frame(cmd);
-            // One timed pass per form, over all of its layers.
-            if generate && scene.strands().next().is_some() {
-                profiler.pass(cmd, "strand expansion", |cmd| {
-                    scene
-                        .strands()
-                        .for_each(|(s, _)| expand.record(&gpu, cmd, s))
-                });
-            }
-            if generate && scene.shells().next().is_some() {
-                profiler.pass(cmd, "shell generation", |cmd| {
-                    scene
-                        .shells()
-                        .for_each(|(_, t)| shell_gen.record(&gpu, cmd, t))
-                });
-            }
-            if generate && scene.coils().next().is_some() {
-                profiler.pass(cmd, "coil expansion", |cmd| {
-                    scene
-                        .coils()
-                        .for_each(|(c, _)| coil_expand.record(&gpu, cmd, c))
-                });
-            }
-            if generate && scene.braids().next().is_some() {
-                profiler.pass(cmd, "braid extrusion", |cmd| {
-                    scene
-                        .braids()
-                        .for_each(|(b, _)| braid_extrude.record(&gpu, cmd, b))
-                });
+            // One timed pass per generation pass, over all the layers that have it.
+            for &name in forms::GENERATION.iter().filter(|_| generate) {
+                let layers: Vec<&dyn Form> = scene
+                    .forms()
+                    .filter(|f| f.generation() == Some(name))
+                    .collect();
+                if !layers.is_empty() {
+                    profiler.pass(cmd, name, |cmd| {
+                        layers.iter().for_each(|f| f.generate(&p, cmd))
+                    });
+                }
             }
             if shadows.any() {
                 let name = match scene.style.shadows.mode {
@@ -289,8 +227,7 @@ impl Renderer {
                     _ => "opacity shadow maps",
                 };
                 profiler.pass(cmd, name, |cmd| {
-                    let passes = (strand_pass, braid_pass, shell_pass);
-                    shadows.record(&gpu, cmd, passes, scene, &blank);
+                    shadows.record(&gpu, cmd, &p, scene, &blank);
                     if let Some(t) = &shadows.slices {
                         t.to_sampled(&gpu, cmd);
                     }
@@ -350,52 +287,19 @@ impl Renderer {
             let end = || unsafe { gpu.device.cmd_end_rendering(cmd) };
             profiler.pass(cmd, "head", |_| {
                 begin(vk::AttachmentLoadOp::CLEAR, false);
-                head_pass.record(&gpu, cmd, frame, &scene.head_buffers);
+                raster.head.record(&gpu, cmd, frame, &scene.head_buffers);
                 end();
             });
-            if scene.drawn_strands().next().is_some() {
-                let geometry = if scene.style.look.mode == IlluminationMode::LambertPhong {
-                    StrandGeometry::Tubes
-                } else {
-                    StrandGeometry::Ribbons
-                };
-                profiler.pass(cmd, "strands", |_| {
+            // One timed pass per camera pass, over all the layers drawn in it.
+            for &name in forms::CAMERA {
+                let layers: Vec<&dyn Form> = scene.forms().filter(|f| f.camera() == name).collect();
+                if layers.is_empty() {
+                    continue;
+                }
+                profiler.pass(cmd, name, |_| {
                     begin(vk::AttachmentLoadOp::LOAD, false);
-                    for strands in scene.drawn_strands() {
-                        strand_pass.record(&gpu, cmd, frame, strands, geometry);
-                    }
-                    end();
-                });
-            }
-            if scene.coils().next().is_some() {
-                profiler.pass(cmd, "coiled strands", |_| {
-                    begin(vk::AttachmentLoadOp::LOAD, false);
-                    for (c, width) in scene.coils() {
-                        strand_pass.record(
-                            &gpu,
-                            cmd,
-                            frame,
-                            (&c.strands, c.count, width),
-                            StrandGeometry::Ribbons,
-                        );
-                    }
-                    end();
-                });
-            }
-            if scene.braids().next().is_some() {
-                profiler.pass(cmd, "braids", |_| {
-                    begin(vk::AttachmentLoadOp::LOAD, false);
-                    for (b, cap) in scene.braids() {
-                        braid_pass.record(&gpu, cmd, frame, b, cap.map(|(m, l)| (m, l)));
-                    }
-                    end();
-                });
-            }
-            if scene.shells().next().is_some() {
-                profiler.pass(cmd, "shells", |_| {
-                    begin(vk::AttachmentLoadOp::LOAD, false);
-                    for (buffers, textures) in scene.shells() {
-                        shell_pass.record(&gpu, cmd, frame, buffers, textures);
+                    for f in &layers {
+                        f.draw(&p, cmd, frame, &scene.style);
                     }
                     end();
                 });

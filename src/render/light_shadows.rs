@@ -1,11 +1,10 @@
 //! The lights' shadow maps: which lights have them, their targets and uniform buffers, and
 //! the recording of every form of hair into them.
 
-use super::braid_pass::BraidPass;
+use super::forms;
 use super::osm_pass::{LightTarget, OsmTargets, ShadowDepth};
+use super::pipelines::Pipelines;
 use super::prepared::PreparedScene;
-use super::shell_pass::ShellPass;
-use super::strand_pass::{StrandGeometry, StrandPass};
 use super::targets::FrameInputs;
 use super::uniforms::FrameUniforms;
 use crate::error::Result;
@@ -121,7 +120,7 @@ impl LightShadows {
         &self,
         gpu: &Gpu,
         cmd: vk::CommandBuffer,
-        passes: (&StrandPass, &BraidPass, &ShellPass),
+        passes: &Pipelines,
         scene: &PreparedScene,
         blank: &FrameMaps,
     ) {
@@ -135,7 +134,7 @@ impl LightShadows {
             let depth_frames: Vec<&Buffer> = frames.by_ref().take(d.lights() as usize).collect();
             d.record(gpu, cmd, |light| {
                 let inputs = blank_inputs(depth_frames[light as usize]);
-                record_hair(gpu, cmd, passes, scene, &inputs, LightTarget::Depth)
+                record_hair(cmd, passes, scene, &inputs, LightTarget::Depth)
             });
         }
         if let Some(t) = &self.slices {
@@ -152,16 +151,16 @@ impl LightShadows {
                         .map_or(blank.depth, |d| d.descriptor(blank.depth_sampler)),
                 };
                 if layered {
-                    let layers = StrandGeometry::OpacityLayers(t.layers_per_light());
+                    let layers = t.layers_per_light();
                     t.record_layered(gpu, cmd, pass as u32 / per_light, || {
-                        for strands in scene.drawn_strands() {
-                            passes.0.record(gpu, cmd, &inputs, strands, layers);
+                        for f in scene.forms() {
+                            f.draw_light_layers(passes, cmd, &inputs, layers);
                         }
                     });
                     continue;
                 }
                 t.record_pass(gpu, cmd, pass as u32, || {
-                    record_hair(gpu, cmd, passes, scene, &inputs, LightTarget::Slices)
+                    record_hair(cmd, passes, scene, &inputs, LightTarget::Slices)
                 });
             }
         }
@@ -192,29 +191,18 @@ pub(super) struct FrameMaps {
     pub(super) depth_sampler: vk::Sampler,
 }
 
-/// Every form of hair in `scene` drawn into one of the light's maps.
+/// Every form of hair in `scene` drawn into one of the light's maps, in the camera's
+/// order of forms.
 pub(super) fn record_hair(
-    gpu: &Gpu,
     cmd: vk::CommandBuffer,
-    (strand_pass, braid_pass, shell_pass): (&StrandPass, &BraidPass, &ShellPass),
+    passes: &Pipelines,
     scene: &PreparedScene,
     inputs: &FrameInputs,
     target: LightTarget,
 ) {
-    let geometry = match target {
-        LightTarget::Slices => StrandGeometry::Opacity,
-        LightTarget::Depth => StrandGeometry::ShadowDepth,
-    };
-    for strands in scene.drawn_strands() {
-        strand_pass.record(gpu, cmd, inputs, strands, geometry);
-    }
-    for (c, width) in scene.coils() {
-        strand_pass.record(gpu, cmd, inputs, (&c.strands, c.count, width), geometry);
-    }
-    for (b, _) in scene.braids() {
-        braid_pass.record_osm(gpu, cmd, inputs, b, target);
-    }
-    for (buffers, textures) in scene.shells() {
-        shell_pass.record_osm(gpu, cmd, inputs, buffers, textures, target);
+    for &name in forms::CAMERA {
+        for f in scene.forms().filter(|f| f.camera() == name) {
+            f.draw_light(passes, cmd, inputs, target);
+        }
     }
 }

@@ -1,7 +1,9 @@
 //! Reading the generation passes' results back (tests, export, `afrohair textures`).
 
+use super::forms::{BraidLayer, CoilLayer, ShellLayer, StraightLayer};
 use super::frame::Renderer;
 use super::light_shadows::LightShadows;
+use super::pipelines::Pipelines;
 use super::prepared::PreparedScene;
 use super::uniforms::shadowed_lights;
 use super::uniforms::FrameUniforms;
@@ -32,15 +34,23 @@ impl Renderer {
     /// Runs only the expansion pass and reads every straight layer's strands back, layer
     /// after layer, [`STRAND_POINTS`] points each (for tests and export).
     pub fn expand_and_read(&self, scene: &PreparedScene) -> Result<Vec<Vec4>> {
-        let layers = scene.strands().map(|(s, _)| (&s.strands, s.count, s));
-        self.generate_and_read(layers, |cmd, s| self.expand.record(&self.gpu, cmd, s))
+        let layers = scene
+            .layers_of::<StraightLayer>()
+            .map(|l| (&l.buffers.strands, l.buffers.count, &l.buffers));
+        self.generate_and_read(layers, |cmd, s| {
+            self.compute.expand.record(&self.gpu, cmd, s)
+        })
     }
 
     /// Runs the coil expansion of every curly layer drawn as strands and reads the coiled
     /// strands back, [`STRAND_POINTS`] points each.
     pub fn coils_and_read(&self, scene: &PreparedScene) -> Result<Vec<Vec4>> {
-        let layers = scene.coils().map(|(c, _)| (&c.strands, c.count, c));
-        self.generate_and_read(layers, |cmd, c| self.coil_expand.record(&self.gpu, cmd, c))
+        let layers = scene
+            .layers_of::<CoilLayer>()
+            .map(|l| (&l.coils.strands, l.coils.count, &l.coils));
+        self.generate_and_read(layers, |cmd, c| {
+            self.compute.coil_expand.record(&self.gpu, cmd, c)
+        })
     }
 
     /// For each (strand buffer, strand count, layer): records `generate` for the layer and
@@ -69,12 +79,12 @@ impl Renderer {
         &self,
         scene: &PreparedScene,
     ) -> Result<Option<Vec<(image::RgbaImage, image::RgbaImage)>>> {
-        let Some((_, textures)) = scene.shells().next() else {
+        let Some(ShellLayer { textures, .. }) = scene.layers_of::<ShellLayer>().next() else {
             return Ok(None);
         };
         let gpu = &self.gpu;
         let (o, t) = gpu::submit_once(gpu, |cmd| {
-            self.shell_gen.record(gpu, cmd, textures);
+            self.compute.shell_gen.record(gpu, cmd, textures);
             let read = |img: &Image| {
                 gpu::image_barrier(
                     gpu,
@@ -120,14 +130,15 @@ impl Renderer {
         let raster = self.raster(style.shadows.mode)?;
         let blank = self.blank_maps();
         let host = gpu::submit_once(gpu, |cmd| {
-            for (st, _) in scene.strands() {
-                self.expand.record(gpu, cmd, st);
+            let p = Pipelines {
+                gpu,
+                compute: &self.compute,
+                raster: &raster,
+            };
+            for f in scene.forms() {
+                f.generate(&p, cmd);
             }
-            for (c, _) in scene.coils() {
-                self.coil_expand.record(gpu, cmd, c);
-            }
-            let passes = (&raster.strands, &raster.braid_pass, &raster.shells);
-            shadows.record(gpu, cmd, passes, scene, &blank);
+            shadows.record(gpu, cmd, &p, scene, &blank);
             gpu::image_barrier(
                 gpu,
                 cmd,
@@ -158,9 +169,12 @@ impl Renderer {
     pub fn braid_mesh(&self, scene: &PreparedScene) -> Result<Option<BraidMesh>> {
         let gpu = &self.gpu;
         let mut mesh: Option<BraidMesh> = None;
-        for (braids, _) in scene.braids() {
+        for BraidLayer {
+            buffers: braids, ..
+        } in scene.layers_of::<BraidLayer>()
+        {
             let (v, i) = gpu::submit_once(gpu, |cmd| {
-                self.braid_extrude.record(gpu, cmd, braids);
+                self.compute.braid_extrude.record(gpu, cmd, braids);
                 Ok((
                     gpu::copy_buffer_to_host(gpu, cmd, &braids.vertices)?,
                     gpu::copy_buffer_to_host(gpu, cmd, &braids.indices)?,

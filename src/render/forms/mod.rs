@@ -1,0 +1,107 @@
+//! The forms of hair, each one module behind one interface, [`Form`]: what the frame asks
+//! of a layer (generation, the light passes, the camera pass, the bytes it writes).
+//!
+//! A new form is a module here, its passes and `glsl/` folders as any pass's, and one arm
+//! in [`prepare`]; it names its profiler scopes in [`GENERATION`] and [`CAMERA`].
+
+mod braids;
+mod coils;
+mod imported;
+mod shells;
+mod straight;
+
+pub use braids::BraidLayer;
+pub use coils::CoilLayer;
+pub use imported::ImportedLayer;
+pub use shells::ShellLayer;
+pub use straight::StraightLayer;
+
+use super::osm_pass::LightTarget;
+use super::pipelines::Pipelines;
+use super::scene::HeadModel;
+use super::targets::FrameInputs;
+use crate::error::Result;
+use crate::gpu::Gpu;
+use crate::model::scalp::Scalp;
+use crate::style::{Hair, HairLayer, Style};
+use ash::vk;
+use std::any::Any;
+
+/// The generation passes' profiler scopes, in the order the frame runs them.
+pub const GENERATION: &[&str] = &[
+    "strand expansion",
+    "shell generation",
+    "coil expansion",
+    "braid extrusion",
+];
+
+/// The camera passes' profiler scopes after the head, in drawing order: shells last, as
+/// they blend over everything. The light passes draw in the same order.
+pub const CAMERA: &[&str] = &["strands", "coiled strands", "braids", "shells"];
+
+/// One layer's hair on the GPU, whatever its form.
+pub trait Form: Send + Sync {
+    /// Its generation pass's scope (one of [`GENERATION`]), if it has one.
+    fn generation(&self) -> Option<&'static str> {
+        None
+    }
+    /// Its camera pass's scope (one of [`CAMERA`]).
+    fn camera(&self) -> &'static str;
+    /// Records its generation pass.
+    fn generate(&self, _p: &Pipelines, _cmd: vk::CommandBuffer) {}
+    /// Draws it into one of a light's maps.
+    fn draw_light(
+        &self,
+        p: &Pipelines,
+        cmd: vk::CommandBuffer,
+        inputs: &FrameInputs,
+        target: LightTarget,
+    );
+    /// Draws it into every opacity layer of a light at once (layered accumulation), where
+    /// the form can; strands can.
+    fn draw_light_layers(
+        &self,
+        _p: &Pipelines,
+        _cmd: vk::CommandBuffer,
+        _inputs: &FrameInputs,
+        _layers: u32,
+    ) {
+    }
+    /// Draws it from the camera, lit, for `style`.
+    fn draw(&self, p: &Pipelines, cmd: vk::CommandBuffer, inputs: &FrameInputs, style: &Style);
+    /// Bytes its generation pass writes per frame (what the copy floor compares with).
+    fn bytes_written(&self) -> u64 {
+        0
+    }
+    /// Picks what it draws for an eye at `eye` (back-facing shells are skipped).
+    fn face(&self, _eye: glam::Vec3) {}
+    /// The layer as itself, for the read-backs of one form (export, tests).
+    fn as_any(&self) -> &dyn Any;
+}
+
+/// Bytes of `count` expanded strands.
+fn strand_bytes(count: u32) -> u64 {
+    count as u64 * crate::shared::STRAND_POINTS as u64 * 16
+}
+
+/// Makes `layer` of `style` ready on the GPU over `scalp` (the layer's region of the
+/// head's); `None` for a layer with nothing to draw.
+pub fn prepare(
+    gpu: &Gpu,
+    layer: &HairLayer,
+    style: &Style,
+    head: &HeadModel,
+    scalp: &Scalp,
+) -> Result<Option<Box<dyn Form>>> {
+    let form: Box<dyn Form> = match &layer.hair {
+        Hair::Straight(h) => match StraightLayer::new(gpu, h, style.seed, head, scalp)? {
+            Some(l) => Box::new(l),
+            None => return Ok(None),
+        },
+        Hair::Curly(c) if c.explicit => Box::new(CoilLayer::new(gpu, scalp, c, style.seed)?),
+        Hair::Curly(c) => Box::new(ShellLayer::new(gpu, scalp, c, style.seed)?),
+        Hair::Braids(b) => Box::new(BraidLayer::new(gpu, b, head, scalp)?),
+        Hair::Imported(h) => Box::new(ImportedLayer::new(gpu, h, &layer.region, head)?),
+    };
+    Ok(Some(form))
+}

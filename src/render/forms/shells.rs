@@ -1,0 +1,75 @@
+//! Natural curly hair as textured shells (paper §3.1): concentric layers over the scalp
+//! whose opacity and tangent maps a compute pass grows from random coils, with fins at
+//! the silhouette.
+
+use super::Form;
+use crate::error::Result;
+use crate::gpu::Gpu;
+use crate::model::curly::CurlyParams;
+use crate::model::scalp::Scalp;
+use crate::render::osm_pass::LightTarget;
+use crate::render::pipelines::Pipelines;
+use crate::render::shell_gen::ShellTextures;
+use crate::render::shell_pass::ShellBuffers;
+use crate::render::targets::FrameInputs;
+use crate::style::Style;
+use ash::vk;
+use std::any::Any;
+
+/// A curly layer as shells: the mesh and its maps.
+pub struct ShellLayer {
+    /// The shell and fin meshes.
+    pub buffers: ShellBuffers,
+    /// Every shell's opacity and tangent maps.
+    pub textures: ShellTextures,
+}
+
+impl ShellLayer {
+    /// The shells of `c` over `scalp`.
+    pub fn new(gpu: &Gpu, scalp: &Scalp, c: &CurlyParams, seed: u32) -> Result<ShellLayer> {
+        let mesh = crate::model::curly::shell_mesh(scalp, c);
+        Ok(ShellLayer {
+            buffers: ShellBuffers::new(gpu, &mesh, c)?,
+            textures: ShellTextures::new(gpu, c.gen_params(seed))?,
+        })
+    }
+}
+
+impl Form for ShellLayer {
+    fn generation(&self) -> Option<&'static str> {
+        Some("shell generation")
+    }
+    fn camera(&self) -> &'static str {
+        "shells"
+    }
+    fn generate(&self, p: &Pipelines, cmd: vk::CommandBuffer) {
+        p.compute.shell_gen.record(p.gpu, cmd, &self.textures);
+    }
+    fn draw_light(
+        &self,
+        p: &Pipelines,
+        cmd: vk::CommandBuffer,
+        inputs: &FrameInputs,
+        target: LightTarget,
+    ) {
+        let shells = &p.raster.shells;
+        shells.record_osm(p.gpu, cmd, inputs, &self.buffers, &self.textures, target);
+    }
+    fn draw(&self, p: &Pipelines, cmd: vk::CommandBuffer, inputs: &FrameInputs, _style: &Style) {
+        p.raster
+            .shells
+            .record(p.gpu, cmd, inputs, &self.buffers, &self.textures);
+    }
+    fn bytes_written(&self) -> u64 {
+        // Two RGBA8 maps per shell, plus a third more for their mips.
+        let texels =
+            (crate::shared::SHELL_TEXELS as u64).pow(2) * self.textures.params.shells as u64;
+        texels * 4 * 2 * 4 / 3
+    }
+    fn face(&self, eye: glam::Vec3) {
+        self.buffers.face(eye);
+    }
+    fn as_any(&self) -> &dyn Any {
+        self
+    }
+}
