@@ -3,7 +3,7 @@
 //! generation (compute) → light maps → head → strands → coils → braids → shells → resolve → readback
 
 use super::camera::Camera;
-use super::forms::{self, Form};
+use super::forms::{self, Form, Pass};
 use super::light_shadows::{FrameMaps, LightShadows};
 use super::osm_pass::{OsmTargets, ShadowDepth};
 use super::pipelines::{ComputePasses, Pipelines, RasterPasses};
@@ -298,8 +298,13 @@ impl Renderer {
                 }
                 profiler.pass(cmd, name, |_| {
                     begin(vk::AttachmentLoadOp::LOAD, false);
+                    let pass = Pass {
+                        p: &p,
+                        cmd,
+                        inputs: frame,
+                    };
                     for f in &layers {
-                        f.draw(&p, cmd, frame, &scene.style);
+                        f.draw(&pass, &scene.style);
                     }
                     end();
                 });

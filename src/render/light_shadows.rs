@@ -1,7 +1,7 @@
 //! The lights' shadow maps: which lights have them, their targets and uniform buffers, and
 //! the recording of every form of hair into them.
 
-use super::forms;
+use super::forms::{self, Pass};
 use super::osm_pass::{LightTarget, OsmTargets, ShadowDepth};
 use super::pipelines::Pipelines;
 use super::prepared::PreparedScene;
@@ -153,8 +153,13 @@ impl LightShadows {
                 if layered {
                     let layers = t.layers_per_light();
                     t.record_layered(gpu, cmd, pass as u32 / per_light, || {
+                        let pass = Pass {
+                            p: passes,
+                            cmd,
+                            inputs: &inputs,
+                        };
                         for f in scene.forms() {
-                            f.draw_light_layers(passes, cmd, &inputs, layers);
+                            f.draw_light_layers(&pass, layers);
                         }
                     });
                     continue;
@@ -200,9 +205,14 @@ pub(super) fn record_hair(
     inputs: &FrameInputs,
     target: LightTarget,
 ) {
+    let pass = Pass {
+        p: passes,
+        cmd,
+        inputs,
+    };
     for &name in forms::CAMERA {
         for f in scene.forms().filter(|f| f.camera() == name) {
-            f.draw_light(passes, cmd, inputs, target);
+            f.draw_light(&pass, target);
         }
     }
 }

@@ -1,7 +1,7 @@
 //! Braids and twists (paper §3.3): wisps extruded on the GPU along eq. (2) or (3) as
 //! generalized cylinders, over a scalp cap textured with the partings of their layout.
 
-use super::Form;
+use super::{Form, Pass};
 use crate::error::Result;
 use crate::gpu::Gpu;
 use crate::model::scalp::Scalp;
@@ -11,7 +11,6 @@ use crate::render::osm_pass::LightTarget;
 use crate::render::pipelines::Pipelines;
 use crate::render::scene::HeadModel;
 use crate::render::shell_pass::ShellMeshBuffers;
-use crate::render::targets::FrameInputs;
 use crate::style::{BraidHair, Style};
 use ash::vk;
 use std::any::Any;
@@ -71,27 +70,20 @@ impl BraidLayer {
 }
 
 impl Form for BraidLayer {
-    fn generation(&self) -> Option<&'static str> {
-        Some("braid extrusion")
-    }
-    fn camera(&self) -> &'static str {
-        "braids"
+    fn scopes(&self) -> (Option<&'static str>, &'static str) {
+        (Some("braid extrusion"), "braids")
     }
     fn generate(&self, p: &Pipelines, cmd: vk::CommandBuffer) {
         p.compute.braid_extrude.record(p.gpu, cmd, &self.buffers);
     }
-    fn draw_light(
-        &self,
-        p: &Pipelines,
-        cmd: vk::CommandBuffer,
-        inputs: &FrameInputs,
-        target: LightTarget,
-    ) {
+    fn draw_light(&self, pass: &Pass, target: LightTarget) {
+        let &Pass { p, cmd, inputs } = pass;
         p.raster
             .braid_pass
             .record_osm(p.gpu, cmd, inputs, &self.buffers, target);
     }
-    fn draw(&self, p: &Pipelines, cmd: vk::CommandBuffer, inputs: &FrameInputs, _style: &Style) {
+    fn draw(&self, pass: &Pass, _style: &Style) {
+        let &Pass { p, cmd, inputs } = pass;
         let cap = self.cap.as_ref().map(|(m, l)| (m, l));
         p.raster
             .braid_pass

@@ -1,8 +1,8 @@
 //! Curly hair drawn as explicit coiled strands (`--explicit-coils`): the same coils as the
 //! shells' textures, expanded on the GPU, for comparison.
 
-use super::straight::light_geometry;
-use super::{strand_bytes, Form};
+use super::straight::{draw_strands, light_geometry};
+use super::{strand_bytes, Form, Pass};
 use crate::error::Result;
 use crate::gpu::Gpu;
 use crate::model::curly::CurlyParams;
@@ -11,7 +11,6 @@ use crate::render::coil_expand::CoilStrands;
 use crate::render::osm_pass::LightTarget;
 use crate::render::pipelines::Pipelines;
 use crate::render::strand_pass::StrandGeometry;
-use crate::render::targets::FrameInputs;
 use crate::style::Style;
 use ash::vk;
 use std::any::Any;
@@ -38,30 +37,17 @@ impl CoilLayer {
 }
 
 impl Form for CoilLayer {
-    fn generation(&self) -> Option<&'static str> {
-        Some("coil expansion")
-    }
-    fn camera(&self) -> &'static str {
-        "coiled strands"
+    fn scopes(&self) -> (Option<&'static str>, &'static str) {
+        (Some("coil expansion"), "coiled strands")
     }
     fn generate(&self, p: &Pipelines, cmd: vk::CommandBuffer) {
         p.compute.coil_expand.record(p.gpu, cmd, &self.coils);
     }
-    fn draw_light(
-        &self,
-        p: &Pipelines,
-        cmd: vk::CommandBuffer,
-        inputs: &FrameInputs,
-        target: LightTarget,
-    ) {
-        p.raster
-            .strands
-            .record(p.gpu, cmd, inputs, self.strands(), light_geometry(target));
+    fn draw_light(&self, pass: &Pass, target: LightTarget) {
+        draw_strands(pass, self.strands(), light_geometry(target));
     }
-    fn draw(&self, p: &Pipelines, cmd: vk::CommandBuffer, inputs: &FrameInputs, _style: &Style) {
-        p.raster
-            .strands
-            .record(p.gpu, cmd, inputs, self.strands(), StrandGeometry::Ribbons);
+    fn draw(&self, pass: &Pass, _style: &Style) {
+        draw_strands(pass, self.strands(), StrandGeometry::Ribbons);
     }
     fn bytes_written(&self) -> u64 {
         strand_bytes(self.coils.count)

@@ -1,14 +1,12 @@
 //! Strands from someone else's `.hair` file, drawn as straight hair is.
 
-use super::straight::{camera_geometry, light_geometry};
-use super::Form;
+use super::straight::{camera_geometry, draw_strands, light_geometry};
+use super::{Form, Pass};
 use crate::error::Result;
 use crate::gpu::{Buffer, Gpu};
 use crate::render::osm_pass::LightTarget;
-use crate::render::pipelines::Pipelines;
 use crate::render::scene::HeadModel;
 use crate::render::strand_pass::StrandGeometry;
-use crate::render::targets::FrameInputs;
 use crate::style::{ImportedHair, Region, Style};
 use ash::vk;
 use std::any::Any;
@@ -43,43 +41,24 @@ impl ImportedLayer {
     }
 }
 
+impl ImportedLayer {
+    fn strands(&self) -> (&Buffer, u32, f32) {
+        (&self.strands, self.count, self.width)
+    }
+}
+
 impl Form for ImportedLayer {
-    fn camera(&self) -> &'static str {
-        "strands"
+    fn scopes(&self) -> (Option<&'static str>, &'static str) {
+        (None, "strands")
     }
-    fn draw_light(
-        &self,
-        p: &Pipelines,
-        cmd: vk::CommandBuffer,
-        inputs: &FrameInputs,
-        target: LightTarget,
-    ) {
-        let strands = (&self.strands, self.count, self.width);
-        p.raster
-            .strands
-            .record(p.gpu, cmd, inputs, strands, light_geometry(target));
+    fn draw_light(&self, pass: &Pass, target: LightTarget) {
+        draw_strands(pass, self.strands(), light_geometry(target));
     }
-    fn draw_light_layers(
-        &self,
-        p: &Pipelines,
-        cmd: vk::CommandBuffer,
-        inputs: &FrameInputs,
-        layers: u32,
-    ) {
-        let strands = (&self.strands, self.count, self.width);
-        p.raster.strands.record(
-            p.gpu,
-            cmd,
-            inputs,
-            strands,
-            StrandGeometry::OpacityLayers(layers),
-        );
+    fn draw_light_layers(&self, pass: &Pass, layers: u32) {
+        draw_strands(pass, self.strands(), StrandGeometry::OpacityLayers(layers));
     }
-    fn draw(&self, p: &Pipelines, cmd: vk::CommandBuffer, inputs: &FrameInputs, style: &Style) {
-        let strands = (&self.strands, self.count, self.width);
-        p.raster
-            .strands
-            .record(p.gpu, cmd, inputs, strands, camera_geometry(style));
+    fn draw(&self, pass: &Pass, style: &Style) {
+        draw_strands(pass, self.strands(), camera_geometry(style));
     }
     fn as_any(&self) -> &dyn Any {
         self

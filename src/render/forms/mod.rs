@@ -39,36 +39,32 @@ pub const GENERATION: &[&str] = &[
 /// they blend over everything. The light passes draw in the same order.
 pub const CAMERA: &[&str] = &["strands", "coiled strands", "braids", "shells"];
 
+/// A light or camera pass being recorded: the pipelines, the command buffer and what the
+/// pass binds.
+#[derive(Clone, Copy)]
+pub struct Pass<'a> {
+    /// The pipelines.
+    pub p: &'a Pipelines<'a>,
+    /// The command buffer.
+    pub cmd: vk::CommandBuffer,
+    /// The frame's (or the light's) bindings.
+    pub inputs: &'a FrameInputs<'a>,
+}
+
 /// One layer's hair on the GPU, whatever its form.
 pub trait Form: Send + Sync {
-    /// Its generation pass's scope (one of [`GENERATION`]), if it has one.
-    fn generation(&self) -> Option<&'static str> {
-        None
-    }
-    /// Its camera pass's scope (one of [`CAMERA`]).
-    fn camera(&self) -> &'static str;
+    /// Its profiler scopes: its generation pass (one of [`GENERATION`]), if it has one,
+    /// and its camera pass (one of [`CAMERA`]).
+    fn scopes(&self) -> (Option<&'static str>, &'static str);
     /// Records its generation pass.
     fn generate(&self, _p: &Pipelines, _cmd: vk::CommandBuffer) {}
     /// Draws it into one of a light's maps.
-    fn draw_light(
-        &self,
-        p: &Pipelines,
-        cmd: vk::CommandBuffer,
-        inputs: &FrameInputs,
-        target: LightTarget,
-    );
+    fn draw_light(&self, pass: &Pass, target: LightTarget);
     /// Draws it into every opacity layer of a light at once (layered accumulation), where
     /// the form can; strands can.
-    fn draw_light_layers(
-        &self,
-        _p: &Pipelines,
-        _cmd: vk::CommandBuffer,
-        _inputs: &FrameInputs,
-        _layers: u32,
-    ) {
-    }
+    fn draw_light_layers(&self, _pass: &Pass, _layers: u32) {}
     /// Draws it from the camera, lit, for `style`.
-    fn draw(&self, p: &Pipelines, cmd: vk::CommandBuffer, inputs: &FrameInputs, style: &Style);
+    fn draw(&self, pass: &Pass, style: &Style);
     /// Bytes its generation pass writes per frame (what the copy floor compares with).
     fn bytes_written(&self) -> u64 {
         0
@@ -77,6 +73,15 @@ pub trait Form: Send + Sync {
     fn face(&self, _eye: glam::Vec3) {}
     /// The layer as itself, for the read-backs of one form (export, tests).
     fn as_any(&self) -> &dyn Any;
+
+    /// Its generation pass's scope, if any.
+    fn generation(&self) -> Option<&'static str> {
+        self.scopes().0
+    }
+    /// Its camera pass's scope.
+    fn camera(&self) -> &'static str {
+        self.scopes().1
+    }
 }
 
 /// Bytes of `count` expanded strands.

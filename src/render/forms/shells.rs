@@ -2,7 +2,7 @@
 //! whose opacity and tangent maps a compute pass grows from random coils, with fins at
 //! the silhouette.
 
-use super::Form;
+use super::{Form, Pass};
 use crate::error::Result;
 use crate::gpu::Gpu;
 use crate::model::curly::CurlyParams;
@@ -11,7 +11,6 @@ use crate::render::osm_pass::LightTarget;
 use crate::render::pipelines::Pipelines;
 use crate::render::shell_gen::ShellTextures;
 use crate::render::shell_pass::ShellBuffers;
-use crate::render::targets::FrameInputs;
 use crate::style::Style;
 use ash::vk;
 use std::any::Any;
@@ -36,26 +35,19 @@ impl ShellLayer {
 }
 
 impl Form for ShellLayer {
-    fn generation(&self) -> Option<&'static str> {
-        Some("shell generation")
-    }
-    fn camera(&self) -> &'static str {
-        "shells"
+    fn scopes(&self) -> (Option<&'static str>, &'static str) {
+        (Some("shell generation"), "shells")
     }
     fn generate(&self, p: &Pipelines, cmd: vk::CommandBuffer) {
         p.compute.shell_gen.record(p.gpu, cmd, &self.textures);
     }
-    fn draw_light(
-        &self,
-        p: &Pipelines,
-        cmd: vk::CommandBuffer,
-        inputs: &FrameInputs,
-        target: LightTarget,
-    ) {
+    fn draw_light(&self, pass: &Pass, target: LightTarget) {
+        let &Pass { p, cmd, inputs } = pass;
         let shells = &p.raster.shells;
         shells.record_osm(p.gpu, cmd, inputs, &self.buffers, &self.textures, target);
     }
-    fn draw(&self, p: &Pipelines, cmd: vk::CommandBuffer, inputs: &FrameInputs, _style: &Style) {
+    fn draw(&self, pass: &Pass, _style: &Style) {
+        let &Pass { p, cmd, inputs } = pass;
         p.raster
             .shells
             .record(p.gpu, cmd, inputs, &self.buffers, &self.textures);

@@ -1,16 +1,15 @@
 //! Straightened hair (paper §3.2): strands expanded on the GPU from control hairs, drawn as
 //! ribbons (tubes for Lambert/Phong, Fig. 6a).
 
-use super::{strand_bytes, Form};
+use super::{strand_bytes, Form, Pass};
 use crate::error::Result;
-use crate::gpu::Gpu;
+use crate::gpu::{Buffer, Gpu};
 use crate::model::scalp::Scalp;
 use crate::render::osm_pass::LightTarget;
 use crate::render::pipelines::Pipelines;
 use crate::render::scene::{self, HeadModel, StraightModel};
 use crate::render::strand_expand::StrandBuffers;
 use crate::render::strand_pass::StrandGeometry;
-use crate::render::targets::FrameInputs;
 use crate::style::{IlluminationMode, StraightHair, Style};
 use ash::vk;
 use std::any::Any;
@@ -45,7 +44,7 @@ impl StraightLayer {
         }))
     }
 
-    fn strands(&self) -> (&crate::gpu::Buffer, u32, f32) {
+    fn strands(&self) -> (&Buffer, u32, f32) {
         (&self.buffers.strands, self.buffers.count, self.width)
     }
 }
@@ -67,45 +66,29 @@ pub(super) fn light_geometry(target: LightTarget) -> StrandGeometry {
     }
 }
 
+/// Draws `strands` (buffer, count, width) as `geometry` in `pass`.
+pub(super) fn draw_strands(pass: &Pass, strands: (&Buffer, u32, f32), geometry: StrandGeometry) {
+    let Pass { p, cmd, inputs } = *pass;
+    p.raster
+        .strands
+        .record(p.gpu, cmd, inputs, strands, geometry);
+}
+
 impl Form for StraightLayer {
-    fn generation(&self) -> Option<&'static str> {
-        Some("strand expansion")
-    }
-    fn camera(&self) -> &'static str {
-        "strands"
+    fn scopes(&self) -> (Option<&'static str>, &'static str) {
+        (Some("strand expansion"), "strands")
     }
     fn generate(&self, p: &Pipelines, cmd: vk::CommandBuffer) {
         p.compute.expand.record(p.gpu, cmd, &self.buffers);
     }
-    fn draw_light(
-        &self,
-        p: &Pipelines,
-        cmd: vk::CommandBuffer,
-        inputs: &FrameInputs,
-        target: LightTarget,
-    ) {
-        let geometry = light_geometry(target);
-        p.raster
-            .strands
-            .record(p.gpu, cmd, inputs, self.strands(), geometry);
+    fn draw_light(&self, pass: &Pass, target: LightTarget) {
+        draw_strands(pass, self.strands(), light_geometry(target));
     }
-    fn draw_light_layers(
-        &self,
-        p: &Pipelines,
-        cmd: vk::CommandBuffer,
-        inputs: &FrameInputs,
-        layers: u32,
-    ) {
-        let geometry = StrandGeometry::OpacityLayers(layers);
-        p.raster
-            .strands
-            .record(p.gpu, cmd, inputs, self.strands(), geometry);
+    fn draw_light_layers(&self, pass: &Pass, layers: u32) {
+        draw_strands(pass, self.strands(), StrandGeometry::OpacityLayers(layers));
     }
-    fn draw(&self, p: &Pipelines, cmd: vk::CommandBuffer, inputs: &FrameInputs, style: &Style) {
-        let geometry = camera_geometry(style);
-        p.raster
-            .strands
-            .record(p.gpu, cmd, inputs, self.strands(), geometry);
+    fn draw(&self, pass: &Pass, style: &Style) {
+        draw_strands(pass, self.strands(), camera_geometry(style));
     }
     fn bytes_written(&self) -> u64 {
         strand_bytes(self.buffers.count)
