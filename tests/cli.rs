@@ -538,8 +538,8 @@ fn the_default_output_name_follows_the_style() {
 fn a_lost_device_has_its_own_exit_code_and_leaves_no_file() {
     let out = tmp("lost.png");
     let _ = std::fs::remove_file(&out);
-    // Submission 2 is the frame (1 builds the blank light maps).
-    for at in ["1", "2"] {
+    // Submissions 1 and 2 build the blank light maps; 3 is the frame.
+    for at in ["1", "3"] {
         let o = bin()
             .args([
                 "render", "--style", "straight", "--width", "32", "--height", "24",
