@@ -1,9 +1,11 @@
 //! Hairstyles: what to render, validated before any GPU work. Presets live in [`presets`].
 
+mod diagnostics;
 pub mod file;
 pub mod names;
 pub mod presets;
 pub mod print;
+pub mod tables;
 pub mod values;
 
 use crate::error::{Error, Result};
