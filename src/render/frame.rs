@@ -210,13 +210,13 @@ impl Renderer {
             profiler.begin_frame(cmd);
             // One timed pass per generation pass, over all the layers that have it.
             for &name in forms::GENERATION.iter().filter(|_| generate) {
-                let layers: Vec<&dyn Form> = scene
-                    .forms()
-                    .filter(|f| f.generation() == Some(name))
-                    .collect();
-                if !layers.is_empty() {
+                let of_pass = |f: &&dyn Form| f.generation() == Some(name);
+                if scene.forms().any(|f| of_pass(&f)) {
                     profiler.pass(cmd, name, |cmd| {
-                        layers.iter().for_each(|f| f.generate(&p, cmd))
+                        scene
+                            .forms()
+                            .filter(of_pass)
+                            .for_each(|f| f.generate(&p, cmd))
                     });
                 }
             }
@@ -292,8 +292,8 @@ impl Renderer {
             });
             // One timed pass per camera pass, over all the layers drawn in it.
             for &name in forms::CAMERA {
-                let layers: Vec<&dyn Form> = scene.forms().filter(|f| f.camera() == name).collect();
-                if layers.is_empty() {
+                let of_pass = |f: &&dyn Form| f.camera() == name;
+                if !scene.forms().any(|f| of_pass(&f)) {
                     continue;
                 }
                 profiler.pass(cmd, name, |_| {
@@ -303,7 +303,7 @@ impl Renderer {
                         cmd,
                         inputs: frame,
                     };
-                    for f in &layers {
+                    for f in scene.forms().filter(of_pass) {
                         f.draw(&pass, &scene.style);
                     }
                     end();

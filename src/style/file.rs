@@ -525,6 +525,11 @@ fn braids_from(
 
 /// Parses and validates a style from TOML text; `origin` names it in messages.
 pub fn parse(text: &str, origin: &str) -> Result<Style> {
+    parse_named(text, origin).map(|(style, _)| style)
+}
+
+/// [`parse`], and whether the file has a `name` key.
+fn parse_named(text: &str, origin: &str) -> Result<(Style, bool)> {
     let file: StyleFile = toml::from_str(text).map_err(|e| {
         let message = e.message().to_string();
         let place = e
@@ -550,11 +555,12 @@ pub fn parse(text: &str, origin: &str) -> Result<Style> {
         }
         other => other,
     };
+    let named = file.name.is_some();
     let (style, paths) = file.apply().map_err(with_place)?;
     style
         .validate_with(|i, form| paths[i].clone().unwrap_or_else(|| form.to_string()))
         .map_err(with_place)?;
-    Ok(style)
+    Ok((style, named))
 }
 
 /// Reads, parses and validates a style file.
@@ -564,7 +570,7 @@ pub fn load(path: &Path) -> Result<Style> {
         path: path.to_path_buf(),
         source,
     })?;
-    let mut style = parse(&text, &path.display().to_string())?;
+    let (mut style, named) = parse_named(&text, &path.display().to_string())?;
     // Imported hair files and head meshes are found next to the style file.
     let dir = path.parent().unwrap_or(Path::new(""));
     if let Some(m) = &mut style.head_mesh {
@@ -582,7 +588,6 @@ pub fn load(path: &Path) -> Result<Style> {
         }
     }
     // Without a `name` key the style is named after its file, not after its base preset.
-    let named = toml::from_str::<toml::Table>(&text).is_ok_and(|t| t.contains_key("name"));
     if !named || style.name.is_empty() {
         style.name = path
             .file_stem()
