@@ -3,6 +3,7 @@
 mod buffer;
 mod commands;
 mod context;
+mod graphics;
 mod image;
 mod pipeline;
 mod profiler;
@@ -16,6 +17,7 @@ pub use commands::{
 };
 pub use context::{list_devices, Gpu, GpuOptions, GpuShared};
 pub use gpu_allocator::MemoryLocation;
+pub use graphics::{Blend, GraphicsDesc};
 pub use image::{aspect_of, Image, ImageDesc, Sampler};
-pub use pipeline::{pipeline_counts, Binding, Blend, Bound, GraphicsDesc, Pipeline};
+pub use pipeline::{pipeline_counts, Binding, Bound, Pipeline};
 pub use profiler::{PassTime, PipelineStatistics, Profiler};

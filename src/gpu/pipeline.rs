@@ -4,6 +4,7 @@
 //! alive, shares it: a hot reload rebuilds only what changed, and never holds two copies of
 //! an unchanged pipeline at once (on lavapipe each one holds its JIT-compiled code).
 
+use super::graphics::{self, GraphicsDesc};
 use super::{shaders, Gpu};
 use crate::error::{Result, VkContext};
 use ash::vk;
@@ -92,56 +93,6 @@ pub enum Bound {
     Texels(u32, vk::BufferView),
 }
 
-/// Colour blending of a graphics pipeline.
-#[derive(Debug, Clone, Copy, PartialEq, Hash)]
-pub enum Blend {
-    /// Overwrite.
-    Opaque,
-    /// Premultiplied-alpha "over".
-    PremultipliedOver,
-    /// Sum (accumulating opacity).
-    Additive,
-}
-
-/// What a graphics pipeline is.
-#[derive(Clone, Copy)]
-pub struct GraphicsDesc<'a> {
-    /// Vertex shader path under `glsl/`.
-    pub vertex: &'a str,
-    /// Fragment shader path under `glsl/`.
-    pub fragment: &'a str,
-    /// Descriptor bindings.
-    pub bindings: &'a [Binding],
-    /// Push-constant bytes.
-    pub push_size: u32,
-    /// Vertex buffer bindings (empty for vertex pulling).
-    pub vertex_bindings: &'a [vk::VertexInputBindingDescription],
-    /// Vertex attributes.
-    pub vertex_attributes: &'a [vk::VertexInputAttributeDescription],
-    /// Primitive topology.
-    pub topology: vk::PrimitiveTopology,
-    /// Colour target format.
-    pub color_format: vk::Format,
-    /// Depth target format.
-    pub depth_format: vk::Format,
-    /// MSAA samples.
-    pub samples: vk::SampleCountFlags,
-    /// Blending.
-    pub blend: Blend,
-    /// Depth writes.
-    pub depth_write: bool,
-    /// Back-face culling.
-    pub cull_back: bool,
-    /// Alpha to coverage (order-independent thin-strand coverage under MSAA).
-    pub alpha_to_coverage: bool,
-    /// Specialization constants of both stages: value i has `constant_id` i
-    /// (`SPEC_SHADOW_MODE` and `SPEC_LIGHT_PASS` in `glsl/common/shared.glsl`).
-    pub specialization: [u32; 2],
-    /// Colour attachments, all of `color_format` (several for packed opacity slices, none
-    /// for depth-only passes).
-    pub color_count: u32,
-}
-
 /// A pipeline, its layout and its push-descriptor set layout.
 pub struct Pipeline {
     /// The Vulkan objects, destroyed when the last pipeline sharing them goes.
@@ -152,11 +103,11 @@ pub struct Pipeline {
 }
 
 /// The Vulkan objects of a pipeline.
-struct Handles {
-    gpu: Gpu,
-    raw: vk::Pipeline,
-    layout: vk::PipelineLayout,
-    set_layout: vk::DescriptorSetLayout,
+pub(super) struct Handles {
+    pub(super) gpu: Gpu,
+    pub(super) raw: vk::Pipeline,
+    pub(super) layout: vk::PipelineLayout,
+    pub(super) set_layout: vk::DescriptorSetLayout,
 }
 
 impl Drop for Handles {
@@ -224,7 +175,7 @@ fn key(gpu: &Gpu, name: &str, words: &[&[u32]], hash_rest: impl FnOnce(&mut dyn 
     h.finish()
 }
 
-fn module(gpu: &Gpu, path: &str, words: &[u32]) -> Result<vk::ShaderModule> {
+pub(super) fn module(gpu: &Gpu, path: &str, words: &[u32]) -> Result<vk::ShaderModule> {
     let m = unsafe {
         gpu.device
             .create_shader_module(&vk::ShaderModuleCreateInfo::default().code(words), None)
@@ -234,7 +185,7 @@ fn module(gpu: &Gpu, path: &str, words: &[u32]) -> Result<vk::ShaderModule> {
     Ok(m)
 }
 
-fn layouts(
+pub(super) fn layouts(
     gpu: &Gpu,
     name: &str,
     bindings: &[Binding],
@@ -335,131 +286,7 @@ impl Pipeline {
         let (vs_words, fs_words) = (shaders::spirv(d.vertex)?, shaders::spirv(d.fragment)?);
         let key = key(gpu, name, &[&vs_words, &fs_words], |h| d.hash(h));
         shared(key, d.bindings, vk::PipelineBindPoint::GRAPHICS, || {
-            Self::build_graphics(gpu, name, d, &vs_words, &fs_words)
-        })
-    }
-
-    fn build_graphics(
-        gpu: &Gpu,
-        name: &str,
-        d: &GraphicsDesc,
-        vs_words: &[u32],
-        fs_words: &[u32],
-    ) -> Result<Handles> {
-        let (set_layout, layout) = layouts(gpu, name, d.bindings, d.push_size)?;
-        let vs = module(gpu, d.vertex, vs_words)?;
-        let fs = module(gpu, d.fragment, fs_words)?;
-        let entries: Vec<_> = (0..d.specialization.len() as u32)
-            .map(|i| vk::SpecializationMapEntry {
-                constant_id: i,
-                offset: 4 * i,
-                size: 4,
-            })
-            .collect();
-        let data: Vec<u8> = d
-            .specialization
-            .iter()
-            .flat_map(|v| v.to_ne_bytes())
-            .collect();
-        let spec = vk::SpecializationInfo::default()
-            .map_entries(&entries)
-            .data(&data);
-        let stages = [
-            vk::PipelineShaderStageCreateInfo::default()
-                .stage(vk::ShaderStageFlags::VERTEX)
-                .module(vs)
-                .name(c"main")
-                .specialization_info(&spec),
-            vk::PipelineShaderStageCreateInfo::default()
-                .stage(vk::ShaderStageFlags::FRAGMENT)
-                .module(fs)
-                .name(c"main")
-                .specialization_info(&spec),
-        ];
-        let vertex_input = vk::PipelineVertexInputStateCreateInfo::default()
-            .vertex_binding_descriptions(d.vertex_bindings)
-            .vertex_attribute_descriptions(d.vertex_attributes);
-        let assembly = vk::PipelineInputAssemblyStateCreateInfo::default().topology(d.topology);
-        let viewport = vk::PipelineViewportStateCreateInfo::default()
-            .viewport_count(1)
-            .scissor_count(1);
-        let raster = vk::PipelineRasterizationStateCreateInfo::default()
-            .polygon_mode(vk::PolygonMode::FILL)
-            .cull_mode(if d.cull_back {
-                vk::CullModeFlags::BACK
-            } else {
-                vk::CullModeFlags::NONE
-            })
-            .front_face(vk::FrontFace::COUNTER_CLOCKWISE)
-            .line_width(1.0);
-        let multisample = vk::PipelineMultisampleStateCreateInfo::default()
-            .rasterization_samples(d.samples)
-            .alpha_to_coverage_enable(d.alpha_to_coverage);
-        let depth = vk::PipelineDepthStencilStateCreateInfo::default()
-            .depth_test_enable(true)
-            .depth_write_enable(d.depth_write)
-            .depth_compare_op(vk::CompareOp::LESS_OR_EQUAL);
-        let attachment = match d.blend {
-            Blend::Opaque | Blend::Additive => vk::PipelineColorBlendAttachmentState::default()
-                .color_write_mask(vk::ColorComponentFlags::RGBA),
-            Blend::PremultipliedOver => vk::PipelineColorBlendAttachmentState::default()
-                .blend_enable(true)
-                .src_color_blend_factor(vk::BlendFactor::ONE)
-                .dst_color_blend_factor(vk::BlendFactor::ONE_MINUS_SRC_ALPHA)
-                .color_blend_op(vk::BlendOp::ADD)
-                .src_alpha_blend_factor(vk::BlendFactor::ONE)
-                .dst_alpha_blend_factor(vk::BlendFactor::ONE_MINUS_SRC_ALPHA)
-                .alpha_blend_op(vk::BlendOp::ADD)
-                .color_write_mask(vk::ColorComponentFlags::RGBA),
-        };
-        let attachment = if d.blend == Blend::Additive {
-            vk::PipelineColorBlendAttachmentState::default()
-                .blend_enable(true)
-                .src_color_blend_factor(vk::BlendFactor::ONE)
-                .dst_color_blend_factor(vk::BlendFactor::ONE)
-                .color_blend_op(vk::BlendOp::ADD)
-                .src_alpha_blend_factor(vk::BlendFactor::ONE)
-                .dst_alpha_blend_factor(vk::BlendFactor::ONE)
-                .alpha_blend_op(vk::BlendOp::ADD)
-                .color_write_mask(vk::ColorComponentFlags::RGBA)
-        } else {
-            attachment
-        };
-        let attachments = vec![attachment; d.color_count as usize];
-        let blend = vk::PipelineColorBlendStateCreateInfo::default().attachments(&attachments);
-        let dynamic_states = [vk::DynamicState::VIEWPORT, vk::DynamicState::SCISSOR];
-        let dynamic = vk::PipelineDynamicStateCreateInfo::default().dynamic_states(&dynamic_states);
-        let color_formats = vec![d.color_format; d.color_count as usize];
-        let mut rendering = vk::PipelineRenderingCreateInfo::default()
-            .color_attachment_formats(&color_formats)
-            .depth_attachment_format(d.depth_format);
-        let info = [vk::GraphicsPipelineCreateInfo::default()
-            .stages(&stages)
-            .vertex_input_state(&vertex_input)
-            .input_assembly_state(&assembly)
-            .viewport_state(&viewport)
-            .rasterization_state(&raster)
-            .multisample_state(&multisample)
-            .depth_stencil_state(&depth)
-            .color_blend_state(&blend)
-            .dynamic_state(&dynamic)
-            .layout(layout)
-            .push_next(&mut rendering)];
-        let raw = unsafe {
-            gpu.device
-                .create_graphics_pipelines(vk::PipelineCache::null(), &info, None)
-        };
-        unsafe {
-            gpu.device.destroy_shader_module(vs, None);
-            gpu.device.destroy_shader_module(fs, None);
-        }
-        let raw = raw.map_err(|(_, e)| e).vk("creating a graphics pipeline")?[0];
-        gpu.name(raw, name);
-        Ok(Handles {
-            gpu: gpu.clone(),
-            raw,
-            layout,
-            set_layout,
+            graphics::build(gpu, name, d, &vs_words, &fs_words)
         })
     }
 
@@ -523,7 +350,7 @@ impl Pipeline {
 }
 
 /// Lets `#[derive(Hash)]` types hash into a `dyn Hasher`.
-struct HashAdapter<'a>(&'a mut dyn Hasher);
+pub(super) struct HashAdapter<'a>(pub(super) &'a mut dyn Hasher);
 
 impl Hasher for HashAdapter<'_> {
     fn finish(&self) -> u64 {
@@ -531,35 +358,5 @@ impl Hasher for HashAdapter<'_> {
     }
     fn write(&mut self, bytes: &[u8]) {
         self.0.write(bytes)
-    }
-}
-
-impl GraphicsDesc<'_> {
-    /// Hashes every field but the shader paths (their SPIR-V is hashed instead).
-    fn hash(&self, h: &mut dyn Hasher) {
-        let mut h = HashAdapter(h);
-        self.bindings.hash(&mut h);
-        self.push_size.hash(&mut h);
-        for b in self.vertex_bindings {
-            (b.binding, b.stride, b.input_rate).hash(&mut h);
-        }
-        for a in self.vertex_attributes {
-            (a.location, a.binding, a.format, a.offset).hash(&mut h);
-        }
-        (
-            self.topology,
-            self.color_format,
-            self.depth_format,
-            self.samples,
-        )
-            .hash(&mut h);
-        (
-            self.blend,
-            self.depth_write,
-            self.cull_back,
-            self.alpha_to_coverage,
-        )
-            .hash(&mut h);
-        (self.specialization, self.color_count).hash(&mut h);
     }
 }

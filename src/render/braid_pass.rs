@@ -5,7 +5,7 @@ use super::osm_pass::{osm_desc, shadow_depth_desc, LightTarget};
 use super::shell_pass::ShellMeshBuffers;
 use super::targets::{FrameInputs, RasterTargets};
 use crate::error::Result;
-use crate::gpu::{Binding, Blend, Gpu, GraphicsDesc, Pipeline};
+use crate::gpu::{Binding, Gpu, Pipeline};
 use crate::shared::{BIND_FRAME, BIND_OSM, BIND_SHADOW_DEPTH};
 use ash::vk;
 
@@ -42,53 +42,21 @@ pub struct BraidPass {
 impl BraidPass {
     /// Builds both pipelines for the given targets.
     pub fn new(gpu: &Gpu, targets: RasterTargets) -> Result<BraidPass> {
-        let spec = targets.specialization();
-        let attr = |location, binding, offset| vk::VertexInputAttributeDescription {
-            location,
-            binding,
-            format: vk::Format::R32G32B32A32_SFLOAT,
-            offset,
-        };
-        let binding = |binding, stride| vk::VertexInputBindingDescription {
-            binding,
-            stride,
-            input_rate: vk::VertexInputRate::VERTEX,
-        };
-        let braid_vb = [binding(0, 48)];
-        let braid_va = [attr(0, 0, 0), attr(1, 0, 16), attr(2, 0, 32)];
-        let cap_vb = [binding(0, 48), binding(1, 16)];
-        let cap_va = [attr(0, 0, 0), attr(1, 0, 16), attr(2, 0, 32), attr(3, 1, 0)];
         let uniforms = [
             Binding::storage(BIND_FRAME),
             Binding::sampler(BIND_OSM),
             Binding::sampler(BIND_SHADOW_DEPTH),
         ];
-        let desc = |vertex, fragment, vb, va, push_size| GraphicsDesc {
-            vertex,
-            fragment,
-            bindings: &uniforms,
-            push_size,
-            vertex_bindings: vb,
-            vertex_attributes: va,
-            topology: vk::PrimitiveTopology::TRIANGLE_LIST,
-            color_format: targets.color,
-            depth_format: targets.depth,
-            samples: targets.samples,
-            blend: Blend::Opaque,
-            depth_write: true,
-            cull_back: false,
-            alpha_to_coverage: false,
-            specialization: spec,
-            color_count: 1,
-        };
-        let cap_push = std::mem::size_of::<CapLayout>() as u32;
-        let wisps = desc(
-            "braids/braids.vert",
-            "braids/braids.frag",
-            &braid_vb,
-            &braid_va,
-            0,
-        );
+        // Wisp vertices are three vec4; the cap draws the shell mesh (three, then one).
+        let wisps = targets
+            .desc("braids/braids.vert", "braids/braids.frag")
+            .bindings(&uniforms)
+            .vertex_streams(&[3]);
+        let cap = targets
+            .desc("cap/cap.vert", "cap/cap.frag")
+            .bindings(&uniforms)
+            .vertex_streams(&[3, 1])
+            .push::<CapLayout>();
         Ok(BraidPass {
             braids: Pipeline::graphics(gpu, "braids", &wisps)?,
             osm: Pipeline::graphics(
@@ -101,11 +69,7 @@ impl BraidPass {
                 "braid shadow depth",
                 &shadow_depth_desc(wisps, "braids/braids_osm.frag"),
             )?,
-            cap: Pipeline::graphics(
-                gpu,
-                "scalp cap",
-                &desc("cap/cap.vert", "cap/cap.frag", &cap_vb, &cap_va, cap_push),
-            )?,
+            cap: Pipeline::graphics(gpu, "scalp cap", &cap)?,
         })
     }
 

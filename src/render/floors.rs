@@ -71,24 +71,13 @@ impl Floors {
         let quad = Pipeline::graphics(
             gpu,
             "floor blend quad",
-            &GraphicsDesc {
-                vertex: "floors/blend_quad.vert",
-                fragment: "floors/blend_quad.frag",
-                bindings: &[],
-                push_size: 0,
-                vertex_bindings: &[],
-                vertex_attributes: &[],
-                topology: vk::PrimitiveTopology::TRIANGLE_LIST,
-                color_format: color,
-                depth_format: vk::Format::UNDEFINED,
+            &GraphicsDesc::new(
+                "floors/blend_quad.vert",
+                "floors/blend_quad.frag",
+                color,
                 samples,
-                blend: Blend::PremultipliedOver,
-                depth_write: false,
-                cull_back: false,
-                alpha_to_coverage: false,
-                specialization: [0, 0],
-                color_count: 1,
-            },
+            )
+            .blend(Blend::PremultipliedOver, false),
         )?;
         let store = Pipeline::compute(
             gpu,

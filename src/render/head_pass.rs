@@ -3,7 +3,7 @@
 use super::scene::HeadModel;
 use super::targets::{FrameInputs, RasterTargets};
 use crate::error::Result;
-use crate::gpu::{Binding, Blend, Buffer, Gpu, GraphicsDesc, Pipeline};
+use crate::gpu::{Binding, Buffer, Gpu, Pipeline};
 use crate::shared::{BIND_FRAME, BIND_OSM, BIND_SHADOW_DEPTH};
 use ash::vk;
 
@@ -51,52 +51,18 @@ impl HeadBuffers {
 impl HeadPass {
     /// Builds the pipeline for the given targets.
     pub fn new(gpu: &Gpu, targets: RasterTargets) -> Result<HeadPass> {
-        let spec = targets.specialization();
-        let vb = [vk::VertexInputBindingDescription {
-            binding: 0,
-            stride: 32,
-            input_rate: vk::VertexInputRate::VERTEX,
-        }];
-        let va = [
-            vk::VertexInputAttributeDescription {
-                location: 0,
-                binding: 0,
-                format: vk::Format::R32G32B32A32_SFLOAT,
-                offset: 0,
-            },
-            vk::VertexInputAttributeDescription {
-                location: 1,
-                binding: 0,
-                format: vk::Format::R32G32B32A32_SFLOAT,
-                offset: 16,
-            },
+        // Each vertex is a position and a normal (two vec4, as HeadBuffers packs them).
+        let bindings = [
+            Binding::storage(BIND_FRAME),
+            Binding::sampler(BIND_OSM),
+            Binding::sampler(BIND_SHADOW_DEPTH),
         ];
-        let pipeline = Pipeline::graphics(
-            gpu,
-            "head",
-            &GraphicsDesc {
-                vertex: "head/head.vert",
-                fragment: "head/head.frag",
-                bindings: &[
-                    Binding::storage(BIND_FRAME),
-                    Binding::sampler(BIND_OSM),
-                    Binding::sampler(BIND_SHADOW_DEPTH),
-                ],
-                push_size: 0,
-                vertex_bindings: &vb,
-                vertex_attributes: &va,
-                topology: vk::PrimitiveTopology::TRIANGLE_LIST,
-                color_format: targets.color,
-                depth_format: targets.depth,
-                samples: targets.samples,
-                blend: Blend::Opaque,
-                depth_write: true,
-                cull_back: true,
-                alpha_to_coverage: false,
-                specialization: spec,
-                color_count: 1,
-            },
-        )?;
+        let desc = targets
+            .desc("head/head.vert", "head/head.frag")
+            .bindings(&bindings)
+            .vertex_streams(&[2])
+            .cull_back();
+        let pipeline = Pipeline::graphics(gpu, "head", &desc)?;
         Ok(HeadPass { pipeline })
     }
 

@@ -25,7 +25,6 @@ pub fn osm_desc<'a>(d: GraphicsDesc<'a>, fragment: &'a str) -> GraphicsDesc<'a> 
         samples: vk::SampleCountFlags::TYPE_1,
         blend: Blend::Additive,
         depth_write: false,
-        alpha_to_coverage: false,
         specialization: light_pass(d, crate::shared::LIGHT_PASS_SLICES),
         ..d
     }
@@ -63,7 +62,6 @@ pub fn shadow_depth_desc<'a>(d: GraphicsDesc<'a>, fragment: &'a str) -> Graphics
         samples: vk::SampleCountFlags::TYPE_1,
         blend: Blend::Opaque,
         depth_write: true,
-        alpha_to_coverage: false,
         specialization: light_pass(d, crate::shared::LIGHT_PASS_DEPTH),
         ..d
     }

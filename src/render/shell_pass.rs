@@ -4,7 +4,7 @@ use super::osm_pass::{osm_desc, shadow_depth_desc, LightTarget};
 use super::shell_gen::ShellTextures;
 use super::targets::{FrameInputs, RasterTargets};
 use crate::error::Result;
-use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, GraphicsDesc, Pipeline, Sampler};
+use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, Pipeline, Sampler};
 use crate::model::curly::{
     fin_may_show, CurlyParams, ShellMesh, ShellPatches, ShellTexcoord, ShellVertex,
 };
@@ -277,26 +277,6 @@ pub struct ShellPass {
 impl ShellPass {
     /// Builds both pipelines for the given targets.
     pub fn new(gpu: &Gpu, targets: RasterTargets) -> Result<ShellPass> {
-        let spec = targets.specialization();
-        let vb = [
-            vk::VertexInputBindingDescription {
-                binding: 0,
-                stride: std::mem::size_of::<ShellVertex>() as u32,
-                input_rate: vk::VertexInputRate::VERTEX,
-            },
-            vk::VertexInputBindingDescription {
-                binding: 1,
-                stride: std::mem::size_of::<ShellTexcoord>() as u32,
-                input_rate: vk::VertexInputRate::VERTEX,
-            },
-        ];
-        let attr = |location, binding, offset| vk::VertexInputAttributeDescription {
-            location,
-            binding,
-            format: vk::Format::R32G32B32A32_SFLOAT,
-            offset,
-        };
-        let va = [attr(0, 0, 0), attr(1, 0, 16), attr(2, 0, 32), attr(3, 1, 0)];
         let bindings = [
             Binding::storage(BIND_FRAME),
             Binding::sampler(BIND_OSM),
@@ -304,23 +284,16 @@ impl ShellPass {
             Binding::sampler(BIND_SHELL_OPACITY),
             Binding::sampler(BIND_SHELL_TANGENT),
         ];
-        let desc = |vertex, fragment| GraphicsDesc {
-            vertex,
-            fragment,
-            bindings: &bindings,
-            push_size: std::mem::size_of::<ShellDraw>() as u32,
-            vertex_bindings: &vb,
-            vertex_attributes: &va,
-            topology: vk::PrimitiveTopology::TRIANGLE_LIST,
-            color_format: targets.color,
-            depth_format: targets.depth,
-            samples: targets.samples,
-            blend: Blend::PremultipliedOver,
-            depth_write: false,
-            cull_back: false,
-            alpha_to_coverage: false,
-            specialization: spec,
-            color_count: 1,
+        // Binding 0: ShellVertex (three vec4), binding 1: ShellTexcoord (one).
+        const _: () = assert!(std::mem::size_of::<ShellVertex>() == 48);
+        const _: () = assert!(std::mem::size_of::<ShellTexcoord>() == 16);
+        let desc = |vertex, fragment| {
+            targets
+                .desc(vertex, fragment)
+                .bindings(&bindings)
+                .push::<ShellDraw>()
+                .vertex_streams(&[3, 1])
+                .blend(Blend::PremultipliedOver, false)
         };
         let shells = desc("shells/shells.vert", "shells/shells.frag");
         Ok(ShellPass {

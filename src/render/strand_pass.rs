@@ -3,7 +3,7 @@
 use super::osm_pass::{osm_desc, shadow_depth_desc};
 use super::targets::{FrameInputs, RasterTargets};
 use crate::error::Result;
-use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, GraphicsDesc, Pipeline};
+use crate::gpu::{Binding, Bound, Buffer, Gpu, GraphicsDesc, Pipeline};
 use crate::shared::{
     BIND_FRAME, BIND_OSM, BIND_SHADOW_DEPTH, BIND_STRANDS, STRAND_POINTS, TUBE_SIDES,
 };
@@ -38,30 +38,17 @@ pub struct StrandPass {
 impl StrandPass {
     /// Builds the pipelines for the given targets.
     pub fn new(gpu: &Gpu, targets: RasterTargets) -> Result<StrandPass> {
-        let spec = targets.specialization();
         let bindings = [
             Binding::storage(BIND_FRAME),
             Binding::storage(BIND_STRANDS),
             Binding::sampler(BIND_OSM),
             Binding::sampler(BIND_SHADOW_DEPTH),
         ];
-        let desc = |vertex| GraphicsDesc {
-            vertex,
-            fragment: "strands/strands.frag",
-            bindings: &bindings,
-            push_size: 4,
-            vertex_bindings: &[],
-            vertex_attributes: &[],
-            topology: vk::PrimitiveTopology::TRIANGLE_LIST,
-            color_format: targets.color,
-            depth_format: targets.depth,
-            samples: targets.samples,
-            blend: Blend::Opaque,
-            depth_write: true,
-            cull_back: false,
-            alpha_to_coverage: false,
-            specialization: spec,
-            color_count: 1,
+        let desc = |vertex| {
+            targets
+                .desc(vertex, "strands/strands.frag")
+                .bindings(&bindings)
+                .push::<f32>()
         };
         let ribbons = desc("strands/ribbons.vert");
         Ok(StrandPass {

@@ -4,7 +4,7 @@
 
 use super::uniforms::FrameUniforms;
 use crate::error::Result;
-use crate::gpu::{Buffer, Gpu, Image, ImageDesc, MemoryLocation};
+use crate::gpu::{Buffer, Gpu, GraphicsDesc, Image, ImageDesc, MemoryLocation};
 use crate::style::ShadowMode;
 use ash::vk;
 
@@ -54,6 +54,14 @@ impl RasterTargets {
     /// the camera's view (`osm_desc` and `shadow_depth_desc` set the light's).
     pub fn specialization(&self) -> [u32; 2] {
         [self.shadow.shader_value(), crate::shared::LIGHT_PASS_NONE]
+    }
+
+    /// A camera-view pipeline drawing into these targets: opaque, depth-writing and
+    /// specialized for the shadow mode, until the pass says otherwise.
+    pub fn desc<'a>(&self, vertex: &'a str, fragment: &'a str) -> GraphicsDesc<'a> {
+        GraphicsDesc::new(vertex, fragment, self.color, self.samples)
+            .depth(self.depth)
+            .specialized(self.specialization())
     }
 }
 
