@@ -638,3 +638,35 @@ fn bench_json_to_standard_output_is_json_alone() {
         "the table went to stderr"
     );
 }
+
+#[test]
+fn render_help_quotes_the_ranges_validation_checks() {
+    let o = afrohair(&["render", "--help"]);
+    assert!(o.status.success());
+    let text = String::from_utf8_lossy(&o.stdout);
+    use afrohair::style::keys::{curly, shadows, straight};
+    for key in [
+        curly::SHELLS,
+        curly::DENSITY,
+        shadows::SLICES,
+        straight::STRANDS,
+    ] {
+        assert!(
+            text.contains(&key.help()),
+            "render --help lacks {}:\n{text}",
+            key.help()
+        );
+    }
+    // A value the help says is out of range is refused, quoting the same range.
+    let o = afrohair(&[
+        "render",
+        "--style",
+        "curly",
+        "--shells",
+        "65",
+        "--out",
+        "/dev/null",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("between 1 and 64"), "{}", stderr(&o));
+}

@@ -1,7 +1,7 @@
 //! The `afrohair` command line: one file per command, over the library's API.
 
 use bench::BenchArgs;
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use common::StyleSource;
 use render::RenderArgs;
 use std::path::PathBuf;
@@ -114,7 +114,8 @@ enum Command {
 
 /// Parses the command line, runs the command, and turns its error into the exit code.
 pub fn run() -> ExitCode {
-    let cli = Cli::parse();
+    let command = Cli::command().mut_subcommand("render", render::keyed_help);
+    let cli = Cli::from_arg_matches(&command.get_matches()).unwrap_or_else(|e| e.exit());
     common::init_logging(cli.verbose, cli.quiet);
     let result = match cli.command {
         Command::Render(a) => render::render(cli.device, a),

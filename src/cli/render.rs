@@ -3,6 +3,7 @@
 use super::common::{check_size, count, named, open_gpu, validation_result};
 use afrohair::error::{Error, Result};
 use afrohair::render::{Camera, RenderSettings, Renderer};
+use afrohair::style::keys::Key;
 use afrohair::style::values::{parse_light, parse_move, parse_vec3};
 use afrohair::style::{self, presets, IlluminationMode, Light, PointMove};
 use glam::Vec3;
@@ -31,13 +32,13 @@ pub(crate) struct RenderArgs {
     /// Seed of all random variation (root jitter, lengths, frizz).
     #[arg(long)]
     seed: Option<u32>,
-    /// Camera yaw in degrees: 0 faces the face, 90 the head's left side, 180 the back.
+    // Help from style::keys (see KEYED_FLAGS).
     #[arg(long, allow_hyphen_values = true)]
     yaw: Option<f32>,
-    /// Camera pitch in degrees above the horizontal (-89..89).
+    // Help from style::keys (see KEYED_FLAGS).
     #[arg(long, allow_hyphen_values = true)]
     pitch: Option<f32>,
-    /// Camera distance from the head in metres.
+    // Help from style::keys (see KEYED_FLAGS).
     #[arg(long)]
     distance: Option<f32>,
     /// Direction towards the key light as x,y,z (+x the head's left, +y up, +z the face).
@@ -60,57 +61,56 @@ pub(crate) struct RenderArgs {
     /// Hair colour from melanin concentrations EUMELANIN,PHEOMELANIN (black is about 8,0).
     #[arg(long, conflicts_with = "hair_color")]
     melanin: Option<String>,
-    /// Ambient coefficient ka of the combined model.
+    // Help from style::keys (see KEYED_FLAGS).
     #[arg(long)]
     ka: Option<f64>,
-    /// Diffuse coefficient kd.
+    // Help from style::keys (see KEYED_FLAGS).
     #[arg(long)]
     kd: Option<f64>,
-    /// Specular coefficient ks.
+    // Help from style::keys (see KEYED_FLAGS).
     #[arg(long)]
     ks: Option<f64>,
-    /// Phong exponent n of the specular term.
+    // Help from style::keys (see KEYED_FLAGS).
     #[arg(long = "phong-n")]
     phong_n: Option<f64>,
-    /// Banks' excess-brightness exponent k of the diffuse term (paper: 4.7635).
+    // Help from style::keys (see KEYED_FLAGS).
     #[arg(long = "excess-k")]
     excess_k: Option<f64>,
-    /// ρ_reflect, backward scattering in [0, 1] (black hair: 1).
+    // Help from style::keys (see KEYED_FLAGS).
     #[arg(long)]
     rho_reflect: Option<f64>,
-    /// ρ_transmit, forward scattering in [0, 1] (black hair: 0).
+    // Help from style::keys (see KEYED_FLAGS).
     #[arg(long)]
     rho_transmit: Option<f64>,
-    /// Total strands grown from the control hairs (paper: 2720 = 68 × 40).
+    // Help from style::keys (see KEYED_FLAGS).
     #[arg(long, allow_hyphen_values = true)]
     strands: Option<i64>,
-    /// Number of control hairs (paper: 68).
+    // Help from style::keys (see KEYED_FLAGS).
     #[arg(long, allow_hyphen_values = true)]
     control_hairs: Option<i64>,
-    /// Hair length in centimetres.
+    // Help from style::keys (see KEYED_FLAGS).
     #[arg(long, allow_hyphen_values = true)]
     length_cm: Option<f32>,
     /// Hair shadows: opacity shadow maps (default), a classic 2048² shadow map with PCF
     /// (the paper's), deep opacity maps, or none.
     #[arg(long, value_parser = named::<style::ShadowMode>())]
     shadows: Option<style::ShadowMode>,
-    /// How many lights cast hair shadows, each with its own maps (1..=4, default 1: the
-    /// key light).
+    // Help from style::keys (see KEYED_FLAGS).
     #[arg(long, allow_hyphen_values = true)]
     shadow_lights: Option<i64>,
-    /// Opacity shadow map slices K (4..=64, default 16).
+    // Help from style::keys (see KEYED_FLAGS).
     #[arg(long, allow_hyphen_values = true)]
     osm_slices: Option<i64>,
-    /// Opacity shadow map resolution per side (16..=4096, default 1024).
+    // Help from style::keys (see KEYED_FLAGS).
     #[arg(long, allow_hyphen_values = true)]
     osm_resolution: Option<i64>,
-    /// Curly hair: number of shells (paper: at least 12).
+    // Help from style::keys (see KEYED_FLAGS).
     #[arg(long, allow_hyphen_values = true)]
     shells: Option<i64>,
-    /// Curly hair: strands per cm² of scalp (African scalps: 190 ± 40).
+    // Help from style::keys (see KEYED_FLAGS).
     #[arg(long, allow_hyphen_values = true)]
     density: Option<f32>,
-    /// Curly hair: hair height in millimetres.
+    // Help from style::keys (see KEYED_FLAGS).
     #[arg(long, allow_hyphen_values = true)]
     height_mm: Option<f32>,
     /// Curly hair: Fig. 7 shading of the shells.
@@ -129,6 +129,97 @@ pub(crate) struct RenderArgs {
     /// Move control point P of strand S by (dx,dy,dz) millimetres: S:P:dx,dy,dz (repeatable).
     #[arg(long = "move-point", value_parser = parse_move, allow_hyphen_values = true)]
     moves: Vec<PointMove>,
+}
+
+/// The flags that set a style key: their help is the key's meaning and range from
+/// `style::keys`, after a prefix naming the form, and before a note.
+pub(crate) const KEYED_FLAGS: &[(&str, Key, &str, &str)] = {
+    use afrohair::style::keys::{camera, curly, illumination as il, shadows, straight};
+    &[
+        (
+            "yaw",
+            camera::YAW,
+            "Camera yaw: ",
+            " 90 is the head's left side.",
+        ),
+        ("pitch", camera::PITCH, "Camera pitch: ", ""),
+        ("distance", camera::DISTANCE, "Camera: ", ""),
+        ("ka", il::KA, "Combined model: ", " ka."),
+        ("kd", il::KD, "Combined model: ", " kd."),
+        ("ks", il::KS, "Combined model: ", " ks."),
+        ("phong_n", il::N, "Combined model: ", " n."),
+        (
+            "excess_k",
+            il::K,
+            "Combined model: ",
+            " Banks' k; the paper's is 4.7635.",
+        ),
+        (
+            "rho_reflect",
+            il::RHO_REFLECT,
+            "Combined model: ",
+            " Black hair: 1.",
+        ),
+        (
+            "rho_transmit",
+            il::RHO_TRANSMIT,
+            "Combined model: ",
+            " Black hair: 0.",
+        ),
+        (
+            "strands",
+            straight::STRANDS,
+            "Straight hair: ",
+            " Paper: 2720 = 68 × 40.",
+        ),
+        (
+            "control_hairs",
+            straight::CONTROL_HAIRS,
+            "Straight hair: ",
+            " Paper: 68.",
+        ),
+        (
+            "length_cm",
+            straight::LENGTH_CM,
+            "Straight hair: ",
+            " In centimetres.",
+        ),
+        (
+            "shadow_lights",
+            shadows::LIGHTS,
+            "Shadows: ",
+            " Default 1: the key light.",
+        ),
+        ("osm_slices", shadows::SLICES, "Shadows: ", " Default 16."),
+        (
+            "osm_resolution",
+            shadows::RESOLUTION,
+            "Shadows: ",
+            " Default 1024.",
+        ),
+        ("shells", curly::SHELLS, "Curly hair: ", ""),
+        (
+            "density",
+            curly::DENSITY,
+            "Curly hair: ",
+            " African scalps: 190 ± 40.",
+        ),
+        (
+            "height_mm",
+            curly::HEIGHT_MM,
+            "Curly hair: ",
+            " In millimetres.",
+        ),
+    ]
+};
+
+/// `render`'s command with the help of [`KEYED_FLAGS`] filled in.
+pub(crate) fn keyed_help(render: clap::Command) -> clap::Command {
+    KEYED_FLAGS
+        .iter()
+        .fold(render, |c, (id, key, prefix, note)| {
+            c.mut_arg(*id, |a| a.help(format!("{prefix}{}{note}", key.help())))
+        })
 }
 
 pub(crate) fn render(device: Option<String>, a: RenderArgs) -> Result<()> {

@@ -122,11 +122,7 @@ impl StyleFile {
                     pheomelanin,
                 }) => {
                     for (what, c) in [("eumelanin", eumelanin), ("pheomelanin", pheomelanin)] {
-                        if !c.is_finite() || !(0.0..=50.0).contains(&c) {
-                            return Err(Error::Input(format!(
-                                "color.hair.{what} must be between 0 and 50, got {c}"
-                            )));
-                        }
+                        super::keys::color::MELANIN.check(&format!("color.hair.{what}"), c)?;
                     }
                     let (a, s) = melanin_color(eumelanin, pheomelanin);
                     look.hair_color = a.as_vec3();

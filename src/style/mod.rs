@@ -2,6 +2,7 @@
 
 mod diagnostics;
 pub mod file;
+pub mod keys;
 pub mod names;
 pub mod presets;
 pub mod print;

@@ -1,33 +1,12 @@
 //! Checking a style before any GPU work: every value in range, each message naming the
 //! field (or the file's key path) and what is allowed.
 
-use super::{BraidHair, Hair, ImportedHair, Region, StraightHair, Style, MAX_STRANDS};
+use super::keys;
+use super::{BraidHair, Hair, ImportedHair, Region, StraightHair, Style};
 use crate::error::{Error, Result};
 use crate::model::braids::Layout;
 use crate::model::curly::CurlyParams;
-use crate::shared::{CONTROL_POINTS, MAX_LIGHTS, MAX_STRAND_EDITS};
-use glam::Vec3;
-
-fn check_range(what: &str, value: f32, lo: f32, hi: f32) -> Result<()> {
-    if !value.is_finite() {
-        return Err(Error::Input(format!(
-            "{what} must be a finite number, got {value}"
-        )));
-    }
-    if value < lo || value > hi {
-        return Err(Error::Input(format!(
-            "{what} must be between {lo} and {hi}, got {value}"
-        )));
-    }
-    Ok(())
-}
-
-fn check_vec(what: &str, v: Vec3, lo: f32, hi: f32) -> Result<()> {
-    for (axis, c) in ["x", "y", "z"].iter().zip(v.to_array()) {
-        check_range(&format!("{what}.{axis}"), c, lo, hi)?;
-    }
-    Ok(())
-}
+use crate::shared::{MAX_LIGHTS, MAX_STRAND_EDITS};
 
 impl Style {
     /// Checks every value; the message names the field and what is allowed. Layer `i`'s
@@ -39,34 +18,39 @@ impl Style {
     /// [`Style::validate`], with layer `i`'s key path (as `straight` or `layer[2].braids`)
     /// given by `path(i, form)`, so that a file's errors name the table that set it.
     pub fn validate_with(&self, path: impl Fn(usize, &str) -> String) -> Result<()> {
-        check_range("head.scale", self.head.scale, 0.5, 2.0)?;
+        keys::head::SCALE.check_in("head", self.head.scale)?;
         if let Some(m) = &self.head_mesh {
-            check_range("head.obj_scale", m.scale, 1e-6, 1000.0)?;
-            check_vec("head.obj_offset_mm", m.offset * 1000.0, -5000.0, 5000.0)?;
+            keys::head::OBJ_SCALE.check_in("head", m.scale)?;
+            keys::head::OBJ_OFFSET_MM.check_each("head.obj_offset_mm", m.offset * 1000.0)?;
         }
         let c = &self.camera;
-        check_range("camera.yaw", c.yaw, -3600.0, 3600.0)?;
-        check_range("camera.pitch", c.pitch, -89.0, 89.0)?;
-        check_range("camera.distance", c.distance, 0.1, 20.0)?;
-        check_range("camera.fov", c.fov, 1.0, 150.0)?;
-        check_vec("camera.target", c.target, -5.0, 5.0)?;
+        use keys::camera as cam;
+        for (key, v) in [(cam::YAW, c.yaw), (cam::PITCH, c.pitch)] {
+            key.check_in("camera", v)?;
+        }
+        cam::DISTANCE.check_in("camera", c.distance)?;
+        cam::FOV.check_in("camera", c.fov)?;
+        cam::TARGET.check_each("camera.target", c.target)?;
         let l = &self.look;
-        check_vec("color.hair", l.hair_color, 0.0, 1.0)?;
-        check_vec("color.specular", l.spec_color, 0.0, 16.0)?;
-        check_vec("color.skin", l.skin_color, 0.0, 1.0)?;
-        check_vec("ambient", l.ambient, 0.0, 16.0)?;
-        check_range("color.scalp_tint", l.scalp_tint, 0.0, 1.0)?;
+        use keys::color;
+        color::HAIR_RGB.check_each("color.hair", l.hair_color)?;
+        color::SPECULAR.check_each("color.specular", l.spec_color)?;
+        color::SKIN.check_each("color.skin", l.skin_color)?;
+        color::BACKGROUND.check_each("color.background", l.background)?;
+        keys::top::AMBIENT.check_each("ambient", l.ambient)?;
+        color::SCALP_TINT.check_in("color", l.scalp_tint)?;
         let m = &l.illumination;
-        for (what, v, lo, hi) in [
-            ("illumination.ka", m.ka, 0.0, 16.0),
-            ("illumination.kd", m.kd, 0.0, 16.0),
-            ("illumination.ks", m.ks, 0.0, 16.0),
-            ("illumination.n", m.n, 0.0, 10000.0),
-            ("illumination.k", m.k, 0.0, 100.0),
-            ("illumination.rho_reflect", m.rho_reflect, 0.0, 1.0),
-            ("illumination.rho_transmit", m.rho_transmit, 0.0, 1.0),
+        use keys::illumination as il;
+        for (key, v) in [
+            (il::KA, m.ka),
+            (il::KD, m.kd),
+            (il::KS, m.ks),
+            (il::N, m.n),
+            (il::K, m.k),
+            (il::RHO_REFLECT, m.rho_reflect),
+            (il::RHO_TRANSMIT, m.rho_transmit),
         ] {
-            check_range(what, v as f32, lo, hi)?;
+            key.check_in("illumination", v as f32)?;
         }
         if l.lights.len() > MAX_LIGHTS as usize {
             return Err(Error::Input(format!(
@@ -75,13 +59,9 @@ impl Style {
             )));
         }
         for (i, light) in l.lights.iter().enumerate() {
-            check_vec(
-                &format!("lights[{i}].direction"),
-                light.direction,
-                -1e3,
-                1e3,
-            )?;
-            check_vec(&format!("lights[{i}].color"), light.color, 0.0, 1e3)?;
+            let p = format!("lights[{i}]");
+            keys::lights::DIRECTION.check_each(&format!("{p}.direction"), light.direction)?;
+            keys::lights::COLOR.check_each(&format!("{p}.color"), light.color)?;
             if !light.point && light.direction.length() < 1e-6 {
                 return Err(Error::Input(format!(
                     "lights[{i}].direction must not be zero"
@@ -89,21 +69,12 @@ impl Style {
             }
         }
         let s = &self.shadows;
-        if !(4..=crate::shared::OSM_MAX_SLICES).contains(&s.slices) {
-            return Err(Error::Input(format!(
-                "shadows.slices must be between 4 and {}, got {}",
-                crate::shared::OSM_MAX_SLICES,
-                s.slices
-            )));
-        }
-        if !(16..=4096).contains(&s.resolution) {
-            return Err(Error::Input(format!(
-                "shadows.resolution must be between 16 and 4096, got {}",
-                s.resolution
-            )));
-        }
-        check_range("shadows.sigma", s.sigma, 0.0, 100.0)?;
-        check_range("shadows.deep_layer_mm", s.deep_layer_mm, 0.25, 50.0)?;
+        use keys::shadows as sh;
+        sh::SLICES.check_in("shadows", s.slices)?;
+        sh::RESOLUTION.check_in("shadows", s.resolution)?;
+        sh::SIGMA.check_in("shadows", s.sigma)?;
+        sh::DEEP_LAYER_MM.check_in("shadows", s.deep_layer_mm)?;
+        sh::LIGHTS.check_in("shadows", s.lights)?;
         if s.layered
             && self
                 .layers
@@ -114,12 +85,6 @@ impl Style {
                 "shadows: layered accumulation draws strands only; this style has other hair"
                     .into(),
             ));
-        }
-        if !(1..=MAX_LIGHTS).contains(&s.lights) {
-            return Err(Error::Input(format!(
-                "shadows.lights must be between 1 and {MAX_LIGHTS}, got {}",
-                s.lights
-            )));
         }
         for (i, layer) in self.layers.iter().enumerate() {
             let p = path(i, layer.hair.form());
@@ -136,33 +101,25 @@ impl Style {
 }
 
 fn validate_region(p: &str, r: &Region) -> Result<()> {
-    for (what, [lo, hi]) in [("u", r.u), ("v", r.v)] {
-        check_range(&format!("{p}.region.{what}"), lo, 0.0, 1.0)?;
-        check_range(&format!("{p}.region.{what}"), hi, 0.0, 1.0)?;
+    for (key, [lo, hi]) in [(keys::region::U, r.u), (keys::region::V, r.v)] {
+        key.check_in(p, lo)?;
+        key.check_in(p, hi)?;
         if hi <= lo {
             return Err(Error::Input(format!(
-                "{p}.region.{what}: give [from, to] with from < to, got [{lo}, {hi}]"
+                "{p}.{}: give [from, to] with from < to, got [{lo}, {hi}]",
+                key.name
             )));
         }
     }
-    check_range(&format!("{p}.region.feather"), r.feather, 0.0, 0.5)
+    keys::region::FEATHER.check_in(p, r.feather)
 }
 
 fn validate_imported(p: &str, h: &ImportedHair) -> Result<()> {
-    check_range(&format!("{p}.scale"), h.scale, 1e-6, 1000.0)?;
-    check_vec(
-        &format!("{p}.offset_mm"),
-        h.offset * 1000.0,
-        -5000.0,
-        5000.0,
-    )?;
-    check_range(&format!("{p}.width_mm"), h.width * 1000.0, 0.001, 10.0)?;
-    if h.every == 0 || h.every > 1_000_000 {
-        return Err(Error::Input(format!(
-            "{p}.every must be between 1 and 1000000, got {}",
-            h.every
-        )));
-    }
+    use keys::imported as im;
+    im::SCALE.check_in(p, h.scale)?;
+    im::OFFSET_MM.check_each(&format!("{p}.offset_mm"), h.offset * 1000.0)?;
+    im::WIDTH_MM.check_in(p, h.width * 1000.0)?;
+    im::EVERY.check_in(p, h.every)?;
     if h.file.as_os_str().is_empty() {
         return Err(Error::Input(format!(
             "{p}.file: give the path of a .hair file"
@@ -173,21 +130,17 @@ fn validate_imported(p: &str, h: &ImportedHair) -> Result<()> {
 
 fn validate_braids(p: &str, b: &BraidHair) -> Result<()> {
     let c = &b.curve;
-    for (what, v, lo, hi) in [
-        ("r_mm", c.r * 1000.0, 0.2, 50.0),
-        ("k_mm", c.k * 1000.0, 0.1, 100.0),
-        ("f", c.f, 0.2, 10.0),
-        ("wisp_radius_mm", c.wisp_radius * 1000.0, 0.2, 50.0),
-        ("taper_start", c.taper_start, 0.0, 0.99),
+    use keys::braids as br;
+    for (key, v) in [
+        (br::R_MM, c.r * 1000.0),
+        (br::K_MM, c.k * 1000.0),
+        (br::F, c.f),
+        (br::WISP_RADIUS_MM, c.wisp_radius * 1000.0),
+        (br::TAPER_START, c.taper_start),
     ] {
-        check_range(&format!("{p}.{what}"), v, lo, hi)?;
+        key.check_in(p, v)?;
     }
-    if !(2..=8).contains(&c.wisps) {
-        return Err(Error::Input(format!(
-            "{p}.wisps must be between 2 and 8, got {}",
-            c.wisps
-        )));
-    }
+    br::WISPS.check_in(p, c.wisps)?;
     match &b.layout {
         Layout::Cornrows {
             rows,
@@ -195,14 +148,10 @@ fn validate_braids(p: &str, b: &BraidHair) -> Result<()> {
             feed_in,
             tail,
         } => {
-            if *rows == 0 || *rows > 60 {
-                return Err(Error::Input(format!(
-                    "{p}.rows must be between 1 and 60, got {rows}"
-                )));
-            }
-            check_range(&format!("{p}.wave"), *wave, -0.2, 0.2)?;
-            check_range(&format!("{p}.feed_in"), *feed_in, 0.1, 1.0)?;
-            check_range(&format!("{p}.tail_cm"), *tail * 100.0, 0.0, 150.0)?;
+            br::ROWS.check_in(p, *rows)?;
+            br::WAVE.check_in(p, *wave)?;
+            br::FEED_IN.check_in(p, *feed_in)?;
+            br::TAIL_CM.check_in(p, *tail * 100.0)?;
         }
         Layout::Hanging {
             rows,
@@ -214,7 +163,7 @@ fn validate_braids(p: &str, b: &BraidHair) -> Result<()> {
                     "{p}.rows × {p}.columns must be between 1 and 2000, got {rows} × {columns}"
                 )));
             }
-            check_range(&format!("{p}.length_cm"), *length * 100.0, 1.0, 150.0)?;
+            br::LENGTH_CM.check_in(p, *length * 100.0)?;
         }
         Layout::Free(spines) => {
             for (i, s) in spines.iter().enumerate() {
@@ -224,8 +173,8 @@ fn validate_braids(p: &str, b: &BraidHair) -> Result<()> {
                         s.len()
                     )));
                 }
-                for p in s {
-                    check_vec(&format!("{p}.spines[{i}]"), *p, -2.0, 2.0)?;
+                for point in s {
+                    br::SPINES.check_each(&format!("{p}.spines[{i}]"), *point)?;
                 }
             }
         }
@@ -234,31 +183,26 @@ fn validate_braids(p: &str, b: &BraidHair) -> Result<()> {
 }
 
 fn validate_curly(p: &str, c: &CurlyParams) -> Result<()> {
-    for (what, v, lo, hi) in [
-        ("coil_radius_mm", c.coil_radius, 0.05, 10.0),
-        ("pitch_mm", c.pitch, 0.2, 50.0),
-        ("thickness_mm", c.thickness, 0.01, 0.5),
-        ("density", c.density, 1.0, 1000.0),
-        ("tile_mm", c.tile, 2.0, 40.0),
-        ("height_mm", c.height, 1.0, 150.0),
-        ("randomness", c.randomness, 0.0, 1.0),
-        ("spongy_mm", c.spongy, 0.0, 50.0),
-        ("clumping", c.clumping, 0.0, 1.0),
-        ("clump_size", c.clump_size, 1.0, 100.0),
-        ("skip", c.skip, 0.0, 1.0),
-        ("switchback", c.switchback, 0.0, 1.0),
-        ("shadow_floor", c.shadow_floor, 0.0, 1.0),
-        ("shadow_gamma", c.shadow_gamma, 0.05, 10.0),
+    use keys::curly as cu;
+    for (key, v) in [
+        (cu::COIL_RADIUS_MM, c.coil_radius),
+        (cu::PITCH_MM, c.pitch),
+        (cu::THICKNESS_MM, c.thickness),
+        (cu::DENSITY, c.density),
+        (cu::TILE_MM, c.tile),
+        (cu::HEIGHT_MM, c.height),
+        (cu::RANDOMNESS, c.randomness),
+        (cu::SPONGY_MM, c.spongy),
+        (cu::CLUMPING, c.clumping),
+        (cu::CLUMP_SIZE, c.clump_size),
+        (cu::SKIP, c.skip),
+        (cu::SWITCHBACK, c.switchback),
+        (cu::SHADOW_FLOOR, c.shadow_floor),
+        (cu::SHADOW_GAMMA, c.shadow_gamma),
     ] {
-        check_range(&format!("{p}.{what}"), v, lo, hi)?;
+        key.check_in(p, v)?;
     }
-    if c.shells == 0 || c.shells > crate::shared::MAX_SHELLS {
-        return Err(Error::Input(format!(
-            "{p}.shells must be between 1 and {}, got {}",
-            crate::shared::MAX_SHELLS,
-            c.shells
-        )));
-    }
+    cu::SHELLS.check_in(p, c.shells)?;
     let strands = c.strands_per_tile();
     if strands > 20_000 {
         return Err(Error::Input(format!(
@@ -270,26 +214,21 @@ fn validate_curly(p: &str, c: &CurlyParams) -> Result<()> {
 }
 
 fn validate_straight(p: &str, h: &StraightHair) -> Result<()> {
-    if h.comb.count == 0 || h.comb.count > 10_000 {
-        return Err(Error::Input(format!(
-            "{p}.control_hairs must be between 1 and 10000, got {}",
-            h.comb.count
-        )));
+    use keys::straight as st;
+    st::CONTROL_HAIRS.check_in(p, h.comb.count)?;
+    st::STRANDS.check_in(p, h.strands)?;
+    for (key, v) in [
+        (st::LENGTH_CM, h.comb.length * 100.0),
+        (st::PART, h.comb.part),
+        (st::LIFT, h.comb.lift),
+        (st::GRAVITY, h.comb.gravity),
+        (st::WIDTH_MM, h.width * 1000.0),
+        (st::LENGTH_JITTER, h.length_jitter),
+        (st::FRIZZ_MM, h.frizz * 1000.0),
+        (st::TAPER_START, h.taper_start),
+    ] {
+        key.check_in(p, v)?;
     }
-    if h.strands == 0 || h.strands > MAX_STRANDS {
-        return Err(Error::Input(format!(
-            "{p}.strands must be between 1 and {MAX_STRANDS}, got {}",
-            h.strands
-        )));
-    }
-    check_range(&format!("{p}.length_cm"), h.comb.length * 100.0, 0.5, 150.0)?;
-    check_range(&format!("{p}.part"), h.comb.part, 0.0, 1.0)?;
-    check_range(&format!("{p}.lift"), h.comb.lift, 0.0, 1.0)?;
-    check_range(&format!("{p}.gravity"), h.comb.gravity, 0.0, 1.0)?;
-    check_range(&format!("{p}.width_mm"), h.width * 1000.0, 0.001, 10.0)?;
-    check_range(&format!("{p}.length_jitter"), h.length_jitter, 0.0, 0.5)?;
-    check_range(&format!("{p}.frizz_mm"), h.frizz * 1000.0, 0.0, 50.0)?;
-    check_range(&format!("{p}.taper_start"), h.taper_start, 0.0, 0.99)?;
     for &s in &h.deleted {
         if s >= h.strands {
             return Err(Error::Input(format!(
@@ -306,7 +245,7 @@ fn validate_straight(p: &str, h: &StraightHair) -> Result<()> {
     }
     for (i, c) in h.controls.iter().enumerate() {
         for v in [c.root_uv.x, c.root_uv.y] {
-            check_range(&format!("{p}.control[{i}].root"), v, 0.0, 1.0)?;
+            st::ROOT.check(&format!("{p}.control[{i}].root"), v)?;
         }
         if c.offsets.is_empty() || c.offsets.len() > 64 {
             return Err(Error::Input(format!(
@@ -315,12 +254,7 @@ fn validate_straight(p: &str, h: &StraightHair) -> Result<()> {
             )));
         }
         for o in &c.offsets {
-            check_vec(
-                &format!("{p}.control[{i}].points_mm"),
-                *o * 1000.0,
-                -2000.0,
-                2000.0,
-            )?;
+            st::POINTS_MM.check_each(&format!("{p}.control[{i}].points_mm"), *o * 1000.0)?;
         }
         if c.offsets.iter().all(|o| o.length() < 1e-4) {
             return Err(Error::Input(format!(
@@ -342,20 +276,17 @@ fn validate_straight(p: &str, h: &StraightHair) -> Result<()> {
                     h.strands - 1
                 )));
         }
-        if mv.point == 0 || mv.point >= CONTROL_POINTS {
+        if !(st::POINT.lo..=st::POINT.hi).contains(&f64::from(mv.point)) {
             return Err(Error::Input(format!(
-                    "{p}.move[{i}].point: cannot move point {} of strand {}: points run from 1 to {} (the root, 0, stays on the scalp)",
-                    mv.point,
-                    mv.strand,
-                    CONTROL_POINTS - 1
-                )));
+                "{p}.move[{i}].point: cannot move point {} of strand {}: points run from {} to {} {}",
+                mv.point,
+                mv.strand,
+                st::POINT.lo,
+                st::POINT.hi,
+                st::POINT.note
+            )));
         }
-        check_vec(
-            &format!("{p}.move[{i}].offset_mm"),
-            mv.offset * 1000.0,
-            -500.0,
-            500.0,
-        )?;
+        st::OFFSET_MM.check_each(&format!("{p}.move[{i}].offset_mm"), mv.offset * 1000.0)?;
     }
     Ok(())
 }
