@@ -48,71 +48,28 @@ fn assert_fails(args: &[&str], code: i32, needle: &str) {
 fn bad_input_gives_clear_errors() {
     let out = tmp("never.png");
     let out = out.to_str().unwrap();
-    assert_fails(
-        &["render", "--style", "mohawk", "--out", out],
-        2,
-        "unknown style 'mohawk'; the presets are: straight, curly, afro, fade, twists, braids, cornrows",
-    );
-    assert_fails(
-        &["render", "--strands", "0", "--out", out],
-        2,
-        "--strands must be between 1 and",
-    );
-    assert_fails(
-        &["render", "--strands", "-5", "--out", out],
-        2,
-        "--strands must be between 1 and",
-    );
-    assert_fails(
-        &["render", "--control-hairs", "0", "--out", out],
-        2,
-        "--control-hairs must be between 1",
-    );
-    assert_fails(
-        &["render", "--yaw", "nan", "--out", out],
-        2,
-        "camera.yaw must be a finite number",
-    );
-    assert_fails(
-        &["render", "--length-cm", "inf", "--out", out],
-        2,
-        "straight.length_cm must be a finite number",
-    );
-    assert_fails(
-        &["render", "--light-dir", "1,nan,0", "--out", out],
-        2,
-        "not a finite number",
-    );
-    assert_fails(
-        &["render", "--width", "0", "--out", out],
-        2,
-        "--width and --height must be between 1 and 8192",
-    );
-    assert_fails(
-        &["render", "--delete-strand", "9999", "--out", out],
-        2,
-        "strand indices run from 0 to 2719",
-    );
-    assert_fails(
-        &["render", "--move-point", "3:0:1,0,0", "--out", out],
-        2,
-        "points run from 1 to 15",
-    );
-    assert_fails(
-        &["render", "--style", "bald", "--strands", "10", "--out", out],
-        2,
-        "has no straightened hair",
-    );
-    assert_fails(
-        &["render", "--out", "/nonexistent-dir/x.png"],
-        2,
-        "folder /nonexistent-dir does not exist",
-    );
-    assert_fails(
-        &["render", "--device", "no-such-gpu", "--out", out],
-        3,
-        "no device matches 'no-such-gpu'",
-    );
+    let cases: &[(&[&str], i32, &str)] = &[
+        (&["render", "--style", "mohawk", "--out", "OUT"][..], 2, "unknown style 'mohawk'; the presets are: straight, curly, afro, fade, twists, braids, cornrows"),
+        (&["render", "--strands", "0", "--out", "OUT"][..], 2, "--strands must be between 1 and"),
+        (&["render", "--strands", "-5", "--out", "OUT"][..], 2, "--strands must be between 1 and"),
+        (&["render", "--control-hairs", "0", "--out", "OUT"][..], 2, "--control-hairs must be between 1"),
+        (&["render", "--yaw", "nan", "--out", "OUT"][..], 2, "camera.yaw must be a finite number"),
+        (&["render", "--length-cm", "inf", "--out", "OUT"][..], 2, "straight.length_cm must be a finite number"),
+        (&["render", "--light-dir", "1,nan,0", "--out", "OUT"][..], 2, "not a finite number"),
+        (&["render", "--width", "0", "--out", "OUT"][..], 2, "--width and --height must be between 1 and 8192"),
+        (&["render", "--delete-strand", "9999", "--out", "OUT"][..], 2, "strand indices run from 0 to 2719"),
+        (&["render", "--move-point", "3:0:1,0,0", "--out", "OUT"][..], 2, "points run from 1 to 15"),
+        (&["render", "--style", "bald", "--strands", "10", "--out", "OUT"][..], 2, "has no straightened hair"),
+        (&["render", "--out", "/nonexistent-dir/x.png"][..], 2, "folder /nonexistent-dir does not exist"),
+        (&["render", "--device", "no-such-gpu", "--out", "OUT"][..], 3, "no device matches 'no-such-gpu'"),
+    ];
+    for (args, code, needle) in cases {
+        let mut args = args.to_vec();
+        if args.last() == Some(&"OUT") {
+            *args.last_mut().unwrap() = out;
+        }
+        assert_fails(&args, *code, needle);
+    }
     assert!(
         !std::path::Path::new(out).exists(),
         "no output was written for bad input"

@@ -127,18 +127,18 @@ fn curly_table_sets_the_coils() {
 
 #[test]
 fn braids_table_sets_layout_and_curve() {
-    use afrohair::model::braids::{CurveKind, EndStyle, Layout};
+    use afrohair::model::braids::{Cornrows, CurveKind, EndStyle, Layout};
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/styles/feed-in-cornrows.toml");
     let s = afrohair::style::file::load(std::path::Path::new(path)).unwrap();
     let b = s.braids().unwrap().clone();
     assert_eq!(
         b.layout,
-        Layout::Cornrows {
+        Layout::Cornrows(Cornrows {
             rows: 12,
             wave: -0.05,
             feed_in: 0.3,
             tail: 0.12
-        }
+        })
     );
     assert_eq!(b.curve.kind, CurveKind::Braid);
     assert_eq!(b.curve.end, EndStyle::Tapered);

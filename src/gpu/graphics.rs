@@ -283,11 +283,5 @@ pub(super) fn build(
         gpu.device.destroy_shader_module(fs, None);
     }
     let raw = raw.map_err(|(_, e)| e).vk("creating a graphics pipeline")?[0];
-    gpu.name(raw, name);
-    Ok(Handles {
-        gpu: gpu.clone(),
-        raw,
-        layout,
-        set_layout,
-    })
+    Ok(Handles::named(gpu, name, raw, (set_layout, layout)))
 }

@@ -110,6 +110,24 @@ pub(super) struct Handles {
     pub(super) set_layout: vk::DescriptorSetLayout,
 }
 
+impl Handles {
+    /// Owns a new pipeline and its layouts, naming the pipeline `name`.
+    pub(super) fn named(
+        gpu: &Gpu,
+        name: &str,
+        raw: vk::Pipeline,
+        (set_layout, layout): (vk::DescriptorSetLayout, vk::PipelineLayout),
+    ) -> Handles {
+        gpu.name(raw, name);
+        Handles {
+            gpu: gpu.clone(),
+            raw,
+            layout,
+            set_layout,
+        }
+    }
+}
+
 impl Drop for Handles {
     fn drop(&mut self) {
         unsafe {
@@ -272,13 +290,7 @@ impl Pipeline {
         };
         unsafe { gpu.device.destroy_shader_module(m, None) };
         let raw = raw.map_err(|(_, e)| e).vk("creating a compute pipeline")?[0];
-        gpu.name(raw, name);
-        Ok(Handles {
-            gpu: gpu.clone(),
-            raw,
-            layout,
-            set_layout,
-        })
+        Ok(Handles::named(gpu, name, raw, (set_layout, layout)))
     }
 
     /// A graphics pipeline for dynamic rendering, with dynamic viewport and scissor.

@@ -86,27 +86,56 @@ impl CurveParams {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Layout {
     /// Cornrows from the front hairline to the nape, on the scalp.
-    Cornrows {
-        /// Number of rows.
-        rows: u32,
-        /// Sideways wave of the rows, in v (0: straight back).
-        wave: f32,
-        /// Width grows from this fraction at the hairline to 1 (feed-in).
-        feed_in: f32,
-        /// Hanging tail after the nape, metres (0: none).
-        tail: f32,
-    },
+    Cornrows(Cornrows),
     /// Box braids or twists rooted in square parts, hanging under gravity.
-    Hanging {
-        /// Parts along u.
-        rows: u32,
-        /// Parts along v.
-        columns: u32,
-        /// Length, metres.
-        length: f32,
-    },
+    Hanging(Hanging),
     /// Spines given point by point.
     Free(Vec<Vec<Vec3>>),
+}
+
+/// Cornrows from the front hairline to the nape, on the scalp.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Cornrows {
+    /// Number of rows.
+    pub rows: u32,
+    /// Sideways wave of the rows, in v (0: straight back).
+    pub wave: f32,
+    /// Width grows from this fraction at the hairline to 1 (feed-in).
+    pub feed_in: f32,
+    /// Hanging tail after the nape, metres (0: none).
+    pub tail: f32,
+}
+
+impl Default for Cornrows {
+    fn default() -> Self {
+        Cornrows {
+            rows: 10,
+            wave: 0.0,
+            feed_in: 0.45,
+            tail: 0.0,
+        }
+    }
+}
+
+/// Box braids or twists rooted in square parts, hanging under gravity.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Hanging {
+    /// Parts along u.
+    pub rows: u32,
+    /// Parts along v.
+    pub columns: u32,
+    /// Length, metres.
+    pub length: f32,
+}
+
+impl Default for Hanging {
+    fn default() -> Self {
+        Hanging {
+            rows: 11,
+            columns: 14,
+            length: 0.3,
+        }
+    }
 }
 
 /// A braid's spine, as the GPU reads it.
@@ -174,12 +203,12 @@ fn hang(
 pub fn spines(head: &Head, scalp: &Scalp, layout: &Layout, curve: &CurveParams) -> Vec<Spine> {
     let raise = curve.r / curve.f.max(1.0) + curve.wisp_radius;
     match layout {
-        Layout::Cornrows {
+        Layout::Cornrows(Cornrows {
             rows,
             wave,
             feed_in,
             tail,
-        } => {
+        }) => {
             let (v_lo, v_hi) = (0.16, 0.84);
             (0..*rows)
                 .map(|i| {
@@ -239,11 +268,11 @@ pub fn spines(head: &Head, scalp: &Scalp, layout: &Layout, curve: &CurveParams) 
                 .filter(|s| s.points.len() >= 2)
                 .collect()
         }
-        Layout::Hanging {
+        Layout::Hanging(Hanging {
             rows,
             columns,
             length,
-        } => {
+        }) => {
             let mut out = Vec::new();
             for i in 0..*rows {
                 for j in 0..*columns {

@@ -33,6 +33,109 @@ fn v(x: f32, y: f32, z: f32) -> Vec3 {
     Vec3::new(x, y, z)
 }
 
+/// A part of the head's model: a shape, in mirrored coordinates (both sides) or not,
+/// blended into what came before it with radius `k` (or carved out of it).
+struct Part {
+    shape: Shape,
+    mirrored: bool,
+    carve: bool,
+    k: f32,
+}
+
+enum Shape {
+    /// Centre and radii.
+    Ellipsoid([f32; 3], [f32; 3]),
+    /// Two ends and a radius.
+    Capsule([f32; 3], [f32; 3], f32),
+}
+
+impl Part {
+    fn distance(&self, p: Vec3, m: Vec3) -> f32 {
+        let q = if self.mirrored { m } else { p };
+        match self.shape {
+            Shape::Ellipsoid(c, r) => ellipsoid(q, c.into(), r.into()),
+            Shape::Capsule(a, b, r) => capsule(q, a.into(), b.into(), r),
+        }
+    }
+
+    fn blend(&self, d: f32, p: Vec3, m: Vec3) -> f32 {
+        let e = self.distance(p, m);
+        match self.carve {
+            true => smax(d, -e, self.k),
+            false => smin(d, e, self.k),
+        }
+    }
+}
+
+const fn e(c: [f32; 3], r: [f32; 3], k: f32) -> Part {
+    Part {
+        shape: Shape::Ellipsoid(c, r),
+        mirrored: false,
+        carve: false,
+        k,
+    }
+}
+
+/// [`e`] on both sides.
+const fn both(part: Part) -> Part {
+    Part {
+        mirrored: true,
+        ..part
+    }
+}
+
+/// [`e`] carved out.
+const fn carved(part: Part) -> Part {
+    Part {
+        carve: true,
+        ..part
+    }
+}
+
+/// After the cranium, in order: the forehead, face and jaw, brow ridge, eye sockets and
+/// eyes, a broad nose, and lips.
+const FACE: &[Part] = &[
+    e([0.0, 0.012, 0.03], [0.067, 0.07, 0.072], 0.02),
+    e([0.0, -0.055, 0.028], [0.056, 0.07, 0.068], 0.025),
+    both(e([0.038, -0.085, 0.03], [0.02, 0.025, 0.04], 0.02)),
+    e([0.0, -0.106, 0.058], [0.024, 0.018, 0.02], 0.02),
+    both(e([0.043, -0.028, 0.055], [0.022, 0.016, 0.022], 0.015)),
+    e([0.0, 0.006, 0.079], [0.055, 0.012, 0.018], 0.015),
+    carved(both(e(
+        [0.031, -0.013, 0.097],
+        [0.017, 0.011, 0.012],
+        0.008,
+    ))),
+    both(e([0.031, -0.014, 0.076], [0.012, 0.012, 0.012], 0.004)),
+    Part {
+        shape: Shape::Capsule([0.0, -0.004, 0.09], [0.0, -0.042, 0.107], 0.008),
+        mirrored: false,
+        carve: false,
+        k: 0.012,
+    },
+    e([0.0, -0.046, 0.104], [0.013, 0.012, 0.012], 0.006),
+    both(e([0.012, -0.05, 0.097], [0.01, 0.009, 0.01], 0.005)),
+    e([0.0, -0.066, 0.091], [0.024, 0.008, 0.009], 0.008),
+    e([0.0, -0.078, 0.088], [0.021, 0.008, 0.009], 0.008),
+];
+
+/// The ears (a shell, then its hollow bowl), blended in as one.
+const EAR: &[Part] = &[
+    both(e([0.077, -0.022, -0.008], [0.012, 0.03, 0.018], 0.0)),
+    carved(both(e([0.088, -0.02, -0.004], [0.007, 0.02, 0.011], 0.004))),
+];
+
+/// Neck and shoulders.
+const BODY: &[Part] = &[
+    Part {
+        shape: Shape::Capsule([0.0, -0.06, -0.025], [0.0, -0.2, -0.02], 0.05),
+        mirrored: false,
+        carve: false,
+        k: 0.03,
+    },
+    e([0.0, -0.255, -0.02], [0.2, 0.065, 0.11], 0.06),
+];
+
 /// Mirror helper: the model is symmetric in x.
 fn mirrored(p: Vec3) -> Vec3 {
     v(p.x.abs(), p.y, p.z)
@@ -54,97 +157,11 @@ impl Head {
     pub fn sdf(&self, p: Vec3) -> f32 {
         let p = p / self.scale;
         let m = mirrored(p);
-        // Cranium and forehead.
         let mut d = ellipsoid(p, v(0.0, 0.0, -0.01), v(0.074, 0.086, 0.098));
-        d = smin(
-            d,
-            ellipsoid(p, v(0.0, 0.012, 0.03), v(0.067, 0.07, 0.072)),
-            0.02,
-        );
-        // Face and jaw.
-        d = smin(
-            d,
-            ellipsoid(p, v(0.0, -0.055, 0.028), v(0.056, 0.07, 0.068)),
-            0.025,
-        );
-        d = smin(
-            d,
-            ellipsoid(m, v(0.038, -0.085, 0.03), v(0.02, 0.025, 0.04)),
-            0.02,
-        );
-        d = smin(
-            d,
-            ellipsoid(p, v(0.0, -0.106, 0.058), v(0.024, 0.018, 0.02)),
-            0.02,
-        );
-        d = smin(
-            d,
-            ellipsoid(m, v(0.043, -0.028, 0.055), v(0.022, 0.016, 0.022)),
-            0.015,
-        );
-        // Brow ridge.
-        d = smin(
-            d,
-            ellipsoid(p, v(0.0, 0.006, 0.079), v(0.055, 0.012, 0.018)),
-            0.015,
-        );
-        // Eye sockets, then eyes.
-        d = smax(
-            d,
-            -ellipsoid(m, v(0.031, -0.013, 0.097), v(0.017, 0.011, 0.012)),
-            0.008,
-        );
-        d = smin(
-            d,
-            ellipsoid(m, v(0.031, -0.014, 0.076), v(0.012, 0.012, 0.012)),
-            0.004,
-        );
-        // A broad nose.
-        d = smin(
-            d,
-            capsule(p, v(0.0, -0.004, 0.09), v(0.0, -0.042, 0.107), 0.008),
-            0.012,
-        );
-        d = smin(
-            d,
-            ellipsoid(p, v(0.0, -0.046, 0.104), v(0.013, 0.012, 0.012)),
-            0.006,
-        );
-        d = smin(
-            d,
-            ellipsoid(m, v(0.012, -0.05, 0.097), v(0.01, 0.009, 0.01)),
-            0.005,
-        );
-        // Lips.
-        d = smin(
-            d,
-            ellipsoid(p, v(0.0, -0.066, 0.091), v(0.024, 0.008, 0.009)),
-            0.008,
-        );
-        d = smin(
-            d,
-            ellipsoid(p, v(0.0, -0.078, 0.088), v(0.021, 0.008, 0.009)),
-            0.008,
-        );
-        // Ears, with a hollow bowl.
-        let ear = ellipsoid(m, v(0.077, -0.022, -0.008), v(0.012, 0.03, 0.018));
-        let ear = smax(
-            ear,
-            -ellipsoid(m, v(0.088, -0.02, -0.004), v(0.007, 0.02, 0.011)),
-            0.004,
-        );
-        d = smin(d, ear, 0.008);
-        // Neck and shoulders.
-        d = smin(
-            d,
-            capsule(p, v(0.0, -0.06, -0.025), v(0.0, -0.2, -0.02), 0.05),
-            0.03,
-        );
-        d = smin(
-            d,
-            ellipsoid(p, v(0.0, -0.255, -0.02), v(0.2, 0.065, 0.11)),
-            0.06,
-        );
+        let blend = |d: f32, parts: &[Part]| parts.iter().fold(d, |d, part| part.blend(d, p, m));
+        d = blend(d, FACE);
+        d = smin(d, blend(EAR[0].distance(p, m), &EAR[1..]), 0.008);
+        d = blend(d, BODY);
         // Cut the torso flat at the bottom so the mesh is closed.
         d = d.max(-(p.y + 0.30));
         d * self.scale

@@ -58,7 +58,8 @@ impl PreparedScene {
 
     /// The layers of one form.
     pub fn layers_of<T: 'static>(&self) -> impl Iterator<Item = &T> {
-        self.forms().filter_map(|f| f.as_any().downcast_ref::<T>())
+        self.forms()
+            .filter_map(|f| (f as &dyn std::any::Any).downcast_ref::<T>())
     }
 
     /// The control hairs of the first straight layer, if there is one.

@@ -122,7 +122,7 @@ impl StyleFile {
                     pheomelanin,
                 }) => {
                     for (what, c) in [("eumelanin", eumelanin), ("pheomelanin", pheomelanin)] {
-                        super::keys::color::MELANIN.check(&format!("color.hair.{what}"), c)?;
+                        super::keys::MELANIN.check(&format!("color.hair.{what}"), c)?;
                     }
                     let (a, s) = melanin_color(eumelanin, pheomelanin);
                     look.hair_color = a.as_vec3();
@@ -410,13 +410,9 @@ fn braids_from(
     base: Option<super::BraidHair>,
     p: &str,
 ) -> Result<super::BraidHair> {
-    use crate::model::braids::{CurveParams, EndStyle, Layout};
+    use crate::model::braids::{Cornrows, CurveParams, EndStyle, Hanging, Layout};
     let mut b = base.unwrap_or(super::BraidHair {
-        layout: Layout::Hanging {
-            rows: 11,
-            columns: 14,
-            length: 0.3,
-        },
+        layout: Layout::Hanging(Hanging::default()),
         curve: CurveParams::braid(0.01),
         cap: true,
     });
@@ -464,37 +460,28 @@ fn braids_from(
     let layout = t.layout.as_deref().map(str::to_string);
     let old = std::mem::replace(&mut b.layout, Layout::Free(Vec::new()));
     b.layout = match (layout.as_deref(), &old) {
-        (Some("cornrows"), _) | (None, Layout::Cornrows { .. }) => {
-            let (rows0, wave0, feed0, tail0) = match old {
-                Layout::Cornrows {
-                    rows,
-                    wave,
-                    feed_in,
-                    tail,
-                } => (rows, wave, feed_in, tail),
-                _ => (10, 0.0, 0.45, 0.0),
+        (Some("cornrows"), _) | (None, Layout::Cornrows(_)) => {
+            let c = match old {
+                Layout::Cornrows(c) => c,
+                _ => Cornrows::default(),
             };
-            Layout::Cornrows {
-                rows: t.rows.unwrap_or(rows0),
-                wave: t.wave.unwrap_or(wave0),
-                feed_in: t.feed_in.unwrap_or(feed0),
-                tail: t.tail_cm.map_or(tail0, |v| v / 100.0),
-            }
+            Layout::Cornrows(Cornrows {
+                rows: t.rows.unwrap_or(c.rows),
+                wave: t.wave.unwrap_or(c.wave),
+                feed_in: t.feed_in.unwrap_or(c.feed_in),
+                tail: t.tail_cm.map_or(c.tail, |v| v / 100.0),
+            })
         }
-        (Some("hanging"), _) | (None, Layout::Hanging { .. }) => {
-            let (r0, c0, l0) = match old {
-                Layout::Hanging {
-                    rows,
-                    columns,
-                    length,
-                } => (rows, columns, length),
-                _ => (11, 14, 0.3),
+        (Some("hanging"), _) | (None, Layout::Hanging(_)) => {
+            let h = match old {
+                Layout::Hanging(h) => h,
+                _ => Hanging::default(),
             };
-            Layout::Hanging {
-                rows: t.rows.unwrap_or(r0),
-                columns: t.columns.unwrap_or(c0),
-                length: t.length_cm.map_or(l0, |v| v / 100.0),
-            }
+            Layout::Hanging(Hanging {
+                rows: t.rows.unwrap_or(h.rows),
+                columns: t.columns.unwrap_or(h.columns),
+                length: t.length_cm.map_or(h.length, |v| v / 100.0),
+            })
         }
         (Some("free"), _) | (None, Layout::Free(_)) => {
             let spines = t.spines.ok_or_else(|| {

@@ -95,67 +95,53 @@ impl Key {
     }
 }
 
-/// Declares a table's keys as constants and lists them in order.
+/// Declares each table's keys as constants in a module of its own, listed in order in
+/// the module's `TABLE`.
 macro_rules! keys {
-    ($(#[$doc:meta])* $table:ident: $($id:ident $name:literal $meaning:literal $lo:tt..=$hi:tt $(each $each:tt)? $(, $note:literal)?;)*) => {
+    ($($(#[$doc:meta])* $module:ident { $($id:ident $name:literal $meaning:literal $lo:tt..=$hi:tt $(each $each:tt)? $(, $note:literal)?;)* })*) => {
         $(
-            #[doc = concat!("`", $name, "`: ", $meaning, ".")]
-            pub const $id: Key = Key {
-                name: $name,
-                meaning: $meaning,
-                lo: $lo as f64,
-                hi: $hi as f64,
-                each: false $(|| $each)?,
-                note: concat!("" $(, $note)?),
-            };
+            $(#[$doc])*
+            pub mod $module {
+                use super::Key;
+                $(
+                    #[doc = concat!("`", $name, "`: ", $meaning, ".")]
+                    pub const $id: Key = Key {
+                        name: $name,
+                        meaning: $meaning,
+                        lo: $lo as f64,
+                        hi: $hi as f64,
+                        each: false $(|| $each)?,
+                        note: concat!("" $(, $note)?),
+                    };
+                )*
+                /// The table's keys, in order.
+                pub const TABLE: &[Key] = &[$($id),*];
+            }
         )*
-        $(#[$doc])*
-        pub const $table: &[Key] = &[$($id),*];
     };
 }
 
-/// Top-level keys.
-pub mod top {
-    use super::Key;
-    keys! {
-        /// The top level's keys.
-        TABLE:
+keys! {
+    /// Top-level keys.
+    top {
         AMBIENT "ambient" "ambient light La" 0.0..=16.0 each true;
     }
-}
-
-/// `[head]`.
-pub mod head {
-    use super::Key;
-    keys! {
-        /// `[head]`'s keys.
-        TABLE:
+    /// `[head]`.
+    head {
         SCALE "scale" "overall head size" 0.5..=2.0;
         OBJ_SCALE "obj_scale" "metres per OBJ unit" 0.000001..=1000.0;
         OBJ_OFFSET_MM "obj_offset_mm" "moves the mesh after scaling" (-5000.0)..=5000.0 each true;
     }
-}
-
-/// `[camera]`.
-pub mod camera {
-    use super::Key;
-    keys! {
-        /// `[camera]`'s keys.
-        TABLE:
+    /// `[camera]`.
+    camera {
         YAW "yaw" "degrees about the vertical; 0 faces the face, 180 the back" (-3600.0)..=3600.0;
         PITCH "pitch" "degrees above the horizontal" (-89.0)..=89.0;
         DISTANCE "distance" "metres from the head" 0.1..=20.0;
         FOV "fov" "vertical field of view, degrees" 1.0..=150.0;
         TARGET "target" "the point looked at, metres (+y up, +z the face)" (-5.0)..=5.0 each true;
     }
-}
-
-/// `[illumination]`.
-pub mod illumination {
-    use super::Key;
-    keys! {
-        /// `[illumination]`'s keys.
-        TABLE:
+    /// `[illumination]`.
+    illumination {
         KA "ka" "ambient coefficient" 0.0..=16.0;
         KD "kd" "diffuse coefficient" 0.0..=16.0;
         KS "ks" "specular coefficient" 0.0..=16.0;
@@ -164,80 +150,35 @@ pub mod illumination {
         RHO_REFLECT "rho_reflect" "backward scattering" 0.0..=1.0;
         RHO_TRANSMIT "rho_transmit" "forward scattering" 0.0..=1.0;
     }
-}
-
-/// `[color]`.
-pub mod color {
-    use super::Key;
-    keys! {
-        /// `[color]`'s keys.
-        TABLE:
+    /// `[color]`.
+    /// `[color]` (its `hair` is [`HAIR_RGB`] or [`MELANIN`]).
+    color {
         SPECULAR "specular" "specular colour" 0.0..=16.0 each true;
         SKIN "skin" "skin albedo" 0.0..=1.0 each true;
         BACKGROUND "background" "background" 0.0..=1.0 each true;
         SCALP_TINT "scalp_tint" "how much the scalp under hair takes the hair colour" 0.0..=1.0;
     }
-    /// `hair` as linear RGB (its row in the document lists the other ways to give it).
-    pub const HAIR_RGB: Key = Key {
-        name: "hair",
-        meaning: "hair colour",
-        lo: 0.0,
-        hi: 1.0,
-        each: true,
-        note: "",
-    };
-    /// `hair` as `{ eumelanin, pheomelanin }`: each concentration.
-    pub const MELANIN: Key = Key {
-        meaning: "melanin concentration",
-        hi: 50.0,
-        each: false,
-        ..HAIR_RGB
-    };
-}
-
-/// `[[lights]]`.
-pub mod lights {
-    use super::Key;
-    keys! {
-        /// `[[lights]]`' keys.
-        TABLE:
+    /// `[[lights]]`.
+    lights {
         DIRECTION "direction" "towards the light, or the point light's position in metres" (-1000.0)..=1000.0 each true, "(not zero for a directional light)";
         COLOR "color" "RGB intensity" 0.0..=1000.0 each true;
     }
-}
-
-/// `[shadows]`.
-pub mod shadows {
-    use super::Key;
-    keys! {
-        /// `[shadows]`' keys.
-        TABLE:
+    /// `[shadows]`.
+    shadows {
         SLICES "slices" "K (`osm`)" 4..=(crate::shared::OSM_MAX_SLICES);
         RESOLUTION "resolution" "texels per side of each opacity map (`osm`, `deep-opacity`)" 16..=4096;
         SIGMA "sigma" "extinction per unit of accumulated opacity" 0.0..=100.0;
         DEEP_LAYER_MM "deep_layer_mm" "thickness of each deep opacity layer, mm" 0.25..=50.0;
         LIGHTS "lights" "how many lights cast hair shadows (each costs its own map passes, and a lookup in every shaded fragment)" 1..=(crate::shared::MAX_LIGHTS);
     }
-}
-
-/// A layer's `region`.
-pub mod region {
-    use super::Key;
-    keys! {
-        /// The region's keys.
-        TABLE:
+    /// A layer's `region`.
+    region {
         U "region.u" "`[from, to]` along u" 0.0..=1.0 each true, "(from < to)";
         V "region.v" "`[from, to]` along v" 0.0..=1.0 each true, "(from < to)";
         FEATHER "region.feather" "width of the soft edge, scalp units, each side of a bound inside (0, 1)" 0.0..=0.5;
     }
-}
-
-/// `[straight]`, `[[straight.move]]` and `[[straight.control]]`.
-pub mod straight {
-    use super::Key;
-    keys! {
-        /// `[straight]`'s numeric keys.
-        TABLE:
+    /// `[straight]`, `[[straight.move]]` and `[[straight.control]]`.
+    straight {
         CONTROL_HAIRS "control_hairs" "control hairs, spread evenly inside the hairline" 1..=10000;
         STRANDS "strands" "strands grown from the control hairs on the GPU" 1..=(crate::style::MAX_STRANDS);
         LENGTH_CM "length_cm" "hair length" 0.5..=150.0;
@@ -253,14 +194,8 @@ pub mod straight {
         ROOT "root" "`[u, v]` in scalp coordinates: u from the forehead (0) to the nape (1), v from the left ear (0) to the right (1)" 0.0..=1.0 each true;
         POINTS_MM "points_mm" "the curve's points after the root, as offsets from the root in mm (+x the head's left, +y up, +z the face); resampled to 16 points evenly along the curve" (-2000.0)..=2000.0 each true, "(1 – 64 points)";
     }
-}
-
-/// `[curly]`.
-pub mod curly {
-    use super::Key;
-    keys! {
-        /// `[curly]`'s numeric keys.
-        TABLE:
+    /// `[curly]`.
+    curly {
         COIL_RADIUS_MM "coil_radius_mm" "coil radius" 0.05..=10.0;
         PITCH_MM "pitch_mm" "height per turn" 0.2..=50.0;
         THICKNESS_MM "thickness_mm" "strand diameter" 0.01..=0.5;
@@ -277,14 +212,8 @@ pub mod curly {
         SHADOW_FLOOR "shadow_floor" "brightness of the innermost shell (self-shadowing ramp)" 0.0..=1.0;
         SHADOW_GAMMA "shadow_gamma" "ramp exponent: brightness = mix(floor, 1, ((i+1)/N)^gamma)" 0.05..=10.0;
     }
-}
-
-/// `[braids]`.
-pub mod braids {
-    use super::Key;
-    keys! {
-        /// `[braids]`'s numeric keys.
-        TABLE:
+    /// `[braids]`.
+    braids {
         R_MM "r_mm" "control-curve radius r" 0.2..=50.0;
         K_MM "k_mm" "tightness k, z = kθ (smaller is tighter)" 0.1..=100.0;
         F "f" "flattening of eq. (3)" 0.2..=10.0;
@@ -298,20 +227,31 @@ pub mod braids {
         LENGTH_CM "length_cm" "hanging: braid length" 1.0..=150.0;
         SPINES "spines" "free: a list of spines, each a list of `[x, y, z]` points in metres" (-2.0)..=2.0 each true, "(2 – 1000 points each)";
     }
-}
-
-/// `[layer.imported]`.
-pub mod imported {
-    use super::Key;
-    keys! {
-        /// `[layer.imported]`'s numeric keys.
-        TABLE:
+    /// `[layer.imported]`.
+    imported {
         SCALE "scale" "metres per file unit" 0.000001..=1000.0;
         OFFSET_MM "offset_mm" "moves the hair after scaling" (-5000.0)..=5000.0 each true;
         WIDTH_MM "width_mm" "drawn strand width; a file's per-point thickness (in file units) scales it" 0.001..=10.0;
         EVERY "every" "keep every n-th strand" 1..=1000000;
     }
 }
+
+/// `[color]`'s `hair` as linear RGB (its row in the document lists the other ways to give it).
+pub const HAIR_RGB: Key = Key {
+    name: "hair",
+    meaning: "hair colour",
+    lo: 0.0,
+    hi: 1.0,
+    each: true,
+    note: "",
+};
+/// `[color]`'s `hair` as `{ eumelanin, pheomelanin }`: each concentration.
+pub const MELANIN: Key = Key {
+    meaning: "melanin concentration",
+    hi: 50.0,
+    each: false,
+    ..HAIR_RGB
+};
 
 /// Every table by the heading of its section in docs/STYLE_FORMAT.md.
 pub const TABLES: &[(&str, &[Key])] = &[

@@ -250,27 +250,18 @@ fn braids_table(b: &BraidHair, region: Option<RegionTable>) -> BraidsTable {
         ..BraidsTable::default()
     };
     match &b.layout {
-        Layout::Cornrows {
-            rows,
-            wave,
-            feed_in,
-            tail,
-        } => {
+        Layout::Cornrows(c) => {
             t.layout = Some("cornrows".into());
-            t.rows = Some(*rows);
-            t.wave = Some(*wave);
-            t.feed_in = Some(*feed_in);
-            t.tail_cm = cm(*tail);
+            t.rows = Some(c.rows);
+            t.wave = Some(c.wave);
+            t.feed_in = Some(c.feed_in);
+            t.tail_cm = cm(c.tail);
         }
-        Layout::Hanging {
-            rows,
-            columns,
-            length,
-        } => {
+        Layout::Hanging(h) => {
             t.layout = Some("hanging".into());
-            t.rows = Some(*rows);
-            t.columns = Some(*columns);
-            t.length_cm = cm(*length);
+            t.rows = Some(h.rows);
+            t.columns = Some(h.columns);
+            t.length_cm = cm(h.length);
         }
         Layout::Free(spines) => {
             t.layout = Some("free".into());

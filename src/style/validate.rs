@@ -4,7 +4,7 @@
 use super::keys;
 use super::{BraidHair, Hair, ImportedHair, Region, StraightHair, Style};
 use crate::error::{Error, Result};
-use crate::model::braids::Layout;
+use crate::model::braids::{Hanging, Layout};
 use crate::model::curly::CurlyParams;
 use crate::shared::{MAX_LIGHTS, MAX_STRAND_EDITS};
 
@@ -33,7 +33,7 @@ impl Style {
         cam::TARGET.check_each("camera.target", c.target)?;
         let l = &self.look;
         use keys::color;
-        color::HAIR_RGB.check_each("color.hair", l.hair_color)?;
+        keys::HAIR_RGB.check_each("color.hair", l.hair_color)?;
         color::SPECULAR.check_each("color.specular", l.spec_color)?;
         color::SKIN.check_each("color.skin", l.skin_color)?;
         color::BACKGROUND.check_each("color.background", l.background)?;
@@ -142,22 +142,17 @@ fn validate_braids(p: &str, b: &BraidHair) -> Result<()> {
     }
     br::WISPS.check_in(p, c.wisps)?;
     match &b.layout {
-        Layout::Cornrows {
-            rows,
-            wave,
-            feed_in,
-            tail,
-        } => {
-            br::ROWS.check_in(p, *rows)?;
-            br::WAVE.check_in(p, *wave)?;
-            br::FEED_IN.check_in(p, *feed_in)?;
-            br::TAIL_CM.check_in(p, *tail * 100.0)?;
+        Layout::Cornrows(c) => {
+            br::ROWS.check_in(p, c.rows)?;
+            br::WAVE.check_in(p, c.wave)?;
+            br::FEED_IN.check_in(p, c.feed_in)?;
+            br::TAIL_CM.check_in(p, c.tail * 100.0)?;
         }
-        Layout::Hanging {
+        Layout::Hanging(Hanging {
             rows,
             columns,
             length,
-        } => {
+        }) => {
             if *rows == 0 || *columns == 0 || rows * columns > 2000 {
                 return Err(Error::Input(format!(
                     "{p}.rows × {p}.columns must be between 1 and 2000, got {rows} × {columns}"

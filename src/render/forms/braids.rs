@@ -13,7 +13,6 @@ use crate::render::scene::HeadModel;
 use crate::render::shell_pass::ShellMeshBuffers;
 use crate::style::{BraidHair, Style};
 use ash::vk;
-use std::any::Any;
 
 /// A braided layer: its wisps, and the cap with partings laid out like them.
 pub struct BraidLayer {
@@ -30,19 +29,19 @@ impl BraidLayer {
         let spines = crate::model::braids::spines(&head.head, scalp, &b.layout, &b.curve);
         let buffers = BraidBuffers::new(gpu, &spines, &b.curve)?;
         let layout = match (&b.layout, b.cap) {
-            (Layout::Cornrows { rows, wave, .. }, true) => {
-                let dv = 0.68 / *rows as f32;
+            (Layout::Cornrows(c), true) => {
+                let dv = 0.68 / c.rows as f32;
                 Some(CapLayout {
                     squares: 0,
                     v0: 0.16 + 0.5 * dv,
                     dv,
-                    wave: *wave,
+                    wave: c.wave,
                     parting: 0.1,
                     ..Default::default()
                 })
             }
-            (Layout::Hanging { rows, columns, .. }, true) => {
-                let (du, dv) = (1.0 / *rows as f32, 1.0 / *columns as f32);
+            (Layout::Hanging(h), true) => {
+                let (du, dv) = (1.0 / h.rows as f32, 1.0 / h.columns as f32);
                 Some(CapLayout {
                     squares: 1,
                     v0: 0.5 * dv,
@@ -91,8 +90,5 @@ impl Form for BraidLayer {
     }
     fn bytes_written(&self) -> u64 {
         self.buffers.bytes_written()
-    }
-    fn as_any(&self) -> &dyn Any {
-        self
     }
 }

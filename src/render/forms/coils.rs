@@ -1,19 +1,16 @@
 //! Curly hair drawn as explicit coiled strands (`--explicit-coils`): the same coils as the
 //! shells' textures, expanded on the GPU, for comparison.
 
-use super::straight::{draw_strands, light_geometry};
 use super::{strand_bytes, Form, Pass};
 use crate::error::Result;
-use crate::gpu::Gpu;
+use crate::gpu::{Buffer, Gpu};
 use crate::model::curly::CurlyParams;
 use crate::model::scalp::Scalp;
 use crate::render::coil_expand::CoilStrands;
-use crate::render::osm_pass::LightTarget;
 use crate::render::pipelines::Pipelines;
 use crate::render::strand_pass::StrandGeometry;
 use crate::style::Style;
 use ash::vk;
-use std::any::Any;
 
 /// A curly layer as coiled strands, and their width.
 pub struct CoilLayer {
@@ -30,10 +27,6 @@ impl CoilLayer {
             width: c.thickness / 1000.0,
         })
     }
-
-    fn strands(&self) -> (&crate::gpu::Buffer, u32, f32) {
-        (&self.coils.strands, self.coils.count, self.width)
-    }
 }
 
 impl Form for CoilLayer {
@@ -43,16 +36,14 @@ impl Form for CoilLayer {
     fn generate(&self, p: &Pipelines, cmd: vk::CommandBuffer) {
         p.compute.coil_expand.record(p.gpu, cmd, &self.coils);
     }
-    fn draw_light(&self, pass: &Pass, target: LightTarget) {
-        draw_strands(pass, self.strands(), light_geometry(target));
+    fn strands(&self) -> Option<(&Buffer, u32, f32)> {
+        Some((&self.coils.strands, self.coils.count, self.width))
     }
     fn draw(&self, pass: &Pass, _style: &Style) {
-        draw_strands(pass, self.strands(), StrandGeometry::Ribbons);
+        // Coils are always ribbons: too fine for tubes.
+        super::draw_strands(pass, self.strands(), StrandGeometry::Ribbons);
     }
     fn bytes_written(&self) -> u64 {
         strand_bytes(self.coils.count)
-    }
-    fn as_any(&self) -> &dyn Any {
-        self
     }
 }

@@ -19,11 +19,12 @@ pub use straight::StraightLayer;
 use super::osm_pass::LightTarget;
 use super::pipelines::Pipelines;
 use super::scene::HeadModel;
+use super::strand_pass::StrandGeometry;
 use super::targets::FrameInputs;
 use crate::error::Result;
-use crate::gpu::Gpu;
+use crate::gpu::{Buffer, Gpu};
 use crate::model::scalp::Scalp;
-use crate::style::{Hair, HairLayer, Style};
+use crate::style::{Hair, HairLayer, IlluminationMode, Style};
 use ash::vk;
 use std::any::Any;
 
@@ -51,29 +52,46 @@ pub struct Pass<'a> {
     pub inputs: &'a FrameInputs<'a>,
 }
 
-/// One layer's hair on the GPU, whatever its form.
-pub trait Form: Send + Sync {
+/// One layer's hair on the GPU, whatever its form. A form drawn as strands only says
+/// which (`strands`); the drawing methods' defaults draw them.
+pub trait Form: Any + Send + Sync {
     /// Its profiler scopes: its generation pass (one of [`GENERATION`]), if it has one,
     /// and its camera pass (one of [`CAMERA`]).
     fn scopes(&self) -> (Option<&'static str>, &'static str);
     /// Records its generation pass.
     fn generate(&self, _p: &Pipelines, _cmd: vk::CommandBuffer) {}
+    /// Its strands, for a form drawn as strands: the buffer, the count and the width.
+    fn strands(&self) -> Option<(&Buffer, u32, f32)> {
+        None
+    }
     /// Draws it into one of a light's maps.
-    fn draw_light(&self, pass: &Pass, target: LightTarget);
+    fn draw_light(&self, pass: &Pass, target: LightTarget) {
+        let geometry = match target {
+            LightTarget::Slices => StrandGeometry::Opacity,
+            LightTarget::Depth => StrandGeometry::ShadowDepth,
+        };
+        draw_strands(pass, self.strands(), geometry);
+    }
     /// Draws it into every opacity layer of a light at once (layered accumulation), where
     /// the form can; strands can.
-    fn draw_light_layers(&self, _pass: &Pass, _layers: u32) {}
-    /// Draws it from the camera, lit, for `style`.
-    fn draw(&self, pass: &Pass, style: &Style);
+    fn draw_light_layers(&self, pass: &Pass, layers: u32) {
+        draw_strands(pass, self.strands(), StrandGeometry::OpacityLayers(layers));
+    }
+    /// Draws it from the camera, lit, for `style`: strands as tubes for Lambert/Phong
+    /// (Fig. 6a), else as ribbons.
+    fn draw(&self, pass: &Pass, style: &Style) {
+        let geometry = match style.look.mode {
+            IlluminationMode::LambertPhong => StrandGeometry::Tubes,
+            _ => StrandGeometry::Ribbons,
+        };
+        draw_strands(pass, self.strands(), geometry);
+    }
     /// Bytes its generation pass writes per frame (what the copy floor compares with).
     fn bytes_written(&self) -> u64 {
         0
     }
     /// Picks what it draws for an eye at `eye` (back-facing shells are skipped).
     fn face(&self, _eye: glam::Vec3) {}
-    /// The layer as itself, for the read-backs of one form (export, tests).
-    fn as_any(&self) -> &dyn Any;
-
     /// Its generation pass's scope, if any.
     fn generation(&self) -> Option<&'static str> {
         self.scopes().0
@@ -81,6 +99,16 @@ pub trait Form: Send + Sync {
     /// Its camera pass's scope.
     fn camera(&self) -> &'static str {
         self.scopes().1
+    }
+}
+
+/// Draws `strands` (buffer, count, width), where there are any, as `geometry` in `pass`.
+fn draw_strands(pass: &Pass, strands: Option<(&Buffer, u32, f32)>, geometry: StrandGeometry) {
+    let Pass { p, cmd, inputs } = *pass;
+    if let Some(strands) = strands {
+        p.raster
+            .strands
+            .record(p.gpu, cmd, inputs, strands, geometry);
     }
 }
 

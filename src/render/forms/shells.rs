@@ -13,7 +13,6 @@ use crate::render::shell_gen::ShellTextures;
 use crate::render::shell_pass::ShellBuffers;
 use crate::style::Style;
 use ash::vk;
-use std::any::Any;
 
 /// A curly layer as shells: the mesh and its maps.
 pub struct ShellLayer {
@@ -60,8 +59,5 @@ impl Form for ShellLayer {
     }
     fn face(&self, eye: glam::Vec3) {
         self.buffers.face(eye);
-    }
-    fn as_any(&self) -> &dyn Any {
-        self
     }
 }

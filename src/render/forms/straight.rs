@@ -1,18 +1,15 @@
 //! Straightened hair (paper §3.2): strands expanded on the GPU from control hairs, drawn as
 //! ribbons (tubes for Lambert/Phong, Fig. 6a).
 
-use super::{strand_bytes, Form, Pass};
+use super::{strand_bytes, Form};
 use crate::error::Result;
 use crate::gpu::{Buffer, Gpu};
 use crate::model::scalp::Scalp;
-use crate::render::osm_pass::LightTarget;
 use crate::render::pipelines::Pipelines;
 use crate::render::scene::{self, HeadModel, StraightModel};
 use crate::render::strand_expand::StrandBuffers;
-use crate::render::strand_pass::StrandGeometry;
-use crate::style::{IlluminationMode, StraightHair, Style};
+use crate::style::StraightHair;
 use ash::vk;
-use std::any::Any;
 
 /// A straight layer: its control hairs, its expansion buffers and its strands' width.
 pub struct StraightLayer {
@@ -43,35 +40,6 @@ impl StraightLayer {
             width: h.width,
         }))
     }
-
-    fn strands(&self) -> (&Buffer, u32, f32) {
-        (&self.buffers.strands, self.buffers.count, self.width)
-    }
-}
-
-/// How strands are drawn from the camera in `style`.
-pub(super) fn camera_geometry(style: &Style) -> StrandGeometry {
-    if style.look.mode == IlluminationMode::LambertPhong {
-        StrandGeometry::Tubes
-    } else {
-        StrandGeometry::Ribbons
-    }
-}
-
-/// The strand geometry of a light's map.
-pub(super) fn light_geometry(target: LightTarget) -> StrandGeometry {
-    match target {
-        LightTarget::Slices => StrandGeometry::Opacity,
-        LightTarget::Depth => StrandGeometry::ShadowDepth,
-    }
-}
-
-/// Draws `strands` (buffer, count, width) as `geometry` in `pass`.
-pub(super) fn draw_strands(pass: &Pass, strands: (&Buffer, u32, f32), geometry: StrandGeometry) {
-    let Pass { p, cmd, inputs } = *pass;
-    p.raster
-        .strands
-        .record(p.gpu, cmd, inputs, strands, geometry);
 }
 
 impl Form for StraightLayer {
@@ -81,19 +49,10 @@ impl Form for StraightLayer {
     fn generate(&self, p: &Pipelines, cmd: vk::CommandBuffer) {
         p.compute.expand.record(p.gpu, cmd, &self.buffers);
     }
-    fn draw_light(&self, pass: &Pass, target: LightTarget) {
-        draw_strands(pass, self.strands(), light_geometry(target));
-    }
-    fn draw_light_layers(&self, pass: &Pass, layers: u32) {
-        draw_strands(pass, self.strands(), StrandGeometry::OpacityLayers(layers));
-    }
-    fn draw(&self, pass: &Pass, style: &Style) {
-        draw_strands(pass, self.strands(), camera_geometry(style));
+    fn strands(&self) -> Option<(&Buffer, u32, f32)> {
+        Some((&self.buffers.strands, self.buffers.count, self.width))
     }
     fn bytes_written(&self) -> u64 {
         strand_bytes(self.buffers.count)
-    }
-    fn as_any(&self) -> &dyn Any {
-        self
     }
 }
