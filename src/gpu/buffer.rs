@@ -3,7 +3,7 @@
 use super::Gpu;
 use crate::error::{Error, Result, VkContext};
 use ash::vk;
-use gpu_allocator::vulkan::{Allocation, AllocationCreateDesc, AllocationScheme};
+use gpu_allocator::vulkan::Allocation;
 use gpu_allocator::MemoryLocation;
 
 /// A buffer and its memory.
@@ -35,29 +35,11 @@ impl Buffer {
         }
         .vk("creating a buffer")?;
         let requirements = unsafe { device.get_buffer_memory_requirements(raw) };
-        if let Err(e) = gpu.check_fits(name, requirements.size) {
-            unsafe { device.destroy_buffer(raw, None) };
-            return Err(e);
-        }
-        let allocation = gpu
-            .allocator()
-            .as_mut()
-            .expect("allocator alive while the context is")
-            .allocate(&AllocationCreateDesc {
-                name,
-                requirements,
-                location,
-                linear: true,
-                allocation_scheme: AllocationScheme::GpuAllocatorManaged,
-            });
-        let allocation = match allocation {
+        let allocation = match gpu.allocate(name, requirements, location, true) {
             Ok(a) => a,
             Err(e) => {
                 unsafe { device.destroy_buffer(raw, None) };
-                return Err(Error::Allocation {
-                    name: name.into(),
-                    message: e.to_string(),
-                });
+                return Err(e);
             }
         };
         unsafe { device.bind_buffer_memory(raw, allocation.memory(), allocation.offset()) }

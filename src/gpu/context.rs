@@ -82,12 +82,36 @@ pub struct GpuShared {
     pub memory_limit: u64,
     /// Whether VK_KHR_swapchain is on (the viewer needs it; offscreen work does not).
     pub swapchain: bool,
-    allocator: Mutex<Option<Allocator>>,
+    pub(super) allocator: Mutex<Option<Allocator>>,
     pool: Mutex<vk::CommandPool>,
 }
 
 /// The context handle everything takes.
 pub type Gpu = Arc<GpuShared>;
+
+/// The debug messenger that sends validation messages to `canary`.
+fn messenger(
+    entry: &ash::Entry,
+    instance: &ash::Instance,
+    canary: &Canary,
+) -> Result<(ext::debug_utils::Instance, vk::DebugUtilsMessengerEXT)> {
+    let di = ext::debug_utils::Instance::new(entry, instance);
+    let info = vk::DebugUtilsMessengerCreateInfoEXT::default()
+        .message_severity(
+            vk::DebugUtilsMessageSeverityFlagsEXT::ERROR
+                | vk::DebugUtilsMessageSeverityFlagsEXT::WARNING,
+        )
+        .message_type(
+            vk::DebugUtilsMessageTypeFlagsEXT::GENERAL
+                | vk::DebugUtilsMessageTypeFlagsEXT::VALIDATION
+                | vk::DebugUtilsMessageTypeFlagsEXT::PERFORMANCE,
+        )
+        .pfn_user_callback(Some(on_message))
+        .user_data(canary as *const Canary as *mut c_void);
+    let m = unsafe { di.create_debug_utils_messenger(&info, None) }
+        .vk("creating the debug messenger")?;
+    Ok((di, m))
+}
 
 unsafe extern "system" fn on_message(
     severity: vk::DebugUtilsMessageSeverityFlagsEXT,
@@ -299,25 +323,12 @@ impl GpuShared {
         let entry = load_entry()?;
         let (instance, has_debug) = make_instance(&entry, options.validation, options.window)?;
         let canary = Box::<Canary>::default();
-        let (debug_instance, messenger) = if has_debug {
-            let di = ext::debug_utils::Instance::new(&entry, &instance);
-            let info = vk::DebugUtilsMessengerCreateInfoEXT::default()
-                .message_severity(
-                    vk::DebugUtilsMessageSeverityFlagsEXT::ERROR
-                        | vk::DebugUtilsMessageSeverityFlagsEXT::WARNING,
-                )
-                .message_type(
-                    vk::DebugUtilsMessageTypeFlagsEXT::GENERAL
-                        | vk::DebugUtilsMessageTypeFlagsEXT::VALIDATION
-                        | vk::DebugUtilsMessageTypeFlagsEXT::PERFORMANCE,
-                )
-                .pfn_user_callback(Some(on_message))
-                .user_data(&*canary as *const Canary as *mut c_void);
-            let m = unsafe { di.create_debug_utils_messenger(&info, None) }
-                .vk("creating the debug messenger")?;
-            (Some(di), m)
-        } else {
-            (None, vk::DebugUtilsMessengerEXT::null())
+        let (debug_instance, messenger) = match has_debug {
+            true => {
+                let (di, m) = messenger(&entry, &instance, &canary)?;
+                (Some(di), m)
+            }
+            false => (None, vk::DebugUtilsMessengerEXT::null()),
         };
         let pds = unsafe { instance.enumerate_physical_devices() }.vk("listing devices")?;
         let infos: Vec<DeviceInfo> = pds
@@ -365,34 +376,6 @@ impl GpuShared {
             && props.limits.timestamp_compute_and_graphics != 0)
             .then_some(props.limits.timestamp_period);
 
-        // Enable what afrohair uses, where the device has it.
-        let mut have12 = vk::PhysicalDeviceVulkan12Features::default();
-        let mut have13 = vk::PhysicalDeviceVulkan13Features::default();
-        let mut have = vk::PhysicalDeviceFeatures2::default()
-            .push_next(&mut have12)
-            .push_next(&mut have13);
-        unsafe { instance.get_physical_device_features2(physical, &mut have) };
-        let base = have.features;
-        let core = vk::PhysicalDeviceFeatures::default()
-            .geometry_shader(base.geometry_shader != 0)
-            .wide_lines(base.wide_lines != 0)
-            .pipeline_statistics_query(base.pipeline_statistics_query != 0)
-            .sample_rate_shading(base.sample_rate_shading != 0)
-            .shader_clip_distance(base.shader_clip_distance != 0);
-        let mut f12 = vk::PhysicalDeviceVulkan12Features::default()
-            .host_query_reset(have12.host_query_reset != 0)
-            .shader_output_layer(have12.shader_output_layer != 0)
-            .scalar_block_layout(have12.scalar_block_layout != 0);
-        let mut f13 = vk::PhysicalDeviceVulkan13Features::default()
-            .dynamic_rendering(true)
-            .synchronization2(true)
-            .maintenance4(have13.maintenance4 != 0)
-            // shaderc lowers `discard` to OpDemoteToHelperInvocation for Vulkan 1.3.
-            .shader_demote_to_helper_invocation(have13.shader_demote_to_helper_invocation != 0);
-        let priorities = [1.0];
-        let qinfo = [vk::DeviceQueueCreateInfo::default()
-            .queue_family_index(queue_family)
-            .queue_priorities(&priorities)];
         let dev_ext_props = unsafe { instance.enumerate_device_extension_properties(physical) }
             .vk("listing device extensions")?;
         let has_dev_ext = |n: &CStr| {
@@ -400,59 +383,14 @@ impl GpuShared {
                 .iter()
                 .any(|e| cstr(&e.extension_name) == n.to_string_lossy())
         };
-        // The cap: what VK_EXT_memory_budget says this process may use of the largest
-        // device-local heap now (other programs' use taken out), else the heap's size.
-        let mut budget = vk::PhysicalDeviceMemoryBudgetPropertiesEXT::default();
-        let has_budget = has_dev_ext(ext::memory_budget::NAME);
-        let heaps = {
-            let mut props2 = vk::PhysicalDeviceMemoryProperties2::default();
-            if has_budget {
-                props2 = props2.push_next(&mut budget);
-            }
-            unsafe { instance.get_physical_device_memory_properties2(physical, &mut props2) };
-            props2.memory_properties
-        };
-        let largest_heap = (0..heaps.memory_heap_count as usize)
-            .filter(|&i| {
-                heaps.memory_heaps[i]
-                    .flags
-                    .contains(vk::MemoryHeapFlags::DEVICE_LOCAL)
-            })
-            .map(|i| {
-                let size = heaps.memory_heaps[i].size;
-                let b = budget.heap_budget[i];
-                if has_budget && b > 0 {
-                    b.min(size)
-                } else {
-                    size
-                }
-            })
-            .max()
-            .unwrap_or(u64::MAX);
-        let memory_limit = match std::env::var("AFROHAIR_GPU_MEMORY_MB") {
-            Ok(v) => match v.trim().parse::<u64>() {
-                Ok(mb) if mb > 0 => (mb << 20).min(largest_heap),
-                _ => {
-                    return Err(Error::Input(format!(
-                        "AFROHAIR_GPU_MEMORY_MB must be a positive whole number of MB, got '{v}'"
-                    )))
-                }
-            },
-            Err(_) => largest_heap,
-        };
+        let memory_limit = super::memory::memory_limit(
+            &instance,
+            physical,
+            has_dev_ext(ext::memory_budget::NAME),
+        )?;
         let swapchain = options.window && has_dev_ext(khr::swapchain::NAME);
-        let mut dev_exts = vec![khr::push_descriptor::NAME.as_ptr()];
-        if swapchain {
-            dev_exts.push(khr::swapchain::NAME.as_ptr());
-        }
-        let dinfo = vk::DeviceCreateInfo::default()
-            .queue_create_infos(&qinfo)
-            .enabled_extension_names(&dev_exts)
-            .enabled_features(&core)
-            .push_next(&mut f12)
-            .push_next(&mut f13);
-        let device =
-            unsafe { instance.create_device(physical, &dinfo, None) }.vk("creating the device")?;
+        let (device, features) =
+            super::device::create(&instance, physical, queue_family, swapchain)?;
         let queue = unsafe { device.get_device_queue(queue_family, 0) };
         let debug = has_debug.then(|| ext::debug_utils::Device::new(&instance, &device));
         let push_descriptor = khr::push_descriptor::Device::new(&instance, &device);
@@ -492,8 +430,8 @@ impl GpuShared {
             queue: Mutex::new(queue),
             queue_family,
             timestamp_period,
-            pipeline_statistics: base.pipeline_statistics_query != 0,
-            output_layer: have12.shader_output_layer != 0,
+            pipeline_statistics: features.pipeline_statistics,
+            output_layer: features.output_layer,
             memory_limit,
             swapchain,
             allocator: Mutex::new(Some(allocator)),
@@ -508,38 +446,6 @@ impl GpuShared {
             .lock()
             .unwrap_or_else(|e| e.into_inner())
             .clone()
-    }
-
-    /// The allocator; every allocation goes through here.
-    pub fn allocator(&self) -> MutexGuard<'_, Option<Allocator>> {
-        self.allocator.lock().unwrap_or_else(|e| e.into_inner())
-    }
-
-    /// Bytes currently allocated from the device, for reports and leak checks.
-    pub fn allocated_bytes(&self) -> u64 {
-        self.allocator()
-            .as_ref()
-            .map_or(0, |a| a.generate_report().total_allocated_bytes)
-    }
-
-    /// Refuses an allocation of `bytes` for `name` that would take GPU memory in use past
-    /// `memory_limit`, before anything is allocated, with the estimate and the limit.
-    pub fn check_fits(&self, name: &str, bytes: u64) -> Result<()> {
-        let used = self.allocated_bytes();
-        if used.saturating_add(bytes) <= self.memory_limit {
-            return Ok(());
-        }
-        let mb = |b: u64| b as f64 / (1u64 << 20) as f64;
-        Err(Error::OutOfMemory(format!(
-            "'{name}' needs {:.1} MB of GPU memory; with {:.1} MB already in use that exceeds \
-             the limit of {:.1} MB on {} (its memory budget, or \
-             AFROHAIR_GPU_MEMORY_MB); lower the counts (strands, shells, curl density, braid length, \
-             shadow-map resolution or image size)",
-            mb(bytes),
-            mb(used),
-            mb(self.memory_limit),
-            self.info.name
-        )))
     }
 
     /// Names a Vulkan object so RenderDoc, Nsight and validation messages show it.

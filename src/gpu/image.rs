@@ -1,9 +1,9 @@
 //! 2D images (render targets, textures) with views, freed on drop.
 
 use super::Gpu;
-use crate::error::{Error, Result, VkContext};
+use crate::error::{Result, VkContext};
 use ash::vk;
-use gpu_allocator::vulkan::{Allocation, AllocationCreateDesc, AllocationScheme};
+use gpu_allocator::vulkan::Allocation;
 use gpu_allocator::MemoryLocation;
 
 /// What an image is for.
@@ -70,29 +70,11 @@ impl Image {
             .initial_layout(vk::ImageLayout::UNDEFINED);
         let raw = unsafe { device.create_image(&info, None) }.vk("creating an image")?;
         let requirements = unsafe { device.get_image_memory_requirements(raw) };
-        if let Err(e) = gpu.check_fits(name, requirements.size) {
-            unsafe { device.destroy_image(raw, None) };
-            return Err(e);
-        }
-        let allocation =
-            gpu.allocator()
-                .as_mut()
-                .expect("allocator alive")
-                .allocate(&AllocationCreateDesc {
-                    name,
-                    requirements,
-                    location: MemoryLocation::GpuOnly,
-                    linear: false,
-                    allocation_scheme: AllocationScheme::GpuAllocatorManaged,
-                });
-        let allocation = match allocation {
+        let allocation = match gpu.allocate(name, requirements, MemoryLocation::GpuOnly, false) {
             Ok(a) => a,
             Err(e) => {
                 unsafe { device.destroy_image(raw, None) };
-                return Err(Error::Allocation {
-                    name: name.into(),
-                    message: e.to_string(),
-                });
+                return Err(e);
             }
         };
         unsafe { device.bind_image_memory(raw, allocation.memory(), allocation.offset()) }

@@ -3,8 +3,10 @@
 mod buffer;
 mod commands;
 mod context;
+mod device;
 mod graphics;
 mod image;
+mod memory;
 mod pipeline;
 mod profiler;
 pub mod select;
