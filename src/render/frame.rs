@@ -8,11 +8,11 @@ use super::light_shadows::{FrameMaps, LightShadows};
 use super::osm_pass::{OsmTargets, ShadowDepth};
 use super::pipelines::{ComputePasses, Pipelines, RasterPasses};
 use super::prepared::PreparedScene;
-use super::targets::{FrameTargets, MAX_SIDE};
+use super::targets::{FrameInputs, FrameTargets, MAX_SIDE};
 use super::uniforms::shadowed_lights;
 use super::uniforms::FrameUniforms;
 use crate::error::{Error, Result};
-use crate::gpu::{self, Access, Gpu, Image, PassTime, Profiler, Sampler};
+use crate::gpu::{self, Gpu, PassTime, Profiler, Sampler};
 use crate::style::ShadowMode;
 use ash::vk;
 use std::sync::atomic::Ordering;
@@ -174,51 +174,24 @@ impl Renderer {
             FrameUniforms::new(&scene.style, &settings.camera, w, h, self.samples.as_raw());
         targets.frame.write(std::slice::from_ref(&uniforms));
         shadows.write(&scene.style, &uniforms);
-        let (color, depth, resolved) = (&targets.color, &targets.depth, &targets.resolved);
         let raster = self.raster(scene.style.shadows.mode)?;
         let blank = self.blank_maps();
-        let main_inputs = shadows.inputs(&targets.frame, &blank);
-        let frame = &main_inputs;
+        let frame = shadows.inputs(&targets.frame, &blank);
         let bg = scene.style.look.background;
-        let clear = vk::ClearValue {
-            color: vk::ClearColorValue {
-                float32: [bg.x, bg.y, bg.z, 1.0],
-            },
-        };
-        let clear_depth = vk::ClearValue {
-            depth_stencil: vk::ClearDepthStencilValue {
-                depth: 1.0,
-                stencil: 0,
-            },
-        };
-        let extent = vk::Extent2D {
-            width: w,
-            height: h,
-        };
         let profiler = &mut self.profiler;
         let p = Pipelines {
             gpu: &gpu,
             compute: &self.compute,
             raster: &raster,
         };
-        let resolve_mode = self.samples != vk::SampleCountFlags::TYPE_1;
         for f in scene.forms() {
             f.face(settings.camera.eye());
         }
         let generate = settings.regenerate || !scene.generated.load(Ordering::Acquire);
         let readback = gpu::submit_once(&gpu, |cmd| {
             profiler.begin_frame(cmd);
-            // One timed pass per generation pass, over all the layers that have it.
-            for &name in forms::GENERATION.iter().filter(|_| generate) {
-                let of_pass = |f: &&dyn Form| f.generation() == Some(name);
-                if scene.forms().any(|f| of_pass(&f)) {
-                    profiler.pass(cmd, name, |cmd| {
-                        scene
-                            .forms()
-                            .filter(of_pass)
-                            .for_each(|f| f.generate(&p, cmd))
-                    });
-                }
+            if generate {
+                record_generation(profiler, cmd, scene, &p);
             }
             if shadows.any() {
                 let name = match scene.style.shadows.mode {
@@ -233,102 +206,15 @@ impl Renderer {
                     }
                 });
             }
-            let to_attachment = |img: &Image, access| {
-                let layout = if gpu::aspect_of(img.desc.format) == vk::ImageAspectFlags::COLOR {
-                    vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL
-                } else {
-                    vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL
-                };
-                gpu::image_barrier(
-                    &gpu,
-                    cmd,
-                    img,
-                    (Access::NONE, vk::ImageLayout::UNDEFINED),
-                    (access, layout),
-                );
-            };
-            to_attachment(color, Access::COLOR_ATTACHMENT);
-            to_attachment(depth, Access::DEPTH_ATTACHMENT);
-            to_attachment(resolved, Access::COLOR_ATTACHMENT);
-            let begin = |load: vk::AttachmentLoadOp, resolve: bool| {
-                let mut c = vk::RenderingAttachmentInfo::default()
-                    .image_view(color.view)
-                    .image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL)
-                    .load_op(load)
-                    .store_op(vk::AttachmentStoreOp::STORE)
-                    .clear_value(clear);
-                if resolve {
-                    c = c
-                        .resolve_mode(if resolve_mode {
-                            vk::ResolveModeFlags::AVERAGE
-                        } else {
-                            vk::ResolveModeFlags::NONE
-                        })
-                        .resolve_image_view(resolved.view)
-                        .resolve_image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL);
-                }
-                let d = vk::RenderingAttachmentInfo::default()
-                    .image_view(depth.view)
-                    .image_layout(vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL)
-                    .load_op(load)
-                    .store_op(vk::AttachmentStoreOp::STORE)
-                    .clear_value(clear_depth);
-                let cs = [c];
-                let info = vk::RenderingInfo::default()
-                    .render_area(vk::Rect2D {
-                        offset: vk::Offset2D::default(),
-                        extent,
-                    })
-                    .layer_count(1)
-                    .color_attachments(&cs)
-                    .depth_attachment(&d);
-                gpu::begin_rendering(&gpu, cmd, &info);
-            };
-            let end = || unsafe { gpu.device.cmd_end_rendering(cmd) };
+            targets.to_attachments(&gpu, cmd);
             profiler.pass(cmd, "head", |_| {
-                begin(vk::AttachmentLoadOp::CLEAR, false);
-                raster.head.record(&gpu, cmd, frame, &scene.head_buffers);
-                end();
+                targets.begin(&gpu, cmd, vk::AttachmentLoadOp::CLEAR, false, bg);
+                raster.head.record(&gpu, cmd, &frame, &scene.head_buffers);
+                unsafe { gpu.device.cmd_end_rendering(cmd) };
             });
-            // One timed pass per camera pass, over all the layers drawn in it.
-            for &name in forms::CAMERA {
-                let of_pass = |f: &&dyn Form| f.camera() == name;
-                if !scene.forms().any(|f| of_pass(&f)) {
-                    continue;
-                }
-                profiler.pass(cmd, name, |_| {
-                    begin(vk::AttachmentLoadOp::LOAD, false);
-                    let pass = Pass {
-                        p: &p,
-                        cmd,
-                        inputs: frame,
-                    };
-                    for f in scene.forms().filter(of_pass) {
-                        f.draw(&pass, &scene.style);
-                    }
-                    end();
-                });
-            }
-            profiler.pass(cmd, "resolve", |_| {
-                if resolve_mode {
-                    begin(vk::AttachmentLoadOp::LOAD, true);
-                    end();
-                }
-            });
-            profiler.pass(cmd, "readback", |_| {
-                let src = if resolve_mode { resolved } else { color };
-                gpu::image_barrier(
-                    &gpu,
-                    cmd,
-                    src,
-                    (
-                        Access::COLOR_ATTACHMENT,
-                        vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
-                    ),
-                    (Access::TRANSFER_READ, vk::ImageLayout::TRANSFER_SRC_OPTIMAL),
-                );
-                gpu::copy_image_to_buffer(&gpu, cmd, src, 4)
-            })
+            record_camera(profiler, cmd, scene, &p, &frame, &targets);
+            profiler.pass(cmd, "resolve", |_| targets.resolve(&gpu, cmd, bg));
+            profiler.pass(cmd, "readback", |_| targets.read_back(&gpu, cmd))
         })?;
         scene.generated.store(true, Ordering::Release);
         self.targets = Some(targets);
@@ -342,5 +228,52 @@ impl Renderer {
             passes,
             gpu_bytes,
         })
+    }
+}
+
+/// One timed pass per generation pass, over all the layers that have it.
+fn record_generation(
+    profiler: &mut Profiler,
+    cmd: vk::CommandBuffer,
+    scene: &PreparedScene,
+    p: &Pipelines,
+) {
+    for &name in forms::GENERATION {
+        let of_pass = |f: &&dyn Form| f.generation() == Some(name);
+        if scene.forms().any(|f| of_pass(&f)) {
+            profiler.pass(cmd, name, |cmd| {
+                scene
+                    .forms()
+                    .filter(of_pass)
+                    .for_each(|f| f.generate(p, cmd))
+            });
+        }
+    }
+}
+
+/// One timed pass per camera pass, over all the layers drawn in it, onto what the head's
+/// pass drew.
+fn record_camera(
+    profiler: &mut Profiler,
+    cmd: vk::CommandBuffer,
+    scene: &PreparedScene,
+    p: &Pipelines,
+    inputs: &FrameInputs,
+    targets: &FrameTargets,
+) {
+    let bg = scene.style.look.background;
+    for &name in forms::CAMERA {
+        let of_pass = |f: &&dyn Form| f.camera() == name;
+        if !scene.forms().any(|f| of_pass(&f)) {
+            continue;
+        }
+        profiler.pass(cmd, name, |_| {
+            targets.begin(p.gpu, cmd, vk::AttachmentLoadOp::LOAD, false, bg);
+            let pass = Pass { p, cmd, inputs };
+            for f in scene.forms().filter(of_pass) {
+                f.draw(&pass, &scene.style);
+            }
+            unsafe { p.gpu.device.cmd_end_rendering(cmd) };
+        });
     }
 }

@@ -4,7 +4,7 @@
 
 use super::uniforms::FrameUniforms;
 use crate::error::Result;
-use crate::gpu::{Buffer, Gpu, GraphicsDesc, Image, ImageDesc, MemoryLocation};
+use crate::gpu::{self, Access, Buffer, Gpu, GraphicsDesc, Image, ImageDesc, MemoryLocation};
 use crate::style::ShadowMode;
 use ash::vk;
 
@@ -128,3 +128,103 @@ impl FrameTargets {
         })
     }
 }
+
+impl FrameTargets {
+    /// Whether the colour target is multisampled and resolved into `resolved`.
+    fn resolves(&self) -> bool {
+        self.color.desc.samples != vk::SampleCountFlags::TYPE_1
+    }
+
+    /// Moves every target from whatever it held into its attachment layout, for a frame
+    /// that clears them.
+    pub(super) fn to_attachments(&self, gpu: &Gpu, cmd: vk::CommandBuffer) {
+        for (img, access, layout) in [
+            (&self.color, Access::COLOR_ATTACHMENT, ATTACHMENT),
+            (&self.depth, Access::DEPTH_ATTACHMENT, DEPTH_ATTACHMENT),
+            (&self.resolved, Access::COLOR_ATTACHMENT, ATTACHMENT),
+        ] {
+            let undefined = (Access::NONE, vk::ImageLayout::UNDEFINED);
+            gpu::image_barrier(gpu, cmd, img, undefined, (access, layout));
+        }
+    }
+
+    /// Begins rendering into the colour and depth targets: cleared to `background` (and
+    /// far) with `CLEAR`, kept with `LOAD`; `resolve` also resolves the colour into
+    /// `resolved` where it is multisampled.
+    pub(super) fn begin(
+        &self,
+        gpu: &Gpu,
+        cmd: vk::CommandBuffer,
+        load: vk::AttachmentLoadOp,
+        resolve: bool,
+        background: glam::Vec3,
+    ) {
+        let bg = background;
+        let mut c = vk::RenderingAttachmentInfo::default()
+            .image_view(self.color.view)
+            .image_layout(ATTACHMENT)
+            .load_op(load)
+            .store_op(vk::AttachmentStoreOp::STORE)
+            .clear_value(vk::ClearValue {
+                color: vk::ClearColorValue {
+                    float32: [bg.x, bg.y, bg.z, 1.0],
+                },
+            });
+        if resolve && self.resolves() {
+            c = c
+                .resolve_mode(vk::ResolveModeFlags::AVERAGE)
+                .resolve_image_view(self.resolved.view)
+                .resolve_image_layout(ATTACHMENT);
+        }
+        let d = vk::RenderingAttachmentInfo::default()
+            .image_view(self.depth.view)
+            .image_layout(DEPTH_ATTACHMENT)
+            .load_op(load)
+            .store_op(vk::AttachmentStoreOp::STORE)
+            .clear_value(vk::ClearValue {
+                depth_stencil: vk::ClearDepthStencilValue {
+                    depth: 1.0,
+                    stencil: 0,
+                },
+            });
+        let cs = [c];
+        let extent = vk::Extent2D {
+            width: self.width,
+            height: self.height,
+        };
+        let info = vk::RenderingInfo::default()
+            .render_area(extent.into())
+            .layer_count(1)
+            .color_attachments(&cs)
+            .depth_attachment(&d);
+        gpu::begin_rendering(gpu, cmd, &info);
+    }
+
+    /// Resolves the multisampled colour (where it is) in a rendering pass of its own.
+    pub(super) fn resolve(&self, gpu: &Gpu, cmd: vk::CommandBuffer, background: glam::Vec3) {
+        if self.resolves() {
+            self.begin(gpu, cmd, vk::AttachmentLoadOp::LOAD, true, background);
+            unsafe { gpu.device.cmd_end_rendering(cmd) };
+        }
+    }
+
+    /// Copies the final colour into a host buffer.
+    pub(super) fn read_back(&self, gpu: &Gpu, cmd: vk::CommandBuffer) -> Result<Buffer> {
+        let src = if self.resolves() {
+            &self.resolved
+        } else {
+            &self.color
+        };
+        gpu::image_barrier(
+            gpu,
+            cmd,
+            src,
+            (Access::COLOR_ATTACHMENT, ATTACHMENT),
+            (Access::TRANSFER_READ, vk::ImageLayout::TRANSFER_SRC_OPTIMAL),
+        );
+        gpu::copy_image_to_buffer(gpu, cmd, src, 4)
+    }
+}
+
+const ATTACHMENT: vk::ImageLayout = vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL;
+const DEPTH_ATTACHMENT: vk::ImageLayout = vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL;

@@ -40,137 +40,19 @@ fn rgb(v: [f32; 3]) -> Vec3 {
 impl StyleFile {
     /// Lays the file over its base preset. Also gives, per layer, the key path of the
     /// table that set it (`straight`, `layer[2].braids`), for error messages.
-    fn apply(self) -> Result<(Style, Vec<Option<String>>)> {
+    fn apply(mut self) -> Result<(Style, Vec<Option<String>>)> {
         let base = self.base.as_deref().unwrap_or("straight");
         let mut style = presets::preset(base).map_err(|e| Error::Input(format!("base: {e}")))?;
-        if let Some(n) = self.name {
+        if let Some(n) = self.name.take() {
             style.name = n;
         }
         if let Some(s) = self.seed {
             style.seed = s;
         }
-        if let Some(h) = self.head {
-            style.head.scale = h.scale.unwrap_or(style.head.scale);
-            let others = h.scalp_mask.is_some()
-                || h.obj_scale.is_some()
-                || h.obj_offset_mm.is_some()
-                || h.obj_up.is_some();
-            match h.obj {
-                Some(obj) => {
-                    let z_up = match h.obj_up.as_deref() {
-                        None | Some("y") => false,
-                        Some("z") => true,
-                        Some(u) => {
-                            return Err(Error::Input(format!(
-                                "head.obj_up: '{u}' is not an axis; use y or z"
-                            )))
-                        }
-                    };
-                    style.head_mesh = Some(crate::model::obj_head::HeadMesh {
-                        obj: obj.into(),
-                        mask: h.scalp_mask.map(Into::into),
-                        scale: h.obj_scale.unwrap_or(1.0),
-                        offset: h.obj_offset_mm.map_or(Vec3::ZERO, |o| rgb(o) / 1000.0),
-                        z_up,
-                    });
-                }
-                None if others => {
-                    return Err(Error::Input(
-                        "head: scalp_mask, obj_scale, obj_offset_mm and obj_up go with obj = \"head.obj\"".into(),
-                    ))
-                }
-                None => {}
-            }
+        if let Some(h) = self.head.take() {
+            apply_head(h, &mut style)?;
         }
-        if let Some(c) = self.camera {
-            let cam = &mut style.camera;
-            cam.yaw = c.yaw.unwrap_or(cam.yaw);
-            cam.pitch = c.pitch.unwrap_or(cam.pitch);
-            cam.distance = c.distance.unwrap_or(cam.distance);
-            cam.fov = c.fov.unwrap_or(cam.fov);
-            cam.target = c.target.map_or(cam.target, rgb);
-        }
-        let look = &mut style.look;
-        if let Some(i) = self.illumination {
-            if let Some(m) = i.mode {
-                look.mode = enum_value::<IlluminationMode>("illumination.mode", &m)?;
-            }
-            let m = &mut look.illumination;
-            m.ka = i.ka.unwrap_or(m.ka);
-            m.kd = i.kd.unwrap_or(m.kd);
-            m.ks = i.ks.unwrap_or(m.ks);
-            m.n = i.n.unwrap_or(m.n);
-            m.k = i.k.unwrap_or(m.k);
-            m.rho_reflect = i.rho_reflect.unwrap_or(m.rho_reflect);
-            m.rho_transmit = i.rho_transmit.unwrap_or(m.rho_transmit);
-        }
-        if let Some(c) = self.color {
-            match c.hair {
-                Some(HairColor::Named(n)) => {
-                    let (a, s) = named_hair_color(&n).ok_or_else(|| {
-                        Error::Input(format!(
-                            "color.hair: '{n}' is not a named colour; use black, dark-brown, auburn, \
-                             [r, g, b] or {{ eumelanin = .., pheomelanin = .. }}"
-                        ))
-                    })?;
-                    look.hair_color = a;
-                    look.spec_color = s;
-                }
-                Some(HairColor::Rgb(v)) => look.hair_color = rgb(v),
-                Some(HairColor::Melanin {
-                    eumelanin,
-                    pheomelanin,
-                }) => {
-                    for (what, c) in [("eumelanin", eumelanin), ("pheomelanin", pheomelanin)] {
-                        super::keys::MELANIN.check(&format!("color.hair.{what}"), c)?;
-                    }
-                    let (a, s) = melanin_color(eumelanin, pheomelanin);
-                    look.hair_color = a.as_vec3();
-                    look.spec_color = s.as_vec3();
-                }
-                None => {}
-            }
-            look.spec_color = c.specular.map_or(look.spec_color, rgb);
-            look.skin_color = c.skin.map_or(look.skin_color, rgb);
-            look.background = c.background.map_or(look.background, rgb);
-            look.scalp_tint = c.scalp_tint.unwrap_or(look.scalp_tint);
-        }
-        if let Some(a) = self.ambient {
-            look.ambient = rgb(a);
-        }
-        if let Some(lights) = self.lights {
-            look.lights = lights
-                .into_iter()
-                .enumerate()
-                .map(|(i, l)| {
-                    let point = match l.kind.as_deref() {
-                        None | Some("directional") => false,
-                        Some("point") => true,
-                        Some(k) => {
-                            return Err(Error::Input(format!(
-                            "lights[{i}].kind: '{k}' is not a light kind; use directional or point"
-                        )))
-                        }
-                    };
-                    Ok(Light {
-                        direction: rgb(l.direction),
-                        point,
-                        color: l.color.map_or(Vec3::ONE, rgb),
-                    })
-                })
-                .collect::<Result<_>>()?;
-        }
-        if let Some(t) = self.shadows {
-            let s = &mut style.shadows;
-            if let Some(m) = t.mode {
-                s.mode = enum_value::<super::ShadowMode>("shadows.mode", &m)?;
-            }
-            s.slices = t.slices.unwrap_or(s.slices);
-            s.resolution = t.resolution.unwrap_or(s.resolution);
-            s.sigma = t.sigma.unwrap_or(s.sigma);
-            s.deep_layer_mm = t.deep_layer_mm.unwrap_or(s.deep_layer_mm);
-            s.lights = t.lights.unwrap_or(s.lights);
-        }
+        apply_view(&mut self, &mut style)?;
         let mut paths: Vec<Option<String>> = vec![None; style.layers.len()];
         if let Some(mut t) = self.straight {
             let region = t.region.take();
@@ -204,50 +86,200 @@ impl StyleFile {
                 Ok(Hair::Curly(curly_from(t, base, "curly")?))
             })?;
         }
-        for (k, l) in self.layer.unwrap_or_default().into_iter().enumerate() {
-            let forms = [
-                l.straight.is_some(),
-                l.curly.is_some(),
-                l.braids.is_some(),
-                l.imported.is_some(),
-            ];
-            if forms.iter().filter(|&&f| f).count() != 1 {
-                return Err(Error::Input(format!(
-                    "layer[{k}]: a layer holds exactly one of [layer.straight], [layer.curly], [layer.braids] or [layer.imported], got {}",
-                    forms.iter().filter(|&&f| f).count()
-                )));
-            }
-            let (hair, region, form) = if let Some(mut t) = l.straight {
-                let region = t.region.take();
-                (Hair::Straight(straight_from(t, None)), region, "straight")
-            } else if let Some(mut t) = l.curly {
-                let region = t.region.take();
-                let p = format!("layer[{k}].curly");
-                (Hair::Curly(curly_from(t, None, &p)?), region, "curly")
-            } else if let Some(mut t) = l.braids {
-                let region = t.region.take();
-                let p = format!("layer[{k}].braids");
-                (Hair::Braids(braids_from(t, None, &p)?), region, "braids")
-            } else if let Some(mut t) = l.imported {
-                let region = t.region.take();
-                let p = format!("layer[{k}].imported");
-                (Hair::Imported(imported_from(t, &p)?), region, "imported")
-            } else {
-                unreachable!("exactly one form was checked above")
-            };
-            let region = match region {
-                Some(r) => region_from(r, Region::ALL),
-                None => Region::ALL,
-            };
-            style.layers.push(HairLayer {
-                name: l.name.unwrap_or_else(|| form.to_string()),
-                region,
-                hair,
-            });
-            paths.push(Some(format!("layer[{k}].{form}")));
+        for (k, l) in self
+            .layer
+            .take()
+            .unwrap_or_default()
+            .into_iter()
+            .enumerate()
+        {
+            let (layer, path) = layer_from(k, l)?;
+            style.layers.push(layer);
+            paths.push(Some(path));
         }
         Ok((style, paths))
     }
+}
+
+/// Lays `[color]` over the base's colours.
+fn apply_color(c: ColorTable, look: &mut super::Look) -> Result<()> {
+    match c.hair {
+        Some(HairColor::Named(n)) => {
+            let (a, s) = named_hair_color(&n).ok_or_else(|| {
+                Error::Input(format!(
+                    "color.hair: '{n}' is not a named colour; use black, dark-brown, auburn, \
+                     [r, g, b] or {{ eumelanin = .., pheomelanin = .. }}"
+                ))
+            })?;
+            look.hair_color = a;
+            look.spec_color = s;
+        }
+        Some(HairColor::Rgb(v)) => look.hair_color = rgb(v),
+        Some(HairColor::Melanin {
+            eumelanin,
+            pheomelanin,
+        }) => {
+            for (what, c) in [("eumelanin", eumelanin), ("pheomelanin", pheomelanin)] {
+                super::keys::MELANIN.check(&format!("color.hair.{what}"), c)?;
+            }
+            let (a, s) = melanin_color(eumelanin, pheomelanin);
+            look.hair_color = a.as_vec3();
+            look.spec_color = s.as_vec3();
+        }
+        None => {}
+    }
+    look.spec_color = c.specular.map_or(look.spec_color, rgb);
+    look.skin_color = c.skin.map_or(look.skin_color, rgb);
+    look.background = c.background.map_or(look.background, rgb);
+    look.scalp_tint = c.scalp_tint.unwrap_or(look.scalp_tint);
+    Ok(())
+}
+
+/// Lays `[head]` over the base's head.
+fn apply_head(h: HeadTable, style: &mut Style) -> Result<()> {
+    style.head.scale = h.scale.unwrap_or(style.head.scale);
+    let others = h.scalp_mask.is_some()
+        || h.obj_scale.is_some()
+        || h.obj_offset_mm.is_some()
+        || h.obj_up.is_some();
+    match h.obj {
+        Some(obj) => {
+            let z_up = match h.obj_up.as_deref() {
+                None | Some("y") => false,
+                Some("z") => true,
+                Some(u) => {
+                    return Err(Error::Input(format!(
+                        "head.obj_up: '{u}' is not an axis; use y or z"
+                    )))
+                }
+            };
+            style.head_mesh = Some(crate::model::obj_head::HeadMesh {
+                obj: obj.into(),
+                mask: h.scalp_mask.map(Into::into),
+                scale: h.obj_scale.unwrap_or(1.0),
+                offset: h.obj_offset_mm.map_or(Vec3::ZERO, |o| rgb(o) / 1000.0),
+                z_up,
+            });
+        }
+        None if others => {
+            return Err(Error::Input(
+                "head: scalp_mask, obj_scale, obj_offset_mm and obj_up go with obj = \"head.obj\""
+                    .into(),
+            ))
+        }
+        None => {}
+    }
+    Ok(())
+}
+
+/// Lays the camera, illumination, colours, ambient, lights and shadows over the base's.
+fn apply_view(f: &mut StyleFile, style: &mut Style) -> Result<()> {
+    if let Some(c) = f.camera.take() {
+        let cam = &mut style.camera;
+        cam.yaw = c.yaw.unwrap_or(cam.yaw);
+        cam.pitch = c.pitch.unwrap_or(cam.pitch);
+        cam.distance = c.distance.unwrap_or(cam.distance);
+        cam.fov = c.fov.unwrap_or(cam.fov);
+        cam.target = c.target.map_or(cam.target, rgb);
+    }
+    let look = &mut style.look;
+    if let Some(i) = f.illumination.take() {
+        if let Some(m) = i.mode {
+            look.mode = enum_value::<IlluminationMode>("illumination.mode", &m)?;
+        }
+        let m = &mut look.illumination;
+        m.ka = i.ka.unwrap_or(m.ka);
+        m.kd = i.kd.unwrap_or(m.kd);
+        m.ks = i.ks.unwrap_or(m.ks);
+        m.n = i.n.unwrap_or(m.n);
+        m.k = i.k.unwrap_or(m.k);
+        m.rho_reflect = i.rho_reflect.unwrap_or(m.rho_reflect);
+        m.rho_transmit = i.rho_transmit.unwrap_or(m.rho_transmit);
+    }
+    if let Some(c) = f.color.take() {
+        apply_color(c, look)?;
+    }
+    if let Some(a) = f.ambient {
+        look.ambient = rgb(a);
+    }
+    if let Some(lights) = f.lights.take() {
+        look.lights = lights
+            .into_iter()
+            .enumerate()
+            .map(|(i, l)| {
+                let point = match l.kind.as_deref() {
+                    None | Some("directional") => false,
+                    Some("point") => true,
+                    Some(k) => {
+                        return Err(Error::Input(format!(
+                            "lights[{i}].kind: '{k}' is not a light kind; use directional or point"
+                        )))
+                    }
+                };
+                Ok(Light {
+                    direction: rgb(l.direction),
+                    point,
+                    color: l.color.map_or(Vec3::ONE, rgb),
+                })
+            })
+            .collect::<Result<_>>()?;
+    }
+    if let Some(t) = f.shadows.take() {
+        let s = &mut style.shadows;
+        if let Some(m) = t.mode {
+            s.mode = enum_value::<super::ShadowMode>("shadows.mode", &m)?;
+        }
+        s.slices = t.slices.unwrap_or(s.slices);
+        s.resolution = t.resolution.unwrap_or(s.resolution);
+        s.sigma = t.sigma.unwrap_or(s.sigma);
+        s.deep_layer_mm = t.deep_layer_mm.unwrap_or(s.deep_layer_mm);
+        s.lights = t.lights.unwrap_or(s.lights);
+    }
+    Ok(())
+}
+
+/// `[[layer]]` number `k`: its layer, and the key path of its form's table.
+fn layer_from(k: usize, l: LayerTable) -> Result<(HairLayer, String)> {
+    let forms = [
+        l.straight.is_some(),
+        l.curly.is_some(),
+        l.braids.is_some(),
+        l.imported.is_some(),
+    ];
+    if forms.iter().filter(|&&f| f).count() != 1 {
+        return Err(Error::Input(format!(
+            "layer[{k}]: a layer holds exactly one of [layer.straight], [layer.curly], [layer.braids] or [layer.imported], got {}",
+            forms.iter().filter(|&&f| f).count()
+        )));
+    }
+    let (hair, region, form) = if let Some(mut t) = l.straight {
+        let region = t.region.take();
+        (Hair::Straight(straight_from(t, None)), region, "straight")
+    } else if let Some(mut t) = l.curly {
+        let region = t.region.take();
+        let p = format!("layer[{k}].curly");
+        (Hair::Curly(curly_from(t, None, &p)?), region, "curly")
+    } else if let Some(mut t) = l.braids {
+        let region = t.region.take();
+        let p = format!("layer[{k}].braids");
+        (Hair::Braids(braids_from(t, None, &p)?), region, "braids")
+    } else if let Some(mut t) = l.imported {
+        let region = t.region.take();
+        let p = format!("layer[{k}].imported");
+        (Hair::Imported(imported_from(t, &p)?), region, "imported")
+    } else {
+        unreachable!("exactly one form was checked above")
+    };
+    let region = match region {
+        Some(r) => region_from(r, Region::ALL),
+        None => Region::ALL,
+    };
+    let layer = HairLayer {
+        name: l.name.unwrap_or_else(|| form.to_string()),
+        region,
+        hair,
+    };
+    Ok((layer, format!("layer[{k}].{form}")))
 }
 
 /// Lays a top-level `[straight]`, `[curly]` or `[braids]` table over the first layer of its
