@@ -76,49 +76,7 @@ pub(crate) fn bench(device: Option<String>, a: BenchArgs) -> Result<()> {
         )));
     }
     check_size(a.width, a.height)?;
-    let mut styles = Vec::new();
-    let names: Vec<String> = if a.all {
-        presets::PRESETS
-            .iter()
-            .map(|p| p.name.to_string())
-            .collect()
-    } else if a.styles.is_empty() && a.style_files.is_empty() {
-        vec!["straight".into()]
-    } else {
-        a.styles.clone()
-    };
-    for n in &names {
-        styles.push(presets::preset(n)?);
-    }
-    for f in &a.style_files {
-        styles.push(style::file::load(f)?);
-    }
-    if !a.shadows.is_empty() {
-        styles = styles
-            .iter()
-            .flat_map(|s| {
-                a.shadows.iter().map(move |&mode| {
-                    let mut s = s.clone();
-                    s.name = format!("{} (shadows {})", s.name, mode.name());
-                    s.shadows.mode = mode;
-                    s
-                })
-            })
-            .collect();
-    }
-    if !a.osm_accumulate.is_empty() {
-        styles = styles
-            .iter()
-            .flat_map(|s| {
-                a.osm_accumulate.iter().map(move |&way| {
-                    let mut s = s.clone();
-                    s.shadows.layered = way == OsmAccumulate::Layered;
-                    s.name = format!("{} ({way:?} accumulation)", s.name).to_lowercase();
-                    s
-                })
-            })
-            .collect();
-    }
+    let styles = bench_styles(&a)?;
     let sweep = a
         .sweep
         .as_deref()
@@ -159,26 +117,7 @@ pub(crate) fn bench(device: Option<String>, a: BenchArgs) -> Result<()> {
         bar.inc(1);
     }
     bar.finish_and_clear();
-    // With `--json -` or `--trace -` standard output carries the JSON alone.
-    let table = afrohair::bench::table(&gpu, &o, &floors, &reports);
-    let to_stdout = |p: &Option<PathBuf>| p.as_deref().is_some_and(afrohair::output::is_stdout);
-    if to_stdout(&a.json) || to_stdout(&a.trace) {
-        eprint!("{table}");
-    } else {
-        print!("{table}");
-    }
-    let write_json = |path: &PathBuf, v: serde_json::Value| {
-        let text = serde_json::to_string_pretty(&v).expect("JSON values serialize");
-        afrohair::output::write_atomic(path, text.as_bytes())
-    };
-    if let Some(p) = &a.json {
-        let written = write_json(p, afrohair::bench::to_json(&gpu, &o, &floors, &reports))?;
-        log::info!("wrote {written}");
-    }
-    if let Some(p) = &a.trace {
-        let written = write_json(p, afrohair::bench::to_trace(&reports))?;
-        log::info!("wrote {written} (open in ui.perfetto.dev or chrome://tracing)");
-    }
+    write_reports(&gpu, &a, &o, &floors, &reports)?;
     validation_result(&gpu)
 }
 
@@ -246,5 +185,89 @@ pub(crate) fn bench_sweep(
         });
     }
     bar.finish_and_clear();
+    Ok(())
+}
+
+/// The styles to measure: the presets and files named (all presets with `--all`, else
+/// `straight`), each once per `--shadows` mode and per `--osm-accumulate` way asked for.
+fn bench_styles(a: &BenchArgs) -> Result<Vec<style::Style>> {
+    let names: Vec<String> = if a.all {
+        presets::PRESETS
+            .iter()
+            .map(|p| p.name.to_string())
+            .collect()
+    } else if a.styles.is_empty() && a.style_files.is_empty() {
+        vec!["straight".into()]
+    } else {
+        a.styles.clone()
+    };
+    let mut styles = Vec::new();
+    for n in &names {
+        styles.push(presets::preset(n)?);
+    }
+    for f in &a.style_files {
+        styles.push(style::file::load(f)?);
+    }
+    let styles = each_way(styles, &a.shadows, |s, mode| {
+        s.name = format!("{} (shadows {})", s.name, mode.name());
+        s.shadows.mode = mode;
+    });
+    Ok(each_way(styles, &a.osm_accumulate, |s, way| {
+        s.shadows.layered = way == OsmAccumulate::Layered;
+        s.name = format!("{} ({way:?} accumulation)", s.name).to_lowercase();
+    }))
+}
+
+/// Every style once per way in `ways`, changed by `change`; the styles as they are when
+/// `ways` is empty.
+fn each_way<T: Copy>(
+    styles: Vec<style::Style>,
+    ways: &[T],
+    change: impl Fn(&mut style::Style, T),
+) -> Vec<style::Style> {
+    if ways.is_empty() {
+        return styles;
+    }
+    let change = &change;
+    styles
+        .iter()
+        .flat_map(|s| {
+            ways.iter().map(move |&way| {
+                let mut s = s.clone();
+                change(&mut s, way);
+                s
+            })
+        })
+        .collect()
+}
+
+/// Prints the table, and writes the JSON report and trace where asked.
+fn write_reports(
+    gpu: &afrohair::gpu::Gpu,
+    a: &BenchArgs,
+    o: &afrohair::bench::BenchOptions,
+    floors: &afrohair::render::floors::Floors,
+    reports: &[afrohair::bench::StyleReport],
+) -> Result<()> {
+    // With `--json -` or `--trace -` standard output carries the JSON alone.
+    let table = afrohair::bench::table(gpu, o, floors, reports);
+    let to_stdout = |p: &Option<PathBuf>| p.as_deref().is_some_and(afrohair::output::is_stdout);
+    if to_stdout(&a.json) || to_stdout(&a.trace) {
+        eprint!("{table}");
+    } else {
+        print!("{table}");
+    }
+    let write_json = |path: &PathBuf, v: serde_json::Value| {
+        let text = serde_json::to_string_pretty(&v).expect("JSON values serialize");
+        afrohair::output::write_atomic(path, text.as_bytes())
+    };
+    if let Some(p) = &a.json {
+        let written = write_json(p, afrohair::bench::to_json(gpu, o, floors, reports))?;
+        log::info!("wrote {written}");
+    }
+    if let Some(p) = &a.trace {
+        let written = write_json(p, afrohair::bench::to_trace(reports))?;
+        log::info!("wrote {written} (open in ui.perfetto.dev or chrome://tracing)");
+    }
     Ok(())
 }

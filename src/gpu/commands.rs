@@ -234,6 +234,7 @@ pub fn copy_buffer_to_host(gpu: &Gpu, cmd: vk::CommandBuffer, src: &Buffer) -> R
 
 /// Fills mips 1.. of `image` by repeated linear blits from mip 0, which must be in
 /// `GENERAL` after `src`; leaves every mip in `SHADER_READ_ONLY_OPTIMAL` for `dst`.
+// Long: one loop of barrier and blit per mip level over the same image and regions.
 pub fn generate_mips(gpu: &Gpu, cmd: vk::CommandBuffer, image: &Image, src: Access, dst: Access) {
     let d = &image.desc;
     let level = |mip: u32| vk::ImageSubresourceRange {

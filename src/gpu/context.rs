@@ -89,6 +89,73 @@ pub struct GpuShared {
 /// The context handle everything takes.
 pub type Gpu = Arc<GpuShared>;
 
+/// The device `options` ask for (or the best one), and what we know of it.
+fn choose(
+    instance: &ash::Instance,
+    options: &GpuOptions,
+) -> Result<(vk::PhysicalDevice, DeviceInfo)> {
+    let pds = unsafe { instance.enumerate_physical_devices() }.vk("listing devices")?;
+    let infos: Vec<DeviceInfo> = pds
+        .iter()
+        .enumerate()
+        .map(|(i, &pd)| describe(instance, i, pd))
+        .collect();
+    let chosen = select::choose(&infos, options.device.as_deref()).map_err(Error::NoDevice)?;
+    Ok((pds[chosen], infos[chosen].clone()))
+}
+
+/// The first queue family that does graphics and compute, and nanoseconds per timestamp
+/// tick where it has timestamps.
+fn queue_family(
+    instance: &ash::Instance,
+    physical: vk::PhysicalDevice,
+    props: &vk::PhysicalDeviceProperties,
+) -> (u32, Option<f32>) {
+    let queues = unsafe { instance.get_physical_device_queue_family_properties(physical) };
+    let queue_family = queues
+        .iter()
+        .position(|q| {
+            q.queue_flags
+                .contains(vk::QueueFlags::GRAPHICS | vk::QueueFlags::COMPUTE)
+        })
+        .unwrap() as u32;
+    let timestamp_period = (queues[queue_family as usize].timestamp_valid_bits > 0
+        && props.limits.timestamp_compute_and_graphics != 0)
+        .then_some(props.limits.timestamp_period);
+    (queue_family, timestamp_period)
+}
+
+/// The allocator and the command pool of a new device.
+fn allocator_and_pool(
+    instance: &ash::Instance,
+    device: &ash::Device,
+    physical: vk::PhysicalDevice,
+    queue_family: u32,
+) -> Result<(Allocator, vk::CommandPool)> {
+    let allocator = Allocator::new(&AllocatorCreateDesc {
+        instance: instance.clone(),
+        device: device.clone(),
+        physical_device: physical,
+        debug_settings: Default::default(),
+        buffer_device_address: false,
+        allocation_sizes: Default::default(),
+    })
+    .map_err(|e| Error::Allocation {
+        name: "allocator".into(),
+        message: e.to_string(),
+    })?;
+    let pool = unsafe {
+        device.create_command_pool(
+            &vk::CommandPoolCreateInfo::default()
+                .queue_family_index(queue_family)
+                .flags(vk::CommandPoolCreateFlags::RESET_COMMAND_BUFFER),
+            None,
+        )
+    }
+    .vk("creating the command pool")?;
+    Ok((allocator, pool))
+}
+
 /// The debug messenger that sends validation messages to `canary`.
 fn messenger(
     entry: &ash::Entry,
@@ -199,6 +266,8 @@ fn describe(instance: &ash::Instance, index: usize, pd: vk::PhysicalDevice) -> D
     }
 }
 
+// Long: create-info structs that borrow each other (layers, extensions, validation
+// features) down to the one call.
 fn make_instance(
     entry: &ash::Entry,
     validation: bool,
@@ -330,14 +399,7 @@ impl GpuShared {
             }
             false => (None, vk::DebugUtilsMessengerEXT::null()),
         };
-        let pds = unsafe { instance.enumerate_physical_devices() }.vk("listing devices")?;
-        let infos: Vec<DeviceInfo> = pds
-            .iter()
-            .enumerate()
-            .map(|(i, &pd)| describe(&instance, i, pd))
-            .collect();
-        let chosen = select::choose(&infos, options.device.as_deref()).map_err(Error::NoDevice);
-        let chosen = match chosen {
+        let (physical, info) = match choose(&instance, options) {
             Ok(c) => c,
             Err(e) => {
                 unsafe {
@@ -349,8 +411,6 @@ impl GpuShared {
                 return Err(e);
             }
         };
-        let physical = pds[chosen];
-        let info = infos[chosen].clone();
         log::info!(
             "device [{}] {} ({}, {}){}",
             info.index,
@@ -364,17 +424,7 @@ impl GpuShared {
             }
         );
         let props = unsafe { instance.get_physical_device_properties(physical) };
-        let queues = unsafe { instance.get_physical_device_queue_family_properties(physical) };
-        let queue_family = queues
-            .iter()
-            .position(|q| {
-                q.queue_flags
-                    .contains(vk::QueueFlags::GRAPHICS | vk::QueueFlags::COMPUTE)
-            })
-            .unwrap() as u32;
-        let timestamp_period = (queues[queue_family as usize].timestamp_valid_bits > 0
-            && props.limits.timestamp_compute_and_graphics != 0)
-            .then_some(props.limits.timestamp_period);
+        let (queue_family, timestamp_period) = queue_family(&instance, physical, &props);
 
         let dev_ext_props = unsafe { instance.enumerate_device_extension_properties(physical) }
             .vk("listing device extensions")?;
@@ -394,27 +444,7 @@ impl GpuShared {
         let queue = unsafe { device.get_device_queue(queue_family, 0) };
         let debug = has_debug.then(|| ext::debug_utils::Device::new(&instance, &device));
         let push_descriptor = khr::push_descriptor::Device::new(&instance, &device);
-        let allocator = Allocator::new(&AllocatorCreateDesc {
-            instance: instance.clone(),
-            device: device.clone(),
-            physical_device: physical,
-            debug_settings: Default::default(),
-            buffer_device_address: false,
-            allocation_sizes: Default::default(),
-        })
-        .map_err(|e| Error::Allocation {
-            name: "allocator".into(),
-            message: e.to_string(),
-        })?;
-        let pool = unsafe {
-            device.create_command_pool(
-                &vk::CommandPoolCreateInfo::default()
-                    .queue_family_index(queue_family)
-                    .flags(vk::CommandPoolCreateFlags::RESET_COMMAND_BUFFER),
-                None,
-            )
-        }
-        .vk("creating the command pool")?;
+        let (allocator, pool) = allocator_and_pool(&instance, &device, physical, queue_family)?;
         Ok(Arc::new(GpuShared {
             entry,
             instance,

@@ -195,6 +195,7 @@ fn attachment(blend: Blend) -> vk::PipelineColorBlendAttachmentState {
 }
 
 /// Creates the pipeline `d` describes from compiled vertex and fragment SPIR-V.
+// Long: create-info structs that borrow each other down to the one create call.
 pub(super) fn build(
     gpu: &Gpu,
     name: &str,

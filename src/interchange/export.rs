@@ -81,6 +81,8 @@ pub fn cap_meshes(scene: &PreparedScene) -> Vec<ObjMesh> {
 
 /// Writes every export of `scene` into `dir` (created if missing), each file atomically;
 /// returns what was written, with a description.
+// Long: the files written one after another, a few lines each, so the list of what
+// `export` writes reads in one place.
 pub fn export(
     renderer: &Renderer,
     scene: &PreparedScene,

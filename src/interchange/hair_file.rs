@@ -114,6 +114,7 @@ impl HairModel {
 
     /// Reads a file's bytes; `origin` names it in errors. Checks the signature, that the
     /// counts agree, and that the arrays the flags announce are all there.
+    // Long: the header fields and arrays in the order the format lays them out.
     pub fn from_bytes(bytes: &[u8], origin: &str) -> Result<HairModel> {
         let bad = |what: String| Error::Input(format!("{origin}: not a valid .hair file: {what}"));
         if bytes.len() < HEADER_BYTES {

@@ -200,6 +200,7 @@ fn hang(
 }
 
 /// Builds the spines of a layout. `raise` is how far the braid's axis sits off the scalp.
+// Long: one arm per layout, each a short loop over its rows or parts.
 pub fn spines(head: &Head, scalp: &Scalp, layout: &Layout, curve: &CurveParams) -> Vec<Spine> {
     let raise = curve.r / curve.f.max(1.0) + curve.wisp_radius;
     match layout {

@@ -443,6 +443,7 @@ fn shape_profile(shape: CurlyShape, height_m: f32, scalp: &Scalp, uv: Vec2) -> f
 
 /// Builds the shell and fin meshes: a grid over the hair-bearing scalp with tile
 /// coordinates from arc length, so the texture has the same physical scale everywhere.
+// Long: the shell grid, its fins and its patch lists share the grid's indexing.
 pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
     let n = SHELL_GRID;
     let tile_m = params.tile / 1000.0;

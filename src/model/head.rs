@@ -190,6 +190,8 @@ impl Head {
     }
 
     /// Meshes the surface with surface nets on a grid of `cell` metres.
+    // Long: surface nets in one pass (sample, place a vertex per cell, join the quads),
+    // sharing the grid's indexing closures.
     pub fn mesh(&self, cell: f32) -> Mesh {
         let lo = v(-0.22, -0.305, -0.15) * self.scale;
         let hi = v(0.22, 0.115, 0.15) * self.scale;

@@ -55,6 +55,7 @@ pub fn load(h: &HeadMesh, head: Head) -> Result<(Mesh, Vec<f32>, Scalp)> {
 
 /// [`load`] from the bytes of the OBJ (named `origin` in messages) and of the mask image,
 /// if any (with its name); `h` gives the placement. Bad bytes give an input error.
+// Long: one arm per OBJ record kind, each with its own error message.
 pub fn parse(
     obj: &[u8],
     origin: &str,
@@ -169,6 +170,7 @@ fn vertex_normals(mesh: &Mesh) -> Vec<Vec3> {
 /// The scalp map of a mesh: each triangle drawn into (u, v) by its points' directions from
 /// the scalp centre, the outermost surface kept where several cover a texel, holes filled
 /// from their neighbours. `None` when the mesh covers too little of the map.
+// Long: the triangle loop and its edge functions share the map's indexing.
 fn rasterize(mesh: &Mesh, mask: &[f32], head: Head) -> Option<Scalp> {
     let res = SCALP_MAP_RES as usize;
     let centre = head.scalp_center();

@@ -118,6 +118,8 @@ impl ExpandInputs {
 
     /// The CPU twin of `expand.comp` for strand `s`: STRAND_POINTS points, xyz and taper
     /// in w (w < 0: deleted).
+    // Long: mirrors `glsl/strand_expand/expand.comp` step by step, so the two can be read
+    // side by side.
     pub fn expand(&self, scalp: &Scalp, s: u32) -> Vec<Vec4> {
         let p = &self.params;
         let cp = CONTROL_POINTS as usize;

@@ -38,6 +38,56 @@ impl Floors {
         color: vk::Format,
         runs: usize,
     ) -> Result<Floors> {
+        let kit = Kit::new(gpu, width, height, samples, color)?;
+        let mut profiler = Profiler::new(gpu, 3)?;
+        let (mut copies, mut quads, mut stores) = (Vec::new(), Vec::new(), Vec::new());
+        for _ in 0..runs.max(1) {
+            gpu::submit_once(gpu, |cmd| {
+                kit.record(gpu, cmd, &mut profiler);
+                Ok(())
+            })?;
+            let t = profiler.results()?;
+            if t.len() == 3 {
+                copies.push(t[0].micros);
+                stores.push(t[1].micros);
+                quads.push(t[2].micros / QUADS as f64);
+            }
+        }
+        let copy_us = median(&mut copies).max(kit.wall_copy_us(gpu, runs)?);
+        Ok(Floors {
+            copy_bytes_per_us: COPY_BYTES as f64 / copy_us,
+            store_bytes_per_us: COPY_BYTES as f64 / median(&mut stores),
+            blend_quad_us: median(&mut quads),
+        })
+    }
+}
+
+/// The median of `v` (NaN for none).
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
+}
+
+/// What the floors are measured with: two buffers to copy between and store into, and a
+/// target to blend quads onto.
+struct Kit {
+    src: Buffer,
+    dst: Buffer,
+    target: Image,
+    quad: Pipeline,
+    store: Pipeline,
+    width: u32,
+    height: u32,
+}
+
+impl Kit {
+    fn new(
+        gpu: &Gpu,
+        width: u32,
+        height: u32,
+        samples: vk::SampleCountFlags,
+        color: vk::Format,
+    ) -> Result<Kit> {
         let usage = vk::BufferUsageFlags::TRANSFER_SRC
             | vk::BufferUsageFlags::TRANSFER_DST
             | vk::BufferUsageFlags::STORAGE_BUFFER;
@@ -86,90 +136,101 @@ impl Floors {
             &[Binding::storage(BIND_FLOOR_STORE)],
             0,
         )?;
-        let mut profiler = Profiler::new(gpu, 3)?;
-        let (mut copies, mut quads, mut stores) = (Vec::new(), Vec::new(), Vec::new());
-        for _ in 0..runs.max(1) {
-            gpu::submit_once(gpu, |cmd| {
-                profiler.begin_frame(cmd);
-                // Touch both buffers first, so the copy does not race fresh, untouched memory.
-                unsafe {
-                    gpu.device
-                        .cmd_fill_buffer(cmd, src.raw, 0, vk::WHOLE_SIZE, 0x3f80_0000);
-                    gpu.device
-                        .cmd_fill_buffer(cmd, dst.raw, 0, vk::WHOLE_SIZE, 0);
-                }
-                gpu::memory_barrier(
-                    gpu,
-                    cmd,
-                    Access::TRANSFER_WRITE,
-                    Access {
-                        stage: vk::PipelineStageFlags2::COPY,
-                        access: vk::AccessFlags2::TRANSFER_READ | vk::AccessFlags2::TRANSFER_WRITE,
-                    },
-                );
-                profiler.pass(cmd, "floor: buffer copy", |cmd| unsafe {
-                    gpu.device.cmd_copy_buffer(
-                        cmd,
-                        src.raw,
-                        dst.raw,
-                        &[vk::BufferCopy {
-                            src_offset: 0,
-                            dst_offset: 0,
-                            size: COPY_BYTES,
-                        }],
-                    );
-                });
-                gpu::memory_barrier(gpu, cmd, Access::TRANSFER_WRITE, Access::COMPUTE_WRITE);
-                profiler.pass(cmd, "floor: compute store", |cmd| unsafe {
-                    store.bind(cmd, &[Bound::Buffer(BIND_FLOOR_STORE, dst.descriptor())]);
-                    let groups = (COPY_BYTES / 16) as u32 / EXPAND_LOCAL_SIZE;
-                    gpu.device.cmd_dispatch(cmd, 1024, groups / 1024, 1);
-                });
-                gpu::image_barrier(
-                    gpu,
-                    cmd,
-                    &target,
-                    (Access::NONE, vk::ImageLayout::UNDEFINED),
-                    (
-                        Access::COLOR_ATTACHMENT,
-                        vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
-                    ),
-                );
-                profiler.pass(cmd, "floor: blended quads", |cmd| unsafe {
-                    let att = [vk::RenderingAttachmentInfo::default()
-                        .image_view(target.view)
-                        .image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL)
-                        .load_op(vk::AttachmentLoadOp::DONT_CARE)
-                        .store_op(vk::AttachmentStoreOp::STORE)];
-                    let extent = vk::Extent2D { width, height };
-                    let info = vk::RenderingInfo::default()
-                        .render_area(vk::Rect2D {
-                            offset: vk::Offset2D::default(),
-                            extent,
-                        })
-                        .layer_count(1)
-                        .color_attachments(&att);
-                    gpu::begin_rendering(gpu, cmd, &info);
-                    quad.bind(cmd, &[]);
-                    gpu.device.cmd_draw(cmd, 3, QUADS, 0, 0);
-                    gpu.device.cmd_end_rendering(cmd);
-                });
-                Ok(())
-            })?;
-            let t = profiler.results()?;
-            if t.len() == 3 {
-                copies.push(t[0].micros);
-                stores.push(t[1].micros);
-                quads.push(t[2].micros / QUADS as f64);
-            }
+        Ok(Kit {
+            src,
+            dst,
+            target,
+            quad,
+            store,
+            width,
+            height,
+        })
+    }
+
+    /// Records the three timed floors: a buffer copy, a compute store, blended quads.
+    fn record(&self, gpu: &Gpu, cmd: vk::CommandBuffer, profiler: &mut Profiler) {
+        let Kit {
+            src,
+            dst,
+            target,
+            quad,
+            store,
+            width,
+            height,
+        } = self;
+        let (width, height) = (*width, *height);
+        profiler.begin_frame(cmd);
+        // Touch both buffers first, so the copy does not race fresh, untouched memory.
+        unsafe {
+            gpu.device
+                .cmd_fill_buffer(cmd, src.raw, 0, vk::WHOLE_SIZE, 0x3f80_0000);
+            gpu.device
+                .cmd_fill_buffer(cmd, dst.raw, 0, vk::WHOLE_SIZE, 0);
         }
-        let median = |v: &mut Vec<f64>| {
-            v.sort_by(f64::total_cmp);
-            v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
-        };
-        // lavapipe's timestamps do not bracket vkCmdCopyBuffer (they give terabytes per
-        // second), so also time lone copies by the wall clock, less an empty submission, and
-        // keep the slower bandwidth: a floor must not be faster than the device.
+        gpu::memory_barrier(
+            gpu,
+            cmd,
+            Access::TRANSFER_WRITE,
+            Access {
+                stage: vk::PipelineStageFlags2::COPY,
+                access: vk::AccessFlags2::TRANSFER_READ | vk::AccessFlags2::TRANSFER_WRITE,
+            },
+        );
+        profiler.pass(cmd, "floor: buffer copy", |cmd| unsafe {
+            gpu.device.cmd_copy_buffer(
+                cmd,
+                src.raw,
+                dst.raw,
+                &[vk::BufferCopy {
+                    src_offset: 0,
+                    dst_offset: 0,
+                    size: COPY_BYTES,
+                }],
+            );
+        });
+        gpu::memory_barrier(gpu, cmd, Access::TRANSFER_WRITE, Access::COMPUTE_WRITE);
+        profiler.pass(cmd, "floor: compute store", |cmd| unsafe {
+            store.bind(cmd, &[Bound::Buffer(BIND_FLOOR_STORE, dst.descriptor())]);
+            let groups = (COPY_BYTES / 16) as u32 / EXPAND_LOCAL_SIZE;
+            gpu.device.cmd_dispatch(cmd, 1024, groups / 1024, 1);
+        });
+        gpu::image_barrier(
+            gpu,
+            cmd,
+            target,
+            (Access::NONE, vk::ImageLayout::UNDEFINED),
+            (
+                Access::COLOR_ATTACHMENT,
+                vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
+            ),
+        );
+        profiler.pass(cmd, "floor: blended quads", |cmd| unsafe {
+            let att = [vk::RenderingAttachmentInfo::default()
+                .image_view(target.view)
+                .image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL)
+                .load_op(vk::AttachmentLoadOp::DONT_CARE)
+                .store_op(vk::AttachmentStoreOp::STORE)];
+            let extent = vk::Extent2D { width, height };
+            let info = vk::RenderingInfo::default()
+                .render_area(vk::Rect2D {
+                    offset: vk::Offset2D::default(),
+                    extent,
+                })
+                .layer_count(1)
+                .color_attachments(&att);
+            gpu::begin_rendering(gpu, cmd, &info);
+            quad.bind(cmd, &[]);
+            gpu.device.cmd_draw(cmd, 3, QUADS, 0, 0);
+            gpu.device.cmd_end_rendering(cmd);
+        });
+    }
+
+    /// Microseconds of a lone copy by the wall clock, less an empty submission: lavapipe's
+    /// timestamps do not bracket vkCmdCopyBuffer (they give terabytes per second), so the
+    /// slower of this and the timestamps is kept; a floor must not be faster than the
+    /// device.
+    fn wall_copy_us(&self, gpu: &Gpu, runs: usize) -> Result<f64> {
+        let (src, dst) = (&self.src, &self.dst);
         let (mut walls, mut empties) = (Vec::new(), Vec::new());
         for _ in 0..runs.max(1) {
             let t = std::time::Instant::now();
@@ -189,12 +250,6 @@ impl Floors {
             })?;
             walls.push(t.elapsed().as_secs_f64() * 1e6);
         }
-        let wall_us = (median(&mut walls) - median(&mut empties)).max(1e-3);
-        let copy_us = median(&mut copies).max(wall_us);
-        Ok(Floors {
-            copy_bytes_per_us: COPY_BYTES as f64 / copy_us,
-            store_bytes_per_us: COPY_BYTES as f64 / median(&mut stores),
-            blend_quad_us: median(&mut quads),
-        })
+        Ok((median(&mut walls) - median(&mut empties)).max(1e-3))
     }
 }

@@ -32,6 +32,7 @@ pub(super) fn suggest(message: &str) -> Option<String> {
 /// Line and column of key path `path` in `text`: `camera.pitch`, `lights[1].color` (the
 /// second `[[lights]]` table) or `straight.move[0].point`; a path naming a table alone
 /// (`straight.move[0]`) points at that table's header.
+// Long: one scan of the TOML text, tracking tables, arrays of tables and keys.
 pub(super) fn locate(text: &str, path: &str) -> Option<(usize, usize)> {
     // `name[i]` → (name, Some(i)).
     let indexed = |p: &str| match p.split_once('[') {

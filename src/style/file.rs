@@ -437,6 +437,7 @@ fn curly_from(
     Ok(c)
 }
 
+// Long: the `[braids]` keys one after another, each a line or two.
 fn braids_from(
     t: BraidsTable,
     base: Option<super::BraidHair>,

@@ -44,6 +44,7 @@ fn name_of<T: super::names::Named>(v: T) -> Option<String> {
 }
 
 /// The tables that describe `style` completely, over the `bald` base.
+// Long: one table of the file after another, each a few lines.
 pub fn to_file(style: &Style) -> StyleFile {
     let look = &style.look;
     let m = &look.illumination;

@@ -9,6 +9,7 @@ use winit::event_loop::ActiveEventLoop;
 use winit::keyboard::{Key, NamedKey};
 
 impl App {
+    // Long: one arm per key binding, the table `--help` and the title show.
     pub(super) fn key(&mut self, event_loop: &ActiveEventLoop, key: &Key, shift: bool) {
         let key_light = self.key_light();
         let t = &mut self.tweaks;

@@ -45,6 +45,8 @@ pub struct Presenter {
 
 impl Presenter {
     /// A surface for `window`, and a swapchain of `size` pixels (the window's).
+    // Long: the surface, swapchain, semaphores and command buffer, created in the order
+    // they depend on each other.
     pub fn new(
         gpu: &Gpu,
         window: &winit::window::Window,
@@ -255,7 +257,19 @@ impl Presenter {
             d.wait_for_fences(&[self.fence], true, u64::MAX)
                 .vk("waiting for the last frame")?;
         }
-        let index = match unsafe {
+        let Some(index) = self.acquire()? else {
+            self.rebuild((w, h))?;
+            return Ok(Presented::Rebuilt);
+        };
+        unsafe { d.reset_fences(&[self.fence]) }.vk("resetting the viewer's fence")?;
+        self.upload(frame)?;
+        self.record_copy(index, (w, h))?;
+        self.submit_and_present(index, (w, h))
+    }
+
+    /// The next swapchain image, or `None` where the swapchain is out of date.
+    fn acquire(&mut self) -> Result<Option<u32>> {
+        match unsafe {
             self.swapchain_fn.acquire_next_image(
                 self.swapchain,
                 u64::MAX,
@@ -263,22 +277,22 @@ impl Presenter {
                 vk::Fence::null(),
             )
         } {
-            Ok((i, _)) => i,
-            Err(vk::Result::ERROR_OUT_OF_DATE_KHR) => {
-                self.rebuild((w, h))?;
-                return Ok(Presented::Rebuilt);
-            }
+            Ok((i, _)) => Ok(Some(i)),
+            Err(vk::Result::ERROR_OUT_OF_DATE_KHR) => Ok(None),
             Err(vk::Result::ERROR_SURFACE_LOST_KHR) => {
-                return Err(Error::NoDevice("the window's surface was lost".into()))
+                Err(Error::NoDevice("the window's surface was lost".into()))
             }
-            Err(e) => {
-                return Err(Error::Vulkan {
-                    context: "acquiring a swapchain image",
-                    result: e,
-                })
-            }
-        };
-        unsafe { d.reset_fences(&[self.fence]) }.vk("resetting the viewer's fence")?;
+            Err(e) => Err(Error::Vulkan {
+                context: "acquiring a swapchain image",
+                result: e,
+            }),
+        }
+    }
+
+    /// Writes `frame` into the staging buffer, in the swapchain's channel order.
+    fn upload(&mut self, frame: &image::RgbaImage) -> Result<()> {
+        let (w, h) = (frame.width(), frame.height());
+        let gpu = self.gpu.clone();
         let bytes = (w * h * 4) as u64;
         if self.staging.as_ref().is_none_or(|s| s.size < bytes) {
             self.staging = None;
@@ -305,6 +319,14 @@ impl Presenter {
         } else {
             staging.write(frame.as_raw());
         }
+        Ok(())
+    }
+
+    /// Records the staging buffer's copy into swapchain image `index`, left ready to
+    /// present.
+    fn record_copy(&self, index: u32, (w, h): (u32, u32)) -> Result<()> {
+        let d = &self.gpu.device;
+        let staging = self.staging.as_ref().expect("a staging buffer");
         let image = self.images[index as usize];
         let range = vk::ImageSubresourceRange {
             aspect_mask: vk::ImageAspectFlags::COLOR,
@@ -386,6 +408,15 @@ impl Presenter {
             );
             d.end_command_buffer(cmd).vk("recording the present copy")?;
         }
+        Ok(())
+    }
+
+    /// Submits the copy and presents image `index`, rebuilding a swapchain that turned
+    /// out of date or suboptimal.
+    fn submit_and_present(&mut self, index: u32, (w, h): (u32, u32)) -> Result<Presented> {
+        let gpu = self.gpu.clone();
+        let d = &gpu.device;
+        let cmd = self.cmd;
         let waits = [vk::SemaphoreSubmitInfo::default()
             .semaphore(self.acquired)
             .stage_mask(vk::PipelineStageFlags2::COPY)];
