@@ -15,21 +15,23 @@ pub struct Access {
 }
 
 impl Access {
+    /// `access` by `stage`.
+    pub const fn new(stage: vk::PipelineStageFlags2, access: vk::AccessFlags2) -> Access {
+        Access { stage, access }
+    }
     /// Nothing happened before (first use).
-    pub const NONE: Access = Access {
-        stage: vk::PipelineStageFlags2::TOP_OF_PIPE,
-        access: vk::AccessFlags2::NONE,
-    };
+    pub const NONE: Access =
+        Access::new(vk::PipelineStageFlags2::TOP_OF_PIPE, vk::AccessFlags2::NONE);
     /// Compute shader writes to storage.
-    pub const COMPUTE_WRITE: Access = Access {
-        stage: vk::PipelineStageFlags2::COMPUTE_SHADER,
-        access: vk::AccessFlags2::SHADER_STORAGE_WRITE,
-    };
+    pub const COMPUTE_WRITE: Access = Access::new(
+        vk::PipelineStageFlags2::COMPUTE_SHADER,
+        vk::AccessFlags2::SHADER_STORAGE_WRITE,
+    );
     /// Compute shader reads from storage.
-    pub const COMPUTE_READ: Access = Access {
-        stage: vk::PipelineStageFlags2::COMPUTE_SHADER,
-        access: vk::AccessFlags2::SHADER_STORAGE_READ,
-    };
+    pub const COMPUTE_READ: Access = Access::new(
+        vk::PipelineStageFlags2::COMPUTE_SHADER,
+        vk::AccessFlags2::SHADER_STORAGE_READ,
+    );
     /// Colour attachment writes (and blending reads).
     pub const COLOR_ATTACHMENT: Access = Access {
         stage: vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
@@ -50,20 +52,18 @@ impl Access {
         ),
     };
     /// Transfer reads.
-    pub const TRANSFER_READ: Access = Access {
-        stage: vk::PipelineStageFlags2::COPY,
-        access: vk::AccessFlags2::TRANSFER_READ,
-    };
+    pub const TRANSFER_READ: Access = Access::new(
+        vk::PipelineStageFlags2::COPY,
+        vk::AccessFlags2::TRANSFER_READ,
+    );
     /// Transfer writes.
-    pub const TRANSFER_WRITE: Access = Access {
-        stage: vk::PipelineStageFlags2::COPY,
-        access: vk::AccessFlags2::TRANSFER_WRITE,
-    };
+    pub const TRANSFER_WRITE: Access = Access::new(
+        vk::PipelineStageFlags2::COPY,
+        vk::AccessFlags2::TRANSFER_WRITE,
+    );
     /// Host reads after the GPU is done.
-    pub const HOST_READ: Access = Access {
-        stage: vk::PipelineStageFlags2::HOST,
-        access: vk::AccessFlags2::HOST_READ,
-    };
+    pub const HOST_READ: Access =
+        Access::new(vk::PipelineStageFlags2::HOST, vk::AccessFlags2::HOST_READ);
 }
 
 /// A global memory barrier (buffers and everything else).

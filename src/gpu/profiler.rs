@@ -54,6 +54,16 @@ pub struct Profiler {
 }
 
 impl Profiler {
+    /// Waits for and reads every query of `pool` into `out` (one element a query).
+    fn read_queries<T: Copy>(
+        &self,
+        pool: vk::QueryPool,
+        out: &mut [T],
+    ) -> ash::prelude::VkResult<()> {
+        let flags = vk::QueryResultFlags::TYPE_64 | vk::QueryResultFlags::WAIT;
+        unsafe { self.gpu.device.get_query_pool_results(pool, 0, out, flags) }
+    }
+
     /// A profiler for up to `max_passes` passes per frame.
     pub fn new(gpu: &Gpu, max_passes: u32) -> Result<Profiler> {
         let pool = if gpu.timestamp_period.is_some() {
@@ -181,27 +191,13 @@ impl Profiler {
             return Ok(Vec::new());
         }
         let mut ticks = vec![0u64; self.names.len() * 2];
-        unsafe {
-            self.gpu.device.get_query_pool_results(
-                self.pool,
-                0,
-                &mut ticks,
-                vk::QueryResultFlags::TYPE_64 | vk::QueryResultFlags::WAIT,
-            )
-        }
-        .vk("reading timestamps")?;
+        self.read_queries(self.pool, &mut ticks)
+            .vk("reading timestamps")?;
         let statistics = if self.statistics != vk::QueryPool::null() {
             // One element per query: ash takes the query count and stride from the slice.
             let mut counts = vec![[0u64; STATISTIC_COUNT]; self.names.len()];
-            unsafe {
-                self.gpu.device.get_query_pool_results(
-                    self.statistics,
-                    0,
-                    &mut counts,
-                    vk::QueryResultFlags::TYPE_64 | vk::QueryResultFlags::WAIT,
-                )
-            }
-            .vk("reading pipeline statistics")?;
+            self.read_queries(self.statistics, &mut counts)
+                .vk("reading pipeline statistics")?;
             counts
                 .iter()
                 .map(|c| {

@@ -5,8 +5,7 @@ use super::osm_pass::{osm_desc, shadow_depth_desc, LightTarget};
 use super::shell_pass::ShellMeshBuffers;
 use super::targets::{FrameInputs, RasterTargets};
 use crate::error::Result;
-use crate::gpu::{Binding, Gpu, Pipeline};
-use crate::shared::{BIND_FRAME, BIND_OSM, BIND_SHADOW_DEPTH};
+use crate::gpu::{Gpu, Pipeline};
 use ash::vk;
 
 /// Push constants of the cap: how the parts are laid out in scalp coordinates (32 bytes).
@@ -42,19 +41,12 @@ pub struct BraidPass {
 impl BraidPass {
     /// Builds both pipelines for the given targets.
     pub fn new(gpu: &Gpu, targets: RasterTargets) -> Result<BraidPass> {
-        let uniforms = [
-            Binding::storage(BIND_FRAME),
-            Binding::sampler(BIND_OSM),
-            Binding::sampler(BIND_SHADOW_DEPTH),
-        ];
         // Wisp vertices are three vec4; the cap draws the shell mesh (three, then one).
         let wisps = targets
             .desc("braids/braids.vert", "braids/braids.frag")
-            .bindings(&uniforms)
             .vertex_streams(&[3]);
         let cap = targets
             .desc("cap/cap.vert", "cap/cap.frag")
-            .bindings(&uniforms)
             .vertex_streams(&[3, 1])
             .push::<CapLayout>();
         Ok(BraidPass {

@@ -149,16 +149,9 @@ impl Kit {
 
     /// Records the three timed floors: a buffer copy, a compute store, blended quads.
     fn record(&self, gpu: &Gpu, cmd: vk::CommandBuffer, profiler: &mut Profiler) {
-        let Kit {
-            src,
-            dst,
-            target,
-            quad,
-            store,
-            width,
-            height,
-        } = self;
-        let (width, height) = (*width, *height);
+        let (src, dst, target) = (&self.src, &self.dst, &self.target);
+        let (quad, store) = (&self.quad, &self.store);
+        let (width, height) = (self.width, self.height);
         profiler.begin_frame(cmd);
         // Touch both buffers first, so the copy does not race fresh, untouched memory.
         unsafe {

@@ -3,8 +3,7 @@
 use super::scene::HeadModel;
 use super::targets::{FrameInputs, RasterTargets};
 use crate::error::Result;
-use crate::gpu::{Binding, Buffer, Gpu, Pipeline};
-use crate::shared::{BIND_FRAME, BIND_OSM, BIND_SHADOW_DEPTH};
+use crate::gpu::{Buffer, Gpu, Pipeline};
 use ash::vk;
 
 /// The head pipeline.
@@ -52,14 +51,8 @@ impl HeadPass {
     /// Builds the pipeline for the given targets.
     pub fn new(gpu: &Gpu, targets: RasterTargets) -> Result<HeadPass> {
         // Each vertex is a position and a normal (two vec4, as HeadBuffers packs them).
-        let bindings = [
-            Binding::storage(BIND_FRAME),
-            Binding::sampler(BIND_OSM),
-            Binding::sampler(BIND_SHADOW_DEPTH),
-        ];
         let desc = targets
             .desc("head/head.vert", "head/head.frag")
-            .bindings(&bindings)
             .vertex_streams(&[2])
             .cull_back();
         let pipeline = Pipeline::graphics(gpu, "head", &desc)?;

@@ -2,7 +2,7 @@
 
 use super::osm_pass::{osm_desc, shadow_depth_desc, LightTarget};
 use super::shell_gen::ShellTextures;
-use super::targets::{FrameInputs, RasterTargets};
+use super::targets::{with_frame_bindings, FrameInputs, RasterTargets};
 use crate::error::Result;
 use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, Pipeline, Sampler};
 use crate::model::curly::{
@@ -277,13 +277,10 @@ pub struct ShellPass {
 impl ShellPass {
     /// Builds both pipelines for the given targets.
     pub fn new(gpu: &Gpu, targets: RasterTargets) -> Result<ShellPass> {
-        let bindings = [
-            Binding::storage(BIND_FRAME),
-            Binding::sampler(BIND_OSM),
-            Binding::sampler(BIND_SHADOW_DEPTH),
+        let bindings = with_frame_bindings([
             Binding::sampler(BIND_SHELL_OPACITY),
             Binding::sampler(BIND_SHELL_TANGENT),
-        ];
+        ]);
         // Binding 0: ShellVertex (three vec4), binding 1: ShellTexcoord (one).
         const _: () = assert!(std::mem::size_of::<ShellVertex>() == 48);
         const _: () = assert!(std::mem::size_of::<ShellTexcoord>() == 16);

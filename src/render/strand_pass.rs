@@ -1,7 +1,7 @@
 //! Pass: strands as lit ribbons, or as tubes for Lambert/Phong (`glsl/strands/`).
 
 use super::osm_pass::{osm_desc, shadow_depth_desc};
-use super::targets::{FrameInputs, RasterTargets};
+use super::targets::{with_frame_bindings, FrameInputs, RasterTargets};
 use crate::error::Result;
 use crate::gpu::{Binding, Bound, Buffer, Gpu, GraphicsDesc, Pipeline};
 use crate::shared::{
@@ -38,12 +38,7 @@ pub struct StrandPass {
 impl StrandPass {
     /// Builds the pipelines for the given targets.
     pub fn new(gpu: &Gpu, targets: RasterTargets) -> Result<StrandPass> {
-        let bindings = [
-            Binding::storage(BIND_FRAME),
-            Binding::storage(BIND_STRANDS),
-            Binding::sampler(BIND_OSM),
-            Binding::sampler(BIND_SHADOW_DEPTH),
-        ];
+        let bindings = with_frame_bindings([Binding::storage(BIND_STRANDS)]);
         let desc = |vertex| {
             targets
                 .desc(vertex, "strands/strands.frag")

@@ -4,7 +4,9 @@
 
 use super::uniforms::FrameUniforms;
 use crate::error::Result;
-use crate::gpu::{self, Access, Buffer, Gpu, GraphicsDesc, Image, ImageDesc, MemoryLocation};
+use crate::gpu::{
+    self, Access, Binding, Buffer, Gpu, GraphicsDesc, Image, ImageDesc, MemoryLocation,
+};
 use crate::style::ShadowMode;
 use ash::vk;
 
@@ -56,14 +58,30 @@ impl RasterTargets {
         [self.shadow.shader_value(), crate::shared::LIGHT_PASS_NONE]
     }
 
-    /// A camera-view pipeline drawing into these targets: opaque, depth-writing and
-    /// specialized for the shadow mode, until the pass says otherwise.
+    /// A camera-view pipeline drawing into these targets: opaque, depth-writing,
+    /// specialized for the shadow mode and binding [`FRAME_BINDINGS`], until the pass says
+    /// otherwise.
     pub fn desc<'a>(&self, vertex: &'a str, fragment: &'a str) -> GraphicsDesc<'a> {
         GraphicsDesc::new(vertex, fragment, self.color, self.samples)
             .depth(self.depth)
             .specialized(self.specialization())
+            .bindings(&FRAME_BINDINGS)
     }
 }
+
+/// What every raster pipeline binds ([`FrameInputs::bound`]).
+pub const FRAME_BINDINGS: [Binding; 3] = [
+    Binding::storage(crate::shared::BIND_FRAME),
+    Binding::sampler(crate::shared::BIND_OSM),
+    Binding::sampler(crate::shared::BIND_SHADOW_DEPTH),
+];
+
+/// [`FRAME_BINDINGS`] and a pass's own.
+pub fn with_frame_bindings<const N: usize>(own: [Binding; N]) -> Vec<Binding> {
+    FRAME_BINDINGS.into_iter().chain(own).collect()
+}
+
+impl RasterTargets {}
 
 /// The render targets of one frame size and its uniform buffer, kept across frames.
 pub(super) struct FrameTargets {
