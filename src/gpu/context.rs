@@ -433,7 +433,7 @@ impl GpuShared {
                 .iter()
                 .any(|e| cstr(&e.extension_name) == n.to_string_lossy())
         };
-        let memory_limit = super::memory::memory_limit(
+        let memory_limit = super::device::memory_limit(
             &instance,
             physical,
             has_dev_ext(ext::memory_budget::NAME),

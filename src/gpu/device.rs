@@ -1,6 +1,7 @@
-//! Creating the logical device with the features afrohair uses, where the device has them.
+//! Creating the logical device with the features afrohair uses, where the device has them,
+//! and how much of its memory afrohair lets itself use.
 
-use crate::error::{Result, VkContext};
+use crate::error::{Error, Result, VkContext};
 use ash::{khr, vk};
 
 /// The optional features the device turned out to have.
@@ -63,4 +64,49 @@ pub(super) fn create(
         output_layer: have12.shader_output_layer != 0,
     };
     Ok((device, features))
+}
+
+/// The cap: what VK_EXT_memory_budget (where `has_budget`) says this process may use of
+/// the largest device-local heap now, other programs' use taken out, else the heap's size;
+/// lowered by `AFROHAIR_GPU_MEMORY_MB` when that is set.
+pub(super) fn memory_limit(
+    instance: &ash::Instance,
+    physical: vk::PhysicalDevice,
+    has_budget: bool,
+) -> Result<u64> {
+    let mut budget = vk::PhysicalDeviceMemoryBudgetPropertiesEXT::default();
+    let heaps = {
+        let mut props2 = vk::PhysicalDeviceMemoryProperties2::default();
+        if has_budget {
+            props2 = props2.push_next(&mut budget);
+        }
+        unsafe { instance.get_physical_device_memory_properties2(physical, &mut props2) };
+        props2.memory_properties
+    };
+    let largest_heap = (0..heaps.memory_heap_count as usize)
+        .filter(|&i| {
+            heaps.memory_heaps[i]
+                .flags
+                .contains(vk::MemoryHeapFlags::DEVICE_LOCAL)
+        })
+        .map(|i| {
+            let size = heaps.memory_heaps[i].size;
+            let b = budget.heap_budget[i];
+            if has_budget && b > 0 {
+                b.min(size)
+            } else {
+                size
+            }
+        })
+        .max()
+        .unwrap_or(u64::MAX);
+    match std::env::var("AFROHAIR_GPU_MEMORY_MB") {
+        Ok(v) => match v.trim().parse::<u64>() {
+            Ok(mb) if mb > 0 => Ok((mb << 20).min(largest_heap)),
+            _ => Err(Error::Input(format!(
+                "AFROHAIR_GPU_MEMORY_MB must be a positive whole number of MB, got '{v}'"
+            ))),
+        },
+        Err(_) => Ok(largest_heap),
+    }
 }

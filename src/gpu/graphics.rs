@@ -4,8 +4,8 @@
 //! vertex input, no push constants, one colour target) and each pass names only what it
 //! changes, so the passes carry no copies of the defaults.
 
-use super::pipeline::{layouts, module, Handles, HashAdapter};
-use super::{Binding, Gpu};
+use super::pipeline::{key, layouts, module, shared, Handles, HashAdapter, Pipeline};
+use super::{shaders, Binding, Gpu};
 use crate::error::{Result, VkContext};
 use ash::vk;
 use std::hash::{Hash, Hasher};
@@ -172,6 +172,17 @@ impl<'a> GraphicsDesc<'a> {
         (self.color_format, self.depth_format, self.samples).hash(&mut h);
         (self.blend, self.depth_write, self.cull_back).hash(&mut h);
         (self.specialization, self.color_count).hash(&mut h);
+    }
+}
+
+impl Pipeline {
+    /// A graphics pipeline for dynamic rendering, with dynamic viewport and scissor.
+    pub fn graphics(gpu: &Gpu, name: &str, d: &GraphicsDesc) -> Result<Pipeline> {
+        let (vs_words, fs_words) = (shaders::spirv(d.vertex)?, shaders::spirv(d.fragment)?);
+        let key = key(gpu, name, &[&vs_words, &fs_words], |h| d.hash(h));
+        shared(key, d.bindings, vk::PipelineBindPoint::GRAPHICS, || {
+            build(gpu, name, d, &vs_words, &fs_words)
+        })
     }
 }
 

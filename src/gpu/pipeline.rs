@@ -4,7 +4,6 @@
 //! alive, shares it: a hot reload rebuilds only what changed, and never holds two copies of
 //! an unchanged pipeline at once (on lavapipe each one holds its JIT-compiled code).
 
-use super::graphics::{self, GraphicsDesc};
 use super::{shaders, Gpu};
 use crate::error::{Result, VkContext};
 use ash::vk;
@@ -157,7 +156,7 @@ pub fn pipeline_counts() -> (u64, u64) {
 }
 
 /// The live pipeline built from the same inputs as `key`, or a new one from `build`.
-fn shared(
+pub(super) fn shared(
     key: u64,
     bindings: &[Binding],
     bind_point: vk::PipelineBindPoint,
@@ -184,7 +183,12 @@ fn shared(
 }
 
 /// A hash of everything a pipeline is built from.
-fn key(gpu: &Gpu, name: &str, words: &[&[u32]], hash_rest: impl FnOnce(&mut dyn Hasher)) -> u64 {
+pub(super) fn key(
+    gpu: &Gpu,
+    name: &str,
+    words: &[&[u32]],
+    hash_rest: impl FnOnce(&mut dyn Hasher),
+) -> u64 {
     let mut h = std::collections::hash_map::DefaultHasher::new();
     gpu.device.handle().as_raw().hash(&mut h);
     name.hash(&mut h);
@@ -291,15 +295,6 @@ impl Pipeline {
         unsafe { gpu.device.destroy_shader_module(m, None) };
         let raw = raw.map_err(|(_, e)| e).vk("creating a compute pipeline")?[0];
         Ok(Handles::named(gpu, name, raw, (set_layout, layout)))
-    }
-
-    /// A graphics pipeline for dynamic rendering, with dynamic viewport and scissor.
-    pub fn graphics(gpu: &Gpu, name: &str, d: &GraphicsDesc) -> Result<Pipeline> {
-        let (vs_words, fs_words) = (shaders::spirv(d.vertex)?, shaders::spirv(d.fragment)?);
-        let key = key(gpu, name, &[&vs_words, &fs_words], |h| d.hash(h));
-        shared(key, d.bindings, vk::PipelineBindPoint::GRAPHICS, || {
-            graphics::build(gpu, name, d, &vs_words, &fs_words)
-        })
     }
 
     /// Binds the pipeline and pushes its descriptors.
