@@ -28,6 +28,16 @@ fn tmp(name: &str) -> PathBuf {
     dir.join(name)
 }
 
+/// The elements of a JSON array.
+fn entries(v: &serde_json::Value) -> impl Iterator<Item = &serde_json::Value> {
+    v.as_array().expect("an array").iter()
+}
+
+/// The JSON in the file at `path`.
+fn read_json(path: &std::path::Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
 fn assert_fails(args: &[&str], code: i32, needle: &str) {
     let o = afrohair(args);
     let err = stderr(&o);
@@ -163,8 +173,7 @@ fn bench_reports_passes_floors_and_json() {
         table.contains("strand expansion") && table.contains("floors (same run)"),
         "{table}"
     );
-    let v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let v: serde_json::Value = read_json(&json);
     assert!(v["device"].is_string() && v["driver"].is_string());
     let names: Vec<&str> = v["passes"]
         .as_array()
@@ -203,12 +212,8 @@ fn bench_reports_passes_floors_and_json() {
     }
     assert!(table.contains("compute shader that only stores"), "{table}");
     assert!(v["frame"]["median_us"].as_f64().unwrap() > 0.0);
-    let t: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&trace).unwrap()).unwrap();
-    let complete = t["traceEvents"]
-        .as_array()
-        .unwrap()
-        .iter()
+    let t: serde_json::Value = read_json(&trace);
+    let complete = entries(&t["traceEvents"])
         .filter(|e| e["ph"] == "X")
         .count();
     assert_eq!(complete, 2 * 6, "six passes in each of two frames");
@@ -296,12 +301,8 @@ fn bench_reports_pipeline_statistics_where_they_are_on() {
         .output()
         .expect("the binary runs");
     assert!(o.status.success(), "{}", stderr(&o));
-    let v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
-    let head = v["passes"]
-        .as_array()
-        .unwrap()
-        .iter()
+    let v: serde_json::Value = read_json(&json);
+    let head = entries(&v["passes"])
         .find(|p| p["name"] == "head")
         .expect("a head pass");
     let s = &head["pipeline_statistics"];
@@ -603,10 +604,10 @@ fn render_help_quotes_the_ranges_validation_checks() {
     let text = String::from_utf8_lossy(&o.stdout);
     use afrohair::style::keys::{curly, shadows, straight};
     for key in [
-        curly::SHELLS,
-        curly::DENSITY,
-        shadows::SLICES,
-        straight::STRANDS,
+        curly::shells,
+        curly::density,
+        shadows::slices,
+        straight::strands,
     ] {
         assert!(
             text.contains(&key.help()),

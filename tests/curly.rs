@@ -159,12 +159,7 @@ fn fig7b_self_shadow() {
     common::check_golden("fig7b-self-shadow", &img, 0.03, 0.95, 0.2);
     // Self-shadowing only darkens: never lighter than the unlit colour.
     let unlit = render_curly(16, ShellShading::Unlit);
-    let sum = |i: &image::RgbaImage| {
-        i.pixels()
-            .map(|p| p[0] as u64 + p[1] as u64 + p[2] as u64)
-            .sum::<u64>()
-    };
-    assert!(sum(&img) < sum(&unlit));
+    assert!(common::brightness(&img) < common::brightness(&unlit));
 }
 
 #[test]
@@ -201,11 +196,7 @@ fn explicit_coils_render_through_the_strand_path() {
     let with = common::render(&gpu, &style, 320, 240, Some(camera));
     style.remove_form("curly");
     let without = common::render(&gpu, &style, 320, 240, Some(camera));
-    let changed = with
-        .pixels()
-        .zip(without.pixels())
-        .filter(|(a, b)| a != b)
-        .count();
+    let changed = common::differing(&with, &without, 0);
     assert!(
         changed > 2000,
         "coiled strands changed only {changed} pixels"

@@ -68,12 +68,7 @@ fn fig6c_hair_model_with_shadows() {
     common::check_golden("fig6c-shadows", &img, 0.03, 0.95, 0.2);
     // Shadows only take light away.
     let plain = figure(IlluminationMode::Hair);
-    let sum = |i: &image::RgbaImage| {
-        i.pixels()
-            .map(|p| p[0] as u64 + p[1] as u64 + p[2] as u64)
-            .sum::<u64>()
-    };
-    assert!(sum(&img) < sum(&plain));
+    assert!(common::brightness(&img) < common::brightness(&plain));
 }
 
 #[test]

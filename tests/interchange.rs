@@ -136,19 +136,8 @@ fn exported_strands_import_back_to_the_same_picture() {
     let b = common::render(&gpu, &imported, 200, 150, None);
     let bald = common::render(&gpu, &preset("bald").unwrap(), 200, 150, None);
     common::assert_clean(&gpu);
-    let differ = |x: &image::RgbaImage, y: &image::RgbaImage| {
-        x.pixels()
-            .zip(y.pixels())
-            .filter(|(p, q)| {
-                (0..3)
-                    .map(|c| (p[c] as i32 - q[c] as i32).abs())
-                    .sum::<i32>()
-                    > 60
-            })
-            .count()
-    };
-    let hair = differ(&a, &bald);
-    let changed = differ(&a, &b);
+    let hair = common::differing(&a, &bald, 60);
+    let changed = common::differing(&a, &b, 60);
     assert!(hair > 2500, "the straight style covers {hair} pixels");
     // Resampling by arc length moves points a little; the picture stays the same hair.
     assert!(changed * 8 < hair, "{changed} of {hair} hair pixels differ");
@@ -275,16 +264,7 @@ fn an_obj_head_renders_like_the_built_in_one() {
         image::imageops::resize(img, 40, 30, image::imageops::FilterType::Triangle)
     };
     let (a, b) = (small(&a), small(&b));
-    let differ = a
-        .pixels()
-        .zip(b.pixels())
-        .filter(|(p, q)| {
-            (0..3)
-                .map(|c| (p[c] as i32 - q[c] as i32).abs())
-                .sum::<i32>()
-                > 45
-        })
-        .count();
+    let differ = common::differing(&a, &b, 45);
     // Hair covers about 300 of the 1200 blocks; a misplaced scalp would change most.
     assert!(differ < 60, "{differ} of 1200 blocks differ");
 }

@@ -75,11 +75,7 @@ fn straight_hair_covers_top_and_back_and_differs_from_bald() {
     let (bald_back, _) = hair_fraction(&head, W * 2 / 5, H / 5, W * 3 / 5, H / 2);
     assert!(bald_back < 0.2, "bald back of head is {bald_back} hair");
     // The images differ where the hair is.
-    let changed = hair
-        .pixels()
-        .zip(head.pixels())
-        .filter(|(a, b)| a != b)
-        .count();
+    let changed = common::differing(&hair, &head, 0);
     assert!(
         changed > (W * H / 10) as usize,
         "only {changed} pixels changed"

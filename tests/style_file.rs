@@ -44,48 +44,67 @@ fn illumination_table_overrides_the_base() {
 
 #[test]
 fn errors_name_the_place_and_what_is_allowed() {
-    let e = err("[illumination]\nkss = 0.3\n");
-    assert!(e.starts_with("my.toml:2:1"), "{e}");
-    assert!(
-        e.contains("unknown field `kss`") && e.contains("did you mean `ks`?"),
-        "{e}"
-    );
-
-    let e = err("[camera]\nyaw = 10.0\npitch = 120.0\n");
-    assert!(
-        e.starts_with("my.toml:3:1") && e.contains("camera.pitch must be between -89 and 89"),
-        "{e}"
-    );
-
-    let e = err("[illumination]\nrho_reflect = nan\n");
-    assert!(
-        e.contains("my.toml:2:1") && e.contains("illumination.rho_reflect must be a finite number"),
-        "{e}"
-    );
-
-    let e = err("[straight]\nstrands = 0\n");
-    assert!(
-        e.contains("my.toml:2:1") && e.contains("straight.strands must be between 1 and"),
-        "{e}"
-    );
-
-    let e = err("[straight]\nstrands = -3\n");
-    assert!(e.starts_with("my.toml:2:11"), "{e}");
-
-    let e = err("[camera\nyaw = 1\n");
-    assert!(e.starts_with("my.toml:1:"), "{e}");
-
-    let e = err("base = \"mohawk\"\n");
-    assert!(e.contains("unknown style 'mohawk'"), "{e}");
-
-    let e = err("[color]\nhair = \"green\"\n");
-    assert!(
-        e.contains("color.hair: 'green' is not a named colour"),
-        "{e}"
-    );
-
-    let e = err("[[lights]]\ndirection = [0.0, 0.0, 0.0]\n");
-    assert!(e.contains("lights[0].direction must not be zero"), "{e}");
+    // (file, where the message starts, what it says)
+    for (text, place, says) in [
+        (
+            "[illumination]\nkss = 0.3\n",
+            "my.toml:2:1",
+            &["unknown field `kss`", "did you mean `ks`?"][..],
+        ),
+        (
+            "[camera]\nyaw = 10.0\npitch = 120.0\n",
+            "my.toml:3:1",
+            &["camera.pitch must be between -89 and 89"],
+        ),
+        (
+            "[illumination]\nrho_reflect = nan\n",
+            "my.toml:2:1",
+            &["illumination.rho_reflect must be a finite number"],
+        ),
+        (
+            "[straight]\nstrands = 0\n",
+            "my.toml:2:1",
+            &["straight.strands must be between 1 and"],
+        ),
+        ("[straight]\nstrands = -3\n", "my.toml:2:11", &[]),
+        ("[camera\nyaw = 1\n", "my.toml:1:", &[]),
+        (
+            "base = \"mohawk\"\n",
+            "my.toml",
+            &["unknown style 'mohawk'"],
+        ),
+        (
+            "[color]\nhair = \"green\"\n",
+            "my.toml",
+            &["color.hair: 'green' is not a named colour"],
+        ),
+        (
+            "[[lights]]\ndirection = [0.0, 0.0, 0.0]\n",
+            "my.toml",
+            &["lights[0].direction must not be zero"],
+        ),
+        (
+            "[curly]\ncoil = \"5z\"\n",
+            "my.toml",
+            &["curly.coil: '5z' is not a coil type; use 4a, 4b or 4c"],
+        ),
+        (
+            "[curly]\nshells = 100\n",
+            "my.toml:2:1",
+            &["curly.shells must be between 1 and 64"],
+        ),
+        (
+            "[curly]\ndensity = 1e9\n",
+            "my.toml",
+            &["curly.density must be between 1 and 1000"],
+        ),
+    ] {
+        let e = err(text);
+        assert!(e.starts_with(place), "{text:?}: {e}");
+        for s in says {
+            assert!(e.contains(s), "{text:?}: {e} lacks {s}");
+        }
+    }
 }
 
 #[test]
@@ -105,21 +124,6 @@ fn curly_table_sets_the_coils() {
     assert_eq!(c.shells, 24);
     assert_eq!(c.shape, afrohair::model::curly::CurlyShape::Afro);
     assert_eq!(c.height, 30.0);
-    let e = err("[curly]\ncoil = \"5z\"\n");
-    assert!(
-        e.contains("curly.coil: '5z' is not a coil type; use 4a, 4b or 4c"),
-        "{e}"
-    );
-    let e = err("[curly]\nshells = 100\n");
-    assert!(
-        e.contains("my.toml:2:1") && e.contains("curly.shells must be between 1 and 64"),
-        "{e}"
-    );
-    let e = err("[curly]\ndensity = 1e9\n");
-    assert!(
-        e.contains("curly.density must be between 1 and 1000"),
-        "{e}"
-    );
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/styles/short-4b.toml");
     let s = afrohair::style::file::load(std::path::Path::new(path)).unwrap();
     assert_eq!(s.curly().unwrap().shells, 20);

@@ -13,9 +13,9 @@ fn cells(line: &str) -> Vec<String> {
 }
 
 /// The row for `key` in the section under `heading`, as (line index, cells).
-fn row(lines: &[String], heading: &str, key: &Key) -> Option<(usize, Vec<String>)> {
+fn row(lines: &[String], heading: &str, prefix: &str, key: &Key) -> Option<(usize, Vec<String>)> {
     let start = lines.iter().position(|l| l.starts_with(heading))?;
-    let cell = format!("| `{}` |", key.name);
+    let cell = format!("| `{prefix}{}` |", key.name);
     lines[start + 1..]
         .iter()
         .take_while(|l| !l.starts_with('#'))
@@ -29,9 +29,9 @@ fn the_style_format_quotes_every_key_and_range() {
     let mut lines: Vec<String> = text.lines().map(String::from).collect();
     let bless = std::env::var_os("AFROHAIR_BLESS").is_some();
     let mut wrong = Vec::new();
-    for (heading, keys) in TABLES {
+    for (heading, prefix, keys) in TABLES {
         for key in *keys {
-            let Some((i, mut c)) = row(&lines, heading, key) else {
+            let Some((i, mut c)) = row(&lines, heading, prefix, key) else {
                 wrong.push(format!("{heading}: no row for `{}`", key.name));
                 continue;
             };
@@ -65,17 +65,17 @@ fn a_value_just_outside_each_range_is_refused_with_the_range() {
     for (toml, key, bad) in [
         (
             "[curly]\nheight_mm = BAD\n",
-            afrohair::style::keys::curly::HEIGHT_MM,
+            afrohair::style::keys::curly::height_mm,
             151.0,
         ),
         (
             "[camera]\npitch = BAD\n",
-            afrohair::style::keys::camera::PITCH,
+            afrohair::style::keys::camera::pitch,
             -90.0,
         ),
         (
             "[shadows]\nslices = BAD\n",
-            afrohair::style::keys::shadows::SLICES,
+            afrohair::style::keys::shadows::slices,
             3.0,
         ),
     ] {

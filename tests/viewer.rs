@@ -213,6 +213,41 @@ fn edited_glsl(name: &str) -> (PathBuf, PathBuf, String) {
     (glsl, head, edited)
 }
 
+/// A shader-edit run, where there is a display and glslc: the edited copy of `glsl/`
+/// (`name`), its head shader and edited text, the screenshot path and the viewer's
+/// arguments for `frames` frames (and `extra`).
+struct EditRun {
+    display: Display,
+    head: PathBuf,
+    edited: String,
+    shot: PathBuf,
+    args: Vec<String>,
+}
+
+fn edit_run(name: &str, frames: &str, extra: &[&str]) -> Option<EditRun> {
+    let display = display()?;
+    if !has_glslc() {
+        return None;
+    }
+    let (glsl, head, edited) = edited_glsl(name);
+    let shot = out_dir().join(format!("{name}.png"));
+    let _ = std::fs::remove_file(&shot);
+    let args = edit_run_args(frames, extra, &glsl, &shot);
+    Some(EditRun {
+        display,
+        head,
+        edited,
+        shot,
+        args,
+    })
+}
+
+impl EditRun {
+    fn args(&self) -> Vec<&str> {
+        self.args.iter().map(String::as_str).collect()
+    }
+}
+
 /// The arguments of a shader-edit run on the bald head: `frames` frames (and `extra`),
 /// watching `glsl`, saving the last frame to `shot`.
 fn edit_run_args(frames: &str, extra: &[&str], glsl: &Path, shot: &Path) -> Vec<String> {
@@ -247,41 +282,25 @@ fn has_glslc() -> bool {
 /// The viewer starts from the shader sources, so an edit made before launch shows at once.
 #[test]
 fn the_viewer_starts_from_the_shader_sources() {
-    let Some(display) = display() else { return };
-    if !has_glslc() {
+    let Some(run) = edit_run("glsl-edited-before", "2", &[]) else {
         return;
-    }
-    let (glsl, head, edited) = edited_glsl("glsl-edited-before");
-    std::fs::write(&head, edited).unwrap();
-    let shot = out_dir().join("edited-before.png");
-    let _ = std::fs::remove_file(&shot);
-    let args = edit_run_args("2", &[], &glsl, &shot);
-    let stderr = view(
-        &display,
-        &args.iter().map(String::as_str).collect::<Vec<_>>(),
-    );
+    };
+    std::fs::write(&run.head, &run.edited).unwrap();
+    let stderr = view(&run.display, &run.args());
     assert!(stderr.contains("compiled from"), "{stderr}");
-    assert_magenta_head(&shot);
+    assert_magenta_head(&run.shot);
 }
 
 /// Hot reload rebuilds what a changed shader feeds, and only that: the rest is shared.
 #[test]
 fn an_edited_shader_shows_after_a_reload() {
-    let Some(display) = display() else { return };
-    if !has_glslc() {
+    let Some(run) = edit_run("glsl-edited-during", "40", &["--reload-every", "5"]) else {
         return;
-    }
-    let (glsl, head, edited) = edited_glsl("glsl-edited-during");
-    let shot = out_dir().join("edited-during.png");
-    let _ = std::fs::remove_file(&shot);
-    let args = edit_run_args("40", &["--reload-every", "5"], &glsl, &shot);
-    let mut child = view_command(
-        &display,
-        &args.iter().map(String::as_str).collect::<Vec<_>>(),
-    )
-    .stderr(std::process::Stdio::piped())
-    .spawn()
-    .expect("the afrohair binary runs");
+    };
+    let mut child = view_command(&run.display, &run.args())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("the afrohair binary runs");
     // Edit the shader once the viewer has compiled the unedited tree.
     let mut lines = std::io::BufRead::lines(std::io::BufReader::new(child.stderr.take().unwrap()));
     let mut stderr = String::new();
@@ -293,7 +312,7 @@ fn an_edited_shader_shows_after_a_reload() {
             break;
         }
     }
-    std::fs::write(&head, edited).unwrap();
+    std::fs::write(&run.head, &run.edited).unwrap();
     for line in lines {
         stderr += &line.unwrap();
         stderr += "\n";
@@ -304,7 +323,7 @@ fn an_edited_shader_shows_after_a_reload() {
     // One reload rebuilds the head's pipeline alone; the others rebuild nothing.
     assert!(stderr.contains(" 1 of "), "{stderr}");
     assert!(stderr.contains(" 0 of "), "{stderr}");
-    assert_magenta_head(&shot);
+    assert_magenta_head(&run.shot);
 }
 
 #[test]

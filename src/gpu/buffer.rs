@@ -35,13 +35,9 @@ impl Buffer {
         }
         .vk("creating a buffer")?;
         let requirements = unsafe { device.get_buffer_memory_requirements(raw) };
-        let allocation = match gpu.allocate(name, requirements, location, true) {
-            Ok(a) => a,
-            Err(e) => {
-                unsafe { device.destroy_buffer(raw, None) };
-                return Err(e);
-            }
-        };
+        let allocation = gpu
+            .allocate(name, requirements, location, true)
+            .inspect_err(|_| unsafe { device.destroy_buffer(raw, None) })?;
         unsafe { device.bind_buffer_memory(raw, allocation.memory(), allocation.offset()) }
             .vk("binding buffer memory")?;
         gpu.name(raw, name);

@@ -79,13 +79,30 @@ pub fn memory_barrier(gpu: &Gpu, cmd: vk::CommandBuffer, src: Access, dst: Acces
     };
 }
 
+/// An image's state, as a barrier hands it over: how it was (or will be) accessed, in
+/// which layout.
+pub type ImageState = (Access, vk::ImageLayout);
+
+/// Before first use: nothing to wait for, contents undefined.
+pub const UNUSED: ImageState = (Access::NONE, vk::ImageLayout::UNDEFINED);
+/// A colour attachment being drawn into.
+pub const COLOR_TARGET: ImageState = (
+    Access::COLOR_ATTACHMENT,
+    vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
+);
+/// A depth attachment being drawn into.
+pub const DEPTH_TARGET: ImageState = (
+    Access::DEPTH_ATTACHMENT,
+    vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
+);
+
 /// An image layout transition with its memory dependency.
 pub fn image_barrier(
     gpu: &Gpu,
     cmd: vk::CommandBuffer,
     image: &Image,
-    (src, old): (Access, vk::ImageLayout),
-    (dst, new): (Access, vk::ImageLayout),
+    (src, old): ImageState,
+    (dst, new): ImageState,
 ) {
     let b = [vk::ImageMemoryBarrier2::default()
         .src_stage_mask(src.stage)
@@ -285,7 +302,7 @@ pub fn generate_mips(gpu: &Gpu, cmd: vk::CommandBuffer, image: &Image, src: Acce
     for mip in 1..d.mips {
         barrier(
             mip,
-            (Access::NONE, vk::ImageLayout::UNDEFINED),
+            UNUSED,
             (blit_write, vk::ImageLayout::TRANSFER_DST_OPTIMAL),
         );
         let layers = |m: u32| vk::ImageSubresourceLayers {

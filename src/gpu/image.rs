@@ -70,13 +70,9 @@ impl Image {
             .initial_layout(vk::ImageLayout::UNDEFINED);
         let raw = unsafe { device.create_image(&info, None) }.vk("creating an image")?;
         let requirements = unsafe { device.get_image_memory_requirements(raw) };
-        let allocation = match gpu.allocate(name, requirements, MemoryLocation::GpuOnly, false) {
-            Ok(a) => a,
-            Err(e) => {
-                unsafe { device.destroy_image(raw, None) };
-                return Err(e);
-            }
-        };
+        let allocation = gpu
+            .allocate(name, requirements, MemoryLocation::GpuOnly, false)
+            .inspect_err(|_| unsafe { device.destroy_image(raw, None) })?;
         unsafe { device.bind_image_memory(raw, allocation.memory(), allocation.offset()) }
             .vk("binding image memory")?;
         let view_type = if desc.layers > 1 || desc.usage.contains(vk::ImageUsageFlags::STORAGE) {

@@ -15,7 +15,7 @@ pub mod shaders;
 pub use buffer::{Buffer, TexelBuffer};
 pub use commands::{
     begin_rendering, copy_buffer_to_host, copy_image_to_buffer, generate_mips, image_barrier,
-    memory_barrier, submit_once, Access,
+    memory_barrier, submit_once, Access, ImageState, COLOR_TARGET, DEPTH_TARGET, UNUSED,
 };
 pub use context::{list_devices, Gpu, GpuOptions, GpuShared};
 pub use gpu_allocator::MemoryLocation;

@@ -3,7 +3,7 @@
 use super::braid_extrude::BraidBuffers;
 use super::osm_pass::{osm_desc, shadow_depth_desc, LightTarget};
 use super::shell_pass::ShellMeshBuffers;
-use super::targets::{FrameInputs, RasterTargets};
+use super::targets::{Draw, RasterTargets};
 use crate::error::Result;
 use crate::gpu::{Gpu, Pipeline};
 use ash::vk;
@@ -66,14 +66,8 @@ impl BraidPass {
     }
 
     /// Draws the wisps into one of the light's maps.
-    pub fn record_osm(
-        &self,
-        gpu: &Gpu,
-        cmd: vk::CommandBuffer,
-        frame: &FrameInputs,
-        braids: &BraidBuffers,
-        target: LightTarget,
-    ) {
+    pub fn record_osm(&self, d: Draw, braids: &BraidBuffers, target: LightTarget) {
+        let Draw { gpu, cmd, frame } = d;
         let pipeline = match target {
             LightTarget::Slices => &self.osm,
             LightTarget::Depth => &self.depth,
@@ -94,12 +88,11 @@ impl BraidPass {
     /// Draws the cap, then the braids.
     pub fn record(
         &self,
-        gpu: &Gpu,
-        cmd: vk::CommandBuffer,
-        frame: &FrameInputs,
+        d: Draw,
         braids: &BraidBuffers,
         cap: Option<(&ShellMeshBuffers, &CapLayout)>,
     ) {
+        let Draw { gpu, cmd, frame } = d;
         let bound = frame.bound();
         if let Some((mesh, layout)) = cap {
             self.cap.bind(cmd, &bound);

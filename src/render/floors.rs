@@ -187,16 +187,7 @@ impl Kit {
             let groups = (COPY_BYTES / 16) as u32 / EXPAND_LOCAL_SIZE;
             gpu.device.cmd_dispatch(cmd, 1024, groups / 1024, 1);
         });
-        gpu::image_barrier(
-            gpu,
-            cmd,
-            target,
-            (Access::NONE, vk::ImageLayout::UNDEFINED),
-            (
-                Access::COLOR_ATTACHMENT,
-                vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
-            ),
-        );
+        gpu::image_barrier(gpu, cmd, target, gpu::UNUSED, gpu::COLOR_TARGET);
         profiler.pass(cmd, "floor: blended quads", |cmd| unsafe {
             let att = [vk::RenderingAttachmentInfo::default()
                 .image_view(target.view)

@@ -8,7 +8,7 @@ use super::light_shadows::{FrameMaps, LightShadows};
 use super::osm_pass::{OsmTargets, ShadowDepth};
 use super::pipelines::{ComputePasses, Pipelines, RasterPasses};
 use super::prepared::PreparedScene;
-use super::targets::{FrameInputs, FrameTargets, MAX_SIDE};
+use super::targets::{Draw, FrameInputs, FrameTargets, MAX_SIDE};
 use super::uniforms::shadowed_lights;
 use super::uniforms::FrameUniforms;
 use crate::error::{Error, Result};
@@ -209,7 +209,12 @@ impl Renderer {
             targets.to_attachments(&gpu, cmd);
             profiler.pass(cmd, "head", |_| {
                 targets.begin(&gpu, cmd, vk::AttachmentLoadOp::CLEAR, false, bg);
-                raster.head.record(&gpu, cmd, &frame, &scene.head_buffers);
+                let d = Draw {
+                    gpu: &gpu,
+                    cmd,
+                    frame: &frame,
+                };
+                raster.head.record(d, &scene.head_buffers);
                 unsafe { gpu.device.cmd_end_rendering(cmd) };
             });
             record_camera(profiler, cmd, scene, &p, &frame, &targets);

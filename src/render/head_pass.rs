@@ -1,7 +1,7 @@
 //! Pass: the head mesh with skin shading (`glsl/head/`).
 
 use super::scene::HeadModel;
-use super::targets::{FrameInputs, RasterTargets};
+use super::targets::{Draw, RasterTargets};
 use crate::error::Result;
 use crate::gpu::{Buffer, Gpu, Pipeline};
 use ash::vk;
@@ -60,13 +60,8 @@ impl HeadPass {
     }
 
     /// Draws the head.
-    pub fn record(
-        &self,
-        gpu: &Gpu,
-        cmd: vk::CommandBuffer,
-        frame: &FrameInputs,
-        head: &HeadBuffers,
-    ) {
+    pub fn record(&self, d: Draw, head: &HeadBuffers) {
+        let Draw { gpu, cmd, frame } = d;
         self.pipeline.bind(cmd, &frame.bound());
         unsafe {
             gpu.device

@@ -7,7 +7,7 @@
 
 use super::readers;
 use crate::error::{Result, VkContext};
-use crate::gpu::{self, Access, Blend, Gpu, GraphicsDesc, Image, ImageDesc};
+use crate::gpu::{self, Blend, Gpu, GraphicsDesc, Image, ImageDesc};
 use crate::shared::{OSM_PER_TARGET, OSM_TARGETS_PER_PASS};
 use ash::vk;
 
@@ -173,16 +173,7 @@ impl ShadowDepth {
     /// Clears every light's map to the far plane, records `draw(light)` into each (the hair
     /// with the depth pipelines), and leaves the maps ready for their readers ([`readers::LIGHT_MAPS`]).
     pub fn record(&self, gpu: &Gpu, cmd: vk::CommandBuffer, mut draw: impl FnMut(u32)) {
-        gpu::image_barrier(
-            gpu,
-            cmd,
-            &self.image,
-            (Access::NONE, vk::ImageLayout::UNDEFINED),
-            (
-                Access::DEPTH_ATTACHMENT,
-                vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
-            ),
-        );
+        gpu::image_barrier(gpu, cmd, &self.image, gpu::UNUSED, gpu::DEPTH_TARGET);
         for (light, &view) in self.layer_views.iter().enumerate() {
             let depth = vk::RenderingAttachmentInfo::default()
                 .image_view(view)
@@ -207,14 +198,8 @@ impl ShadowDepth {
             gpu,
             cmd,
             &self.image,
-            (
-                Access::DEPTH_ATTACHMENT,
-                vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
-            ),
-            (
-                readers::LIGHT_MAPS,
-                vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
-            ),
+            gpu::DEPTH_TARGET,
+            readers::LIGHT_MAPS_SAMPLED,
         );
     }
 }
@@ -367,16 +352,7 @@ impl OsmTargets {
 
     /// Layout transitions before accumulation and before sampling.
     pub fn to_attachment(&self, gpu: &Gpu, cmd: vk::CommandBuffer) {
-        gpu::image_barrier(
-            gpu,
-            cmd,
-            &self.image,
-            (Access::NONE, vk::ImageLayout::UNDEFINED),
-            (
-                Access::COLOR_ATTACHMENT,
-                vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
-            ),
-        );
+        gpu::image_barrier(gpu, cmd, &self.image, gpu::UNUSED, gpu::COLOR_TARGET);
     }
 
     /// After accumulation: ready for their readers ([`readers::LIGHT_MAPS`]).
@@ -385,14 +361,8 @@ impl OsmTargets {
             gpu,
             cmd,
             &self.image,
-            (
-                Access::COLOR_ATTACHMENT,
-                vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
-            ),
-            (
-                readers::LIGHT_MAPS,
-                vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
-            ),
+            gpu::COLOR_TARGET,
+            readers::LIGHT_MAPS_SAMPLED,
         );
     }
 }

@@ -143,10 +143,7 @@ impl Renderer {
                 gpu,
                 cmd,
                 &t.image,
-                (
-                    Access::COLOR_ATTACHMENT,
-                    vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
-                ),
+                gpu::COLOR_TARGET,
                 (Access::TRANSFER_READ, vk::ImageLayout::TRANSFER_SRC_OPTIMAL),
             );
             gpu::copy_image_to_buffer(gpu, cmd, &t.image, 8)

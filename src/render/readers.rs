@@ -13,6 +13,10 @@ pub const LIGHT_MAPS: Access = Access {
     access: A::SHADER_SAMPLED_READ,
 };
 
+/// The light maps once handed to their readers.
+pub const LIGHT_MAPS_SAMPLED: crate::gpu::ImageState =
+    (LIGHT_MAPS, ash::vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL);
+
 /// The shell opacity and tangent maps: sampled by the shell and fin fragment shaders, and
 /// copied out by `afrohair textures`.
 pub const SHELL_MAPS: Access = Access {

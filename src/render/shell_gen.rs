@@ -81,7 +81,7 @@ impl ShellGenPass {
                 gpu,
                 cmd,
                 img,
-                (Access::NONE, vk::ImageLayout::UNDEFINED),
+                gpu::UNUSED,
                 (Access::COMPUTE_WRITE, vk::ImageLayout::GENERAL),
             );
         }

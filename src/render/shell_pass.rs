@@ -2,7 +2,7 @@
 
 use super::osm_pass::{osm_desc, shadow_depth_desc, LightTarget};
 use super::shell_gen::ShellTextures;
-use super::targets::{with_frame_bindings, FrameInputs, RasterTargets};
+use super::targets::{with_frame_bindings, Draw, FrameInputs, RasterTargets};
 use crate::error::Result;
 use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, Pipeline, Sampler};
 use crate::model::curly::{
@@ -311,15 +311,8 @@ impl ShellPass {
     }
 
     /// Draws the shells into the opacity shadow maps (no fins: they only dress silhouettes).
-    pub fn record_osm(
-        &self,
-        gpu: &Gpu,
-        cmd: vk::CommandBuffer,
-        frame: &FrameInputs,
-        b: &ShellBuffers,
-        t: &ShellTextures,
-        target: LightTarget,
-    ) {
+    pub fn record_osm(&self, d: Draw, b: &ShellBuffers, t: &ShellTextures, target: LightTarget) {
+        let Draw { gpu, cmd, frame } = d;
         let pipeline = match target {
             LightTarget::Slices => &self.osm,
             LightTarget::Depth => &self.depth,
@@ -351,14 +344,8 @@ impl ShellPass {
     }
 
     /// Draws the shells inner to outer (back to front seen from outside), then the fins.
-    pub fn record(
-        &self,
-        gpu: &Gpu,
-        cmd: vk::CommandBuffer,
-        frame: &FrameInputs,
-        b: &ShellBuffers,
-        t: &ShellTextures,
-    ) {
+    pub fn record(&self, d: Draw, b: &ShellBuffers, t: &ShellTextures) {
+        let Draw { gpu, cmd, frame } = d;
         let bound = self.bound(frame, t);
         self.shells.bind(cmd, &bound);
         self.shells.push(cmd, &b.draw);

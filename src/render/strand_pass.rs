@@ -1,13 +1,12 @@
 //! Pass: strands as lit ribbons, or as tubes for Lambert/Phong (`glsl/strands/`).
 
 use super::osm_pass::{osm_desc, shadow_depth_desc};
-use super::targets::{with_frame_bindings, FrameInputs, RasterTargets};
+use super::targets::{with_frame_bindings, Draw, RasterTargets};
 use crate::error::Result;
 use crate::gpu::{Binding, Bound, Buffer, Gpu, GraphicsDesc, Pipeline};
 use crate::shared::{
     BIND_FRAME, BIND_OSM, BIND_SHADOW_DEPTH, BIND_STRANDS, STRAND_POINTS, TUBE_SIDES,
 };
-use ash::vk;
 
 /// How strands are turned into triangles.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -80,12 +79,11 @@ impl StrandPass {
     /// one ribbon quad or TUBE_SIDES tube quads.
     pub fn record(
         &self,
-        gpu: &Gpu,
-        cmd: vk::CommandBuffer,
-        frame: &FrameInputs,
+        d: Draw,
         (strands, count, width): (&Buffer, u32, f32),
         geometry: StrandGeometry,
     ) {
+        let Draw { gpu, cmd, frame } = d;
         let (pipeline, quads, instances) = match geometry {
             StrandGeometry::Ribbons => (&self.ribbons, 1, 1),
             StrandGeometry::Tubes => (&self.tubes, TUBE_SIDES, 1),

@@ -38,6 +38,17 @@ impl FrameInputs<'_> {
     }
 }
 
+/// A raster pass being recorded: the context, its command buffer and what it binds.
+#[derive(Clone, Copy)]
+pub struct Draw<'a> {
+    /// The context.
+    pub gpu: &'a Gpu,
+    /// The command buffer.
+    pub cmd: vk::CommandBuffer,
+    /// The frame's (or the light's) bindings.
+    pub frame: &'a FrameInputs<'a>,
+}
+
 /// What a raster pass's pipelines are built for: the frame's targets and its shadow mode.
 #[derive(Debug, Clone, Copy)]
 pub struct RasterTargets {
@@ -156,13 +167,12 @@ impl FrameTargets {
     /// Moves every target from whatever it held into its attachment layout, for a frame
     /// that clears them.
     pub(super) fn to_attachments(&self, gpu: &Gpu, cmd: vk::CommandBuffer) {
-        for (img, access, layout) in [
-            (&self.color, Access::COLOR_ATTACHMENT, ATTACHMENT),
-            (&self.depth, Access::DEPTH_ATTACHMENT, DEPTH_ATTACHMENT),
-            (&self.resolved, Access::COLOR_ATTACHMENT, ATTACHMENT),
+        for (img, state) in [
+            (&self.color, gpu::COLOR_TARGET),
+            (&self.depth, gpu::DEPTH_TARGET),
+            (&self.resolved, gpu::COLOR_TARGET),
         ] {
-            let undefined = (Access::NONE, vk::ImageLayout::UNDEFINED);
-            gpu::image_barrier(gpu, cmd, img, undefined, (access, layout));
+            gpu::image_barrier(gpu, cmd, img, gpu::UNUSED, state);
         }
     }
 
@@ -178,33 +188,39 @@ impl FrameTargets {
         background: glam::Vec3,
     ) {
         let bg = background;
-        let mut c = vk::RenderingAttachmentInfo::default()
-            .image_view(self.color.view)
-            .image_layout(ATTACHMENT)
-            .load_op(load)
-            .store_op(vk::AttachmentStoreOp::STORE)
-            .clear_value(vk::ClearValue {
+        let attachment = |image: &Image, layout, clear| {
+            vk::RenderingAttachmentInfo::default()
+                .image_view(image.view)
+                .image_layout(layout)
+                .load_op(load)
+                .store_op(vk::AttachmentStoreOp::STORE)
+                .clear_value(clear)
+        };
+        let mut c = attachment(
+            &self.color,
+            ATTACHMENT,
+            vk::ClearValue {
                 color: vk::ClearColorValue {
                     float32: [bg.x, bg.y, bg.z, 1.0],
                 },
-            });
+            },
+        );
         if resolve && self.resolves() {
             c = c
                 .resolve_mode(vk::ResolveModeFlags::AVERAGE)
                 .resolve_image_view(self.resolved.view)
                 .resolve_image_layout(ATTACHMENT);
         }
-        let d = vk::RenderingAttachmentInfo::default()
-            .image_view(self.depth.view)
-            .image_layout(DEPTH_ATTACHMENT)
-            .load_op(load)
-            .store_op(vk::AttachmentStoreOp::STORE)
-            .clear_value(vk::ClearValue {
+        let d = attachment(
+            &self.depth,
+            vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
+            vk::ClearValue {
                 depth_stencil: vk::ClearDepthStencilValue {
                     depth: 1.0,
                     stencil: 0,
                 },
-            });
+            },
+        );
         let cs = [c];
         let extent = vk::Extent2D {
             width: self.width,
@@ -237,7 +253,7 @@ impl FrameTargets {
             gpu,
             cmd,
             src,
-            (Access::COLOR_ATTACHMENT, ATTACHMENT),
+            gpu::COLOR_TARGET,
             (Access::TRANSFER_READ, vk::ImageLayout::TRANSFER_SRC_OPTIMAL),
         );
         gpu::copy_image_to_buffer(gpu, cmd, src, 4)
@@ -245,4 +261,3 @@ impl FrameTargets {
 }
 
 const ATTACHMENT: vk::ImageLayout = vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL;
-const DEPTH_ATTACHMENT: vk::ImageLayout = vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL;

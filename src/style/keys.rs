@@ -1,10 +1,16 @@
-//! The numeric keys of a style and the values each allows, written once: validation
-//! checks against them, `render --help` quotes them, and docs/STYLE_FORMAT.md's "meaning"
+//! The tables of a style file and their keys, each written once: serde reads and writes
+//! the tables (`style/file.rs` lays them over a preset, `style/print.rs` fills them), and
+//! every numeric key carries its meaning and the values it allows. Validation checks
+//! against those ranges, `render --help` quotes them, and docs/STYLE_FORMAT.md's "meaning"
 //! and "allowed" columns are generated from them (`tests/style_format.rs` fails when the
 //! document and this table disagree, and rewrites it with `AFROHAIR_BLESS=1`).
+//!
+//! A numeric key's constant is named as the key is spelled (`keys::curly::height_mm`).
 
 use crate::error::{Error, Result};
 use std::fmt::Display;
+
+pub use region::RegionTable;
 
 /// A numeric key of a style table.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -95,146 +101,318 @@ impl Key {
     }
 }
 
-/// Declares each table's keys as constants in a module of its own, listed in order in
-/// the module's `TABLE`.
-macro_rules! keys {
-    ($($(#[$doc:meta])* $module:ident { $($id:ident $name:literal $meaning:literal $lo:tt..=$hi:tt $(each $each:tt)? $(, $note:literal)?;)* })*) => {
+use serde::{Deserialize, Serialize};
+
+/// Declares each module's serde tables and, for every field given a meaning and a range,
+/// a [`Key`] constant of the field's name, listed in order in the module's `TABLE`.
+macro_rules! tables {
+    ($(
+        $(#[$mdoc:meta])* $module:ident {
+            $(
+                $(#[$sattr:meta])* $table:ident {
+                    $(
+                        $(#[$fattr:meta])* $field:ident: $ty:ty
+                        $(= $meaning:literal $lo:tt..=$hi:tt $($each:ident)? $(($note:literal))?)?,
+                    )*
+                }
+            )*
+        }
+    )*) => {
         $(
-            $(#[$doc])*
+            $(#[$mdoc])*
             pub mod $module {
-                use super::Key;
+                #![allow(non_upper_case_globals)]
+                use super::*;
                 $(
-                    #[doc = concat!("`", $name, "`: ", $meaning, ".")]
-                    pub const $id: Key = Key {
-                        name: $name,
-                        meaning: $meaning,
-                        lo: $lo as f64,
-                        hi: $hi as f64,
-                        each: false $(|| $each)?,
-                        note: concat!("" $(, $note)?),
-                    };
+                    $(#[$sattr])*
+                    pub struct $table {
+                        $(
+                            $(#[$fattr])*
+                            $(#[doc = concat!($meaning, ".")])?
+                            pub $field: $ty,
+                        )*
+                    }
+                    $($(
+                        #[doc = concat!("`", stringify!($field), "`: ", $meaning, ".")]
+                        pub const $field: Key = Key {
+                            name: stringify!($field),
+                            meaning: $meaning,
+                            lo: $lo as f64,
+                            hi: $hi as f64,
+                            each: <[&str]>::len(&[$(stringify!($each)),*]) > 0,
+                            note: concat!("" $(, $note)?),
+                        };
+                    )?)*
                 )*
-                /// The table's keys, in order.
-                pub const TABLE: &[Key] = &[$($id),*];
+                /// The numeric keys, in order.
+                pub const TABLE: &[Key] = &[$($($({
+                    let _ = $meaning;
+                    $field
+                },)?)*)*];
             }
         )*
     };
 }
 
-keys! {
-    /// Top-level keys.
-    top {
-        AMBIENT "ambient" "ambient light La" 0.0..=16.0 each true;
-    }
+tables! {
     /// `[head]`.
     head {
-        SCALE "scale" "overall head size" 0.5..=2.0;
-        OBJ_SCALE "obj_scale" "metres per OBJ unit" 0.000001..=1000.0;
-        OBJ_OFFSET_MM "obj_offset_mm" "moves the mesh after scaling" (-5000.0)..=5000.0 each true;
+        /// `[head]`.
+        #[derive(Debug, Default, Deserialize, Serialize)]
+        #[serde(deny_unknown_fields)]
+        HeadTable {
+            scale: Option<f32> = "overall head size" 0.5..=2.0,
+            /// A head mesh (Wavefront OBJ) in place of the built-in one, relative to the file.
+            obj: Option<String>,
+            /// Greyscale scalp mask over the OBJ's texture coordinates.
+            scalp_mask: Option<String>,
+            obj_scale: Option<f32> = "metres per OBJ unit" 0.000001..=1000.0,
+            obj_offset_mm: Option<[f32; 3]> = "moves the mesh after scaling" (-5000.0)..=5000.0 each,
+            /// `y` or `z`: the OBJ's up axis.
+            obj_up: Option<String>,
+        }
     }
     /// `[camera]`.
     camera {
-        YAW "yaw" "degrees about the vertical; 0 faces the face, 180 the back" (-3600.0)..=3600.0;
-        PITCH "pitch" "degrees above the horizontal" (-89.0)..=89.0;
-        DISTANCE "distance" "metres from the head" 0.1..=20.0;
-        FOV "fov" "vertical field of view, degrees" 1.0..=150.0;
-        TARGET "target" "the point looked at, metres (+y up, +z the face)" (-5.0)..=5.0 each true;
+        /// `[camera]`.
+        #[derive(Debug, Default, Deserialize, Serialize)]
+        #[serde(deny_unknown_fields)]
+        CameraTable {
+            yaw: Option<f32> = "degrees about the vertical; 0 faces the face, 180 the back" (-3600.0)..=3600.0,
+            pitch: Option<f32> = "degrees above the horizontal" (-89.0)..=89.0,
+            distance: Option<f32> = "metres from the head" 0.1..=20.0,
+            fov: Option<f32> = "vertical field of view, degrees" 1.0..=150.0,
+            target: Option<[f32; 3]> = "the point looked at, metres (+y up, +z the face)" (-5.0)..=5.0 each,
+        }
     }
     /// `[illumination]`.
     illumination {
-        KA "ka" "ambient coefficient" 0.0..=16.0;
-        KD "kd" "diffuse coefficient" 0.0..=16.0;
-        KS "ks" "specular coefficient" 0.0..=16.0;
-        N "n" "Phong exponent of the specular term" 0.0..=10000.0;
-        K "k" "excess-brightness exponent of the diffuse term" 0.0..=100.0;
-        RHO_REFLECT "rho_reflect" "backward scattering" 0.0..=1.0;
-        RHO_TRANSMIT "rho_transmit" "forward scattering" 0.0..=1.0;
+        /// `[illumination]`: the combined model's parameters and the mode.
+        #[derive(Debug, Default, Deserialize, Serialize)]
+        #[serde(deny_unknown_fields)]
+        IlluminationTable {
+            /// `hair`, `kajiya-kay`, `lambert-phong` or `unlit`.
+            mode: Option<String>,
+            ka: Option<f64> = "ambient coefficient" 0.0..=16.0,
+            kd: Option<f64> = "diffuse coefficient" 0.0..=16.0,
+            ks: Option<f64> = "specular coefficient" 0.0..=16.0,
+            n: Option<f64> = "Phong exponent of the specular term" 0.0..=10000.0,
+            k: Option<f64> = "excess-brightness exponent of the diffuse term" 0.0..=100.0,
+            rho_reflect: Option<f64> = "backward scattering" 0.0..=1.0,
+            rho_transmit: Option<f64> = "forward scattering" 0.0..=1.0,
+        }
     }
-    /// `[color]`.
-    /// `[color]` (its `hair` is [`HAIR_RGB`] or [`MELANIN`]).
+    /// `[color]` (its `hair` is checked as [`HAIR_RGB`] or [`MELANIN`]).
     color {
-        SPECULAR "specular" "specular colour" 0.0..=16.0 each true;
-        SKIN "skin" "skin albedo" 0.0..=1.0 each true;
-        BACKGROUND "background" "background" 0.0..=1.0 each true;
-        SCALP_TINT "scalp_tint" "how much the scalp under hair takes the hair colour" 0.0..=1.0;
+        /// `[color]`.
+        #[derive(Debug, Default, Deserialize, Serialize)]
+        #[serde(deny_unknown_fields)]
+        ColorTable {
+            /// Hair colour.
+            hair: Option<HairColor>,
+            specular: Option<[f32; 3]> = "specular colour" 0.0..=16.0 each,
+            skin: Option<[f32; 3]> = "skin albedo" 0.0..=1.0 each,
+            background: Option<[f32; 3]> = "background" 0.0..=1.0 each,
+            scalp_tint: Option<f32> = "how much the scalp under hair takes the hair colour" 0.0..=1.0,
+        }
     }
     /// `[[lights]]`.
     lights {
-        DIRECTION "direction" "towards the light, or the point light's position in metres" (-1000.0)..=1000.0 each true, "(not zero for a directional light)";
-        COLOR "color" "RGB intensity" 0.0..=1000.0 each true;
+        /// `[[lights]]`.
+        #[derive(Debug, Deserialize, Serialize)]
+        #[serde(deny_unknown_fields)]
+        LightTable {
+            /// `directional` (default) or `point`.
+            kind: Option<String>,
+            direction: [f32; 3] = "towards the light, or the point light's position in metres" (-1000.0)..=1000.0 each ("(not zero for a directional light)"),
+            color: Option<[f32; 3]> = "RGB intensity" 0.0..=1000.0 each,
+        }
     }
     /// `[shadows]`.
     shadows {
-        SLICES "slices" "K (`osm`)" 4..=(crate::shared::OSM_MAX_SLICES);
-        RESOLUTION "resolution" "texels per side of each opacity map (`osm`, `deep-opacity`)" 16..=4096;
-        SIGMA "sigma" "extinction per unit of accumulated opacity" 0.0..=100.0;
-        DEEP_LAYER_MM "deep_layer_mm" "thickness of each deep opacity layer, mm" 0.25..=50.0;
-        LIGHTS "lights" "how many lights cast hair shadows (each costs its own map passes, and a lookup in every shaded fragment)" 1..=(crate::shared::MAX_LIGHTS);
+        /// `[shadows]`.
+        #[derive(Debug, Default, Deserialize, Serialize)]
+        #[serde(deny_unknown_fields)]
+        ShadowsTable {
+            /// `osm`, `shadow-map`, `deep-opacity` or `none`.
+            mode: Option<String>,
+            slices: Option<u32> = "K (`osm`)" 4..=(crate::shared::OSM_MAX_SLICES),
+            resolution: Option<u32> = "texels per side of each opacity map (`osm`, `deep-opacity`)" 16..=4096,
+            sigma: Option<f32> = "extinction per unit of accumulated opacity" 0.0..=100.0,
+            deep_layer_mm: Option<f32> = "thickness of each deep opacity layer, mm" 0.25..=50.0,
+            lights: Option<u32> = "how many lights cast hair shadows (each costs its own map passes, and a lookup in every shaded fragment)" 1..=(crate::shared::MAX_LIGHTS),
+        }
     }
-    /// A layer's `region`.
+    /// A layer's `region` (its keys are written `region.u` and so on).
     region {
-        U "region.u" "`[from, to]` along u" 0.0..=1.0 each true, "(from < to)";
-        V "region.v" "`[from, to]` along v" 0.0..=1.0 each true, "(from < to)";
-        FEATHER "region.feather" "width of the soft edge, scalp units, each side of a bound inside (0, 1)" 0.0..=0.5;
+        /// `region = { u = [from, to], v = [from, to], feather = .. }`: where a layer grows.
+        #[derive(Debug, Default, Deserialize, Serialize, Clone, Copy)]
+        #[serde(deny_unknown_fields)]
+        RegionTable {
+            u: Option<[f32; 2]> = "`[from, to]` along u" 0.0..=1.0 each ("(from < to)"),
+            v: Option<[f32; 2]> = "`[from, to]` along v" 0.0..=1.0 each ("(from < to)"),
+            feather: Option<f32> = "width of the soft edge, scalp units, each side of a bound inside (0, 1)" 0.0..=0.5,
+        }
     }
     /// `[straight]`, `[[straight.move]]` and `[[straight.control]]`.
     straight {
-        CONTROL_HAIRS "control_hairs" "control hairs, spread evenly inside the hairline" 1..=10000;
-        STRANDS "strands" "strands grown from the control hairs on the GPU" 1..=(crate::style::MAX_STRANDS);
-        LENGTH_CM "length_cm" "hair length" 0.5..=150.0;
-        PART "part" "scalp v of the parting (0.5 is the centre)" 0.0..=1.0;
-        LIFT "lift" "how far roots stand off before the hair falls" 0.0..=1.0;
-        GRAVITY "gravity" "pull of gravity against stiffness" 0.0..=1.0;
-        WIDTH_MM "width_mm" "drawn strand width (each stands for several real strands)" 0.001..=10.0;
-        LENGTH_JITTER "length_jitter" "relative length variation" 0.0..=0.5;
-        FRIZZ_MM "frizz_mm" "looseness at the tips" 0.0..=50.0;
-        TAPER_START "taper_start" "where along the strand the tip taper begins" 0.0..=0.99;
-        POINT "point" "control point" 1..=(crate::shared::CONTROL_POINTS - 1), "(the root, 0, stays on the scalp)";
-        OFFSET_MM "offset_mm" "offset" (-500.0)..=500.0 each true;
-        ROOT "root" "`[u, v]` in scalp coordinates: u from the forehead (0) to the nape (1), v from the left ear (0) to the right (1)" 0.0..=1.0 each true;
-        POINTS_MM "points_mm" "the curve's points after the root, as offsets from the root in mm (+x the head's left, +y up, +z the face); resampled to 16 points evenly along the curve" (-2000.0)..=2000.0 each true, "(1 – 64 points)";
+        /// `[straight]`.
+        #[derive(Debug, Default, Deserialize, Serialize)]
+        #[serde(deny_unknown_fields)]
+        StraightTable {
+            /// Where on the scalp this hair grows (default: all of it).
+            region: Option<RegionTable>,
+            control_hairs: Option<u32> = "control hairs, spread evenly inside the hairline" 1..=10000,
+            strands: Option<u32> = "strands grown from the control hairs on the GPU" 1..=(crate::style::MAX_STRANDS),
+            length_cm: Option<f32> = "hair length" 0.5..=150.0,
+            part: Option<f32> = "scalp v of the parting (0.5 is the centre)" 0.0..=1.0,
+            lift: Option<f32> = "how far roots stand off before the hair falls" 0.0..=1.0,
+            gravity: Option<f32> = "pull of gravity against stiffness" 0.0..=1.0,
+            width_mm: Option<f32> = "drawn strand width (each stands for several real strands)" 0.001..=10.0,
+            length_jitter: Option<f32> = "relative length variation" 0.0..=0.5,
+            frizz_mm: Option<f32> = "looseness at the tips" 0.0..=50.0,
+            taper_start: Option<f32> = "where along the strand the tip taper begins" 0.0..=0.99,
+            /// Strands to delete.
+            delete: Option<Vec<u32>>,
+            /// Point moves.
+            #[serde(rename = "move")]
+            moves: Option<Vec<MoveTable>>,
+            /// `[[straight.control]]`: control hairs given by hand.
+            control: Option<Vec<ControlTable>>,
+        }
+        /// `[[straight.move]]`.
+        #[derive(Debug, Deserialize, Serialize)]
+        #[serde(deny_unknown_fields)]
+        MoveTable {
+            /// Strand index.
+            strand: u32,
+            point: u32 = "control point" 1..=(crate::shared::CONTROL_POINTS - 1) ("(the root, 0, stays on the scalp)"),
+            offset_mm: [f32; 3] = "offset" (-500.0)..=500.0 each,
+        }
+        /// `[[straight.control]]`: one control hair.
+        #[derive(Debug, Deserialize, Serialize)]
+        #[serde(deny_unknown_fields)]
+        ControlTable {
+            root: [f32; 2] = "`[u, v]` in scalp coordinates: u from the forehead (0) to the nape (1), v from the left ear (0) to the right (1)" 0.0..=1.0 each,
+            points_mm: Vec<[f32; 3]> = "the curve's points after the root, as offsets from the root in mm (+x the head's left, +y up, +z the face); resampled to 16 points evenly along the curve" (-2000.0)..=2000.0 each ("(1 – 64 points)"),
+        }
     }
     /// `[curly]`.
     curly {
-        COIL_RADIUS_MM "coil_radius_mm" "coil radius" 0.05..=10.0;
-        PITCH_MM "pitch_mm" "height per turn" 0.2..=50.0;
-        THICKNESS_MM "thickness_mm" "strand diameter" 0.01..=0.5;
-        DENSITY "density" "strands per cm²" 1.0..=1000.0, "(and ≤ 20,000 per tile)";
-        TILE_MM "tile_mm" "side of the tileable texture" 2.0..=40.0;
-        HEIGHT_MM "height_mm" "hair height (thickest point)" 1.0..=150.0;
-        RANDOMNESS "randomness" "variation of radius, pitch and lean" 0.0..=1.0;
-        SPONGY_MM "spongy_mm" "looser coil over this height near the scalp" 0.0..=50.0;
-        CLUMPING "clumping" "phase locking within clumps" 0.0..=1.0;
-        CLUMP_SIZE "clump_size" "strands per clump" 1.0..=100.0;
-        SKIP "skip" "chance a strand skips half a period (frizz)" 0.0..=1.0;
-        SWITCHBACK "switchback" "chance a strand's curl reverses" 0.0..=1.0;
-        SHELLS "shells" "number of shells (the paper needs ≥ 12)" 1..=(crate::shared::MAX_SHELLS);
-        SHADOW_FLOOR "shadow_floor" "brightness of the innermost shell (self-shadowing ramp)" 0.0..=1.0;
-        SHADOW_GAMMA "shadow_gamma" "ramp exponent: brightness = mix(floor, 1, ((i+1)/N)^gamma)" 0.05..=10.0;
+        /// `[curly]`.
+        #[derive(Debug, Default, Deserialize, Serialize)]
+        #[serde(deny_unknown_fields)]
+        CurlyTable {
+            /// Where on the scalp this hair grows (default: all of it).
+            region: Option<RegionTable>,
+            /// `4a`, `4b` or `4c`: starts from that pattern's measured coils and density.
+            coil: Option<String>,
+            /// `short`, `afro`, `fade` or `puff`.
+            shape: Option<String>,
+            /// `unlit`, `self-shadow` or `full` (Fig. 7).
+            shading: Option<String>,
+            coil_radius_mm: Option<f32> = "coil radius" 0.05..=10.0,
+            pitch_mm: Option<f32> = "height per turn" 0.2..=50.0,
+            thickness_mm: Option<f32> = "strand diameter" 0.01..=0.5,
+            density: Option<f32> = "strands per cm²" 1.0..=1000.0 ("(and ≤ 20,000 per tile)"),
+            tile_mm: Option<f32> = "side of the tileable texture" 2.0..=40.0,
+            height_mm: Option<f32> = "hair height (thickest point)" 1.0..=150.0,
+            randomness: Option<f32> = "variation of radius, pitch and lean" 0.0..=1.0,
+            spongy_mm: Option<f32> = "looser coil over this height near the scalp" 0.0..=50.0,
+            clumping: Option<f32> = "phase locking within clumps" 0.0..=1.0,
+            clump_size: Option<f32> = "strands per clump" 1.0..=100.0,
+            skip: Option<f32> = "chance a strand skips half a period (frizz)" 0.0..=1.0,
+            switchback: Option<f32> = "chance a strand's curl reverses" 0.0..=1.0,
+            shells: Option<u32> = "number of shells (the paper needs ≥ 12)" 1..=(crate::shared::MAX_SHELLS),
+            shadow_floor: Option<f32> = "brightness of the innermost shell (self-shadowing ramp)" 0.0..=1.0,
+            shadow_gamma: Option<f32> = "ramp exponent: brightness = mix(floor, 1, ((i+1)/N)^gamma)" 0.05..=10.0,
+            /// Silhouette fins.
+            fins: Option<bool>,
+            /// Draw as explicit coiled strands.
+            explicit: Option<bool>,
+        }
     }
     /// `[braids]`.
     braids {
-        R_MM "r_mm" "control-curve radius r" 0.2..=50.0;
-        K_MM "k_mm" "tightness k, z = kθ (smaller is tighter)" 0.1..=100.0;
-        F "f" "flattening of eq. (3)" 0.2..=10.0;
-        WISPS "wisps" "wisps per braid" 2..=8;
-        WISP_RADIUS_MM "wisp_radius_mm" "radius of each wisp" 0.2..=50.0;
-        TAPER_START "taper_start" "where a tapered end begins, along the braid" 0.0..=0.99;
-        ROWS "rows" "cornrows: rows; hanging: rows of parts" 1..=60, "(hanging: rows × columns ≤ 2000)";
-        WAVE "wave" "cornrows: sideways wave, in scalp v (curved rows)" (-0.2)..=0.2;
-        FEED_IN "feed_in" "cornrows: width at the hairline as a fraction of the full width" 0.1..=1.0;
-        TAIL_CM "tail_cm" "cornrows: braid hanging on past the nape" 0.0..=150.0;
-        LENGTH_CM "length_cm" "hanging: braid length" 1.0..=150.0;
-        SPINES "spines" "free: a list of spines, each a list of `[x, y, z]` points in metres" (-2.0)..=2.0 each true, "(2 – 1000 points each)";
+        /// `[braids]`.
+        #[derive(Debug, Default, Deserialize, Serialize)]
+        #[serde(deny_unknown_fields)]
+        BraidsTable {
+            /// Where on the scalp this hair grows (default: all of it).
+            region: Option<RegionTable>,
+            /// `cornrows`, `hanging` (box braids or twists) or `free`.
+            layout: Option<String>,
+            /// `braid` (eq. 3, three wisps) or `twist` (eq. 2, two wisps).
+            curve: Option<String>,
+            /// Width of one braid, mm (sets r, k and the wisp radius in proportion).
+            width_mm: Option<f32>,
+            r_mm: Option<f32> = "control-curve radius r" 0.2..=50.0,
+            k_mm: Option<f32> = "tightness k, z = kθ (smaller is tighter)" 0.1..=100.0,
+            f: Option<f32> = "flattening of eq. (3)" 0.2..=10.0,
+            wisps: Option<u32> = "wisps per braid" 2..=8,
+            wisp_radius_mm: Option<f32> = "radius of each wisp" 0.2..=50.0,
+            taper_start: Option<f32> = "where a tapered end begins, along the braid" 0.0..=0.99,
+            /// `tapered`, `sealed` or `loose`.
+            end: Option<String>,
+            rows: Option<u32> = "cornrows: rows; hanging: rows of parts" 1..=60 ("(hanging: rows × columns ≤ 2000)"),
+            /// Hanging: part columns.
+            columns: Option<u32>,
+            wave: Option<f32> = "cornrows: sideways wave, in scalp v (curved rows)" (-0.2)..=0.2,
+            feed_in: Option<f32> = "cornrows: width at the hairline as a fraction of the full width" 0.1..=1.0,
+            tail_cm: Option<f32> = "cornrows: braid hanging on past the nape" 0.0..=150.0,
+            length_cm: Option<f32> = "hanging: braid length" 1.0..=150.0,
+            spines: Option<Vec<Vec<[f32; 3]>>> = "free: a list of spines, each a list of `[x, y, z]` points in metres" (-2.0)..=2.0 each ("(2 – 1000 points each)"),
+            /// Draw the parted-hair scalp cap.
+            cap: Option<bool>,
+        }
     }
     /// `[layer.imported]`.
     imported {
-        SCALE "scale" "metres per file unit" 0.000001..=1000.0;
-        OFFSET_MM "offset_mm" "moves the hair after scaling" (-5000.0)..=5000.0 each true;
-        WIDTH_MM "width_mm" "drawn strand width; a file's per-point thickness (in file units) scales it" 0.001..=10.0;
-        EVERY "every" "keep every n-th strand" 1..=1000000;
+        /// `[layer.imported]`: strands read from a `.hair` file.
+        #[derive(Debug, Default, Deserialize, Serialize)]
+        #[serde(deny_unknown_fields)]
+        ImportedTable {
+            /// The `.hair` file, relative to the style file.
+            file: Option<String>,
+            scale: Option<f32> = "metres per file unit" 0.000001..=1000.0,
+            /// `y` or `z`: the file's up axis.
+            up: Option<String>,
+            offset_mm: Option<[f32; 3]> = "moves the hair after scaling" (-5000.0)..=5000.0 each,
+            width_mm: Option<f32> = "drawn strand width; a file's per-point thickness (in file units) scales it" 0.001..=10.0,
+            every: Option<u32> = "keep every n-th strand" 1..=1000000,
+            /// Keep strands rooted in this region of the scalp.
+            region: Option<RegionTable>,
+        }
     }
 }
+
+/// A hair colour: a named preset, linear RGB, or melanin concentrations.
+#[derive(Debug, Deserialize, Serialize)]
+#[serde(untagged)]
+pub enum HairColor {
+    /// `"black"`, `"dark-brown"` or `"auburn"`.
+    Named(String),
+    /// Linear RGB.
+    Rgb([f32; 3]),
+    /// `{ eumelanin = 8.0, pheomelanin = 0.0 }`.
+    Melanin {
+        /// Eumelanin concentration.
+        eumelanin: f64,
+        /// Pheomelanin concentration.
+        #[serde(default)]
+        pheomelanin: f64,
+    },
+}
+
+/// The top level's `ambient`.
+pub const AMBIENT: Key = Key {
+    name: "ambient",
+    meaning: "ambient light La",
+    lo: 0.0,
+    hi: 16.0,
+    each: true,
+    note: "",
+};
 
 /// `[color]`'s `hair` as linear RGB (its row in the document lists the other ways to give it).
 pub const HAIR_RGB: Key = Key {
@@ -253,20 +431,21 @@ pub const MELANIN: Key = Key {
     ..HAIR_RGB
 };
 
-/// Every table by the heading of its section in docs/STYLE_FORMAT.md.
-pub const TABLES: &[(&str, &[Key])] = &[
-    ("## Top level", top::TABLE),
-    ("## `[head]`", head::TABLE),
-    ("## `[camera]`", camera::TABLE),
-    ("## `[illumination]`", illumination::TABLE),
-    ("## `[color]`", color::TABLE),
-    ("## `[[lights]]`", lights::TABLE),
-    ("## `[straight]`", straight::TABLE),
-    ("## `[curly]`", curly::TABLE),
-    ("## `[braids]`", braids::TABLE),
-    ("## Layers and regions", region::TABLE),
-    ("### `[layer.imported]`", imported::TABLE),
-    ("## `[shadows]`", shadows::TABLE),
+/// Every table's keys by the heading of its section in docs/STYLE_FORMAT.md, and the prefix
+/// its keys are written with there.
+pub const TABLES: &[(&str, &str, &[Key])] = &[
+    ("## Top level", "", &[AMBIENT]),
+    ("## `[head]`", "", head::TABLE),
+    ("## `[camera]`", "", camera::TABLE),
+    ("## `[illumination]`", "", illumination::TABLE),
+    ("## `[color]`", "", color::TABLE),
+    ("## `[[lights]]`", "", lights::TABLE),
+    ("## `[straight]`", "", straight::TABLE),
+    ("## `[curly]`", "", curly::TABLE),
+    ("## `[braids]`", "", braids::TABLE),
+    ("## Layers and regions", "region.", region::TABLE),
+    ("### `[layer.imported]`", "", imported::TABLE),
+    ("## `[shadows]`", "", shadows::TABLE),
 ];
 
 #[cfg(test)]
@@ -279,18 +458,18 @@ mod tests {
         assert_eq!(number(2_000_000.0), "2,000,000");
         assert_eq!(number(10_000.0), "10,000");
         assert_eq!(number(0.000001), "0.000001");
-        assert_eq!(curly::DENSITY.allowed(), "1 – 1000 (and ≤ 20,000 per tile)");
-        assert_eq!(camera::TARGET.allowed(), "each −5 – 5");
+        assert_eq!(curly::density.allowed(), "1 – 1000 (and ≤ 20,000 per tile)");
+        assert_eq!(camera::target.allowed(), "each −5 – 5");
     }
 
     #[test]
     fn a_check_names_the_path_and_the_range() {
-        let e = curly::HEIGHT_MM.check("curly.height_mm", 200.0f32);
+        let e = curly::height_mm.check("curly.height_mm", 200.0f32);
         assert_eq!(
             e.unwrap_err().to_string(),
             "curly.height_mm must be between 1 and 150, got 200"
         );
-        assert!(curly::HEIGHT_MM.check("x", f32::NAN).is_err());
-        assert!(curly::HEIGHT_MM.check("x", 150.0f32).is_ok());
+        assert!(curly::height_mm.check("x", f32::NAN).is_err());
+        assert!(curly::height_mm.check("x", 150.0f32).is_ok());
     }
 }

@@ -358,55 +358,39 @@ pub struct Style {
     pub seed: u32,
 }
 
+/// `Style::$get` and `Style::$get_mut`: the first layer of one form, as `Hair::$form`
+/// holds it.
+macro_rules! first_of_form {
+    ($($form:ident($ty:ty): $get:ident, $get_mut:ident;)*) => {
+        impl Style {
+            $(
+                #[doc = concat!("The first `", stringify!($form), "` layer's hair, if any.")]
+                pub fn $get(&self) -> Option<&$ty> {
+                    self.layers.iter().find_map(|l| match &l.hair {
+                        Hair::$form(h) => Some(h),
+                        _ => None,
+                    })
+                }
+
+                #[doc = concat!("The first `", stringify!($form), "` layer's hair, to edit.")]
+                pub fn $get_mut(&mut self) -> Option<&mut $ty> {
+                    self.layers.iter_mut().find_map(|l| match &mut l.hair {
+                        Hair::$form(h) => Some(h),
+                        _ => None,
+                    })
+                }
+            )*
+        }
+    };
+}
+
+first_of_form! {
+    Straight(StraightHair): straight, straight_mut;
+    Curly(CurlyParams): curly, curly_mut;
+    Braids(BraidHair): braids, braids_mut;
+}
+
 impl Style {
-    /// The first straight layer's hair, if any.
-    pub fn straight(&self) -> Option<&StraightHair> {
-        self.layers.iter().find_map(|l| match &l.hair {
-            Hair::Straight(h) => Some(h),
-            _ => None,
-        })
-    }
-
-    /// The first straight layer's hair, to edit.
-    pub fn straight_mut(&mut self) -> Option<&mut StraightHair> {
-        self.layers.iter_mut().find_map(|l| match &mut l.hair {
-            Hair::Straight(h) => Some(h),
-            _ => None,
-        })
-    }
-
-    /// The first curly layer's parameters, if any.
-    pub fn curly(&self) -> Option<&CurlyParams> {
-        self.layers.iter().find_map(|l| match &l.hair {
-            Hair::Curly(c) => Some(c),
-            _ => None,
-        })
-    }
-
-    /// The first curly layer's parameters, to edit.
-    pub fn curly_mut(&mut self) -> Option<&mut CurlyParams> {
-        self.layers.iter_mut().find_map(|l| match &mut l.hair {
-            Hair::Curly(c) => Some(c),
-            _ => None,
-        })
-    }
-
-    /// The first braided layer, if any.
-    pub fn braids(&self) -> Option<&BraidHair> {
-        self.layers.iter().find_map(|l| match &l.hair {
-            Hair::Braids(b) => Some(b),
-            _ => None,
-        })
-    }
-
-    /// The first braided layer, to edit.
-    pub fn braids_mut(&mut self) -> Option<&mut BraidHair> {
-        self.layers.iter_mut().find_map(|l| match &mut l.hair {
-            Hair::Braids(b) => Some(b),
-            _ => None,
-        })
-    }
-
     /// Removes every layer of `form` (`straight`, `curly` or `braids`).
     pub fn remove_form(&mut self, form: &str) {
         self.layers.retain(|l| l.hair.form() != form);

@@ -29,73 +29,40 @@ pub trait Named: Copy + PartialEq + 'static {
     }
 }
 
-impl Named for IlluminationMode {
-    const ALL: &'static [(&'static str, Self, &'static str)] = &[
-        (
-            "hair",
-            Self::Hair,
-            "the paper's combined model (§4), the default",
-        ),
-        (
-            "kajiya-kay",
-            Self::KajiyaKay,
-            "the original Kajiya-Kay model, eq. (1)",
-        ),
-        (
-            "lambert-phong",
-            Self::LambertPhong,
-            "Lambert/Phong on tubes (Fig. 6a)",
-        ),
-        ("unlit", Self::Unlit, "flat colour, no lighting"),
-    ];
+/// Implements [`Named`] from one line per value: `"name" => Variant: "help"`.
+macro_rules! named {
+    ($($ty:ident { $($name:literal => $value:ident: $help:literal;)* })*) => {
+        $(
+            impl Named for $ty {
+                const ALL: &'static [(&'static str, Self, &'static str)] =
+                    &[$(($name, Self::$value, $help)),*];
+            }
+        )*
+    };
 }
 
-impl Named for ShadowMode {
-    const ALL: &'static [(&'static str, Self, &'static str)] = &[
-        ("osm", Self::Osm, "opacity shadow maps (Kim & Neumann 2001)"),
-        (
-            "shadow-map",
-            Self::ShadowMap,
-            "a classic 2048² depth shadow map with 3×3 PCF, as the paper used",
-        ),
-        (
-            "deep-opacity",
-            Self::DeepOpacity,
-            "deep opacity maps (Yuksel & Keyser 2008)",
-        ),
-        ("none", Self::None, "no hair shadows"),
-    ];
-}
-
-impl Named for ShellShading {
-    const ALL: &'static [(&'static str, Self, &'static str)] = &[
-        ("unlit", Self::Unlit, "flat colour (Fig. 7a)"),
-        (
-            "self-shadow",
-            Self::SelfShadow,
-            "lower layers darkened, no lighting (Fig. 7b)",
-        ),
-        (
-            "full",
-            Self::Full,
-            "illumination model and self-shadowing (Fig. 7c)",
-        ),
-    ];
-}
-
-impl Named for CurlyShape {
-    const ALL: &'static [(&'static str, Self, &'static str)] = &[
-        ("short", Self::Short, "a short natural cut of even height"),
-        ("afro", Self::Afro, "a rounded afro"),
-        (
-            "fade",
-            Self::Fade,
-            "full on top, down to a few millimetres at the sides",
-        ),
-        (
-            "puff",
-            Self::Puff,
-            "hair gathered into a ball on the back of the crown",
-        ),
-    ];
+named! {
+    IlluminationMode {
+        "hair" => Hair: "the paper's combined model (§4), the default";
+        "kajiya-kay" => KajiyaKay: "the original Kajiya-Kay model, eq. (1)";
+        "lambert-phong" => LambertPhong: "Lambert/Phong on tubes (Fig. 6a)";
+        "unlit" => Unlit: "flat colour, no lighting";
+    }
+    ShadowMode {
+        "osm" => Osm: "opacity shadow maps (Kim & Neumann 2001)";
+        "shadow-map" => ShadowMap: "a classic 2048² depth shadow map with 3×3 PCF, as the paper used";
+        "deep-opacity" => DeepOpacity: "deep opacity maps (Yuksel & Keyser 2008)";
+        "none" => None: "no hair shadows";
+    }
+    ShellShading {
+        "unlit" => Unlit: "flat colour (Fig. 7a)";
+        "self-shadow" => SelfShadow: "lower layers darkened, no lighting (Fig. 7b)";
+        "full" => Full: "illumination model and self-shadowing (Fig. 7c)";
+    }
+    CurlyShape {
+        "short" => Short: "a short natural cut of even height";
+        "afro" => Afro: "a rounded afro";
+        "fade" => Fade: "full on top, down to a few millimetres at the sides";
+        "puff" => Puff: "hair gathered into a ball on the back of the crown";
+    }
 }

@@ -18,37 +18,37 @@ impl Style {
     /// [`Style::validate`], with layer `i`'s key path (as `straight` or `layer[2].braids`)
     /// given by `path(i, form)`, so that a file's errors name the table that set it.
     pub fn validate_with(&self, path: impl Fn(usize, &str) -> String) -> Result<()> {
-        keys::head::SCALE.check_in("head", self.head.scale)?;
+        keys::head::scale.check_in("head", self.head.scale)?;
         if let Some(m) = &self.head_mesh {
-            keys::head::OBJ_SCALE.check_in("head", m.scale)?;
-            keys::head::OBJ_OFFSET_MM.check_each("head.obj_offset_mm", m.offset * 1000.0)?;
+            keys::head::obj_scale.check_in("head", m.scale)?;
+            keys::head::obj_offset_mm.check_each("head.obj_offset_mm", m.offset * 1000.0)?;
         }
         let c = &self.camera;
         use keys::camera as cam;
-        for (key, v) in [(cam::YAW, c.yaw), (cam::PITCH, c.pitch)] {
+        for (key, v) in [(cam::yaw, c.yaw), (cam::pitch, c.pitch)] {
             key.check_in("camera", v)?;
         }
-        cam::DISTANCE.check_in("camera", c.distance)?;
-        cam::FOV.check_in("camera", c.fov)?;
-        cam::TARGET.check_each("camera.target", c.target)?;
+        cam::distance.check_in("camera", c.distance)?;
+        cam::fov.check_in("camera", c.fov)?;
+        cam::target.check_each("camera.target", c.target)?;
         let l = &self.look;
         use keys::color;
         keys::HAIR_RGB.check_each("color.hair", l.hair_color)?;
-        color::SPECULAR.check_each("color.specular", l.spec_color)?;
-        color::SKIN.check_each("color.skin", l.skin_color)?;
-        color::BACKGROUND.check_each("color.background", l.background)?;
-        keys::top::AMBIENT.check_each("ambient", l.ambient)?;
-        color::SCALP_TINT.check_in("color", l.scalp_tint)?;
+        color::specular.check_each("color.specular", l.spec_color)?;
+        color::skin.check_each("color.skin", l.skin_color)?;
+        color::background.check_each("color.background", l.background)?;
+        keys::AMBIENT.check_each("ambient", l.ambient)?;
+        color::scalp_tint.check_in("color", l.scalp_tint)?;
         let m = &l.illumination;
         use keys::illumination as il;
         for (key, v) in [
-            (il::KA, m.ka),
-            (il::KD, m.kd),
-            (il::KS, m.ks),
-            (il::N, m.n),
-            (il::K, m.k),
-            (il::RHO_REFLECT, m.rho_reflect),
-            (il::RHO_TRANSMIT, m.rho_transmit),
+            (il::ka, m.ka),
+            (il::kd, m.kd),
+            (il::ks, m.ks),
+            (il::n, m.n),
+            (il::k, m.k),
+            (il::rho_reflect, m.rho_reflect),
+            (il::rho_transmit, m.rho_transmit),
         ] {
             key.check_in("illumination", v as f32)?;
         }
@@ -60,8 +60,8 @@ impl Style {
         }
         for (i, light) in l.lights.iter().enumerate() {
             let p = format!("lights[{i}]");
-            keys::lights::DIRECTION.check_each(&format!("{p}.direction"), light.direction)?;
-            keys::lights::COLOR.check_each(&format!("{p}.color"), light.color)?;
+            keys::lights::direction.check_each(&format!("{p}.direction"), light.direction)?;
+            keys::lights::color.check_each(&format!("{p}.color"), light.color)?;
             if !light.point && light.direction.length() < 1e-6 {
                 return Err(Error::Input(format!(
                     "lights[{i}].direction must not be zero"
@@ -70,11 +70,11 @@ impl Style {
         }
         let s = &self.shadows;
         use keys::shadows as sh;
-        sh::SLICES.check_in("shadows", s.slices)?;
-        sh::RESOLUTION.check_in("shadows", s.resolution)?;
-        sh::SIGMA.check_in("shadows", s.sigma)?;
-        sh::DEEP_LAYER_MM.check_in("shadows", s.deep_layer_mm)?;
-        sh::LIGHTS.check_in("shadows", s.lights)?;
+        sh::slices.check_in("shadows", s.slices)?;
+        sh::resolution.check_in("shadows", s.resolution)?;
+        sh::sigma.check_in("shadows", s.sigma)?;
+        sh::deep_layer_mm.check_in("shadows", s.deep_layer_mm)?;
+        sh::lights.check_in("shadows", s.lights)?;
         if s.layered
             && self
                 .layers
@@ -101,7 +101,8 @@ impl Style {
 }
 
 fn validate_region(p: &str, r: &Region) -> Result<()> {
-    for (key, [lo, hi]) in [(keys::region::U, r.u), (keys::region::V, r.v)] {
+    let p = &format!("{p}.region");
+    for (key, [lo, hi]) in [(keys::region::u, r.u), (keys::region::v, r.v)] {
         key.check_in(p, lo)?;
         key.check_in(p, hi)?;
         if hi <= lo {
@@ -111,15 +112,15 @@ fn validate_region(p: &str, r: &Region) -> Result<()> {
             )));
         }
     }
-    keys::region::FEATHER.check_in(p, r.feather)
+    keys::region::feather.check_in(p, r.feather)
 }
 
 fn validate_imported(p: &str, h: &ImportedHair) -> Result<()> {
     use keys::imported as im;
-    im::SCALE.check_in(p, h.scale)?;
-    im::OFFSET_MM.check_each(&format!("{p}.offset_mm"), h.offset * 1000.0)?;
-    im::WIDTH_MM.check_in(p, h.width * 1000.0)?;
-    im::EVERY.check_in(p, h.every)?;
+    im::scale.check_in(p, h.scale)?;
+    im::offset_mm.check_each(&format!("{p}.offset_mm"), h.offset * 1000.0)?;
+    im::width_mm.check_in(p, h.width * 1000.0)?;
+    im::every.check_in(p, h.every)?;
     if h.file.as_os_str().is_empty() {
         return Err(Error::Input(format!(
             "{p}.file: give the path of a .hair file"
@@ -132,21 +133,21 @@ fn validate_braids(p: &str, b: &BraidHair) -> Result<()> {
     let c = &b.curve;
     use keys::braids as br;
     for (key, v) in [
-        (br::R_MM, c.r * 1000.0),
-        (br::K_MM, c.k * 1000.0),
-        (br::F, c.f),
-        (br::WISP_RADIUS_MM, c.wisp_radius * 1000.0),
-        (br::TAPER_START, c.taper_start),
+        (br::r_mm, c.r * 1000.0),
+        (br::k_mm, c.k * 1000.0),
+        (br::f, c.f),
+        (br::wisp_radius_mm, c.wisp_radius * 1000.0),
+        (br::taper_start, c.taper_start),
     ] {
         key.check_in(p, v)?;
     }
-    br::WISPS.check_in(p, c.wisps)?;
+    br::wisps.check_in(p, c.wisps)?;
     match &b.layout {
         Layout::Cornrows(c) => {
-            br::ROWS.check_in(p, c.rows)?;
-            br::WAVE.check_in(p, c.wave)?;
-            br::FEED_IN.check_in(p, c.feed_in)?;
-            br::TAIL_CM.check_in(p, c.tail * 100.0)?;
+            br::rows.check_in(p, c.rows)?;
+            br::wave.check_in(p, c.wave)?;
+            br::feed_in.check_in(p, c.feed_in)?;
+            br::tail_cm.check_in(p, c.tail * 100.0)?;
         }
         Layout::Hanging(Hanging {
             rows,
@@ -158,7 +159,7 @@ fn validate_braids(p: &str, b: &BraidHair) -> Result<()> {
                     "{p}.rows × {p}.columns must be between 1 and 2000, got {rows} × {columns}"
                 )));
             }
-            br::LENGTH_CM.check_in(p, *length * 100.0)?;
+            br::length_cm.check_in(p, *length * 100.0)?;
         }
         Layout::Free(spines) => {
             for (i, s) in spines.iter().enumerate() {
@@ -169,7 +170,7 @@ fn validate_braids(p: &str, b: &BraidHair) -> Result<()> {
                     )));
                 }
                 for point in s {
-                    br::SPINES.check_each(&format!("{p}.spines[{i}]"), *point)?;
+                    br::spines.check_each(&format!("{p}.spines[{i}]"), *point)?;
                 }
             }
         }
@@ -180,24 +181,24 @@ fn validate_braids(p: &str, b: &BraidHair) -> Result<()> {
 fn validate_curly(p: &str, c: &CurlyParams) -> Result<()> {
     use keys::curly as cu;
     for (key, v) in [
-        (cu::COIL_RADIUS_MM, c.coil_radius),
-        (cu::PITCH_MM, c.pitch),
-        (cu::THICKNESS_MM, c.thickness),
-        (cu::DENSITY, c.density),
-        (cu::TILE_MM, c.tile),
-        (cu::HEIGHT_MM, c.height),
-        (cu::RANDOMNESS, c.randomness),
-        (cu::SPONGY_MM, c.spongy),
-        (cu::CLUMPING, c.clumping),
-        (cu::CLUMP_SIZE, c.clump_size),
-        (cu::SKIP, c.skip),
-        (cu::SWITCHBACK, c.switchback),
-        (cu::SHADOW_FLOOR, c.shadow_floor),
-        (cu::SHADOW_GAMMA, c.shadow_gamma),
+        (cu::coil_radius_mm, c.coil_radius),
+        (cu::pitch_mm, c.pitch),
+        (cu::thickness_mm, c.thickness),
+        (cu::density, c.density),
+        (cu::tile_mm, c.tile),
+        (cu::height_mm, c.height),
+        (cu::randomness, c.randomness),
+        (cu::spongy_mm, c.spongy),
+        (cu::clumping, c.clumping),
+        (cu::clump_size, c.clump_size),
+        (cu::skip, c.skip),
+        (cu::switchback, c.switchback),
+        (cu::shadow_floor, c.shadow_floor),
+        (cu::shadow_gamma, c.shadow_gamma),
     ] {
         key.check_in(p, v)?;
     }
-    cu::SHELLS.check_in(p, c.shells)?;
+    cu::shells.check_in(p, c.shells)?;
     let strands = c.strands_per_tile();
     if strands > 20_000 {
         return Err(Error::Input(format!(
@@ -210,17 +211,17 @@ fn validate_curly(p: &str, c: &CurlyParams) -> Result<()> {
 
 fn validate_straight(p: &str, h: &StraightHair) -> Result<()> {
     use keys::straight as st;
-    st::CONTROL_HAIRS.check_in(p, h.comb.count)?;
-    st::STRANDS.check_in(p, h.strands)?;
+    st::control_hairs.check_in(p, h.comb.count)?;
+    st::strands.check_in(p, h.strands)?;
     for (key, v) in [
-        (st::LENGTH_CM, h.comb.length * 100.0),
-        (st::PART, h.comb.part),
-        (st::LIFT, h.comb.lift),
-        (st::GRAVITY, h.comb.gravity),
-        (st::WIDTH_MM, h.width * 1000.0),
-        (st::LENGTH_JITTER, h.length_jitter),
-        (st::FRIZZ_MM, h.frizz * 1000.0),
-        (st::TAPER_START, h.taper_start),
+        (st::length_cm, h.comb.length * 100.0),
+        (st::part, h.comb.part),
+        (st::lift, h.comb.lift),
+        (st::gravity, h.comb.gravity),
+        (st::width_mm, h.width * 1000.0),
+        (st::length_jitter, h.length_jitter),
+        (st::frizz_mm, h.frizz * 1000.0),
+        (st::taper_start, h.taper_start),
     ] {
         key.check_in(p, v)?;
     }
@@ -240,7 +241,7 @@ fn validate_straight(p: &str, h: &StraightHair) -> Result<()> {
     }
     for (i, c) in h.controls.iter().enumerate() {
         for v in [c.root_uv.x, c.root_uv.y] {
-            st::ROOT.check(&format!("{p}.control[{i}].root"), v)?;
+            st::root.check(&format!("{p}.control[{i}].root"), v)?;
         }
         if c.offsets.is_empty() || c.offsets.len() > 64 {
             return Err(Error::Input(format!(
@@ -249,7 +250,7 @@ fn validate_straight(p: &str, h: &StraightHair) -> Result<()> {
             )));
         }
         for o in &c.offsets {
-            st::POINTS_MM.check_each(&format!("{p}.control[{i}].points_mm"), *o * 1000.0)?;
+            st::points_mm.check_each(&format!("{p}.control[{i}].points_mm"), *o * 1000.0)?;
         }
         if c.offsets.iter().all(|o| o.length() < 1e-4) {
             return Err(Error::Input(format!(
@@ -271,17 +272,17 @@ fn validate_straight(p: &str, h: &StraightHair) -> Result<()> {
                     h.strands - 1
                 )));
         }
-        if !(st::POINT.lo..=st::POINT.hi).contains(&f64::from(mv.point)) {
+        if !(st::point.lo..=st::point.hi).contains(&f64::from(mv.point)) {
             return Err(Error::Input(format!(
                 "{p}.move[{i}].point: cannot move point {} of strand {}: points run from {} to {} {}",
                 mv.point,
                 mv.strand,
-                st::POINT.lo,
-                st::POINT.hi,
-                st::POINT.note
+                st::point.lo,
+                st::point.hi,
+                st::point.note
             )));
         }
-        st::OFFSET_MM.check_each(&format!("{p}.move[{i}].offset_mm"), mv.offset * 1000.0)?;
+        st::offset_mm.check_each(&format!("{p}.move[{i}].offset_mm"), mv.offset * 1000.0)?;
     }
     Ok(())
 }

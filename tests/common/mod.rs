@@ -130,3 +130,24 @@ pub fn check_golden(
 pub fn luma(p: &image::Rgba<u8>) -> f32 {
     0.2126 * p[0] as f32 + 0.7152 * p[1] as f32 + 0.0722 * p[2] as f32
 }
+
+/// Pixels of `a` and `b` whose red, green and blue differ by more than `threshold` in sum
+/// (0: any difference).
+pub fn differing(a: &image::RgbaImage, b: &image::RgbaImage, threshold: i32) -> usize {
+    a.pixels()
+        .zip(b.pixels())
+        .filter(|(p, q)| {
+            (0..3)
+                .map(|c| (p[c] as i32 - q[c] as i32).abs())
+                .sum::<i32>()
+                > threshold
+        })
+        .count()
+}
+
+/// The sum of every pixel's red, green and blue: darker images have less.
+pub fn brightness(img: &image::RgbaImage) -> u64 {
+    img.pixels()
+        .map(|p| p[0] as u64 + p[1] as u64 + p[2] as u64)
+        .sum()
+}

@@ -76,17 +76,13 @@ impl Form for BraidLayer {
         p.compute.braid_extrude.record(p.gpu, cmd, &self.buffers);
     }
     fn draw_light(&self, pass: &Pass, target: LightTarget) {
-        let &Pass { p, cmd, inputs } = pass;
-        p.raster
-            .braid_pass
-            .record_osm(p.gpu, cmd, inputs, &self.buffers, target);
+        let braids = &pass.p.raster.braid_pass;
+        braids.record_osm(pass.draw(), &self.buffers, target);
     }
     fn draw(&self, pass: &Pass, _style: &Style) {
-        let &Pass { p, cmd, inputs } = pass;
         let cap = self.cap.as_ref().map(|(m, l)| (m, l));
-        p.raster
-            .braid_pass
-            .record(p.gpu, cmd, inputs, &self.buffers, cap);
+        let braids = &pass.p.raster.braid_pass;
+        braids.record(pass.draw(), &self.buffers, cap);
     }
     fn bytes_written(&self) -> u64 {
         self.buffers.bytes_written()

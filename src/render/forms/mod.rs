@@ -20,7 +20,7 @@ use super::osm_pass::LightTarget;
 use super::pipelines::Pipelines;
 use super::scene::HeadModel;
 use super::strand_pass::StrandGeometry;
-use super::targets::FrameInputs;
+use super::targets::{Draw, FrameInputs};
 use crate::error::Result;
 use crate::gpu::{Buffer, Gpu};
 use crate::model::scalp::Scalp;
@@ -50,6 +50,17 @@ pub struct Pass<'a> {
     pub cmd: vk::CommandBuffer,
     /// The frame's (or the light's) bindings.
     pub inputs: &'a FrameInputs<'a>,
+}
+
+impl<'a> Pass<'a> {
+    /// What the raster passes record with.
+    pub fn draw(&self) -> Draw<'a> {
+        Draw {
+            gpu: self.p.gpu,
+            cmd: self.cmd,
+            frame: self.inputs,
+        }
+    }
 }
 
 /// One layer's hair on the GPU, whatever its form. A form drawn as strands only says
@@ -104,11 +115,8 @@ pub trait Form: Any + Send + Sync {
 
 /// Draws `strands` (buffer, count, width), where there are any, as `geometry` in `pass`.
 fn draw_strands(pass: &Pass, strands: Option<(&Buffer, u32, f32)>, geometry: StrandGeometry) {
-    let Pass { p, cmd, inputs } = *pass;
     if let Some(strands) = strands {
-        p.raster
-            .strands
-            .record(p.gpu, cmd, inputs, strands, geometry);
+        pass.p.raster.strands.record(pass.draw(), strands, geometry);
     }
 }
 

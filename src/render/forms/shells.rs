@@ -41,15 +41,12 @@ impl Form for ShellLayer {
         p.compute.shell_gen.record(p.gpu, cmd, &self.textures);
     }
     fn draw_light(&self, pass: &Pass, target: LightTarget) {
-        let &Pass { p, cmd, inputs } = pass;
-        let shells = &p.raster.shells;
-        shells.record_osm(p.gpu, cmd, inputs, &self.buffers, &self.textures, target);
+        let shells = &pass.p.raster.shells;
+        shells.record_osm(pass.draw(), &self.buffers, &self.textures, target);
     }
     fn draw(&self, pass: &Pass, _style: &Style) {
-        let &Pass { p, cmd, inputs } = pass;
-        p.raster
-            .shells
-            .record(p.gpu, cmd, inputs, &self.buffers, &self.textures);
+        let shells = &pass.p.raster.shells;
+        shells.record(pass.draw(), &self.buffers, &self.textures);
     }
     fn bytes_written(&self) -> u64 {
         // Two RGBA8 maps per shell, plus a third more for their mips.
