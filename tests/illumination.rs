@@ -96,12 +96,11 @@ fn gpu_illumination_matches_cpu_reference() {
         MemoryLocation::GpuToCpu,
     )
     .unwrap();
-    let pipeline = Pipeline::compute(
+    let pipeline = Pipeline::compute::<u32>(
         &gpu,
         "illumination parity",
         "tests/illumination_parity.comp",
         &[Binding::storage(0), Binding::storage(1)],
-        4,
     )
     .unwrap();
     submit_once(&gpu, |cmd| {

@@ -4,6 +4,7 @@ use super::{Buffer, Gpu, Image};
 use crate::error::{Result, VkContext};
 use ash::vk;
 use gpu_allocator::MemoryLocation;
+use vk::{AccessFlags2 as A, PipelineStageFlags2 as S};
 
 /// One side of a barrier: the stages and accesses before or after it.
 #[derive(Debug, Clone, Copy)]
@@ -20,50 +21,29 @@ impl Access {
         Access { stage, access }
     }
     /// Nothing happened before (first use).
-    pub const NONE: Access =
-        Access::new(vk::PipelineStageFlags2::TOP_OF_PIPE, vk::AccessFlags2::NONE);
+    pub const NONE: Access = Access::new(S::TOP_OF_PIPE, A::NONE);
     /// Compute shader writes to storage.
-    pub const COMPUTE_WRITE: Access = Access::new(
-        vk::PipelineStageFlags2::COMPUTE_SHADER,
-        vk::AccessFlags2::SHADER_STORAGE_WRITE,
-    );
+    pub const COMPUTE_WRITE: Access = Access::new(S::COMPUTE_SHADER, A::SHADER_STORAGE_WRITE);
     /// Compute shader reads from storage.
-    pub const COMPUTE_READ: Access = Access::new(
-        vk::PipelineStageFlags2::COMPUTE_SHADER,
-        vk::AccessFlags2::SHADER_STORAGE_READ,
-    );
+    pub const COMPUTE_READ: Access = Access::new(S::COMPUTE_SHADER, A::SHADER_STORAGE_READ);
     /// Colour attachment writes (and blending reads).
     pub const COLOR_ATTACHMENT: Access = Access {
-        stage: vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
-        access: vk::AccessFlags2::from_raw(
-            vk::AccessFlags2::COLOR_ATTACHMENT_WRITE.as_raw()
-                | vk::AccessFlags2::COLOR_ATTACHMENT_READ.as_raw(),
-        ),
+        stage: S::COLOR_ATTACHMENT_OUTPUT,
+        access: A::from_raw(A::COLOR_ATTACHMENT_WRITE.as_raw() | A::COLOR_ATTACHMENT_READ.as_raw()),
     };
     /// Depth attachment tests and writes.
     pub const DEPTH_ATTACHMENT: Access = Access {
-        stage: vk::PipelineStageFlags2::from_raw(
-            vk::PipelineStageFlags2::EARLY_FRAGMENT_TESTS.as_raw()
-                | vk::PipelineStageFlags2::LATE_FRAGMENT_TESTS.as_raw(),
-        ),
-        access: vk::AccessFlags2::from_raw(
-            vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_WRITE.as_raw()
-                | vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_READ.as_raw(),
+        stage: S::from_raw(S::EARLY_FRAGMENT_TESTS.as_raw() | S::LATE_FRAGMENT_TESTS.as_raw()),
+        access: A::from_raw(
+            A::DEPTH_STENCIL_ATTACHMENT_WRITE.as_raw() | A::DEPTH_STENCIL_ATTACHMENT_READ.as_raw(),
         ),
     };
     /// Transfer reads.
-    pub const TRANSFER_READ: Access = Access::new(
-        vk::PipelineStageFlags2::COPY,
-        vk::AccessFlags2::TRANSFER_READ,
-    );
+    pub const TRANSFER_READ: Access = Access::new(S::COPY, A::TRANSFER_READ);
     /// Transfer writes.
-    pub const TRANSFER_WRITE: Access = Access::new(
-        vk::PipelineStageFlags2::COPY,
-        vk::AccessFlags2::TRANSFER_WRITE,
-    );
+    pub const TRANSFER_WRITE: Access = Access::new(S::COPY, A::TRANSFER_WRITE);
     /// Host reads after the GPU is done.
-    pub const HOST_READ: Access =
-        Access::new(vk::PipelineStageFlags2::HOST, vk::AccessFlags2::HOST_READ);
+    pub const HOST_READ: Access = Access::new(S::HOST, A::HOST_READ);
 }
 
 /// A global memory barrier (buffers and everything else).
@@ -282,12 +262,12 @@ pub fn generate_mips(gpu: &Gpu, cmd: vk::CommandBuffer, image: &Image, src: Acce
             };
         };
     let blit = Access {
-        stage: vk::PipelineStageFlags2::BLIT,
-        access: vk::AccessFlags2::TRANSFER_READ,
+        stage: S::BLIT,
+        access: A::TRANSFER_READ,
     };
     let blit_write = Access {
-        stage: vk::PipelineStageFlags2::BLIT,
-        access: vk::AccessFlags2::TRANSFER_WRITE,
+        stage: S::BLIT,
+        access: A::TRANSFER_WRITE,
     };
     barrier(
         0,

@@ -253,14 +253,15 @@ fn types(bindings: &[Binding]) -> Vec<(u32, vk::DescriptorType)> {
 }
 
 impl Pipeline {
-    /// A compute pipeline from `glsl/<shader>`.
-    pub fn compute(
+    /// A compute pipeline from `glsl/<shader>` with push constants of type `P` (`()` for
+    /// none).
+    pub fn compute<P>(
         gpu: &Gpu,
         name: &str,
         shader: &str,
         bindings: &[Binding],
-        push_size: u32,
     ) -> Result<Pipeline> {
+        let push_size = std::mem::size_of::<P>() as u32;
         let words = shaders::spirv(shader)?;
         let key = key(gpu, name, &[&words], |h| {
             bindings.hash(&mut HashAdapter(h));
@@ -295,6 +296,25 @@ impl Pipeline {
         unsafe { gpu.device.destroy_shader_module(m, None) };
         let raw = raw.map_err(|(_, e)| e).vk("creating a compute pipeline")?[0];
         Ok(Handles::named(gpu, name, raw, (set_layout, layout)))
+    }
+
+    /// Records one dispatch of this compute pipeline over `invocations` (in workgroups of
+    /// `local_size` along x) with `bound` and `push`, and the barrier that hands what it
+    /// wrote to `readers`.
+    pub fn dispatch<T: Copy>(
+        &self,
+        gpu: &Gpu,
+        cmd: vk::CommandBuffer,
+        bound: &[Bound],
+        push: &T,
+        (invocations, local_size): (u32, u32),
+        readers: super::Access,
+    ) {
+        self.bind(cmd, bound);
+        self.push(cmd, push);
+        let groups = invocations.div_ceil(local_size);
+        unsafe { gpu.device.cmd_dispatch(cmd, groups, 1, 1) };
+        super::memory_barrier(gpu, cmd, super::Access::COMPUTE_WRITE, readers);
     }
 
     /// Binds the pipeline and pushes its descriptors.

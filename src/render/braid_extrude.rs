@@ -1,7 +1,7 @@
 //! Pass: braid and twist wisps extruded on the GPU (`glsl/braid_extrude/extrude.comp`).
 
 use crate::error::Result;
-use crate::gpu::{Access, Binding, Bound, Buffer, Gpu, MemoryLocation, Pipeline};
+use crate::gpu::{Binding, Bound, Buffer, Gpu, MemoryLocation, Pipeline};
 use crate::model::braids::{samples_for, CurveKind, CurveParams, EndStyle, Spine};
 use crate::shared::*;
 use ash::vk;
@@ -134,40 +134,34 @@ impl BraidExtrudePass {
     /// Builds the pipeline.
     pub fn new(gpu: &Gpu) -> Result<BraidExtrudePass> {
         let bindings = [
-            Binding::storage(BIND_BRAID_SPINES),
-            Binding::storage(BIND_BRAID_RECORDS),
-            Binding::storage(BIND_BRAID_VERTICES),
-            Binding::storage(BIND_BRAID_INDICES),
-        ];
-        let push = std::mem::size_of::<ExtrudeParams>() as u32;
-        Ok(BraidExtrudePass {
-            pipeline: Pipeline::compute(
-                gpu,
-                "braid extrusion",
-                "braid_extrude/extrude.comp",
-                &bindings,
-                push,
-            )?,
-        })
+            BIND_BRAID_SPINES,
+            BIND_BRAID_RECORDS,
+            BIND_BRAID_VERTICES,
+            BIND_BRAID_INDICES,
+        ]
+        .map(Binding::storage);
+        let pipeline = Pipeline::compute::<ExtrudeParams>(
+            gpu,
+            "braid extrusion",
+            "braid_extrude/extrude.comp",
+            &bindings,
+        )?;
+        Ok(BraidExtrudePass { pipeline })
     }
 
     /// Records the extrusion and the barrier before drawing (and copies, for tests).
     pub fn record(&self, gpu: &Gpu, cmd: vk::CommandBuffer, b: &BraidBuffers) {
-        self.pipeline.bind(
-            cmd,
-            &[
-                Bound::Buffer(BIND_BRAID_SPINES, b.spines.descriptor()),
-                Bound::Buffer(BIND_BRAID_RECORDS, b.records.descriptor()),
-                Bound::Buffer(BIND_BRAID_VERTICES, b.vertices.descriptor()),
-                Bound::Buffer(BIND_BRAID_INDICES, b.indices.descriptor()),
-            ],
-        );
-        self.pipeline.push(cmd, &b.params);
+        let bound = [
+            (BIND_BRAID_SPINES, &b.spines),
+            (BIND_BRAID_RECORDS, &b.records),
+            (BIND_BRAID_VERTICES, &b.vertices),
+            (BIND_BRAID_INDICES, &b.indices),
+        ]
+        .map(|(binding, buffer)| Bound::Buffer(binding, buffer.descriptor()));
         let invocations = b.params.braid_count * b.params.wisps;
-        unsafe {
-            gpu.device
-                .cmd_dispatch(cmd, invocations.div_ceil(BRAID_LOCAL_SIZE), 1, 1)
-        };
-        crate::gpu::memory_barrier(gpu, cmd, Access::COMPUTE_WRITE, super::readers::BRAID_MESH);
+        let work = (invocations, BRAID_LOCAL_SIZE);
+        let readers = super::readers::BRAID_MESH;
+        self.pipeline
+            .dispatch(gpu, cmd, &bound, &b.params, work, readers);
     }
 }

@@ -1,7 +1,7 @@
 //! Pass: braid and twist wisps (`glsl/braids/`) and the parted-hair scalp cap (`glsl/cap/`).
 
 use super::braid_extrude::BraidBuffers;
-use super::osm_pass::{osm_desc, shadow_depth_desc, LightTarget};
+use super::osm_pass::{LightPipelines, LightTarget};
 use super::shell_pass::ShellMeshBuffers;
 use super::targets::{Draw, RasterTargets};
 use crate::error::Result;
@@ -34,8 +34,7 @@ pub struct CapLayout {
 pub struct BraidPass {
     braids: Pipeline,
     cap: Pipeline,
-    osm: Pipeline,
-    depth: Pipeline,
+    light: LightPipelines,
 }
 
 impl BraidPass {
@@ -51,16 +50,7 @@ impl BraidPass {
             .push::<CapLayout>();
         Ok(BraidPass {
             braids: Pipeline::graphics(gpu, "braids", &wisps)?,
-            osm: Pipeline::graphics(
-                gpu,
-                "braid opacity",
-                &osm_desc(wisps, "braids/braids_osm.frag"),
-            )?,
-            depth: Pipeline::graphics(
-                gpu,
-                "braid shadow depth",
-                &shadow_depth_desc(wisps, "braids/braids_osm.frag"),
-            )?,
+            light: LightPipelines::new(gpu, "braid", wisps, "braids/braids_osm.frag")?,
             cap: Pipeline::graphics(gpu, "scalp cap", &cap)?,
         })
     }
@@ -68,11 +58,7 @@ impl BraidPass {
     /// Draws the wisps into one of the light's maps.
     pub fn record_osm(&self, d: Draw, braids: &BraidBuffers, target: LightTarget) {
         let Draw { gpu, cmd, frame } = d;
-        let pipeline = match target {
-            LightTarget::Slices => &self.osm,
-            LightTarget::Depth => &self.depth,
-        };
-        pipeline.bind(cmd, &frame.bound());
+        self.light.get(target).bind(cmd, &frame.bound());
         Self::draw_wisps(gpu, cmd, braids);
     }
 

@@ -2,7 +2,7 @@
 //! by the strand pass, to compare with the shells at the same density.
 
 use crate::error::Result;
-use crate::gpu::{Access, Binding, Bound, Buffer, Gpu, MemoryLocation, Pipeline, TexelBuffer};
+use crate::gpu::{Binding, Bound, Buffer, Gpu, MemoryLocation, Pipeline, TexelBuffer};
 use crate::model::curly::{CurlyParams, ShellGenParams};
 use crate::model::scalp::Scalp;
 use crate::shared::{BIND_COIL_SCALP, BIND_COIL_STRANDS, EXPAND_LOCAL_SIZE, STRAND_POINTS};
@@ -80,32 +80,24 @@ impl CoilExpandPass {
             Binding::texels(BIND_COIL_SCALP),
             Binding::storage(BIND_COIL_STRANDS),
         ];
-        let push = std::mem::size_of::<CoilExpandParams>() as u32;
-        Ok(CoilExpandPass {
-            pipeline: Pipeline::compute(
-                gpu,
-                "coil expansion",
-                "coil_expand/coil_expand.comp",
-                &bindings,
-                push,
-            )?,
-        })
+        let pipeline = Pipeline::compute::<CoilExpandParams>(
+            gpu,
+            "coil expansion",
+            "coil_expand/coil_expand.comp",
+            &bindings,
+        )?;
+        Ok(CoilExpandPass { pipeline })
     }
 
     /// Records the dispatch and the barrier before the strands are drawn.
     pub fn record(&self, gpu: &Gpu, cmd: vk::CommandBuffer, c: &CoilStrands) {
-        self.pipeline.bind(
-            cmd,
-            &[
-                Bound::Texels(BIND_COIL_SCALP, c.scalp.view),
-                Bound::Buffer(BIND_COIL_STRANDS, c.strands.descriptor()),
-            ],
-        );
-        self.pipeline.push(cmd, &c.params);
-        unsafe {
-            gpu.device
-                .cmd_dispatch(cmd, c.count.div_ceil(EXPAND_LOCAL_SIZE), 1, 1)
-        };
-        crate::gpu::memory_barrier(gpu, cmd, Access::COMPUTE_WRITE, super::readers::COILS);
+        let bound = [
+            Bound::Texels(BIND_COIL_SCALP, c.scalp.view),
+            Bound::Buffer(BIND_COIL_STRANDS, c.strands.descriptor()),
+        ];
+        let work = (c.count, EXPAND_LOCAL_SIZE);
+        let readers = super::readers::COILS;
+        self.pipeline
+            .dispatch(gpu, cmd, &bound, &c.params, work, readers);
     }
 }

@@ -129,12 +129,11 @@ impl Kit {
             )
             .blend(Blend::PremultipliedOver, false),
         )?;
-        let store = Pipeline::compute(
+        let store = Pipeline::compute::<()>(
             gpu,
             "floor compute store",
             "floors/store.comp",
             &[Binding::storage(BIND_FLOOR_STORE)],
-            0,
         )?;
         Ok(Kit {
             src,

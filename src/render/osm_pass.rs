@@ -67,6 +67,44 @@ pub fn shadow_depth_desc<'a>(d: GraphicsDesc<'a>, fragment: &'a str) -> Graphics
     }
 }
 
+/// A hair pass's pipelines for the light's two maps: its camera pipeline turned into the
+/// opacity-slice and the depth variants, both with the fragment shader `fragment`.
+pub struct LightPipelines {
+    slices: gpu::Pipeline,
+    depth: gpu::Pipeline,
+}
+
+impl LightPipelines {
+    /// The variants of `camera`, named after `name`.
+    pub fn new(
+        gpu: &Gpu,
+        name: &str,
+        camera: GraphicsDesc,
+        fragment: &str,
+    ) -> Result<LightPipelines> {
+        Ok(LightPipelines {
+            slices: gpu::Pipeline::graphics(
+                gpu,
+                &format!("{name} opacity"),
+                &osm_desc(camera, fragment),
+            )?,
+            depth: gpu::Pipeline::graphics(
+                gpu,
+                &format!("{name} shadow depth"),
+                &shadow_depth_desc(camera, fragment),
+            )?,
+        })
+    }
+
+    /// The pipeline that draws into `target`.
+    pub fn get(&self, target: LightTarget) -> &gpu::Pipeline {
+        match target {
+            LightTarget::Slices => &self.slices,
+            LightTarget::Depth => &self.depth,
+        }
+    }
+}
+
 /// Which of the light's maps a hair pass draws into.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum LightTarget {

@@ -61,16 +61,13 @@ impl ShellGenPass {
                 ty: vk::DescriptorType::STORAGE_IMAGE,
             },
         ];
-        let push = std::mem::size_of::<ShellGenParams>() as u32;
-        Ok(ShellGenPass {
-            pipeline: Pipeline::compute(
-                gpu,
-                "shell generation",
-                "shell_gen/shell_gen.comp",
-                &bindings,
-                push,
-            )?,
-        })
+        let pipeline = Pipeline::compute::<ShellGenParams>(
+            gpu,
+            "shell generation",
+            "shell_gen/shell_gen.comp",
+            &bindings,
+        )?;
+        Ok(ShellGenPass { pipeline })
     }
 
     /// Records one dispatch for every texel of every shell, then the mips, leaving both maps

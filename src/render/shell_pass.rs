@@ -1,6 +1,6 @@
 //! Pass: curly hair as alpha-blended shells and silhouette fins (`glsl/shells/`).
 
-use super::osm_pass::{osm_desc, shadow_depth_desc, LightTarget};
+use super::osm_pass::{LightPipelines, LightTarget};
 use super::shell_gen::ShellTextures;
 use super::targets::{with_frame_bindings, Draw, FrameInputs, RasterTargets};
 use crate::error::Result;
@@ -269,8 +269,7 @@ fn same_eye(a: glam::Vec3, b: glam::Vec3) -> bool {
 pub struct ShellPass {
     shells: Pipeline,
     fins: Pipeline,
-    osm: Pipeline,
-    depth: Pipeline,
+    light: LightPipelines,
     sampler: Sampler,
 }
 
@@ -296,16 +295,7 @@ impl ShellPass {
         Ok(ShellPass {
             shells: Pipeline::graphics(gpu, "shells", &shells)?,
             fins: Pipeline::graphics(gpu, "fins", &desc("shells/fins.vert", "shells/fins.frag"))?,
-            osm: Pipeline::graphics(
-                gpu,
-                "shell opacity",
-                &osm_desc(shells, "shells/shells_osm.frag"),
-            )?,
-            depth: Pipeline::graphics(
-                gpu,
-                "shell shadow depth",
-                &shadow_depth_desc(shells, "shells/shells_osm.frag"),
-            )?,
+            light: LightPipelines::new(gpu, "shell", shells, "shells/shells_osm.frag")?,
             sampler: Sampler::new(gpu, "shell sampler", true)?,
         })
     }
@@ -313,10 +303,7 @@ impl ShellPass {
     /// Draws the shells into the opacity shadow maps (no fins: they only dress silhouettes).
     pub fn record_osm(&self, d: Draw, b: &ShellBuffers, t: &ShellTextures, target: LightTarget) {
         let Draw { gpu, cmd, frame } = d;
-        let pipeline = match target {
-            LightTarget::Slices => &self.osm,
-            LightTarget::Depth => &self.depth,
-        };
+        let pipeline = self.light.get(target);
         pipeline.bind(cmd, &self.bound(frame, t));
         pipeline.push(cmd, &b.draw);
         let light = (&b.light_indices.0, b.light_indices.1);

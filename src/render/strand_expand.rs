@@ -1,7 +1,7 @@
 //! Pass: strand expansion on the GPU (`glsl/strand_expand/expand.comp`).
 
 use crate::error::Result;
-use crate::gpu::{Access, Binding, Bound, Buffer, Gpu, MemoryLocation, Pipeline, TexelBuffer};
+use crate::gpu::{Binding, Bound, Buffer, Gpu, MemoryLocation, Pipeline, TexelBuffer};
 use crate::model::scalp::Scalp;
 use crate::model::strands::ExpandInputs;
 use crate::shared::*;
@@ -66,37 +66,29 @@ impl StrandExpandPass {
             Binding::storage(BIND_EXPAND_EDITS),
             Binding::storage(BIND_EXPAND_STRANDS),
         ];
-        let push = std::mem::size_of::<crate::model::strands::ExpandParams>() as u32;
-        Ok(StrandExpandPass {
-            pipeline: Pipeline::compute(
-                gpu,
-                "strand expansion",
-                "strand_expand/expand.comp",
-                &bindings,
-                push,
-            )?,
-        })
+        let pipeline = Pipeline::compute::<crate::model::strands::ExpandParams>(
+            gpu,
+            "strand expansion",
+            "strand_expand/expand.comp",
+            &bindings,
+        )?;
+        Ok(StrandExpandPass { pipeline })
     }
 
     /// Records the dispatch and the barrier that makes the strands visible to vertex shaders
     /// and copies.
     pub fn record(&self, gpu: &Gpu, cmd: vk::CommandBuffer, b: &StrandBuffers) {
-        self.pipeline.bind(
-            cmd,
-            &[
-                Bound::Buffer(BIND_EXPAND_CONTROLS, b.controls.descriptor()),
-                Bound::Texels(BIND_EXPAND_POINTS, b.points.view),
-                Bound::Texels(BIND_EXPAND_SCALP, b.scalp.view),
-                Bound::Buffer(BIND_EXPAND_DELETED, b.deleted.descriptor()),
-                Bound::Buffer(BIND_EXPAND_EDITS, b.edits.descriptor()),
-                Bound::Buffer(BIND_EXPAND_STRANDS, b.strands.descriptor()),
-            ],
-        );
-        self.pipeline.push(cmd, &b.params);
-        unsafe {
-            gpu.device
-                .cmd_dispatch(cmd, b.count.div_ceil(EXPAND_LOCAL_SIZE), 1, 1)
-        };
-        crate::gpu::memory_barrier(gpu, cmd, Access::COMPUTE_WRITE, super::readers::STRANDS);
+        let bound = [
+            Bound::Buffer(BIND_EXPAND_CONTROLS, b.controls.descriptor()),
+            Bound::Texels(BIND_EXPAND_POINTS, b.points.view),
+            Bound::Texels(BIND_EXPAND_SCALP, b.scalp.view),
+            Bound::Buffer(BIND_EXPAND_DELETED, b.deleted.descriptor()),
+            Bound::Buffer(BIND_EXPAND_EDITS, b.edits.descriptor()),
+            Bound::Buffer(BIND_EXPAND_STRANDS, b.strands.descriptor()),
+        ];
+        let work = (b.count, EXPAND_LOCAL_SIZE);
+        let readers = super::readers::STRANDS;
+        self.pipeline
+            .dispatch(gpu, cmd, &bound, &b.params, work, readers);
     }
 }

@@ -1,6 +1,6 @@
 //! Pass: strands as lit ribbons, or as tubes for Lambert/Phong (`glsl/strands/`).
 
-use super::osm_pass::{osm_desc, shadow_depth_desc};
+use super::osm_pass::{osm_desc, LightPipelines, LightTarget};
 use super::targets::{with_frame_bindings, Draw, RasterTargets};
 use crate::error::Result;
 use crate::gpu::{Binding, Bound, Buffer, Gpu, GraphicsDesc, Pipeline};
@@ -28,10 +28,9 @@ pub enum StrandGeometry {
 pub struct StrandPass {
     ribbons: Pipeline,
     tubes: Pipeline,
-    osm: Pipeline,
+    light: LightPipelines,
     /// Only where the device lets vertex shaders write gl_Layer.
     osm_layered: Option<Pipeline>,
-    depth: Pipeline,
 }
 
 impl StrandPass {
@@ -48,16 +47,7 @@ impl StrandPass {
         Ok(StrandPass {
             ribbons: Pipeline::graphics(gpu, "strand ribbons", &ribbons)?,
             tubes: Pipeline::graphics(gpu, "strand tubes", &desc("strands/tubes.vert"))?,
-            osm: Pipeline::graphics(
-                gpu,
-                "strand opacity",
-                &osm_desc(ribbons, "strands/strands_osm.frag"),
-            )?,
-            depth: Pipeline::graphics(
-                gpu,
-                "strand shadow depth",
-                &shadow_depth_desc(ribbons, "strands/strands_osm.frag"),
-            )?,
+            light: LightPipelines::new(gpu, "strand", ribbons, "strands/strands_osm.frag")?,
             osm_layered: match gpu.output_layer {
                 true => Some(Pipeline::graphics(
                     gpu,
@@ -87,8 +77,8 @@ impl StrandPass {
         let (pipeline, quads, instances) = match geometry {
             StrandGeometry::Ribbons => (&self.ribbons, 1, 1),
             StrandGeometry::Tubes => (&self.tubes, TUBE_SIDES, 1),
-            StrandGeometry::Opacity => (&self.osm, 1, 1),
-            StrandGeometry::ShadowDepth => (&self.depth, 1, 1),
+            StrandGeometry::Opacity => (self.light.get(LightTarget::Slices), 1, 1),
+            StrandGeometry::ShadowDepth => (self.light.get(LightTarget::Depth), 1, 1),
             StrandGeometry::OpacityLayers(n) => match &self.osm_layered {
                 Some(p) => (p, 1, n),
                 None => return,

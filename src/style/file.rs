@@ -33,6 +33,14 @@ fn enum_value<T: super::names::Named>(key: &str, name: &str) -> Result<T> {
     })
 }
 
+/// `dst.key = src.key.unwrap_or(dst.key)` for each key: what the file sets, over what the
+/// base had, where the table and the style name the key alike.
+macro_rules! lay_over {
+    ($dst:ident, $src:ident; $($key:ident),*) => {
+        $($dst.$key = $src.$key.unwrap_or($dst.$key);)*
+    };
+}
+
 fn rgb(v: [f32; 3]) -> Vec3 {
     Vec3::from(v)
 }
@@ -57,32 +65,21 @@ impl StyleFile {
         if let Some(mut t) = self.straight {
             let region = t.region.take();
             set_top(&mut style, &mut paths, "straight", region, |h| {
-                Ok(Hair::Straight(straight_from(
-                    t,
-                    match h {
-                        Some(Hair::Straight(x)) => Some(x),
-                        _ => None,
-                    },
-                )))
+                let base = h.and_then(|h| h.straight().cloned());
+                Ok(Hair::Straight(straight_from(t, base)))
             })?;
         }
         if let Some(mut t) = self.braids {
             let region = t.region.take();
             set_top(&mut style, &mut paths, "braids", region, |h| {
-                let base = match h {
-                    Some(Hair::Braids(x)) => Some(x),
-                    _ => None,
-                };
+                let base = h.and_then(|h| h.braids().cloned());
                 Ok(Hair::Braids(braids_from(t, base, "braids")?))
             })?;
         }
         if let Some(mut t) = self.curly {
             let region = t.region.take();
             set_top(&mut style, &mut paths, "curly", region, |h| {
-                let base = match h {
-                    Some(Hair::Curly(x)) => Some(x),
-                    _ => None,
-                };
+                let base = h.and_then(|h| h.curly().copied());
                 Ok(Hair::Curly(curly_from(t, base, "curly")?))
             })?;
         }
@@ -176,10 +173,7 @@ fn apply_head(h: HeadTable, style: &mut Style) -> Result<()> {
 fn apply_view(f: &mut StyleFile, style: &mut Style) -> Result<()> {
     if let Some(c) = f.camera.take() {
         let cam = &mut style.camera;
-        cam.yaw = c.yaw.unwrap_or(cam.yaw);
-        cam.pitch = c.pitch.unwrap_or(cam.pitch);
-        cam.distance = c.distance.unwrap_or(cam.distance);
-        cam.fov = c.fov.unwrap_or(cam.fov);
+        lay_over!(cam, c; yaw, pitch, distance, fov);
         cam.target = c.target.map_or(cam.target, rgb);
     }
     let look = &mut style.look;
@@ -188,13 +182,7 @@ fn apply_view(f: &mut StyleFile, style: &mut Style) -> Result<()> {
             look.mode = enum_value::<IlluminationMode>("illumination.mode", &m)?;
         }
         let m = &mut look.illumination;
-        m.ka = i.ka.unwrap_or(m.ka);
-        m.kd = i.kd.unwrap_or(m.kd);
-        m.ks = i.ks.unwrap_or(m.ks);
-        m.n = i.n.unwrap_or(m.n);
-        m.k = i.k.unwrap_or(m.k);
-        m.rho_reflect = i.rho_reflect.unwrap_or(m.rho_reflect);
-        m.rho_transmit = i.rho_transmit.unwrap_or(m.rho_transmit);
+        lay_over!(m, i; ka, kd, ks, n, k, rho_reflect, rho_transmit);
     }
     if let Some(c) = f.color.take() {
         apply_color(c, look)?;
@@ -229,11 +217,7 @@ fn apply_view(f: &mut StyleFile, style: &mut Style) -> Result<()> {
         if let Some(m) = t.mode {
             s.mode = enum_value::<super::ShadowMode>("shadows.mode", &m)?;
         }
-        s.slices = t.slices.unwrap_or(s.slices);
-        s.resolution = t.resolution.unwrap_or(s.resolution);
-        s.sigma = t.sigma.unwrap_or(s.sigma);
-        s.deep_layer_mm = t.deep_layer_mm.unwrap_or(s.deep_layer_mm);
-        s.lights = t.lights.unwrap_or(s.lights);
+        lay_over!(s, t; slices, resolution, sigma, deep_layer_mm, lights);
     }
     Ok(())
 }

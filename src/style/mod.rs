@@ -358,33 +358,47 @@ pub struct Style {
     pub seed: u32,
 }
 
-/// `Style::$get` and `Style::$get_mut`: the first layer of one form, as `Hair::$form`
-/// holds it.
-macro_rules! first_of_form {
+/// `$get` and `$get_mut` on `Hair` (the hair, if it is of that form) and on `Style` (the
+/// first layer of that form's hair).
+macro_rules! of_form {
     ($($form:ident($ty:ty): $get:ident, $get_mut:ident;)*) => {
+        impl Hair {
+            $(
+                #[doc = concat!("The hair, if it is `", stringify!($form), "`.")]
+                pub fn $get(&self) -> Option<&$ty> {
+                    match self {
+                        Hair::$form(h) => Some(h),
+                        _ => None,
+                    }
+                }
+
+                #[doc = concat!("The hair, if it is `", stringify!($form), "`, to edit.")]
+                pub fn $get_mut(&mut self) -> Option<&mut $ty> {
+                    match self {
+                        Hair::$form(h) => Some(h),
+                        _ => None,
+                    }
+                }
+            )*
+        }
+
         impl Style {
             $(
                 #[doc = concat!("The first `", stringify!($form), "` layer's hair, if any.")]
                 pub fn $get(&self) -> Option<&$ty> {
-                    self.layers.iter().find_map(|l| match &l.hair {
-                        Hair::$form(h) => Some(h),
-                        _ => None,
-                    })
+                    self.layers.iter().find_map(|l| l.hair.$get())
                 }
 
                 #[doc = concat!("The first `", stringify!($form), "` layer's hair, to edit.")]
                 pub fn $get_mut(&mut self) -> Option<&mut $ty> {
-                    self.layers.iter_mut().find_map(|l| match &mut l.hair {
-                        Hair::$form(h) => Some(h),
-                        _ => None,
-                    })
+                    self.layers.iter_mut().find_map(|l| l.hair.$get_mut())
                 }
             )*
         }
     };
 }
 
-first_of_form! {
+of_form! {
     Straight(StraightHair): straight, straight_mut;
     Curly(CurlyParams): curly, curly_mut;
     Braids(BraidHair): braids, braids_mut;
