@@ -81,6 +81,18 @@ pub fn image_barrier(
     gpu: &Gpu,
     cmd: vk::CommandBuffer,
     image: &Image,
+    src: ImageState,
+    dst: ImageState,
+) {
+    range_barrier(gpu, cmd, image.raw, image.range(), src, dst);
+}
+
+/// [`image_barrier`] over `range` of `image` alone.
+fn range_barrier(
+    gpu: &Gpu,
+    cmd: vk::CommandBuffer,
+    image: vk::Image,
+    range: vk::ImageSubresourceRange,
     (src, old): ImageState,
     (dst, new): ImageState,
 ) {
@@ -93,14 +105,10 @@ pub fn image_barrier(
         .new_layout(new)
         .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
         .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-        .image(image.raw)
-        .subresource_range(image.range())];
-    unsafe {
-        gpu.device.cmd_pipeline_barrier2(
-            cmd,
-            &vk::DependencyInfo::default().image_memory_barriers(&b),
-        )
-    };
+        .image(image)
+        .subresource_range(range)];
+    let info = vk::DependencyInfo::default().image_memory_barriers(&b);
+    unsafe { gpu.device.cmd_pipeline_barrier2(cmd, &info) };
 }
 
 /// For tests of device loss: `AFROHAIR_INJECT_DEVICE_LOST=N` makes the N-th submission
@@ -241,26 +249,9 @@ pub fn generate_mips(gpu: &Gpu, cmd: vk::CommandBuffer, image: &Image, src: Acce
         base_array_layer: 0,
         layer_count: d.layers,
     };
-    let barrier =
-        |mip: u32, (sa, old): (Access, vk::ImageLayout), (da, new): (Access, vk::ImageLayout)| {
-            let b = [vk::ImageMemoryBarrier2::default()
-                .src_stage_mask(sa.stage)
-                .src_access_mask(sa.access)
-                .dst_stage_mask(da.stage)
-                .dst_access_mask(da.access)
-                .old_layout(old)
-                .new_layout(new)
-                .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-                .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-                .image(image.raw)
-                .subresource_range(level(mip))];
-            unsafe {
-                gpu.device.cmd_pipeline_barrier2(
-                    cmd,
-                    &vk::DependencyInfo::default().image_memory_barriers(&b),
-                )
-            };
-        };
+    let barrier = |mip: u32, src: ImageState, dst: ImageState| {
+        range_barrier(gpu, cmd, image.raw, level(mip), src, dst)
+    };
     let blit = Access {
         stage: S::BLIT,
         access: A::TRANSFER_READ,

@@ -250,7 +250,7 @@ fn record_generation(
                 scene
                     .forms()
                     .filter(of_pass)
-                    .for_each(|f| f.generate(p, cmd))
+                    .for_each(|f| f.generate(p.gpu, p.compute, cmd))
             });
         }
     }

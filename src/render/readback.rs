@@ -1,6 +1,6 @@
 //! Reading the generation passes' results back (tests, export, `afrohair textures`).
 
-use super::forms::{BraidLayer, CoilLayer, ShellLayer, StraightLayer};
+use super::forms::{BraidLayer, CoilLayer, Form, ShellLayer, StraightLayer};
 use super::frame::Renderer;
 use super::light_shadows::LightShadows;
 use super::pipelines::Pipelines;
@@ -34,36 +34,25 @@ impl Renderer {
     /// Runs only the expansion pass and reads every straight layer's strands back, layer
     /// after layer, [`STRAND_POINTS`] points each (for tests and export).
     pub fn expand_and_read(&self, scene: &PreparedScene) -> Result<Vec<Vec4>> {
-        let layers = scene
-            .layers_of::<StraightLayer>()
-            .map(|l| (&l.buffers.strands, l.buffers.count, &l.buffers));
-        self.generate_and_read(layers, |cmd, s| {
-            self.compute.expand.record(&self.gpu, cmd, s)
-        })
+        self.generate_and_read::<StraightLayer>(scene)
     }
 
     /// Runs the coil expansion of every curly layer drawn as strands and reads the coiled
     /// strands back, [`STRAND_POINTS`] points each.
     pub fn coils_and_read(&self, scene: &PreparedScene) -> Result<Vec<Vec4>> {
-        let layers = scene
-            .layers_of::<CoilLayer>()
-            .map(|l| (&l.coils.strands, l.coils.count, &l.coils));
-        self.generate_and_read(layers, |cmd, c| {
-            self.compute.coil_expand.record(&self.gpu, cmd, c)
-        })
+        self.generate_and_read::<CoilLayer>(scene)
     }
 
-    /// For each (strand buffer, strand count, layer): records `generate` for the layer and
-    /// reads its strands back, layer after layer.
-    fn generate_and_read<'a, T: 'a>(
-        &self,
-        layers: impl Iterator<Item = (&'a Buffer, u32, &'a T)>,
-        generate: impl Fn(vk::CommandBuffer, &T),
-    ) -> Result<Vec<Vec4>> {
+    /// Runs the generation pass of every layer of form `T` and reads its strands back,
+    /// layer after layer.
+    fn generate_and_read<T: Form>(&self, scene: &PreparedScene) -> Result<Vec<Vec4>> {
         let mut out = Vec::new();
-        for (strands, count, layer) in layers {
+        for layer in scene.layers_of::<T>() {
+            let Some((strands, count, _)) = layer.strands() else {
+                continue;
+            };
             let host = gpu::submit_once(&self.gpu, |cmd| {
-                generate(cmd, layer);
+                layer.generate(&self.gpu, &self.compute, cmd);
                 gpu::copy_buffer_to_host(&self.gpu, cmd, strands)
             })?;
             let raw: Vec<[f32; 4]> = host.read();
@@ -136,7 +125,7 @@ impl Renderer {
                 raster: &raster,
             };
             for f in scene.forms() {
-                f.generate(&p, cmd);
+                f.generate(gpu, &self.compute, cmd);
             }
             shadows.record(gpu, cmd, &p, scene, &blank);
             gpu::image_barrier(

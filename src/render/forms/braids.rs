@@ -8,7 +8,7 @@ use crate::model::scalp::Scalp;
 use crate::render::braid_extrude::BraidBuffers;
 use crate::render::braid_pass::CapLayout;
 use crate::render::osm_pass::LightTarget;
-use crate::render::pipelines::Pipelines;
+use crate::render::pipelines::ComputePasses;
 use crate::render::scene::HeadModel;
 use crate::render::shell_pass::ShellMeshBuffers;
 use crate::style::{BraidHair, Style};
@@ -72,8 +72,8 @@ impl Form for BraidLayer {
     fn scopes(&self) -> (Option<&'static str>, &'static str) {
         (Some("braid extrusion"), "braids")
     }
-    fn generate(&self, p: &Pipelines, cmd: vk::CommandBuffer) {
-        p.compute.braid_extrude.record(p.gpu, cmd, &self.buffers);
+    fn generate(&self, gpu: &Gpu, compute: &ComputePasses, cmd: vk::CommandBuffer) {
+        compute.braid_extrude.record(gpu, cmd, &self.buffers);
     }
     fn draw_light(&self, pass: &Pass, target: LightTarget) {
         let braids = &pass.p.raster.braid_pass;

@@ -7,7 +7,7 @@ use crate::gpu::{Buffer, Gpu};
 use crate::model::curly::CurlyParams;
 use crate::model::scalp::Scalp;
 use crate::render::coil_expand::CoilStrands;
-use crate::render::pipelines::Pipelines;
+use crate::render::pipelines::ComputePasses;
 use crate::render::strand_pass::StrandGeometry;
 use crate::style::Style;
 use ash::vk;
@@ -33,8 +33,8 @@ impl Form for CoilLayer {
     fn scopes(&self) -> (Option<&'static str>, &'static str) {
         (Some("coil expansion"), "coiled strands")
     }
-    fn generate(&self, p: &Pipelines, cmd: vk::CommandBuffer) {
-        p.compute.coil_expand.record(p.gpu, cmd, &self.coils);
+    fn generate(&self, gpu: &Gpu, compute: &ComputePasses, cmd: vk::CommandBuffer) {
+        compute.coil_expand.record(gpu, cmd, &self.coils);
     }
     fn strands(&self) -> Option<(&Buffer, u32, f32)> {
         Some((&self.coils.strands, self.coils.count, self.width))

@@ -17,7 +17,7 @@ pub use shells::ShellLayer;
 pub use straight::StraightLayer;
 
 use super::osm_pass::LightTarget;
-use super::pipelines::Pipelines;
+use super::pipelines::{ComputePasses, Pipelines};
 use super::scene::HeadModel;
 use super::strand_pass::StrandGeometry;
 use super::targets::{Draw, FrameInputs};
@@ -70,7 +70,7 @@ pub trait Form: Any + Send + Sync {
     /// and its camera pass (one of [`CAMERA`]).
     fn scopes(&self) -> (Option<&'static str>, &'static str);
     /// Records its generation pass.
-    fn generate(&self, _p: &Pipelines, _cmd: vk::CommandBuffer) {}
+    fn generate(&self, _gpu: &Gpu, _compute: &ComputePasses, _cmd: vk::CommandBuffer) {}
     /// Its strands, for a form drawn as strands: the buffer, the count and the width.
     fn strands(&self) -> Option<(&Buffer, u32, f32)> {
         None

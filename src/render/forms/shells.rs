@@ -8,7 +8,7 @@ use crate::gpu::Gpu;
 use crate::model::curly::CurlyParams;
 use crate::model::scalp::Scalp;
 use crate::render::osm_pass::LightTarget;
-use crate::render::pipelines::Pipelines;
+use crate::render::pipelines::ComputePasses;
 use crate::render::shell_gen::ShellTextures;
 use crate::render::shell_pass::ShellBuffers;
 use crate::style::Style;
@@ -37,8 +37,8 @@ impl Form for ShellLayer {
     fn scopes(&self) -> (Option<&'static str>, &'static str) {
         (Some("shell generation"), "shells")
     }
-    fn generate(&self, p: &Pipelines, cmd: vk::CommandBuffer) {
-        p.compute.shell_gen.record(p.gpu, cmd, &self.textures);
+    fn generate(&self, gpu: &Gpu, compute: &ComputePasses, cmd: vk::CommandBuffer) {
+        compute.shell_gen.record(gpu, cmd, &self.textures);
     }
     fn draw_light(&self, pass: &Pass, target: LightTarget) {
         let shells = &pass.p.raster.shells;

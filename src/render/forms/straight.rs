@@ -5,7 +5,7 @@ use super::{strand_bytes, Form};
 use crate::error::Result;
 use crate::gpu::{Buffer, Gpu};
 use crate::model::scalp::Scalp;
-use crate::render::pipelines::Pipelines;
+use crate::render::pipelines::ComputePasses;
 use crate::render::scene::{self, HeadModel, StraightModel};
 use crate::render::strand_expand::StrandBuffers;
 use crate::style::StraightHair;
@@ -46,8 +46,8 @@ impl Form for StraightLayer {
     fn scopes(&self) -> (Option<&'static str>, &'static str) {
         (Some("strand expansion"), "strands")
     }
-    fn generate(&self, p: &Pipelines, cmd: vk::CommandBuffer) {
-        p.compute.expand.record(p.gpu, cmd, &self.buffers);
+    fn generate(&self, gpu: &Gpu, compute: &ComputePasses, cmd: vk::CommandBuffer) {
+        compute.expand.record(gpu, cmd, &self.buffers);
     }
     fn strands(&self) -> Option<(&Buffer, u32, f32)> {
         Some((&self.buffers.strands, self.buffers.count, self.width))
