@@ -4,7 +4,6 @@
 mod common;
 
 use afrohair::model::braids::{CurveKind, CurveParams, Layout};
-use afrohair::render::Renderer;
 use afrohair::shared::BRAID_RING;
 use afrohair::style::presets::preset;
 use afrohair::style::{BraidHair, Style};
@@ -13,14 +12,11 @@ use glam::Vec3;
 const RING: usize = BRAID_RING as usize;
 
 fn mesh(style: &Style) -> (Vec<[f32; 12]>, Vec<u32>, Option<u64>) {
-    let gpu = common::gpu();
-    let renderer = Renderer::new(&gpu).unwrap();
+    let (gpu, renderer) = common::renderer();
     let scene = renderer.prepare(style).unwrap();
     let (v, i) = renderer.braid_mesh(&scene).unwrap().unwrap();
     let tris = scene.braid_triangles();
-    drop(scene);
-    drop(renderer);
-    common::assert_clean(&gpu);
+    common::finish(&gpu, (scene, renderer));
     (v, i, tris)
 }
 

@@ -99,18 +99,21 @@ fn tangents_are_unit_and_follow_a_pure_helix() {
     common::assert_clean(&gpu);
 }
 
+/// Close on the crown, where the shells' texture shows.
+const CLOSE: Camera = Camera {
+    yaw: 30.0,
+    pitch: 25.0,
+    distance: 0.55,
+    ..Camera::DEFAULT
+};
+
 fn render_curly(shells: u32, shading: ShellShading) -> image::RgbaImage {
     let gpu = common::gpu();
     let mut style = preset("curly").unwrap();
     let c = style.curly_mut().unwrap();
     c.shells = shells;
     c.shading = shading;
-    let camera = Camera {
-        yaw: 30.0,
-        pitch: 25.0,
-        distance: 0.55,
-        ..Camera::default()
-    };
+    let camera = CLOSE;
     let img = common::render(&gpu, &style, 320, 240, Some(camera));
     common::assert_clean(&gpu);
     img
@@ -187,12 +190,7 @@ fn explicit_coils_render_through_the_strand_path() {
     assert!((8 * 450..8 * 650).contains(&n), "{n} strands at 8/cm²");
     drop(scene);
     drop(renderer);
-    let camera = Camera {
-        yaw: 30.0,
-        pitch: 25.0,
-        distance: 0.55,
-        ..Camera::default()
-    };
+    let camera = CLOSE;
     let with = common::render(&gpu, &style, 320, 240, Some(camera));
     style.remove_form("curly");
     let without = common::render(&gpu, &style, 320, 240, Some(camera));

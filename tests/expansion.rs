@@ -2,7 +2,6 @@
 
 mod common;
 
-use afrohair::render::Renderer;
 use afrohair::shared::STRAND_POINTS;
 use afrohair::style::presets::preset;
 use afrohair::style::PointMove;
@@ -10,8 +9,7 @@ use glam::Vec3;
 
 #[test]
 fn gpu_strands_match_cpu_and_keep_root_length_and_continuity() {
-    let gpu = common::gpu();
-    let renderer = Renderer::new(&gpu).unwrap();
+    let (gpu, renderer) = common::renderer();
     let style = preset("straight").unwrap();
     let scene = renderer.prepare(&style).unwrap();
     let strands = renderer.expand_and_read(&scene).unwrap();
@@ -61,15 +59,12 @@ fn gpu_strands_match_cpu_and_keep_root_length_and_continuity() {
         below as f32 > 0.95 * n as f32,
         "only {below} of {n} tips are below their roots"
     );
-    drop(scene);
-    drop(renderer);
-    common::assert_clean(&gpu);
+    common::finish(&gpu, (scene, renderer));
 }
 
 #[test]
 fn deleting_and_moving_stray_strands() {
-    let gpu = common::gpu();
-    let renderer = Renderer::new(&gpu).unwrap();
+    let (gpu, renderer) = common::renderer();
     let mut style = preset("straight").unwrap();
     let base = renderer
         .expand_and_read(&renderer.prepare(&style).unwrap())

@@ -180,15 +180,12 @@ fn export_writes_strands_wisps_caps_and_head() {
     assert_eq!(Some(faces), scene.braid_triangles());
     let cap = std::fs::read_to_string(dir.join("cap.obj")).unwrap();
     assert!(cap.lines().filter(|l| l.starts_with("f ")).count() > 1000);
-    drop(scene);
-    drop(renderer);
-    common::assert_clean(&gpu);
+    common::finish(&gpu, (scene, renderer));
 }
 
 #[test]
 fn a_missing_or_broken_hair_file_is_an_error_that_names_it() {
-    let gpu = common::gpu();
-    let renderer = Renderer::new(&gpu).unwrap();
+    let (gpu, renderer) = common::renderer();
     let mut style = preset("bald").unwrap();
     let dir = tmp("missing");
     let hair = |file: std::path::PathBuf| {
@@ -204,19 +201,11 @@ fn a_missing_or_broken_hair_file_is_an_error_that_names_it() {
     style
         .layers
         .push(HairLayer::new(hair(dir.join("nowhere.hair"))));
-    let e = renderer
-        .prepare(&style)
-        .err()
-        .expect("an error")
-        .to_string();
+    let e = refusal(&renderer, &style);
     assert!(e.contains("nowhere.hair"), "{e}");
     std::fs::write(dir.join("broken.hair"), b"HAIR but far too short").unwrap();
     style.layers[0] = HairLayer::new(hair(dir.join("broken.hair")));
-    let e = renderer
-        .prepare(&style)
-        .err()
-        .expect("an error")
-        .to_string();
+    let e = refusal(&renderer, &style);
     assert!(
         e.contains("broken.hair") && e.contains("128-byte header"),
         "{e}"
@@ -227,10 +216,10 @@ fn a_missing_or_broken_hair_file_is_an_error_that_names_it() {
 
 /// The built-in head exported as OBJ (texture coordinates = scalp coordinates).
 fn exported_head(dir: &std::path::Path) -> std::path::PathBuf {
-    let gpu = common::gpu();
-    let renderer = Renderer::new(&gpu).unwrap();
+    let (gpu, renderer) = common::renderer();
     let scene = renderer.prepare(&preset("bald").unwrap()).unwrap();
     export(&renderer, &scene, dir).unwrap();
+    common::finish(&gpu, (scene, renderer));
     dir.join("head.obj")
 }
 
@@ -287,8 +276,7 @@ fn an_obj_heads_scalp_mask_decides_where_hair_grows() {
     mask.save(&mask_path).unwrap();
     let mut style = preset("straight").unwrap();
     style.head_mesh = Some(obj_head(obj, Some(mask_path)));
-    let gpu = common::gpu();
-    let renderer = Renderer::new(&gpu).unwrap();
+    let (gpu, renderer) = common::renderer();
     let scene = renderer.prepare(&style).unwrap();
     let points = renderer.expand_and_read(&scene).unwrap();
     let centre = scene.head.head.scalp_center();
@@ -299,9 +287,7 @@ fn an_obj_heads_scalp_mask_decides_where_hair_grows() {
     assert!(uvs.len() > 2000, "{} strands", uvs.len());
     let worst = uvs.iter().map(|uv| uv.x).fold(0.0, f32::max);
     assert!(worst < 0.5, "a root at u = {worst}, behind the mask's edge");
-    drop(scene);
-    drop(renderer);
-    common::assert_clean(&gpu);
+    common::finish(&gpu, (scene, renderer));
 }
 
 #[test]
@@ -309,21 +295,21 @@ fn a_broken_obj_head_is_an_error_that_names_it() {
     let dir = tmp("objbad");
     let bad = dir.join("bad.obj");
     std::fs::write(&bad, "v 0 0 0\nf 1 2 3\n").unwrap();
-    let gpu = common::gpu();
-    let renderer = Renderer::new(&gpu).unwrap();
+    let (gpu, renderer) = common::renderer();
     let mut style = preset("straight").unwrap();
     style.head_mesh = Some(obj_head(bad, None));
-    let e = renderer
-        .prepare(&style)
-        .err()
-        .expect("an error")
-        .to_string();
+    let e = refusal(&renderer, &style);
     assert!(e.contains("bad.obj"), "{e}");
     style.head_mesh = Some(obj_head(dir.join("none.obj"), None));
-    let e = renderer
-        .prepare(&style)
-        .err()
-        .expect("an error")
-        .to_string();
+    let e = refusal(&renderer, &style);
     assert!(e.contains("none.obj"), "{e}");
+    common::finish(&gpu, renderer);
+}
+
+/// Why `renderer` refuses to prepare `style`.
+fn refusal(renderer: &Renderer, style: &afrohair::style::Style) -> String {
+    match renderer.prepare(style) {
+        Ok(_) => panic!("the style was accepted"),
+        Err(e) => e.to_string(),
+    }
 }

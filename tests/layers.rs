@@ -4,15 +4,14 @@ mod common;
 
 use afrohair::model::scalp::coordinates;
 use afrohair::render::scene::head_model;
-use afrohair::render::{Camera, Renderer};
+use afrohair::render::Camera;
 use afrohair::style::file::parse;
 use afrohair::style::presets::preset;
 use afrohair::style::{Hair, Region};
 
 /// Scalp coordinates of every expanded strand's root.
 fn root_uvs(style: &afrohair::style::Style) -> Vec<glam::Vec2> {
-    let gpu = common::gpu();
-    let renderer = Renderer::new(&gpu).unwrap();
+    let (gpu, renderer) = common::renderer();
     let scene = renderer.prepare(style).unwrap();
     let points = renderer.expand_and_read(&scene).unwrap();
     common::assert_clean(&gpu);

@@ -110,9 +110,7 @@ fn slices_with(mode: ShadowMode, layered: bool, k: u32) -> Vec<Vec<f32>> {
     let renderer = afrohair::render::Renderer::new(&gpu).unwrap();
     let scene = renderer.prepare(&style).unwrap();
     let slices = renderer.opacity_slices(&scene).unwrap();
-    drop(scene);
-    drop(renderer);
-    common::assert_clean(&gpu);
+    common::finish(&gpu, (scene, renderer));
     slices
 }
 
@@ -204,9 +202,7 @@ fn transmittance_falls_monotonically_through_the_slices() {
         covered > texels / 50,
         "hair covers only {covered} of {texels} texels"
     );
-    drop(scene);
-    drop(renderer);
-    common::assert_clean(&gpu);
+    common::finish(&gpu, (scene, renderer));
 }
 
 #[test]

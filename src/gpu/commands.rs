@@ -205,15 +205,8 @@ pub fn copy_image_to_buffer(
             height: h,
             depth: 1,
         })];
-    unsafe {
-        gpu.device.cmd_copy_image_to_buffer(
-            cmd,
-            image.raw,
-            vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
-            buffer.raw,
-            &region,
-        )
-    };
+    let src = vk::ImageLayout::TRANSFER_SRC_OPTIMAL;
+    unsafe { (gpu.device).cmd_copy_image_to_buffer(cmd, image.raw, src, buffer.raw, &region) };
     memory_barrier(gpu, cmd, Access::TRANSFER_WRITE, Access::HOST_READ);
     Ok(buffer)
 }

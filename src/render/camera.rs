@@ -17,15 +17,20 @@ pub struct Camera {
     pub target: Vec3,
 }
 
+impl Camera {
+    /// Three-quarter view of the head at portrait distance.
+    pub const DEFAULT: Camera = Camera {
+        yaw: 35.0,
+        pitch: 8.0,
+        distance: 0.85,
+        fov: 30.0,
+        target: Vec3::new(0.0, -0.05, 0.0),
+    };
+}
+
 impl Default for Camera {
     fn default() -> Self {
-        Camera {
-            yaw: 35.0,
-            pitch: 8.0,
-            distance: 0.85,
-            fov: 30.0,
-            target: Vec3::new(0.0, -0.05, 0.0),
-        }
+        Camera::DEFAULT
     }
 }
 

@@ -151,3 +151,17 @@ pub fn brightness(img: &image::RgbaImage) -> u64 {
         .map(|p| p[0] as u64 + p[1] as u64 + p[2] as u64)
         .sum()
 }
+
+/// A context with validation on and a renderer on it.
+pub fn renderer() -> (Gpu, afrohair::render::Renderer) {
+    let gpu = gpu();
+    let renderer = afrohair::render::Renderer::new(&gpu).expect("a renderer");
+    (gpu, renderer)
+}
+
+/// Drops what a test made on `gpu` (scenes before their renderer), then
+/// [`assert_clean`].
+pub fn finish<T>(gpu: &Gpu, made: T) {
+    drop(made);
+    assert_clean(gpu);
+}
