@@ -28,6 +28,17 @@ fn tmp(name: &str) -> PathBuf {
     dir.join(name)
 }
 
+/// Runs `afrohair` with the words of `before`, `path`, then the words of `after`.
+fn afrohair_at(before: &str, path: &std::path::Path, after: &str) -> Output {
+    let path = path.to_str().expect("a UTF-8 path");
+    let args: Vec<&str> = before
+        .split_whitespace()
+        .chain([path])
+        .chain(after.split_whitespace())
+        .collect();
+    afrohair(&args)
+}
+
 /// The elements of a JSON array.
 fn entries(v: &serde_json::Value) -> impl Iterator<Item = &serde_json::Value> {
     v.as_array().expect("an array").iter()
@@ -89,17 +100,7 @@ fn bad_input_gives_clear_errors() {
 #[test]
 fn render_writes_a_png_atomically() {
     let out = tmp("bald.png");
-    let o = afrohair(&[
-        "render",
-        "--style",
-        "bald",
-        "--width",
-        "64",
-        "--height",
-        "48",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = afrohair_at("render --style bald --width 64 --height 48 --out", &out, "");
     assert!(o.status.success(), "{}", stderr(&o));
     let img = image::open(&out).unwrap();
     assert_eq!((img.width(), img.height()), (64, 48));
@@ -124,15 +125,7 @@ fn devices_lists_lavapipe_as_usable() {
 #[test]
 fn gallery_renders_every_preset_with_an_index() {
     let dir = tmp("gallery");
-    let o = afrohair(&[
-        "gallery",
-        "--out",
-        dir.to_str().unwrap(),
-        "--width",
-        "96",
-        "--height",
-        "54",
-    ]);
+    let o = afrohair_at("gallery --out", &dir, "--width 96 --height 54");
     assert!(o.status.success(), "{}", stderr(&o));
     let index = std::fs::read_to_string(dir.join("index.html")).unwrap();
     for afrohair::style::presets::Preset { name, figure, .. } in afrohair::style::presets::PRESETS {
