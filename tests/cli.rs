@@ -621,3 +621,20 @@ fn render_help_quotes_the_ranges_validation_checks() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("between 1 and 64"), "{}", stderr(&o));
 }
+
+#[test]
+fn head_picks_a_built_in_bust_and_refuses_unknown_names() {
+    let out = tmp("male-bust.png");
+    let o = afrohair_at(
+        "--head male render --style bald --width 64 --height 48 --out",
+        &out,
+        "",
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(image::open(&out).is_ok());
+    assert_fails(
+        &["render", "--head", "nope", "--out", "/dev/null"],
+        2,
+        "female, male, procedural",
+    );
+}

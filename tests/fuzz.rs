@@ -393,7 +393,7 @@ fn hair_files() {
 /// Placement for the corpus's spheres: metres, +y up, as the built-in head.
 fn placement() -> HeadMesh {
     HeadMesh {
-        obj: "fuzz.obj".into(),
+        obj: afrohair::model::obj_head::ObjSource::File("fuzz.obj".into()),
         mask: None,
         scale: 1.0,
         offset: glam::Vec3::ZERO,

@@ -228,7 +228,7 @@ fn obj_head(
     mask: Option<std::path::PathBuf>,
 ) -> afrohair::model::obj_head::HeadMesh {
     afrohair::model::obj_head::HeadMesh {
-        obj,
+        obj: afrohair::model::obj_head::ObjSource::File(obj),
         mask,
         scale: 1.0,
         offset: Vec3::ZERO,

@@ -68,7 +68,11 @@ pub(crate) struct BenchArgs {
     sweep_dir: PathBuf,
 }
 
-pub(crate) fn bench(device: Option<String>, a: BenchArgs) -> Result<()> {
+pub(crate) fn bench(
+    device: Option<String>,
+    head: Option<afrohair::model::heads::HeadChoice>,
+    a: BenchArgs,
+) -> Result<()> {
     if a.frames == 0 || a.frames > 100_000 || a.warmup > 100_000 {
         return Err(Error::Input(format!(
             "--frames must be 1..=100000 and --warmup at most 100000, got {} and {}",
@@ -76,7 +80,10 @@ pub(crate) fn bench(device: Option<String>, a: BenchArgs) -> Result<()> {
         )));
     }
     check_size(a.width, a.height)?;
-    let styles = bench_styles(&a)?;
+    let styles: Vec<_> = bench_styles(&a)?
+        .into_iter()
+        .map(|s| super::common::with_head(s, head))
+        .collect();
     let sweep = a
         .sweep
         .as_deref()

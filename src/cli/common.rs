@@ -3,6 +3,7 @@
 
 use afrohair::error::{Error, Result};
 use afrohair::gpu::{GpuOptions, GpuShared};
+use afrohair::model::heads::HeadChoice;
 use afrohair::style::{self, names::Named, presets};
 use std::path::PathBuf;
 
@@ -18,6 +19,9 @@ pub(crate) struct StyleSource {
     /// Seed of all random variation.
     #[arg(long)]
     seed: Option<u32>,
+    /// The head, from the global `--head`.
+    #[arg(skip)]
+    head: Option<HeadChoice>,
 }
 
 impl StyleSource {
@@ -31,8 +35,21 @@ impl StyleSource {
         if let Some(s) = self.seed {
             style.seed = s;
         }
-        Ok(style)
+        Ok(with_head(style, self.head))
     }
+
+    /// The same source, drawn on `head` where given.
+    pub(crate) fn with_head(self, head: Option<HeadChoice>) -> StyleSource {
+        StyleSource { head, ..self }
+    }
+}
+
+/// `style` drawn on `head`, where one is given (`--head`).
+pub(crate) fn with_head(mut style: style::Style, head: Option<HeadChoice>) -> style::Style {
+    if let Some(h) = head {
+        style.head_mesh = style::file::builtin_head(h);
+    }
+    style
 }
 
 /// A parser for a [`Named`] enum of the library: its names, each with its help line.

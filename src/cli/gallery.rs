@@ -13,7 +13,13 @@ pub(crate) fn html_escape(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
-pub(crate) fn gallery(device: Option<String>, out: PathBuf, width: u32, height: u32) -> Result<()> {
+pub(crate) fn gallery(
+    device: Option<String>,
+    head: Option<afrohair::model::heads::HeadChoice>,
+    out: PathBuf,
+    width: u32,
+    height: u32,
+) -> Result<()> {
     check_size(width, height)?;
     let started = Instant::now();
     afrohair::output::create_dir(&out)?;
@@ -36,7 +42,7 @@ pub(crate) fn gallery(device: Option<String>, out: PathBuf, width: u32, height: 
     {
         bar.set_message(format!("rendering {name}"));
         let t = Instant::now();
-        let style = presets::preset(name)?;
+        let style = super::common::with_head(presets::preset(name)?, head);
         let scene = renderer.prepare(&style)?;
         let settings = RenderSettings {
             width,

@@ -48,6 +48,10 @@ pub(crate) struct Cli {
     /// the Vulkan allocator and the window system). RUST_LOG overrides both.
     #[arg(short, long, global = true, action = clap::ArgAction::Count)]
     verbose: u8,
+    /// The head every style is drawn on: `female` or `male` (built-in busts) or
+    /// `procedural` (the mannequin); default: the style's own (`[head] model`).
+    #[arg(long, global = true, value_parser = common::named::<afrohair::model::heads::HeadChoice>())]
+    head: Option<afrohair::model::heads::HeadChoice>,
     /// Only warnings and errors on standard error.
     #[arg(short, long, global = true, conflicts_with = "verbose")]
     quiet: bool,
@@ -118,13 +122,19 @@ pub fn run() -> ExitCode {
     let cli = Cli::from_arg_matches(&command.get_matches()).unwrap_or_else(|e| e.exit());
     common::init_logging(cli.verbose, cli.quiet);
     let result = match cli.command {
-        Command::Render(a) => render::render(cli.device, a),
+        Command::Render(a) => render::render(cli.device, cli.head, a),
         Command::Devices => devices::devices(),
-        Command::View(a) => view::view(cli.device, a),
-        Command::Bench(a) => bench::bench(cli.device, a),
-        Command::Gallery { out, width, height } => gallery::gallery(cli.device, out, width, height),
-        Command::Textures { source, out } => textures::textures(cli.device, &source, out),
-        Command::Export { source, out } => export::export(cli.device, &source, out),
+        Command::View(a) => view::view(cli.device, cli.head, a),
+        Command::Bench(a) => bench::bench(cli.device, cli.head, a),
+        Command::Gallery { out, width, height } => {
+            gallery::gallery(cli.device, cli.head, out, width, height)
+        }
+        Command::Textures { source, out } => {
+            textures::textures(cli.device, &source.with_head(cli.head), out)
+        }
+        Command::Export { source, out } => {
+            export::export(cli.device, &source.with_head(cli.head), out)
+        }
         Command::Presets { show } => presets::presets(show),
     };
     match result {

@@ -222,9 +222,13 @@ pub(crate) fn keyed_help(render: clap::Command) -> clap::Command {
         })
 }
 
-pub(crate) fn render(device: Option<String>, a: RenderArgs) -> Result<()> {
+pub(crate) fn render(
+    device: Option<String>,
+    head: Option<afrohair::model::heads::HeadChoice>,
+    a: RenderArgs,
+) -> Result<()> {
     let started = Instant::now();
-    let style = styled(&a)?;
+    let style = super::common::with_head(styled(&a)?, head);
     let out = output_path(&a, &style)?;
     draw(device, &style, &out, (a.width, a.height), started)
 }

@@ -38,7 +38,11 @@ pub(crate) struct ViewArgs {
     glsl_dir: PathBuf,
 }
 
-pub(crate) fn view(device: Option<String>, a: ViewArgs) -> Result<()> {
+pub(crate) fn view(
+    device: Option<String>,
+    head: Option<afrohair::model::heads::HeadChoice>,
+    a: ViewArgs,
+) -> Result<()> {
     let (w, h) = (a.width, a.height);
     check_size(w, h)?;
     if a.frames == Some(0) || a.reload_every == Some(0) || !a.orbit.is_finite() {
@@ -61,6 +65,7 @@ pub(crate) fn view(device: Option<String>, a: ViewArgs) -> Result<()> {
             reload_every: a.reload_every,
             glsl_dir: a.glsl_dir,
             gpu: gpu_options(device_for_recovery, true),
+            head,
         },
     )?;
     let mb = |b: u64| b as f64 / 1e6;

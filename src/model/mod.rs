@@ -4,6 +4,7 @@ pub mod braids;
 pub mod control_hairs;
 pub mod curly;
 pub mod head;
+pub mod heads;
 pub mod obj_head;
 pub mod random;
 pub mod scalp;

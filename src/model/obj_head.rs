@@ -11,11 +11,33 @@ use crate::shared::SCALP_MAP_RES;
 use glam::{Vec2, Vec3};
 use std::path::PathBuf;
 
-/// Where the head's mesh comes from when it is not the built-in one.
+/// Where a head's OBJ comes from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ObjSource {
+    /// A file.
+    File(PathBuf),
+    /// One of the heads built into afrohair.
+    Builtin(super::heads::HeadChoice),
+}
+
+impl ObjSource {
+    /// How messages name it: the path, or `built-in head 'female'`.
+    pub fn name(&self) -> String {
+        match self {
+            ObjSource::File(p) => p.display().to_string(),
+            ObjSource::Builtin(h) => {
+                use crate::style::names::Named;
+                format!("built-in head '{}'", h.name())
+            }
+        }
+    }
+}
+
+/// Where the head's mesh comes from when it is not the procedural one.
 #[derive(Debug, Clone, PartialEq)]
 pub struct HeadMesh {
-    /// The OBJ file.
-    pub obj: PathBuf,
+    /// The OBJ.
+    pub obj: ObjSource,
     /// Greyscale scalp mask over the OBJ's texture coordinates (white: hair grows).
     pub mask: Option<PathBuf>,
     /// Metres per OBJ unit.
@@ -35,7 +57,14 @@ pub fn load(h: &HeadMesh, head: Head) -> Result<(Mesh, Vec<f32>, Scalp)> {
             source,
         })
     };
-    let obj = read(&h.obj)?;
+    let obj = match &h.obj {
+        ObjSource::File(path) => std::borrow::Cow::Owned(read(path)?),
+        ObjSource::Builtin(choice) => std::borrow::Cow::Borrowed(
+            choice
+                .obj()
+                .ok_or_else(|| Error::Input("the procedural head has no mesh".into()))?,
+        ),
+    };
     let mask = h
         .mask
         .as_ref()
@@ -46,7 +75,7 @@ pub fn load(h: &HeadMesh, head: Head) -> Result<(Mesh, Vec<f32>, Scalp)> {
         .map(|(path, bytes)| (path.display().to_string(), bytes.as_slice()));
     parse(
         &obj,
-        &h.obj.display().to_string(),
+        &h.obj.name(),
         mask.as_ref().map(|(o, b)| (o.as_str(), *b)),
         h,
         head,
@@ -80,6 +109,8 @@ pub fn parse(
     let turn = |n: Vec3| if h.z_up { super::z_up_to_y_up(n) } else { n };
     let mut mesh = Mesh::default();
     let mut texcoords = Vec::new();
+    // A vertex colour's red channel is a scalp mask of its own (the built-in heads').
+    let mut colour_mask = Vec::new();
     let mut has_normals = true;
     for m in &models {
         let m = &m.mesh;
@@ -98,6 +129,9 @@ pub fn parse(
             } else {
                 None
             });
+        }
+        if m.vertex_color.len() >= 3 * n {
+            colour_mask.extend((0..n).map(|k| m.vertex_color[3 * k].clamp(0.0, 1.0)));
         }
         if m.normals.len() >= 3 * n {
             mesh.normals.extend((0..n).map(|k| {
@@ -140,6 +174,7 @@ pub fn parse(
                 })
                 .collect::<Result<Vec<f32>>>()?
         }
+        None if colour_mask.len() == mesh.positions.len() => colour_mask,
         None => mesh
             .positions
             .iter()

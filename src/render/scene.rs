@@ -62,7 +62,10 @@ pub fn head_model_for(style: &crate::style::Style) -> crate::error::Result<Arc<H
     let modified = |p: &std::path::Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
     let key = format!(
         "{m:?} {:?} {:?} {}",
-        modified(&m.obj),
+        match &m.obj {
+            crate::model::obj_head::ObjSource::File(p) => modified(p),
+            crate::model::obj_head::ObjSource::Builtin(_) => None,
+        },
         m.mask.as_deref().map(modified),
         style.head.scale
     );

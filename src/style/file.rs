@@ -3,6 +3,7 @@
 
 use super::{presets, Hair, HairLayer, IlluminationMode, Light, PointMove, Region, Style};
 use crate::error::{Error, Result};
+use crate::model::heads::HeadChoice;
 use crate::shading::melanin_color;
 use glam::Vec3;
 use std::path::Path;
@@ -132,6 +133,18 @@ fn apply_color(c: ColorTable, look: &mut super::Look) -> Result<()> {
     Ok(())
 }
 
+/// The head mesh of a built-in head: `None` for the procedural one.
+pub fn builtin_head(choice: HeadChoice) -> Option<crate::model::obj_head::HeadMesh> {
+    choice.obj()?;
+    Some(crate::model::obj_head::HeadMesh {
+        obj: crate::model::obj_head::ObjSource::Builtin(choice),
+        mask: None,
+        scale: 1.0,
+        offset: Vec3::ZERO,
+        z_up: false,
+    })
+}
+
 /// Lays `[head]` over the base's head.
 fn apply_head(h: HeadTable, style: &mut Style) -> Result<()> {
     style.head.scale = h.scale.unwrap_or(style.head.scale);
@@ -139,8 +152,24 @@ fn apply_head(h: HeadTable, style: &mut Style) -> Result<()> {
         || h.obj_scale.is_some()
         || h.obj_offset_mm.is_some()
         || h.obj_up.is_some();
-    match h.obj {
-        Some(obj) => {
+    let model = h
+        .model
+        .as_deref()
+        .map(|m| enum_value::<HeadChoice>("head.model", m))
+        .transpose()?;
+    match (h.obj, model) {
+        (Some(_), Some(_)) => {
+            return Err(Error::Input(
+                "head: give obj = \"head.obj\" (a mesh of your own) or model (a built-in head), not both".into(),
+            ))
+        }
+        (None, Some(choice)) if !others => style.head_mesh = builtin_head(choice),
+        (None, Some(_)) => {
+            return Err(Error::Input(
+                "head: scalp_mask, obj_scale, obj_offset_mm and obj_up go with obj = \"head.obj\", not with model".into(),
+            ))
+        }
+        (Some(obj), None) => {
             let z_up = match h.obj_up.as_deref() {
                 None | Some("y") => false,
                 Some("z") => true,
@@ -151,20 +180,20 @@ fn apply_head(h: HeadTable, style: &mut Style) -> Result<()> {
                 }
             };
             style.head_mesh = Some(crate::model::obj_head::HeadMesh {
-                obj: obj.into(),
+                obj: crate::model::obj_head::ObjSource::File(obj.into()),
                 mask: h.scalp_mask.map(Into::into),
                 scale: h.obj_scale.unwrap_or(1.0),
                 offset: h.obj_offset_mm.map_or(Vec3::ZERO, |o| rgb(o) / 1000.0),
                 z_up,
             });
         }
-        None if others => {
+        (None, None) if others => {
             return Err(Error::Input(
                 "head: scalp_mask, obj_scale, obj_offset_mm and obj_up go with obj = \"head.obj\""
                     .into(),
             ))
         }
-        None => {}
+        (None, None) => {}
     }
     Ok(())
 }
@@ -574,7 +603,11 @@ pub fn load(path: &Path) -> Result<Style> {
     // Imported hair files and head meshes are found next to the style file.
     let dir = path.parent().unwrap_or(Path::new(""));
     if let Some(m) = &mut style.head_mesh {
-        for p in std::iter::once(&mut m.obj).chain(m.mask.as_mut()) {
+        let obj = match &mut m.obj {
+            crate::model::obj_head::ObjSource::File(p) => Some(p),
+            crate::model::obj_head::ObjSource::Builtin(_) => None,
+        };
+        for p in obj.into_iter().chain(m.mask.as_mut()) {
             if p.is_relative() {
                 *p = dir.join(&*p);
             }

@@ -162,6 +162,8 @@ tables! {
         #[serde(deny_unknown_fields)]
         HeadTable {
             scale: Option<f32> = "overall head size" 0.5..=2.0,
+            /// `female`, `male` (built-in busts) or `procedural` (the mannequin).
+            model: Option<String>,
             /// A head mesh (Wavefront OBJ) in place of the built-in one, relative to the file.
             obj: Option<String>,
             /// Greyscale scalp mask over the OBJ's texture coordinates.

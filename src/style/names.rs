@@ -3,6 +3,7 @@
 
 use super::{IlluminationMode, ShadowMode};
 use crate::model::curly::{CurlyShape, ShellShading};
+use crate::model::heads::HeadChoice;
 
 /// An enum whose values have names (`kajiya-kay`, `shadow-map`).
 pub trait Named: Copy + PartialEq + 'static {
@@ -58,6 +59,11 @@ named! {
         "unlit" => Unlit: "flat colour (Fig. 7a)";
         "self-shadow" => SelfShadow: "lower layers darkened, no lighting (Fig. 7b)";
         "full" => Full: "illumination model and self-shadowing (Fig. 7c)";
+    }
+    HeadChoice {
+        "female" => Female: "a young African woman's bust (MakeHuman, CC0)";
+        "male" => Male: "a young African man's bust (MakeHuman, CC0)";
+        "procedural" => Procedural: "the procedural mannequin head";
     }
     CurlyShape {
         "short" => Short: "a short natural cut of even height";

@@ -9,6 +9,8 @@ use super::file::{ImportedTable, LayerTable, RegionTable};
 use super::{BraidHair, Hair, StraightHair, Style};
 use crate::model::braids::{CurveKind, EndStyle, Layout};
 use crate::model::curly::CurlyParams;
+use crate::model::obj_head::ObjSource;
+use crate::style::names::Named as _;
 use glam::Vec3;
 
 /// The f32 that, divided by `scale` as the parser does, gives `v` back exactly (a value in
@@ -49,29 +51,28 @@ pub fn to_file(style: &Style) -> StyleFile {
     let look = &style.look;
     let m = &look.illumination;
     let c = &style.camera;
+    // An OBJ head from a file is written out with its placement; a built-in one by name.
+    let file_head = style.head_mesh.as_ref().and_then(|m| match &m.obj {
+        ObjSource::File(path) => Some((m, path)),
+        ObjSource::Builtin(_) => None,
+    });
     StyleFile {
         base: Some("bald".into()),
         name: Some(style.name.clone()),
         seed: Some(style.seed),
         head: Some(HeadTable {
             scale: Some(style.head.scale),
-            obj: style
-                .head_mesh
-                .as_ref()
-                .map(|m| m.obj.display().to_string()),
-            scalp_mask: style
-                .head_mesh
-                .as_ref()
-                .and_then(|m| m.mask.as_ref().map(|p| p.display().to_string())),
-            obj_scale: style.head_mesh.as_ref().map(|m| m.scale),
-            obj_offset_mm: style
-                .head_mesh
-                .as_ref()
-                .map(|m| m.offset.to_array().map(|v| scaled(v, 1000.0))),
-            obj_up: style
-                .head_mesh
-                .as_ref()
-                .map(|m| if m.z_up { "z" } else { "y" }.to_string()),
+            model: match style.head_mesh.as_ref().map(|m| &m.obj) {
+                None => Some("procedural".into()),
+                Some(ObjSource::Builtin(h)) => Some(h.name().into()),
+                Some(ObjSource::File(_)) => None,
+            },
+            obj: file_head.map(|(_, path)| path.display().to_string()),
+            scalp_mask: file_head
+                .and_then(|(m, _)| m.mask.as_ref().map(|p| p.display().to_string())),
+            obj_scale: file_head.map(|(m, _)| m.scale),
+            obj_offset_mm: file_head.map(|(m, _)| m.offset.to_array().map(|v| scaled(v, 1000.0))),
+            obj_up: file_head.map(|(m, _)| if m.z_up { "z" } else { "y" }.to_string()),
         }),
         camera: Some(CameraTable {
             yaw: Some(c.yaw),

@@ -60,6 +60,8 @@ pub struct ViewOptions {
     pub glsl_dir: PathBuf,
     /// How the context was made, to make a new one when the device is lost.
     pub gpu: GpuOptions,
+    /// Draw every style on this head instead of its own.
+    pub head: Option<crate::model::heads::HeadChoice>,
 }
 
 /// What a run measured, for soak reports.
@@ -169,10 +171,14 @@ struct Stats {
 }
 
 fn load_style(options: &ViewOptions, preset_index: usize) -> Result<Style> {
-    match &options.style_file {
+    let mut style = match &options.style_file {
         Some(f) if preset_index == usize::MAX => crate::style::file::load(f),
         _ => presets::preset(presets::PRESETS[preset_index % presets::PRESETS.len()].name),
+    }?;
+    if let Some(h) = options.head {
+        style.head_mesh = crate::style::file::builtin_head(h);
     }
+    Ok(style)
 }
 
 impl App {

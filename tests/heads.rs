@@ -1,0 +1,166 @@
+//! The built-in heads (assets/heads/, made by tools/make-heads from MakeHuman's CC0 mesh):
+//! they load, sit where the procedural head does, carry an anatomical hairline, and can be
+//! chosen by `[head] model` and `--head`, with clear errors for bad names.
+
+mod common;
+
+use afrohair::model::head::Head;
+use afrohair::model::heads::HeadChoice;
+use afrohair::model::obj_head::{self, HeadMesh, ObjSource};
+use afrohair::style::presets::preset;
+use glam::Vec3;
+
+const HEADS: [(&str, HeadChoice); 2] = [("female", HeadChoice::Female), ("male", HeadChoice::Male)];
+
+fn builtin(choice: HeadChoice) -> HeadMesh {
+    HeadMesh {
+        obj: ObjSource::Builtin(choice),
+        mask: None,
+        scale: 1.0,
+        offset: Vec3::ZERO,
+        z_up: false,
+    }
+}
+
+/// The asset's own vertices: position, scalp mask (red) and surface (green: 0.5 eye).
+fn vertices(choice: HeadChoice) -> Vec<(Vec3, f32, f32)> {
+    let text = std::str::from_utf8(choice.obj().unwrap()).unwrap();
+    text.lines()
+        .filter_map(|l| l.strip_prefix("v "))
+        .map(|l| {
+            let f: Vec<f32> = l.split_whitespace().map(|x| x.parse().unwrap()).collect();
+            (Vec3::new(f[0], f[1], f[2]), f[3], f[4])
+        })
+        .collect()
+}
+
+#[test]
+fn the_built_in_heads_load_as_busts_around_the_scalp_centre() {
+    for (name, choice) in HEADS {
+        let (mesh, mask, _scalp) = obj_head::load(&builtin(choice), Head::default()).unwrap();
+        assert!(
+            mesh.positions.len() > 4000,
+            "{name}: {} vertices",
+            mesh.positions.len()
+        );
+        assert_eq!(mask.len(), mesh.positions.len());
+        let (lo, hi) = mesh
+            .positions
+            .iter()
+            .fold((Vec3::MAX, Vec3::MIN), |(lo, hi), &p| {
+                (lo.min(p), hi.max(p))
+            });
+        // A bust in metres: the crown near the procedural head's, shoulders below the chin.
+        assert!((hi.y - 0.088).abs() < 0.002, "{name}: crown at {}", hi.y);
+        assert!(lo.y < -0.2 && lo.y > -0.35, "{name}: cut at {}", lo.y);
+        assert!(hi.x > 0.15 && hi.x < 0.25, "{name}: shoulders {}", hi.x);
+        // Smooth normals, unit length, facing out on the crown.
+        assert!(mesh.normals.iter().all(|n| (n.length() - 1.0).abs() < 1e-3));
+        let top = (0..mesh.positions.len())
+            .max_by(|&a, &b| mesh.positions[a].y.total_cmp(&mesh.positions[b].y))
+            .unwrap();
+        assert!(
+            mesh.normals[top].y > 0.9,
+            "{name}: crown normal {}",
+            mesh.normals[top]
+        );
+        // Eyes are part of the head.
+        let eyes = vertices(choice).iter().filter(|v| v.2 > 0.25).count();
+        assert!(eyes > 100, "{name}: {eyes} eye vertices");
+    }
+}
+
+/// Mean scalp mask of the skin vertices in an azimuth band (0 at the face, 90° at the
+/// ears, 180° at the nape) and a height band relative to the eyes.
+fn band(head: &[(Vec3, f32, f32)], az: (f32, f32), dy: (f32, f32)) -> f32 {
+    let eyes: Vec<_> = head.iter().filter(|v| v.2 > 0.25).collect();
+    let eye_y = eyes.iter().map(|v| v.0.y).sum::<f32>() / eyes.len() as f32;
+    let m: Vec<f32> = head
+        .iter()
+        .filter(|v| v.2 < 0.25)
+        .filter(|(p, _, _)| {
+            let a = p.x.abs().atan2(p.z + 0.004).to_degrees();
+            let d = p.y - eye_y;
+            (az.0..=az.1).contains(&a) && (dy.0..=dy.1).contains(&d)
+        })
+        .map(|v| v.1)
+        .collect();
+    assert!(!m.is_empty(), "no vertices in {az:?} {dy:?}");
+    m.iter().sum::<f32>() / m.len() as f32
+}
+
+#[test]
+fn the_hairline_covers_forehead_temples_sideburns_and_nape_and_spares_face_ears_and_neck() {
+    for (name, choice) in HEADS {
+        let head = vertices(choice);
+        for (what, az, dy, lo, hi) in [
+            ("crown", (0.0, 180.0), (0.09, 0.2), 0.99, 1.0),
+            ("forehead", (0.0, 20.0), (0.07, 0.09), 0.99, 1.0),
+            ("temples", (40.0, 55.0), (0.065, 0.08), 0.99, 1.0),
+            ("sideburns", (64.0, 72.0), (-0.015, 0.0), 0.3, 1.0),
+            ("nape", (165.0, 180.0), (-0.07, -0.06), 0.99, 1.0),
+            ("face", (0.0, 30.0), (-0.05, 0.03), 0.0, 0.0),
+            ("ears", (85.0, 100.0), (-0.04, 0.0), 0.0, 0.02),
+            ("neck", (150.0, 180.0), (-0.2, -0.11), 0.0, 0.0),
+        ] {
+            let m = band(&head, az, dy);
+            assert!((lo..=hi).contains(&m), "{name}: {what} has mask {m}");
+        }
+    }
+}
+
+#[test]
+fn a_style_picks_its_head_by_model_and_bad_names_are_refused() {
+    let s = afrohair::style::file::parse("base = \"bald\"\n[head]\nmodel = \"male\"\n", "h.toml")
+        .unwrap();
+    assert_eq!(
+        s.head_mesh.unwrap().obj,
+        ObjSource::Builtin(HeadChoice::Male)
+    );
+    let s = afrohair::style::file::parse("[head]\nmodel = \"procedural\"\n", "h.toml").unwrap();
+    assert!(s.head_mesh.is_none());
+    for (text, says) in [
+        (
+            "[head]\nmodel = \"alien\"\n",
+            "head.model: 'alien' is not allowed; use one of female, male, procedural",
+        ),
+        ("[head]\nmodel = \"female\"\nobj = \"x.obj\"\n", "not both"),
+        (
+            "[head]\nmodel = \"female\"\nobj_scale = 2.0\n",
+            "not with model",
+        ),
+    ] {
+        let e = afrohair::style::file::parse(text, "h.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains(says) && e.starts_with("h.toml"), "{e}");
+    }
+    // `presets --show` writes the head back by name, and it parses to the same style.
+    let mut style = preset("bald").unwrap();
+    style.head_mesh = afrohair::style::file::builtin_head(HeadChoice::Female);
+    let text = afrohair::style::print::to_toml(&style);
+    assert!(text.contains("model = \"female\""), "{text}");
+    let back = afrohair::style::file::parse(&text, "back.toml").unwrap();
+    assert_eq!(back.head_mesh, style.head_mesh);
+}
+
+#[test]
+fn a_real_head_renders_a_face_where_the_mannequin_had_none() {
+    let gpu = common::gpu();
+    let mut style = preset("bald").unwrap();
+    let mannequin = common::render(&gpu, &style, 200, 150, None);
+    style.head_mesh = afrohair::style::file::builtin_head(HeadChoice::Female);
+    let bust = common::render(&gpu, &style, 200, 150, None);
+    common::assert_clean(&gpu);
+    let changed = common::differing(&mannequin, &bust, 30);
+    assert!(changed > 2000, "the bust changed only {changed} pixels");
+    // The face is lit skin: bright, warm pixels in the head's middle.
+    let skin = (70..130)
+        .flat_map(|x| (40..90).map(move |y| (x, y)))
+        .filter(|&(x, y)| {
+            let p = bust.get_pixel(x, y);
+            p[0] > p[2] && p[0] > 60
+        })
+        .count();
+    assert!(skin > 1000, "only {skin} skin pixels on the face");
+}
