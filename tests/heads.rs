@@ -64,9 +64,28 @@ fn the_built_in_heads_load_as_busts_around_the_scalp_centre() {
             "{name}: crown normal {}",
             mesh.normals[top]
         );
-        // Eyes are part of the head.
+        // Eyes are part of the head, and the shader knows where on each eyeball a vertex
+        // lies: the centre of the gaze (the pupil) faces +z.
         let eyes = vertices(choice).iter().filter(|v| v.2 > 0.25).count();
         assert!(eyes > 100, "{name}: {eyes} eye vertices");
+        let on_eyes: Vec<(Vec3, f32)> = (mesh.positions.iter().copied())
+            .zip(mesh.surface.iter().copied())
+            .filter(|&(_, s)| s > 0.5)
+            .collect();
+        assert!(
+            on_eyes.len() >= eyes,
+            "{name}: {} shaded as eyes",
+            on_eyes.len()
+        );
+        assert!(on_eyes.iter().all(|&(_, s)| (1.0..=3.0).contains(&s)));
+        let pupil = on_eyes.iter().max_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
+        let back = on_eyes.iter().min_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
+        assert!(
+            pupil.0.z > back.0.z + 0.015,
+            "{name}: pupil {} behind {}",
+            pupil.0,
+            back.0
+        );
     }
 }
 

@@ -8,13 +8,27 @@ layout(location = 0) in vec3 world_pos;
 layout(location = 1) in vec3 world_normal;
 layout(location = 2) in float hair_mask;
 layout(location = 3) in vec4 shadows;
+layout(location = 4) in float surface;
 layout(location = 0) out vec4 out_color;
+
+// An eye's colour by the cosine of the angle from its gaze: a wet white sclera, a dark
+// brown iris, darker towards a black pupil.
+vec3 eye_albedo(float c) {
+    const float IRIS = 0.88, PUPIL = 0.975;
+    vec3 sclera = vec3(0.60, 0.56, 0.52);
+    vec3 iris = mix(vec3(0.09, 0.045, 0.022), vec3(0.035, 0.018, 0.01),
+                    smoothstep(IRIS, PUPIL, c));
+    vec3 col = mix(sclera, iris, smoothstep(IRIS - 0.012, IRIS + 0.004, c));
+    return mix(col, vec3(0.01), smoothstep(PUPIL - 0.004, PUPIL + 0.002, c));
+}
 
 void main() {
     vec3 n = length(world_normal) > 1e-6 ? normalize(world_normal) : vec3(0.0, 1.0, 0.0);
     vec3 v = normalize(frame.eye.xyz - world_pos);
     float tint = clamp(hair_mask * frame.spec_color.w, 0.0, 1.0);
-    vec3 albedo = mix(frame.skin_color.rgb, frame.hair_color.rgb * 0.6, tint);
+    bool eye = surface > 0.5;
+    vec3 albedo = eye ? eye_albedo(surface - 2.0)
+                      : mix(frame.skin_color.rgb, frame.hair_color.rgb * 0.6, tint);
     vec3 color = albedo * frame.ambient.rgb;
     int lights = int(frame.ambient.w);
     for (int i = 0; i < lights; ++i) {
@@ -22,7 +36,8 @@ void main() {
         float wrap = 0.25;
         float diffuse = max((dot(n, l) + wrap) / (1.0 + wrap), 0.0);
         vec3 h = normalize(l + v);
-        float sheen = pow(max(dot(n, h), 0.0), 24.0) * 0.06 * (1.0 - tint);
+        float sheen = eye ? pow(max(dot(n, h), 0.0), 600.0) * 2.0  // the cornea's glint
+                          : pow(max(dot(n, h), 0.0), 24.0) * 0.06 * (1.0 - tint);
         color += (albedo * diffuse + vec3(sheen)) * frame.light_color[i].rgb
                * (SHADOWS_PER_VERTEX ? shadows[min(i, 3)] : light_shadow(i, world_pos));
     }

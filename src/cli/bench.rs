@@ -2,6 +2,7 @@
 
 use super::common::{check_size, named, open_gpu, validation_result};
 use afrohair::error::{Error, Result};
+use afrohair::model::heads::HeadChoice;
 use afrohair::style::names::Named;
 use afrohair::style::{self, presets};
 use std::path::{Path, PathBuf};
@@ -68,11 +69,7 @@ pub(crate) struct BenchArgs {
     sweep_dir: PathBuf,
 }
 
-pub(crate) fn bench(
-    device: Option<String>,
-    head: Option<afrohair::model::heads::HeadChoice>,
-    a: BenchArgs,
-) -> Result<()> {
+pub(crate) fn bench(device: Option<String>, head: Option<HeadChoice>, a: BenchArgs) -> Result<()> {
     if a.frames == 0 || a.frames > 100_000 || a.warmup > 100_000 {
         return Err(Error::Input(format!(
             "--frames must be 1..=100000 and --warmup at most 100000, got {} and {}",

@@ -2,6 +2,7 @@
 
 use super::common::{check_size, count, named, open_gpu, validation_result};
 use afrohair::error::{Error, Result};
+use afrohair::model::heads::HeadChoice;
 use afrohair::render::{Camera, RenderSettings, Renderer};
 use afrohair::style::keys::Key;
 use afrohair::style::values::{parse_light, parse_move, parse_vec3};
@@ -224,7 +225,7 @@ pub(crate) fn keyed_help(render: clap::Command) -> clap::Command {
 
 pub(crate) fn render(
     device: Option<String>,
-    head: Option<afrohair::model::heads::HeadChoice>,
+    head: Option<HeadChoice>,
     a: RenderArgs,
 ) -> Result<()> {
     let started = Instant::now();

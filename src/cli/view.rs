@@ -2,6 +2,7 @@
 
 use super::common::{check_size, gpu_options, open_context, validation_result};
 use afrohair::error::{Error, Result};
+use afrohair::model::heads::HeadChoice;
 use std::path::PathBuf;
 
 #[derive(clap::Args)]
@@ -38,11 +39,7 @@ pub(crate) struct ViewArgs {
     glsl_dir: PathBuf,
 }
 
-pub(crate) fn view(
-    device: Option<String>,
-    head: Option<afrohair::model::heads::HeadChoice>,
-    a: ViewArgs,
-) -> Result<()> {
+pub(crate) fn view(device: Option<String>, head: Option<HeadChoice>, a: ViewArgs) -> Result<()> {
     let (w, h) = (a.width, a.height);
     check_size(w, h)?;
     if a.frames == Some(0) || a.reload_every == Some(0) || !a.orbit.is_finite() {

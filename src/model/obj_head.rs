@@ -111,6 +111,7 @@ pub fn parse(
     let mut texcoords = Vec::new();
     // A vertex colour's red channel is a scalp mask of its own (the built-in heads').
     let mut colour_mask = Vec::new();
+    let mut surface = Vec::new();
     let mut has_normals = true;
     for m in &models {
         let m = &m.mesh;
@@ -131,7 +132,15 @@ pub fn parse(
             });
         }
         if m.vertex_color.len() >= 3 * n {
-            colour_mask.extend((0..n).map(|k| m.vertex_color[3 * k].clamp(0.0, 1.0)));
+            let c = &m.vertex_color;
+            colour_mask.extend((0..n).map(|k| c[3 * k].clamp(0.0, 1.0)));
+            // Green marks an eye, whose blue is (1 + cos θ) / 2 from the gaze.
+            surface.extend((0..n).map(|k| match c[3 * k + 1] > 0.25 {
+                true => 2.0 + (2.0 * c[3 * k + 2] - 1.0).clamp(-1.0, 1.0),
+                false => 0.0,
+            }));
+        } else {
+            surface.extend(std::iter::repeat_n(0.0, n));
         }
         if m.normals.len() >= 3 * n {
             mesh.normals.extend((0..n).map(|k| {
@@ -141,6 +150,9 @@ pub fn parse(
             has_normals = false;
         }
         mesh.indices.extend(m.indices.iter().map(|&i| i + base));
+    }
+    if surface.iter().any(|&s| s > 0.0) {
+        mesh.surface = surface;
     }
     if mesh.indices.is_empty() {
         return Err(Error::Input(format!("{origin}: the OBJ has no faces")));

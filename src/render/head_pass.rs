@@ -26,7 +26,8 @@ impl HeadBuffers {
         let vertices: Vec<[f32; 8]> = (0..m.positions.len())
             .map(|i| {
                 let (p, n) = (m.positions[i], m.normals[i]);
-                [p.x, p.y, p.z, mask[i], n.x, n.y, n.z, 0.0]
+                let surface = m.surface.get(i).copied().unwrap_or(0.0);
+                [p.x, p.y, p.z, mask[i], n.x, n.y, n.z, surface]
             })
             .collect();
         Ok(HeadBuffers {
