@@ -183,3 +183,37 @@ fn a_real_head_renders_a_face_where_the_mannequin_had_none() {
         .count();
     assert!(skin > 1000, "only {skin} skin pixels on the face");
 }
+
+#[test]
+fn hair_keeps_clear_of_a_real_head_and_its_shoulders() {
+    for (name, choice) in HEADS {
+        let mut style = preset("twists").unwrap();
+        style.head_mesh = afrohair::style::file::builtin_head(choice);
+        let model = afrohair::render::scene::head_model_for(&style).unwrap();
+        let body = &*model.body;
+        // The field: zero on the surface, negative inside, positive outside.
+        let far = model.mesh.positions.iter().step_by(97).map(|&p| body.sdf(p).abs());
+        assert!(far.fold(0.0f32, f32::max) < 0.004, "{name}: the surface is not at zero");
+        assert!(body.sdf(Vec3::new(0.0, 0.0, -0.01)) < -0.04, "{name}: the cranium is not inside");
+        assert!(body.sdf(Vec3::new(0.0, 0.2, 0.0)) > 0.08, "{name}: above the head is inside");
+        // Hanging twists are laid over the shoulders, not through them.
+        let b = style.braids().unwrap();
+        let spines = afrohair::model::braids::spines(body, &model.scalp, &b.layout, &b.curve);
+        let deepest = spines
+            .iter()
+            .flat_map(|s| s.points.iter().skip(2))
+            .map(|p| body.sdf(p.truncate()))
+            .fold(f32::MAX, f32::min);
+        assert!(deepest > -0.002, "{name}: a twist runs {deepest} m inside the body");
+        // Laid against the procedural head instead, the same twists would run through the
+        // bust: the real head's own field is what keeps them out.
+        let mannequin = Head::default();
+        let old = afrohair::model::braids::spines(&mannequin, &model.scalp, &b.layout, &b.curve);
+        let inside = old
+            .iter()
+            .flat_map(|s| s.points.iter())
+            .filter(|p| body.sdf(p.truncate()) < -0.005)
+            .count();
+        assert!(inside > 0, "{name}: the mannequin's twists already clear the bust");
+    }
+}

@@ -2,7 +2,7 @@
 //! follow: cornrows drawn in scalp coordinates, box braids hanging from square parts, or
 //! free spines. The GPU extrudes the wisps (`glsl/braid_extrude/extrude.comp`).
 
-use super::head::Head;
+use super::body::Body;
 use super::scalp::Scalp;
 use glam::{Vec2, Vec3, Vec4};
 
@@ -178,7 +178,7 @@ fn resample(points: &[Vec3], step: f32) -> Vec<Vec3> {
 /// Continues a spine downwards under gravity for `length` metres, keeping `margin` clear of
 /// the head, neck and shoulders.
 fn hang(
-    head: &Head,
+    head: &dyn Body,
     start: Vec3,
     mut dir: Vec3,
     length: f32,
@@ -201,7 +201,7 @@ fn hang(
 
 /// Builds the spines of a layout. `raise` is how far the braid's axis sits off the scalp.
 // Long: one arm per layout, each a short loop over its rows or parts.
-pub fn spines(head: &Head, scalp: &Scalp, layout: &Layout, curve: &CurveParams) -> Vec<Spine> {
+pub fn spines(head: &dyn Body, scalp: &Scalp, layout: &Layout, curve: &CurveParams) -> Vec<Spine> {
     let raise = curve.r / curve.f.max(1.0) + curve.wisp_radius;
     match layout {
         Layout::Cornrows(Cornrows {

@@ -1,7 +1,7 @@
 //! Control hairs of a straightened style (paper §3.2): roots spread over the scalp, each a
 //! smooth curve combed from its root, falling under gravity and clearing the head.
 
-use super::head::Head;
+use super::body::Body;
 use super::scalp::Scalp;
 use crate::shared::{CONTROL_NEIGHBOURS, CONTROL_POINTS};
 use glam::{Vec2, Vec3};
@@ -98,7 +98,7 @@ pub fn spread_roots(scalp: &Scalp, count: usize) -> Vec<Vec2> {
 }
 
 /// Grows a combed, falling curve of [`CONTROL_POINTS`] points from a root.
-pub fn comb(head: &Head, scalp: &Scalp, uv: Vec2, params: &CombParams) -> Vec<Vec3> {
+pub fn comb(head: &dyn Body, scalp: &Scalp, uv: Vec2, params: &CombParams) -> Vec<Vec3> {
     let s = scalp.sample(uv);
     let side = if uv.y >= params.part { 1.0 } else { -1.0 };
     // Near the parting the hair is combed sideways; further back, towards the nape.
@@ -145,7 +145,7 @@ pub fn comb(head: &Head, scalp: &Scalp, uv: Vec2, params: &CombParams) -> Vec<Ve
 }
 
 /// The paper's control hairs for a straightened style.
-pub fn generate(head: &Head, scalp: &Scalp, params: &CombParams) -> Vec<ControlHair> {
+pub fn generate(head: &dyn Body, scalp: &Scalp, params: &CombParams) -> Vec<ControlHair> {
     let roots = spread_roots(scalp, params.count as usize);
     assemble(scalp, &roots, |_, uv| {
         (comb(head, scalp, uv, params), params.length)

@@ -179,19 +179,6 @@ impl Head {
         v(dx, dy, dz).normalize_or(Vec3::Y)
     }
 
-    /// Moves `p` out of the body until it is at least `margin` from the surface.
-    pub fn push_out(&self, p: Vec3, margin: f32) -> Vec3 {
-        let mut q = p;
-        for _ in 0..4 {
-            let d = self.sdf(q);
-            if d >= margin {
-                break;
-            }
-            q += self.normal(q) * (margin - d);
-        }
-        q
-    }
-
     /// Meshes the surface with surface nets on a grid of `cell` metres.
     // Long: surface nets in one pass (sample, place a vertex per cell, join the quads),
     // sharing the grid's indexing closures.

@@ -1,5 +1,6 @@
 //! The CPU model of a style, built once and cached per head: mesh, scalp and control hairs.
 
+use crate::model::body::{Body, MeshField};
 use crate::model::control_hairs::{self, ControlHair};
 use crate::model::head::{Head, Mesh};
 use crate::model::scalp::Scalp;
@@ -21,6 +22,8 @@ pub struct HeadModel {
     pub mask: Vec<f32>,
     /// Its scalp coordinates.
     pub scalp: Scalp,
+    /// What hair keeps clear of: the procedural head, or the mesh's distance field.
+    pub body: Box<dyn Body + Send>,
 }
 
 /// Builds (or reuses) the model of a head. Meshing takes a moment, so it is cached.
@@ -42,6 +45,7 @@ pub fn head_model(head: Head) -> Arc<HeadModel> {
         mesh,
         mask,
         scalp,
+        body: Box::new(head),
     });
     cache
         .lock()
@@ -78,11 +82,13 @@ pub fn head_model_for(style: &crate::style::Style) -> crate::error::Result<Arc<H
         return Ok(model.clone());
     }
     let (mesh, mask, scalp) = crate::model::obj_head::load(m, style.head)?;
+    let body = Box::new(MeshField::new(&mesh));
     let model = Arc::new(HeadModel {
         head: style.head,
         mesh,
         mask,
         scalp,
+        body,
     });
     let mut c = cache.lock().unwrap_or_else(|e| e.into_inner());
     if c.len() >= 4 {
@@ -106,7 +112,7 @@ pub struct StraightModel {
 pub fn straight_model(
     hair: &StraightHair,
     seed: u32,
-    head: &Head,
+    head: &dyn Body,
     scalp: &Scalp,
 ) -> Option<StraightModel> {
     let controls = if hair.controls.is_empty() {

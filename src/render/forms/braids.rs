@@ -26,7 +26,7 @@ impl BraidLayer {
     /// Spines, extrusion buffers and the cap for `b` over `scalp`.
     pub fn new(gpu: &Gpu, b: &BraidHair, head: &HeadModel, scalp: &Scalp) -> Result<BraidLayer> {
         use crate::model::braids::Layout;
-        let spines = crate::model::braids::spines(&head.head, scalp, &b.layout, &b.curve);
+        let spines = crate::model::braids::spines(&*head.body, scalp, &b.layout, &b.curve);
         let buffers = BraidBuffers::new(gpu, &spines, &b.curve)?;
         let layout = match (&b.layout, b.cap) {
             (Layout::Cornrows(c), true) => {

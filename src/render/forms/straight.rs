@@ -30,7 +30,7 @@ impl StraightLayer {
         head: &HeadModel,
         scalp: &Scalp,
     ) -> Result<Option<StraightLayer>> {
-        let Some(model) = scene::straight_model(h, seed, &head.head, scalp) else {
+        let Some(model) = scene::straight_model(h, seed, &*head.body, scalp) else {
             return Ok(None);
         };
         let buffers = StrandBuffers::new(gpu, &model.inputs, scalp)?;
