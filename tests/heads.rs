@@ -192,10 +192,24 @@ fn hair_keeps_clear_of_a_real_head_and_its_shoulders() {
         let model = afrohair::render::scene::head_model_for(&style).unwrap();
         let body = &*model.body;
         // The field: zero on the surface, negative inside, positive outside.
-        let far = model.mesh.positions.iter().step_by(97).map(|&p| body.sdf(p).abs());
-        assert!(far.fold(0.0f32, f32::max) < 0.004, "{name}: the surface is not at zero");
-        assert!(body.sdf(Vec3::new(0.0, 0.0, -0.01)) < -0.04, "{name}: the cranium is not inside");
-        assert!(body.sdf(Vec3::new(0.0, 0.2, 0.0)) > 0.08, "{name}: above the head is inside");
+        let far = model
+            .mesh
+            .positions
+            .iter()
+            .step_by(97)
+            .map(|&p| body.sdf(p).abs());
+        assert!(
+            far.fold(0.0f32, f32::max) < 0.004,
+            "{name}: the surface is not at zero"
+        );
+        assert!(
+            body.sdf(Vec3::new(0.0, 0.0, -0.01)) < -0.04,
+            "{name}: the cranium is not inside"
+        );
+        assert!(
+            body.sdf(Vec3::new(0.0, 0.2, 0.0)) > 0.08,
+            "{name}: above the head is inside"
+        );
         // Hanging twists are laid over the shoulders, not through them.
         let b = style.braids().unwrap();
         let spines = afrohair::model::braids::spines(body, &model.scalp, &b.layout, &b.curve);
@@ -204,7 +218,10 @@ fn hair_keeps_clear_of_a_real_head_and_its_shoulders() {
             .flat_map(|s| s.points.iter().skip(2))
             .map(|p| body.sdf(p.truncate()))
             .fold(f32::MAX, f32::min);
-        assert!(deepest > -0.002, "{name}: a twist runs {deepest} m inside the body");
+        assert!(
+            deepest > -0.002,
+            "{name}: a twist runs {deepest} m inside the body"
+        );
         // Laid against the procedural head instead, the same twists would run through the
         // bust: the real head's own field is what keeps them out.
         let mannequin = Head::default();
@@ -214,6 +231,9 @@ fn hair_keeps_clear_of_a_real_head_and_its_shoulders() {
             .flat_map(|s| s.points.iter())
             .filter(|p| body.sdf(p.truncate()) < -0.005)
             .count();
-        assert!(inside > 0, "{name}: the mannequin's twists already clear the bust");
+        assert!(
+            inside > 0,
+            "{name}: the mannequin's twists already clear the bust"
+        );
     }
 }

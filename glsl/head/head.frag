@@ -27,8 +27,11 @@ void main() {
     vec3 v = normalize(frame.eye.xyz - world_pos);
     float tint = clamp(hair_mask * frame.spec_color.w, 0.0, 1.0);
     bool eye = surface > 0.5;
+    // Lips: darker and a little redder than the skin, and glossier.
+    float lips = clamp(-surface, 0.0, 1.0);
+    vec3 skin = mix(frame.skin_color.rgb, frame.skin_color.rgb * vec3(0.62, 0.42, 0.42), lips);
     vec3 albedo = eye ? eye_albedo(surface - 2.0)
-                      : mix(frame.skin_color.rgb, frame.hair_color.rgb * 0.6, tint);
+                      : mix(skin, frame.hair_color.rgb * 0.6, tint);
     vec3 color = albedo * frame.ambient.rgb;
     int lights = int(frame.ambient.w);
     for (int i = 0; i < lights; ++i) {
@@ -37,7 +40,8 @@ void main() {
         float diffuse = max((dot(n, l) + wrap) / (1.0 + wrap), 0.0);
         vec3 h = normalize(l + v);
         float sheen = eye ? pow(max(dot(n, h), 0.0), 600.0) * 2.0  // the cornea's glint
-                          : pow(max(dot(n, h), 0.0), 24.0) * 0.06 * (1.0 - tint);
+                          : pow(max(dot(n, h), 0.0), 24.0 + 40.0 * lips)
+                                * (0.06 + 0.1 * lips) * (1.0 - tint);
         color += (albedo * diffuse + vec3(sheen)) * frame.light_color[i].rgb
                * (SHADOWS_PER_VERTEX ? shadows[min(i, 3)] : light_shadow(i, world_pos));
     }

@@ -4,7 +4,7 @@
 #include "../common/osm.glsl"
 
 layout(location = 0) in vec4 in_position_mask;  // xyz, w = hairline mask
-layout(location = 1) in vec4 in_normal;  // xyz, w = surface (0 skin, 2 + cos θ on an eye)
+layout(location = 1) in vec4 in_normal;  // xyz, w = surface (0 skin, −1 lips, 2 + cos θ on an eye)
 
 layout(location = 0) out vec3 world_pos;
 layout(location = 1) out vec3 world_normal;

@@ -25,8 +25,9 @@ pub struct Mesh {
     pub positions: Vec<Vec3>,
     /// Unit normals.
     pub normals: Vec<Vec3>,
-    /// What each vertex's surface is, for shading: 0 skin; on an eye, 2 + the cosine of its
-    /// angle from the gaze (sclera, iris and pupil by angle). Empty: all skin.
+    /// What each vertex's surface is, for shading: 0 skin, down to −1 lips; on an eye, 2 +
+    /// the cosine of its angle from the gaze (sclera, iris and pupil by angle). Empty: all
+    /// skin.
     pub surface: Vec<f32>,
     /// Triangle indices, counter-clockwise seen from outside.
     pub indices: Vec<u32>,

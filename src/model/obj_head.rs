@@ -134,10 +134,11 @@ pub fn parse(
         if m.vertex_color.len() >= 3 * n {
             let c = &m.vertex_color;
             colour_mask.extend((0..n).map(|k| c[3 * k].clamp(0.0, 1.0)));
-            // Green marks an eye, whose blue is (1 + cos θ) / 2 from the gaze.
+            // Green marks an eye, whose blue is (1 + cos θ) / 2 from the gaze; on skin,
+            // blue is how much it is lip.
             surface.extend((0..n).map(|k| match c[3 * k + 1] > 0.25 {
                 true => 2.0 + (2.0 * c[3 * k + 2] - 1.0).clamp(-1.0, 1.0),
-                false => 0.0,
+                false => -c[3 * k + 2].clamp(0.0, 1.0),
             }));
         } else {
             surface.extend(std::iter::repeat_n(0.0, n));
@@ -151,7 +152,7 @@ pub fn parse(
         }
         mesh.indices.extend(m.indices.iter().map(|&i| i + base));
     }
-    if surface.iter().any(|&s| s > 0.0) {
+    if surface.iter().any(|&s| s != 0.0) {
         mesh.surface = surface;
     }
     if mesh.indices.is_empty() {
