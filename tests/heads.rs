@@ -237,3 +237,24 @@ fn hair_keeps_clear_of_a_real_head_and_its_shoulders() {
         );
     }
 }
+
+#[test]
+fn skin_tones_are_named_from_light_brown_to_ebony() {
+    let tone = |name: &str| {
+        let text = format!("base = \"bald\"\n[color]\nskin = \"{name}\"\n");
+        afrohair::style::file::parse(&text, "s.toml")
+            .unwrap()
+            .look
+            .skin_color
+    };
+    let tones: Vec<Vec3> = afrohair::style::keys::SKIN_TONES
+        .iter()
+        .map(|t| tone(t.0))
+        .collect();
+    // Darker down the list, and warm (red over green over blue) throughout.
+    for pair in tones.windows(2) {
+        assert!(pair[1].element_sum() < pair[0].element_sum(), "{pair:?}");
+    }
+    assert!(tones.iter().all(|c| c.x > c.y && c.y > c.z));
+    assert_eq!(tone("brown"), preset("bald").unwrap().look.skin_color);
+}

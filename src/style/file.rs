@@ -127,7 +127,21 @@ fn apply_color(c: ColorTable, look: &mut super::Look) -> Result<()> {
         None => {}
     }
     look.spec_color = c.specular.map_or(look.spec_color, rgb);
-    look.skin_color = c.skin.map_or(look.skin_color, rgb);
+    match c.skin {
+        Some(SkinColor::Rgb(v)) => look.skin_color = rgb(v),
+        Some(SkinColor::Named(n)) => {
+            let tone = super::keys::SKIN_TONES.iter().find(|(t, _)| *t == n);
+            let Some((_, v)) = tone else {
+                let names: Vec<&str> = super::keys::SKIN_TONES.iter().map(|t| t.0).collect();
+                return Err(Error::Input(format!(
+                    "color.skin: '{n}' is not a skin tone; use one of {}, or [r, g, b]",
+                    names.join(", ")
+                )));
+            };
+            look.skin_color = rgb(*v);
+        }
+        None => {}
+    }
     look.background = c.background.map_or(look.background, rgb);
     look.scalp_tint = c.scalp_tint.unwrap_or(look.scalp_tint);
     Ok(())

@@ -213,7 +213,7 @@ tables! {
             /// Hair colour.
             hair: Option<HairColor>,
             specular: Option<[f32; 3]> = "specular colour" 0.0..=16.0 each,
-            skin: Option<[f32; 3]> = "skin albedo" 0.0..=1.0 each,
+            skin: Option<SkinColor> = "skin albedo: a tone (`light-brown`, `medium-brown`, `brown`, `dark-brown`, `deep`, `ebony`) or linear `[r, g, b]`" 0.0..=1.0 each,
             background: Option<[f32; 3]> = "background" 0.0..=1.0 each,
             scalp_tint: Option<f32> = "how much the scalp under hair takes the hair colour" 0.0..=1.0,
         }
@@ -405,6 +405,27 @@ pub enum HairColor {
         pheomelanin: f64,
     },
 }
+
+/// A skin colour: a named tone or linear RGB.
+#[derive(Debug, Deserialize, Serialize)]
+#[serde(untagged)]
+pub enum SkinColor {
+    /// One of [`SKIN_TONES`].
+    Named(String),
+    /// Linear RGB albedo.
+    Rgb([f32; 3]),
+}
+
+/// The named skin tones, lightest to darkest: linear RGB albedo of light brown to very
+/// dark skin under afrohair's default three-light rig; `brown` is the presets' default.
+pub const SKIN_TONES: &[(&str, [f32; 3])] = &[
+    ("light-brown", [0.22, 0.11, 0.06]),
+    ("medium-brown", [0.16, 0.08, 0.045]),
+    ("brown", [0.12, 0.062, 0.036]),
+    ("dark-brown", [0.075, 0.036, 0.021]),
+    ("deep", [0.045, 0.022, 0.013]),
+    ("ebony", [0.025, 0.013, 0.008]),
+];
 
 /// The top level's `ambient`.
 pub const AMBIENT: Key = Key {

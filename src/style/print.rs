@@ -5,7 +5,7 @@ use super::file::{
     BraidsTable, CameraTable, ColorTable, ControlTable, CurlyTable, HairColor, HeadTable,
     IlluminationTable, LightTable, MoveTable, ShadowsTable, StraightTable, StyleFile,
 };
-use super::file::{ImportedTable, LayerTable, RegionTable};
+use super::file::{ImportedTable, LayerTable, RegionTable, SkinColor};
 use super::{BraidHair, Hair, StraightHair, Style};
 use crate::model::braids::{CurveKind, EndStyle, Layout};
 use crate::model::curly::CurlyParams;
@@ -94,7 +94,7 @@ pub fn to_file(style: &Style) -> StyleFile {
         color: Some(ColorTable {
             hair: Some(HairColor::Rgb(arr(look.hair_color))),
             specular: Some(arr(look.spec_color)),
-            skin: Some(arr(look.skin_color)),
+            skin: Some(SkinColor::Rgb(arr(look.skin_color))),
             background: Some(arr(look.background)),
             scalp_tint: Some(look.scalp_tint),
         }),

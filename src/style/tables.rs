@@ -14,7 +14,7 @@ pub use super::keys::lights::LightTable;
 pub use super::keys::region::RegionTable;
 pub use super::keys::shadows::ShadowsTable;
 pub use super::keys::straight::{ControlTable, MoveTable, StraightTable};
-pub use super::keys::HairColor;
+pub use super::keys::{HairColor, SkinColor};
 
 /// The file's top level.
 #[derive(Debug, Default, Deserialize, Serialize)]
