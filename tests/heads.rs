@@ -258,3 +258,25 @@ fn skin_tones_are_named_from_light_brown_to_ebony() {
     assert!(tones.iter().all(|c| c.x > c.y && c.y > c.z));
     assert_eq!(tone("brown"), preset("bald").unwrap().look.skin_color);
 }
+
+#[test]
+fn an_obj_of_ones_own_keeps_its_vertex_colours_out_of_the_mask_and_shading() {
+    // The female bust's bytes, loaded as a user's file: its colours are not read as codes,
+    // so the scalp takes the built-in hairline by direction and every surface is skin.
+    let obj = HeadChoice::Female.obj().unwrap();
+    let placement = HeadMesh {
+        obj: ObjSource::File("mine.obj".into()),
+        ..builtin(HeadChoice::Female)
+    };
+    let (mesh, mask, _) =
+        obj_head::parse(obj, "mine.obj", None, &placement, Head::default()).unwrap();
+    let (_, coded, _) = obj_head::load(&builtin(HeadChoice::Female), Head::default()).unwrap();
+    assert!(
+        mesh.surface.is_empty(),
+        "a user's OBJ got eyes or lips from its colours"
+    );
+    assert_ne!(
+        mask, coded,
+        "a user's OBJ took its red channel as the scalp mask"
+    );
+}

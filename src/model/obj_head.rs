@@ -109,7 +109,9 @@ pub fn parse(
     let turn = |n: Vec3| if h.z_up { super::z_up_to_y_up(n) } else { n };
     let mut mesh = Mesh::default();
     let mut texcoords = Vec::new();
-    // A vertex colour's red channel is a scalp mask of its own (the built-in heads').
+    // The built-in heads code their scalp mask and surfaces in their vertex colours; an
+    // OBJ of one's own keeps its colours to itself (they are likely paint, not masks).
+    let coded = matches!(h.obj, ObjSource::Builtin(_));
     let mut colour_mask = Vec::new();
     let mut surface = Vec::new();
     let mut has_normals = true;
@@ -131,7 +133,7 @@ pub fn parse(
                 None
             });
         }
-        if m.vertex_color.len() >= 3 * n {
+        if coded && m.vertex_color.len() >= 3 * n {
             let c = &m.vertex_color;
             colour_mask.extend((0..n).map(|k| c[3 * k].clamp(0.0, 1.0)));
             // Green marks an eye, whose blue is (1 + cos θ) / 2 from the gaze; on skin,
