@@ -156,7 +156,7 @@ fn a_style_picks_its_head_by_model_and_bad_names_are_refused() {
     }
     // `presets --show` writes the head back by name, and it parses to the same style.
     let mut style = preset("bald").unwrap();
-    style.head_mesh = afrohair::style::file::builtin_head(HeadChoice::Female);
+    style.set_head(HeadChoice::Female);
     let text = afrohair::style::print::to_toml(&style);
     assert!(text.contains("model = \"female\""), "{text}");
     let back = afrohair::style::file::parse(&text, "back.toml").unwrap();
@@ -168,7 +168,7 @@ fn a_real_head_renders_a_face_where_the_mannequin_had_none() {
     let gpu = common::gpu();
     let mut style = preset("bald").unwrap();
     let mannequin = common::render(&gpu, &style, 200, 150, None);
-    style.head_mesh = afrohair::style::file::builtin_head(HeadChoice::Female);
+    style.set_head(HeadChoice::Female);
     let bust = common::render(&gpu, &style, 200, 150, None);
     common::assert_clean(&gpu);
     let changed = common::differing(&mannequin, &bust, 30);
@@ -188,7 +188,7 @@ fn a_real_head_renders_a_face_where_the_mannequin_had_none() {
 fn hair_keeps_clear_of_a_real_head_and_its_shoulders() {
     for (name, choice) in HEADS {
         let mut style = preset("twists").unwrap();
-        style.head_mesh = afrohair::style::file::builtin_head(choice);
+        style.set_head(choice);
         let model = afrohair::render::scene::head_model_for(&style).unwrap();
         let body = &*model.body;
         // The field: zero on the surface, negative inside, positive outside.

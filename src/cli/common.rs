@@ -47,7 +47,7 @@ impl StyleSource {
 /// `style` drawn on `head`, where one is given (`--head`).
 pub(crate) fn with_head(mut style: style::Style, head: Option<HeadChoice>) -> style::Style {
     if let Some(h) = head {
-        style.head_mesh = style::file::builtin_head(h);
+        style.set_head(h);
     }
     style
 }

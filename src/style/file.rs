@@ -148,7 +148,7 @@ fn apply_color(c: ColorTable, look: &mut super::Look) -> Result<()> {
 }
 
 /// The head mesh of a built-in head: `None` for the procedural one.
-pub fn builtin_head(choice: HeadChoice) -> Option<crate::model::obj_head::HeadMesh> {
+pub(super) fn builtin_head(choice: HeadChoice) -> Option<crate::model::obj_head::HeadMesh> {
     choice.obj()?;
     Some(crate::model::obj_head::HeadMesh {
         obj: crate::model::obj_head::ObjSource::Builtin(choice),
@@ -177,7 +177,7 @@ fn apply_head(h: HeadTable, style: &mut Style) -> Result<()> {
                 "head: give obj = \"head.obj\" (a mesh of your own) or model (a built-in head), not both".into(),
             ))
         }
-        (None, Some(choice)) if !others => style.head_mesh = builtin_head(choice),
+        (None, Some(choice)) if !others => style.set_head(choice),
         (None, Some(_)) => {
             return Err(Error::Input(
                 "head: scalp_mask, obj_scale, obj_offset_mm and obj_up go with obj = \"head.obj\", not with model".into(),

@@ -405,6 +405,12 @@ of_form! {
 }
 
 impl Style {
+    /// Draws the style on a built-in head (the procedural one, or a bust), in place of its
+    /// own.
+    pub fn set_head(&mut self, choice: crate::model::heads::HeadChoice) {
+        self.head_mesh = file::builtin_head(choice);
+    }
+
     /// Removes every layer of `form` (`straight`, `curly` or `braids`).
     pub fn remove_form(&mut self, form: &str) {
         self.layers.retain(|l| l.hair.form() != form);

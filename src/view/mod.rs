@@ -176,7 +176,7 @@ fn load_style(options: &ViewOptions, preset_index: usize) -> Result<Style> {
         _ => presets::preset(presets::PRESETS[preset_index % presets::PRESETS.len()].name),
     }?;
     if let Some(h) = options.head {
-        style.head_mesh = crate::style::file::builtin_head(h);
+        style.set_head(h);
     }
     Ok(style)
 }
