@@ -134,10 +134,13 @@ fn rings_are_closed() {
 
 #[test]
 fn cornrows_lie_on_the_scalp_and_box_braids_stay_out_of_the_head() {
-    let head = afrohair::model::head::Head::default();
+    let (gpu, renderer) = common::renderer();
     let style = preset("cornrows").unwrap();
     let curve = style.braids().unwrap().curve;
-    let (v, _, _) = mesh(&style);
+    let scene = renderer.prepare(&style).unwrap();
+    let (v, _) = renderer.braid_mesh(&scene).unwrap().unwrap();
+    // The default head's body: the bust's distance field.
+    let head = &scene.head.body;
     let reach = curve.r / curve.f + 2.0 * curve.wisp_radius + curve.r;
     for p in &v {
         let d = head.sdf(Vec3::new(p[0], p[1], p[2]));
@@ -145,18 +148,33 @@ fn cornrows_lie_on_the_scalp_and_box_braids_stay_out_of_the_head() {
             d < reach + 0.002,
             "a cornrow vertex is {d} m off the scalp (reach {reach})"
         );
-        assert!(d > -0.002, "a cornrow vertex is {d} m inside the head");
+        // Pressed onto the scalp: the wisps' undersides dip about 2 mm into it, and the
+        // bust's field is good to about a millimetre.
+        assert!(
+            d > -0.003,
+            "a cornrow vertex at {p:?} is {d} m inside the head"
+        );
     }
-    let (v, _, _) = mesh(&preset("braids").unwrap());
+    let braids = renderer.prepare(&preset("braids").unwrap()).unwrap();
+    let (v, _) = renderer.braid_mesh(&braids).unwrap().unwrap();
+    // The bust ends at its cut; braids hanging past it are below the body, not in it.
+    let bottom = scene
+        .head
+        .mesh
+        .positions
+        .iter()
+        .map(|p| p.y)
+        .fold(f32::MAX, f32::min);
     let inside = v
         .iter()
-        .filter(|p| head.sdf(Vec3::new(p[0], p[1], p[2])) < -0.001)
+        .filter(|p| p[1] > bottom && head.sdf(Vec3::new(p[0], p[1], p[2])) < -0.001)
         .count();
     assert!(
         inside * 1000 < v.len(),
         "{inside} of {} box-braid vertices are inside the body",
         v.len()
     );
+    common::finish(&gpu, (scene, braids, renderer));
 }
 
 fn render(name: &str) -> image::RgbaImage {

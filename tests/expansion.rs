@@ -29,9 +29,9 @@ fn gpu_strands_match_cpu_and_keep_root_length_and_continuity() {
             );
             assert!((g.w - c.w).abs() < 1e-4, "strand {s} point {j} taper");
         }
-        // The root lies on the head surface.
+        // The root lies on the head's surface (the bust's mesh).
         let root = gpu_strand[0].truncate();
-        let on = scene.head.head.sdf(root).abs();
+        let on = common::mesh_distance(&scene.head.mesh, root);
         assert!(on < 5e-4, "strand {s} root is {on} m off the scalp");
         // Every segment has the same length, so the curve is continuous and the length kept.
         let length: f32 = gpu_strand

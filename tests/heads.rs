@@ -7,6 +7,7 @@ mod common;
 use afrohair::model::head::Head;
 use afrohair::model::heads::HeadChoice;
 use afrohair::model::obj_head::{self, HeadMesh, ObjSource};
+use afrohair::shared::{SURFACE_CUT, SURFACE_EYE_MIN};
 use afrohair::style::presets::preset;
 use glam::Vec3;
 
@@ -22,7 +23,8 @@ fn builtin(choice: HeadChoice) -> HeadMesh {
     }
 }
 
-/// The asset's own vertices: position, scalp mask (red) and surface (green: 0.5 eye).
+/// The asset's own vertices: position, scalp mask (red) and surface (green: 0.5 eye, 1 the
+/// bust's cut).
 fn vertices(choice: HeadChoice) -> Vec<(Vec3, f32, f32)> {
     let text = std::str::from_utf8(choice.obj().unwrap()).unwrap();
     text.lines()
@@ -32,6 +34,11 @@ fn vertices(choice: HeadChoice) -> Vec<(Vec3, f32, f32)> {
             (Vec3::new(f[0], f[1], f[2]), f[3], f[4])
         })
         .collect()
+}
+
+/// Whether an asset vertex's green channel marks an eye (0.5), not skin (0) or the cut (1).
+fn is_eye(green: f32) -> bool {
+    (0.25..0.75).contains(&green)
 }
 
 #[test]
@@ -66,11 +73,11 @@ fn the_built_in_heads_load_as_busts_around_the_scalp_centre() {
         );
         // Eyes are part of the head, and the shader knows where on each eyeball a vertex
         // lies: the centre of the gaze (the pupil) faces +z.
-        let eyes = vertices(choice).iter().filter(|v| v.2 > 0.25).count();
+        let eyes = vertices(choice).iter().filter(|v| is_eye(v.2)).count();
         assert!(eyes > 100, "{name}: {eyes} eye vertices");
         let on_eyes: Vec<(Vec3, f32)> = (mesh.positions.iter().copied())
             .zip(mesh.surface.iter().copied())
-            .filter(|&(_, s)| s > 0.5)
+            .filter(|&(_, s)| s > SURFACE_EYE_MIN && s < SURFACE_CUT)
             .collect();
         assert!(
             on_eyes.len() >= eyes,
@@ -78,6 +85,19 @@ fn the_built_in_heads_load_as_busts_around_the_scalp_centre() {
             on_eyes.len()
         );
         assert!(on_eyes.iter().all(|&(_, s)| (1.0..=3.0).contains(&s)));
+        // The bust is closed where it was cut: flat caps, coded as the cut, on the cut
+        // planes (tools/make-heads' CUT_Y, the lowest point, and CUT_X = 0.23 m), facing
+        // down and out.
+        let cut: Vec<usize> = (0..mesh.positions.len())
+            .filter(|&i| mesh.surface[i] == SURFACE_CUT)
+            .collect();
+        assert!(cut.len() > 50, "{name}: {} cut vertices", cut.len());
+        for &i in &cut {
+            let (p, n) = (mesh.positions[i], mesh.normals[i]);
+            let bottom = (p.y - lo.y).abs() < 1e-4 && n.y < -0.999;
+            let side = (p.x.abs() - 0.23).abs() < 1e-4 && n.x * p.x.signum() > 0.999;
+            assert!(bottom || side, "{name}: cut vertex at {p} facing {n}");
+        }
         let pupil = on_eyes.iter().max_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
         let back = on_eyes.iter().min_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
         assert!(
@@ -92,7 +112,7 @@ fn the_built_in_heads_load_as_busts_around_the_scalp_centre() {
 /// Mean scalp mask of the skin vertices in an azimuth band (0 at the face, 90° at the
 /// ears, 180° at the nape) and a height band relative to the eyes.
 fn band(head: &[(Vec3, f32, f32)], az: (f32, f32), dy: (f32, f32)) -> f32 {
-    let eyes: Vec<_> = head.iter().filter(|v| v.2 > 0.25).collect();
+    let eyes: Vec<_> = head.iter().filter(|v| is_eye(v.2)).collect();
     let eye_y = eyes.iter().map(|v| v.0.y).sum::<f32>() / eyes.len() as f32;
     let m: Vec<f32> = head
         .iter()
@@ -167,6 +187,7 @@ fn a_style_picks_its_head_by_model_and_bad_names_are_refused() {
 fn a_real_head_renders_a_face_where_the_mannequin_had_none() {
     let gpu = common::gpu();
     let mut style = preset("bald").unwrap();
+    style.set_head(HeadChoice::Procedural);
     let mannequin = common::render(&gpu, &style, 200, 150, None);
     style.set_head(HeadChoice::Female);
     let bust = common::render(&gpu, &style, 200, 150, None);

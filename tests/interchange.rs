@@ -171,9 +171,10 @@ fn export_writes_strands_wisps_caps_and_head() {
         obj.lines().filter(|l| l.starts_with("l ")).count(),
         hair.strands.len()
     );
-    // Every fringe strand is rooted on the front of the head (+z, above the eyes).
+    // Every fringe strand is rooted on the front of the head (+z), above the ends of the
+    // sideburns (the bust's hairline reaches 3 cm below its eyes, at y = -0.018 m).
     for s in &hair.strands {
-        assert!(s[0].z > 0.0 && s[0].y > 0.0, "a root at {:?}", s[0]);
+        assert!(s[0].z > 0.0 && s[0].y > -0.048, "a root at {:?}", s[0]);
     }
     let braids = std::fs::read_to_string(dir.join("braids.obj")).unwrap();
     let faces = braids.lines().filter(|l| l.starts_with("f ")).count() as u64;

@@ -89,8 +89,20 @@ fn straight_hair_covers_top_and_back_and_differs_from_bald() {
         ..Camera::default()
     };
     let hair_top = common::render(&gpu, &straight, W, H, Some(top));
-    let (crown, _) = hair_fraction(&hair_top, W * 2 / 5, H * 2 / 5, W * 3 / 5, H * 3 / 5);
-    assert!(crown > 0.8, "crown is {crown} hair");
+    let bald_top = common::render(&gpu, &bald, W, H, Some(top));
+    // Covered: the hair changes the bald crown (skin and background) nearly everywhere.
+    // Hair pixels are told by that change, not by colour, since lit highlights come close to
+    // the background's grey.
+    let (mut covered, mut all) = (0, 0);
+    for y in H * 2 / 5..H * 3 / 5 {
+        for x in W * 2 / 5..W * 3 / 5 {
+            let (a, b) = (hair_top.get_pixel(x, y), bald_top.get_pixel(x, y));
+            all += 1;
+            covered += (0..3).any(|c| (a[c] as i32 - b[c] as i32).abs() > 30) as u32;
+        }
+    }
+    let crown = covered as f32 / all as f32;
+    assert!(crown > 0.9, "crown is {crown} hair");
     common::assert_clean(&gpu);
 }
 

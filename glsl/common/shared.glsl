@@ -36,6 +36,13 @@
 // Strand points read by the strand raster pass.
 #define BIND_STRANDS 1
 
+// A head vertex's surface code (Mesh::surface) above which it is an eye: 2 + the cosine
+// of its angle from the gaze. Skin is 0, down to -1 on the lips.
+#define SURFACE_EYE_MIN 0.5
+// A head vertex's surface code on a bust's flat cut: drawn as skin, and not part of the body
+// that hair keeps clear of (braids may hang past it).
+#define SURFACE_CUT 5.0
+
 // Length under which a cross product or L+V of unit vectors counts as zero.
 #define ILLUM_DEGENERATE 0.000001
 

@@ -4,6 +4,7 @@
 //! avoid whichever head the style is drawn on.
 
 use super::head::{Head, Mesh};
+use crate::shared::SURFACE_CUT;
 use glam::{UVec3, Vec3};
 
 /// A body hair must stay outside of.
@@ -41,10 +42,12 @@ impl Body for Head {
     }
 }
 
-/// A mesh's signed distance on a grid: each node holds the distance to the nearest mesh
-/// vertex, signed by that vertex's normal, found by sweeping nearest vertices across the
-/// grid (a vector distance transform). Accurate to about the mesh's vertex spacing, which
-/// is what a margin of a few millimetres needs; trilinear between nodes.
+/// A mesh's signed distance on a grid: each node holds the distance to the nearest of
+/// points sampled over the mesh's triangles every [`SURFACE_SPACING`], signed by that
+/// point's normal, found by sweeping nearest points across the grid (a vector distance
+/// transform). Sampling the triangles, not just the vertices, keeps it accurate to about a
+/// millimetre where the mesh is coarse (a bust's crown has centimetre-wide quads), which is
+/// what a margin of a few millimetres needs; trilinear between nodes.
 pub struct MeshField {
     origin: Vec3,
     cell: f32,
@@ -55,12 +58,42 @@ pub struct MeshField {
 /// Grid spacing of a mesh's field, metres.
 pub const FIELD_CELL: f32 = 0.004;
 
+/// Largest spacing of the points sampled over a mesh's triangles for its field, metres.
+pub const SURFACE_SPACING: f32 = 0.002;
+
+/// Points over every triangle of `mesh`, at most [`SURFACE_SPACING`] apart, each with its
+/// interpolated normal. A bust's flat cut is left out: it is where the model ends, not a
+/// surface for hair to rest on, and its edge would turn the field's sign around the rim.
+fn surface_points(mesh: &Mesh) -> (Vec<Vec3>, Vec<Vec3>) {
+    let (mut points, mut normals) = (Vec::new(), Vec::new());
+    let cut = |i: usize| mesh.surface.get(i).is_some_and(|&s| s >= SURFACE_CUT);
+    for t in mesh.indices.chunks_exact(3) {
+        let [a, b, c] = [t[0], t[1], t[2]].map(|i| i as usize);
+        if cut(a) && cut(b) && cut(c) {
+            continue;
+        }
+        let [pa, pb, pc] = [a, b, c].map(|i| mesh.positions[i]);
+        let [na, nb, nc] = [a, b, c].map(|i| mesh.normals[i]);
+        let longest = pa.distance(pb).max(pb.distance(pc)).max(pc.distance(pa));
+        let n = ((longest / SURFACE_SPACING).ceil() as u32).max(1);
+        for i in 0..=n {
+            for j in 0..=n - i {
+                let (u, v) = (i as f32 / n as f32, j as f32 / n as f32);
+                let w = 1.0 - u - v;
+                points.push(pa * w + pb * u + pc * v);
+                normals.push((na * w + nb * u + nc * v).normalize_or(na));
+            }
+        }
+    }
+    (points, normals)
+}
+
 impl MeshField {
     /// The field of `mesh` (outward normals), over its bounds and a margin of 4 cm.
     pub fn new(mesh: &Mesh) -> MeshField {
         let cell = FIELD_CELL;
-        let (lo, hi) = mesh
-            .positions
+        let (positions, normals) = surface_points(mesh);
+        let (lo, hi) = positions
             .iter()
             .fold((Vec3::MAX, Vec3::MIN), |(lo, hi), &p| {
                 (lo.min(p), hi.max(p))
@@ -69,15 +102,15 @@ impl MeshField {
         let dims = ((hi + Vec3::splat(0.04) - origin) / cell).ceil().as_uvec3() + 1;
         let at = |i: UVec3| ((i.z * dims.y + i.y) * dims.x + i.x) as usize;
         let count = (dims.x * dims.y * dims.z) as usize;
-        // Seed every node next to a vertex with it, then sweep nearest vertices along each
+        // Seed every node next to a point with it, then sweep nearest points along each
         // axis both ways, twice.
         let mut nearest = vec![u32::MAX; count];
-        for (k, &p) in mesh.positions.iter().enumerate() {
+        for (k, &p) in positions.iter().enumerate() {
             let i = ((p - origin) / cell).round().as_uvec3().min(dims - 1);
             let slot = &mut nearest[at(i)];
             let node = origin + i.as_vec3() * cell;
             let closer = *slot == u32::MAX
-                || mesh.positions[*slot as usize].distance_squared(node) > p.distance_squared(node);
+                || positions[*slot as usize].distance_squared(node) > p.distance_squared(node);
             if closer {
                 *slot = k as u32;
             }
@@ -86,8 +119,8 @@ impl MeshField {
         let better = |nearest: &[u32], here: UVec3, from: u32| {
             from != u32::MAX
                 && (nearest[at(here)] == u32::MAX
-                    || mesh.positions[from as usize].distance_squared(node(here))
-                        < mesh.positions[nearest[at(here)] as usize].distance_squared(node(here)))
+                    || positions[from as usize].distance_squared(node(here))
+                        < positions[nearest[at(here)] as usize].distance_squared(node(here)))
         };
         for _ in 0..2 {
             for axis in 0..3 {
@@ -109,12 +142,8 @@ impl MeshField {
                     n as u32 / (dims.x * dims.y),
                 );
                 let v = nearest[n] as usize;
-                let d = node(i) - mesh.positions[v];
-                let sign = if d.dot(mesh.normals[v]) < 0.0 {
-                    -1.0
-                } else {
-                    1.0
-                };
+                let d = node(i) - positions[v];
+                let sign = if d.dot(normals[v]) < 0.0 { -1.0 } else { 1.0 };
                 sign * d.length()
             })
             .collect();

@@ -221,8 +221,9 @@ pub fn spines(head: &dyn Body, scalp: &Scalp, layout: &Layout, curve: &CurvePara
                         let u = j as f32 / steps as f32;
                         let uv = Vec2::new(u, v0 + wave * (std::f32::consts::PI * u).sin());
                         let s = scalp.sample(uv);
-                        if s.mask < 0.5 {
-                            // A row ends where the hairline does; it never jumps a gap.
+                        if s.mask < 0.05 {
+                            // A row runs from the hairline's soft edge to the nape; it never
+                            // jumps a gap.
                             if pts.is_empty() {
                                 continue;
                             }

@@ -26,8 +26,8 @@ pub struct Mesh {
     /// Unit normals.
     pub normals: Vec<Vec3>,
     /// What each vertex's surface is, for shading: 0 skin, down to −1 lips; on an eye, 2 +
-    /// the cosine of its angle from the gaze (sclera, iris and pupil by angle). Empty: all
-    /// skin.
+    /// the cosine of its angle from the gaze (sclera, iris and pupil by angle);
+    /// [`SURFACE_CUT`](crate::shared::SURFACE_CUT) on a bust's flat cut. Empty: all skin.
     pub surface: Vec<f32>,
     /// Triangle indices, counter-clockwise seen from outside.
     pub indices: Vec<u32>,

@@ -7,7 +7,7 @@
 use super::head::{Head, Mesh};
 use super::scalp::{coordinates, hairline_mask, Scalp, ScalpTexel};
 use crate::error::{Error, Result};
-use crate::shared::SCALP_MAP_RES;
+use crate::shared::{SCALP_MAP_RES, SURFACE_CUT};
 use glam::{Vec2, Vec3};
 use std::path::PathBuf;
 
@@ -136,11 +136,12 @@ pub fn parse(
         if coded && m.vertex_color.len() >= 3 * n {
             let c = &m.vertex_color;
             colour_mask.extend((0..n).map(|k| c[3 * k].clamp(0.0, 1.0)));
-            // Green marks an eye, whose blue is (1 + cos θ) / 2 from the gaze; on skin,
-            // blue is how much it is lip.
-            surface.extend((0..n).map(|k| match c[3 * k + 1] > 0.25 {
-                true => 2.0 + (2.0 * c[3 * k + 2] - 1.0).clamp(-1.0, 1.0),
-                false => -c[3 * k + 2].clamp(0.0, 1.0),
+            // Green marks an eye (0.5), whose blue is (1 + cos θ) / 2 from the gaze, or the
+            // bust's cut (1); on skin, blue is how much it is lip.
+            surface.extend((0..n).map(|k| match c[3 * k + 1] {
+                g if g > 0.75 => SURFACE_CUT,
+                g if g > 0.25 => 2.0 + (2.0 * c[3 * k + 2] - 1.0).clamp(-1.0, 1.0),
+                _ => -c[3 * k + 2].clamp(0.0, 1.0),
             }));
         } else {
             surface.extend(std::iter::repeat_n(0.0, n));

@@ -5,6 +5,7 @@ use super::{IlluminationMode, Light, Look, StraightHair, Style};
 use crate::error::{Error, Result};
 use crate::model::control_hairs::CombParams;
 use crate::model::head::Head;
+use crate::model::heads::HeadChoice;
 use crate::render::camera::Camera;
 use crate::shading::Illumination;
 use glam::Vec3;
@@ -189,13 +190,13 @@ pub fn straight_hair() -> StraightHair {
     }
 }
 
-/// The `bald` base: the default head, camera, look and shadows, and no hair (so no scalp
-/// tint where hair would grow).
+/// The `bald` base: the default head (a built-in bust), camera, look and shadows, and no
+/// hair (so no scalp tint where hair would grow).
 pub fn bald() -> Style {
     Style {
         name: "bald".to_string(),
         head: Head::default(),
-        head_mesh: None,
+        head_mesh: super::file::builtin_head(HeadChoice::default()),
         camera: Camera::default(),
         look: Look {
             scalp_tint: 0.0,
