@@ -201,3 +201,30 @@ fn explicit_coils_render_through_the_strand_path() {
     );
     common::assert_clean(&gpu);
 }
+
+/// The soft silhouette edge of a preset seen from the front at 640×480 (see
+/// `common::soft_edge`).
+fn front_soft_edge(gpu: &afrohair::gpu::Gpu, name: &str) -> f32 {
+    let style = preset(name).unwrap();
+    let mut bald = preset("bald").unwrap();
+    bald.head_mesh = style.head_mesh.clone();
+    let camera = Camera {
+        yaw: 0.0,
+        ..style.camera
+    };
+    let hair = common::render(gpu, &style, 640, 480, Some(camera));
+    let head = common::render(gpu, &bald, 640, 480, Some(camera));
+    common::soft_edge(&hair, &head)
+}
+
+#[test]
+fn curly_presets_have_a_soft_silhouette() {
+    let gpu = common::gpu();
+    for name in ["curly", "twa", "afro"] {
+        let edge = front_soft_edge(&gpu, name);
+        eprintln!("{name}: soft edge {edge:.2} px");
+        // A halo several pixels wide, not a hard cut.
+        assert!(edge >= 3.0, "{name}: soft edge {edge:.2} px");
+    }
+    common::assert_clean(&gpu);
+}

@@ -32,7 +32,12 @@ struct Strand {
     float radius, pitch, phase, hand;
     float skip_at, switch_at;
     float end;  // mm: strands end unevenly, so the outer shells thin out
+    float wander;        // mm: how far the coil's axis strays sideways (kinks, not springs)
+    vec2 wander_phase;
 };
+
+// Heights (mm per radian) over which a coil's axis wanders, in coil pitches.
+const float WANDER_PITCHES = 2.5;
 
 Strand coil_strand(CoilParams p, uint i) {
     uint r = rng_new(p.seed, i);
@@ -58,7 +63,25 @@ Strand coil_strand(CoilParams p, uint i) {
     s.skip_at = rng_uniform(r) < p.skip ? rng_uniform(r) * p.height : 1e9;
     s.switch_at = rng_uniform(r) < p.switchback ? rng_uniform(r) * p.height : 1e9;
     s.end = p.height * (1.0 - COIL_TIP_SPREAD * rng_uniform(r));
+    // Drawn last, so the strands' other draws stay as they were.
+    // Tall hair strays further: over a 12 cm afro a coil drifts by millimetres.
+    s.wander = (1.2 * p.coil_radius + 0.03 * p.height) * p.randomness * rng_uniform(r);
+    s.wander_phase = TAU * vec2(rng_uniform(r), rng_uniform(r));
     return s;
+}
+
+// Where strand s's coil axis is at height z: its root, its lean, and a slow sideways wander
+// that bends the coil as natural hair kinks, so tall styles do not read as straight
+// radial fibres.
+vec2 coil_axis(CoilParams p, Strand s, float z) {
+    float w = z / (WANDER_PITCHES * p.pitch);
+    vec2 wave = vec2(sin(w + s.wander_phase.x), sin(0.71 * w + s.wander_phase.y));
+    return s.root + s.lean * z + s.wander * (wave - sin(s.wander_phase));
+}
+
+// The most the axis moves sideways per mm of height (for culling).
+float coil_axis_slope(CoilParams p, Strand s) {
+    return length(s.lean) + 1.5 * s.wander / (WANDER_PITCHES * p.pitch);
 }
 
 // Position (tile mm) of strand s at height z above the scalp.
@@ -68,7 +91,7 @@ vec3 coil(CoilParams p, Strand s, float z) {
     // Spongy root region: the coil opens up over the first `spongy` mm.
     float open = p.spongy > 0.0 ? smoothstep(0.0, p.spongy, z) : 1.0;
     float r = s.radius * (0.25 + 0.75 * open);
-    return vec3(s.root + s.lean * z + r * vec2(cos(theta), sin(theta)), z);
+    return vec3(coil_axis(p, s, z) + r * vec2(cos(theta), sin(theta)), z);
 }
 
 #endif

@@ -57,6 +57,10 @@
 #define SHELLGEN_LOCAL 8
 // Sub-segments per strand and slab when slicing the coils.
 #define SHELLGEN_STEPS 8
+// Curly hair shorter than this (m) is sparse: the shells thin out with it and the scalp
+// under it shows its skin (a fade's gradient, the thinning at a soft hairline). Below an
+// eighth of it there is no hair to see.
+#define SHORT_HAIR_M 0.006
 // Natural hair is uneven in length: each coiled strand ends between (1 − this) and 1 of
 // the hair height, so the outer shells thin out into a soft, broken silhouette.
 #define COIL_TIP_SPREAD 0.35

@@ -32,8 +32,8 @@ void main() {
         Strand s = coil_strand(p, i);
         if (z0 >= s.end) continue;
         // Skip strands whose coil cannot reach this texel within the slab.
-        float reach = s.radius + half_width + length(s.lean) * slab + aa;
-        if (length(wrap(texel - s.root - s.lean * z0)) > reach) continue;
+        float reach = s.radius + half_width + coil_axis_slope(p, s) * slab + aa;
+        if (length(wrap(texel - coil_axis(p, s, z0))) > reach) continue;
         vec3 a = coil(p, s, z0);
         for (int k = 1; k <= SHELLGEN_STEPS; ++k) {
             float z = z0 + slab * float(k) / float(SHELLGEN_STEPS);

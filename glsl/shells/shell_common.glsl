@@ -16,6 +16,12 @@ layout(push_constant) uniform ShellDraw {
     uint fins;           // 1: fins take over at grazing angles
 } draw;
 
+// How much of its full density curly hair of local height `h` (m) shows: short hair is
+// sparse, so fades show a gradient to the skin and a soft hairline thins out.
+float short_hair_cover(float h) {
+    return smoothstep(0.125 * SHORT_HAIR_M, SHORT_HAIR_M, h);
+}
+
 // Self-shadowing (§4.1): layers nearer the scalp are darker. `frac` is 0 at the scalp and
 // 1 at the outermost shell.
 float self_shadow(float frac) {
@@ -57,6 +63,16 @@ vec4 coil_volume_grad(vec2 st, float layer, vec2 dx, vec2 dy) {
     b.xy = transpose(SECOND_TILE) * b.xy / 0.885;
     float o = 1.0 - (1.0 - a.w) * (1.0 - b.w);
     return vec4(a.w >= b.w ? a.xyz : b.xyz, o);
+}
+
+// Texture gradients with their anisotropy limited to `max_ratio`: the longer one is
+// shortened, so a shell seen obliquely keeps its coils sharp along the short axis instead of
+// blurring into a smooth, plastic band (a cheap stand-in for anisotropic filtering).
+void limit_anisotropy(inout vec2 dx, inout vec2 dy, float max_ratio) {
+    float lx = length(dx), ly = length(dy);
+    float limit = max_ratio * max(min(lx, ly), 1e-8);
+    if (lx > limit) dx *= limit / lx;
+    if (ly > limit) dy *= limit / ly;
 }
 
 // A tile-frame tangent turned into the world frame (tu along u, n out of the scalp).

@@ -13,7 +13,9 @@ layout(location = 0) out vec4 out_color;
 
 void main() {
     vec3 n = normalize(normal);
-    vec4 volume = coil_volume_grad(st, layer, dFdx(st), dFdy(st));
+    vec2 dx = dFdx(st), dy = dFdy(st);
+    limit_anisotropy(dx, dy, 2.0);
+    vec4 volume = coil_volume_grad(st, layer, dx, dy);
     float o = volume.w * clamp(mask, 0.0, 1.0);
     float facing = dot(n, normalize(frame.eye.xyz - world_pos));
     // Blending within one shell is unordered: the far side of a tall shell, seen from

@@ -22,7 +22,7 @@ void main() {
     world_pos = in_position_mask.xyz + normal * (in_normal_height.w * frac);
     tangent_u = in_tangent.xyz;
     st = in_st.xy;
-    mask = in_position_mask.w;
+    mask = in_position_mask.w * short_hair_cover(in_normal_height.w);
     // Hair shadows per vertex in the soft modes (the grid is about 2 mm; see osm.glsl).
     shadows = SHADOWS_PER_VERTEX ? light_shadows(world_pos) : vec4(1.0);
     gl_Position = frame.view_proj * vec4(world_pos, 1.0);

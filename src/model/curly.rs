@@ -3,6 +3,7 @@
 //! the GPU (`glsl/shell_gen/shell_gen.comp`); the CPU only sets parameters.
 
 use super::scalp::{Scalp, ScalpPoint};
+use crate::shared::SHORT_HAIR_M;
 use glam::{Vec2, Vec3};
 
 /// Type-4 curl patterns. Coil sizes follow Lifted Curls (Shi et al., SCA 2023: type-4 coil
@@ -40,18 +41,44 @@ impl ShellShading {
     }
 }
 
-/// The overall shape of a curly style: where hair grows and how high.
+/// The overall shape of a curly style: an outer surface, from which each shell's height
+/// over every scalp point follows (`height` is its thickness where it is fullest).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum CurlyShape {
-    /// A short natural cut of even height (Fig. 1a).
+    /// A short natural cut of even height (Fig. 1a; a teeny weeny afro at 2–3 cm).
     Short,
-    /// A rounded afro: the outer surface is an ellipsoid around the head.
+    /// A round afro: the outer surface is an ellipsoid around the cranium, `height` out
+    /// from the crown, reaching down over the ears to the nape.
     Afro,
-    /// A tapered fade: full on top, down to a few millimetres at the sides and nape.
+    /// A tapered afro: round and full on top, tapering to short at the sides and nape.
+    Tapered,
+    /// A high-top fade: a tall, flat-topped block over sides faded to the skin.
+    HighTop,
+    /// A fade: full on top, with a visible gradient down to the skin at the sides and nape.
     Fade,
     /// An afro puff: hair gathered into a ball on the back of the crown, `height` thick
-    /// at its fullest (give the layer a region over the back of the head).
+    /// at its fullest; elsewhere the hair lies slicked back.
     Puff,
+    /// Two afro puffs, one on each side of the crown.
+    Puffs,
+}
+
+impl CurlyShape {
+    /// Whether the shape fades to the skin somewhere, so the scalp under it must show
+    /// through where its hair is short (see [`scalp_cover`]).
+    pub fn fades(self) -> bool {
+        matches!(self, CurlyShape::HighTop | CurlyShape::Fade)
+    }
+
+    /// The point the shells lean away from (see `shell_direction`). An afro's is above the
+    /// cranium's centre, so that low on the sides and at the nape its hair leans down and
+    /// the volume rounds under beside the face and over the ears.
+    pub fn offset_centre(self, head: &super::head::Head) -> Vec3 {
+        match self {
+            CurlyShape::Afro => head.cranium_center() + Vec3::new(0.0, 0.04, 0.0) * head.scale,
+            _ => head.cranium_center(),
+        }
+    }
 }
 
 /// Parameters of curly hair, in millimetres where they are lengths.
@@ -93,6 +120,12 @@ pub struct CurlyParams {
     pub shadow_gamma: f32,
     /// Silhouette fins on (Lengyel 2001).
     pub fins: bool,
+    /// Stray coils per cm² of scalp standing out past the outer shell: the frizz halo
+    /// ([`super::frizz`]). 0: none, as in the paper.
+    pub frizz: f32,
+    /// A crisp line-up: the hair ends sharply at the hairline at full height, as a barber
+    /// cuts a fade's edge, instead of thinning out over the last few millimetres.
+    pub line_up: bool,
     /// Draw as explicit coiled strands instead of shells (for comparison).
     pub explicit: bool,
 }
@@ -124,6 +157,8 @@ impl CoilType {
             shadow_floor: 0.25,
             shadow_gamma: 1.0,
             fins: true,
+            line_up: false,
+            frizz: 0.0,
             explicit: false,
         }
     }
@@ -344,16 +379,37 @@ pub const HAIRLINE_RAMP: f32 = 0.03;
 /// Local hair height (m) of a shape at a scalp point `hairline_m` metres inside the hairline.
 /// Near the hairline the hair is shorter, so a tall style slopes down to the skin instead of
 /// ending in a wall or a step.
-pub fn shape_height(
-    shape: CurlyShape,
-    height_m: f32,
-    scalp: &Scalp,
-    uv: Vec2,
-    hairline_m: f32,
-) -> f32 {
-    let t = (hairline_m / HAIRLINE_RAMP).clamp(0.0, 1.0);
-    let edge = 0.2 + 0.8 * t * t * (3.0 - 2.0 * t);
-    edge * shape_profile(shape, height_m, scalp, uv)
+/// With a line-up the ramp is a few millimetres, a barber's crisp edge.
+pub fn shape_height(params: &CurlyParams, scalp: &Scalp, uv: Vec2, hairline_m: f32) -> f32 {
+    let ramp = if params.line_up {
+        LINE_UP_RAMP
+    } else {
+        HAIRLINE_RAMP
+    };
+    let t = (hairline_m / ramp).clamp(0.0, 1.0);
+    // A tall style's hair is long at the hairline too, combed out into the volume.
+    let floor = (0.2 + params.height / 200.0).min(0.6);
+    let edge = floor + (1.0 - floor) * t * t * (3.0 - 2.0 * t);
+    edge * shape_profile(params.shape, params.height / 1000.0, scalp, uv)
+}
+
+/// Distance over the head from the hairline (m) over which a line-up reaches full height.
+pub const LINE_UP_RAMP: f32 = 0.004;
+
+/// How much of the scalp under curly hair at `uv` takes the hair's colour: 1 where the
+/// hair is thick enough to hide it, falling to 0 where a fade takes it to the skin, as the
+/// shells thin out (`short_hair_cover` in glsl/shells/shell_common.glsl).
+pub fn scalp_cover(params: &CurlyParams, scalp: &Scalp, uv: Vec2) -> f32 {
+    if !params.shape.fades() {
+        return 1.0;
+    }
+    let h = shape_profile(params.shape, params.height / 1000.0, scalp, uv);
+    smoothstep(0.125 * SHORT_HAIR_M, SHORT_HAIR_M, h)
+}
+
+fn smoothstep(e0: f32, e1: f32, x: f32) -> f32 {
+    let t = ((x - e0) / (e1 - e0)).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
 }
 
 /// The direction shells are offset along at a scalp point. The surface normal alone folds
@@ -413,30 +469,75 @@ fn exit_distance(p: Vec3, d: Vec3, c: Vec3, radii: Vec3) -> f32 {
     (-b + disc.sqrt()) / (2.0 * a)
 }
 
+/// Distance from `p` along unit `d` to where the ray leaves the vertical elliptic cylinder
+/// (axis through `c`, `radii` in x and z) capped above at height `top`.
+fn exit_block(p: Vec3, d: Vec3, c: Vec3, radii: Vec2, top: f32) -> f32 {
+    let to_top = if d.y > 1e-4 {
+        (top - p.y) / d.y
+    } else {
+        f32::MAX
+    };
+    let flat = |v: Vec3| Vec2::new(v.x, v.z) / radii;
+    let (o, dd) = (flat(p - c), flat(d));
+    let (a, b, cc) = (dd.dot(dd), 2.0 * o.dot(dd), o.dot(o) - 1.0);
+    let to_side = if a > 1e-8 {
+        (-b + (b * b - 4.0 * a * cc).max(0.0).sqrt()) / (2.0 * a)
+    } else {
+        f32::MAX
+    };
+    to_top.min(to_side).max(0.0)
+}
+
+/// A shape's hair height (m) at a scalp point, before the hairline ramp: the distance
+/// along the shells' offset direction out to the shape's outer surface.
+// Long: one arm per shape, each its outer surface in a few lines.
 fn shape_profile(shape: CurlyShape, height_m: f32, scalp: &Scalp, uv: Vec2) -> f32 {
     let p = scalp.sample(uv);
+    let s = scalp.head.scale;
+    let cranium = scalp.head.cranium_center();
+    // Measured along the direction the shells are offset in, so the outside is the surface.
+    let d = shell_direction(&p, shape.offset_centre(&scalp.head), height_m);
+    let y = p.position.y - cranium.y;
     match shape {
         CurlyShape::Short => height_m,
         CurlyShape::Afro => {
-            // Distance along the normal to an ellipsoid around the cranium, so the outside
-            // is round; `height` is the thickness on top of the crown.
-            let c = scalp.head.cranium_center() + Vec3::new(0.0, 0.01, -0.01);
-            let radii = Vec3::new(0.074, 0.086, 0.098) * scalp.head.scale + Vec3::splat(height_m);
-            exit_distance(p.position, p.normal, c, radii).clamp(0.003, 1.5 * height_m)
+            // An ellipsoid around the cranium, raised a little: round from every side,
+            // over the ears and down to the nape.
+            let c = cranium + Vec3::new(0.0, -0.005, -0.015) * s;
+            let radii = Vec3::new(0.074, 0.086, 0.098) * s + Vec3::splat(height_m);
+            exit_distance(p.position, d, c, radii).clamp(0.003, 1.5 * height_m)
         }
-        CurlyShape::Puff => {
-            // A ball centred behind and above the occiput: the hair rises steeply from the
-            // gathered edge and rounds off at the back.
-            let s = scalp.head.scale;
-            let c = scalp.head.cranium_center() + Vec3::new(0.0, 0.03, -0.085) * s;
+        CurlyShape::Tapered => {
+            // The afro's round top, tapering from the temples down to 8 mm at the sides
+            // and nape.
+            let c = cranium + Vec3::new(0.0, 0.01, -0.01) * s;
+            let radii = Vec3::new(0.074, 0.086, 0.098) * s + Vec3::splat(height_m);
+            let round = exit_distance(p.position, d, c, radii).clamp(0.003, 1.5 * height_m);
+            let taper = smoothstep(-0.03 * s, 0.055 * s, y);
+            0.008_f32.min(round) + (round - 0.008).max(0.0) * taper
+        }
+        CurlyShape::HighTop => {
+            // A block: a flat top `height` above the crown, sides standing straight up from
+            // just outside the head, and below the temples a fade to the skin.
+            let top = 0.088 * s + height_m;
+            let block = exit_block(p.position, d, cranium, Vec2::new(0.088, 0.108) * s, top);
+            let fade = smoothstep(-0.025 * s, 0.035 * s, y);
+            0.0005 + (block.clamp(0.003, 1.5 * height_m) - 0.0005) * fade
+        }
+        CurlyShape::Puff | CurlyShape::Puffs => {
+            // A ball (or one on each side) above the crown: the hair rises steeply from
+            // where it is gathered and rounds off; away from it, it lies slicked down.
+            let c = match shape {
+                CurlyShape::Puff => cranium + Vec3::new(0.0, 0.03, -0.085) * s,
+                _ => cranium + Vec3::new(0.072 * p.position.x.signum(), 0.055, -0.02) * s,
+            };
             let r = 0.035 * s + height_m;
-            exit_distance(p.position, p.normal, c, Vec3::splat(r)).clamp(0.003, 2.0 * height_m)
+            exit_distance(p.position, d, c, Vec3::splat(r)).clamp(0.003, 2.0 * height_m)
         }
         CurlyShape::Fade => {
-            // Full above the temples, fading to 3 mm at the sides and nape.
-            let y = p.position.y - scalp.head.cranium_center().y;
-            let t = ((y - 0.0) / 0.05).clamp(0.0, 1.0);
-            0.003 + (height_m - 0.003) * t * t * (3.0 - 2.0 * t)
+            // Full on top, through a gradient several centimetres tall down to half a
+            // millimetre (the skin shows through: `scalp_cover`) at the sides and nape.
+            0.0005 + (height_m - 0.0005) * smoothstep(-0.03 * s, 0.045 * s, y)
         }
     }
 }
@@ -447,7 +548,6 @@ fn shape_profile(shape: CurlyShape, height_m: f32, scalp: &Scalp, uv: Vec2) -> f
 pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
     let n = SHELL_GRID;
     let tile_m = params.tile / 1000.0;
-    let height_m = params.height / 1000.0;
     let at = |i: usize, j: usize| j * (n + 1) + i;
     let uv = |i: usize, j: usize| Vec2::new(i as f32 / n as f32, j as f32 / n as f32);
     let points: Vec<_> = (0..=n)
@@ -479,11 +579,11 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
         }
     }
     let hairline = hairline_distance(&points, n);
-    let centre = scalp.head.cranium_center();
+    let centre = params.shape.offset_centre(&scalp.head);
     let mut mesh = ShellMesh::default();
     for (k, p) in points.iter().enumerate() {
         let (i, j) = (k % (n + 1), k / (n + 1));
-        let h = shape_height(params.shape, height_m, scalp, uv(i, j), hairline[k]);
+        let h = shape_height(params, scalp, uv(i, j), hairline[k]);
         let v = ShellVertex {
             position: p.position.extend(p.mask).to_array(),
             normal: shell_direction(p, centre, h).extend(h).to_array(),

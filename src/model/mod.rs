@@ -4,6 +4,7 @@ pub mod body;
 pub mod braids;
 pub mod control_hairs;
 pub mod curly;
+pub mod frizz;
 pub mod head;
 pub mod heads;
 pub mod obj_head;

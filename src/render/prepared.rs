@@ -108,7 +108,12 @@ impl PreparedScene {
 /// The hair mask of every head vertex: the hairline, limited to the union of the layers'
 /// regions, so the scalp takes the hair colour only where some layer grows.
 pub(super) fn scalp_mask(style: &Style, head: &HeadModel) -> Vec<f32> {
-    if style.layers.is_empty() || style.layers.iter().any(|l| l.region.is_all()) {
+    let fades = |l: &crate::style::HairLayer| match &l.hair {
+        crate::style::Hair::Curly(c) => c.shape.fades(),
+        _ => false,
+    };
+    let whole = |l: &crate::style::HairLayer| l.region.is_all() && !fades(l);
+    if style.layers.is_empty() || style.layers.iter().any(whole) {
         return head.mask.clone();
     }
     let centre = head.head.scalp_center();
@@ -121,7 +126,14 @@ pub(super) fn scalp_mask(style: &Style, head: &HeadModel) -> Vec<f32> {
                 style
                     .layers
                     .iter()
-                    .map(|l| l.region.weight(uv))
+                    .map(|l| match &l.hair {
+                        // A fade's scalp shows through where its hair is short.
+                        crate::style::Hair::Curly(c) if c.shape.fades() => {
+                            l.region.weight(uv)
+                                * crate::model::curly::scalp_cover(c, &head.scalp, uv)
+                        }
+                        _ => l.region.weight(uv),
+                    })
                     .fold(0.0, f32::max)
             });
             m * inside

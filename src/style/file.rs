@@ -458,8 +458,10 @@ fn curly_from(
     set(&mut c.switchback, t.switchback);
     set(&mut c.shadow_floor, t.shadow_floor);
     set(&mut c.shadow_gamma, t.shadow_gamma);
+    set(&mut c.frizz, t.frizz);
     c.shells = t.shells.unwrap_or(c.shells);
     c.fins = t.fins.unwrap_or(c.fins);
+    c.line_up = t.line_up.unwrap_or(c.line_up);
     c.explicit = t.explicit.unwrap_or(c.explicit);
     Ok(c)
 }

@@ -309,7 +309,7 @@ tables! {
             region: Option<RegionTable>,
             /// `4a`, `4b` or `4c`: starts from that pattern's measured coils and density.
             coil: Option<String>,
-            /// `short`, `afro`, `fade` or `puff`.
+            /// `short`, `afro`, `tapered`, `high-top`, `fade`, `puff` or `puffs`.
             shape: Option<String>,
             /// `unlit`, `self-shadow` or `full` (Fig. 7).
             shading: Option<String>,
@@ -328,8 +328,11 @@ tables! {
             shells: Option<u32> = "number of shells (the paper needs ≥ 12)" 1..=(crate::shared::MAX_SHELLS),
             shadow_floor: Option<f32> = "brightness of the innermost shell (self-shadowing ramp)" 0.0..=1.0,
             shadow_gamma: Option<f32> = "ramp exponent: brightness = mix(floor, 1, ((i+1)/N)^gamma)" 0.05..=10.0,
+            frizz: Option<f32> = "stray coils per cm² standing out past the outer shell (a frizz halo; at most 4,000 in all)" 0.0..=20.0,
             /// Silhouette fins.
             fins: Option<bool>,
+            /// A crisp line-up at the hairline (fades) instead of a soft edge.
+            line_up: Option<bool>,
             /// Draw as explicit coiled strands.
             explicit: Option<bool>,
         }

@@ -66,9 +66,12 @@ named! {
         "procedural" => Procedural: "the procedural mannequin head";
     }
     CurlyShape {
-        "short" => Short: "a short natural cut of even height";
-        "afro" => Afro: "a rounded afro";
-        "fade" => Fade: "full on top, down to a few millimetres at the sides";
+        "short" => Short: "a short natural cut of even height (a TWA at 2–3 cm)";
+        "afro" => Afro: "a round afro, down over the ears to the nape";
+        "tapered" => Tapered: "full and round on top, tapering to short at the sides and nape";
+        "high-top" => HighTop: "a tall flat top over sides faded to the skin";
+        "fade" => Fade: "full on top, with a visible gradient to the skin at the sides and nape";
         "puff" => Puff: "hair gathered into a ball on the back of the crown";
+        "puffs" => Puffs: "two puffs, one on each side of the crown";
     }
 }

@@ -62,14 +62,39 @@ pub const PRESETS: &[Preset] = &[
         "Short natural 4c coils as 16 textured shells (paper §3.1)"
     ),
     file!(
+        "twa",
+        "",
+        "A teeny weeny afro: 4c coils 25 mm long all over"
+    ),
+    file!(
         "afro",
         "",
-        "A rounded afro of 4b coils, 40 mm on the crown, as 32 shells with fins"
+        "A round afro of 4b coils, 12 cm from the crown, over the ears to the nape, as 48 shells"
+    ),
+    file!(
+        "tapered-afro",
+        "",
+        "A tapered afro: 4b coils full and round on top, short at the sides and nape"
+    ),
+    file!(
+        "high-top-fade",
+        "",
+        "A high-top fade: a 75 mm flat top of 4c coils over sides faded to the skin, lined up"
     ),
     file!(
         "fade",
         "",
-        "A tapered fade: 4c coils full on top, down to 3 mm at the sides and nape"
+        "A fade: 4c coils 18 mm on top, a visible gradient to the skin at the sides, lined up"
+    ),
+    file!(
+        "afro-puffs",
+        "",
+        "Two afro puffs of 4b coils, one on each side of the crown"
+    ),
+    file!(
+        "puff",
+        "",
+        "An afro puff of 4b coils gathered on the back of the crown"
     ),
     file!(
         "twists",

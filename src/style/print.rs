@@ -218,7 +218,9 @@ fn curly_table(p: &CurlyParams, region: Option<RegionTable>) -> CurlyTable {
         shells: Some(p.shells),
         shadow_floor: Some(p.shadow_floor),
         shadow_gamma: Some(p.shadow_gamma),
+        frizz: Some(p.frizz),
         fins: Some(p.fins),
+        line_up: Some(p.line_up),
         explicit: Some(p.explicit),
     }
 }

@@ -195,6 +195,7 @@ fn validate_curly(p: &str, c: &CurlyParams) -> Result<()> {
         (cu::switchback, c.switchback),
         (cu::shadow_floor, c.shadow_floor),
         (cu::shadow_gamma, c.shadow_gamma),
+        (cu::frizz, c.frizz),
     ] {
         key.check_in(p, v)?;
     }

@@ -211,3 +211,53 @@ fn closest_on_triangle(p: glam::Vec3, a: glam::Vec3, b: glam::Vec3, c: glam::Vec
     let denom = 1.0 / (va + vb + vc);
     a + ab * (vb * denom) + ac * (vc * denom)
 }
+
+/// The width in pixels of hair's soft silhouette edge against the background: partially
+/// covered pixels per pixel of outline. `hair` and `bald` are renders with the same camera
+/// and head; only pixels where the bald render shows background count. A pixel's coverage
+/// is its difference from the background over the difference that solid hair makes (the
+/// 90th percentile).
+#[allow(dead_code)]
+pub fn soft_edge(hair: &image::RgbaImage, bald: &image::RgbaImage) -> f32 {
+    let bg = *bald.get_pixel(0, 0);
+    let diff = |a: &image::Rgba<u8>, b: &image::Rgba<u8>| {
+        (0..3)
+            .map(|c| (a[c] as i32 - b[c] as i32).abs())
+            .max()
+            .unwrap() as f32
+    };
+    let (w, h) = hair.dimensions();
+    let open: Vec<bool> = bald.pixels().map(|p| diff(p, &bg) <= 2.0).collect();
+    let d: Vec<f32> = hair.pixels().map(|p| diff(p, &bg)).collect();
+    let mut solid: Vec<f32> = (0..d.len())
+        .filter(|&i| open[i] && d[i] > 10.0)
+        .map(|i| d[i])
+        .collect();
+    if solid.is_empty() {
+        return 0.0;
+    }
+    solid.sort_by(f32::total_cmp);
+    let full = solid[solid.len() * 9 / 10].max(1.0);
+    let alpha: Vec<f32> = d.iter().map(|&x| (x / full).min(1.0)).collect();
+    let (mut partial, mut outline) = (0usize, 0usize);
+    for y in 1..h - 1 {
+        for x in 1..w - 1 {
+            let i = (y * w + x) as usize;
+            if !open[i] {
+                continue;
+            }
+            if alpha[i] > 0.1 && alpha[i] < 0.9 {
+                partial += 1;
+            }
+            let out = |j: usize| open[j] && alpha[j] < 0.5;
+            if alpha[i] >= 0.5
+                && [i - 1, i + 1, i - w as usize, i + w as usize]
+                    .into_iter()
+                    .any(out)
+            {
+                outline += 1;
+            }
+        }
+    }
+    partial as f32 / outline.max(1) as f32
+}

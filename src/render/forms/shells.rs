@@ -4,32 +4,58 @@
 
 use super::{Form, Pass};
 use crate::error::Result;
-use crate::gpu::Gpu;
+use crate::gpu::{Buffer, Gpu};
 use crate::model::curly::CurlyParams;
+use crate::model::frizz;
 use crate::model::scalp::Scalp;
 use crate::render::osm_pass::LightTarget;
 use crate::render::pipelines::ComputePasses;
 use crate::render::shell_gen::ShellTextures;
 use crate::render::shell_pass::ShellBuffers;
+use crate::render::strand_pass::StrandGeometry;
 use crate::style::Style;
 use ash::vk;
 
-/// A curly layer as shells: the mesh and its maps.
+/// A curly layer as shells: the mesh and its maps, and the stray coils of its frizz halo.
 pub struct ShellLayer {
     /// The shell and fin meshes.
     pub buffers: ShellBuffers,
     /// Every shell's opacity and tangent maps.
     pub textures: ShellTextures,
+    /// The frizz halo's strays as strands (STRAND_POINTS points each), their count and
+    /// width; `None` without frizz.
+    pub strays: Option<(Buffer, u32, f32)>,
 }
 
 impl ShellLayer {
     /// The shells of `c` over `scalp`.
     pub fn new(gpu: &Gpu, scalp: &Scalp, c: &CurlyParams, seed: u32) -> Result<ShellLayer> {
         let mesh = crate::model::curly::shell_mesh(scalp, c);
+        let count = frizz::stray_count(c, crate::render::coil_expand::hair_area_cm2(scalp));
+        let points = frizz::strays(&mesh, c, count, seed);
+        let strays = match points.is_empty() {
+            true => None,
+            false => Some((
+                Buffer::with_data(
+                    gpu,
+                    "frizz strays",
+                    &points,
+                    vk::BufferUsageFlags::STORAGE_BUFFER,
+                )?,
+                (points.len() / crate::shared::STRAND_POINTS as usize) as u32,
+                // Somewhat thicker than one strand: a stray is often two or three together.
+                2.0 * c.thickness / 1000.0,
+            )),
+        };
         Ok(ShellLayer {
             buffers: ShellBuffers::new(gpu, &mesh, c)?,
             textures: ShellTextures::new(gpu, c.gen_params(seed))?,
+            strays,
         })
+    }
+
+    fn strays(&self) -> Option<(&Buffer, u32, f32)> {
+        self.strays.as_ref().map(|(b, n, w)| (b, *n, *w))
     }
 }
 
@@ -41,10 +67,17 @@ impl Form for ShellLayer {
         compute.shell_gen.record(gpu, cmd, &self.textures);
     }
     fn draw_light(&self, pass: &Pass, target: LightTarget) {
+        let geometry = match target {
+            LightTarget::Slices => StrandGeometry::Opacity,
+            LightTarget::Depth => StrandGeometry::ShadowDepth,
+        };
+        super::draw_strands(pass, self.strays(), geometry);
         let shells = &pass.p.raster.shells;
         shells.record_osm(pass.draw(), &self.buffers, &self.textures, target);
     }
     fn draw(&self, pass: &Pass, _style: &Style) {
+        // The strays first: they are opaque, and the shells blend over them.
+        super::draw_strands(pass, self.strays(), StrandGeometry::Ribbons);
         let shells = &pass.p.raster.shells;
         shells.record(pass.draw(), &self.buffers, &self.textures);
     }
