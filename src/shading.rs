@@ -46,6 +46,11 @@ pub struct Illumination {
     pub rho_reflect: f64,
     /// Forward scattering ρ_transmit in [0, 1].
     pub rho_transmit: f64,
+    /// Multiple scattering in [0, 1]: the share of the light that the hair in front of a
+    /// strand blocks (1 − its shadow) which still reaches the strand, scattered forward
+    /// through the hair and diffused; a dual-scattering-style term driven by the shadow
+    /// maps' depth, which gives dense dark hair depth instead of black. 0: the paper's model.
+    pub multiple: f64,
 }
 
 impl Default for Illumination {
@@ -60,6 +65,7 @@ impl Default for Illumination {
             k: 4.7635,
             rho_reflect: 1.0,
             rho_transmit: 0.0,
+            multiple: 0.0,
         }
     }
 }
@@ -114,6 +120,32 @@ impl Illumination {
         d + s
     }
 
+    /// The multiple-scattering weight of one light at a strand its hair shadow lets
+    /// `shadow` through to: `multiple · kd · (1 − shadow)`, in the hair colour (the light
+    /// has crossed hair, so it comes out tinted and without direction).
+    pub fn multiple_scattering(&self, shadow: f64) -> f64 {
+        self.multiple * self.kd * (1.0 - shadow.clamp(0.0, 1.0))
+    }
+
+    /// [`Illumination::shade`] under `(direction to light, intensity, hair shadow)`
+    /// triples: each light's direct terms times its shadow, plus its multiple scattering.
+    pub fn shade_shadowed(
+        &self,
+        t: DVec3,
+        v: DVec3,
+        colors: HairColors,
+        lights: &[(DVec3, DVec3, f64)],
+    ) -> DVec3 {
+        let mut c = self.ka * colors.ambient * colors.hair;
+        for &(l, li, shadow) in lights {
+            let (d, s) = self.terms(t, l, v);
+            c += ((d * colors.hair + s * colors.specular) * shadow
+                + self.multiple_scattering(shadow) * colors.hair)
+                * li;
+        }
+        c
+    }
+
     /// Linear RGB radiance of a strand under `(direction to light, intensity)` pairs:
     /// ambient, diffuse in the hair colour, specular in the specular colour.
     pub fn shade(
@@ -146,6 +178,33 @@ pub struct HairColors {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn multiple_scattering_returns_the_blocked_light_in_the_hair_colour() {
+        // multiple 0.5, kd 0.6, shadow 0.2: 0.5 · 0.6 · 0.8 = 0.24 of the light, tinted.
+        let m = Illumination {
+            multiple: 0.5,
+            ..Default::default()
+        };
+        assert!((m.multiple_scattering(0.2) - 0.24).abs() < 1e-12);
+        // Out-of-range shadows clamp; unshadowed hair gets none.
+        assert_eq!(m.multiple_scattering(1.5), 0.0);
+        assert!((m.multiple_scattering(-1.0) - 0.3).abs() < 1e-12);
+        let colors = HairColors {
+            hair: DVec3::new(0.2, 0.1, 0.05),
+            specular: DVec3::ONE,
+            ambient: DVec3::splat(0.3),
+        };
+        let (t, v, l) = (DVec3::X, DVec3::Z, DVec3::new(0.0, 1.0, 1.0));
+        let li = DVec3::splat(2.0);
+        // Unshadowed, it is the paper's model.
+        let lit = m.shade_shadowed(t, v, colors, &[(l, li, 1.0)]);
+        assert!((lit - m.shade(t, v, colors, &[(l, li)])).length() < 1e-12);
+        // Fully shadowed: ambient plus multiple · kd of the light, in the hair colour.
+        let dark = m.shade_shadowed(t, v, colors, &[(l, li, 0.0)]);
+        let expected = m.ka * colors.ambient * colors.hair + 0.3 * colors.hair * li;
+        assert!((dark - expected).length() < 1e-12, "{dark} vs {expected}");
+    }
 
     #[test]
     fn perpendicular_light_and_view_give_full_terms() {

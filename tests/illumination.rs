@@ -58,10 +58,12 @@ fn cases() -> Vec<Case> {
             0.5 + 10.0 * rng.uniform(),
             rng.uniform(),
             rng.uniform(),
-            0.0,
+            rng.uniform(),
         );
+        // A hair shadow, a little outside [0, 1] now and then: the model clamps it.
+        let shadow = 1.4 * rng.uniform() - 0.2;
         out.push(Case {
-            t: t.extend(0.0),
+            t: t.extend(shadow),
             l: l.extend(0.0),
             v: v.extend(0.0),
             p0,
@@ -91,7 +93,7 @@ fn gpu_illumination_matches_cpu_reference() {
     let output = Buffer::new(
         &gpu,
         "parity results",
-        n as u64 * 16,
+        2 * n as u64 * 16,
         vk::BufferUsageFlags::STORAGE_BUFFER,
         MemoryLocation::GpuToCpu,
     )
@@ -117,7 +119,9 @@ fn gpu_illumination_matches_cpu_reference() {
         Ok(())
     })
     .unwrap();
-    let results: Vec<[f32; 4]> = output.read();
+    let all: Vec<[f32; 4]> = output.read();
+    let (results, multiple): (Vec<[f32; 4]>, Vec<f32>) =
+        all.chunks_exact(2).map(|r| (r[0], r[1][0])).unzip();
     let mut failures = Vec::new();
     for (i, (c, r)) in cases.iter().zip(&results).enumerate() {
         let m = Illumination {
@@ -128,6 +132,7 @@ fn gpu_illumination_matches_cpu_reference() {
             k: c.p1.x as f64,
             rho_reflect: c.p1.y as f64,
             rho_transmit: c.p1.z as f64,
+            multiple: c.p1.w as f64,
         };
         let (t, l, v) = (
             c.t.truncate().as_dvec3(),
@@ -138,6 +143,13 @@ fn gpu_illumination_matches_cpu_reference() {
         let d = Illumination { ks: 0.0, ..m }.direct(t, l, v);
         let s = Illumination { kd: 0.0, ..m }.direct(t, l, v);
         let f = m.f_dir(t, l, v);
+        let ms = m.multiple_scattering(c.t.w as f64);
+        if !close(multiple[i], ms) {
+            failures.push(format!(
+                "case {i}: multiple scattering GPU {} vs CPU {ms} (shadow {})",
+                multiple[i], c.t.w
+            ));
+        }
         assert!(r.iter().all(|x| x.is_finite()), "case {i}: GPU gave {r:?}");
         if !(close(r[0], d) && close(r[1], s) && close(r[2], f) && close(r[3], m.direct(t, l, v))) {
             failures.push(format!(

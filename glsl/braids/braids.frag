@@ -44,8 +44,9 @@ void main() {
         vec2 ds = mode == ILLUM_LAMBERT_PHONG ? lambert_phong(m, n, l, v) : hair_direct(m, ts, l, v);
         // The wisp's own body shadows the side turned from the light.
         float body = 0.35 + 0.65 * smoothstep(-0.3, 0.4, dot(n, l));
-        color += (ds.x * base + ds.y * groove * frame.spec_color.rgb) * frame.light_color[i].rgb * body
-               * (SHADOWS_PER_VERTEX ? shadows[min(i, 3)] : light_shadow(i, world_pos));
+        float s = SHADOWS_PER_VERTEX ? shadows[min(i, 3)] : light_shadow(i, world_pos);
+        color += ((ds.x * base + ds.y * groove * frame.spec_color.rgb) * body * s
+                  + hair_multiple(m, frame.hair_color.w, s) * base) * frame.light_color[i].rgb;
     }
     if (mode == ILLUM_UNLIT) color = frame.hair_color.rgb;
     out_color = vec4(color, 1.0);

@@ -12,7 +12,7 @@ layout(std140, binding = BIND_FRAME) readonly buffer Frame {
     vec4 light_dir[MAX_LIGHTS];    // xyz towards the light (or its position); w = 1 for a point light
     vec4 light_color[MAX_LIGHTS];  // rgb intensity
     vec4 ambient;                  // rgb La; w = light count
-    vec4 hair_color;               // rgb diffuse colour; w unused
+    vec4 hair_color;               // rgb diffuse colour; w = multiple scattering
     vec4 spec_color;               // rgb specular colour; w = scalp tint under hair
     vec4 material0;                // ka, kd, ks, n (Phong exponent)
     vec4 material1;                // k (excess brightness), rho_reflect, rho_transmit, mode

@@ -36,6 +36,14 @@ vec2 hair_direct(HairMaterial m, vec3 t, vec3 l, vec3 v) {
     return hair_f_dir(m, t, l, v) * vec2(diffuse, specular);
 }
 
+// Multiple scattering (twin of Illumination::multiple_scattering): of the light the hair in
+// front blocks (1 − shadow), the share `multiple` still arrives, scattered forward through
+// the hair, diffuse and in the hair colour. Driven by the shadow maps' depth, it gives dense
+// dark hair depth; `multiple` = 0 is the paper's model.
+float hair_multiple(HairMaterial m, float multiple, float shadow) {
+    return multiple * m.kd * (1.0 - clamp(shadow, 0.0, 1.0));
+}
+
 // Kajiya-Kay, eq. (1): kd·sin θ + ks·cos^n(φ+θ−π), θ = ∠(T,L), φ = ∠(T,V); its highlight
 // is brightest where V lies on the cone of mirror directions of L about the strand.
 vec2 kajiya_kay(HairMaterial m, vec3 t, vec3 l, vec3 v) {

@@ -42,7 +42,9 @@ vec4 shade_hair(vec3 p, vec3 t, float o, float frac, vec4 shadows) {
     vec3 color = m.ka * frame.ambient.rgb * base;
     for (int i = 0; i < int(frame.ambient.w); ++i) {
         vec2 ds = hair_direct(m, t, light_vector(i, p), v);
-        color += (ds.x * base + ds.y * frame.spec_color.rgb) * frame.light_color[i].rgb * shadows[min(i, 3)];
+        float s = shadows[min(i, 3)];
+        color += ((ds.x * base + ds.y * frame.spec_color.rgb) * s
+                  + hair_multiple(m, frame.hair_color.w, s) * base) * frame.light_color[i].rgb;
     }
     return vec4(color * ramp * o, o);
 }

@@ -38,7 +38,9 @@ void main() {
                 : mode == ILLUM_LAMBERT_PHONG ? lambert_phong(m, normal, l, v)
                                               : hair_direct(m, t, l, v);
         // Hair shadows come per vertex (strand_common.glsl): a ribbon is about a texel wide.
-        color += (ds.x * frame.hair_color.rgb + ds.y * frame.spec_color.rgb) * frame.light_color[i].rgb * shadows[min(i, 3)];
+        float s = shadows[min(i, 3)];
+        color += ((ds.x * frame.hair_color.rgb + ds.y * frame.spec_color.rgb) * s
+                  + hair_multiple(m, frame.hair_color.w, s) * frame.hair_color.rgb) * frame.light_color[i].rgb;
     }
     if (mode == ILLUM_UNLIT) color = frame.hair_color.rgb;
     uint full = (1u << uint(samples)) - 1u;

@@ -1,6 +1,8 @@
 #version 460
 // Evaluates illumination.glsl on a batch of (T, L, V, material) cases, so tests can hold it
-// to the CPU reference in src/shading.rs.
+// to the CPU reference in src/shading.rs. t.w carries a hair shadow and p1.w the
+// multiple-scattering share; each case writes (diffuse, specular, f_dir, direct) and then
+// (multiple scattering, 0, 0, 0).
 #include "../common/illumination.glsl"
 
 layout(local_size_x = 64) in;
@@ -17,5 +19,6 @@ void main() {
     HairMaterial m = HairMaterial(c.p0.x, c.p0.y, c.p0.z, c.p0.w, c.p1.x, c.p1.y, c.p1.z);
     vec2 ds = hair_direct(m, c.t.xyz, c.l.xyz, c.v.xyz);
     float f = hair_f_dir(m, normalize(c.t.xyz), normalize(c.l.xyz), normalize(c.v.xyz));
-    results[i] = vec4(ds.x, ds.y, f, ds.x + ds.y);
+    results[2u * i] = vec4(ds.x, ds.y, f, ds.x + ds.y);
+    results[2u * i + 1u] = vec4(hair_multiple(m, c.p1.w, c.t.w), 0.0, 0.0, 0.0);
 }

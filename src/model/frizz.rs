@@ -14,6 +14,10 @@ pub const MAX_STRAYS: u32 = 4000;
 /// Shortest local hair height (m) that throws strays: short hair has no halo to speak of.
 const MIN_HEIGHT: f32 = 0.004;
 
+/// Strays stand out of the fuller part of a style: where the hair is at least this share
+/// of its height (not from the thin edge of a tall style near its hairline).
+const MIN_SHARE: f32 = 0.5;
+
 /// How many strays a layer of `params` throws over `area_cm2` of hair-bearing scalp.
 pub fn stray_count(params: &CurlyParams, area_cm2: f32) -> u32 {
     ((params.frizz * area_cm2).round() as u32).min(MAX_STRAYS)
@@ -24,8 +28,9 @@ pub fn stray_count(params: &CurlyParams, area_cm2: f32) -> u32 {
 /// at 70–90 % of the local height, and stands out 2–10 mm past it, leaning off the shells'
 /// offset direction.
 pub fn strays(mesh: &ShellMesh, params: &CurlyParams, count: u32, seed: u32) -> Vec<Vec4> {
+    let shortest = MIN_HEIGHT.max(MIN_SHARE * params.height / 1000.0);
     let roots: Vec<usize> = (0..mesh.vertices.len())
-        .filter(|&k| mesh.vertices[k].position[3] > 0.5 && mesh.vertices[k].normal[3] >= MIN_HEIGHT)
+        .filter(|&k| mesh.vertices[k].position[3] > 0.5 && mesh.vertices[k].normal[3] >= shortest)
         .collect();
     if roots.is_empty() || count == 0 {
         return Vec::new();

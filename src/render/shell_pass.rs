@@ -307,7 +307,9 @@ impl ShellPass {
         pipeline.bind(cmd, &self.bound(frame, t));
         pipeline.push(cmd, &b.draw);
         let light = (&b.light_indices.0, b.light_indices.1);
-        b.shells.draw_other(gpu, cmd, b.draw.shells, light);
+        // Every LIGHT_SHELL_STRIDE-th shell (shells.vert picks them).
+        let instances = b.draw.shells.div_ceil(crate::shared::LIGHT_SHELL_STRIDE);
+        b.shells.draw_other(gpu, cmd, instances, light);
     }
 
     fn bound(&self, frame: &FrameInputs, t: &ShellTextures) -> [Bound; 5] {

@@ -59,7 +59,7 @@ impl FrameUniforms {
             ambient: look
                 .ambient
                 .extend(look.lights.len().min(MAX_LIGHTS as usize) as f32),
-            hair_color: look.hair_color.extend(0.0),
+            hair_color: look.hair_color.extend(m.multiple as f32),
             spec_color: look.spec_color.extend(look.scalp_tint),
             material0: Vec4::new(m.ka as f32, m.kd as f32, m.ks as f32, m.n as f32),
             material1: Vec4::new(

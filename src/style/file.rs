@@ -225,7 +225,7 @@ fn apply_view(f: &mut StyleFile, style: &mut Style) -> Result<()> {
             look.mode = enum_value::<IlluminationMode>("illumination.mode", &m)?;
         }
         let m = &mut look.illumination;
-        lay_over!(m, i; ka, kd, ks, n, k, rho_reflect, rho_transmit);
+        lay_over!(m, i; ka, kd, ks, n, k, rho_reflect, rho_transmit, multiple);
     }
     if let Some(c) = f.color.take() {
         apply_color(c, look)?;

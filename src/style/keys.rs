@@ -202,6 +202,7 @@ tables! {
             k: Option<f64> = "excess-brightness exponent of the diffuse term" 0.0..=100.0,
             rho_reflect: Option<f64> = "backward scattering" 0.0..=1.0,
             rho_transmit: Option<f64> = "forward scattering" 0.0..=1.0,
+            multiple: Option<f64> = "multiple scattering: the share of the light blocked by the hair in front that still arrives, diffuse (0: the paper's model)" 0.0..=1.0,
         }
     }
     /// `[color]` (its `hair` is checked as [`HAIR_RGB`] or [`MELANIN`]).

@@ -90,6 +90,7 @@ pub fn to_file(style: &Style) -> StyleFile {
             k: Some(m.k),
             rho_reflect: Some(m.rho_reflect),
             rho_transmit: Some(m.rho_transmit),
+            multiple: Some(m.multiple),
         }),
         color: Some(ColorTable {
             hair: Some(HairColor::Rgb(arr(look.hair_color))),

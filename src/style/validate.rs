@@ -49,6 +49,7 @@ impl Style {
             (il::k, m.k),
             (il::rho_reflect, m.rho_reflect),
             (il::rho_transmit, m.rho_transmit),
+            (il::multiple, m.multiple),
         ] {
             key.check_in("illumination", v as f32)?;
         }
