@@ -228,3 +228,36 @@ fn curly_presets_have_a_soft_silhouette() {
     }
     common::assert_clean(&gpu);
 }
+
+#[test]
+fn distant_shells_draw_about_one_per_pixel_of_hair() {
+    use afrohair::model::curly::{lod_shells, LOD_MIN_SHELLS};
+    // 12 mm of hair where a pixel spans 1.6 mm: 8 pixels, raised to the minimum of 12.
+    assert_eq!(lod_shells(64, 0.012, 0.0016), LOD_MIN_SHELLS);
+    // 100 mm over 2 mm pixels: 50 of 64; close up, all 64.
+    assert_eq!(lod_shells(64, 0.1, 0.002), 50);
+    assert_eq!(lod_shells(64, 0.1, 0.0001), 64);
+    // Never more than there are, nor fewer than the minimum while there are that many.
+    assert_eq!(lod_shells(8, 0.012, 0.01), 8);
+    // It falls one shell at a time as the view recedes.
+    let counts: Vec<u32> = (0..400)
+        .map(|k| lod_shells(64, 0.1, 0.0015 + k as f32 * 1e-5))
+        .collect();
+    assert!(counts.windows(2).all(|w| w[1] <= w[0] && w[0] - w[1] <= 1));
+}
+
+#[test]
+fn fewer_shells_in_a_distant_view_look_the_same() {
+    // At 320×240 a 64-shell curly style draws 12 (one per pixel of its 12 mm, raised to
+    // the minimum); rendered at 1280×960 it draws all 64. Scaled down, the two agree.
+    let gpu = common::gpu();
+    let mut style = preset("curly").unwrap();
+    style.curly_mut().unwrap().shells = 64;
+    let small = common::render(&gpu, &style, 320, 240, None);
+    let big = common::render(&gpu, &style, 1280, 960, None);
+    common::assert_clean(&gpu);
+    let big = image::imageops::resize(&big, 320, 240, image::imageops::FilterType::Lanczos3);
+    let flip = flip_mean(&small, &big);
+    eprintln!("FLIP {flip:.4} between 12 shells far and 64 near");
+    assert!(flip < 0.03, "FLIP {flip} between 12 shells far and 64 near");
+}

@@ -14,7 +14,13 @@ layout(push_constant) uniform ShellDraw {
     float shadow_floor;  // brightness of the innermost shell
     float shadow_gamma;  // ramp exponent
     uint fins;           // 1: fins take over at grazing angles
+    uint drawn;          // shells drawn, spread evenly over `shells` (level of detail)
 } draw;
+
+// How many shells each drawn one stands for: its opacity is raised to this power.
+float shells_per_drawn() {
+    return float(draw.shells) / float(max(draw.drawn, 1u));
+}
 
 // How much of its full density curly hair of local height `h` (m) shows: short hair is
 // sparse, so fades show a gradient to the skin and a soft hairline thins out.

@@ -22,8 +22,10 @@ void main() {
     // inside past the skull, would be laid over the near side. It is hidden anyway.
     // (Patches turned away at every vertex are not drawn at all: ShellPatches.)
     if (facing < 0.0) discard;
-    // Seen obliquely, a shell's slab is crossed over a longer path: more opaque.
-    o = 1.0 - pow(1.0 - min(o, 0.999), min(1.0 / max(facing, 1e-3), 4.0));
+    // Seen obliquely, a shell's slab is crossed over a longer path: more opaque; and a
+    // drawn shell stands for shells_per_drawn() of them.
+    float path = min(1.0 / max(facing, 1e-3), 4.0) * shells_per_drawn();
+    o = 1.0 - pow(1.0 - min(o, 0.999), path);
     if (draw.fins != 0u) {
         // Seen edge-on, stacked shells show as slices: hand the silhouette to the fins.
         o *= smoothstep(0.0, 0.1, facing);

@@ -16,9 +16,10 @@ layout(location = 5) flat out float layer;
 layout(location = 7) out vec4 shadows;
 
 void main() {
-    // In a light's maps an instance stands for LIGHT_SHELL_STRIDE shells: the outermost.
-    int stride = LIGHT_PASS == LIGHT_PASS_NONE ? 1 : int(LIGHT_SHELL_STRIDE);
-    layer = float(min(gl_InstanceIndex * stride + stride - 1, int(draw.shells) - 1));
+    // Instance i of the `drawn` stands for the shells up to the i+1-th of every
+    // shells/drawn, and takes the outermost of them (the last is always the top).
+    int top = int(round(float(gl_InstanceIndex + 1) * shells_per_drawn())) - 1;
+    layer = float(clamp(top, 0, int(draw.shells) - 1));
     float frac = (layer + 1.0) / float(draw.shells);
     normal = in_normal_height.xyz;
     world_pos = in_position_mask.xyz + normal * (in_normal_height.w * frac);

@@ -7,7 +7,7 @@ layout(location = 4) in float mask;
 layout(location = 5) flat in float layer;
 void main() {
     float o = coil_volume_grad(st, layer, dFdx(st), dFdy(st)).w * clamp(mask, 0.0, 1.0);
-    // As opaque as the LIGHT_SHELL_STRIDE shells this one stands for.
-    o = 1.0 - pow(1.0 - min(o, 0.999), float(LIGHT_SHELL_STRIDE));
+    // As opaque as the shells this one stands for.
+    o = 1.0 - pow(1.0 - min(o, 0.999), shells_per_drawn());
     osm_write(o, o);
 }

@@ -342,7 +342,28 @@ pub struct ShellPatches {
     roots: Vec<(Vec3, Vec3)>,
 }
 
+/// Fewest shells drawn at a distance (the paper needs about 12 for the volume to read).
+pub const LOD_MIN_SHELLS: u32 = 12;
+
+/// How many of `shells` shells to draw where one pixel spans `pixel_m` metres at the hair:
+/// one per pixel of the hair's `height_m` thickness (so spacing stays about a pixel), at
+/// least [`LOD_MIN_SHELLS`], at most all. Each drawn shell is as opaque as the shells it
+/// stands for, and the count changes one shell at a time as the view moves, so nothing
+/// pops.
+pub fn lod_shells(shells: u32, height_m: f32, pixel_m: f32) -> u32 {
+    let wanted = (height_m / pixel_m.max(1e-9)).ceil();
+    (wanted.min(shells as f32) as u32)
+        .max(LOD_MIN_SHELLS.min(shells))
+        .max(1)
+}
+
 impl ShellPatches {
+    /// The middle of the hair-bearing scalp (the mean of the grid's scalp points).
+    pub fn centre(&self) -> Vec3 {
+        let sum: Vec3 = self.roots.iter().map(|r| r.0).sum();
+        sum / self.roots.len().max(1) as f32
+    }
+
     /// Whether any shell over grid vertex `k` can face `eye`. Every shell over a vertex
     /// faces the eye less than its root does (the offset moves it along the direction
     /// tested), so testing the scalp point covers all of them.

@@ -185,7 +185,10 @@ impl Renderer {
             raster: &raster,
         };
         for f in scene.forms() {
-            f.face(settings.camera.eye());
+            f.face(
+                settings.camera.eye(),
+                settings.camera.pixel_angle(settings.height),
+            );
         }
         let generate = settings.regenerate || !scene.generated.load(Ordering::Acquire);
         let readback = gpu::submit_once(&gpu, |cmd| {

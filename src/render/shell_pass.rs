@@ -22,7 +22,10 @@ pub struct ShellDraw {
     shadow_floor: f32,
     shadow_gamma: f32,
     fins: u32,
-    pad: [u32; 3],
+    /// Shells drawn, spread evenly over `shells` (level of detail; the light's maps take
+    /// every LIGHT_SHELL_STRIDE-th).
+    drawn: u32,
+    pad: [u32; 2],
 }
 
 /// A mesh over the scalp grid (shells, fins or the scalp cap) on the GPU.
@@ -147,6 +150,8 @@ struct FinQuad {
 struct Facing {
     eye: Option<glam::Vec3>,
     ranges: Vec<(u32, u32)>,
+    /// Shells to draw for this view.
+    drawn: u32,
 }
 
 /// The shell and fin meshes on the GPU.
@@ -158,6 +163,9 @@ pub struct ShellBuffers {
     light_indices: (Buffer, u32),
     fins: std::sync::Mutex<(ShellMeshBuffers, FinOrder)>,
     draw: ShellDraw,
+    /// The style's hair height (m) and the middle of its scalp, for the level of detail.
+    height: f32,
+    centre: glam::Vec3,
 }
 
 impl ShellBuffers {
@@ -178,6 +186,7 @@ impl ShellBuffers {
                 std::sync::Mutex::new(Facing {
                     eye: None,
                     ranges: vec![(0, mesh.indices.len() as u32)],
+                    drawn: p.shells,
                 }),
             ),
             light_indices: (
@@ -209,8 +218,11 @@ impl ShellBuffers {
                 shadow_floor: p.shadow_floor,
                 shadow_gamma: p.shadow_gamma,
                 fins: p.fins as u32,
-                pad: [0; 3],
+                drawn: p.shells,
+                pad: [0; 2],
             },
+            height: p.height / 1000.0,
+            centre: mesh.patches.centre(),
         })
     }
 }
@@ -218,14 +230,17 @@ impl ShellBuffers {
 impl ShellBuffers {
     /// Readies the meshes for a view from `eye`: picks the shell patches that can face it
     /// and orders the fins back to front.
-    pub fn face(&self, eye: glam::Vec3) {
+    pub fn face(&self, eye: glam::Vec3, pixel_angle: f32) {
         let mut facing = self.patches.1.lock().unwrap_or_else(|e| e.into_inner());
         if !facing.eye.is_some_and(|e| same_eye(e, eye)) {
             *facing = Facing {
                 eye: Some(eye),
                 ranges: self.patches.0.facing_ranges(eye),
+                drawn: facing.drawn,
             };
         }
+        let pixel = eye.distance(self.centre) * pixel_angle;
+        facing.drawn = crate::model::curly::lod_shells(self.draw.shells, self.height, pixel);
         drop(facing);
         self.sort_fins(eye);
     }
@@ -305,11 +320,14 @@ impl ShellPass {
         let Draw { gpu, cmd, frame } = d;
         let pipeline = self.light.get(target);
         pipeline.bind(cmd, &self.bound(frame, t));
-        pipeline.push(cmd, &b.draw);
+        // Every LIGHT_SHELL_STRIDE-th shell, each as opaque as those it stands for.
+        let draw = ShellDraw {
+            drawn: b.draw.shells.div_ceil(crate::shared::LIGHT_SHELL_STRIDE),
+            ..b.draw
+        };
+        pipeline.push(cmd, &draw);
         let light = (&b.light_indices.0, b.light_indices.1);
-        // Every LIGHT_SHELL_STRIDE-th shell (shells.vert picks them).
-        let instances = b.draw.shells.div_ceil(crate::shared::LIGHT_SHELL_STRIDE);
-        b.shells.draw_other(gpu, cmd, instances, light);
+        b.shells.draw_other(gpu, cmd, draw.drawn, light);
     }
 
     fn bound(&self, frame: &FrameInputs, t: &ShellTextures) -> [Bound; 5] {
@@ -337,12 +355,15 @@ impl ShellPass {
         let Draw { gpu, cmd, frame } = d;
         let bound = self.bound(frame, t);
         self.shells.bind(cmd, &bound);
-        self.shells.push(cmd, &b.draw);
         // Only the patches that can face the eye: the shader would discard all the rest,
         // but not before lavapipe had set up and rasterized their triangles.
         let facing = b.patches.1.lock().unwrap_or_else(|e| e.into_inner());
-        b.shells
-            .draw_ranges(gpu, cmd, b.draw.shells, &facing.ranges);
+        let draw = ShellDraw {
+            drawn: facing.drawn,
+            ..b.draw
+        };
+        self.shells.push(cmd, &draw);
+        b.shells.draw_ranges(gpu, cmd, draw.drawn, &facing.ranges);
         if b.draw.fins != 0 {
             self.fins.bind(cmd, &bound);
             self.fins.push(cmd, &b.draw);

@@ -101,8 +101,9 @@ pub trait Form: Any + Send + Sync {
     fn bytes_written(&self) -> u64 {
         0
     }
-    /// Picks what it draws for an eye at `eye` (back-facing shells are skipped).
-    fn face(&self, _eye: glam::Vec3) {}
+    /// Picks what it draws for an eye at `eye` whose pixels span `pixel_angle` radians
+    /// (back-facing shells are skipped, distant ones drawn with fewer shells).
+    fn face(&self, _eye: glam::Vec3, _pixel_angle: f32) {}
     /// Its generation pass's scope, if any.
     fn generation(&self) -> Option<&'static str> {
         self.scopes().0

@@ -87,7 +87,7 @@ impl Form for ShellLayer {
             (crate::shared::SHELL_TEXELS as u64).pow(2) * self.textures.params.shells as u64;
         texels * 4 * 2 * 4 / 3
     }
-    fn face(&self, eye: glam::Vec3) {
-        self.buffers.face(eye);
+    fn face(&self, eye: glam::Vec3, pixel_angle: f32) {
+        self.buffers.face(eye, pixel_angle);
     }
 }
