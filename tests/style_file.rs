@@ -284,3 +284,18 @@ fn every_preset_file_is_a_listed_preset_and_every_preset_but_bald_has_a_file() {
         );
     }
 }
+
+#[test]
+fn a_height_without_a_shell_count_gets_shells_about_a_millimetre_apart() {
+    use afrohair::style::file::parse;
+    let shells = |text: &str| parse(text, "t.toml").unwrap().curly().unwrap().shells;
+    // 40 mm: 40 shells; 150 mm: the cap of 64; 5 mm: the paper's 16.
+    assert_eq!(shells("base = \"curly\"\n[curly]\nheight_mm = 40.0\n"), 40);
+    assert_eq!(shells("base = \"curly\"\n[curly]\nheight_mm = 150.0\n"), 64);
+    assert_eq!(shells("base = \"curly\"\n[curly]\nheight_mm = 5.0\n"), 16);
+    // A count given is kept.
+    assert_eq!(
+        shells("base = \"curly\"\n[curly]\nheight_mm = 40.0\nshells = 20\n"),
+        20
+    );
+}

@@ -342,6 +342,16 @@ pub struct ShellPatches {
     roots: Vec<(Vec3, Vec3)>,
 }
 
+/// Shells for hair `height_mm` tall: about [`SHELL_SPACING_MM`] apart, at least 16 (the
+/// paper's), at most `MAX_SHELLS`.
+pub fn shells_for_height(height_mm: f32) -> u32 {
+    let n = (height_mm / SHELL_SPACING_MM).ceil() as u32;
+    n.clamp(16, crate::shared::MAX_SHELLS)
+}
+
+/// The spacing (mm) that [`shells_for_height`] aims at.
+pub const SHELL_SPACING_MM: f32 = 1.0;
+
 /// Fewest shells drawn at a distance (the paper needs about 12 for the volume to read).
 pub const LOD_MIN_SHELLS: u32 = 12;
 

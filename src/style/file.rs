@@ -459,7 +459,13 @@ fn curly_from(
     set(&mut c.shadow_floor, t.shadow_floor);
     set(&mut c.shadow_gamma, t.shadow_gamma);
     set(&mut c.frizz, t.frizz);
-    c.shells = t.shells.unwrap_or(c.shells);
+    // A height without a shell count gets shells about 1 mm apart, between the paper's 16
+    // and the cap; the level of detail draws fewer where they would be under a pixel apart.
+    c.shells = match (t.shells, t.height_mm) {
+        (Some(n), _) => n,
+        (None, Some(h)) => crate::model::curly::shells_for_height(h),
+        (None, None) => c.shells,
+    };
     c.fins = t.fins.unwrap_or(c.fins);
     c.line_up = t.line_up.unwrap_or(c.line_up);
     c.explicit = t.explicit.unwrap_or(c.explicit);
