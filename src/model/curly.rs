@@ -123,6 +123,9 @@ pub struct CurlyParams {
     /// Stray coils per cm² of scalp standing out past the outer shell: the frizz halo
     /// ([`super::frizz`]). 0: none, as in the paper.
     pub frizz: f32,
+    /// Laid edges: baby hairs smoothed flat in swirls along the front hairline
+    /// ([`super::frizz::edges`]).
+    pub edges: bool,
     /// A crisp line-up: the hair ends sharply at the hairline at full height, as a barber
     /// cuts a fade's edge, instead of thinning out over the last few millimetres.
     pub line_up: bool,
@@ -158,6 +161,7 @@ impl CoilType {
             shadow_gamma: 1.0,
             fins: true,
             line_up: false,
+            edges: false,
             frizz: 0.0,
             explicit: false,
         }

@@ -71,3 +71,49 @@ pub fn strays(mesh: &ShellMesh, params: &CurlyParams, count: u32, seed: u32) -> 
     }
     out
 }
+
+/// Baby hairs per grid vertex on the front hairline's soft edge.
+const EDGES_PER_VERTEX: u32 = 2;
+
+/// Laid edges ("baby hairs"): short, fine hairs at the front hairline, smoothed flat onto
+/// the skin of the forehead and temples in S-shaped swirls, STRAND_POINTS points each (w =
+/// width factor). They grow from the grid vertices on the hairline's soft edge (mask 0.2 to
+/// 0.7) in the front third of the scalp, run out of the hair towards the face, and follow
+/// the head's curve.
+pub fn edges(mesh: &ShellMesh, seed: u32) -> Vec<Vec4> {
+    let mut out = Vec::new();
+    for (k, v) in mesh.vertices.iter().enumerate() {
+        let uv = &mesh.texcoords[k].st;
+        let mask = v.position[3];
+        if !(0.2..=0.7).contains(&mask) || uv[2] > 0.33 {
+            continue;
+        }
+        let p = Vec3::from_slice(&v.position[..3]);
+        let n = Vec3::from_slice(&v.normal[..3]).normalize_or(Vec3::Y);
+        // Towards the face: against the scalp's u, which runs from the forehead back.
+        let out_dir = -Vec3::from_slice(&v.tangent[..3]).normalize_or(Vec3::Z);
+        let side = n.cross(out_dir).normalize_or(Vec3::X);
+        for h in 0..EDGES_PER_VERTEX {
+            let mut r = Rng::new(seed ^ 0x6a09_e667, k as u32 * EDGES_PER_VERTEX + h);
+            let root = p + side * 0.002 * (r.uniform() - 0.5);
+            let length = 0.006 + 0.008 * r.uniform();
+            let swirl = 0.002 + 0.002 * r.uniform();
+            let waves = 0.8 + 0.8 * r.uniform();
+            let phase = std::f32::consts::TAU * r.uniform();
+            let lean = (r.uniform() - 0.5) * 0.8;
+            let dir = (out_dir + side * lean).normalize();
+            let across = n.cross(dir).normalize_or(side);
+            for j in 0..STRAND_POINTS {
+                let t = j as f32 / (STRAND_POINTS - 1) as f32;
+                let s = length * t;
+                let wave =
+                    swirl * ((std::f32::consts::TAU * waves * t + phase).sin() - phase.sin());
+                // On the skin: lifted a strand's width, bent down with a 9 cm head's curve.
+                let drop = 0.0003 - s * s / (2.0 * 0.09);
+                let q = root + dir * s + across * wave + n * drop;
+                out.push(q.extend(1.0 - 0.7 * t));
+            }
+        }
+    }
+    out
+}

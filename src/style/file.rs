@@ -468,6 +468,7 @@ fn curly_from(
     };
     c.fins = t.fins.unwrap_or(c.fins);
     c.line_up = t.line_up.unwrap_or(c.line_up);
+    c.edges = t.edges.unwrap_or(c.edges);
     c.explicit = t.explicit.unwrap_or(c.explicit);
     Ok(c)
 }

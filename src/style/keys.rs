@@ -334,6 +334,8 @@ tables! {
             fins: Option<bool>,
             /// A crisp line-up at the hairline (fades) instead of a soft edge.
             line_up: Option<bool>,
+            /// Laid edges: baby hairs smoothed flat in swirls along the front hairline.
+            edges: Option<bool>,
             /// Draw as explicit coiled strands.
             explicit: Option<bool>,
         }

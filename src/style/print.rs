@@ -222,6 +222,7 @@ fn curly_table(p: &CurlyParams, region: Option<RegionTable>) -> CurlyTable {
         frizz: Some(p.frizz),
         fins: Some(p.fins),
         line_up: Some(p.line_up),
+        edges: Some(p.edges),
         explicit: Some(p.explicit),
     }
 }

@@ -32,7 +32,10 @@ impl ShellLayer {
     pub fn new(gpu: &Gpu, scalp: &Scalp, c: &CurlyParams, seed: u32) -> Result<ShellLayer> {
         let mesh = crate::model::curly::shell_mesh(scalp, c);
         let count = frizz::stray_count(c, crate::render::coil_expand::hair_area_cm2(scalp));
-        let points = frizz::strays(&mesh, c, count, seed);
+        let mut points = frizz::strays(&mesh, c, count, seed);
+        if c.edges {
+            points.extend(frizz::edges(&mesh, seed));
+        }
         let strays = match points.is_empty() {
             true => None,
             false => Some((
