@@ -75,7 +75,7 @@ impl CurlyShape {
     /// the volume rounds under beside the face and over the ears.
     pub fn offset_centre(self, head: &super::head::Head) -> Vec3 {
         match self {
-            CurlyShape::Afro => head.cranium_center() + Vec3::new(0.0, 0.04, 0.0) * head.scale,
+            CurlyShape::Afro => head.cranium_center() + Vec3::new(0.0, 0.06, 0.0) * head.scale,
             _ => head.cranium_center(),
         }
     }
@@ -423,7 +423,12 @@ pub fn shape_height(params: &CurlyParams, scalp: &Scalp, uv: Vec2, hairline_m: f
     };
     let t = (hairline_m / ramp).clamp(0.0, 1.0);
     // A tall style's hair is long at the hairline too, combed out into the volume.
-    let floor = (0.2 + params.height / 200.0).min(0.6);
+    let floor = match params.shape {
+        // An afro is combed out from the very hairline, so its volume comes down over the
+        // ears instead of leaving a brim above them.
+        CurlyShape::Afro => 0.9,
+        _ => (0.2 + params.height / 200.0).min(0.6),
+    };
     let edge = floor + (1.0 - floor) * t * t * (3.0 - 2.0 * t);
     edge * shape_profile(params.shape, params.height / 1000.0, scalp, uv)
 }
