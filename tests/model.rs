@@ -170,11 +170,19 @@ fn preset_shell_mesh(name: &str) -> (afrohair::model::curly::ShellMesh, Vec3) {
 }
 
 /// The shell patches skipped for an eye hold no fragment the shell shader would keep: at
-/// every shell and across every skipped triangle the offset direction (the shader's facing
-/// normal) turns away from the eye. From in front, the back of the head is skipped.
+/// every shell and across every skipped triangle the shells' surface normal (the shader's
+/// facing normal) turns away from the eye. From in front, the back of the head is skipped.
+/// Both the curly cap and the afro, whose sides droop, so their surface normals part from
+/// the offset direction.
 #[test]
 fn shell_patches_skip_only_what_faces_away() {
-    let (mesh, centre) = preset_shell_mesh("curly");
+    for style in ["curly", "afro"] {
+        shell_patches_skip_only_what_faces_away_in(style);
+    }
+}
+
+fn shell_patches_skip_only_what_faces_away_in(style: &str) {
+    let (mesh, centre) = preset_shell_mesh(style);
     // The patches tile the index list in order.
     let mut next = 0;
     for p in &mesh.patches.patches {
@@ -189,6 +197,7 @@ fn shell_patches_skip_only_what_faces_away() {
             Vec3::from_slice(&v.position[..3]),
             Vec3::from_slice(&v.normal[..3]),
             v.normal[3],
+            *v,
         )
     };
     for (name, dir) in [
@@ -225,30 +234,33 @@ fn shell_patches_skip_only_what_faces_away() {
                 let h = a.2 * wa + b.2 * wb + c.2 * wc;
                 for f in [0.0, 0.5, 1.0] {
                     let world = p + d * h * f;
-                    let facing = d.normalize().dot((eye - world).normalize());
+                    // As shells.vert makes it per vertex and the rasterizer blends it.
+                    let n = a.3.at(f).1 * wa + b.3.at(f).1 * wb + c.3.at(f).1 * wc;
+                    let facing = n.normalize().dot((eye - world).normalize());
                     assert!(
                         facing < 0.0,
-                        "{name}: skipped triangle {t} faces the eye ({facing})"
+                        "{style} {name}: skipped triangle {t} faces the eye ({facing})"
                     );
                 }
             }
         }
         let total = mesh.indices.len() / 3;
         eprintln!(
-            "{name}: {skipped} of {total} shell triangles skipped in {} draws",
+            "{style} {name}: {skipped} of {total} shell triangles skipped in {} draws",
             ranges.len()
         );
         if name == "front" {
             assert!(
                 skipped * 4 > total,
-                "{name}: only {skipped} of {total} skipped"
+                "{style} {name}: only {skipped} of {total} skipped"
             );
         }
     }
 }
 
 /// The fins skipped for an eye hold no fragment fins.frag would keep: across every skipped
-/// fin the shells' facing stays beyond FIN_FACING, where fins fade out entirely.
+/// fin the shells' facing (their surface normal against the way to the eye) stays beyond
+/// FIN_FACING, where fins fade out entirely.
 #[test]
 fn fins_skip_only_what_cannot_show() {
     use afrohair::model::curly::fin_may_show;
@@ -257,21 +269,31 @@ fn fins_skip_only_what_cannot_show() {
         let eye = centre + dir.normalize() * 0.7;
         let mut skipped = 0;
         let total = mesh.fin_indices.len() / 6;
-        for (_, corners) in mesh.fin_quads() {
+        for (q, corners) in mesh.fin_quads() {
             if fin_may_show(&corners, eye) {
                 continue;
             }
             skipped += 1;
-            // Corners a0 b0 b1 a1: bilinear over the quad, as the rasterizer interpolates.
-            for (s, t) in [(0.0, 0.0), (1.0, 1.0), (0.5, 0.5), (0.25, 0.75), (1.0, 0.0)] {
-                let bottom = corners[0].0.lerp(corners[1].0, s);
-                let top = corners[3].0.lerp(corners[2].0, s);
-                let (p, d) = (bottom.lerp(top, t), corners[0].1.lerp(corners[1].1, s));
-                let facing = d.normalize().dot((eye - p).normalize()).abs();
-                assert!(
-                    facing >= afrohair::shared::FIN_FACING,
-                    "a skipped fin shows at {facing}"
-                );
+            // Over the whole quad a0 b0 b1 a1, bilinear as the rasterizer interpolates, where
+            // fins.frag keeps fragments: less than FIN_DEPTH_M under the outer shell.
+            let [a0, b0, b1, a1] = [q[0], q[1], q[2], q[5]].map(|k| mesh.fin_vertices[k as usize]);
+            for s in [0.0, 0.3, 0.5, 1.0] {
+                for t in [0.0, 0.5, 0.8, 0.9, 0.95, 1.0] {
+                    let depth = (1.0 - t) * (a0.normal[3] + (b0.normal[3] - a0.normal[3]) * s);
+                    if depth >= afrohair::shared::FIN_DEPTH_M {
+                        continue;
+                    }
+                    let bottom = a0.at(0.0).0.lerp(b0.at(0.0).0, s);
+                    let top = a1.at(1.0).0.lerp(b1.at(1.0).0, s);
+                    let n_bottom = a0.at(0.0).1.lerp(b0.at(0.0).1, s);
+                    let n_top = a1.at(1.0).1.lerp(b1.at(1.0).1, s);
+                    let (p, n) = (bottom.lerp(top, t), n_bottom.lerp(n_top, t));
+                    let facing = n.normalize().dot((eye - p).normalize()).abs();
+                    assert!(
+                        facing >= afrohair::shared::FIN_FACING,
+                        "a skipped fin shows at {facing}"
+                    );
+                }
             }
         }
         eprintln!("{dir}: {skipped} of {total} fins skipped");
@@ -313,5 +335,40 @@ fn light_shells_cover_the_hair_with_a_quarter_of_the_triangles() {
     assert!(
         (0.2..0.35).contains(&ratio),
         "light triangles {ratio} of the fine ones"
+    );
+}
+
+/// An afro is round and hangs down over the ears: beside the head (more than 12 cm out
+/// from the middle) its outer shell comes down to 8 cm below the cranium's centre, about
+/// the earlobes; and over the forehead it stands out in front of the face, not down into it.
+#[test]
+fn afro_hangs_down_over_the_ears_and_stands_out_over_the_forehead() {
+    let (mesh, centre) = preset_shell_mesh("afro");
+    let tops: Vec<Vec3> = mesh
+        .vertices
+        .iter()
+        .filter(|v| v.position[3] > 0.5)
+        .map(|v| v.at(1.0).0)
+        .collect();
+    for side in [-1.0f32, 1.0] {
+        let lowest = tops
+            .iter()
+            .filter(|p| p.x * side > 0.12)
+            .map(|p| p.y - centre.y)
+            .fold(f32::MAX, f32::min);
+        assert!(lowest < -0.08, "side {side}: lowest outer shell {lowest} m");
+    }
+    // The front of the hair is at least 4 cm in front of the forehead's hairline.
+    let front_root = mesh
+        .vertices
+        .iter()
+        .filter(|v| v.position[3] > 0.5 && v.position[0].abs() < 0.01)
+        .map(|v| v.position[2])
+        .fold(f32::MIN, f32::max);
+    let front_top = tops.iter().map(|p| p.z).fold(f32::MIN, f32::max);
+    assert!(
+        front_top - front_root > 0.04,
+        "the front stands {} m out",
+        front_top - front_root
     );
 }

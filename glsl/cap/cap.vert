@@ -5,7 +5,8 @@
 layout(location = 0) in vec4 in_position_mask;
 layout(location = 1) in vec4 in_normal_height;
 layout(location = 2) in vec4 in_tangent;
-layout(location = 3) in vec4 in_st_uv;  // tile coords (unused), scalp (u, v)
+layout(location = 3) in vec4 in_surface;  // ShellVertex::surface (unused)
+layout(location = 4) in vec4 in_st_uv;    // tile coords (unused), scalp (u, v)
 
 layout(location = 0) out vec3 world_pos;
 layout(location = 1) out vec3 normal;

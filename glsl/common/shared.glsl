@@ -83,6 +83,9 @@
 #define SHELL_FULL 2
 // Fins show where the shells' facing (cosine to the eye) is below this, fading in from it.
 #define FIN_FACING 0.12
+// How deep under the hair's outer surface (m) a fin shows: deeper, it would be drawn over
+// the outer shells in front of it (blending ignores depth), as dark radial streaks.
+#define FIN_DEPTH_M 0.012
 
 // Scalp map read by the coil expansion pass.
 #define BIND_COIL_SCALP 0

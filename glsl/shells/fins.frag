@@ -11,17 +11,21 @@ layout(location = 4) in float mask;
 layout(location = 5) in float height_frac;
 layout(location = 6) in vec3 fin_normal;
 layout(location = 7) in vec4 shadows;
+layout(location = 9) in vec3 surface_normal;
+layout(location = 8) in float depth;
 layout(location = 0) out vec4 out_color;
 
 void main() {
     vec2 dx = dFdx(st), dy = dFdy(st);
     vec3 n = normalize(normal);
     vec3 v = normalize(frame.eye.xyz - world_pos);
-    float facing = abs(dot(n, v));
+    float facing = abs(dot(normalize(surface_normal), v));
     // Only near the silhouette, and only fins seen broadside: one seen edge-on would
     // draw as a hard line across the rim.
     float broadside = smoothstep(0.25, 0.6, abs(dot(normalize(fin_normal), v)));
     float show = (1.0 - smoothstep(0.0, FIN_FACING, facing)) * broadside * clamp(mask, 0.0, 1.0);
+    // Only the outer part of a tall style's fin: deeper, the shells hide the volume.
+    show *= 1.0 - smoothstep(0.5 * FIN_DEPTH_M, FIN_DEPTH_M, depth);
     // Most fin fragments are away from the silhouette: leave before the nine lookups.
     if (show < 1.0 / 255.0) discard;
     float layer = clamp(height_frac * float(draw.shells) - 0.5, 0.0, float(draw.shells) - 1.0);

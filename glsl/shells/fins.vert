@@ -6,7 +6,8 @@
 layout(location = 0) in vec4 in_position_mask;
 layout(location = 1) in vec4 in_normal_height;
 layout(location = 2) in vec4 in_tangent;  // w: 0 at the root, 1 at the top; + 2 on fins along v
-layout(location = 3) in vec4 in_st;
+layout(location = 3) in vec4 in_surface;  // ShellVertex::surface
+layout(location = 4) in vec4 in_st;
 
 layout(location = 0) out vec3 world_pos;
 layout(location = 1) out vec3 normal;
@@ -16,6 +17,8 @@ layout(location = 4) out float mask;
 layout(location = 5) out float height_frac;
 layout(location = 6) out vec3 fin_normal;
 layout(location = 7) out vec4 shadows;
+layout(location = 9) out vec3 surface_normal;
+layout(location = 8) out float depth;  // below the hair's outer surface, m
 
 void main() {
     normal = in_normal_height.xyz;
@@ -24,7 +27,9 @@ void main() {
     // The fin's plane holds the scalp normal and its edge: along u, or along v.
     vec3 tv = cross(normal, in_tangent.xyz);
     fin_normal = along_v ? in_tangent.xyz : tv;
+    surface_normal = shell_surface_normal(in_surface, height_frac);
     world_pos = in_position_mask.xyz + normal * (in_normal_height.w * height_frac);
+    depth = (1.0 - height_frac) * in_normal_height.w;
     tangent_u = in_tangent.xyz;
     st = in_st.xy;
     mask = in_position_mask.w * short_hair_cover(in_normal_height.w);

@@ -83,6 +83,19 @@ void limit_anisotropy(inout vec2 dx, inout vec2 dy, float max_ratio) {
     if (ly > limit) dy *= limit / ly;
 }
 
+// A unit vector from its octahedral code (oct_encode in src/model/curly.rs).
+vec3 oct_decode(vec2 e) {
+    vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+    float t = max(-n.z, 0.0);
+    n.xy -= t * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
+    return normalize(n);
+}
+
+// The shells' surface normal `frac` of the way up the hair: ShellVertex::surface blended.
+vec3 shell_surface_normal(vec4 surface, float frac) {
+    return normalize(mix(oct_decode(surface.xy), oct_decode(surface.zw), frac));
+}
+
 // A tile-frame tangent turned into the world frame (tu along u, n out of the scalp).
 vec3 world_tangent(vec3 t, vec3 tu, vec3 n) {
     vec3 tv = cross(n, tu);

@@ -9,6 +9,7 @@ layout(location = 3) in vec2 st;
 layout(location = 4) in float mask;
 layout(location = 5) flat in float layer;
 layout(location = 7) in vec4 shadows;
+layout(location = 9) in vec3 surface_normal;
 layout(location = 0) out vec4 out_color;
 
 void main() {
@@ -17,7 +18,7 @@ void main() {
     limit_anisotropy(dx, dy, 2.0);
     vec4 volume = coil_volume_grad(st, layer, dx, dy);
     float o = volume.w * clamp(mask, 0.0, 1.0);
-    float facing = dot(n, normalize(frame.eye.xyz - world_pos));
+    float facing = dot(normalize(surface_normal), normalize(frame.eye.xyz - world_pos));
     // Blending within one shell is unordered: the far side of a tall shell, seen from
     // inside past the skull, would be laid over the near side. It is hidden anyway.
     // (Patches turned away at every vertex are not drawn at all: ShellPatches.)

@@ -5,7 +5,8 @@
 layout(location = 0) in vec4 in_position_mask;
 layout(location = 1) in vec4 in_normal_height;
 layout(location = 2) in vec4 in_tangent;
-layout(location = 3) in vec4 in_st;
+layout(location = 3) in vec4 in_surface;  // ShellVertex::surface
+layout(location = 4) in vec4 in_st;
 
 layout(location = 0) out vec3 world_pos;
 layout(location = 1) out vec3 normal;
@@ -14,6 +15,7 @@ layout(location = 3) out vec2 st;
 layout(location = 4) out float mask;
 layout(location = 5) flat out float layer;
 layout(location = 7) out vec4 shadows;
+layout(location = 9) out vec3 surface_normal;
 
 void main() {
     // Instance i of the `drawn` stands for the shells up to the i+1-th of every
@@ -22,6 +24,7 @@ void main() {
     layer = float(clamp(top, 0, int(draw.shells) - 1));
     float frac = (layer + 1.0) / float(draw.shells);
     normal = in_normal_height.xyz;
+    surface_normal = shell_surface_normal(in_surface, frac);
     world_pos = in_position_mask.xyz + normal * (in_normal_height.w * frac);
     tangent_u = in_tangent.xyz;
     st = in_st.xy;

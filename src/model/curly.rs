@@ -70,13 +70,13 @@ impl CurlyShape {
         matches!(self, CurlyShape::HighTop | CurlyShape::Fade)
     }
 
-    /// The point the shells lean away from (see `shell_direction`). An afro's is above the
-    /// cranium's centre, so that low on the sides and at the nape its hair leans down and
-    /// the volume rounds under beside the face and over the ears.
-    pub fn offset_centre(self, head: &super::head::Head) -> Vec3 {
+    /// How far hair low on the sides and back bends down (0: not at all): an afro's,
+    /// combed out, hangs down over the ears and the nape under its own weight, so the
+    /// volume rounds under beside the face instead of ending in a brim.
+    pub fn droop(self) -> f32 {
         match self {
-            CurlyShape::Afro => head.cranium_center() + Vec3::new(0.0, 0.06, 0.0) * head.scale,
-            _ => head.cranium_center(),
+            CurlyShape::Afro => 1.6,
+            _ => 0.0,
         }
     }
 }
@@ -236,28 +236,71 @@ impl CurlyParams {
     }
 }
 
-/// One vertex of the shell and fin meshes (48 bytes).
+/// One vertex of the shell and fin meshes (64 bytes).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct ShellVertex {
     /// Scalp position, w = hairline mask.
     pub position: [f32; 4],
-    /// Scalp normal, w = local hair height in metres.
+    /// Offset direction (the way the hair grows), w = local hair height in metres.
     pub normal: [f32; 4],
     /// Tangent along +u (xyz); w = how far up the fin this vertex is (0 or 1), plus 2 on
     /// fins that run along v.
     pub tangent: [f32; 4],
+    /// The shells' surface normal, octahedral-coded: at the scalp (xy) and at the outer
+    /// shell (zw). It differs from the offset direction where hair leans or droops, or its
+    /// height changes; facing (opacity, fins, culling) follows the surface.
+    pub surface: [f32; 4],
+}
+
+/// A unit vector in two numbers (octahedral mapping), as `oct_decode` in
+/// glsl/shells/shell_common.glsl reads it.
+pub fn oct_encode(n: Vec3) -> Vec2 {
+    let p = Vec2::new(n.x, n.y) / (n.x.abs() + n.y.abs() + n.z.abs()).max(1e-12);
+    if n.z >= 0.0 {
+        p
+    } else {
+        (Vec2::ONE - Vec2::new(p.y.abs(), p.x.abs())) * Vec2::new(sign(p.x), sign(p.y))
+    }
+}
+
+/// The inverse of [`oct_encode`].
+pub fn oct_decode(e: Vec2) -> Vec3 {
+    let z = 1.0 - e.x.abs() - e.y.abs();
+    let t = (-z).max(0.0);
+    Vec3::new(e.x - t * sign(e.x), e.y - t * sign(e.y), z).normalize()
+}
+
+fn sign(x: f32) -> f32 {
+    if x >= 0.0 {
+        1.0
+    } else {
+        -1.0
+    }
 }
 
 impl ShellVertex {
-    /// A fin vertex's world position, lifted to its height, and its offset direction, as
-    /// `fins.vert` computes them.
+    /// The lowest point of a fin vertex's edge that can show (fins.frag drops what lies
+    /// deeper than FIN_DEPTH_M under the outer shell), or its top, and the shells' surface
+    /// normal there, as `fins.vert` computes it.
     pub fn fin_corner(&self) -> (Vec3, Vec3) {
+        let w = self.tangent[3];
+        let top = if w > 1.5 { w - 2.0 } else { w };
+        let lowest = (1.0 - crate::shared::FIN_DEPTH_M / self.normal[3].max(1e-9)).max(0.0);
+        self.at(top.max(lowest))
+    }
+
+    /// The point `frac` of the way up the hair here (0 the scalp, 1 the outer shell) and
+    /// the shell surface's normal there, as `shells.vert` computes them.
+    pub fn at(&self, frac: f32) -> (Vec3, Vec3) {
         let p = Vec3::from_slice(&self.position[..3]);
         let d = Vec3::from_slice(&self.normal[..3]);
-        let w = self.tangent[3];
-        let frac = if w > 1.5 { w - 2.0 } else { w };
-        (p + d * (self.normal[3] * frac), d)
+        let scalp = oct_decode(Vec2::new(self.surface[0], self.surface[1]));
+        let top = oct_decode(Vec2::new(self.surface[2], self.surface[3]));
+        (
+            p + d * (self.normal[3] * frac),
+            scalp.lerp(top, frac).normalize_or(d),
+        )
     }
 }
 
@@ -293,7 +336,7 @@ pub struct ShellMesh {
 
 impl ShellMesh {
     /// Every fin quad: its six indices (a0 b0 b1, a0 b1 a1) and its corners a0 b0 b1 a1,
-    /// each a world position and offset direction ([`ShellVertex::fin_corner`]).
+    /// each a world position and shell surface normal ([`ShellVertex::fin_corner`]).
     pub fn fin_quads(&self) -> impl Iterator<Item = ([u32; 6], [(Vec3, Vec3); 4])> + '_ {
         self.fin_indices.chunks_exact(6).map(|q| {
             let indices = <[u32; 6]>::try_from(q).expect("six indices");
@@ -308,15 +351,15 @@ impl ShellMesh {
 /// closer to the silhouette but cost more draws.
 pub const SHELL_PATCH: usize = 8;
 
-/// Below this cosine between a grid vertex's offset direction and the way to the eye, the
+/// Below this cosine between a shell surface normal over a grid vertex and the way to the eye, the
 /// shells there are turned away. The shell shader discards below 0; the margin covers the
 /// interpolation between vertices with room to spare (its error is about the grid spacing
 /// times the normals' change across a cell, microns against centimetres).
 const PATCH_FACING_MARGIN: f32 = 0.05;
 
-/// Whether a fin with these corners (world position and offset direction) can show from
-/// `eye`. Fins fade out where the shells' facing (the cosine between the offset direction
-/// and the way to the eye) passes FIN_FACING either way; the margin covers the
+/// Whether a fin with these corners (world position and shell surface normal) can show
+/// from `eye`. Fins fade out where the shells' facing (the cosine between their normal and
+/// the way to the eye) passes FIN_FACING either way; the margin covers the
 /// interpolation between corners.
 pub fn fin_may_show(corners: &[(Vec3, Vec3); 4], eye: Vec3) -> bool {
     let limit = crate::shared::FIN_FACING + PATCH_FACING_MARGIN;
@@ -337,13 +380,13 @@ pub struct ShellPatch {
 }
 
 /// The shell mesh's patches with what culling them needs: each grid vertex's scalp point
-/// and offset direction.
+/// and shell surface normals.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct ShellPatches {
     /// The patches, in index order.
     pub patches: Vec<ShellPatch>,
-    /// Scalp point and offset direction of every grid vertex.
-    roots: Vec<(Vec3, Vec3)>,
+    /// Every grid vertex's point and surface normal at the scalp and at the outer shell.
+    roots: Vec<[(Vec3, Vec3); 2]>,
 }
 
 /// Shells for hair `height_mm` tall: about [`SHELL_SPACING_MM`] apart, at least 16 (the
@@ -374,17 +417,17 @@ pub fn lod_shells(shells: u32, height_m: f32, pixel_m: f32) -> u32 {
 impl ShellPatches {
     /// The middle of the hair-bearing scalp (the mean of the grid's scalp points).
     pub fn centre(&self) -> Vec3 {
-        let sum: Vec3 = self.roots.iter().map(|r| r.0).sum();
+        let sum: Vec3 = self.roots.iter().map(|r| r[0].0).sum();
         sum / self.roots.len().max(1) as f32
     }
 
-    /// Whether any shell over grid vertex `k` can face `eye`. Every shell over a vertex
-    /// faces the eye less than its root does (the offset moves it along the direction
-    /// tested), so testing the scalp point covers all of them.
+    /// Whether any shell over grid vertex `k` can face `eye`: the innermost or the
+    /// outermost does (the shells' points and normals between blend the two).
     fn may_face(&self, k: u32, eye: Vec3) -> bool {
-        let (p, d) = self.roots[k as usize];
-        let to_eye = eye - p;
-        d.dot(to_eye) >= -PATCH_FACING_MARGIN * to_eye.length()
+        self.roots[k as usize].iter().any(|&(p, n)| {
+            let to_eye = eye - p;
+            n.dot(to_eye) >= -PATCH_FACING_MARGIN * to_eye.length()
+        })
     }
 
     /// Index ranges `(first, count)` of the patches that can face `eye`, runs of adjacent
@@ -424,9 +467,10 @@ pub fn shape_height(params: &CurlyParams, scalp: &Scalp, uv: Vec2, hairline_m: f
     let t = (hairline_m / ramp).clamp(0.0, 1.0);
     // A tall style's hair is long at the hairline too, combed out into the volume.
     let floor = match params.shape {
-        // An afro is combed out from the very hairline, so its volume comes down over the
-        // ears instead of leaving a brim above them.
-        CurlyShape::Afro => 0.9,
+        // An afro is combed out from the very hairline over the ears and at the nape, so
+        // its volume hangs down there instead of leaving a brim; around the face it rises
+        // from the hairline.
+        CurlyShape::Afro => 0.35 + 0.55 * side_of_head(&scalp.sample(uv)),
         _ => (0.2 + params.height / 200.0).min(0.6),
     };
     let edge = floor + (1.0 - floor) * t * t * (3.0 - 2.0 * t);
@@ -456,10 +500,24 @@ fn smoothstep(e0: f32, e1: f32, x: f32) -> f32 {
 /// the offset surface over the temples and behind the ears, where the head is concave;
 /// leaning towards the ray from the cranium's centre keeps tall styles fold-free, because
 /// the cranium is star-shaped about its centre.
-fn shell_direction(p: &ScalpPoint, centre: Vec3, height_m: f32) -> Vec3 {
+/// Drooping hair (the sides and back of an afro) leans from a centre raised above the
+/// cranium's and bends down more the lower it grows, so neighbouring directions spread
+/// apart downwards and the offset stays fold-free; over the forehead it does neither, so
+/// the front stands out over the face rather than down into it.
+fn shell_direction(p: &ScalpPoint, head: &super::head::Head, height_m: f32, droop: f32) -> Vec3 {
+    let s = head.scale;
+    let side = side_of_head(p);
+    let centre = head.cranium_center() + Vec3::Y * (0.05 * s * side * droop.min(1.0));
     let radial = (p.position - centre).normalize_or(p.normal);
     let lean = (height_m / 0.02).clamp(0.0, 1.0) * 0.7;
-    p.normal.lerp(radial, lean).normalize_or(p.normal)
+    let d = p.normal.lerp(radial, lean).normalize_or(p.normal);
+    let below = smoothstep(-0.05 * s, 0.02 * s, centre.y - 0.05 * s - p.position.y);
+    (d - Vec3::Y * (droop * below * side)).normalize_or(d)
+}
+
+/// 0 on scalp facing forwards (the forehead), 1 on the sides and back.
+fn side_of_head(p: &ScalpPoint) -> f32 {
+    1.0 - smoothstep(0.2, 0.75, p.normal.z)
 }
 
 /// Geodesic distance (m) of every grid point to the nearest bald one, by chamfer passes
@@ -536,7 +594,7 @@ fn shape_profile(shape: CurlyShape, height_m: f32, scalp: &Scalp, uv: Vec2) -> f
     let s = scalp.head.scale;
     let cranium = scalp.head.cranium_center();
     // Measured along the direction the shells are offset in, so the outside is the surface.
-    let d = shell_direction(&p, shape.offset_centre(&scalp.head), height_m);
+    let d = shell_direction(&p, &scalp.head, height_m, shape.droop());
     let y = p.position.y - cranium.y;
     match shape {
         CurlyShape::Short => height_m,
@@ -582,6 +640,37 @@ fn shape_profile(shape: CurlyShape, height_m: f32, scalp: &Scalp, uv: Vec2) -> f
     }
 }
 
+/// Every grid vertex's [`ShellVertex::surface`]: the scalp's normal, and the outer shell's
+/// from central differences over the grid, turned to the side the hair grows to.
+fn surface_normals(
+    points: &[ScalpPoint],
+    heights: &[f32],
+    n: usize,
+    head: &super::head::Head,
+    droop: f32,
+) -> Vec<[f32; 4]> {
+    let at = |i: usize, j: usize| j * (n + 1) + i;
+    let dirs: Vec<Vec3> = points
+        .iter()
+        .zip(heights)
+        .map(|(p, &h)| shell_direction(p, head, h, droop))
+        .collect();
+    let top = |k: usize| points[k].position + dirs[k] * heights[k];
+    (0..points.len())
+        .map(|k| {
+            let (i, j) = (k % (n + 1), k / (n + 1));
+            let du = top(at((i + 1).min(n), j)) - top(at(i.saturating_sub(1), j));
+            let dv = top(at(i, (j + 1).min(n))) - top(at(i, j.saturating_sub(1)));
+            let mut t = du.cross(dv).normalize_or(dirs[k]);
+            if t.dot(dirs[k]) < 0.0 {
+                t = -t;
+            }
+            let (a, b) = (oct_encode(points[k].normal), oct_encode(t));
+            [a.x, a.y, b.x, b.y]
+        })
+        .collect()
+}
+
 /// Builds the shell and fin meshes: a grid over the hair-bearing scalp with tile
 /// coordinates from arc length, so the texture has the same physical scale everywhere.
 // Long: the shell grid, its fins and its patch lists share the grid's indexing.
@@ -619,15 +708,21 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
         }
     }
     let hairline = hairline_distance(&points, n);
-    let centre = params.shape.offset_centre(&scalp.head);
+    let heights: Vec<f32> = (0..points.len())
+        .map(|k| shape_height(params, scalp, uv(k % (n + 1), k / (n + 1)), hairline[k]))
+        .collect();
+    let surface = surface_normals(&points, &heights, n, &scalp.head, params.shape.droop());
     let mut mesh = ShellMesh::default();
     for (k, p) in points.iter().enumerate() {
         let (i, j) = (k % (n + 1), k / (n + 1));
-        let h = shape_height(params, scalp, uv(i, j), hairline[k]);
+        let h = heights[k];
         let v = ShellVertex {
             position: p.position.extend(p.mask).to_array(),
-            normal: shell_direction(p, centre, h).extend(h).to_array(),
+            normal: shell_direction(p, &scalp.head, h, params.shape.droop())
+                .extend(h)
+                .to_array(),
             tangent: p.tangent_u.extend(0.0).to_array(),
+            surface: surface[k],
         };
         let scalp_uv = uv(i, j);
         let tc = ShellTexcoord {
@@ -689,10 +784,7 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
     mesh.patches.roots = mesh
         .vertices
         .iter()
-        .map(|v| {
-            let p = Vec3::from_slice(&v.position[..3]);
-            (p, Vec3::from_slice(&v.normal[..3]))
-        })
+        .map(|v| [v.at(0.0), v.at(1.0)])
         .collect();
     // A fin stands on every grid edge of every second grid line inside the hairline.
     for j in 0..=n {

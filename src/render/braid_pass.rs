@@ -40,13 +40,13 @@ pub struct BraidPass {
 impl BraidPass {
     /// Builds both pipelines for the given targets.
     pub fn new(gpu: &Gpu, targets: RasterTargets) -> Result<BraidPass> {
-        // Wisp vertices are three vec4; the cap draws the shell mesh (three, then one).
+        // Wisp vertices are three vec4; the cap draws the shell mesh (four, then one).
         let wisps = targets
             .desc("braids/braids.vert", "braids/braids.frag")
             .vertex_streams(&[3]);
         let cap = targets
             .desc("cap/cap.vert", "cap/cap.frag")
-            .vertex_streams(&[3, 1])
+            .vertex_streams(super::shell_pass::SHELL_MESH_STREAMS)
             .push::<CapLayout>();
         Ok(BraidPass {
             braids: Pipeline::graphics(gpu, "braids", &wisps)?,

@@ -288,6 +288,12 @@ pub struct ShellPass {
     sampler: Sampler,
 }
 
+/// The shell mesh's vertex streams, for every pipeline that draws it (the shells, the
+/// fins, the scalp cap): binding 0 is ShellVertex (four vec4), binding 1 ShellTexcoord.
+pub const SHELL_MESH_STREAMS: &[u32] = &[4, 1];
+const _: () = assert!(std::mem::size_of::<ShellVertex>() == 64);
+const _: () = assert!(std::mem::size_of::<ShellTexcoord>() == 16);
+
 impl ShellPass {
     /// Builds both pipelines for the given targets.
     pub fn new(gpu: &Gpu, targets: RasterTargets) -> Result<ShellPass> {
@@ -295,15 +301,12 @@ impl ShellPass {
             Binding::sampler(BIND_SHELL_OPACITY),
             Binding::sampler(BIND_SHELL_TANGENT),
         ]);
-        // Binding 0: ShellVertex (three vec4), binding 1: ShellTexcoord (one).
-        const _: () = assert!(std::mem::size_of::<ShellVertex>() == 48);
-        const _: () = assert!(std::mem::size_of::<ShellTexcoord>() == 16);
         let desc = |vertex, fragment| {
             targets
                 .desc(vertex, fragment)
                 .bindings(&bindings)
                 .push::<ShellDraw>()
-                .vertex_streams(&[3, 1])
+                .vertex_streams(SHELL_MESH_STREAMS)
                 .blend(Blend::PremultipliedOver, false)
         };
         let shells = desc("shells/shells.vert", "shells/shells.frag");
