@@ -64,6 +64,9 @@
 // under it shows its skin (a fade's gradient, the thinning at a soft hairline). Below an
 // eighth of it there is no hair to see.
 #define SHORT_HAIR_M 0.006
+// Brightness of the scalp under hair, against the hair's own colour: it lies in the shadow
+// of the roots.
+#define SCALP_UNDER_HAIR 0.35
 // Natural hair is uneven in length: each coiled strand ends between (1 − this) and 1 of
 // the hair height, so the outer shells thin out into a soft, broken silhouette.
 #define COIL_TIP_SPREAD 0.35

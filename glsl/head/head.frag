@@ -48,12 +48,15 @@ void main() {
     float lips = clamp(-surface, 0.0, 1.0);
     vec3 skin = mix(frame.skin_color.rgb, frame.skin_color.rgb * vec3(0.62, 0.42, 0.42), lips);
     vec3 albedo = eye ? eye_albedo(surface - 2.0)
-                      : mix(skin, frame.hair_color.rgb * 0.6, tint);
+                      : mix(skin, frame.hair_color.rgb * SCALP_UNDER_HAIR, tint);
     vec3 color = albedo * frame.ambient.rgb;
     int lights = int(frame.ambient.w);
     for (int i = 0; i < lights; ++i) {
         vec3 l = light_vector(i, world_pos);
-        vec3 diffuse = eye ? vec3(max(dot(n, l), 0.0)) : skin_diffuse(dot(n, l));
+        // The scalp under hair is lit as the hair's roots are, not wrapped as skin: red
+        // wrap light on hair-coloured scalp glowed orange where the hair thins out.
+        vec3 diffuse = eye ? vec3(max(dot(n, l), 0.0))
+                           : mix(skin_diffuse(dot(n, l)), vec3(max(dot(n, l), 0.0)), tint);
         vec3 h = normalize(l + v);
         float sheen = eye ? pow(max(dot(n, h), 0.0), 600.0) * 2.0  // the cornea's glint
                           : skin_specular(n, l, v, 30.0 + 50.0 * lips, 0.028 + 0.02 * lips)
