@@ -270,7 +270,8 @@ fn fins_skip_only_what_cannot_show() {
         let mut skipped = 0;
         let total = mesh.fin_indices.len() / 6;
         for (q, corners) in mesh.fin_quads() {
-            if fin_may_show(&corners, eye) {
+            // The hairline's skirt is drawn from every side (shell_pass), never skipped.
+            if mesh.fin_vertices[q[0] as usize].is_skirt() || fin_may_show(&corners, eye) {
                 continue;
             }
             skipped += 1;
@@ -371,4 +372,53 @@ fn afro_hangs_down_over_the_ears_and_stands_out_over_the_forehead() {
         "the front stands {} m out",
         front_top - front_root
     );
+}
+
+/// Tall hair rising from the hairline stands a skirt there (fins on the hairline itself,
+/// root to top), so from beside the face the volume's side is hair, not the stacked edges
+/// of its shells; short hair keeps its soft hairline alone.
+#[test]
+fn tall_hair_stands_a_skirt_on_the_hairline_and_short_hair_none() {
+    // The skirt's quads, and their roots.
+    let skirt = |style: &str| {
+        let (mesh, _) = preset_shell_mesh(style);
+        let roots: Vec<_> = mesh
+            .fin_quads()
+            .map(|(q, _)| q)
+            .filter(|q| mesh.fin_vertices[q[0] as usize].is_skirt())
+            .flat_map(|q| [q[0], q[1]].map(|k| mesh.fin_vertices[k as usize]))
+            .collect();
+        (mesh, roots)
+    };
+    let (_, short) = skirt("curly");
+    assert!(
+        short.is_empty(),
+        "curly has {} skirt quads",
+        short.len() / 2
+    );
+    let (mesh, roots) = skirt("afro");
+    assert!(
+        roots.len() > 400,
+        "afro has {} skirt quads",
+        roots.len() / 2
+    );
+    for v in &roots {
+        // On the hairline: between grid vertices on either side of mask 0.5, so at most a
+        // grid cell (about 2 mm) from the nearest grid vertex of each kind.
+        let p = Vec3::from_slice(&v.position[..3]);
+        let near = |hairy: bool| {
+            mesh.vertices
+                .iter()
+                .filter(|g| (g.position[3] > 0.5) == hairy)
+                .map(|g| Vec3::from_slice(&g.position[..3]).distance(p))
+                .fold(f32::MAX, f32::min)
+        };
+        assert!(
+            near(true) < 0.004 && near(false) < 0.004,
+            "skirt point off the hairline"
+        );
+        // Its plane stands along the hair, across the hairline.
+        let plane = Vec3::from_slice(&v.tangent[..3]);
+        assert!(plane.dot(Vec3::from_slice(&v.normal[..3])).abs() < 1e-3);
+    }
 }

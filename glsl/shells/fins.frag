@@ -12,6 +12,7 @@ layout(location = 5) in float height_frac;
 layout(location = 6) in vec3 fin_normal;
 layout(location = 7) in vec4 shadows;
 layout(location = 9) in vec3 surface_normal;
+layout(location = 10) flat in float skirt;
 layout(location = 8) in float depth;
 layout(location = 0) out vec4 out_color;
 
@@ -26,6 +27,11 @@ void main() {
     float show = (1.0 - smoothstep(0.0, FIN_FACING, facing)) * broadside * clamp(mask, 0.0, 1.0);
     // Only the outer part of a tall style's fin: deeper, the shells hide the volume.
     show *= 1.0 - smoothstep(0.5 * FIN_DEPTH_M, FIN_DEPTH_M, depth);
+    // The skirt is the volume's side at the hairline: whole, whenever seen broadside.
+    // Its plane turns along the hairline, so it fades in over a wider range than a fin.
+    if (skirt > 0.5) {
+        show = smoothstep(0.05, 0.4, abs(dot(normalize(fin_normal), v))) * clamp(mask, 0.0, 1.0);
+    }
     // Most fin fragments are away from the silhouette: leave before the nine lookups.
     if (show < 1.0 / 255.0) discard;
     float layer = clamp(height_frac * float(draw.shells) - 0.5, 0.0, float(draw.shells) - 1.0);

@@ -5,7 +5,7 @@
 
 layout(location = 0) in vec4 in_position_mask;
 layout(location = 1) in vec4 in_normal_height;
-layout(location = 2) in vec4 in_tangent;  // w: 0 at the root, 1 at the top; + 2 on fins along v
+layout(location = 2) in vec4 in_tangent;  // w: 0 at the root, 1 at the top; + 2 on fins along v, + 4 on the skirt
 layout(location = 3) in vec4 in_surface;  // ShellVertex::surface
 layout(location = 4) in vec4 in_st;
 
@@ -18,12 +18,16 @@ layout(location = 5) out float height_frac;
 layout(location = 6) out vec3 fin_normal;
 layout(location = 7) out vec4 shadows;
 layout(location = 9) out vec3 surface_normal;
+layout(location = 10) flat out float skirt;
 layout(location = 8) out float depth;  // below the hair's outer surface, m
 
 void main() {
     normal = in_normal_height.xyz;
+    // The hairline's skirt (see hairline_skirt in src/model/curly.rs) carries its plane's
+    // normal as its tangent, as fins along v do.
+    skirt = in_tangent.w > 3.5 ? 1.0 : 0.0;
     bool along_v = in_tangent.w > 1.5;
-    height_frac = in_tangent.w - (along_v ? 2.0 : 0.0);
+    height_frac = mod(in_tangent.w, 2.0);
     // The fin's plane holds the scalp normal and its edge: along u, or along v.
     vec3 tv = cross(normal, in_tangent.xyz);
     fin_normal = along_v ? in_tangent.xyz : tv;

@@ -4,7 +4,7 @@
 
 use super::scalp::{Scalp, ScalpPoint};
 use crate::shared::SHORT_HAIR_M;
-use glam::{Vec2, Vec3};
+use glam::{Vec2, Vec3, Vec4};
 
 /// Type-4 curl patterns. Coil sizes follow Lifted Curls (Shi et al., SCA 2023: type-4 coil
 /// radius ≤ 5 mm); densities follow Loussouarn 2001 (African scalps, 190 ± 40 hairs/cm²,
@@ -245,7 +245,8 @@ pub struct ShellVertex {
     /// Offset direction (the way the hair grows), w = local hair height in metres.
     pub normal: [f32; 4],
     /// Tangent along +u (xyz); w = how far up the fin this vertex is (0 or 1), plus 2 on
-    /// fins that run along v.
+    /// fins that run along v, plus 4 on the hairline's skirt, whose xyz is then the normal
+    /// of its plane.
     pub tangent: [f32; 4],
     /// The shells' surface normal, octahedral-coded: at the scalp (xy) and at the outer
     /// shell (zw). It differs from the offset direction where hair leans or droops, or its
@@ -284,10 +285,18 @@ impl ShellVertex {
     /// deeper than FIN_DEPTH_M under the outer shell), or its top, and the shells' surface
     /// normal there, as `fins.vert` computes it.
     pub fn fin_corner(&self) -> (Vec3, Vec3) {
-        let w = self.tangent[3];
-        let top = if w > 1.5 { w - 2.0 } else { w };
+        let top = self.tangent[3] % 2.0;
+        if self.is_skirt() {
+            return self.at(top);
+        }
         let lowest = (1.0 - crate::shared::FIN_DEPTH_M / self.normal[3].max(1e-9)).max(0.0);
         self.at(top.max(lowest))
+    }
+
+    /// Whether this fin vertex is on the hairline's skirt (tangent.w 4 or 5), which shows
+    /// whenever it is seen broadside, at its full height.
+    pub fn is_skirt(&self) -> bool {
+        self.tangent[3] > 3.5
     }
 
     /// The point `frac` of the way up the hair here (0 the scalp, 1 the outer shell) and
@@ -806,5 +815,112 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
             }
         }
     }
+    hairline_skirt(&mut mesh, n);
     mesh
+}
+
+/// Hair at least this tall (m) at the hairline stands a skirt there; it fades in from half
+/// of it. Shorter hair ends in the soft hairline alone.
+const SKIRT_HEIGHT_M: f32 = 0.02;
+
+/// The hairline's skirt: fins standing on the hairline itself (the grid's mask = 0.5
+/// contour, by marching squares), root to top. Where tall hair rises from the hairline, the
+/// shells end there side by side and, seen from beside the face, showed as the teeth of a
+/// comb; the skirt is that side of the volume, the boundary hairs seen side-on.
+fn hairline_skirt(mesh: &mut ShellMesh, n: usize) {
+    let at = |i: usize, j: usize| j * (n + 1) + i;
+    let mask = |k: usize| mesh.vertices[k].position[3] - 0.5;
+    // The contour's points, one per crossed grid edge (shared by the two cells beside it, so
+    // the skirt has no cracks), and its segments between them.
+    let mut points: std::collections::HashMap<(usize, usize), usize> = Default::default();
+    let mut crossed: Vec<(ShellVertex, ShellTexcoord)> = Vec::new();
+    let mut segments: Vec<(usize, usize)> = Vec::new();
+    let mut here = Vec::new();
+    for j in 0..n {
+        for i in 0..n {
+            let c = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
+            here.clear();
+            for e in 0..4 {
+                let (a, b) = (c[e], c[(e + 1) % 4]);
+                let (ma, mb) = (mask(a), mask(b));
+                if (ma < 0.0) != (mb < 0.0) {
+                    let key = (a.min(b), a.max(b));
+                    let k = *points.entry(key).or_insert_with(|| {
+                        let (lo, hi) = key;
+                        let t = mask(lo) / (mask(lo) - mask(hi));
+                        crossed.push(blend_vertex(mesh, lo, hi, t));
+                        crossed.len() - 1
+                    });
+                    here.push(k);
+                }
+            }
+            for pair in here.chunks_exact(2) {
+                segments.push((pair[0], pair[1]));
+            }
+        }
+    }
+    // Each point's skirt normal: across the contour, from its segments' directions.
+    let pos = |k: usize| Vec3::from_slice(&crossed[k].0.position[..3]);
+    let mut along = vec![Vec3::ZERO; crossed.len()];
+    for &(a, b) in &segments {
+        let mut d = pos(b) - pos(a);
+        // Turn every segment the same way round as the first at its point.
+        for k in [a, b] {
+            if along[k].dot(d) < 0.0 {
+                d = -d;
+            }
+        }
+        along[a] += d;
+        along[b] += d;
+    }
+    let first = mesh.fin_vertices.len() as u32;
+    for (k, (v, tc)) in crossed.iter().enumerate() {
+        let h = v.normal[3];
+        let plane = along[k]
+            .cross(Vec3::from_slice(&v.normal[..3]))
+            .normalize_or(Vec3::from_slice(&v.tangent[..3]));
+        for w in [4.0, 5.0] {
+            let mut v = *v;
+            v.position[3] = smoothstep(0.5 * SKIRT_HEIGHT_M, SKIRT_HEIGHT_M, h);
+            v.tangent = plane.extend(w).to_array();
+            mesh.fin_vertices.push(v);
+            mesh.fin_texcoords.push(*tc);
+        }
+    }
+    for (a, b) in segments {
+        if crossed[a].0.normal[3].max(crossed[b].0.normal[3]) < 0.5 * SKIRT_HEIGHT_M {
+            continue;
+        }
+        // Root and top at a, then at b.
+        let (a0, b0) = (first + 2 * a as u32, first + 2 * b as u32);
+        mesh.fin_indices
+            .extend_from_slice(&[a0, b0, b0 + 1, a0, b0 + 1, a0 + 1]);
+    }
+}
+
+/// The vertex a fraction `t` of the way from grid vertex `a` to `b`, and its texcoords.
+fn blend_vertex(mesh: &ShellMesh, a: usize, b: usize, t: f32) -> (ShellVertex, ShellTexcoord) {
+    let (va, vb) = (&mesh.vertices[a], &mesh.vertices[b]);
+    let mix4 = |x: [f32; 4], y: [f32; 4]| Vec4::from(x).lerp(Vec4::from(y), t).to_array();
+    let normal = {
+        let d = Vec3::from_slice(&va.normal[..3]).lerp(Vec3::from_slice(&vb.normal[..3]), t);
+        d.normalize_or(Vec3::Y)
+            .extend(va.normal[3] + (vb.normal[3] - va.normal[3]) * t)
+            .to_array()
+    };
+    let surface = |lo: usize| {
+        let n = |v: &ShellVertex| oct_decode(Vec2::new(v.surface[lo], v.surface[lo + 1]));
+        oct_encode(n(va).lerp(n(vb), t).normalize_or(n(va)))
+    };
+    let (s0, s1) = (surface(0), surface(2));
+    let v = ShellVertex {
+        position: mix4(va.position, vb.position),
+        normal,
+        tangent: mix4(va.tangent, vb.tangent),
+        surface: [s0.x, s0.y, s1.x, s1.y],
+    };
+    let tc = ShellTexcoord {
+        st: mix4(mesh.texcoords[a].st, mesh.texcoords[b].st),
+    };
+    (v, tc)
 }

@@ -139,11 +139,13 @@ struct FinOrder {
     count: u32,
 }
 
-/// One fin: its six indices, its centre and its corners (world position, offset direction).
+/// One fin: its six indices, its centre, its corners (world position, shell surface
+/// normal), and whether it is on the hairline's skirt (drawn from every side).
 struct FinQuad {
     indices: [u32; 6],
     centre: glam::Vec3,
     corners: [(glam::Vec3, glam::Vec3); 4],
+    skirt: bool,
 }
 
 /// The index ranges of the shell patches that can face `eye` (all of them before any).
@@ -177,6 +179,7 @@ impl ShellBuffers {
                 indices,
                 centre: corners.iter().map(|c| c.0).sum::<glam::Vec3>() / 4.0,
                 corners,
+                skirt: mesh.fin_vertices[indices[0] as usize].is_skirt(),
             })
             .collect();
         Ok(ShellBuffers {
@@ -266,7 +269,7 @@ impl ShellBuffers {
         let indices: Vec<u32> = order
             .quads
             .iter()
-            .filter(|q| fin_may_show(&q.corners, eye))
+            .filter(|q| q.skirt || fin_may_show(&q.corners, eye))
             .flat_map(|q| q.indices)
             .collect();
         buffers.indices.write(&indices);
