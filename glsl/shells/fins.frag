@@ -32,15 +32,15 @@ void main() {
     if (skirt > 0.5) {
         show = smoothstep(0.05, 0.4, abs(dot(normalize(fin_normal), v))) * clamp(mask, 0.0, 1.0);
     }
-    // Most fin fragments are away from the silhouette: leave before the nine lookups.
+    // Most fin fragments are away from the silhouette: leave before the five lookups.
     if (show < 1.0 / 255.0) discard;
     float layer = clamp(height_frac * float(draw.shells) - 0.5, 0.0, float(draw.shells) - 1.0);
     layer = floor(layer + 0.5);
     // A fin stands for the slab of volume between grid lines: gather a few columns of it.
     float clear = 1.0;
     vec4 volume = coil_volume_grad(st, layer, dx, dy);
-    for (int k = 0; k < 8; ++k) {
-        vec2 off = vec2(float(k) - 3.5, 3.5 - float(k)) * 0.04;
+    for (int k = 0; k < 4; ++k) {
+        vec2 off = vec2(float(k) - 1.5, 1.5 - float(k)) * 0.08;
         clear *= 1.0 - coil_volume_grad(st + off, layer, dx, dy).w;
     }
     float o = (1.0 - clear) * show;
