@@ -41,7 +41,7 @@ void main() {
     vec4 volume = coil_volume_grad(st, layer, dx, dy);
     for (int k = 0; k < 4; ++k) {
         vec2 off = vec2(float(k) - 1.5, 1.5 - float(k)) * 0.08;
-        clear *= 1.0 - coil_volume_grad(st + off, layer, dx, dy).w;
+        clear *= 1.0 - coil_opacity_grad(st + off, layer, dx, dy);
     }
     float o = (1.0 - clear) * show;
     if (o < 1.0 / 255.0) discard;

@@ -62,15 +62,25 @@ vec4 shade_hair(vec3 p, vec3 t, float o, float frac, vec4 shadows) {
 // undefined), so that the lookups may follow an early exit.
 const mat2 SECOND_TILE = mat2(0.7308, 0.4993, -0.4993, 0.7308);  // 0.885 × rotation by 0.6
 vec4 coil_volume_grad(vec2 st, float layer, vec2 dx, vec2 dy) {
-    vec3 a_at = vec3(st, layer);
-    vec4 a = vec4(textureGrad(tangent_map, a_at, dx, dy).xyz * 2.0 - 1.0, textureGrad(opacity_map, a_at, dx, dy).r);
+    // The tangent map's alpha is the opacity (and its mips the opacity map's), so one
+    // lookup per tile gives both.
+    vec4 a = textureGrad(tangent_map, vec3(st, layer), dx, dy);
+    a.xyz = a.xyz * 2.0 - 1.0;
     vec3 b_at = vec3(SECOND_TILE * st + vec2(0.37, 0.61), layer);
-    vec2 bx = SECOND_TILE * dx, by = SECOND_TILE * dy;
-    vec4 b = vec4(textureGrad(tangent_map, b_at, bx, by).xyz * 2.0 - 1.0, textureGrad(opacity_map, b_at, bx, by).r);
+    vec4 b = textureGrad(tangent_map, b_at, SECOND_TILE * dx, SECOND_TILE * dy);
+    b.xyz = b.xyz * 2.0 - 1.0;
     // The second tile is rotated: turn its tangents back into the surface frame.
     b.xy = transpose(SECOND_TILE) * b.xy / 0.885;
     float o = 1.0 - (1.0 - a.w) * (1.0 - b.w);
     return vec4(a.w >= b.w ? a.xyz : b.xyz, o);
+}
+
+// The coil volume's opacity alone, from the smaller opacity map.
+float coil_opacity_grad(vec2 st, float layer, vec2 dx, vec2 dy) {
+    float a = textureGrad(opacity_map, vec3(st, layer), dx, dy).r;
+    vec3 b_at = vec3(SECOND_TILE * st + vec2(0.37, 0.61), layer);
+    float b = textureGrad(opacity_map, b_at, SECOND_TILE * dx, SECOND_TILE * dy).r;
+    return 1.0 - (1.0 - a) * (1.0 - b);
 }
 
 // Texture gradients with their anisotropy limited to `max_ratio`: the longer one is

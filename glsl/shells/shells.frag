@@ -16,13 +16,14 @@ void main() {
     vec3 n = normalize(normal);
     vec2 dx = dFdx(st), dy = dFdy(st);
     limit_anisotropy(dx, dy, 2.0);
-    vec4 volume = coil_volume_grad(st, layer, dx, dy);
-    float o = volume.w * clamp(mask, 0.0, 1.0);
     float facing = dot(normalize(surface_normal), normalize(frame.eye.xyz - world_pos));
     // Blending within one shell is unordered: the far side of a tall shell, seen from
     // inside past the skull, would be laid over the near side. It is hidden anyway.
-    // (Patches turned away at every vertex are not drawn at all: ShellPatches.)
-    if (facing < 0.0) discard;
+    // (Patches turned away at every vertex are not drawn at all: ShellPatches.) Leave
+    // before the lookups: their gradients were taken above.
+    if (facing < 0.0 || mask <= 0.0) discard;
+    vec4 volume = coil_volume_grad(st, layer, dx, dy);
+    float o = volume.w * clamp(mask, 0.0, 1.0);
     // Seen obliquely, a shell's slab is crossed over a longer path: more opaque; and a
     // drawn shell stands for shells_per_drawn() of them.
     float path = min(1.0 / max(facing, 1e-3), 4.0) * shells_per_drawn();
