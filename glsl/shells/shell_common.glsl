@@ -61,13 +61,23 @@ vec4 shade_hair(vec3 p, vec3 t, float o, float frac, vec4 shadows) {
 // `dx` and `dy` are st's screen derivatives, taken before any discard (after one they are
 // undefined), so that the lookups may follow an early exit.
 const mat2 SECOND_TILE = mat2(0.7308, 0.4993, -0.4993, 0.7308);  // 0.885 × rotation by 0.6
+const float SECOND_TILE_LOD = -0.1763;  // log2(0.885)
+// The mip level for screen gradients `dx`, `dy` of tile coordinates: what textureGrad
+// picks for isotropic filtering, computed once for the lookups that share it (lavapipe
+// pays more for explicit gradients than for an explicit level).
+float coil_lod(vec2 dx, vec2 dy) {
+    float texels = float(SHELL_TEXELS);
+    return log2(max(max(length(dx), length(dy)) * texels, 1e-8));
+}
+
 vec4 coil_volume_grad(vec2 st, float layer, vec2 dx, vec2 dy) {
     // The tangent map's alpha is the opacity (and its mips the opacity map's), so one
-    // lookup per tile gives both.
-    vec4 a = textureGrad(tangent_map, vec3(st, layer), dx, dy);
+    // lookup per tile gives both. The second tile is scaled by 0.885: its level differs.
+    float lod = coil_lod(dx, dy);
+    vec4 a = textureLod(tangent_map, vec3(st, layer), lod);
     a.xyz = a.xyz * 2.0 - 1.0;
     vec3 b_at = vec3(SECOND_TILE * st + vec2(0.37, 0.61), layer);
-    vec4 b = textureGrad(tangent_map, b_at, SECOND_TILE * dx, SECOND_TILE * dy);
+    vec4 b = textureLod(tangent_map, b_at, lod + SECOND_TILE_LOD);
     b.xyz = b.xyz * 2.0 - 1.0;
     // The second tile is rotated: turn its tangents back into the surface frame.
     b.xy = transpose(SECOND_TILE) * b.xy / 0.885;
@@ -77,9 +87,10 @@ vec4 coil_volume_grad(vec2 st, float layer, vec2 dx, vec2 dy) {
 
 // The coil volume's opacity alone, from the smaller opacity map.
 float coil_opacity_grad(vec2 st, float layer, vec2 dx, vec2 dy) {
-    float a = textureGrad(opacity_map, vec3(st, layer), dx, dy).r;
+    float lod = coil_lod(dx, dy);
+    float a = textureLod(opacity_map, vec3(st, layer), lod).r;
     vec3 b_at = vec3(SECOND_TILE * st + vec2(0.37, 0.61), layer);
-    float b = textureGrad(opacity_map, b_at, SECOND_TILE * dx, SECOND_TILE * dy).r;
+    float b = textureLod(opacity_map, b_at, lod + SECOND_TILE_LOD).r;
     return 1.0 - (1.0 - a) * (1.0 - b);
 }
 
