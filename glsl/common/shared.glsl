@@ -57,9 +57,11 @@
 #define SHELLGEN_LOCAL 8
 // Sub-segments per strand and slab when slicing the coils.
 #define SHELLGEN_STEPS 8
-// The light's maps take every this-many-th shell, each as opaque as the shells it stands
-// for: the maps are soft, and lavapipe pays for every shell's fragments.
+// The light's maps take every this-many-th shell (or more: at most LIGHT_SHELLS of them),
+// each as opaque as the shells it stands for: the maps are soft, and lavapipe pays for every
+// shell's fragments.
 #define LIGHT_SHELL_STRIDE 2
+#define LIGHT_SHELLS 16
 // Curly hair shorter than this (m) is sparse: the shells thin out with it and the scalp
 // under it shows its skin (a fade's gradient, the thinning at a soft hairline). Below an
 // eighth of it there is no hair to see.

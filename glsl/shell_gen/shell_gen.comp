@@ -18,9 +18,18 @@ layout(push_constant) uniform Params { CoilParams p; };
 
 vec2 wrap(vec2 d) { return d - p.tile * round(d / p.tile); }
 
+// The strands one workgroup tests, a batch at a time: every texel of a group lies in the same
+// slab, so each strand's parameters and axis there are worked out once per group, not once
+// per texel.
+const uint GROUP = SHELLGEN_LOCAL * SHELLGEN_LOCAL;
+shared Strand batch[GROUP];
+shared vec2 batch_axis[GROUP];
+shared float batch_reach[GROUP];
+
 void main() {
     uvec3 id = gl_GlobalInvocationID;
-    if (id.x >= SHELL_TEXELS || id.y >= SHELL_TEXELS || id.z >= p.shells) return;
+    // No early return: every invocation takes part in the batches' barriers.
+    bool in_range = id.x < SHELL_TEXELS && id.y < SHELL_TEXELS && id.z < p.shells;
     vec2 texel = (vec2(id.xy) + 0.5) / float(SHELL_TEXELS) * p.tile;
     float slab = p.height / float(p.shells);
     float z0 = float(id.z) * slab;
@@ -28,30 +37,43 @@ void main() {
     float aa = 0.5 * p.tile / float(SHELL_TEXELS);
     float best = 0.0;
     vec3 best_t = vec3(0.0, 0.0, 1.0);
-    for (uint i = 0u; i < p.strands; ++i) {
-        Strand s = coil_strand(p, i);
-        if (z0 >= s.end) continue;
-        // Skip strands whose coil cannot reach this texel within the slab.
-        float reach = s.radius + half_width + coil_axis_slope(p, s) * slab + aa;
-        if (length(wrap(texel - coil_axis(p, s, z0))) > reach) continue;
-        vec3 a = coil(p, s, z0);
-        for (int k = 1; k <= SHELLGEN_STEPS; ++k) {
-            float z = z0 + slab * float(k) / float(SHELLGEN_STEPS);
-            if (z > s.end + slab / float(SHELLGEN_STEPS)) break;
-            vec3 b = coil(p, s, z);
-            // Distance from the texel to segment ab, projected on the slab (toroidally).
-            vec2 ab = b.xy - a.xy;
-            vec2 ap = wrap(texel - a.xy);
-            float t = clamp(dot(ap, ab) / max(dot(ab, ab), 1e-12), 0.0, 1.0);
-            float d = length(ap - ab * t);
-            float o = 1.0 - smoothstep(half_width - aa, half_width + aa, d);
-            if (o > best) {
-                best = o;
-                best_t = normalize(b - a);
-            }
-            a = b;
+    for (uint first = 0u; first < p.strands; first += GROUP) {
+        uint mine = first + gl_LocalInvocationIndex;
+        if (mine < p.strands) {
+            Strand s = coil_strand(p, mine);
+            batch[gl_LocalInvocationIndex] = s;
+            batch_axis[gl_LocalInvocationIndex] = coil_axis(p, s, z0);
+            // How far the coil can reach from its axis within the slab.
+            batch_reach[gl_LocalInvocationIndex] =
+                z0 >= s.end ? -1.0 : s.radius + half_width + coil_axis_slope(p, s) * slab + aa;
         }
+        barrier();
+        uint count = min(GROUP, p.strands - first);
+        for (uint i = 0u; in_range && i < count; ++i) {
+            // Skip strands that have ended, or whose coil cannot reach this texel.
+            if (length(wrap(texel - batch_axis[i])) > batch_reach[i]) continue;
+            Strand s = batch[i];
+            vec3 a = coil(p, s, z0);
+            for (int k = 1; k <= SHELLGEN_STEPS; ++k) {
+                float z = z0 + slab * float(k) / float(SHELLGEN_STEPS);
+                if (z > s.end + slab / float(SHELLGEN_STEPS)) break;
+                vec3 b = coil(p, s, z);
+                // Distance from the texel to segment ab, projected on the slab (toroidally).
+                vec2 ab = b.xy - a.xy;
+                vec2 ap = wrap(texel - a.xy);
+                float t = clamp(dot(ap, ab) / max(dot(ab, ab), 1e-12), 0.0, 1.0);
+                float d = length(ap - ab * t);
+                float o = 1.0 - smoothstep(half_width - aa, half_width + aa, d);
+                if (o > best) {
+                    best = o;
+                    best_t = normalize(b - a);
+                }
+                a = b;
+            }
+        }
+        barrier();
     }
+    if (!in_range) return;
     imageStore(opacity_map, ivec3(id), vec4(best));
     imageStore(tangent_map, ivec3(id), vec4(best_t * 0.5 + 0.5, best));
 }

@@ -23,7 +23,7 @@ pub struct ShellDraw {
     shadow_gamma: f32,
     fins: u32,
     /// Shells drawn, spread evenly over `shells` (level of detail; the light's maps take
-    /// every LIGHT_SHELL_STRIDE-th).
+    /// [`light_shells`]).
     drawn: u32,
     pad: [u32; 2],
 }
@@ -291,6 +291,13 @@ pub struct ShellPass {
     sampler: Sampler,
 }
 
+/// How many of `shells` shells the light's maps draw: every LIGHT_SHELL_STRIDE-th, at most
+/// LIGHT_SHELLS.
+pub fn light_shells(shells: u32) -> u32 {
+    use crate::shared::{LIGHT_SHELLS, LIGHT_SHELL_STRIDE};
+    shells.div_ceil(LIGHT_SHELL_STRIDE).clamp(1, LIGHT_SHELLS)
+}
+
 /// The shell mesh's vertex streams, for every pipeline that draws it (the shells, the
 /// fins, the scalp cap): binding 0 is ShellVertex (four vec4), binding 1 ShellTexcoord.
 pub const SHELL_MESH_STREAMS: &[u32] = &[4, 1];
@@ -326,9 +333,10 @@ impl ShellPass {
         let Draw { gpu, cmd, frame } = d;
         let pipeline = self.light.get(target);
         pipeline.bind(cmd, &self.bound(frame, t));
-        // Every LIGHT_SHELL_STRIDE-th shell, each as opaque as those it stands for.
+        // Every LIGHT_SHELL_STRIDE-th shell (at most LIGHT_SHELLS), each as opaque as those
+        // it stands for.
         let draw = ShellDraw {
-            drawn: b.draw.shells.div_ceil(crate::shared::LIGHT_SHELL_STRIDE),
+            drawn: light_shells(b.draw.shells),
             ..b.draw
         };
         pipeline.push(cmd, &draw);
