@@ -261,3 +261,61 @@ fn fewer_shells_in_a_distant_view_look_the_same() {
     eprintln!("FLIP {flip:.4} between 12 shells far and 64 near");
     assert!(flip < 0.03, "FLIP {flip} between 12 shells far and 64 near");
 }
+
+/// Laid edges lie on the skin of the forehead, run out of the hair towards the face, and
+/// are laid in swoops: the hairs of one 12 mm section share a direction, as edges combed and
+/// set together do, while neighbouring sections differ.
+#[test]
+fn laid_edges_lie_on_the_skin_in_swoops() {
+    use afrohair::shared::STRAND_POINTS;
+    let style = preset("puff").unwrap();
+    let model = afrohair::render::scene::head_model_for(&style).unwrap();
+    let curly = style
+        .layers
+        .iter()
+        .find_map(|l| match &l.hair {
+            afrohair::style::Hair::Curly(c) => Some(*c),
+            _ => None,
+        })
+        .expect("puff has curly hair");
+    assert!(curly.edges);
+    let mesh = afrohair::model::curly::shell_mesh(&model.scalp, &curly);
+    let points = afrohair::model::frizz::edges(&mesh, style.seed);
+    let n = STRAND_POINTS as usize;
+    let strands: Vec<&[glam::Vec4]> = points.chunks_exact(n).collect();
+    assert!(strands.len() > 100, "{} edge hairs", strands.len());
+    let mut sections: std::collections::HashMap<i32, Vec<glam::Vec3>> = Default::default();
+    for (i, s) in strands.iter().enumerate() {
+        let (root, tip) = (s[0].truncate(), s[n - 1].truncate());
+        // Every tenth hair against the mesh (the distance is a brute-force search).
+        if i % 10 == 0 {
+            for p in [root, s[n / 2].truncate(), tip] {
+                let d = common::mesh_distance(&model.mesh, p);
+                assert!(d < 0.0025, "an edge hair is {d} m off the skin");
+            }
+        }
+        // Towards the face: forwards or down, not back into the hair.
+        let dir = (tip - root).normalize();
+        assert!(dir.z > -0.2 || dir.y < 0.0, "an edge hair runs back: {dir}");
+        // Its section (away from the boundaries, which the roots' jitter may cross), and its
+        // way out of the root over its first half.
+        let at = root.x / 0.012;
+        if (at - at.round()).abs() > 0.22 {
+            let first_half = (s[n / 2].truncate() - root).normalize();
+            sections
+                .entry(at.floor() as i32)
+                .or_default()
+                .push(first_half);
+        }
+    }
+    // Within a section the directions agree (mean resultant length near 1; hairs each laid
+    // their own way measured 0.76).
+    let mut means = Vec::new();
+    for dirs in sections.values().filter(|d| d.len() >= 6) {
+        let sum: glam::Vec3 = dirs.iter().copied().sum();
+        let r = sum.length() / dirs.len() as f32;
+        assert!(r > 0.93, "a swoop's hairs spread: resultant {r}");
+        means.push(sum.normalize());
+    }
+    assert!(means.len() >= 4, "{} swoops", means.len());
+}

@@ -75,6 +75,9 @@ pub fn strays(mesh: &ShellMesh, params: &CurlyParams, count: u32, seed: u32) -> 
 /// Baby hairs per grid vertex on the front hairline's soft edge.
 const EDGES_PER_VERTEX: u32 = 2;
 
+/// Width (m) of one swoop of laid edges across the forehead.
+const EDGE_SECTION_M: f32 = 0.012;
+
 /// Laid edges ("baby hairs"): short, fine hairs at the front hairline, smoothed flat onto
 /// the skin of the forehead and temples in S-shaped swirls, STRAND_POINTS points each (w =
 /// width factor). They grow from the grid vertices on the hairline's soft edge (mask 0.2 to
@@ -93,14 +96,23 @@ pub fn edges(mesh: &ShellMesh, seed: u32) -> Vec<Vec4> {
         // Towards the face: against the scalp's u, which runs from the forehead back.
         let out_dir = -Vec3::from_slice(&v.tangent[..3]).normalize_or(Vec3::Z);
         let side = n.cross(out_dir).normalize_or(Vec3::X);
+        // Edges are laid in swoops, each a section about 12 mm wide across the forehead
+        // whose hairs all follow one brushed S-curve (they are combed and set together),
+        // not each its own way.
+        let section = (p.x / EDGE_SECTION_M).floor() as i32;
+        let mut rs = Rng::new(seed ^ 0x3c6e_f372, section as u32);
+        let s_waves = 0.6 + 0.6 * rs.uniform();
+        let s_phase = std::f32::consts::TAU * rs.uniform();
+        let s_lean = (rs.uniform() - 0.5) * 0.9;
+        let s_swirl = 0.002 + 0.002 * rs.uniform();
         for h in 0..EDGES_PER_VERTEX {
             let mut r = Rng::new(seed ^ 0x6a09_e667, k as u32 * EDGES_PER_VERTEX + h);
             let root = p + side * 0.002 * (r.uniform() - 0.5);
             let length = 0.006 + 0.008 * r.uniform();
-            let swirl = 0.002 + 0.002 * r.uniform();
-            let waves = 0.8 + 0.8 * r.uniform();
-            let phase = std::f32::consts::TAU * r.uniform();
-            let lean = (r.uniform() - 0.5) * 0.8;
+            let swirl = s_swirl * (0.8 + 0.4 * r.uniform());
+            let waves = s_waves * (0.9 + 0.2 * r.uniform());
+            let phase = s_phase + 0.3 * (r.uniform() - 0.5);
+            let lean = s_lean + 0.15 * (r.uniform() - 0.5);
             let dir = (out_dir + side * lean).normalize();
             let across = n.cross(dir).normalize_or(side);
             for j in 0..STRAND_POINTS {
