@@ -34,14 +34,21 @@ void main() {
     }
     // Most fin fragments are away from the silhouette: leave before the five lookups.
     if (show < 1.0 / 255.0) discard;
-    float layer = clamp(height_frac * float(draw.shells) - 0.5, 0.0, float(draw.shells) - 1.0);
-    layer = floor(layer + 0.5);
+    float at = clamp(height_frac * float(draw.shells) - 0.5, 0.0, float(draw.shells) - 1.0);
+    float layer = floor(at + 0.5);
     // A fin stands for the slab of volume between grid lines: gather a few columns of it.
+    // The skirt is seen broadside over its whole height: there the layers blend, so the
+    // coils run on from slab to slab instead of showing as bands.
+    float next = skirt > 0.5 ? min(floor(at) + 1.0, float(draw.shells) - 1.0) : layer;
+    float w = skirt > 0.5 ? fract(at) : 0.0;
+    float base = skirt > 0.5 ? floor(at) : layer;
     float clear = 1.0;
     vec4 volume = coil_volume_grad(st, layer, dx, dy);
     for (int k = 0; k < 4; ++k) {
         vec2 off = vec2(float(k) - 1.5, 1.5 - float(k)) * 0.08;
-        clear *= 1.0 - coil_opacity_grad(st + off, layer, dx, dy);
+        float c = coil_opacity_grad(st + off, base, dx, dy);
+        if (w > 0.0) c = mix(c, coil_opacity_grad(st + off, next, dx, dy), w);
+        clear *= 1.0 - c;
     }
     float o = (1.0 - clear) * show;
     if (o < 1.0 / 255.0) discard;
