@@ -79,11 +79,6 @@ vec2 coil_axis(CoilParams p, Strand s, float z) {
     return s.root + s.lean * z + s.wander * (wave - sin(s.wander_phase));
 }
 
-// The most the axis moves sideways per mm of height (for culling).
-float coil_axis_slope(CoilParams p, Strand s) {
-    return length(s.lean) + 1.5 * s.wander / (WANDER_PITCHES * p.pitch);
-}
-
 // Position (tile mm) of strand s at height z above the scalp.
 vec3 coil(CoilParams p, Strand s, float z) {
     float turns = s.hand * (z < s.switch_at ? z : 2.0 * s.switch_at - z) / s.pitch;

@@ -23,7 +23,8 @@ vec2 wrap(vec2 d) { return d - p.tile * round(d / p.tile); }
 // per texel.
 const uint GROUP = SHELLGEN_LOCAL * SHELLGEN_LOCAL;
 shared Strand batch[GROUP];
-shared vec2 batch_axis[GROUP];
+shared vec2 batch_axis[GROUP];   // the coil's axis at the slab's bottom
+shared vec2 batch_rise[GROUP];   // and how it moves up to the slab's top
 shared float batch_reach[GROUP];
 
 void main() {
@@ -42,16 +43,26 @@ void main() {
         if (mine < p.strands) {
             Strand s = coil_strand(p, mine);
             batch[gl_LocalInvocationIndex] = s;
-            batch_axis[gl_LocalInvocationIndex] = coil_axis(p, s, z0);
-            // How far the coil can reach from its axis within the slab.
+            vec2 bottom = coil_axis(p, s, z0);
+            batch_axis[gl_LocalInvocationIndex] = bottom;
+            batch_rise[gl_LocalInvocationIndex] = coil_axis(p, s, z0 + slab) - bottom;
+            // How far the coil can reach from the axis's chord across the slab: its radius,
+            // the strand's half width, a texel, and how far the slowly wandering axis can
+            // bow away from its chord (an eighth of the slab squared times its curvature).
+            float bend = 1.5 * s.wander / pow(WANDER_PITCHES * p.pitch, 2.0);
             batch_reach[gl_LocalInvocationIndex] =
-                z0 >= s.end ? -1.0 : s.radius + half_width + coil_axis_slope(p, s) * slab + aa;
+                z0 >= s.end ? -1.0 : s.radius + half_width + aa + 0.125 * slab * slab * bend + 1e-3;
         }
         barrier();
         uint count = min(GROUP, p.strands - first);
         for (uint i = 0u; in_range && i < count; ++i) {
-            // Skip strands that have ended, or whose coil cannot reach this texel.
-            if (length(wrap(texel - batch_axis[i])) > batch_reach[i]) continue;
+            // Skip strands that have ended, or whose coil cannot reach this texel: by its
+            // distance to the axis's chord across the slab (the chord is far shorter than
+            // the tile, so wrapping its start is enough).
+            vec2 d = wrap(texel - batch_axis[i]);
+            vec2 rise = batch_rise[i];
+            float along = clamp(dot(d, rise) / max(dot(rise, rise), 1e-12), 0.0, 1.0);
+            if (length(d - rise * along) > batch_reach[i]) continue;
             Strand s = batch[i];
             vec3 a = coil(p, s, z0);
             for (int k = 1; k <= SHELLGEN_STEPS; ++k) {
