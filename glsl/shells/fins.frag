@@ -11,9 +11,9 @@ layout(location = 4) in float mask;
 layout(location = 5) in float height_frac;
 layout(location = 6) in vec3 fin_normal;
 layout(location = 7) in vec4 shadows;
+layout(location = 8) in float depth;
 layout(location = 9) in vec3 surface_normal;
 layout(location = 10) flat in float skirt;
-layout(location = 8) in float depth;
 layout(location = 0) out vec4 out_color;
 
 void main() {
@@ -39,9 +39,9 @@ void main() {
     // A fin stands for the slab of volume between grid lines: gather a few columns of it.
     // The skirt is seen broadside over its whole height: there the layers blend, so the
     // coils run on from slab to slab instead of showing as bands.
-    float next = skirt > 0.5 ? min(floor(at) + 1.0, float(draw.shells) - 1.0) : layer;
-    float w = skirt > 0.5 ? fract(at) : 0.0;
     float base = skirt > 0.5 ? floor(at) : layer;
+    float w = skirt > 0.5 ? fract(at) : 0.0;
+    float next = min(base + 1.0, float(draw.shells) - 1.0);
     float clear = 1.0;
     vec4 volume = coil_volume_grad(st, layer, dx, dy);
     for (int k = 0; k < 4; ++k) {

@@ -17,9 +17,9 @@ layout(location = 4) out float mask;
 layout(location = 5) out float height_frac;
 layout(location = 6) out vec3 fin_normal;
 layout(location = 7) out vec4 shadows;
+layout(location = 8) out float depth;  // below the hair's outer surface, m
 layout(location = 9) out vec3 surface_normal;
 layout(location = 10) flat out float skirt;
-layout(location = 8) out float depth;  // below the hair's outer surface, m
 
 void main() {
     normal = in_normal_height.xyz;

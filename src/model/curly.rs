@@ -650,20 +650,15 @@ fn shape_profile(shape: CurlyShape, height_m: f32, scalp: &Scalp, uv: Vec2) -> f
 }
 
 /// Every grid vertex's [`ShellVertex::surface`]: the scalp's normal, and the outer shell's
-/// from central differences over the grid, turned to the side the hair grows to.
+/// from central differences over the grid (each vertex's top: its scalp point `heights`
+/// along `dirs`), turned to the side the hair grows to.
 fn surface_normals(
     points: &[ScalpPoint],
     heights: &[f32],
+    dirs: &[Vec3],
     n: usize,
-    head: &super::head::Head,
-    droop: f32,
 ) -> Vec<[f32; 4]> {
     let at = |i: usize, j: usize| j * (n + 1) + i;
-    let dirs: Vec<Vec3> = points
-        .iter()
-        .zip(heights)
-        .map(|(p, &h)| shell_direction(p, head, h, droop))
-        .collect();
     let top = |k: usize| points[k].position + dirs[k] * heights[k];
     (0..points.len())
         .map(|k| {
@@ -720,16 +715,19 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
     let heights: Vec<f32> = (0..points.len())
         .map(|k| shape_height(params, scalp, uv(k % (n + 1), k / (n + 1)), hairline[k]))
         .collect();
-    let surface = surface_normals(&points, &heights, n, &scalp.head, params.shape.droop());
+    let dirs: Vec<Vec3> = points
+        .iter()
+        .zip(&heights)
+        .map(|(p, &h)| shell_direction(p, &scalp.head, h, params.shape.droop()))
+        .collect();
+    let surface = surface_normals(&points, &heights, &dirs, n);
     let mut mesh = ShellMesh::default();
     for (k, p) in points.iter().enumerate() {
         let (i, j) = (k % (n + 1), k / (n + 1));
         let h = heights[k];
         let v = ShellVertex {
             position: p.position.extend(p.mask).to_array(),
-            normal: shell_direction(p, &scalp.head, h, params.shape.droop())
-                .extend(h)
-                .to_array(),
+            normal: dirs[k].extend(h).to_array(),
             tangent: p.tangent_u.extend(0.0).to_array(),
             surface: surface[k],
         };
@@ -873,26 +871,31 @@ fn hairline_skirt(mesh: &mut ShellMesh, n: usize) {
         along[a] += d;
         along[b] += d;
     }
-    let first = mesh.fin_vertices.len() as u32;
-    for (k, (v, tc)) in crossed.iter().enumerate() {
-        let h = v.normal[3];
-        let plane = along[k]
-            .cross(Vec3::from_slice(&v.normal[..3]))
-            .normalize_or(Vec3::from_slice(&v.tangent[..3]));
-        for w in [4.0, 5.0] {
-            let mut v = *v;
-            v.position[3] = smoothstep(0.5 * SKIRT_HEIGHT_M, SKIRT_HEIGHT_M, h);
-            v.tangent = plane.extend(w).to_array();
-            mesh.fin_vertices.push(v);
-            mesh.fin_texcoords.push(*tc);
-        }
-    }
+    // Only where the hair is tall enough; a point gets its two fin vertices (root, top) when
+    // a kept segment first uses it.
+    let mut vertex_of: Vec<Option<u32>> = vec![None; crossed.len()];
     for (a, b) in segments {
         if crossed[a].0.normal[3].max(crossed[b].0.normal[3]) < 0.5 * SKIRT_HEIGHT_M {
             continue;
         }
+        let [a0, b0] = [a, b].map(|k| {
+            *vertex_of[k].get_or_insert_with(|| {
+                let (v, tc) = crossed[k];
+                let plane = along[k]
+                    .cross(Vec3::from_slice(&v.normal[..3]))
+                    .normalize_or(Vec3::from_slice(&v.tangent[..3]));
+                let first = mesh.fin_vertices.len() as u32;
+                for w in [4.0, 5.0] {
+                    let mut v = v;
+                    v.position[3] = smoothstep(0.5 * SKIRT_HEIGHT_M, SKIRT_HEIGHT_M, v.normal[3]);
+                    v.tangent = plane.extend(w).to_array();
+                    mesh.fin_vertices.push(v);
+                    mesh.fin_texcoords.push(tc);
+                }
+                first
+            })
+        });
         // Root and top at a, then at b.
-        let (a0, b0) = (first + 2 * a as u32, first + 2 * b as u32);
         mesh.fin_indices
             .extend_from_slice(&[a0, b0, b0 + 1, a0, b0 + 1, a0 + 1]);
     }
