@@ -229,6 +229,58 @@ fn curly_presets_have_a_soft_silhouette() {
     common::assert_clean(&gpu);
 }
 
+/// Of the pixels between the hair's edge and the face's profile, row by row, the share that
+/// shows the background: seen from beside and below, the eye looks past the face into the
+/// far side's hair, from inside.
+fn holes_in_front_of_the_face(gpu: &afrohair::gpu::Gpu) -> f32 {
+    let style = preset("afro").unwrap();
+    let mut bald = preset("bald").unwrap();
+    bald.head_mesh = style.head_mesh.clone();
+    let camera = Camera {
+        yaw: 60.0,
+        pitch: -10.0,
+        distance: 0.6,
+        ..style.camera
+    };
+    let hair = common::render(gpu, &style, 480, 270, Some(camera));
+    let head = common::render(gpu, &bald, 480, 270, Some(camera));
+    let background = *head.get_pixel(0, 0);
+    let near = |a: &image::Rgba<u8>, b: &image::Rgba<u8>| {
+        (0..3)
+            .map(|c| (a[c] as i32 - b[c] as i32).abs())
+            .sum::<i32>()
+            <= 12
+    };
+    let (mut holes, mut span) = (0, 0);
+    for y in 0..hair.height() {
+        let first = |f: &dyn Fn(u32) -> bool| (0..hair.width()).find(|&x| f(x));
+        let edge = first(&|x| !near(hair.get_pixel(x, y), head.get_pixel(x, y)));
+        let face = first(&|x| !near(head.get_pixel(x, y), &background));
+        let (Some(edge), Some(face)) = (edge, face) else {
+            continue;
+        };
+        if face < edge + 3 {
+            continue;
+        }
+        span += face - edge;
+        holes += (edge..face)
+            .filter(|&x| near(hair.get_pixel(x, y), &background))
+            .count() as u32;
+    }
+    assert!(span > 2000, "only {span} pixels in front of the face");
+    holes as f32 / span as f32
+}
+
+#[test]
+fn the_far_side_of_an_afro_is_hair_past_the_face() {
+    let gpu = common::gpu();
+    let holes = holes_in_front_of_the_face(&gpu);
+    eprintln!("background in front of the face: {:.1} %", 100.0 * holes);
+    // 1.8 % measured; without the shells seen from inside, 5.3 %.
+    assert!(holes < 0.03, "{:.1} % background", 100.0 * holes);
+    common::assert_clean(&gpu);
+}
+
 #[test]
 fn distant_shells_draw_about_one_per_pixel_of_hair() {
     use afrohair::model::curly::{lod_shells, LOD_MIN_SHELLS};

@@ -190,6 +190,12 @@ fn shell_patches_skip_only_what_faces_away_in(style: &str) {
         next += p.count;
     }
     assert_eq!(next as usize, mesh.indices.len());
+    let mut next = 0;
+    for p in &mesh.patches.coarse {
+        assert_eq!(p.first, next);
+        next += p.count;
+    }
+    assert_eq!(next as usize, mesh.light_indices.len());
 
     let vertex = |k: u32| {
         let v = &mesh.vertices[k as usize];
@@ -209,45 +215,18 @@ fn shell_patches_skip_only_what_faces_away_in(style: &str) {
     ] {
         let eye = centre + dir.normalize() * 0.7;
         let ranges = mesh.patches.facing_ranges(eye);
-        let drawn = |i: usize| {
-            ranges
-                .iter()
-                .any(|&(f, n)| (f as usize..(f + n) as usize).contains(&i))
-        };
-        let mut skipped = 0;
-        for (t, tri) in mesh.indices.chunks_exact(3).enumerate() {
-            if drawn(3 * t) {
-                continue;
-            }
-            skipped += 1;
-            let [a, b, c] = [0, 1, 2].map(|i| vertex(tri[i]));
-            for (wa, wb) in [
-                (1.0, 0.0),
-                (0.0, 1.0),
-                (0.0, 0.0),
-                (1.0 / 3.0, 1.0 / 3.0),
-                (0.5, 0.5),
-            ] {
-                let wc = 1.0 - wa - wb;
-                let p = a.0 * wa + b.0 * wb + c.0 * wc;
-                let d = a.1 * wa + b.1 * wb + c.1 * wc;
-                let h = a.2 * wa + b.2 * wb + c.2 * wc;
-                for f in [0.0, 0.5, 1.0] {
-                    let world = p + d * h * f;
-                    // As shells.vert makes it per vertex and the rasterizer blends it.
-                    let n = a.3.at(f).1 * wa + b.3.at(f).1 * wb + c.3.at(f).1 * wc;
-                    let facing = n.normalize().dot((eye - world).normalize());
-                    assert!(
-                        facing < 0.0,
-                        "{style} {name}: skipped triangle {t} faces the eye ({facing})"
-                    );
-                }
-            }
-        }
+        let skipped = skipped_face(&ranges, &mesh.indices, eye, 1.0, &vertex, style, name);
+        // The inside view (shells turned away, over the coarse grid) skips only what faces
+        // the eye everywhere.
+        let away = mesh.patches.away_ranges(eye);
+        let away_skipped =
+            skipped_face(&away, &mesh.light_indices, eye, -1.0, &vertex, style, name);
         let total = mesh.indices.len() / 3;
         eprintln!(
-            "{style} {name}: {skipped} of {total} shell triangles skipped in {} draws",
-            ranges.len()
+            "{style} {name}: {skipped} of {total} shell triangles skipped in {} draws; \
+             inside, {away_skipped} of {}",
+            ranges.len(),
+            mesh.light_indices.len() / 3
         );
         if name == "front" {
             assert!(
@@ -256,6 +235,56 @@ fn shell_patches_skip_only_what_faces_away_in(style: &str) {
             );
         }
     }
+}
+
+/// How many triangles of `indices` lie outside `ranges`, asserting that none of them can face
+/// the eye (`sign` 1) or turn away from it (`sign` -1) anywhere, at the scalp, halfway up and
+/// at the outer shell, as shells.frag would see them.
+fn skipped_face(
+    ranges: &[(u32, u32)],
+    indices: &[u32],
+    eye: Vec3,
+    sign: f32,
+    vertex: &dyn Fn(u32) -> (Vec3, Vec3, f32, afrohair::model::curly::ShellVertex),
+    style: &str,
+    name: &str,
+) -> usize {
+    let drawn = |i: usize| {
+        ranges
+            .iter()
+            .any(|&(f, n)| (f as usize..(f + n) as usize).contains(&i))
+    };
+    let mut skipped = 0;
+    for (t, tri) in indices.chunks_exact(3).enumerate() {
+        if drawn(3 * t) {
+            continue;
+        }
+        skipped += 1;
+        let [a, b, c] = [0, 1, 2].map(|i| vertex(tri[i]));
+        for (wa, wb) in [
+            (1.0, 0.0),
+            (0.0, 1.0),
+            (0.0, 0.0),
+            (1.0 / 3.0, 1.0 / 3.0),
+            (0.5, 0.5),
+        ] {
+            let wc = 1.0 - wa - wb;
+            let p = a.0 * wa + b.0 * wb + c.0 * wc;
+            let d = a.1 * wa + b.1 * wb + c.1 * wc;
+            let h = a.2 * wa + b.2 * wb + c.2 * wc;
+            for f in [0.0, 0.5, 1.0] {
+                let world = p + d * h * f;
+                // As shells.vert makes it per vertex and the rasterizer blends it.
+                let n = a.3.at(f).1 * wa + b.3.at(f).1 * wb + c.3.at(f).1 * wc;
+                let facing = sign * n.normalize().dot((eye - world).normalize());
+                assert!(
+                    facing < 0.0,
+                    "{style} {name}: skipped triangle {t} is drawn on this side ({sign}: {facing})"
+                );
+            }
+        }
+    }
+    skipped
 }
 
 /// The fins skipped for an eye hold no fragment fins.frag would keep: across every skipped
@@ -421,4 +450,25 @@ fn tall_hair_stands_a_skirt_on_the_hairline_and_short_hair_none() {
         let plane = Vec3::from_slice(&v.tangent[..3]);
         assert!(plane.dot(Vec3::from_slice(&v.normal[..3])).abs() < 1e-3);
     }
+    // Along each skirt quad, the contour's arc length (fins.vert's place along the skirt, in
+    // the texcoords' u) grows by the quad's width in mm, but where a closed loop's walk
+    // comes back to its start.
+    let (mut steady, mut quads) = (0, 0);
+    for (q, _) in mesh.fin_quads() {
+        let [a, b] = [q[0], q[1]].map(|k| k as usize);
+        if !mesh.fin_vertices[a].is_skirt() {
+            continue;
+        }
+        let width = 1000.0
+            * Vec3::from_slice(&mesh.fin_vertices[a].position[..3])
+                .distance(Vec3::from_slice(&mesh.fin_vertices[b].position[..3]));
+        let step = (mesh.fin_texcoords[a].st[2] - mesh.fin_texcoords[b].st[2]).abs();
+        quads += 1;
+        steady += ((step - width).abs() < 0.01) as usize;
+    }
+    assert!(
+        quads - steady <= 4,
+        "{} of {quads} skirt quads jump along the contour",
+        quads - steady
+    );
 }

@@ -17,9 +17,11 @@ layout(location = 4) out float mask;
 layout(location = 5) out float height_frac;
 layout(location = 6) out vec3 fin_normal;
 layout(location = 7) out vec4 shadows;
-layout(location = 8) out float depth;  // below the hair's outer surface, m
+layout(location = 8) out float hair;  // the hair's height here, m
 layout(location = 9) out vec3 surface_normal;
 layout(location = 10) flat out float skirt;
+layout(location = 11) out float along;  // mm along the fin's line
+layout(location = 12) flat out uint line;  // which line: the fins' clumps differ by it
 
 void main() {
     normal = in_normal_height.xyz;
@@ -33,9 +35,13 @@ void main() {
     fin_normal = along_v ? in_tangent.xyz : tv;
     surface_normal = shell_surface_normal(in_surface, height_frac);
     world_pos = in_position_mask.xyz + normal * (in_normal_height.w * height_frac);
-    depth = (1.0 - height_frac) * in_normal_height.w;
+    hair = in_normal_height.w;
     tangent_u = in_tangent.xyz;
     st = in_st.xy;
+    // Fins along u run at one v, and along v at one u; arc length along them is the tile
+    // coordinate. The skirt carries its contour's arc length (mm) in u's place.
+    along = skirt > 0.5 ? in_st.z : (along_v ? in_st.y : in_st.x) * draw.tile;
+    line = skirt > 0.5 ? 0xffffffffu : uint(round((along_v ? in_st.z : in_st.w) * 65536.0)) * 2u + (along_v ? 1u : 0u);
     mask = in_position_mask.w * short_hair_cover(in_normal_height.w);
     // Hair shadows per vertex in the soft modes (the grid is about 2 mm; see osm.glsl).
     shadows = SHADOWS_PER_VERTEX ? light_shadows(world_pos) : vec4(1.0);

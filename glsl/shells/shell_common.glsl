@@ -15,6 +15,11 @@ layout(push_constant) uniform ShellDraw {
     float shadow_gamma;  // ramp exponent
     uint fins;           // 1: fins take over at grazing angles
     uint drawn;          // shells drawn, spread evenly over `shells` (level of detail)
+    uint seed;           // of the fins' clumps
+    float tile;          // tile side, mm
+    vec4 coils;          // as fins draw them, mm: coil radius, pitch, clump width, clump spacing
+    float randomness;    // 0..1
+    uint inside;         // 1: the shells seen from inside, outermost first
 } draw;
 
 // How many shells each drawn one stands for: its opacity is raised to this power.

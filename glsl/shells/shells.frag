@@ -17,10 +17,13 @@ void main() {
     vec2 dx = dFdx(st), dy = dFdy(st);
     limit_anisotropy(dx, dy, 2.0);
     float facing = dot(normalize(surface_normal), normalize(frame.eye.xyz - world_pos));
-    // Blending within one shell is unordered: the far side of a tall shell, seen from
-    // inside past the skull, would be laid over the near side. It is hidden anyway.
-    // (Patches turned away at every vertex are not drawn at all: ShellPatches.) Leave
-    // before the lookups: their gradients were taken above.
+    // Within one draw, blending follows the mesh, not depth: the far side of a tall shell,
+    // seen from inside past the skull, would be laid over the near side. So the shells seen
+    // from inside are drawn apart, first (draw.inside; INSIDE_SHELLS in
+    // src/model/curly.rs), and each draw keeps to its own side. (Patches turned away at
+    // every vertex are not drawn at all: ShellPatches.) Leave before the lookups: their
+    // gradients were taken above.
+    if (draw.inside != 0u) facing = -facing;
     if (facing < 0.0 || mask <= 0.0) discard;
     vec4 volume = coil_volume_grad(st, layer, dx, dy);
     float o = volume.w * clamp(mask, 0.0, 1.0);
@@ -30,7 +33,7 @@ void main() {
     o = 1.0 - pow(1.0 - min(o, 0.999), path);
     if (draw.fins != 0u) {
         // Seen edge-on, stacked shells show as slices: hand the silhouette to the fins.
-        o *= smoothstep(0.0, 0.1, facing);
+        o *= smoothstep(0.0, 2.0 * FIN_FACING, facing);
     }
     if (o < 1.0 / 255.0) discard;
     vec3 t = world_tangent(volume.xyz, normalize(tangent_u), n);

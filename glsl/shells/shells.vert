@@ -20,7 +20,9 @@ layout(location = 9) out vec3 surface_normal;
 void main() {
     // Instance i of the `drawn` stands for the shells up to the i+1-th of every
     // shells/drawn, and takes the outermost of them (the last is always the top).
-    int top = int(round(float(gl_InstanceIndex + 1) * shells_per_drawn())) - 1;
+    // Seen from inside (draw.inside), the outermost comes first: back to front.
+    int i = draw.inside != 0u ? int(draw.drawn) - 1 - gl_InstanceIndex : gl_InstanceIndex;
+    int top = int(round(float(i + 1) * shells_per_drawn())) - 1;
     layer = float(clamp(top, 0, int(draw.shells) - 1));
     float frac = (layer + 1.0) / float(draw.shells);
     normal = in_normal_height.xyz;

@@ -341,6 +341,9 @@ pub struct ShellMesh {
     /// Shell triangles over every second grid line, for the light's maps: a quarter of
     /// the triangles, over the same vertices.
     pub light_indices: Vec<u32>,
+    /// The mean distance between neighbouring fins inside the hairline (m): the thickness
+    /// of the slab of hair each fin shows side-on.
+    pub fin_spacing: f32,
 }
 
 impl ShellMesh {
@@ -394,6 +397,8 @@ pub struct ShellPatch {
 pub struct ShellPatches {
     /// The patches, in index order.
     pub patches: Vec<ShellPatch>,
+    /// The patches of the coarser triangles (`ShellMesh::light_indices`), in their order.
+    pub coarse: Vec<ShellPatch>,
     /// Every grid vertex's point and surface normal at the scalp and at the outer shell.
     roots: Vec<[(Vec3, Vec3); 2]>,
 }
@@ -410,6 +415,14 @@ pub const SHELL_SPACING_MM: f32 = 1.0;
 
 /// Fewest shells drawn at a distance (the paper needs about 12 for the volume to read).
 pub const LOD_MIN_SHELLS: u32 = 12;
+
+/// Most shells drawn seen from inside (turned away from the eye), behind the others. That
+/// is where the eye looks past the hairline into the volume (up under an overhang, or at
+/// the inner side of hair hanging beside the face): there, nothing nearer covers them.
+/// Only hair tall enough for a skirt ([`SKIRT_HEIGHT_M`]) has an inside to see.
+/// Most of them lie behind nearer hair or the head, so a few do, over the coarser grid of
+/// the light's maps (lavapipe pays for every triangle drawn).
+pub const INSIDE_SHELLS: u32 = 4;
 
 /// How many of `shells` shells to draw where one pixel spans `pixel_m` metres at the hair:
 /// one per pixel of the hair's `height_m` thickness (so spacing stays about a pixel), at
@@ -430,22 +443,34 @@ impl ShellPatches {
         sum / self.roots.len().max(1) as f32
     }
 
-    /// Whether any shell over grid vertex `k` can face `eye`: the innermost or the
-    /// outermost does (the shells' points and normals between blend the two).
-    fn may_face(&self, k: u32, eye: Vec3) -> bool {
+    /// Whether any shell over grid vertex `k` can face `eye` (or, `away`, turn away from
+    /// it): the innermost or the outermost does (the shells' points and normals between
+    /// blend the two).
+    fn may_face(&self, k: u32, eye: Vec3, away: bool) -> bool {
+        let sign = if away { -1.0 } else { 1.0 };
         self.roots[k as usize].iter().any(|&(p, n)| {
             let to_eye = eye - p;
-            n.dot(to_eye) >= -PATCH_FACING_MARGIN * to_eye.length()
+            sign * n.dot(to_eye) >= -PATCH_FACING_MARGIN * to_eye.length()
         })
     }
 
     /// Index ranges `(first, count)` of the patches that can face `eye`, runs of adjacent
-    /// patches merged. The shell shader discards every fragment of the others: their offset
-    /// direction (its facing normal) turns away from the eye at every vertex.
+    /// patches merged. The shell shader discards every fragment of the others: their
+    /// surface normal turns away from the eye at every vertex.
     pub fn facing_ranges(&self, eye: Vec3) -> Vec<(u32, u32)> {
+        self.ranges(eye, false)
+    }
+
+    /// Index ranges of the coarse patches (into `ShellMesh::light_indices`) that can turn
+    /// away from `eye`: those the shells' inside view draws ([`INSIDE_SHELLS`]).
+    pub fn away_ranges(&self, eye: Vec3) -> Vec<(u32, u32)> {
+        self.ranges(eye, true)
+    }
+
+    fn ranges(&self, eye: Vec3, away: bool) -> Vec<(u32, u32)> {
         let mut ranges: Vec<(u32, u32)> = Vec::new();
-        for p in &self.patches {
-            if !p.vertices.iter().any(|&k| self.may_face(k, eye)) {
+        for p in if away { &self.coarse } else { &self.patches } {
+            if !p.vertices.iter().any(|&k| self.may_face(k, eye, away)) {
                 continue;
             }
             match ranges.last_mut() {
@@ -778,13 +803,29 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
     // The light's maps are soft (opacity over slices several millimetres deep), so every
     // second grid line is detail enough; lavapipe pays for every triangle's set-up, visible
     // or not (docs/PERFORMANCE.md, the shell probes).
+    // They come in patches too (half as many quads, twice the size), for the inside view.
     for j in (0..n).step_by(2) {
-        for i in (0..n).step_by(2) {
-            let (i2, j2) = ((i + 2).min(n), (j + 2).min(n));
-            if (j..=j2).any(|jj| (i..=i2).any(|ii| hairy(at(ii, jj)))) {
-                let q = [at(i, j), at(i2, j), at(i2, j2), at(i, j2)].map(|k| k as u32);
-                mesh.light_indices
-                    .extend_from_slice(&[q[0], q[2], q[1], q[0], q[3], q[2]]);
+        for pi in (0..n).step_by(SHELL_PATCH) {
+            let first = mesh.light_indices.len() as u32;
+            let mut corners = Vec::new();
+            for i in (pi..(pi + SHELL_PATCH).min(n)).step_by(2) {
+                let (i2, j2) = ((i + 2).min(n), (j + 2).min(n));
+                if (j..=j2).any(|jj| (i..=i2).any(|ii| hairy(at(ii, jj)))) {
+                    let q = [at(i, j), at(i2, j), at(i2, j2), at(i, j2)].map(|k| k as u32);
+                    mesh.light_indices
+                        .extend_from_slice(&[q[0], q[2], q[1], q[0], q[3], q[2]]);
+                    corners.extend_from_slice(&q);
+                }
+            }
+            corners.sort_unstable();
+            corners.dedup();
+            let count = mesh.light_indices.len() as u32 - first;
+            if count > 0 {
+                mesh.patches.coarse.push(ShellPatch {
+                    first,
+                    count,
+                    vertices: corners,
+                });
             }
         }
     }
@@ -794,6 +835,7 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
         .map(|v| [v.at(0.0), v.at(1.0)])
         .collect();
     // A fin stands on every grid edge of every second grid line inside the hairline.
+    let (mut sum, mut edges) = (0.0, 0usize);
     for j in 0..=n {
         for i in 0..=n {
             let along_u = (i < n && j % 2 == 0).then(|| at(i + 1, j));
@@ -801,6 +843,8 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
             for (first, a, b) in [(0, at(i, j), along_u), (2, at(i, j), along_v)] {
                 let Some(b) = b else { continue };
                 if hairy(a) && hairy(b) {
+                    sum += points[a].position.distance(points[b].position);
+                    edges += 1;
                     let (a0, a1, b0, b1) = (
                         4 * a as u32 + first,
                         4 * a as u32 + first + 1,
@@ -813,13 +857,15 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
             }
         }
     }
+    // Fins stand on every second grid line: two grid edges apart.
+    mesh.fin_spacing = 2.0 * sum / edges.max(1) as f32;
     hairline_skirt(&mut mesh, n);
     mesh
 }
 
 /// Hair at least this tall (m) at the hairline stands a skirt there; it fades in from half
 /// of it. Shorter hair ends in the soft hairline alone.
-const SKIRT_HEIGHT_M: f32 = 0.02;
+pub const SKIRT_HEIGHT_M: f32 = 0.02;
 
 /// The hairline's skirt: fins standing on the hairline itself (the grid's mask = 0.5
 /// contour, by marching squares), root to top. Where tall hair rises from the hairline, the
@@ -871,6 +917,7 @@ fn hairline_skirt(mesh: &mut ShellMesh, n: usize) {
         along[a] += d;
         along[b] += d;
     }
+    let arc = contour_arc_length(&segments, crossed.len(), pos);
     // Only where the hair is tall enough; a point gets its two fin vertices (root, top) when
     // a kept segment first uses it.
     let mut vertex_of: Vec<Option<u32>> = vec![None; crossed.len()];
@@ -880,7 +927,10 @@ fn hairline_skirt(mesh: &mut ShellMesh, n: usize) {
         }
         let [a0, b0] = [a, b].map(|k| {
             *vertex_of[k].get_or_insert_with(|| {
-                let (v, tc) = crossed[k];
+                let (v, mut tc) = crossed[k];
+                // Fins find their place along their own line from the texcoords; the
+                // skirt's line is the contour (see fins.vert).
+                tc.st[2] = arc[k];
                 let plane = along[k]
                     .cross(Vec3::from_slice(&v.normal[..3]))
                     .normalize_or(Vec3::from_slice(&v.tangent[..3]));
@@ -899,6 +949,36 @@ fn hairline_skirt(mesh: &mut ShellMesh, n: usize) {
         mesh.fin_indices
             .extend_from_slice(&[a0, b0, b0 + 1, a0, b0 + 1, a0 + 1]);
     }
+}
+
+/// Each contour point's distance (mm) along its contour from one end (or, on a closed
+/// loop, from an arbitrary start), walking the segments between `count` points at `pos`.
+fn contour_arc_length(
+    segments: &[(usize, usize)],
+    count: usize,
+    pos: impl Fn(usize) -> Vec3,
+) -> Vec<f32> {
+    let mut next = vec![Vec::new(); count];
+    for &(a, b) in segments {
+        next[a].push(b);
+        next[b].push(a);
+    }
+    let mut arc = vec![f32::NAN; count];
+    // Chains from their ends first, then what is left (loops).
+    let starts = (0..count).filter(|&k| next[k].len() == 1).chain(0..count);
+    for start in starts.collect::<Vec<_>>() {
+        if !arc[start].is_nan() {
+            continue;
+        }
+        let (mut at, mut s) = (start, 0.0);
+        arc[at] = s;
+        while let Some(&b) = next[at].iter().find(|&&b| arc[b].is_nan()) {
+            s += 1000.0 * pos(at).distance(pos(b));
+            arc[b] = s;
+            at = b;
+        }
+    }
+    arc
 }
 
 /// The vertex a fraction `t` of the way from grid vertex `a` to `b`, and its texcoords.

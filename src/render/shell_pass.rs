@@ -6,14 +6,15 @@ use super::targets::{with_frame_bindings, Draw, FrameInputs, RasterTargets};
 use crate::error::Result;
 use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, Pipeline, Sampler};
 use crate::model::curly::{
-    fin_may_show, CurlyParams, ShellMesh, ShellPatches, ShellTexcoord, ShellVertex,
+    fin_may_show, CurlyParams, ShellMesh, ShellPatches, ShellTexcoord, ShellVertex, INSIDE_SHELLS,
+    SKIRT_HEIGHT_M,
 };
 use crate::shared::{
     BIND_FRAME, BIND_OSM, BIND_SHADOW_DEPTH, BIND_SHELL_OPACITY, BIND_SHELL_TANGENT,
 };
 use ash::vk;
 
-/// Push constants of both pipelines (32 bytes).
+/// Push constants of both pipelines (64 bytes).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Default)]
 pub struct ShellDraw {
@@ -25,7 +26,46 @@ pub struct ShellDraw {
     /// Shells drawn, spread evenly over `shells` (level of detail; the light's maps take
     /// [`light_shells`]).
     drawn: u32,
+    /// The seed of the fins' clumps.
+    seed: u32,
+    /// Tile side, mm.
+    tile: f32,
+    /// The coil field as the fins draw it side-on (mm): coil radius, pitch, a clump's
+    /// width, and the distance between clumps along a fin.
+    coils: [f32; 4],
+    /// The style's variation, 0..1.
+    randomness: f32,
+    /// 1: draw the shells seen from inside, outermost first (see [`INSIDE_SHELLS`]).
+    inside: u32,
     pad: [u32; 2],
+}
+
+impl ShellDraw {
+    /// The draw of `p`'s shells over a mesh whose fins stand `fin_spacing` (m) apart.
+    fn new(p: &CurlyParams, fin_spacing: f32, seed: u32) -> ShellDraw {
+        // Each fin shows the slab of hair between it and the next side-on: the clumps of
+        // the slab in one row, as wide as their strands side by side.
+        let clumps_per_mm = p.density / 100.0 * (1000.0 * fin_spacing) / p.clump_size.max(1.0);
+        ShellDraw {
+            shells: p.shells,
+            shading: p.shading.shader_value(),
+            shadow_floor: p.shadow_floor,
+            shadow_gamma: p.shadow_gamma,
+            fins: p.fins as u32,
+            drawn: p.shells,
+            seed,
+            tile: p.tile,
+            randomness: p.randomness,
+            inside: 0,
+            pad: [0; 2],
+            coils: [
+                p.coil_radius,
+                p.pitch,
+                1.5 * p.thickness * p.clump_size.max(1.0).sqrt(),
+                1.0 / clumps_per_mm.max(1e-3),
+            ],
+        }
+    }
 }
 
 /// A mesh over the scalp grid (shells, fins or the scalp cap) on the GPU.
@@ -76,20 +116,21 @@ impl ShellMeshBuffers {
         }
     }
 
-    /// Binds and draws `instances` copies of the index ranges `(first, count)` only, copy
-    /// by copy: copy i of every range before copy i + 1 of any, as one instanced draw of
-    /// the whole mesh would.
+    /// Binds and draws `instances` copies of the index ranges `(first, count)` only (of
+    /// `indices`, or the mesh's own), copy by copy: copy i of every range before copy i + 1
+    /// of any, as one instanced draw of the whole mesh would.
     pub fn draw_ranges(
         &self,
         gpu: &Gpu,
         cmd: vk::CommandBuffer,
         instances: u32,
         ranges: &[(u32, u32)],
+        indices: Option<&Buffer>,
     ) {
-        if self.index_count == 0 || ranges.is_empty() {
+        if self.index_count == 0 || ranges.is_empty() || instances == 0 {
             return;
         }
-        self.bind(gpu, cmd);
+        self.bind_with(gpu, cmd, indices.unwrap_or(&self.indices));
         for instance in 0..instances {
             for &(first, count) in ranges {
                 unsafe {
@@ -148,10 +189,12 @@ struct FinQuad {
     skirt: bool,
 }
 
-/// The index ranges of the shell patches that can face `eye` (all of them before any).
+/// The index ranges of the shell patches that can face `eye` (all of them before any), and
+/// of those that can turn away from it.
 struct Facing {
     eye: Option<glam::Vec3>,
     ranges: Vec<(u32, u32)>,
+    away: Vec<(u32, u32)>,
     /// Shells to draw for this view.
     drawn: u32,
 }
@@ -171,8 +214,8 @@ pub struct ShellBuffers {
 }
 
 impl ShellBuffers {
-    /// Uploads the meshes.
-    pub fn new(gpu: &Gpu, mesh: &ShellMesh, p: &CurlyParams) -> Result<ShellBuffers> {
+    /// Uploads the meshes; `seed` varies the fins' clumps.
+    pub fn new(gpu: &Gpu, mesh: &ShellMesh, p: &CurlyParams, seed: u32) -> Result<ShellBuffers> {
         let quads = mesh
             .fin_quads()
             .map(|(indices, corners)| FinQuad {
@@ -189,6 +232,7 @@ impl ShellBuffers {
                 std::sync::Mutex::new(Facing {
                     eye: None,
                     ranges: vec![(0, mesh.indices.len() as u32)],
+                    away: vec![(0, mesh.light_indices.len() as u32)],
                     drawn: p.shells,
                 }),
             ),
@@ -215,15 +259,7 @@ impl ShellBuffers {
                     count: mesh.fin_indices.len() as u32,
                 },
             )),
-            draw: ShellDraw {
-                shells: p.shells,
-                shading: p.shading.shader_value(),
-                shadow_floor: p.shadow_floor,
-                shadow_gamma: p.shadow_gamma,
-                fins: p.fins as u32,
-                drawn: p.shells,
-                pad: [0; 2],
-            },
+            draw: ShellDraw::new(p, mesh.fin_spacing, seed),
             height: p.height / 1000.0,
             centre: mesh.patches.centre(),
         })
@@ -239,6 +275,7 @@ impl ShellBuffers {
             *facing = Facing {
                 eye: Some(eye),
                 ranges: self.patches.0.facing_ranges(eye),
+                away: self.patches.0.away_ranges(eye),
                 drawn: facing.drawn,
             };
         }
@@ -364,7 +401,8 @@ impl ShellPass {
         ]
     }
 
-    /// Draws the shells inner to outer (back to front seen from outside), then the fins.
+    /// Draws the shells seen from inside (outer to inner), then those seen from outside
+    /// (inner to outer: back to front either way), then the fins.
     pub fn record(&self, d: Draw, b: &ShellBuffers, t: &ShellTextures) {
         let Draw { gpu, cmd, frame } = d;
         let bound = self.bound(frame, t);
@@ -376,13 +414,29 @@ impl ShellPass {
             drawn: facing.drawn,
             ..b.draw
         };
+        // First the shells seen from inside, behind all the others.
+        let tall = b.height >= SKIRT_HEIGHT_M;
+        let inside = ShellDraw {
+            drawn: if tall {
+                draw.drawn.min(INSIDE_SHELLS)
+            } else {
+                0
+            },
+            inside: 1,
+            ..draw
+        };
+        self.shells.push(cmd, &inside);
+        let coarse = Some(&b.light_indices.0);
+        b.shells
+            .draw_ranges(gpu, cmd, inside.drawn, &facing.away, coarse);
         self.shells.push(cmd, &draw);
-        b.shells.draw_ranges(gpu, cmd, draw.drawn, &facing.ranges);
+        b.shells
+            .draw_ranges(gpu, cmd, draw.drawn, &facing.ranges, None);
         if b.draw.fins != 0 {
             self.fins.bind(cmd, &bound);
             self.fins.push(cmd, &b.draw);
             let fins = b.fins.lock().unwrap_or_else(|e| e.into_inner());
-            fins.0.draw_ranges(gpu, cmd, 1, &[(0, fins.1.count)]);
+            fins.0.draw_ranges(gpu, cmd, 1, &[(0, fins.1.count)], None);
         }
     }
 }

@@ -51,7 +51,7 @@ impl ShellLayer {
             )),
         };
         Ok(ShellLayer {
-            buffers: ShellBuffers::new(gpu, &mesh, c)?,
+            buffers: ShellBuffers::new(gpu, &mesh, c, seed)?,
             textures: ShellTextures::new(gpu, c.gen_params(seed))?,
             strays,
         })
