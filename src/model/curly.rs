@@ -389,6 +389,10 @@ pub struct ShellPatch {
     pub count: u32,
     /// The grid vertices its triangles use, ascending.
     pub vertices: Vec<u32>,
+    /// Whether the hair over all of them is whole (well inside the hairline, and no shorter
+    /// than SHORT_HAIR_M), so that its deep shells lie under opaque hair
+    /// ([`hidden_layers`]).
+    pub solid: bool,
 }
 
 /// The shell mesh's patches with what culling them needs: each grid vertex's scalp point
@@ -401,6 +405,37 @@ pub struct ShellPatches {
     pub coarse: Vec<ShellPatch>,
     /// Every grid vertex's point and surface normal at the scalp and at the outer shell.
     roots: Vec<[(Vec3, Vec3); 2]>,
+}
+
+/// Optical depth, seen face-on, above which the shells of a solid patch are hidden: the
+/// estimate below is of the mean, and gaps between coils run deep, so it keeps a wide
+/// margin (e^-16 of the light gets through on average).
+const HIDDEN_DEPTH: f32 = 16.0;
+
+/// How far inside the hairline (m) hair must be for its deep shells to be hidden: nearer,
+/// the eye can look in through the volume's side (the skirt) and along them.
+const HIDDEN_EDGE_M: f32 = 0.03;
+
+/// How many of the innermost layers of `p`'s shells lie under opaque hair wherever the hair
+/// is whole: their patches there are not drawn ([`ShellPatch::solid`]). Counted from the
+/// outer shell down, each layer adds the optical depth of its slab seen face-on: the strands
+/// still growing through it (tips end over the top COIL_TIP_SPREAD of the height), each as
+/// wide as its thickness over the coil's horizontal run (2π r per pitch) across the slab.
+/// The image does not change (tests/curly.rs compares with every shell drawn).
+pub fn hidden_layers(p: &CurlyParams) -> u32 {
+    let slab = p.height / p.shells.max(1) as f32;
+    let run = (std::f32::consts::TAU * p.coil_radius / p.pitch.max(1e-3)).max(1.0);
+    let full = p.density / 100.0 * p.thickness * run * slab;
+    let mut depth = 0.0;
+    for layer in (0..p.shells).rev() {
+        if depth >= HIDDEN_DEPTH {
+            return layer + 1;
+        }
+        let f = (layer as f32 + 0.5) / p.shells as f32;
+        let growing = ((1.0 - f) / crate::shared::COIL_TIP_SPREAD).clamp(0.0, 1.0);
+        depth += full * growing;
+    }
+    0
 }
 
 /// Shells for hair `height_mm` tall: about [`SHELL_SPACING_MM`] apart, at least 16 (the
@@ -459,6 +494,22 @@ impl ShellPatches {
     /// surface normal turns away from the eye at every vertex.
     pub fn facing_ranges(&self, eye: Vec3) -> Vec<(u32, u32)> {
         self.ranges(eye, false)
+    }
+
+    /// The facing ranges without the solid patches: what the shells under opaque hair
+    /// still draw ([`hidden_layers`]).
+    pub fn thin_ranges(&self, eye: Vec3) -> Vec<(u32, u32)> {
+        let mut ranges: Vec<(u32, u32)> = Vec::new();
+        for p in &self.patches {
+            if p.solid || !p.vertices.iter().any(|&k| self.may_face(k, eye, false)) {
+                continue;
+            }
+            match ranges.last_mut() {
+                Some(last) if last.0 + last.1 == p.first => last.1 += p.count,
+                _ => ranges.push((p.first, p.count)),
+            }
+        }
+        ranges
     }
 
     /// Index ranges of the coarse patches (into `ShellMesh::light_indices`) that can turn
@@ -792,10 +843,17 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
             corners.dedup();
             let count = mesh.indices.len() as u32 - first;
             if count > 0 {
+                let solid = corners.iter().all(|&k| {
+                    let v = &mesh.vertices[k as usize];
+                    v.position[3] >= 0.999
+                        && v.normal[3] >= SHORT_HAIR_M
+                        && hairline[k as usize] >= HIDDEN_EDGE_M
+                });
                 mesh.patches.patches.push(ShellPatch {
                     first,
                     count,
                     vertices: corners,
+                    solid,
                 });
             }
         }
@@ -825,6 +883,7 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
                     first,
                     count,
                     vertices: corners,
+                    solid: false,
                 });
             }
         }

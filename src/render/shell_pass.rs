@@ -6,8 +6,8 @@ use super::targets::{with_frame_bindings, Draw, FrameInputs, RasterTargets};
 use crate::error::Result;
 use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, Pipeline, Sampler};
 use crate::model::curly::{
-    fin_may_show, CurlyParams, ShellMesh, ShellPatches, ShellTexcoord, ShellVertex, INSIDE_SHELLS,
-    SKIRT_HEIGHT_M,
+    fin_may_show, hidden_layers, CurlyParams, ShellMesh, ShellPatches, ShellTexcoord, ShellVertex,
+    INSIDE_SHELLS, SKIRT_HEIGHT_M,
 };
 use crate::shared::{
     BIND_FRAME, BIND_OSM, BIND_SHADOW_DEPTH, BIND_SHELL_OPACITY, BIND_SHELL_TANGENT,
@@ -116,23 +116,35 @@ impl ShellMeshBuffers {
         }
     }
 
-    /// Binds and draws `instances` copies of the index ranges `(first, count)` only (of
-    /// `indices`, or the mesh's own), copy by copy: copy i of every range before copy i + 1
-    /// of any, as one instanced draw of the whole mesh would.
+    /// Binds and draws `instances` copies of the index ranges `(first, count)` only, copy
+    /// by copy: copy i of every range before copy i + 1 of any, as one instanced draw of
+    /// the whole mesh would.
     pub fn draw_ranges(
         &self,
         gpu: &Gpu,
         cmd: vk::CommandBuffer,
         instances: u32,
         ranges: &[(u32, u32)],
-        indices: Option<&Buffer>,
     ) {
-        if self.index_count == 0 || ranges.is_empty() || instances == 0 {
+        self.draw_copies(gpu, cmd, instances, None, |_| ranges);
+    }
+
+    /// As [`Self::draw_ranges`], with copy i drawing `ranges(i)` of `indices` (or of the
+    /// mesh's own index list).
+    pub fn draw_copies<'a>(
+        &self,
+        gpu: &Gpu,
+        cmd: vk::CommandBuffer,
+        instances: u32,
+        indices: Option<&Buffer>,
+        ranges: impl Fn(u32) -> &'a [(u32, u32)],
+    ) {
+        if self.index_count == 0 || instances == 0 {
             return;
         }
         self.bind_with(gpu, cmd, indices.unwrap_or(&self.indices));
         for instance in 0..instances {
-            for &(first, count) in ranges {
+            for &(first, count) in ranges(instance) {
                 unsafe {
                     gpu.device
                         .cmd_draw_indexed(cmd, count, 1, first, 0, instance)
@@ -194,6 +206,8 @@ struct FinQuad {
 struct Facing {
     eye: Option<glam::Vec3>,
     ranges: Vec<(u32, u32)>,
+    /// The facing ranges that are not solid (`ShellPatch::solid`).
+    thin: Vec<(u32, u32)>,
     away: Vec<(u32, u32)>,
     /// Shells to draw for this view.
     drawn: u32,
@@ -210,6 +224,8 @@ pub struct ShellBuffers {
     draw: ShellDraw,
     /// The style's hair height (m) and the middle of its scalp, for the level of detail.
     height: f32,
+    /// How many inner layers lie under opaque hair where it is whole (`hidden_layers`).
+    hidden: u32,
     centre: glam::Vec3,
 }
 
@@ -232,6 +248,7 @@ impl ShellBuffers {
                 std::sync::Mutex::new(Facing {
                     eye: None,
                     ranges: vec![(0, mesh.indices.len() as u32)],
+                    thin: vec![(0, mesh.indices.len() as u32)],
                     away: vec![(0, mesh.light_indices.len() as u32)],
                     drawn: p.shells,
                 }),
@@ -261,6 +278,11 @@ impl ShellBuffers {
             )),
             draw: ShellDraw::new(p, mesh.fin_spacing, seed),
             height: p.height / 1000.0,
+            // The variable draws every shell everywhere, to compare (tests/hidden_shells.rs).
+            hidden: match std::env::var_os("AFROHAIR_DRAW_HIDDEN_SHELLS") {
+                Some(_) => 0,
+                None => hidden_layers(p),
+            },
             centre: mesh.patches.centre(),
         })
     }
@@ -275,6 +297,7 @@ impl ShellBuffers {
             *facing = Facing {
                 eye: Some(eye),
                 ranges: self.patches.0.facing_ranges(eye),
+                thin: self.patches.0.thin_ranges(eye),
                 away: self.patches.0.away_ranges(eye),
                 drawn: facing.drawn,
             };
@@ -428,15 +451,22 @@ impl ShellPass {
         self.shells.push(cmd, &inside);
         let coarse = Some(&b.light_indices.0);
         b.shells
-            .draw_ranges(gpu, cmd, inside.drawn, &facing.away, coarse);
+            .draw_copies(gpu, cmd, inside.drawn, coarse, |_| &facing.away);
         self.shells.push(cmd, &draw);
+        // Shells under opaque hair only where the hair is thin (hidden_layers). Copy i is
+        // the shell shells.vert makes of it.
+        let per_drawn = draw.shells as f32 / draw.drawn.max(1) as f32;
+        let deep = |i: u32| ((i + 1) as f32 * per_drawn).round() as u32 <= b.hidden;
         b.shells
-            .draw_ranges(gpu, cmd, draw.drawn, &facing.ranges, None);
+            .draw_copies(gpu, cmd, draw.drawn, None, |i| match deep(i) {
+                true => &facing.thin,
+                false => &facing.ranges,
+            });
         if b.draw.fins != 0 {
             self.fins.bind(cmd, &bound);
             self.fins.push(cmd, &b.draw);
             let fins = b.fins.lock().unwrap_or_else(|e| e.into_inner());
-            fins.0.draw_ranges(gpu, cmd, 1, &[(0, fins.1.count)], None);
+            fins.0.draw_ranges(gpu, cmd, 1, &[(0, fins.1.count)]);
         }
     }
 }
