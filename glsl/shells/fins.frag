@@ -40,6 +40,9 @@ float fin_coils(float a, float z, float h, float pixel, float spacing, out vec2 
     float rnd = draw.randomness;
     float wander_max = (1.2 * r + 0.03 * h) * rnd;
     float reach = r * (1.0 + 0.5 * rnd) + wander_max + width + pixel;
+    // Centred on `a`: seen from far, or on the skirt, more clumps reach it than are looked
+    // at (the nearest are).
+    reach = min(reach, 0.5 * float(FIN_CLUMPS_MAX - 1) * spacing);
     int first = int(floor((a - reach) / spacing));
     int count = min(int(ceil(2.0 * reach / spacing)) + 1, FIN_CLUMPS_MAX);
     float clear = 1.0, nearest = 1e9;
@@ -87,7 +90,7 @@ void main() {
     show *= 1.0 - smoothstep(0.5 * FIN_DEPTH_M, FIN_DEPTH_M, depth);
     // The skirt is the volume's side at the hairline: whole, whenever seen broadside.
     // Its plane turns along the hairline, so it fades in over a wider range than a fin.
-    // It shows the hair deeper than one slab: more clumps.
+    // It shows the hair deeper than one slab: three times the clumps.
     float spacing = draw.coils.w;
     if (skirt > 0.5) {
         show = smoothstep(0.05, 0.4, abs(dot(fn, v))) * clamp(mask, 0.0, 1.0);

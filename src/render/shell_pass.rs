@@ -14,6 +14,9 @@ use crate::shared::{
 };
 use ash::vk;
 
+/// Most clumps a fin fragment looks at (fins.frag), at the default pixel size.
+const FIN_CLUMPS: u32 = 10;
+
 /// Push constants of both pipelines (64 bytes).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Default)]
@@ -46,6 +49,18 @@ impl ShellDraw {
         // Each fin shows the slab of hair between it and the next side-on: the clumps of
         // the slab in one row, as wide as their strands side by side.
         let clumps_per_mm = p.density / 100.0 * (1000.0 * fin_spacing) / p.clump_size.max(1.0);
+        let mut width = 1.5 * p.thickness * p.clump_size.max(1.0).sqrt();
+        let mut spacing = 1.0 / clumps_per_mm.max(1e-3);
+        // fins.frag looks at the clumps within a coil's reach: at most FIN_CLUMPS of them,
+        // whatever the density. Denser hair has wider clumps instead, as opaque.
+        let reach = p.coil_radius * (1.0 + 0.5 * p.randomness)
+            + (1.2 * p.coil_radius + 0.03 * p.height) * p.randomness
+            + width;
+        let fewest = 2.0 * reach / FIN_CLUMPS as f32;
+        if spacing < fewest {
+            width *= fewest / spacing;
+            spacing = fewest;
+        }
         ShellDraw {
             shells: p.shells,
             shading: p.shading.shader_value(),
@@ -58,12 +73,7 @@ impl ShellDraw {
             randomness: p.randomness,
             inside: 0,
             pad: [0; 2],
-            coils: [
-                p.coil_radius,
-                p.pitch,
-                1.5 * p.thickness * p.clump_size.max(1.0).sqrt(),
-                1.0 / clumps_per_mm.max(1e-3),
-            ],
+            coils: [p.coil_radius, p.pitch, width, spacing],
         }
     }
 }
