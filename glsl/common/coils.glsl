@@ -39,6 +39,12 @@ struct Strand {
 // Heights (mm per radian) over which a coil's axis wanders, in coil pitches.
 const float WANDER_PITCHES = 2.5;
 
+// The farthest a coil's axis strays sideways (mm), for coils of `radius` in hair `height`
+// tall (mm) with variation `randomness`.
+float coil_wander_max(float radius, float height, float randomness) {
+    return (1.2 * radius + 0.03 * height) * randomness;
+}
+
 Strand coil_strand(CoilParams p, uint i) {
     uint r = rng_new(p.seed, i);
     Strand s;
@@ -65,7 +71,7 @@ Strand coil_strand(CoilParams p, uint i) {
     s.end = p.height * (1.0 - COIL_TIP_SPREAD * rng_uniform(r));
     // Drawn last, so the strands' other draws stay as they were.
     // Tall hair strays further: over a 12 cm afro a coil drifts by millimetres.
-    s.wander = (1.2 * p.coil_radius + 0.03 * p.height) * p.randomness * rng_uniform(r);
+    s.wander = coil_wander_max(p.coil_radius, p.height, p.randomness) * rng_uniform(r);
     s.wander_phase = TAU * vec2(rng_uniform(r), rng_uniform(r));
     return s;
 }

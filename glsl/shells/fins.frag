@@ -24,22 +24,32 @@ layout(location = 0) out vec4 out_color;
 // Most clumps looked at per fragment.
 const int FIN_CLUMPS_MAX = 12;
 
+// Most clumps a fin fragment looks at, at the default pixel size.
+const int FIN_CLUMPS = 10;
+
+// How far from its clump's place a coil `width` wide reaches, in hair `h` tall (mm).
+float clump_reach(float h, float width) {
+    float r = draw.coils.x;
+    return r * (1.0 + 0.5 * draw.randomness) + coil_wander_max(r, h, draw.randomness) + width;
+}
+
 // How much of a pixel `pixel` wide a strand `width` wide covers, its centre `d` away (mm).
 float line_cover(float d, float width, float pixel) {
     float w = max(width, pixel);
     return (width / w) * clamp((0.5 * (w + pixel) - d) / pixel, 0.0, 1.0);
 }
 
-// The clumps of the slab behind the fin, in one row `spacing` apart, seen side-on at `a`
+// The clumps of the slab behind the fin, `width` wide in one row `spacing` apart, seen
+// side-on at `a`
 // along the fin and `z` up it, where the hair is `h` tall and a pixel `pixel` wide (mm).
 // Each clump is a coil as coil_strand draws them (radius, pitch, wander and an uneven end,
 // varied by the style's randomness). Returns the opacity; `wave` is the nearest clump's
 // slope along the fin and out of it, per mm up.
-float fin_coils(float a, float z, float h, float pixel, float spacing, out vec2 wave) {
-    float r = draw.coils.x, pitch = draw.coils.y, width = draw.coils.z;
+float fin_coils(float a, float z, float h, float pixel, float width, float spacing, out vec2 wave) {
+    float r = draw.coils.x, pitch = draw.coils.y;
     float rnd = draw.randomness;
-    float wander_max = (1.2 * r + 0.03 * h) * rnd;
-    float reach = r * (1.0 + 0.5 * rnd) + wander_max + width + pixel;
+    float wander_max = coil_wander_max(r, h, rnd);
+    float reach = clump_reach(h, width) + pixel;
     // Centred on `a`: seen from far, or on the skirt, more clumps reach it than are looked
     // at (the nearest are).
     reach = min(reach, 0.5 * float(FIN_CLUMPS_MAX - 1) * spacing);
@@ -90,15 +100,22 @@ void main() {
     show *= 1.0 - smoothstep(0.5 * FIN_DEPTH_M, FIN_DEPTH_M, depth);
     // The skirt is the volume's side at the hairline: whole, whenever seen broadside.
     // Its plane turns along the hairline, so it fades in over a wider range than a fin.
+    // A coil's reach holds at most FIN_CLUMPS clumps, whatever the density: denser hair has
+    // wider clumps instead, as opaque.
+    float width = draw.coils.z, spacing = draw.coils.w;
+    float fewest = 2.0 * clump_reach(draw.height, width) / float(FIN_CLUMPS);
+    if (spacing < fewest) {
+        width *= fewest / spacing;
+        spacing = fewest;
+    }
     // It shows the hair deeper than one slab: three times the clumps.
-    float spacing = draw.coils.w;
     if (skirt > 0.5) {
         show = smoothstep(0.05, 0.4, abs(dot(fn, v))) * clamp(mask, 0.0, 1.0);
         spacing /= 3.0;
     }
     if (show < 1.0 / 255.0) discard;
     vec2 wave;
-    float o = fin_coils(along, z, hair * 1000.0, pixel, spacing, wave) * show;
+    float o = fin_coils(along, z, hair * 1000.0, pixel, width, spacing, wave) * show;
     if (o < 1.0 / 255.0) discard;
     vec3 t = normalize(cross(fn, n) * wave.x + fn * wave.y + n);
     out_color = shade_hair(world_pos, t, o, height_frac, SHADOWS_PER_VERTEX ? shadows : light_shadows(world_pos));

@@ -20,6 +20,7 @@ layout(push_constant) uniform ShellDraw {
     vec4 coils;          // as fins draw them, mm: coil radius, pitch, clump width, clump spacing
     float randomness;    // 0..1
     uint inside;         // 1: the shells seen from inside, outermost first
+    float height;        // the style's hair height, mm
 } draw;
 
 // How many shells each drawn one stands for: its opacity is raised to this power.

@@ -407,6 +407,36 @@ pub struct ShellPatches {
     roots: Vec<[(Vec3, Vec3); 2]>,
 }
 
+/// Indices `(first, count)` of an index list.
+pub type IndexRange = (u32, u32);
+
+/// Appends patch `p`'s triangles to `ranges`, joining the last range when they follow it.
+fn merge_range(ranges: &mut Vec<IndexRange>, p: &ShellPatch) {
+    match ranges.last_mut() {
+        Some(last) if last.0 + last.1 == p.first => last.1 += p.count,
+        _ => ranges.push((p.first, p.count)),
+    }
+}
+
+/// A patch of triangles `first..end` of an index list over grid vertices `corners`, or
+/// none if it has no triangles; `solid` tells from its (sorted, distinct) vertices whether
+/// its hair is whole.
+fn patch(
+    first: u32,
+    end: u32,
+    mut corners: Vec<u32>,
+    solid: impl Fn(&[u32]) -> bool,
+) -> Option<ShellPatch> {
+    corners.sort_unstable();
+    corners.dedup();
+    (end > first).then(|| ShellPatch {
+        first,
+        count: end - first,
+        solid: solid(&corners),
+        vertices: corners,
+    })
+}
+
 /// Optical depth, seen face-on, above which the shells of a solid patch are hidden: the
 /// estimate below is of the mean, and gaps between coils run deep, so it keeps a wide
 /// margin (e^-16 of the light gets through on average).
@@ -493,40 +523,31 @@ impl ShellPatches {
     /// patches merged. The shell shader discards every fragment of the others: their
     /// surface normal turns away from the eye at every vertex.
     pub fn facing_ranges(&self, eye: Vec3) -> Vec<(u32, u32)> {
-        self.ranges(eye, false)
+        self.view_ranges(eye).0
     }
 
-    /// The facing ranges without the solid patches: what the shells under opaque hair
-    /// still draw ([`hidden_layers`]).
-    pub fn thin_ranges(&self, eye: Vec3) -> Vec<(u32, u32)> {
-        let mut ranges: Vec<(u32, u32)> = Vec::new();
+    /// The facing ranges, and those of them without the solid patches: what the shells
+    /// under opaque hair still draw ([`hidden_layers`]). One pass over the patches.
+    pub fn view_ranges(&self, eye: Vec3) -> (Vec<IndexRange>, Vec<IndexRange>) {
+        let (mut facing, mut thin) = (Vec::new(), Vec::new());
         for p in &self.patches {
-            if p.solid || !p.vertices.iter().any(|&k| self.may_face(k, eye, false)) {
-                continue;
-            }
-            match ranges.last_mut() {
-                Some(last) if last.0 + last.1 == p.first => last.1 += p.count,
-                _ => ranges.push((p.first, p.count)),
+            if p.vertices.iter().any(|&k| self.may_face(k, eye, false)) {
+                merge_range(&mut facing, p);
+                if !p.solid {
+                    merge_range(&mut thin, p);
+                }
             }
         }
-        ranges
+        (facing, thin)
     }
 
     /// Index ranges of the coarse patches (into `ShellMesh::light_indices`) that can turn
     /// away from `eye`: those the shells' inside view draws ([`INSIDE_SHELLS`]).
     pub fn away_ranges(&self, eye: Vec3) -> Vec<(u32, u32)> {
-        self.ranges(eye, true)
-    }
-
-    fn ranges(&self, eye: Vec3, away: bool) -> Vec<(u32, u32)> {
-        let mut ranges: Vec<(u32, u32)> = Vec::new();
-        for p in if away { &self.coarse } else { &self.patches } {
-            if !p.vertices.iter().any(|&k| self.may_face(k, eye, away)) {
-                continue;
-            }
-            match ranges.last_mut() {
-                Some(last) if last.0 + last.1 == p.first => last.1 += p.count,
-                _ => ranges.push((p.first, p.count)),
+        let mut ranges = Vec::new();
+        for p in &self.coarse {
+            if p.vertices.iter().any(|&k| self.may_face(k, eye, true)) {
+                merge_range(&mut ranges, p);
             }
         }
         ranges
@@ -839,23 +860,18 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
                     corners.extend_from_slice(&q);
                 }
             }
-            corners.sort_unstable();
-            corners.dedup();
-            let count = mesh.indices.len() as u32 - first;
-            if count > 0 {
-                let solid = corners.iter().all(|&k| {
+            let end = mesh.indices.len() as u32;
+            let solid = |corners: &[u32]| {
+                corners.iter().all(|&k| {
                     let v = &mesh.vertices[k as usize];
                     v.position[3] >= 0.999
                         && v.normal[3] >= SHORT_HAIR_M
                         && hairline[k as usize] >= HIDDEN_EDGE_M
-                });
-                mesh.patches.patches.push(ShellPatch {
-                    first,
-                    count,
-                    vertices: corners,
-                    solid,
-                });
-            }
+                })
+            };
+            mesh.patches
+                .patches
+                .extend(patch(first, end, corners, solid));
         }
     }
     // The light's maps are soft (opacity over slices several millimetres deep), so every
@@ -875,17 +891,10 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
                     corners.extend_from_slice(&q);
                 }
             }
-            corners.sort_unstable();
-            corners.dedup();
-            let count = mesh.light_indices.len() as u32 - first;
-            if count > 0 {
-                mesh.patches.coarse.push(ShellPatch {
-                    first,
-                    count,
-                    vertices: corners,
-                    solid: false,
-                });
-            }
+            let end = mesh.light_indices.len() as u32;
+            mesh.patches
+                .coarse
+                .extend(patch(first, end, corners, |_| false));
         }
     }
     mesh.patches.roots = mesh

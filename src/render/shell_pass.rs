@@ -14,9 +14,6 @@ use crate::shared::{
 };
 use ash::vk;
 
-/// Most clumps a fin fragment looks at (fins.frag), at the default pixel size.
-const FIN_CLUMPS: u32 = 10;
-
 /// Push constants of both pipelines (64 bytes).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Default)]
@@ -40,7 +37,9 @@ pub struct ShellDraw {
     randomness: f32,
     /// 1: draw the shells seen from inside, outermost first (see [`INSIDE_SHELLS`]).
     inside: u32,
-    pad: [u32; 2],
+    /// The style's hair height, mm.
+    height: f32,
+    pad: u32,
 }
 
 impl ShellDraw {
@@ -49,18 +48,9 @@ impl ShellDraw {
         // Each fin shows the slab of hair between it and the next side-on: the clumps of
         // the slab in one row, as wide as their strands side by side.
         let clumps_per_mm = p.density / 100.0 * (1000.0 * fin_spacing) / p.clump_size.max(1.0);
-        let mut width = 1.5 * p.thickness * p.clump_size.max(1.0).sqrt();
-        let mut spacing = 1.0 / clumps_per_mm.max(1e-3);
-        // fins.frag looks at the clumps within a coil's reach: at most FIN_CLUMPS of them,
-        // whatever the density. Denser hair has wider clumps instead, as opaque.
-        let reach = p.coil_radius * (1.0 + 0.5 * p.randomness)
-            + (1.2 * p.coil_radius + 0.03 * p.height) * p.randomness
-            + width;
-        let fewest = 2.0 * reach / FIN_CLUMPS as f32;
-        if spacing < fewest {
-            width *= fewest / spacing;
-            spacing = fewest;
-        }
+        // (fins.frag widens them where the hair is dense.)
+        let width = 1.5 * p.thickness * p.clump_size.max(1.0).sqrt();
+        let spacing = 1.0 / clumps_per_mm.max(1e-3);
         ShellDraw {
             shells: p.shells,
             shading: p.shading.shader_value(),
@@ -72,7 +62,8 @@ impl ShellDraw {
             tile: p.tile,
             randomness: p.randomness,
             inside: 0,
-            pad: [0; 2],
+            height: p.height,
+            pad: 0,
             coils: [p.coil_radius, p.pitch, width, spacing],
         }
     }
@@ -304,10 +295,11 @@ impl ShellBuffers {
     pub fn face(&self, eye: glam::Vec3, pixel_angle: f32) {
         let mut facing = self.patches.1.lock().unwrap_or_else(|e| e.into_inner());
         if !facing.eye.is_some_and(|e| same_eye(e, eye)) {
+            let (ranges, thin) = self.patches.0.view_ranges(eye);
             *facing = Facing {
                 eye: Some(eye),
-                ranges: self.patches.0.facing_ranges(eye),
-                thin: self.patches.0.thin_ranges(eye),
+                ranges,
+                thin,
                 away: self.patches.0.away_ranges(eye),
                 drawn: facing.drawn,
             };
