@@ -19,10 +19,12 @@ layout(push_constant) uniform Params { CoilParams p; };
 vec2 wrap(vec2 d) { return d - p.tile * round(d / p.tile); }
 
 // The strands one workgroup tests, a batch at a time: every texel of a group lies in the same
-// slab, so each strand's parameters and axis there are worked out once per group, not once
-// per texel.
+// slab, so each strand's coil across it (SHELLGEN_STEPS segments) and axis there are worked
+// out once per group, not once per texel.
 const uint GROUP = SHELLGEN_LOCAL * SHELLGEN_LOCAL;
-shared Strand batch[GROUP];
+const uint POINTS = SHELLGEN_STEPS + 1;
+shared vec3 batch_points[GROUP * POINTS];  // each strand's coil across the slab
+shared float batch_end[GROUP];
 shared vec2 batch_axis[GROUP];   // the coil's axis at the slab's bottom
 shared vec2 batch_rise[GROUP];   // and how it moves up to the slab's top
 shared float batch_reach[GROUP];
@@ -42,7 +44,11 @@ void main() {
         uint mine = first + gl_LocalInvocationIndex;
         if (mine < p.strands) {
             Strand s = coil_strand(p, mine);
-            batch[gl_LocalInvocationIndex] = s;
+            batch_end[gl_LocalInvocationIndex] = s.end;
+            for (uint k = 0u; k < POINTS; ++k) {
+                float z = z0 + slab * float(k) / float(SHELLGEN_STEPS);
+                batch_points[gl_LocalInvocationIndex * POINTS + k] = coil(p, s, z);
+            }
             vec2 bottom = coil_axis(p, s, z0);
             batch_axis[gl_LocalInvocationIndex] = bottom;
             batch_rise[gl_LocalInvocationIndex] = coil_axis(p, s, z0 + slab) - bottom;
@@ -63,12 +69,11 @@ void main() {
             vec2 rise = batch_rise[i];
             float along = clamp(dot(d, rise) / max(dot(rise, rise), 1e-12), 0.0, 1.0);
             if (length(d - rise * along) > batch_reach[i]) continue;
-            Strand s = batch[i];
-            vec3 a = coil(p, s, z0);
-            for (int k = 1; k <= SHELLGEN_STEPS; ++k) {
+            vec3 a = batch_points[i * POINTS];
+            for (uint k = 1u; k < POINTS; ++k) {
                 float z = z0 + slab * float(k) / float(SHELLGEN_STEPS);
-                if (z > s.end + slab / float(SHELLGEN_STEPS)) break;
-                vec3 b = coil(p, s, z);
+                if (z > batch_end[i] + slab / float(SHELLGEN_STEPS)) break;
+                vec3 b = batch_points[i * POINTS + k];
                 // Distance from the texel to segment ab, projected on the slab (toroidally).
                 vec2 ab = b.xy - a.xy;
                 vec2 ap = wrap(texel - a.xy);
