@@ -53,10 +53,12 @@
 #define SHELL_TEXELS 128
 // Most shells of curly hair.
 #define MAX_SHELLS 64
-// Compute local size (x and y) of shell generation.
+// Compute local size (x and y) of shell generation's store into the maps.
 #define SHELLGEN_LOCAL 8
 // Sub-segments per strand and slab when slicing the coils.
 #define SHELLGEN_STEPS 8
+// Compute local size (x) of shell generation's splatting: one strand across one slab each.
+#define SHELLGEN_STRANDS_LOCAL 64
 // The light's maps take every this-many-th shell (or more: at most LIGHT_SHELLS of them),
 // each as opaque as the shells it stands for: the maps are soft, and lavapipe pays for every
 // shell's fragments.
@@ -76,6 +78,8 @@
 #define BIND_SHELLGEN_OPACITY 0
 // Tangent array image written by shell generation.
 #define BIND_SHELLGEN_TANGENT 1
+// Shell generation's texels as they are splatted: RGBA8 words, as in the tangent map.
+#define BIND_SHELLGEN_TEXELS 2
 // Shell opacity array sampled by the shell and fin passes.
 #define BIND_SHELL_OPACITY 1
 // Shell tangent array sampled by the shell pass.
