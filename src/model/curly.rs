@@ -478,6 +478,12 @@ pub fn shells_for_height(height_mm: f32) -> u32 {
 /// The spacing (mm) that [`shells_for_height`] aims at.
 pub const SHELL_SPACING_MM: f32 = 1.0;
 
+/// The widest a cell of the shell grid may look, in pixels, before the shells are drawn over
+/// the fine grid instead of the coarse one (`ShellMesh::light_indices`, a quarter of the
+/// triangles). lavapipe pays for every triangle it sets up, and where a cell is a pixel
+/// or two, the fine grid's triangles are smaller than the pixels they cover.
+pub const COARSE_GRID_PIXELS: f32 = 2.0;
+
 /// Fewest shells drawn at a distance (the paper needs about 12 for the volume to read).
 pub const LOD_MIN_SHELLS: u32 = 12;
 
@@ -523,14 +529,16 @@ impl ShellPatches {
     /// patches merged. The shell shader discards every fragment of the others: their
     /// surface normal turns away from the eye at every vertex.
     pub fn facing_ranges(&self, eye: Vec3) -> Vec<(u32, u32)> {
-        self.view_ranges(eye).0
+        self.view_ranges(eye, false).0
     }
 
     /// The facing ranges, and those of them without the solid patches: what the shells
-    /// under opaque hair still draw ([`hidden_layers`]). One pass over the patches.
-    pub fn view_ranges(&self, eye: Vec3) -> (Vec<IndexRange>, Vec<IndexRange>) {
+    /// under opaque hair still draw ([`hidden_layers`]). One pass over the patches: of the
+    /// coarse triangles (into `ShellMesh::light_indices`) when `coarse`.
+    pub fn view_ranges(&self, eye: Vec3, coarse: bool) -> (Vec<IndexRange>, Vec<IndexRange>) {
         let (mut facing, mut thin) = (Vec::new(), Vec::new());
-        for p in &self.patches {
+        let patches = if coarse { &self.coarse } else { &self.patches };
+        for p in patches {
             if p.vertices.iter().any(|&k| self.may_face(k, eye, false)) {
                 merge_range(&mut facing, p);
                 if !p.solid {
@@ -845,6 +853,14 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
         }
     }
     let hairy = |k: usize| points[k].mask > 0.02;
+    let solid = |corners: &[u32]| {
+        corners.iter().all(|&k| {
+            let v = &mesh.vertices[k as usize];
+            v.position[3] >= 0.999
+                && v.normal[3] >= SHORT_HAIR_M
+                && hairline[k as usize] >= HIDDEN_EDGE_M
+        })
+    };
     // Row by row, each row in patches, so that a patch turned away from the eye can be
     // skipped without changing the order the others draw (and blend) in.
     for j in 0..n {
@@ -861,14 +877,6 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
                 }
             }
             let end = mesh.indices.len() as u32;
-            let solid = |corners: &[u32]| {
-                corners.iter().all(|&k| {
-                    let v = &mesh.vertices[k as usize];
-                    v.position[3] >= 0.999
-                        && v.normal[3] >= SHORT_HAIR_M
-                        && hairline[k as usize] >= HIDDEN_EDGE_M
-                })
-            };
             mesh.patches
                 .patches
                 .extend(patch(first, end, corners, solid));
@@ -877,7 +885,8 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
     // The light's maps are soft (opacity over slices several millimetres deep), so every
     // second grid line is detail enough; lavapipe pays for every triangle's set-up, visible
     // or not (docs/PERFORMANCE.md, the shell probes).
-    // They come in patches too (half as many quads, twice the size), for the inside view.
+    // They come in patches too (half as many quads, twice the size), for the inside view,
+    // and for the shells themselves where a cell of them is at most COARSE_GRID_PIXELS.
     for j in (0..n).step_by(2) {
         for pi in (0..n).step_by(SHELL_PATCH) {
             let first = mesh.light_indices.len() as u32;
@@ -894,7 +903,7 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
             let end = mesh.light_indices.len() as u32;
             mesh.patches
                 .coarse
-                .extend(patch(first, end, corners, |_| false));
+                .extend(patch(first, end, corners, solid));
         }
     }
     mesh.patches.roots = mesh

@@ -7,7 +7,7 @@ use crate::error::Result;
 use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, Pipeline, Sampler};
 use crate::model::curly::{
     fin_may_show, hidden_layers, CurlyParams, ShellMesh, ShellPatches, ShellTexcoord, ShellVertex,
-    INSIDE_SHELLS, SKIRT_HEIGHT_M,
+    COARSE_GRID_PIXELS, INSIDE_SHELLS, SKIRT_HEIGHT_M,
 };
 use crate::shared::{
     BIND_FRAME, BIND_OSM, BIND_SHADOW_DEPTH, BIND_SHELL_OPACITY, BIND_SHELL_TANGENT,
@@ -206,6 +206,8 @@ struct FinQuad {
 /// of those that can turn away from it.
 struct Facing {
     eye: Option<glam::Vec3>,
+    /// Whether the ranges are of the coarse grid (`ShellMesh::light_indices`).
+    coarse: bool,
     ranges: Vec<(u32, u32)>,
     /// The facing ranges that are not solid (`ShellPatch::solid`).
     thin: Vec<(u32, u32)>,
@@ -228,6 +230,8 @@ pub struct ShellBuffers {
     /// How many inner layers lie under opaque hair where it is whole (`hidden_layers`).
     hidden: u32,
     centre: glam::Vec3,
+    /// The side of a coarse grid cell (m), for the grid's level of detail.
+    coarse_cell: f32,
 }
 
 impl ShellBuffers {
@@ -248,6 +252,7 @@ impl ShellBuffers {
                 mesh.patches.clone(),
                 std::sync::Mutex::new(Facing {
                     eye: None,
+                    coarse: false,
                     ranges: vec![(0, mesh.indices.len() as u32)],
                     thin: vec![(0, mesh.indices.len() as u32)],
                     away: vec![(0, mesh.light_indices.len() as u32)],
@@ -285,26 +290,31 @@ impl ShellBuffers {
                 None => hidden_layers(p),
             },
             centre: mesh.patches.centre(),
+            // Fins stand on every second grid line: a coarse cell apart.
+            coarse_cell: mesh.fin_spacing,
         })
     }
 }
 
 impl ShellBuffers {
-    /// Readies the meshes for a view from `eye`: picks the shell patches that can face it
+    /// Readies the meshes for a view from `eye`, where one pixel spans `pixel_angle`
+    /// radians: picks the grid (fine or coarse) and the shell patches that can face the eye,
     /// and orders the fins back to front.
     pub fn face(&self, eye: glam::Vec3, pixel_angle: f32) {
         let mut facing = self.patches.1.lock().unwrap_or_else(|e| e.into_inner());
-        if !facing.eye.is_some_and(|e| same_eye(e, eye)) {
-            let (ranges, thin) = self.patches.0.view_ranges(eye);
+        let pixel = eye.distance(self.centre) * pixel_angle;
+        let coarse = self.coarse_cell <= COARSE_GRID_PIXELS * pixel;
+        if !facing.eye.is_some_and(|e| same_eye(e, eye)) || facing.coarse != coarse {
+            let (ranges, thin) = self.patches.0.view_ranges(eye, coarse);
             *facing = Facing {
                 eye: Some(eye),
+                coarse,
                 ranges,
                 thin,
                 away: self.patches.0.away_ranges(eye),
                 drawn: facing.drawn,
             };
         }
-        let pixel = eye.distance(self.centre) * pixel_angle;
         facing.drawn = crate::model::curly::lod_shells(self.draw.shells, self.height, pixel);
         drop(facing);
         self.sort_fins(eye);
@@ -459,8 +469,9 @@ impl ShellPass {
         // the shell shells.vert makes of it.
         let per_drawn = draw.shells as f32 / draw.drawn.max(1) as f32;
         let deep = |i: u32| ((i + 1) as f32 * per_drawn).round() as u32 <= b.hidden;
+        let grid = facing.coarse.then_some(&b.light_indices.0);
         b.shells
-            .draw_copies(gpu, cmd, draw.drawn, None, |i| match deep(i) {
+            .draw_copies(gpu, cmd, draw.drawn, grid, |i| match deep(i) {
                 true => &facing.thin,
                 false => &facing.ranges,
             });

@@ -69,7 +69,7 @@ pub const PRESETS: &[Preset] = &[
     file!(
         "afro",
         "",
-        "A round afro of 4b coils, 12 cm from the crown, over the ears to the nape, as 48 shells"
+        "A round afro of 4b coils, 10 cm from the crown, over the ears to the nape, as 64 shells"
     ),
     file!(
         "tapered-afro",
