@@ -303,7 +303,9 @@ impl ShellBuffers {
     pub fn face(&self, eye: glam::Vec3, pixel_angle: f32) {
         let mut facing = self.patches.1.lock().unwrap_or_else(|e| e.into_inner());
         let pixel = eye.distance(self.centre) * pixel_angle;
-        let coarse = self.coarse_cell <= COARSE_GRID_PIXELS * pixel;
+        // The variable keeps the fine grid, to compare (tests/shell_grid.rs).
+        let coarse = self.coarse_cell <= COARSE_GRID_PIXELS * pixel
+            && std::env::var_os("AFROHAIR_FINE_SHELL_GRID").is_none();
         if !facing.eye.is_some_and(|e| same_eye(e, eye)) || facing.coarse != coarse {
             let (ranges, thin) = self.patches.0.view_ranges(eye, coarse);
             *facing = Facing {

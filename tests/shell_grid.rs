@@ -1,0 +1,44 @@
+//! Where a cell of the shell grid looks at most COARSE_GRID_PIXELS wide, the shells are drawn
+//! over the coarse grid, and the image is all but the same as over the fine one. Alone in
+//! its binary: it sets a process-wide environment variable between renders.
+
+mod common;
+
+use afrohair::render::Camera;
+use afrohair::style::presets::preset;
+
+fn flip_mean(a: &image::RgbaImage, b: &image::RgbaImage) -> f32 {
+    let rgb = |i: &image::RgbaImage| image::DynamicImage::ImageRgba8(i.clone()).to_rgb8();
+    let (a, b) = (rgb(a), rgb(b));
+    let (w, h) = a.dimensions();
+    let e = nv_flip::flip(
+        nv_flip::FlipImageRgb8::with_data(w, h, a.as_raw()),
+        nv_flip::FlipImageRgb8::with_data(w, h, b.as_raw()),
+        nv_flip::DEFAULT_PIXELS_PER_DEGREE,
+    );
+    nv_flip::FlipPool::from_image(&e).mean()
+}
+
+#[test]
+fn the_coarse_shell_grid_looks_like_the_fine_one_where_its_cells_are_small() {
+    let gpu = common::gpu();
+    let style = preset("afro").unwrap();
+    for (yaw, pitch) in [(35.0, 10.0), (90.0, 5.0)] {
+        let camera = Camera {
+            yaw,
+            pitch,
+            ..style.camera
+        };
+        std::env::remove_var("AFROHAIR_FINE_SHELL_GRID");
+        let coarse = common::render(&gpu, &style, 640, 360, Some(camera));
+        std::env::set_var("AFROHAIR_FINE_SHELL_GRID", "1");
+        let fine = common::render(&gpu, &style, 640, 360, Some(camera));
+        // The default view does take the coarse grid: the images differ somewhere.
+        let changed = common::differing(&coarse, &fine, 2);
+        let flip = flip_mean(&coarse, &fine);
+        eprintln!("yaw {yaw}: {changed} pixels changed, FLIP mean {flip:.4}");
+        assert!(changed > 0, "yaw {yaw}: the coarse grid was not used");
+        assert!(flip < 0.02, "yaw {yaw}: FLIP mean {flip:.4}");
+    }
+    common::assert_clean(&gpu);
+}
