@@ -165,51 +165,8 @@ fn preset_shell_mesh(name: &str) -> (afrohair::model::curly::ShellMesh, Vec3) {
     let afrohair::style::Hair::Curly(c) = &style.layers[0].hair else {
         panic!("{name} has no curly first layer")
     };
-    // As the renderer grows it (render::prepared).
-    let scalp = match c.shape.covers_ears() {
-        true => std::borrow::Cow::Owned(head.scalp.over_ears()),
-        false => std::borrow::Cow::Borrowed(&head.scalp),
-    };
-    let mesh = afrohair::model::curly::shell_mesh(&scalp, c);
+    let mesh = afrohair::model::curly::shell_mesh(&head.scalp, c);
     (mesh, head.head.cranium_center())
-}
-
-/// An afro is combed out over the ears: its shells grow over the ears' clearing (the grid's
-/// first and last rows circle the ears), tall enough to hide them. The curly cap's stop
-/// short of the ears.
-#[test]
-fn an_afro_grows_over_the_ears() {
-    let n = afrohair::model::curly::SHELL_GRID;
-    let ear_rows = |mesh: &afrohair::model::curly::ShellMesh| {
-        let rows = (0..=n).flat_map(|i| [i, n * (n + 1) + i]);
-        rows.map(|k| mesh.vertices[k])
-            .filter(|v| v.position[3] >= 0.5)
-            .map(|v| v.normal[3])
-            .collect::<Vec<f32>>()
-    };
-    let (afro, _) = preset_shell_mesh("afro");
-    let over = ear_rows(&afro);
-    eprintln!(
-        "afro: {} of {} ear-row vertices grow hair, the lowest {:.3} m",
-        over.len(),
-        2 * (n + 1),
-        over.iter().cloned().fold(f32::MAX, f32::min)
-    );
-    assert!(
-        over.len() >= n / 2,
-        "{} ear-row vertices grow hair",
-        over.len()
-    );
-    assert!(
-        over.iter().all(|&h| h >= 0.04),
-        "hair over the ears under 4 cm"
-    );
-    let (curly, _) = preset_shell_mesh("curly");
-    assert_eq!(
-        ear_rows(&curly).len(),
-        0,
-        "the curly cap grows over the ears"
-    );
 }
 
 /// The shell patches skipped for an eye hold no fragment the shell shader would keep: at

@@ -73,12 +73,6 @@ impl CurlyShape {
     /// How far hair low on the sides and back bends down (0: not at all): an afro's,
     /// combed out, hangs down over the ears and the nape under its own weight, so the
     /// volume rounds under beside the face instead of ending in a brim.
-    /// Whether the hair is combed out over the ears from above, so that they leave no gap in
-    /// its volume: the shells grow over the ears' clearing too ([`Scalp::over_ears`]).
-    pub fn covers_ears(self) -> bool {
-        self.droop() > 0.0
-    }
-
     pub fn droop(self) -> f32 {
         match self {
             CurlyShape::Afro => 1.6,

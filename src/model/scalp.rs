@@ -82,13 +82,6 @@ fn smoothstep(e0: f32, e1: f32, x: f32) -> f32 {
 
 /// The hairline: 1 where hair grows, 0 on the face, ears and neck, soft in between.
 pub fn hairline_mask(uv: Vec2) -> f32 {
-    let (around, ears) = hairline_parts(uv);
-    around * ears
-}
-
-/// The hairline's two parts: the face and nape edges (`around`), and the clearing round
-/// the ears (`ears`), which hair combed out over the ears covers from above.
-pub fn hairline_parts(uv: Vec2) -> (f32, f32) {
     let alpha = ALPHA_FRONT + (ALPHA_BACK - ALPHA_FRONT) * uv.x;
     let beta = ((uv.y - 0.5) * 2.0 * BETA_MAX).abs();
     // The front hairline recedes at the temples.
@@ -99,7 +92,7 @@ pub fn hairline_parts(uv: Vec2) -> (f32, f32) {
     // The nape hairline.
     let nape_edge = 212.0 - 10.0 * (beta / BETA_MAX).powi(2);
     let nape = smoothstep(nape_edge + 3.0, nape_edge - 3.0, alpha);
-    (front * nape, ears)
+    front * ears * nape
 }
 
 impl Scalp {
@@ -200,21 +193,6 @@ impl Scalp {
         let su = (p(Vec2::new(h, 0.0)) - p(Vec2::new(-h, 0.0))).length() / (2.0 * h);
         let sv = (p(Vec2::new(0.0, h)) - p(Vec2::new(0.0, -h))).length() / (2.0 * h);
         Vec2::new(su.max(1e-4), sv.max(1e-4))
-    }
-
-    /// The same scalp with hair over the ears' clearing too (the hairline's other edges
-    /// stay): for hair combed out over the ears, which hides them.
-    pub fn over_ears(&self) -> Scalp {
-        let res = SCALP_MAP_RES as usize;
-        let mut map = self.map.clone();
-        for (k, t) in map.iter_mut().enumerate() {
-            let uv = Vec2::new((k % res) as f32, (k / res) as f32) / (res - 1) as f32;
-            t.position_mask[3] = hairline_parts(uv).0;
-        }
-        Scalp {
-            head: self.head,
-            map,
-        }
     }
 
     /// The same scalp with its hair mask limited to `weight(uv)` (a layer's region), so

@@ -6,7 +6,7 @@ use super::head_pass::HeadBuffers;
 use super::scene::{self, HeadModel, StraightModel};
 use crate::error::Result;
 use crate::gpu::Gpu;
-use crate::style::{Hair, Style};
+use crate::style::Style;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 
@@ -30,14 +30,10 @@ impl PreparedScene {
         let head_buffers = HeadBuffers::new(gpu, &head, &scalp_mask(style, &head))?;
         let mut layers = Vec::new();
         for layer in &style.layers {
-            use std::borrow::Cow;
-            let scalp = match &layer.hair {
-                Hair::Curly(c) if c.shape.covers_ears() => Cow::Owned(head.scalp.over_ears()),
-                _ => Cow::Borrowed(&head.scalp),
-            };
-            let scalp = match layer.region.is_all() {
-                true => scalp,
-                false => Cow::Owned(scalp.restricted(|uv| layer.region.weight(uv))),
+            let scalp = if layer.region.is_all() {
+                std::borrow::Cow::Borrowed(&head.scalp)
+            } else {
+                std::borrow::Cow::Owned(head.scalp.restricted(|uv| layer.region.weight(uv)))
             };
             layers.extend(forms::prepare(gpu, layer, style, &head, &scalp)?);
         }
