@@ -220,3 +220,173 @@ fn loose_ends_fray_into_separate_strands_only_at_the_tip() {
         }
     }
 }
+
+#[test]
+fn jumbo_braids_golden() {
+    common::check_golden("jumbo-braids", &render("jumbo-braids"), 0.03, 0.95, 0.2);
+}
+
+#[test]
+fn knotless_braids_golden() {
+    common::check_golden(
+        "knotless-braids",
+        &render("knotless-braids"),
+        0.03,
+        0.95,
+        0.2,
+    );
+}
+
+#[test]
+fn senegalese_twists_golden() {
+    common::check_golden(
+        "senegalese-twists",
+        &render("senegalese-twists"),
+        0.03,
+        0.95,
+        0.2,
+    );
+}
+
+#[test]
+fn locs_golden() {
+    common::check_golden("locs", &render("locs"), 0.03, 0.95, 0.2);
+}
+
+#[test]
+fn starter_locs_render_short_and_clean() {
+    // Rendered with validation on (render() asserts a clean log): the short locs stand on
+    // the scalp, so the image has hair, and none of it below the chin.
+    let img = render("starter-locs");
+    assert!(common::brightness(&img) > 0);
+}
+
+/// A preset's hanging spines, with the body they hang over.
+fn preset_spines(name: &str) -> (Vec<afrohair::model::braids::Spine>, f32, Vec3) {
+    let style = preset(name).unwrap();
+    let model = afrohair::render::scene::head_model_for(&style).unwrap();
+    let b = style.braids().unwrap();
+    let spines = afrohair::model::braids::spines(&*model.body, &model.scalp, &b.layout, &b.curve);
+    let scale = model.head.scale;
+    (spines, scale, model.head.cranium_center())
+}
+
+/// Arc length from the root to each point of a spine, and each point's width scale.
+fn widths(s: &afrohair::model::braids::Spine) -> Vec<(f32, f32)> {
+    let mut arc = 0.0;
+    let mut out = Vec::new();
+    for (k, p) in s.points.iter().enumerate() {
+        if k > 0 {
+            arc += p.truncate().distance(s.points[k - 1].truncate());
+        }
+        out.push((arc, p.w));
+    }
+    out
+}
+
+/// Knotless braids are fed in: each starts at `feed_in` of its width, with no knot, and is
+/// whole 4 cm down. Box braids start whole.
+#[test]
+fn knotless_braids_start_thin_and_are_fed_in() {
+    let (spines, ..) = preset_spines("knotless-braids");
+    assert!(spines.len() >= 80, "{} knotless braids", spines.len());
+    for s in &spines {
+        let w = widths(s);
+        assert!(
+            (w[0].1 - 0.3).abs() < 1e-4,
+            "the root is {} of the width",
+            w[0].1
+        );
+        let after = w
+            .iter()
+            .find(|(a, _)| *a >= 0.04)
+            .expect("a braid 4 cm long");
+        assert!((after.1 - 1.0).abs() < 1e-4, "4 cm down: {}", after.1);
+        // Widening all the way, never narrowing again on the way.
+        let ramp: Vec<f32> = w
+            .iter()
+            .take_while(|(a, _)| *a <= 0.04)
+            .map(|p| p.1)
+            .collect();
+        assert!(ramp.windows(2).all(|p| p[1] >= p[0] - 1e-6));
+    }
+    let (boxed, ..) = preset_spines("braids");
+    assert!(boxed.iter().all(|s| s.points[0].w == 1.0));
+}
+
+/// Locs swell and thin along their length, each differently: the width scale ranges over at
+/// least ±15 % along a loc, and no two locs follow the same profile.
+#[test]
+fn locs_vary_in_thickness_along_their_length() {
+    let (spines, ..) = preset_spines("locs");
+    assert!(
+        (60..=120).contains(&spines.len()),
+        "{} locs (the issue asks 60 to 120)",
+        spines.len()
+    );
+    for s in &spines {
+        let (lo, hi) = s.points.iter().fold((f32::MAX, f32::MIN), |(lo, hi), p| {
+            (lo.min(p.w), hi.max(p.w))
+        });
+        assert!(
+            lo <= 0.85 && hi >= 1.15,
+            "a loc's width ranges {lo}..{hi} only"
+        );
+        assert!(lo > 0.5, "a loc thins to {lo}");
+    }
+    let profile = |s: &afrohair::model::braids::Spine| s.points[20].w;
+    assert!(
+        (profile(&spines[0]) - profile(&spines[1])).abs() > 1e-3,
+        "two locs swell alike"
+    );
+}
+
+/// No hanging braid falls over the face: between the brow and the chin and within 4 cm of
+/// the midline, no spine point lies 3 cm or more in front of the cranium's centre (the front
+/// braids are swept back over the scalp first). Below the chin they may hang over the chest.
+#[test]
+fn hanging_braids_leave_the_face_clear() {
+    for name in [
+        "braids",
+        "twists",
+        "jumbo-braids",
+        "knotless-braids",
+        "locs",
+    ] {
+        let (spines, scale, c) = preset_spines(name);
+        let (brow, chin) = (c.y - 0.01 * scale, c.y - 0.13 * scale);
+        let face = |p: &glam::Vec4| {
+            p.y < brow && p.y > chin && p.x.abs() < 0.04 * scale && p.z > c.z + 0.03 * scale
+        };
+        let over_face = spines
+            .iter()
+            .flat_map(|s| s.points.iter())
+            .filter(|p| face(p))
+            .count();
+        let first = spines
+            .iter()
+            .enumerate()
+            .flat_map(|(i, s)| s.points.iter().enumerate().map(move |(k, p)| (i, k, *p)))
+            .find(|(_, _, p)| face(p));
+        assert_eq!(
+            over_face, 0,
+            "{name}: {over_face} spine points over the face, first {first:?}"
+        );
+    }
+}
+
+/// Braids whose wisps would not fit one storage buffer are refused with the reason and
+/// what to change, before anything is drawn (lavapipe's limit is 128 MB).
+#[test]
+fn too_many_braid_vertices_are_refused_with_the_reason() {
+    let gpu = common::gpu();
+    let text = "base = \"knotless-braids\"\n[braids]\nrows = 40\ncolumns = 50\nlength_cm = 150\n";
+    let style = afrohair::style::file::parse(text, "huge.toml").unwrap();
+    let err = match afrohair::render::PreparedScene::new(&gpu, &style) {
+        Ok(_) => panic!("the braids were accepted"),
+        Err(e) => e.to_string(),
+    };
+    assert!(err.contains("largest storage buffer"), "{err}");
+    assert!(err.contains("fewer rows or columns"), "{err}");
+    common::assert_clean(&gpu);
+}

@@ -126,6 +126,12 @@ pub struct Hanging {
     pub columns: u32,
     /// Length, metres.
     pub length: f32,
+    /// Width at the root as a fraction of the full width, reached over [`FEED_IN_M`]: 1 is a
+    /// box braid's knot, full width at the part; knotless braids start thin and are fed in.
+    pub feed_in: f32,
+    /// How far each braid's thickness strays from its width along it, as a fraction
+    /// (locs swell and thin; braids and twists keep 0).
+    pub swell: f32,
 }
 
 impl Default for Hanging {
@@ -134,8 +140,28 @@ impl Default for Hanging {
             rows: 11,
             columns: 14,
             length: 0.3,
+            feed_in: 1.0,
+            swell: 0.0,
         }
     }
+}
+
+/// Length (m) over which a hanging braid's feed-in widens from the root to full width.
+pub const FEED_IN_M: f32 = 0.04;
+
+/// A hanging braid's width scale `arc` metres from its root: its feed-in, then its swell,
+/// two slow waves with phases drawn for braid `id`.
+pub fn hanging_width(h: &Hanging, id: u32, arc: f32) -> f32 {
+    let feed = h.feed_in + (1.0 - h.feed_in) * smoothstep(0.0, FEED_IN_M, arc);
+    let hash = |k: u32| {
+        let x =
+            (id.wrapping_mul(0x9e37_79b9) ^ k.wrapping_mul(0x85eb_ca6b)).wrapping_mul(0xc2b2_ae35);
+        (x >> 8) as f32 / (1u32 << 24) as f32
+    };
+    let tau = std::f32::consts::TAU;
+    let wave =
+        0.6 * (tau * (arc / 0.07 + hash(1))).sin() + 0.4 * (tau * (arc / 0.023 + hash(2))).sin();
+    feed * (1.0 + h.swell * wave)
 }
 
 /// A braid's spine, as the GPU reads it.
@@ -270,11 +296,13 @@ pub fn spines(head: &dyn Body, scalp: &Scalp, layout: &Layout, curve: &CurvePara
                 .filter(|s| s.points.len() >= 2)
                 .collect()
         }
-        Layout::Hanging(Hanging {
-            rows,
-            columns,
-            length,
-        }) => {
+        Layout::Hanging(hanging) => {
+            let Hanging {
+                rows,
+                columns,
+                length,
+                ..
+            } = hanging;
             let mut out = Vec::new();
             for i in 0..*rows {
                 for j in 0..*columns {
@@ -297,10 +325,56 @@ pub fn spines(head: &dyn Body, scalp: &Scalp, layout: &Layout, curve: &CurvePara
                     let start = (down.normalize_or(s.tangent_u) + s.normal * 0.25).normalize();
                     // Keep the whole braid, not just its axis, off the head and shoulders.
                     let clear = curve.r + curve.wisp_radius + 0.001;
-                    let pts = hang(head, root, start, *length, clear, 0.55);
-                    let points = resample(&pts, 0.003)
-                        .into_iter()
-                        .map(|p| p.extend(1.0))
+                    // Over the forehead, downhill is the face: those braids are swept back
+                    // and to their side over the scalp first, as they are worn, laid on it
+                    // in scalp coordinates as cornrows are.
+                    let front = 1.0 - smoothstep(0.12, 0.4, uv.x);
+                    let swept = (front * 0.09).min(0.8 * *length);
+                    let mut pts = vec![root];
+                    let mut dir = start;
+                    if swept > 0.005 {
+                        // v = 0 is the left side: a left braid goes to lower v.
+                        let side = if uv.y < 0.5 { -1.0 } else { 1.0 };
+                        let way = Vec2::new(1.0, side * 0.6);
+                        let (mut at, mut laid) = (uv, 0.0);
+                        // Bounded: near the domain's edge the scalp map clamps, and a
+                        // step may stop advancing.
+                        for _ in 0..64 {
+                            if laid >= swept || !(0.0..=1.0).contains(&at.y) || at.x > 1.0 {
+                                break;
+                            }
+                            let metres = (way * scalp.metres_per_uv(at)).length();
+                            at += way * (0.004 / metres);
+                            let q = scalp.sample(at);
+                            let p = q.position + q.normal * clear;
+                            laid += p.distance(*pts.last().unwrap());
+                            pts.push(p);
+                        }
+                        let n = pts.len();
+                        dir = (pts[n - 1] - pts[n - 2]).normalize_or(Vec3::NEG_Y);
+                    }
+                    let rest = *length - (pts.len() - 1) as f32 * 0.004;
+                    let tail = hang(
+                        head,
+                        *pts.last().unwrap(),
+                        dir,
+                        rest.max(0.004),
+                        clear,
+                        0.55,
+                    );
+                    pts.extend(tail.into_iter().skip(1));
+                    let pts = resample(&pts, 0.003);
+                    let id = i * columns + j;
+                    let mut arc = 0.0;
+                    let points = pts
+                        .iter()
+                        .enumerate()
+                        .map(|(k, p)| {
+                            if k > 0 {
+                                arc += p.distance(pts[k - 1]);
+                            }
+                            p.extend(hanging_width(hanging, id, arc))
+                        })
                         .collect();
                     out.push(Spine {
                         points,

@@ -77,6 +77,20 @@ impl BraidBuffers {
         }
         let ring = BRAID_RING as u64;
         let vertex_count = samples as u64 * curve.wisps as u64 * ring;
+        // The extrusion binds both outputs whole: each must fit one storage buffer.
+        let limit = gpu.limits.max_storage_buffer_range as u64;
+        let largest = vertex_count * 48;
+        if largest > limit {
+            return Err(crate::error::Error::Input(format!(
+                "braids: {} braids of {} wisps need {} MB of wisp vertices, more than this \
+                 device's largest storage buffer ({} MB); use fewer rows or columns, or \
+                 shorter or wider braids",
+                spines.len(),
+                curve.wisps,
+                largest.div_ceil(1 << 20),
+                limit >> 20
+            )));
+        }
         let storage = vk::BufferUsageFlags::STORAGE_BUFFER;
         let triangles = records
             .iter()

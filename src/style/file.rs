@@ -550,6 +550,8 @@ fn braids_from(
                 rows: t.rows.unwrap_or(h.rows),
                 columns: t.columns.unwrap_or(h.columns),
                 length: t.length_cm.map_or(h.length, |v| v / 100.0),
+                feed_in: t.feed_in.unwrap_or(h.feed_in),
+                swell: t.swell.unwrap_or(h.swell),
             })
         }
         (Some("free"), _) | (None, Layout::Free(_)) => {

@@ -366,7 +366,8 @@ tables! {
             /// Hanging: part columns.
             columns: Option<u32>,
             wave: Option<f32> = "cornrows: sideways wave, in scalp v (curved rows)" (-0.2)..=0.2,
-            feed_in: Option<f32> = "cornrows: width at the hairline as a fraction of the full width" 0.1..=1.0,
+            feed_in: Option<f32> = "width at the root (cornrows: the hairline) as a fraction of the full width" 0.1..=1.0,
+            swell: Option<f32> = "hanging: how far each braid's thickness strays along it, as a fraction (locs)" 0.0..=0.6,
             tail_cm: Option<f32> = "cornrows: braid hanging on past the nape" 0.0..=150.0,
             length_cm: Option<f32> = "hanging: braid length" 1.0..=150.0,
             spines: Option<Vec<Vec<[f32; 3]>>> = "free: a list of spines, each a list of `[x, y, z]` points in metres" (-2.0)..=2.0 each ("(2 – 1000 points each)"),

@@ -15,7 +15,8 @@ use glam::Vec3;
 pub struct Preset {
     /// Its name (`--style NAME`).
     pub name: &'static str,
-    /// The paper figure it reproduces, if any.
+    /// The paper figure it reproduces, or the kind of style it is in the catalogue
+    /// (`braids`, `twists`, `locs`), if any.
     pub figure: &'static str,
     /// A one-line description.
     pub about: &'static str,
@@ -105,6 +106,31 @@ pub const PRESETS: &[Preset] = &[
         "braids",
         "Fig. 1d, 3c, 5b",
         "Box braids, three wisps each, hanging past the shoulders"
+    ),
+    file!(
+        "knotless-braids",
+        "braids",
+        "Knotless box braids: long and thin, fed in from a narrow root with no knot"
+    ),
+    file!(
+        "jumbo-braids",
+        "braids",
+        "Jumbo box braids: few, thick and heavy, from large square parts"
+    ),
+    file!(
+        "senegalese-twists",
+        "twists",
+        "Senegalese (rope) twists: two smooth strands wound tight, with a silky sheen"
+    ),
+    file!(
+        "locs",
+        "locs",
+        "Locs: about 70 ropy locs, swelling and thinning along their length, past the shoulders"
+    ),
+    file!(
+        "starter-locs",
+        "locs",
+        "Starter locs: short, dense coils twisted into locs 5 cm long"
     ),
     file!(
         "cornrows",

@@ -268,6 +268,8 @@ fn braids_table(b: &BraidHair, region: Option<RegionTable>) -> BraidsTable {
             t.rows = Some(h.rows);
             t.columns = Some(h.columns);
             t.length_cm = cm(h.length);
+            t.feed_in = Some(h.feed_in);
+            t.swell = Some(h.swell);
         }
         Layout::Free(spines) => {
             t.layout = Some("free".into());

@@ -154,7 +154,11 @@ fn validate_braids(p: &str, b: &BraidHair) -> Result<()> {
             rows,
             columns,
             length,
+            feed_in,
+            swell,
         }) => {
+            br::feed_in.check_in(p, *feed_in)?;
+            br::swell.check_in(p, *swell)?;
             if *rows == 0 || *columns == 0 || rows * columns > 2000 {
                 return Err(Error::Input(format!(
                     "{p}.rows × {p}.columns must be between 1 and 2000, got {rows} × {columns}"
