@@ -178,6 +178,22 @@ fn smoothstep(e0: f32, e1: f32, x: f32) -> f32 {
     t * t * (3.0 - 2.0 * t)
 }
 
+/// A spine's points with their width scale, `width(arc)` at each point's arc length from
+/// the first.
+fn with_widths(points: &[Vec3], width: impl Fn(f32) -> f32) -> Vec<Vec4> {
+    let mut arc = 0.0;
+    points
+        .iter()
+        .enumerate()
+        .map(|(k, p)| {
+            if k > 0 {
+                arc += p.distance(points[k - 1]);
+            }
+            p.extend(width(arc))
+        })
+        .collect()
+}
+
 /// Resamples a polyline to points `step` apart (the extrusion walks it linearly).
 fn resample(points: &[Vec3], step: f32) -> Vec<Vec3> {
     let mut out = vec![points[0]];
@@ -279,18 +295,9 @@ pub fn spines(head: &dyn Body, scalp: &Scalp, layout: &Layout, curve: &CurvePara
                         .map(|w| w[0].distance(w[1]))
                         .sum::<f32>()
                         .max(1e-6);
-                    let mut acc = 0.0;
-                    let points = all
-                        .iter()
-                        .enumerate()
-                        .map(|(k, p)| {
-                            if k > 0 {
-                                acc += p.distance(all[k - 1]);
-                            }
-                            let w = feed_in + (1.0 - feed_in) * smoothstep(0.0, 0.35, acc / total);
-                            p.extend(w)
-                        })
-                        .collect();
+                    let points = with_widths(&all, |arc| {
+                        feed_in + (1.0 - feed_in) * smoothstep(0.0, 0.35, arc / total)
+                    });
                     Spine { points, hint }
                 })
                 .filter(|s| s.points.len() >= 2)
@@ -365,17 +372,7 @@ pub fn spines(head: &dyn Body, scalp: &Scalp, layout: &Layout, curve: &CurvePara
                     pts.extend(tail.into_iter().skip(1));
                     let pts = resample(&pts, 0.003);
                     let id = i * columns + j;
-                    let mut arc = 0.0;
-                    let points = pts
-                        .iter()
-                        .enumerate()
-                        .map(|(k, p)| {
-                            if k > 0 {
-                                arc += p.distance(pts[k - 1]);
-                            }
-                            p.extend(hanging_width(hanging, id, arc))
-                        })
-                        .collect();
+                    let points = with_widths(&pts, |arc| hanging_width(hanging, id, arc));
                     out.push(Spine {
                         points,
                         hint: s.tangent_v,
