@@ -390,3 +390,62 @@ fn too_many_braid_vertices_are_refused_with_the_reason() {
     assert!(err.contains("fewer rows or columns"), "{err}");
     common::assert_clean(&gpu);
 }
+
+#[test]
+fn bantu_knots_golden() {
+    common::check_golden("bantu-knots", &render("bantu-knots"), 0.03, 0.95, 0.2);
+}
+
+#[test]
+fn flat_twists_golden() {
+    common::check_golden("flat-twists", &render("flat-twists"), 0.03, 0.95, 0.2);
+}
+
+/// Bantu knots sit on the scalp: 8 to 16 of them, each spine starting on its part (half a
+/// twist's thickness off the head), never inside the head, and coiling up into a cone at
+/// least 1.5 cm tall that draws in towards its top.
+#[test]
+fn bantu_knots_lie_on_the_scalp() {
+    let style = preset("bantu-knots").unwrap();
+    let model = afrohair::render::scene::head_model_for(&style).unwrap();
+    let b = style.braids().unwrap();
+    let spines = afrohair::model::braids::spines(&*model.body, &model.scalp, &b.layout, &b.curve);
+    assert!((8..=16).contains(&spines.len()), "{} knots", spines.len());
+    let thickness = 2.0 * (b.curve.r + b.curve.wisp_radius);
+    let body = &*model.body;
+    for (i, s) in spines.iter().enumerate() {
+        let base = s.points[0].truncate();
+        let on = body.sdf(base);
+        assert!(
+            (on - 0.5 * thickness).abs() < 0.003,
+            "knot {i} starts {on} m off the head"
+        );
+        let deepest = s
+            .points
+            .iter()
+            .map(|p| body.sdf(p.truncate()))
+            .fold(f32::MAX, f32::min);
+        assert!(
+            deepest > -0.001,
+            "knot {i} runs {deepest} m inside the head"
+        );
+        let top = s.points.last().unwrap().truncate();
+        let height = (top - base).dot(s.hint);
+        assert!(height >= 0.015, "knot {i} is {height} m tall");
+        // Drawn in: the top lies nearer the part's axis than the base's rim does.
+        let off_axis = |p: Vec3| {
+            let d = p - base;
+            (d - s.hint * d.dot(s.hint)).length()
+        };
+        let rim = s
+            .points
+            .iter()
+            .map(|p| off_axis(p.truncate()))
+            .fold(0.0, f32::max);
+        let inward = off_axis(top) / rim;
+        assert!(
+            inward < 0.6,
+            "knot {i} is not a cone: its top is {inward} of the rim out"
+        );
+    }
+}

@@ -151,7 +151,7 @@ fn braids_table_sets_layout_and_curve() {
     assert!(matches!(s.braids().unwrap().clone().layout, Layout::Free(ref v) if v.len() == 1));
     let e = err("[braids]\nlayout = \"dreads\"\n");
     assert!(
-        e.contains("braids.layout: 'dreads' is not a layout; use cornrows, hanging or free"),
+        e.contains("braids.layout: 'dreads' is not a layout; use cornrows, hanging, knots or free"),
         "{e}"
     );
     let e = err("base = \"braids\"\n[braids]\nrows = 0\n");

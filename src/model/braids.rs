@@ -89,8 +89,56 @@ pub enum Layout {
     Cornrows(Cornrows),
     /// Box braids or twists rooted in square parts, hanging under gravity.
     Hanging(Hanging),
+    /// Bantu knots: a twist from each square part wound into a conical spiral on the scalp.
+    Knots(Knots),
     /// Spines given point by point.
     Free(Vec<Vec<Vec3>>),
+}
+
+/// Bantu knots: each square part's twist coils round and up into a cone that sits on it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Knots {
+    /// Parts along u.
+    pub rows: u32,
+    /// Parts along v.
+    pub columns: u32,
+    /// Radius of a knot's base on the scalp, metres.
+    pub radius: f32,
+    /// Turns of the spiral from the base to the top.
+    pub turns: f32,
+}
+
+impl Default for Knots {
+    fn default() -> Self {
+        Knots {
+            rows: 3,
+            columns: 4,
+            radius: 0.016,
+            turns: 2.5,
+        }
+    }
+}
+
+/// The spine of a knot over scalp point `s`, its twist `thickness` metres across: out from
+/// the part's centre to the base's rim, then round and up, each turn resting on the last,
+/// narrowing to the top.
+fn knot_spine(s: &super::scalp::ScalpPoint, k: &Knots, thickness: f32) -> Vec<Vec3> {
+    let (n, tu, tv) = (s.normal, s.tangent_u, s.tangent_v);
+    let base = s.position + n * (0.5 * thickness);
+    let ring = |a: f32, r: f32, h: f32| base + n * h + (tu * a.cos() + tv * a.sin()) * r;
+    let mut pts: Vec<Vec3> = (0..=4)
+        .map(|i| ring(0.0, k.radius * i as f32 / 4.0, 0.0))
+        .collect();
+    // Each turn rises by about the twist's thickness and draws in by as much, so the
+    // turns stack into a cone instead of a flat disc.
+    let steps = (k.turns * 48.0).ceil() as usize;
+    for i in 1..=steps {
+        let t = i as f32 / steps as f32;
+        let a = std::f32::consts::TAU * k.turns * t;
+        let r = (k.radius - 0.6 * thickness * k.turns * t).max(0.25 * k.radius);
+        pts.push(ring(a, r, 0.8 * thickness * k.turns * t));
+    }
+    pts
 }
 
 /// Cornrows from the front hairline to the nape, on the scalp.
@@ -376,6 +424,38 @@ pub fn spines(head: &dyn Body, scalp: &Scalp, layout: &Layout, curve: &CurvePara
                     out.push(Spine {
                         points,
                         hint: s.tangent_v,
+                    });
+                }
+            }
+            out
+        }
+        Layout::Knots(k) => {
+            let thickness = 2.0 * (curve.r + curve.wisp_radius);
+            let mut out = Vec::new();
+            for i in 0..k.rows {
+                for j in 0..k.columns {
+                    let uv = Vec2::new(
+                        (i as f32 + 0.5) / k.rows as f32,
+                        (j as f32 + 0.5) / k.columns as f32,
+                    );
+                    let s = scalp.sample(uv);
+                    if s.mask < 0.9 {
+                        continue;
+                    }
+                    let pts = resample(&knot_spine(&s, k, thickness), 0.002);
+                    let n = pts.len();
+                    // The twist's end tucks in at the top.
+                    let points = pts
+                        .iter()
+                        .enumerate()
+                        .map(|(m, p)| {
+                            let t = m as f32 / (n - 1).max(1) as f32;
+                            p.extend(1.0 - 0.35 * smoothstep(0.7, 1.0, t))
+                        })
+                        .collect();
+                    out.push(Spine {
+                        points,
+                        hint: s.normal,
                     });
                 }
             }

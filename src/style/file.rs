@@ -479,7 +479,7 @@ fn braids_from(
     base: Option<super::BraidHair>,
     p: &str,
 ) -> Result<super::BraidHair> {
-    use crate::model::braids::{Cornrows, CurveParams, EndStyle, Hanging, Layout};
+    use crate::model::braids::{Cornrows, CurveParams, EndStyle, Hanging, Knots, Layout};
     let mut b = base.unwrap_or(super::BraidHair {
         layout: Layout::Hanging(Hanging::default()),
         curve: CurveParams::braid(0.01),
@@ -554,6 +554,18 @@ fn braids_from(
                 swell: t.swell.unwrap_or(h.swell),
             })
         }
+        (Some("knots"), _) | (None, Layout::Knots(_)) => {
+            let k = match old {
+                Layout::Knots(k) => k,
+                _ => Knots::default(),
+            };
+            Layout::Knots(Knots {
+                rows: t.rows.unwrap_or(k.rows),
+                columns: t.columns.unwrap_or(k.columns),
+                radius: t.knot_mm.map_or(k.radius, |v| v / 1000.0),
+                turns: t.turns.unwrap_or(k.turns),
+            })
+        }
         (Some("free"), _) | (None, Layout::Free(_)) => {
             let spines = t.spines.ok_or_else(|| {
                 Error::Input(format!(
@@ -569,7 +581,7 @@ fn braids_from(
         }
         (Some(l), _) => {
             return Err(Error::Input(format!(
-                "{p}.layout: '{l}' is not a layout; use cornrows, hanging or free"
+                "{p}.layout: '{l}' is not a layout; use cornrows, hanging, knots or free"
             )))
         }
     };

@@ -348,7 +348,7 @@ tables! {
         BraidsTable {
             /// Where on the scalp this hair grows (default: all of it).
             region: Option<RegionTable>,
-            /// `cornrows`, `hanging` (box braids or twists) or `free`.
+            /// `cornrows`, `hanging` (box braids or twists), `knots` (Bantu knots) or `free`.
             layout: Option<String>,
             /// `braid` (eq. 3, three wisps) or `twist` (eq. 2, two wisps).
             curve: Option<String>,
@@ -362,7 +362,7 @@ tables! {
             taper_start: Option<f32> = "where a tapered end begins, along the braid" 0.0..=0.99,
             /// `tapered`, `sealed` or `loose`.
             end: Option<String>,
-            rows: Option<u32> = "cornrows: rows; hanging: rows of parts" 1..=60 ("(hanging: rows × columns ≤ 2000)"),
+            rows: Option<u32> = "cornrows: rows; hanging and knots: rows of parts" 1..=60 ("(hanging: rows × columns ≤ 2000; knots: ≤ 400)"),
             /// Hanging: part columns.
             columns: Option<u32>,
             wave: Option<f32> = "cornrows: sideways wave, in scalp v (curved rows)" (-0.2)..=0.2,
@@ -370,6 +370,8 @@ tables! {
             swell: Option<f32> = "hanging: how far each braid's thickness strays along it, as a fraction (locs)" 0.0..=0.6,
             tail_cm: Option<f32> = "cornrows: braid hanging on past the nape" 0.0..=150.0,
             length_cm: Option<f32> = "hanging: braid length" 1.0..=150.0,
+            knot_mm: Option<f32> = "knots: radius of each knot's base on the scalp" 4.0..=40.0,
+            turns: Option<f32> = "knots: turns of the twist from the base to the top" 1.0..=6.0,
             spines: Option<Vec<Vec<[f32; 3]>>> = "free: a list of spines, each a list of `[x, y, z]` points in metres" (-2.0)..=2.0 each ("(2 – 1000 points each)"),
             /// Draw the parted-hair scalp cap.
             cap: Option<bool>,

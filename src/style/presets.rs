@@ -133,6 +133,16 @@ pub const PRESETS: &[Preset] = &[
         "Starter locs: short, dense coils twisted into locs 5 cm long"
     ),
     file!(
+        "bantu-knots",
+        "knots",
+        "Bantu knots: a two-strand twist from each square part, wound into a cone on the scalp"
+    ),
+    file!(
+        "flat-twists",
+        "twists",
+        "Flat twists: two-strand twists laid flat along the scalp, front to nape, parts showing"
+    ),
+    file!(
         "cornrows",
         "Fig. 5c",
         "Straight-back cornrows with a feed-in start, partings on the cap"

@@ -271,6 +271,13 @@ fn braids_table(b: &BraidHair, region: Option<RegionTable>) -> BraidsTable {
             t.feed_in = Some(h.feed_in);
             t.swell = Some(h.swell);
         }
+        Layout::Knots(k) => {
+            t.layout = Some("knots".into());
+            t.rows = Some(k.rows);
+            t.columns = Some(k.columns);
+            t.knot_mm = Some(k.radius * 1000.0);
+            t.turns = Some(k.turns);
+        }
         Layout::Free(spines) => {
             t.layout = Some("free".into());
             t.spines = Some(

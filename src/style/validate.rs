@@ -166,6 +166,16 @@ fn validate_braids(p: &str, b: &BraidHair) -> Result<()> {
             }
             br::length_cm.check_in(p, *length * 100.0)?;
         }
+        Layout::Knots(k) => {
+            if k.rows == 0 || k.columns == 0 || k.rows * k.columns > 400 {
+                return Err(Error::Input(format!(
+                    "{p}.rows × {p}.columns must be between 1 and 400 for knots, got {} × {}",
+                    k.rows, k.columns
+                )));
+            }
+            br::knot_mm.check_in(p, k.radius * 1000.0)?;
+            br::turns.check_in(p, k.turns)?;
+        }
         Layout::Free(spines) => {
             for (i, s) in spines.iter().enumerate() {
                 if s.len() < 2 || s.len() > 1000 {

@@ -25,7 +25,7 @@ pub struct BraidLayer {
 impl BraidLayer {
     /// Spines, extrusion buffers and the cap for `b` over `scalp`.
     pub fn new(gpu: &Gpu, b: &BraidHair, head: &HeadModel, scalp: &Scalp) -> Result<BraidLayer> {
-        use crate::model::braids::Layout;
+        use crate::model::braids::{Hanging, Knots, Layout};
         let spines = crate::model::braids::spines(&*head.body, scalp, &b.layout, &b.curve);
         let buffers = BraidBuffers::new(gpu, &spines, &b.curve)?;
         let layout = match (&b.layout, b.cap) {
@@ -40,8 +40,9 @@ impl BraidLayer {
                     ..Default::default()
                 })
             }
-            (Layout::Hanging(h), true) => {
-                let (du, dv) = (1.0 / h.rows as f32, 1.0 / h.columns as f32);
+            (Layout::Hanging(Hanging { rows, columns, .. }), true)
+            | (Layout::Knots(Knots { rows, columns, .. }), true) => {
+                let (du, dv) = (1.0 / *rows as f32, 1.0 / *columns as f32);
                 Some(CapLayout {
                     squares: 1,
                     v0: 0.5 * dv,
