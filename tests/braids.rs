@@ -449,3 +449,41 @@ fn bantu_knots_lie_on_the_scalp() {
         );
     }
 }
+
+#[test]
+fn finger_coils_golden() {
+    common::check_golden("finger-coils", &render("finger-coils"), 0.03, 0.95, 0.2);
+}
+
+/// Finger coils are springs: 150 or more of them, each spine winding round its axis, so it
+/// runs 1.7 or more times as far as from its root to its tip; twists hang straight.
+#[test]
+fn finger_coils_wind_round_their_axis() {
+    let path_over_chord = |s: &afrohair::model::braids::Spine| {
+        let path: f32 = s
+            .points
+            .windows(2)
+            .map(|w| w[0].truncate().distance(w[1].truncate()))
+            .sum();
+        let chord = s.points[0]
+            .truncate()
+            .distance(s.points.last().unwrap().truncate());
+        path / chord.max(1e-6)
+    };
+    let (coils, ..) = preset_spines("finger-coils");
+    assert!(coils.len() >= 150, "{} finger coils", coils.len());
+    for s in &coils {
+        let ratio = path_over_chord(s);
+        assert!(ratio >= 1.7, "a coil runs {ratio}× its chord");
+    }
+    // The twists' paths bend (the front ones are swept back first), but most run nearly
+    // straight from root to tip.
+    let (twists, ..) = preset_spines("twists");
+    let mut ratios: Vec<f32> = twists.iter().map(path_over_chord).collect();
+    ratios.sort_by(f32::total_cmp);
+    let median = ratios[ratios.len() / 2];
+    assert!(
+        median < 1.2,
+        "the twists' median path is {median}× its chord"
+    );
+}

@@ -180,6 +180,9 @@ pub struct Hanging {
     /// How far each braid's thickness strays from its width along it, as a fraction
     /// (locs swell and thin; braids and twists keep 0).
     pub swell: f32,
+    /// Radius (m) of the helix each braid's spine winds along, a spring (finger coils);
+    /// 0 hangs straight.
+    pub spring: f32,
 }
 
 impl Default for Hanging {
@@ -190,6 +193,7 @@ impl Default for Hanging {
             length: 0.3,
             feed_in: 1.0,
             swell: 0.0,
+            spring: 0.0,
         }
     }
 }
@@ -224,6 +228,33 @@ pub struct Spine {
 fn smoothstep(e0: f32, e1: f32, x: f32) -> f32 {
     let t = ((x - e0) / (e1 - e0)).clamp(0.0, 1.0);
     t * t * (3.0 - 2.0 * t)
+}
+
+/// `axis` wound into a helix of `radius` around it, `pitch` metres a turn, starting at its
+/// root (a spring, as finger coils are): the frame is carried along the axis without
+/// twisting, so the turns stay even where it bends.
+fn spring(axis: &[Vec3], radius: f32, pitch: f32) -> Vec<Vec3> {
+    if axis.len() < 2 {
+        return axis.to_vec();
+    }
+    let mut t = (axis[1] - axis[0]).normalize_or(Vec3::NEG_Y);
+    let mut side = t.any_orthonormal_vector();
+    let mut arc = 0.0;
+    let mut out = Vec::with_capacity(axis.len());
+    for (k, &p) in axis.iter().enumerate() {
+        if k > 0 {
+            arc += p.distance(axis[k - 1]);
+            let next = (p - axis[k - 1]).normalize_or(t);
+            // Parallel transport: turn the frame by the rotation taking t to next.
+            side = glam::Quat::from_rotation_arc(t, next) * side;
+            t = next;
+        }
+        // The first turn grows out from the root, so the coil leaves its part cleanly.
+        let r = radius * smoothstep(0.0, 0.5 * pitch, arc);
+        let a = std::f32::consts::TAU * arc / pitch;
+        out.push(p + (side * a.cos() + t.cross(side) * a.sin()) * r);
+    }
+    out
 }
 
 /// A spine's points with their width scale, `width(arc)` at each point's arc length from
@@ -384,7 +415,8 @@ pub fn spines(head: &dyn Body, scalp: &Scalp, layout: &Layout, curve: &CurvePara
                     // and to their side over the scalp first, as they are worn, laid on it
                     // in scalp coordinates as cornrows are.
                     let front = 1.0 - smoothstep(0.12, 0.4, uv.x);
-                    let swept = (front * 0.09).min(0.8 * *length);
+                    // Short ones end above the eyes: they stand on their parts.
+                    let swept = front * 0.09 * smoothstep(0.08, 0.15, *length);
                     let mut pts = vec![root];
                     let mut dir = start;
                     if swept > 0.005 {
@@ -418,7 +450,10 @@ pub fn spines(head: &dyn Body, scalp: &Scalp, layout: &Layout, curve: &CurvePara
                         0.55,
                     );
                     pts.extend(tail.into_iter().skip(1));
-                    let pts = resample(&pts, 0.003);
+                    let mut pts = resample(&pts, 0.003);
+                    if hanging.spring > 0.0 {
+                        pts = resample(&spring(&pts, hanging.spring, 1.4 * clear), 0.002);
+                    }
                     let id = i * columns + j;
                     let points = with_widths(&pts, |arc| hanging_width(hanging, id, arc));
                     out.push(Spine {

@@ -552,6 +552,7 @@ fn braids_from(
                 length: t.length_cm.map_or(h.length, |v| v / 100.0),
                 feed_in: t.feed_in.unwrap_or(h.feed_in),
                 swell: t.swell.unwrap_or(h.swell),
+                spring: t.spring_mm.map_or(h.spring, |v| v / 1000.0),
             })
         }
         (Some("knots"), _) | (None, Layout::Knots(_)) => {

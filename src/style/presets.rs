@@ -133,6 +133,11 @@ pub const PRESETS: &[Preset] = &[
         "Starter locs: short, dense coils twisted into locs 5 cm long"
     ),
     file!(
+        "finger-coils",
+        "coils",
+        "Finger coils: short springy coils of natural hair all over the head, 6 cm"
+    ),
+    file!(
         "bantu-knots",
         "knots",
         "Bantu knots: a two-strand twist from each square part, wound into a cone on the scalp"

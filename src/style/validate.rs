@@ -156,10 +156,12 @@ fn validate_braids(p: &str, b: &BraidHair) -> Result<()> {
             length,
             feed_in,
             swell,
+            spring,
         }) => {
+            br::spring_mm.check_in(p, *spring * 1000.0)?;
             br::feed_in.check_in(p, *feed_in)?;
             br::swell.check_in(p, *swell)?;
-            if *rows == 0 || *columns == 0 || rows * columns > 2000 {
+            if *rows == 0 || *columns == 0 || *rows as u64 * *columns as u64 > 2000 {
                 return Err(Error::Input(format!(
                     "{p}.rows × {p}.columns must be between 1 and 2000, got {rows} × {columns}"
                 )));
@@ -167,7 +169,7 @@ fn validate_braids(p: &str, b: &BraidHair) -> Result<()> {
             br::length_cm.check_in(p, *length * 100.0)?;
         }
         Layout::Knots(k) => {
-            if k.rows == 0 || k.columns == 0 || k.rows * k.columns > 400 {
+            if k.rows == 0 || k.columns == 0 || k.rows as u64 * k.columns as u64 > 400 {
                 return Err(Error::Input(format!(
                     "{p}.rows × {p}.columns must be between 1 and 400 for knots, got {} × {}",
                     k.rows, k.columns
