@@ -487,3 +487,62 @@ fn finger_coils_wind_round_their_axis() {
         "the twists' median path is {median}× its chord"
     );
 }
+
+/// Locs are fuzzy: their strays start just inside a loc's surface and stand out of it, as
+/// many as `fuzz` per cm asks (up to the cap), a third or so at the roots.
+#[test]
+fn locs_fuzz_stands_out_of_their_surface() {
+    use afrohair::model::frizz::{loc_strays, MAX_LOC_STRAYS};
+    use afrohair::shared::STRAND_POINTS;
+    let style = preset("locs").unwrap();
+    let b = style.braids().unwrap();
+    let Layout::Hanging(h) = &b.layout else {
+        panic!("locs hang")
+    };
+    let (spines, ..) = preset_spines("locs");
+    let radius = b.curve.r + b.curve.wisp_radius;
+    let points = loc_strays(&spines, radius, h.fuzz, 1);
+    let n = STRAND_POINTS as usize;
+    let count = points.len() / n;
+    let total_cm: f32 = spines
+        .iter()
+        .map(|s| {
+            s.points
+                .windows(2)
+                .map(|w| w[0].truncate().distance(w[1].truncate()))
+                .sum::<f32>()
+        })
+        .sum::<f32>()
+        * 100.0;
+    let wanted = ((h.fuzz * total_cm).round() as u32).min(MAX_LOC_STRAYS) as usize;
+    assert_eq!(count, wanted);
+    assert!(count >= 5000, "{count} strays");
+    let nearest = |p: Vec3| {
+        spines
+            .iter()
+            .flat_map(|s| s.points.iter())
+            .map(|q| (q.truncate().distance(p), q.truncate()))
+            .fold((f32::MAX, Vec3::ZERO), |a, b| if b.0 < a.0 { b } else { a })
+    };
+    let (mut at_root, mut out) = (0, 0);
+    for stray in points.chunks(n).step_by(97) {
+        let (first, last) = (stray[0].truncate(), stray[n - 1].truncate());
+        let (d0, spine) = nearest(first);
+        assert!(d0 <= 1.3 * radius, "a stray starts {d0} m from its loc");
+        // Out of their own loc; one pointing at a neighbouring loc may end nearer it.
+        out += (last.distance(spine) > d0 + 0.001) as usize;
+        let root = spines
+            .iter()
+            .any(|s| s.points[0].truncate().distance(first) < 0.045);
+        at_root += root as usize;
+    }
+    let sampled = points.chunks(n).step_by(97).count();
+    assert!(
+        4 * at_root >= sampled,
+        "{at_root} of {sampled} strays at the roots"
+    );
+    assert!(
+        10 * out >= 9 * sampled,
+        "only {out} of {sampled} strays stand out"
+    );
+}

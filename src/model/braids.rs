@@ -183,6 +183,9 @@ pub struct Hanging {
     /// Radius (m) of the helix each braid's spine winds along, a spring (finger coils);
     /// 0 hangs straight.
     pub spring: f32,
+    /// Stray hairs per centimetre of braid standing out of its surface (locs' fuzz,
+    /// thicker near the roots); 0 for none.
+    pub fuzz: f32,
 }
 
 impl Default for Hanging {
@@ -194,6 +197,7 @@ impl Default for Hanging {
             feed_in: 1.0,
             swell: 0.0,
             spring: 0.0,
+            fuzz: 0.0,
         }
     }
 }

@@ -72,6 +72,86 @@ pub fn strays(mesh: &ShellMesh, params: &CurlyParams, count: u32, seed: u32) -> 
     out
 }
 
+/// Most strays of locs' fuzz in one layer: a loc's surface is all fuzz, so more than a
+/// curly halo's.
+pub const MAX_LOC_STRAYS: u32 = 16000;
+
+/// Locs' fuzz: `per_cm` stray hairs per centimetre of each spine, at most
+/// [`MAX_LOC_STRAYS`] in all, STRAND_POINTS points each (w = width factor). Each starts just inside the loc's
+/// surface (`radius` metres from the spine at width scale 1) and stands out of it 2–7 mm
+/// as a loose coil, leaning along the loc; a third of them are in the first 4 cm, where a
+/// loc's new growth frizzes at the root.
+pub fn loc_strays(
+    spines: &[super::braids::Spine],
+    radius: f32,
+    per_cm: f32,
+    seed: u32,
+) -> Vec<Vec4> {
+    let lengths: Vec<f32> = spines
+        .iter()
+        .map(|s| {
+            s.points
+                .windows(2)
+                .map(|w| w[0].truncate().distance(w[1].truncate()))
+                .sum()
+        })
+        .collect();
+    let total_cm: f32 = lengths.iter().sum::<f32>() * 100.0;
+    let count = ((per_cm * total_cm).round() as u32).min(MAX_LOC_STRAYS);
+    let mut out = Vec::with_capacity(count as usize * STRAND_POINTS as usize);
+    if count == 0 {
+        return out;
+    }
+    for i in 0..count {
+        let mut r = Rng::new(seed ^ 0x51c3_a7e9, i);
+        let k = ((r.uniform() * spines.len() as f32) as usize).min(spines.len() - 1);
+        let (s, len) = (&spines[k], lengths[k]);
+        if s.points.len() < 2 {
+            continue;
+        }
+        let root = r.uniform() < 0.33;
+        let at = if root { len.min(0.04) } else { len } * r.uniform();
+        // The spine point and direction at arc length `at`.
+        let (mut acc, mut p, mut t, mut w) = (0.0, s.points[0].truncate(), Vec3::NEG_Y, 1.0);
+        for seg in s.points.windows(2) {
+            let (a, b) = (seg[0].truncate(), seg[1].truncate());
+            let d = a.distance(b);
+            if acc + d >= at {
+                let f = ((at - acc) / d.max(1e-9)).clamp(0.0, 1.0);
+                p = a.lerp(b, f);
+                t = (b - a).normalize_or(Vec3::NEG_Y);
+                w = seg[0].w + (seg[1].w - seg[0].w) * f;
+                break;
+            }
+            acc += d;
+        }
+        let a = std::f32::consts::TAU * r.uniform();
+        let (bu, bv) = (
+            t.any_orthonormal_vector(),
+            t.cross(t.any_orthonormal_vector()),
+        );
+        let out_dir = bu * a.cos() + bv * a.sin();
+        let start = p + out_dir * (0.85 * radius * w);
+        let axis = (out_dir + t * (0.8 * r.uniform() - 0.2)).normalize();
+        let length = 0.003 + 0.006 * r.uniform();
+        let coil = 0.0006 + 0.0008 * r.uniform();
+        let pitch = 0.002 + 0.002 * r.uniform();
+        let phase = std::f32::consts::TAU * r.uniform();
+        let (cu, cv) = (
+            axis.any_orthonormal_vector(),
+            axis.cross(axis.any_orthonormal_vector()),
+        );
+        for j in 0..STRAND_POINTS {
+            let f = j as f32 / (STRAND_POINTS - 1) as f32;
+            let z = length * f;
+            let theta = phase + std::f32::consts::TAU * z / pitch;
+            let q = start + axis * z + (cu * theta.cos() + cv * theta.sin()) * (coil * f);
+            out.push(q.extend(1.0 - 0.6 * f));
+        }
+    }
+    out
+}
+
 /// Baby hairs per grid vertex on the front hairline's soft edge.
 const EDGES_PER_VERTEX: u32 = 2;
 

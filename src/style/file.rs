@@ -553,6 +553,7 @@ fn braids_from(
                 feed_in: t.feed_in.unwrap_or(h.feed_in),
                 swell: t.swell.unwrap_or(h.swell),
                 spring: t.spring_mm.map_or(h.spring, |v| v / 1000.0),
+                fuzz: t.fuzz.unwrap_or(h.fuzz),
             })
         }
         (Some("knots"), _) | (None, Layout::Knots(_)) => {

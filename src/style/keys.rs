@@ -368,6 +368,7 @@ tables! {
             wave: Option<f32> = "cornrows: sideways wave, in scalp v (curved rows)" (-0.2)..=0.2,
             feed_in: Option<f32> = "width at the root (cornrows: the hairline) as a fraction of the full width" 0.1..=1.0,
             swell: Option<f32> = "hanging: how far each braid's thickness strays along it, as a fraction (locs)" 0.0..=0.6,
+            fuzz: Option<f32> = "hanging: stray hairs per cm of braid standing out of it (locs), thicker at the roots" 0.0..=10.0,
             spring_mm: Option<f32> = "hanging: radius of the helix each spine winds along (finger coils); 0 hangs straight" 0.0..=30.0,
             tail_cm: Option<f32> = "cornrows: braid hanging on past the nape" 0.0..=150.0,
             length_cm: Option<f32> = "hanging: braid length" 1.0..=150.0,

@@ -271,6 +271,7 @@ fn braids_table(b: &BraidHair, region: Option<RegionTable>) -> BraidsTable {
             t.feed_in = Some(h.feed_in);
             t.swell = Some(h.swell);
             t.spring_mm = Some(h.spring * 1000.0);
+            t.fuzz = Some(h.fuzz);
         }
         Layout::Knots(k) => {
             t.layout = Some("knots".into());

@@ -157,7 +157,9 @@ fn validate_braids(p: &str, b: &BraidHair) -> Result<()> {
             feed_in,
             swell,
             spring,
+            fuzz,
         }) => {
+            br::fuzz.check_in(p, *fuzz)?;
             br::spring_mm.check_in(p, *spring * 1000.0)?;
             br::feed_in.check_in(p, *feed_in)?;
             br::swell.check_in(p, *swell)?;

@@ -3,7 +3,7 @@
 
 use super::{Form, Pass};
 use crate::error::Result;
-use crate::gpu::Gpu;
+use crate::gpu::{Buffer, Gpu};
 use crate::model::scalp::Scalp;
 use crate::render::braid_extrude::BraidBuffers;
 use crate::render::braid_pass::CapLayout;
@@ -11,6 +11,7 @@ use crate::render::osm_pass::LightTarget;
 use crate::render::pipelines::ComputePasses;
 use crate::render::scene::HeadModel;
 use crate::render::shell_pass::ShellMeshBuffers;
+use crate::render::strand_pass::StrandGeometry;
 use crate::style::{BraidHair, Style};
 use ash::vk;
 
@@ -20,6 +21,9 @@ pub struct BraidLayer {
     pub buffers: BraidBuffers,
     /// The scalp cap and its partings, where the style has one.
     pub cap: Option<(ShellMeshBuffers, CapLayout)>,
+    /// Fuzz: stray hairs standing out of the wisps (STRAND_POINTS points each), their count
+    /// and width; `None` without.
+    pub strays: Option<(Buffer, u32, f32)>,
 }
 
 impl BraidLayer {
@@ -65,7 +69,31 @@ impl BraidLayer {
             }
             None => None,
         };
-        Ok(BraidLayer { buffers, cap })
+        let fuzz = match &b.layout {
+            Layout::Hanging(h) if h.fuzz > 0.0 => h.fuzz,
+            _ => 0.0,
+        };
+        let radius = b.curve.r + b.curve.wisp_radius;
+        let points = crate::model::frizz::loc_strays(&spines, radius, fuzz, 0x10c5);
+        let strays = match points.is_empty() {
+            true => None,
+            false => Some((
+                Buffer::with_data(
+                    gpu,
+                    "loc fuzz",
+                    &points,
+                    vk::BufferUsageFlags::STORAGE_BUFFER,
+                )?,
+                (points.len() / crate::shared::STRAND_POINTS as usize) as u32,
+                // A stray is a few hairs together.
+                0.00012,
+            )),
+        };
+        Ok(BraidLayer {
+            buffers,
+            cap,
+            strays,
+        })
     }
 }
 
@@ -77,10 +105,15 @@ impl Form for BraidLayer {
         compute.braid_extrude.record(gpu, cmd, &self.buffers);
     }
     fn draw_light(&self, pass: &Pass, target: LightTarget) {
+        let geometry = super::light_strands(target);
+        let strays = self.strays.as_ref().map(|(b, n, w)| (b, *n, *w));
+        super::draw_strands(pass, strays, geometry);
         let braids = &pass.p.raster.braid_pass;
         braids.record_osm(pass.draw(), &self.buffers, target);
     }
     fn draw(&self, pass: &Pass, _style: &Style) {
+        let strays = self.strays.as_ref().map(|(b, n, w)| (b, *n, *w));
+        super::draw_strands(pass, strays, StrandGeometry::Ribbons);
         let cap = self.cap.as_ref().map(|(m, l)| (m, l));
         let braids = &pass.p.raster.braid_pass;
         braids.record(pass.draw(), &self.buffers, cap);

@@ -77,10 +77,7 @@ pub trait Form: Any + Send + Sync {
     }
     /// Draws it into one of a light's maps.
     fn draw_light(&self, pass: &Pass, target: LightTarget) {
-        let geometry = match target {
-            LightTarget::Slices => StrandGeometry::Opacity,
-            LightTarget::Depth => StrandGeometry::ShadowDepth,
-        };
+        let geometry = light_strands(target);
         draw_strands(pass, self.strands(), geometry);
     }
     /// Draws it into every opacity layer of a light at once (layered accumulation), where
@@ -118,6 +115,14 @@ pub trait Form: Any + Send + Sync {
 fn draw_strands(pass: &Pass, strands: Option<(&Buffer, u32, f32)>, geometry: StrandGeometry) {
     if let Some(strands) = strands {
         pass.p.raster.strands.record(pass.draw(), strands, geometry);
+    }
+}
+
+/// How strands draw into the light's maps of kind `target`.
+fn light_strands(target: LightTarget) -> StrandGeometry {
+    match target {
+        LightTarget::Slices => StrandGeometry::Opacity,
+        LightTarget::Depth => StrandGeometry::ShadowDepth,
     }
 }
 

@@ -70,10 +70,7 @@ impl Form for ShellLayer {
         compute.shell_gen.record(gpu, cmd, &self.textures);
     }
     fn draw_light(&self, pass: &Pass, target: LightTarget) {
-        let geometry = match target {
-            LightTarget::Slices => StrandGeometry::Opacity,
-            LightTarget::Depth => StrandGeometry::ShadowDepth,
-        };
+        let geometry = super::light_strands(target);
         super::draw_strands(pass, self.strays(), geometry);
         let shells = &pass.p.raster.shells;
         shells.record_osm(pass.draw(), &self.buffers, &self.textures, target);
