@@ -18,6 +18,35 @@ const MIN_HEIGHT: f32 = 0.004;
 /// of its height (not from the thin edge of a tall style near its hairline).
 const MIN_SHARE: f32 = 0.5;
 
+/// A stray: a loose coil from `start` along unit `axis`, `length` metres long, a turn every
+/// `pitch` metres from angle `phase`.
+struct Coil {
+    start: Vec3,
+    axis: Vec3,
+    length: f32,
+    pitch: f32,
+    phase: f32,
+}
+
+impl Coil {
+    /// Appends its STRAND_POINTS points (w = width factor, tapering to the tip), `radius(t)`
+    /// from the axis at `t` of the way along.
+    fn push(&self, out: &mut Vec<Vec4>, radius: impl Fn(f32) -> f32) {
+        let a = self.axis;
+        let (bu, bv) = (
+            a.any_orthonormal_vector(),
+            a.cross(a.any_orthonormal_vector()),
+        );
+        for j in 0..STRAND_POINTS {
+            let t = j as f32 / (STRAND_POINTS - 1) as f32;
+            let z = self.length * t;
+            let theta = self.phase + std::f32::consts::TAU * z / self.pitch;
+            let q = self.start + a * z + (bu * theta.cos() + bv * theta.sin()) * radius(t);
+            out.push(q.extend(1.0 - 0.6 * t));
+        }
+    }
+}
+
 /// How many strays a layer of `params` throws over `area_cm2` of hair-bearing scalp.
 pub fn stray_count(params: &CurlyParams, area_cm2: f32) -> u32 {
     ((params.frizz * area_cm2).round() as u32).min(MAX_STRAYS)
@@ -55,19 +84,15 @@ pub fn strays(mesh: &ShellMesh, params: &CurlyParams, count: u32, seed: u32) -> 
         let radius = params.coil_radius / 1000.0 * (0.8 + 1.2 * r.uniform());
         let pitch = params.pitch / 1000.0 * (1.5 + 2.0 * r.uniform());
         let phase = std::f32::consts::TAU * r.uniform();
-        let (bu, bv) = (
-            axis.any_orthonormal_vector(),
-            axis.cross(axis.any_orthonormal_vector()),
-        );
-        for j in 0..STRAND_POINTS {
-            let t = j as f32 / (STRAND_POINTS - 1) as f32;
-            let z = length * t;
-            let theta = phase + std::f32::consts::TAU * z / pitch;
-            // The coil opens from the volume outwards.
-            let rr = radius * (0.3 + 0.7 * t);
-            let q = start + axis * z + (bu * theta.cos() + bv * theta.sin()) * rr;
-            out.push(q.extend(1.0 - 0.6 * t));
-        }
+        // The coil opens from the volume outwards.
+        let coil = Coil {
+            start,
+            axis,
+            length,
+            pitch,
+            phase,
+        };
+        coil.push(&mut out, |t| radius * (0.3 + 0.7 * t));
     }
     out
 }
@@ -137,17 +162,14 @@ pub fn loc_strays(
         let coil = 0.0006 + 0.0008 * r.uniform();
         let pitch = 0.002 + 0.002 * r.uniform();
         let phase = std::f32::consts::TAU * r.uniform();
-        let (cu, cv) = (
-            axis.any_orthonormal_vector(),
-            axis.cross(axis.any_orthonormal_vector()),
-        );
-        for j in 0..STRAND_POINTS {
-            let f = j as f32 / (STRAND_POINTS - 1) as f32;
-            let z = length * f;
-            let theta = phase + std::f32::consts::TAU * z / pitch;
-            let q = start + axis * z + (cu * theta.cos() + cv * theta.sin()) * (coil * f);
-            out.push(q.extend(1.0 - 0.6 * f));
-        }
+        let stray = Coil {
+            start,
+            axis,
+            length,
+            pitch,
+            phase,
+        };
+        stray.push(&mut out, |t| coil * t);
     }
     out
 }
