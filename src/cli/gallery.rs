@@ -55,10 +55,11 @@ pub(crate) fn gallery(
         afrohair::output::write_png(&out.join(&file), &rendered.image)?;
         let secs = t.elapsed().as_secs_f64();
         let gpu_ms: f64 = rendered.passes.iter().map(|p| p.micros).sum::<f64>() / 1e3;
-        let figure = if figure.is_empty() {
-            "beyond the paper".to_string()
-        } else {
-            format!("paper {figure}")
+        // The field holds a paper figure ("Fig. …") or a catalogue tag ("braids", "locs").
+        let figure = match *figure {
+            "" => "beyond the paper".to_string(),
+            f if f.starts_with("Fig.") => format!("paper {f}"),
+            tag => format!("beyond the paper: {tag}"),
         };
         cards.push_str(&format!(
             "<figure><img src=\"{file}\" alt=\"{name}\"><figcaption><b>{name}</b> · {} · {secs:.1} s ({gpu_ms:.0} ms GPU)<br>{}</figcaption></figure>\n",
