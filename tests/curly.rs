@@ -119,24 +119,12 @@ fn render_curly(shells: u32, shading: ShellShading) -> image::RgbaImage {
     img
 }
 
-fn flip_mean(a: &image::RgbaImage, b: &image::RgbaImage) -> f32 {
-    let rgb = |i: &image::RgbaImage| image::DynamicImage::ImageRgba8(i.clone()).to_rgb8();
-    let (a, b) = (rgb(a), rgb(b));
-    let (w, h) = a.dimensions();
-    let e = nv_flip::flip(
-        nv_flip::FlipImageRgb8::with_data(w, h, a.as_raw()),
-        nv_flip::FlipImageRgb8::with_data(w, h, b.as_raw()),
-        nv_flip::DEFAULT_PIXELS_PER_DEGREE,
-    );
-    nv_flip::FlipPool::from_image(&e).mean()
-}
-
 #[test]
 fn shell_count_changes_the_image_smoothly() {
     let s15 = render_curly(15, ShellShading::Full);
     let s16 = render_curly(16, ShellShading::Full);
     let s8 = render_curly(8, ShellShading::Full);
-    let (near, far) = (flip_mean(&s15, &s16), flip_mean(&s8, &s16));
+    let (near, far) = (common::flip_mean(&s15, &s16), common::flip_mean(&s8, &s16));
     eprintln!("FLIP 15 vs 16 shells {near:.4}, 8 vs 16 shells {far:.4}");
     assert!(near < 0.05, "one shell more changes the image by {near}");
     assert!(
@@ -309,7 +297,7 @@ fn fewer_shells_in_a_distant_view_look_the_same() {
     let big = common::render(&gpu, &style, 1280, 960, None);
     common::assert_clean(&gpu);
     let big = image::imageops::resize(&big, 320, 240, image::imageops::FilterType::Lanczos3);
-    let flip = flip_mean(&small, &big);
+    let flip = common::flip_mean(&small, &big);
     eprintln!("FLIP {flip:.4} between 12 shells far and 64 near");
     assert!(flip < 0.03, "FLIP {flip} between 12 shells far and 64 near");
 }

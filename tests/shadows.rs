@@ -160,13 +160,7 @@ fn doubling_the_slices_changes_a_converged_image_little() {
     let k16 = render(&style, camera);
     style.shadows.slices = 32;
     let k32 = render(&style, camera);
-    let rgb = |i: &image::RgbaImage| image::DynamicImage::ImageRgba8(i.clone()).to_rgb8();
-    let e = nv_flip::flip(
-        nv_flip::FlipImageRgb8::with_data(W, H, rgb(&k16).as_raw()),
-        nv_flip::FlipImageRgb8::with_data(W, H, rgb(&k32).as_raw()),
-        nv_flip::DEFAULT_PIXELS_PER_DEGREE,
-    );
-    let mean = nv_flip::FlipPool::from_image(&e).mean();
+    let mean = common::flip_mean(&k16, &k32);
     eprintln!("FLIP mean, 16 vs 32 slices: {mean:.4}");
     assert!(
         mean < 0.03,

@@ -7,18 +7,6 @@ mod common;
 use afrohair::render::Camera;
 use afrohair::style::presets::preset;
 
-fn flip_mean(a: &image::RgbaImage, b: &image::RgbaImage) -> f32 {
-    let rgb = |i: &image::RgbaImage| image::DynamicImage::ImageRgba8(i.clone()).to_rgb8();
-    let (a, b) = (rgb(a), rgb(b));
-    let (w, h) = a.dimensions();
-    let e = nv_flip::flip(
-        nv_flip::FlipImageRgb8::with_data(w, h, a.as_raw()),
-        nv_flip::FlipImageRgb8::with_data(w, h, b.as_raw()),
-        nv_flip::DEFAULT_PIXELS_PER_DEGREE,
-    );
-    nv_flip::FlipPool::from_image(&e).mean()
-}
-
 #[test]
 fn the_coarse_shell_grid_looks_like_the_fine_one_where_its_cells_are_small() {
     let gpu = common::gpu();
@@ -35,7 +23,7 @@ fn the_coarse_shell_grid_looks_like_the_fine_one_where_its_cells_are_small() {
         let fine = common::render(&gpu, &style, 640, 360, Some(camera));
         // The default view does take the coarse grid: the images differ somewhere.
         let changed = common::differing(&coarse, &fine, 2);
-        let flip = flip_mean(&coarse, &fine);
+        let flip = common::flip_mean(&coarse, &fine);
         eprintln!("yaw {yaw}: {changed} pixels changed, FLIP mean {flip:.4}");
         assert!(changed > 0, "yaw {yaw}: the coarse grid was not used");
         assert!(flip < 0.02, "yaw {yaw}: FLIP mean {flip:.4}");

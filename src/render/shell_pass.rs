@@ -230,7 +230,8 @@ pub struct ShellBuffers {
     /// How many inner layers lie under opaque hair where it is whole (`hidden_layers`).
     hidden: u32,
     centre: glam::Vec3,
-    /// The side of a coarse grid cell (m), for the grid's level of detail.
+    /// The side of a coarse grid cell (m), for the grid's level of detail (infinite: the
+    /// fine grid always).
     coarse_cell: f32,
 }
 
@@ -290,8 +291,12 @@ impl ShellBuffers {
                 None => hidden_layers(p),
             },
             centre: mesh.patches.centre(),
-            // Fins stand on every second grid line: a coarse cell apart.
-            coarse_cell: mesh.fin_spacing,
+            // Fins stand on every second grid line: a coarse cell apart. The variable keeps
+            // the fine grid, to compare (tests/shell_grid.rs).
+            coarse_cell: match std::env::var_os("AFROHAIR_FINE_SHELL_GRID") {
+                Some(_) => f32::INFINITY,
+                None => mesh.fin_spacing,
+            },
         })
     }
 }
@@ -303,9 +308,7 @@ impl ShellBuffers {
     pub fn face(&self, eye: glam::Vec3, pixel_angle: f32) {
         let mut facing = self.patches.1.lock().unwrap_or_else(|e| e.into_inner());
         let pixel = eye.distance(self.centre) * pixel_angle;
-        // The variable keeps the fine grid, to compare (tests/shell_grid.rs).
-        let coarse = self.coarse_cell <= COARSE_GRID_PIXELS * pixel
-            && std::env::var_os("AFROHAIR_FINE_SHELL_GRID").is_none();
+        let coarse = self.coarse_cell <= COARSE_GRID_PIXELS * pixel;
         if !facing.eye.is_some_and(|e| same_eye(e, eye)) || facing.coarse != coarse {
             let (ranges, thin) = self.patches.0.view_ranges(eye, coarse);
             *facing = Facing {

@@ -127,6 +127,19 @@ pub fn check_golden(
 }
 
 /// Linear-ish luminance of a pixel, 0..255.
+/// Mean FLIP error between two images of the same size (0: identical).
+pub fn flip_mean(a: &image::RgbaImage, b: &image::RgbaImage) -> f32 {
+    let rgb = |i: &image::RgbaImage| image::DynamicImage::ImageRgba8(i.clone()).to_rgb8();
+    let (a, b) = (rgb(a), rgb(b));
+    let (w, h) = a.dimensions();
+    let e = nv_flip::flip(
+        nv_flip::FlipImageRgb8::with_data(w, h, a.as_raw()),
+        nv_flip::FlipImageRgb8::with_data(w, h, b.as_raw()),
+        nv_flip::DEFAULT_PIXELS_PER_DEGREE,
+    );
+    nv_flip::FlipPool::from_image(&e).mean()
+}
+
 pub fn luma(p: &image::Rgba<u8>) -> f32 {
     0.2126 * p[0] as f32 + 0.7152 * p[1] as f32 + 0.0722 * p[2] as f32
 }
