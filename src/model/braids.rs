@@ -209,14 +209,10 @@ pub const FEED_IN_M: f32 = 0.04;
 /// two slow waves with phases drawn for braid `id`.
 pub fn hanging_width(h: &Hanging, id: u32, arc: f32) -> f32 {
     let feed = h.feed_in + (1.0 - h.feed_in) * smoothstep(0.0, FEED_IN_M, arc);
-    let hash = |k: u32| {
-        let x =
-            (id.wrapping_mul(0x9e37_79b9) ^ k.wrapping_mul(0x85eb_ca6b)).wrapping_mul(0xc2b2_ae35);
-        (x >> 8) as f32 / (1u32 << 24) as f32
-    };
+    let mut r = super::random::Rng::new(0x5e11, id);
+    let (p1, p2) = (r.uniform(), r.uniform());
     let tau = std::f32::consts::TAU;
-    let wave =
-        0.6 * (tau * (arc / 0.07 + hash(1))).sin() + 0.4 * (tau * (arc / 0.023 + hash(2))).sin();
+    let wave = 0.6 * (tau * (arc / 0.07 + p1)).sin() + 0.4 * (tau * (arc / 0.023 + p2)).sin();
     feed * (1.0 + h.swell * wave)
 }
 
@@ -422,12 +418,12 @@ pub fn spines(head: &dyn Body, scalp: &Scalp, layout: &Layout, curve: &CurvePara
                     // Short ones end above the eyes: they stand on their parts.
                     let swept = front * 0.09 * smoothstep(0.08, 0.15, *length);
                     let mut pts = vec![root];
-                    let mut dir = start;
+                    let (mut dir, mut laid) = (start, 0.0);
                     if swept > 0.005 {
                         // v = 0 is the left side: a left braid goes to lower v.
                         let side = if uv.y < 0.5 { -1.0 } else { 1.0 };
                         let way = Vec2::new(1.0, side * 0.6);
-                        let (mut at, mut laid) = (uv, 0.0);
+                        let mut at = uv;
                         // Bounded: near the domain's edge the scalp map clamps, and a
                         // step may stop advancing.
                         for _ in 0..64 {
@@ -444,7 +440,7 @@ pub fn spines(head: &dyn Body, scalp: &Scalp, layout: &Layout, curve: &CurvePara
                         let n = pts.len();
                         dir = (pts[n - 1] - pts[n - 2]).normalize_or(Vec3::NEG_Y);
                     }
-                    let rest = *length - (pts.len() - 1) as f32 * 0.004;
+                    let rest = *length - laid;
                     let tail = hang(
                         head,
                         *pts.last().unwrap(),
