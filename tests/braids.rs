@@ -29,6 +29,7 @@ fn straight(curve: CurveParams) -> Style {
         layout: Layout::Free(vec![spine]),
         curve,
         cap: false,
+        accessories: Vec::new(),
     }));
     style
 }

@@ -70,7 +70,7 @@ fn bad_input_gives_clear_errors() {
     let out = tmp("never.png");
     let out = out.to_str().unwrap();
     let cases: &[(&[&str], i32, &str)] = &[
-        (&["render", "--style", "mohawk", "--out", "OUT"][..], 2, "unknown style 'mohawk'; the presets are: straight, curly, twa, afro, tapered-afro, high-top-fade, fade, afro-puffs, puff, twists, braids, knotless-braids, jumbo-braids, senegalese-twists, locs, starter-locs, finger-coils, bantu-knots, flat-twists, cornrows"),
+        (&["render", "--style", "mohawk", "--out", "OUT"][..], 2, "unknown style 'mohawk'; the presets are: straight, curly, twa, afro, tapered-afro, high-top-fade, fade, afro-puffs, puff, twists, braids, knotless-braids, braided-ponytail, fulani-braids, jumbo-braids, senegalese-twists, locs, loc-updo, starter-locs, finger-coils, bantu-knots, flat-twists, cornrows"),
         (&["render", "--strands", "0", "--out", "OUT"][..], 2, "--strands must be between 1 and"),
         (&["render", "--strands", "-5", "--out", "OUT"][..], 2, "--strands must be between 1 and"),
         (&["render", "--control-hairs", "0", "--out", "OUT"][..], 2, "--control-hairs must be between 1"),

@@ -141,7 +141,8 @@ fn braids_table_sets_layout_and_curve() {
             rows: 12,
             wave: -0.05,
             feed_in: 0.3,
-            tail: 0.12
+            tail: 0.12,
+            pattern: afrohair::model::braids::RowPattern::Back,
         })
     );
     assert_eq!(b.curve.kind, CurveKind::Braid);

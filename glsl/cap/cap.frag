@@ -14,12 +14,12 @@ layout(location = 4) in float mask;
 layout(location = 0) out vec4 out_color;
 
 layout(push_constant) uniform Cap {
-    uint squares;     // 0: rows along u (cornrows); 1: square parts (box braids)
+    uint squares;     // 0: rows along u (cornrows); 1: square parts (box braids); 2: Fulani
     float v0, dv;     // first row or part column, and spacing, in v
     float wave;       // rows' sideways wave amplitude in v (curved cornrows)
     float u0, du;     // first part row and spacing in u (square parts)
     float parting;    // parting half-width, in part widths
-    float pad;
+    float reach;      // Fulani: how far from the middle the side rows run; else padding
 } cap;
 
 void main() {
@@ -38,6 +38,28 @@ void main() {
         // Combed in towards the part's centre, where the braid is rooted.
         vec2 dir = length(cell) > 1e-3 ? -normalize(cell) : vec2(0.0, 1.0);
         t = normalize(dir.y * tu + dir.x * tv);
+    } else if (cap.squares == 2u) {
+        // Fulani: a centre row v0 either side of the middle, and rows running from it down
+        // each side, slanting forward by `wave` (the spines' FULANI_* layout).
+        float side = abs(uv.y - 0.5);
+        if (side < cap.v0) {
+            cell = vec2((uv.y - 0.5) / (2.0 * cap.v0), 0.0);
+            edge = abs(cell.x);
+        } else {
+            float run = (side - cap.v0) / (0.5 - cap.v0);
+            float pu = (uv.x + cap.wave * run - cap.u0) / cap.du + 0.5;
+            cell = vec2(fract(pu) - 0.5, 0.0);
+            // The parting along the centre row's edge continues the row's own.
+            edge = max(abs(cell.x), 0.5 - (side - cap.v0) / (2.0 * cap.v0));
+            vec3 out_v = tv * sign(uv.y - 0.5);
+            t = normalize(out_v - tu * cap.wave - tu * (cell.x * 0.8));
+            // Past the rows' ends the hair is combed down under the hanging braids.
+            if (side > cap.reach) {
+                edge = 0.0;
+                t = normalize(out_v - tu * cap.wave);
+            }
+        }
+        if (side < cap.v0) t = normalize(tu - tv * (cell.x * 0.8));
     } else {
         // Along the row, drawn in slightly towards its centre line.
         t = normalize(tu - tv * (cell.x * 0.8));

@@ -170,4 +170,12 @@
 // Flat colour.
 #define ILLUM_UNLIT 3
 
+// Accessory materials (AccessoryKind): beads are glossy dielectrics, cuffs metal (their
+// colour is their specular), bands and ties matte fabric.
+#define ACCESSORY_BEAD 0
+// A metal cuff.
+#define ACCESSORY_METAL 1
+// A fabric band or tie.
+#define ACCESSORY_FABRIC 2
+
 #endif

@@ -150,8 +150,10 @@ pub struct Cornrows {
     pub wave: f32,
     /// Width grows from this fraction at the hairline to 1 (feed-in).
     pub feed_in: f32,
-    /// Hanging tail after the nape, metres (0: none).
+    /// Hanging tail after each row's end, metres (0: none).
     pub tail: f32,
+    /// How the rows run.
+    pub pattern: RowPattern,
 }
 
 impl Default for Cornrows {
@@ -161,9 +163,30 @@ impl Default for Cornrows {
             wave: 0.0,
             feed_in: 0.45,
             tail: 0.0,
+            pattern: RowPattern::Back,
         }
     }
 }
+
+/// How cornrows run over the head.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RowPattern {
+    /// Every row from the front hairline back to the nape.
+    Back,
+    /// Fulani: one row down the middle, front to nape, and `rows` rows on each side running
+    /// from it down the side of the head and forward, each hanging on from the hairline.
+    Fulani,
+}
+
+/// Half the width, in scalp v, of a Fulani style's centre row.
+pub const FULANI_CENTRE: f32 = 0.05;
+/// How far forward (in u) a Fulani side row runs on its way from the centre to the side.
+pub const FULANI_SLANT: f32 = 0.12;
+/// How far, in scalp v from the middle, a Fulani side row runs before it hangs: above the
+/// ear, so the rows do not all meet at the scalp's pole there.
+pub const FULANI_REACH: f32 = 0.36;
+/// The span of u the Fulani side rows start over.
+pub const FULANI_U: [f32; 2] = [0.04, 0.96];
 
 /// Box braids or twists rooted in square parts, hanging under gravity.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -186,7 +209,44 @@ pub struct Hanging {
     /// Stray hairs per centimetre of braid standing out of its surface (locs' fuzz,
     /// thicker near the roots); 0 for none.
     pub fuzz: f32,
+    /// Where the braids gather, if they do (a ponytail or a bun).
+    pub gather: Gather,
 }
+
+/// What gathered braids make.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GatherKind {
+    /// They hang free from their parts.
+    None,
+    /// They run over the scalp to a band, then on out of it together and hang.
+    Ponytail,
+    /// They run over the scalp to a ring and wind round and up it into a bun.
+    Bun,
+}
+
+/// Braids gathered from their parts to one place on the head.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Gather {
+    /// What they make.
+    pub kind: GatherKind,
+    /// Where, in scalp coordinates.
+    pub at: Vec2,
+    /// Radius of the bun, or of the ponytail at its band, metres.
+    pub radius: f32,
+}
+
+impl Default for Gather {
+    fn default() -> Self {
+        Gather {
+            kind: GatherKind::None,
+            at: Vec2::new(0.45, 0.5),
+            radius: 0.02,
+        }
+    }
+}
+
+/// Height above the scalp of a ponytail's band, metres.
+const BAND_HEIGHT: f32 = 0.012;
 
 impl Default for Hanging {
     fn default() -> Self {
@@ -198,6 +258,7 @@ impl Default for Hanging {
             swell: 0.0,
             spring: 0.0,
             fuzz: 0.0,
+            gather: Gather::default(),
         }
     }
 }
@@ -320,65 +381,268 @@ fn hang(
     pts
 }
 
+/// One cornrow along `path` (scalp coordinates over 0..1) from where the hair starts to
+/// where it ends, `raise` off the scalp, hanging on for its tail; empty where it is too short.
+fn cornrow(
+    head: &dyn Body,
+    scalp: &Scalp,
+    path: &dyn Fn(f32) -> Vec2,
+    raise: f32,
+    c: &Cornrows,
+) -> Spine {
+    let mut pts = Vec::new();
+    let mut first = None;
+    let steps = 120;
+    for j in 0..=steps {
+        let uv = path(j as f32 / steps as f32);
+        let s = scalp.sample(uv);
+        if s.mask < 0.05 || !(0.0..=1.0).contains(&uv.x) || !(0.0..=1.0).contains(&uv.y) {
+            // A row runs from the hairline's soft edge to its end; it never jumps a gap.
+            if pts.is_empty() {
+                continue;
+            }
+            break;
+        }
+        first.get_or_insert(s.normal);
+        pts.push(s.position + s.normal * raise);
+    }
+    if pts.len() < 2 {
+        return Spine::default();
+    }
+    let mut all = pts;
+    if c.tail > 0.0 {
+        let n = all.len();
+        let dir = (all[n - 1] - all[n - 2]).normalize();
+        all.extend(
+            hang(head, all[n - 1], dir, c.tail, raise, 0.6)
+                .into_iter()
+                .skip(1),
+        );
+    }
+    let all = resample(&all, 0.002);
+    let total = all
+        .windows(2)
+        .map(|w| w[0].distance(w[1]))
+        .sum::<f32>()
+        .max(1e-6);
+    let feed_in = c.feed_in;
+    let points = with_widths(&all, |arc| {
+        feed_in + (1.0 - feed_in) * smoothstep(0.0, 0.35, arc / total)
+    });
+    Spine {
+        points,
+        hint: first.unwrap_or(Vec3::Y),
+    }
+}
+
+/// A braid from its root at scalp point `s` (`uv`), hung under gravity for `length`, `clear`
+/// off the head.
+fn hung(
+    head: &dyn Body,
+    scalp: &Scalp,
+    s: &super::scalp::ScalpPoint,
+    uv: Vec2,
+    root: Vec3,
+    clear: f32,
+    length: f32,
+) -> Vec<Vec3> {
+    // Braids leave the part along the scalp, downhill and away from the
+    // face (back, and out to their own side), then hang: the front ones
+    // frame the face instead of falling over it.
+    let away = Vec3::new(1.0 - 2.0 * uv.y, 0.0, -1.0);
+    let tangent = |v: Vec3| v - s.normal * v.dot(s.normal);
+    let down =
+        tangent(Vec3::NEG_Y).normalize_or(s.tangent_u) + tangent(away).normalize_or_zero() * 0.8;
+    let start = (down.normalize_or(s.tangent_u) + s.normal * 0.25).normalize();
+    // Over the forehead, downhill is the face: those braids are swept back
+    // and to their side over the scalp first, as they are worn, laid on it
+    // in scalp coordinates as cornrows are.
+    let front = 1.0 - smoothstep(0.12, 0.4, uv.x);
+    // Short ones end above the eyes: they stand on their parts.
+    let swept = front * 0.09 * smoothstep(0.08, 0.15, length);
+    let mut pts = vec![root];
+    let (mut dir, mut laid) = (start, 0.0);
+    if swept > 0.005 {
+        // v = 0 is the left side: a left braid goes to lower v.
+        let side = if uv.y < 0.5 { -1.0 } else { 1.0 };
+        let way = Vec2::new(1.0, side * 0.6);
+        let mut at = uv;
+        // Bounded: near the domain's edge the scalp map clamps, and a
+        // step may stop advancing.
+        for _ in 0..64 {
+            if laid >= swept || !(0.0..=1.0).contains(&at.y) || at.x > 1.0 {
+                break;
+            }
+            let metres = (way * scalp.metres_per_uv(at)).length();
+            at += way * (0.004 / metres);
+            let q = scalp.sample(at);
+            let p = q.position + q.normal * clear;
+            laid += p.distance(*pts.last().unwrap());
+            pts.push(p);
+        }
+        let n = pts.len();
+        dir = (pts[n - 1] - pts[n - 2]).normalize_or(Vec3::NEG_Y);
+    }
+    let rest = length - laid;
+    let tail = hang(
+        head,
+        *pts.last().unwrap(),
+        dir,
+        rest.max(0.004),
+        clear,
+        0.55,
+    );
+    pts.extend(tail.into_iter().skip(1));
+    pts
+}
+
+/// A gathered braid from its root at `uv`: laid over the scalp towards the gather, `clear`
+/// off it and piled on the braids before it as it nears, then on through the band and out
+/// as a ponytail, or round and up into a bun. Every point is kept `clear` off the head.
+fn gathered(
+    head: &dyn Body,
+    scalp: &Scalp,
+    h: &Hanging,
+    uv: Vec2,
+    root: Vec3,
+    clear: f32,
+    id: u32,
+) -> Vec<Vec3> {
+    let g = &h.gather;
+    let c = scalp.sample(g.at);
+    let (centre, n) = (c.position, c.normal);
+    let mut rng = super::random::Rng::new(0x6a7e, id);
+    let (layer, spread) = (rng.uniform(), rng.uniform());
+    let thickness = 2.0 * clear;
+    // A ponytail's braids gather to a ring wider than the band, then draw in to it; a bun's
+    // ring is its base.
+    let reach = match g.kind {
+        GatherKind::Ponytail => 1.7 * g.radius,
+        _ => g.radius,
+    };
+    let step = 0.004;
+    let mut pts = vec![root];
+    let (mut at, mut laid) = (uv, 0.0);
+    // Bounded: 400 steps are 1.6 m, past any scalp path.
+    for _ in 0..400 {
+        let p = *pts.last().unwrap();
+        if (p - centre).length() <= reach + 2.0 * thickness || laid >= h.length {
+            break;
+        }
+        let d = g.at - at;
+        let metres = (d * scalp.metres_per_uv(at)).length();
+        if metres < 1e-4 {
+            break;
+        }
+        at += d * (step / metres).min(1.0);
+        let q = scalp.sample(at);
+        let near = 1.0 - smoothstep(reach, reach + 0.05, (q.position - centre).length());
+        let pile = thickness * (0.2 + 1.6 * layer) * near;
+        let next = head.push_out(q.position + q.normal * (clear + pile), clear);
+        laid += next.distance(p);
+        pts.push(next);
+    }
+    let last = *pts.last().unwrap();
+    let flat = |v: Vec3| v - n * v.dot(n);
+    let out = flat(last - centre).normalize_or(c.tangent_u);
+    let mut line = |pts: &mut Vec<Vec3>, to: Vec3| {
+        let from = *pts.last().unwrap();
+        let k = (from.distance(to) / step).ceil().max(1.0) as usize;
+        for m in 1..=k {
+            pts.push(head.push_out(from.lerp(to, m as f32 / k as f32), clear));
+        }
+        laid += from.distance(to);
+    };
+    match g.kind {
+        GatherKind::Ponytail => {
+            // Into the band, filling its disc, then straight on out through it.
+            let band = centre + n * BAND_HEIGHT + out * g.radius * (0.25 + 0.75 * spread.sqrt());
+            line(&mut pts, band);
+            line(&mut pts, band + n * 2.0 * BAND_HEIGHT);
+            // Out of the band up and back, fanning a little: a ponytail falls down the back.
+            let back = Vec3::NEG_Z - n * n.z;
+            let fan = 0.25 + 0.45 * spread;
+            // Those from the front fan sideways, not forward over the face.
+            let fan_out = Vec3::new(out.x, out.y, out.z.min(0.0));
+            let dir = (n + back.normalize_or_zero() * 0.7 + fan_out * fan).normalize();
+            let from = *pts.last().unwrap();
+            let tail = hang(head, from, dir, (h.length - laid).max(step), clear, 0.8);
+            pts.extend(tail.into_iter().skip(1));
+        }
+        GatherKind::Bun => {
+            // Round the ring and up it, each turn higher and further in: a dome.
+            let (tu, tv) = (c.tangent_u, n.cross(c.tangent_u));
+            let mut a = out.dot(tv).atan2(out.dot(tu));
+            let rest = (h.length - laid).max(step);
+            let steps = (rest / step).ceil() as usize;
+            let rise = g.radius * (0.6 + 0.5 * layer);
+            for k in 1..=steps {
+                let t = k as f32 / steps as f32;
+                let r = g.radius * (1.0 - 0.7 * t);
+                a += step / r;
+                let up = clear + rise * (1.0 - (1.0 - t) * (1.0 - t));
+                let q = centre + n * up + (tu * a.cos() + tv * a.sin()) * r;
+                pts.push(head.push_out(q, clear));
+            }
+        }
+        GatherKind::None => {}
+    }
+    pts
+}
+
+/// The bands round gathered braids (a ponytail's base): centre, axis and inner radius.
+pub fn gather_rings(scalp: &Scalp, layout: &Layout, curve: &CurveParams) -> Vec<(Vec3, Vec3, f32)> {
+    match layout {
+        Layout::Hanging(h) if h.gather.kind == GatherKind::Ponytail => {
+            let c = scalp.sample(h.gather.at);
+            let centre = c.position + c.normal * 2.0 * BAND_HEIGHT;
+            vec![(
+                centre,
+                c.normal,
+                h.gather.radius + curve.r + curve.wisp_radius,
+            )]
+        }
+        _ => Vec::new(),
+    }
+}
+
 /// Builds the spines of a layout. `raise` is how far the braid's axis sits off the scalp.
 // Long: one arm per layout, each a short loop over its rows or parts.
 pub fn spines(head: &dyn Body, scalp: &Scalp, layout: &Layout, curve: &CurveParams) -> Vec<Spine> {
     let raise = curve.r / curve.f.max(1.0) + curve.wisp_radius;
     match layout {
-        Layout::Cornrows(Cornrows {
-            rows,
-            wave,
-            feed_in,
-            tail,
-        }) => {
+        Layout::Cornrows(c) => {
             let (v_lo, v_hi) = (0.16, 0.84);
-            (0..*rows)
-                .map(|i| {
-                    let v0 = v_lo + (v_hi - v_lo) * (i as f32 + 0.5) / *rows as f32;
-                    let mut pts = Vec::new();
-                    let mut widths = Vec::new();
-                    let steps = 120;
-                    for j in 0..=steps {
-                        let u = j as f32 / steps as f32;
-                        let uv = Vec2::new(u, v0 + wave * (std::f32::consts::PI * u).sin());
-                        let s = scalp.sample(uv);
-                        if s.mask < 0.05 {
-                            // A row runs from the hairline's soft edge to the nape; it never
-                            // jumps a gap.
-                            if pts.is_empty() {
-                                continue;
-                            }
-                            break;
+            let mut paths: Vec<Box<dyn Fn(f32) -> Vec2>> = Vec::new();
+            match c.pattern {
+                RowPattern::Back => {
+                    for i in 0..c.rows {
+                        let v0 = v_lo + (v_hi - v_lo) * (i as f32 + 0.5) / c.rows as f32;
+                        let wave = c.wave;
+                        paths.push(Box::new(move |u| {
+                            Vec2::new(u, v0 + wave * (std::f32::consts::PI * u).sin())
+                        }));
+                    }
+                }
+                RowPattern::Fulani => {
+                    paths.push(Box::new(|u| Vec2::new(u, 0.5)));
+                    let du = (FULANI_U[1] - FULANI_U[0]) / c.rows as f32;
+                    for i in 0..c.rows {
+                        let u0 = FULANI_U[0] + du * (i as f32 + 0.5);
+                        for side in [-1.0f32, 1.0] {
+                            // From beside the centre row out to the side, and forward.
+                            paths.push(Box::new(move |t| {
+                                let off = FULANI_CENTRE + 0.01 + t * (FULANI_REACH - FULANI_CENTRE);
+                                let run = (off - FULANI_CENTRE) / (0.5 - FULANI_CENTRE);
+                                Vec2::new(u0 - FULANI_SLANT * run, 0.5 + side * off)
+                            }));
                         }
-                        pts.push(s.position + s.normal * raise);
-                        widths.push(u);
                     }
-                    if pts.len() < 2 {
-                        return Spine::default();
-                    }
-                    let first_u = widths[0];
-                    let hint = scalp.sample(Vec2::new(first_u, v0)).normal;
-                    let mut all = pts.clone();
-                    if *tail > 0.0 {
-                        let n = all.len();
-                        let dir = (all[n - 1] - all[n - 2]).normalize();
-                        all.extend(
-                            hang(head, all[n - 1], dir, *tail, raise, 0.6)
-                                .into_iter()
-                                .skip(1),
-                        );
-                    }
-                    let all = resample(&all, 0.002);
-                    let total = all
-                        .windows(2)
-                        .map(|w| w[0].distance(w[1]))
-                        .sum::<f32>()
-                        .max(1e-6);
-                    let points = with_widths(&all, |arc| {
-                        feed_in + (1.0 - feed_in) * smoothstep(0.0, 0.35, arc / total)
-                    });
-                    Spine { points, hint }
-                })
+                }
+            }
+            paths
+                .iter()
+                .map(|path| cornrow(head, scalp, path, raise, c))
                 .filter(|s| s.points.len() >= 2)
                 .collect()
         }
@@ -401,60 +665,17 @@ pub fn spines(head: &dyn Body, scalp: &Scalp, layout: &Layout, curve: &CurvePara
                         continue;
                     }
                     let root = s.position + s.normal * (0.5 * raise);
-                    // Braids leave the part along the scalp, downhill and away from the
-                    // face (back, and out to their own side), then hang: the front ones
-                    // frame the face instead of falling over it.
-                    let away = Vec3::new(1.0 - 2.0 * uv.y, 0.0, -1.0);
-                    let tangent = |v: Vec3| v - s.normal * v.dot(s.normal);
-                    let down = tangent(Vec3::NEG_Y).normalize_or(s.tangent_u)
-                        + tangent(away).normalize_or_zero() * 0.8;
-                    let start = (down.normalize_or(s.tangent_u) + s.normal * 0.25).normalize();
                     // Keep the whole braid, not just its axis, off the head and shoulders.
                     let clear = curve.r + curve.wisp_radius + 0.001;
-                    // Over the forehead, downhill is the face: those braids are swept back
-                    // and to their side over the scalp first, as they are worn, laid on it
-                    // in scalp coordinates as cornrows are.
-                    let front = 1.0 - smoothstep(0.12, 0.4, uv.x);
-                    // Short ones end above the eyes: they stand on their parts.
-                    let swept = front * 0.09 * smoothstep(0.08, 0.15, *length);
-                    let mut pts = vec![root];
-                    let (mut dir, mut laid) = (start, 0.0);
-                    if swept > 0.005 {
-                        // v = 0 is the left side: a left braid goes to lower v.
-                        let side = if uv.y < 0.5 { -1.0 } else { 1.0 };
-                        let way = Vec2::new(1.0, side * 0.6);
-                        let mut at = uv;
-                        // Bounded: near the domain's edge the scalp map clamps, and a
-                        // step may stop advancing.
-                        for _ in 0..64 {
-                            if laid >= swept || !(0.0..=1.0).contains(&at.y) || at.x > 1.0 {
-                                break;
-                            }
-                            let metres = (way * scalp.metres_per_uv(at)).length();
-                            at += way * (0.004 / metres);
-                            let q = scalp.sample(at);
-                            let p = q.position + q.normal * clear;
-                            laid += p.distance(*pts.last().unwrap());
-                            pts.push(p);
-                        }
-                        let n = pts.len();
-                        dir = (pts[n - 1] - pts[n - 2]).normalize_or(Vec3::NEG_Y);
-                    }
-                    let rest = *length - laid;
-                    let tail = hang(
-                        head,
-                        *pts.last().unwrap(),
-                        dir,
-                        rest.max(0.004),
-                        clear,
-                        0.55,
-                    );
-                    pts.extend(tail.into_iter().skip(1));
+                    let id = i * columns + j;
+                    let pts = match hanging.gather.kind {
+                        GatherKind::None => hung(head, scalp, &s, uv, root, clear, *length),
+                        _ => gathered(head, scalp, hanging, uv, root, clear, id),
+                    };
                     let mut pts = resample(&pts, 0.003);
                     if hanging.spring > 0.0 {
                         pts = resample(&spring(&pts, hanging.spring, 1.4 * clear), 0.002);
                     }
-                    let id = i * columns + j;
                     let points = with_widths(&pts, |arc| hanging_width(hanging, id, arc));
                     out.push(Spine {
                         points,

@@ -1,5 +1,6 @@
 //! CPU geometry: the head, scalp coordinates, control hairs and the strand-expansion twin.
 
+pub mod accessories;
 pub mod body;
 pub mod braids;
 pub mod control_hairs;

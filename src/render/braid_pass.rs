@@ -12,7 +12,9 @@ use ash::vk;
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct CapLayout {
-    /// 0: rows along u (cornrows); 1: square parts (box braids).
+    /// 0: rows along u (cornrows); 1: square parts (box braids); 2: Fulani rows (a centre
+    /// row `v0` either side of the middle, and side rows from `u0`, `du` apart, slanting
+    /// forward by `wave` on the way down, to `reach` from the middle).
     pub squares: u32,
     /// First row (or part column) in v.
     pub v0: f32,
@@ -26,8 +28,8 @@ pub struct CapLayout {
     pub du: f32,
     /// Parting half-width, as a fraction of a part.
     pub parting: f32,
-    /// Padding.
-    pub pad: f32,
+    /// Fulani: how far from the middle, in v, the side rows run (else padding).
+    pub reach: f32,
 }
 
 /// The braid and cap pipelines.

@@ -1,5 +1,6 @@
 //! The passes and the frame that orders them; one file per pass, beside its shaders in `glsl/`.
 
+pub mod accessory_pass;
 pub mod braid_extrude;
 pub mod braid_pass;
 pub mod camera;

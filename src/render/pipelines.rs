@@ -1,6 +1,7 @@
 //! The pipelines the forms of hair record with: the generation (compute) passes, built once,
 //! and the raster passes, built for each shadow mode.
 
+use super::accessory_pass::AccessoryPass;
 use super::braid_extrude::BraidExtrudePass;
 use super::braid_pass::BraidPass;
 use super::coil_expand::CoilExpandPass;
@@ -49,6 +50,8 @@ pub struct RasterPasses {
     pub shells: ShellPass,
     /// Braid and twist wisps, and the scalp cap.
     pub braid_pass: BraidPass,
+    /// Beads, cuffs and bands on braids.
+    pub accessories: AccessoryPass,
 }
 
 impl RasterPasses {
@@ -69,6 +72,7 @@ impl RasterPasses {
             strands: StrandPass::new(gpu, t)?,
             shells: ShellPass::new(gpu, t)?,
             braid_pass: BraidPass::new(gpu, t)?,
+            accessories: AccessoryPass::new(gpu, t)?,
         })
     }
 }

@@ -479,11 +479,14 @@ fn braids_from(
     base: Option<super::BraidHair>,
     p: &str,
 ) -> Result<super::BraidHair> {
-    use crate::model::braids::{Cornrows, CurveParams, EndStyle, Hanging, Knots, Layout};
+    use crate::model::braids::{
+        Cornrows, CurveParams, EndStyle, Gather, GatherKind, Hanging, Knots, Layout, RowPattern,
+    };
     let mut b = base.unwrap_or(super::BraidHair {
         layout: Layout::Hanging(Hanging::default()),
         curve: CurveParams::braid(0.01),
         cap: true,
+        accessories: Vec::new(),
     });
     let width = t.width_mm.map(|w| w / 1000.0);
     match t.curve.as_deref() {
@@ -539,6 +542,16 @@ fn braids_from(
                 wave: t.wave.unwrap_or(c.wave),
                 feed_in: t.feed_in.unwrap_or(c.feed_in),
                 tail: t.tail_cm.map_or(c.tail, |v| v / 100.0),
+                pattern: match t.pattern.as_deref() {
+                    None => c.pattern,
+                    Some("back") => RowPattern::Back,
+                    Some("fulani") => RowPattern::Fulani,
+                    Some(x) => {
+                        return Err(Error::Input(format!(
+                            "{p}.pattern: '{x}' is not a cornrow pattern; use back or fulani"
+                        )))
+                    }
+                },
             })
         }
         (Some("hanging"), _) | (None, Layout::Hanging(_)) => {
@@ -554,6 +567,21 @@ fn braids_from(
                 swell: t.swell.unwrap_or(h.swell),
                 spring: t.spring_mm.map_or(h.spring, |v| v / 1000.0),
                 fuzz: t.fuzz.unwrap_or(h.fuzz),
+                gather: Gather {
+                    kind: match t.gather.as_deref() {
+                        None => h.gather.kind,
+                        Some("none") => GatherKind::None,
+                        Some("ponytail") => GatherKind::Ponytail,
+                        Some("bun") => GatherKind::Bun,
+                        Some(x) => {
+                            return Err(Error::Input(format!(
+                                "{p}.gather: '{x}' is not a way to gather braids; use none, ponytail or bun"
+                            )))
+                        }
+                    },
+                    at: t.gather_at.map_or(h.gather.at, glam::Vec2::from),
+                    radius: t.gather_mm.map_or(h.gather.radius, |v| v / 1000.0),
+                },
             })
         }
         (Some("knots"), _) | (None, Layout::Knots(_)) => {
@@ -588,7 +616,48 @@ fn braids_from(
         }
     };
     b.cap = t.cap.unwrap_or(b.cap);
+    if let Some(list) = t.accessory {
+        b.accessories = list
+            .into_iter()
+            .enumerate()
+            .map(|(i, a)| accessory_from(a, &format!("{p}.accessory[{i}]")))
+            .collect::<Result<_>>()?;
+    }
     Ok(b)
+}
+
+/// One `[[braids.accessory]]`; `p` is its key path. Unset keys take the kind's defaults.
+fn accessory_from(a: AccessoryTable, p: &str) -> Result<crate::model::accessories::Accessory> {
+    use crate::model::accessories::{Accessory, AccessoryKind};
+    let names = || AccessoryKind::ALL.map(AccessoryKind::name).join(", ");
+    let kind = match a.kind.as_deref() {
+        None => {
+            return Err(Error::Input(format!(
+                "{p}.kind: say what the accessory is: one of {}",
+                names()
+            )))
+        }
+        Some(k) => AccessoryKind::from_name(k).ok_or_else(|| {
+            Error::Input(format!(
+                "{p}.kind: '{k}' is not an accessory; use one of {}",
+                names()
+            ))
+        })?,
+    };
+    let (size, color) = match kind {
+        AccessoryKind::Bead => (8.0, [0.22, 0.1, 0.035]),
+        AccessoryKind::TubeBead => (6.0, [0.45, 0.44, 0.42]),
+        AccessoryKind::Cuff => (6.0, [1.0, 0.78, 0.34]),
+        AccessoryKind::Band => (8.0, [0.02, 0.02, 0.02]),
+    };
+    Ok(Accessory {
+        kind,
+        at: a.at.unwrap_or(0.9),
+        every: a.every.unwrap_or(1),
+        count: a.count.unwrap_or(1),
+        size: a.size_mm.unwrap_or(size) / 1000.0,
+        color: rgb(a.color.unwrap_or(color)),
+    })
 }
 
 /// Parses and validates a style from TOML text; `origin` names it in messages.

@@ -370,13 +370,36 @@ tables! {
             swell: Option<f32> = "hanging: how far each braid's thickness strays along it, as a fraction (locs)" 0.0..=0.6,
             fuzz: Option<f32> = "hanging: stray hairs per cm of braid standing out of it (locs), thicker at the roots" 0.0..=10.0,
             spring_mm: Option<f32> = "hanging: radius of the helix each spine winds along (finger coils); 0 hangs straight" 0.0..=30.0,
-            tail_cm: Option<f32> = "cornrows: braid hanging on past the nape" 0.0..=150.0,
+            tail_cm: Option<f32> = "cornrows: braid hanging on past each row's end" 0.0..=150.0,
+            /// Cornrows: `back` (every row to the nape) or `fulani` (a centre row, and rows
+            /// on each side running down and forward from it).
+            pattern: Option<String>,
+            /// Hanging: `none`, `ponytail` (over the scalp to a band, then out of it and
+            /// down) or `bun` (over the scalp to a ring, then round and up it).
+            gather: Option<String>,
+            gather_at: Option<[f32; 2]> = "hanging: where the braids gather, `[u, v]` in scalp coordinates" 0.0..=1.0 each,
+            gather_mm: Option<f32> = "hanging: radius of the bun, or of the ponytail at its band" 5.0..=80.0,
             length_cm: Option<f32> = "hanging: braid length" 1.0..=150.0,
             knot_mm: Option<f32> = "knots: radius of each knot's base on the scalp" 4.0..=40.0,
             turns: Option<f32> = "knots: turns of the twist from the base to the top" 1.0..=6.0,
             spines: Option<Vec<Vec<[f32; 3]>>> = "free: a list of spines, each a list of `[x, y, z]` points in metres" (-2.0)..=2.0 each ("(2 – 1000 points each)"),
             /// Draw the parted-hair scalp cap.
             cap: Option<bool>,
+            /// `[[braids.accessory]]`: beads, cuffs and bands on the braids.
+            accessory: Option<Vec<AccessoryTable>>,
+        }
+        /// `[[braids.accessory]]`: accessories of one kind.
+        #[derive(Debug, Default, Deserialize, Serialize)]
+        #[serde(deny_unknown_fields)]
+        AccessoryTable {
+            /// `bead`, `tube-bead`, `cuff` (metal) or `band` (round the braid, or round a
+            /// ponytail's base).
+            kind: Option<String>,
+            at: Option<f32> = "accessory: where the first sits along the braid, from the root (0) to the tip (1)" 0.0..=1.0,
+            every: Option<u32> = "accessory: on every n-th braid" 1..=1000,
+            count: Option<u32> = "accessory: how many are threaded one after another, towards the tip" 1..=20,
+            size_mm: Option<f32> = "accessory: a bead's diameter; a tube bead's, cuff's or band's length along the braid" 1.0..=60.0,
+            color: Option<[f32; 3]> = "accessory: linear RGB colour (a cuff's metal colour)" 0.0..=1.0 each,
         }
     }
     /// `[layer.imported]`.

@@ -124,6 +124,8 @@ pub struct BraidHair {
     pub curve: CurveParams,
     /// Draw the scalp cap with partings from the layout.
     pub cap: bool,
+    /// Beads, cuffs and bands worn on the braids.
+    pub accessories: Vec<crate::model::accessories::Accessory>,
 }
 
 /// How hair shadows are computed.

@@ -113,6 +113,16 @@ pub const PRESETS: &[Preset] = &[
         "Knotless box braids: long and thin, fed in from a narrow root with no knot"
     ),
     file!(
+        "braided-ponytail",
+        "braids",
+        "A braided ponytail: knotless box braids gathered high on the crown into a band"
+    ),
+    file!(
+        "fulani-braids",
+        "braids",
+        "Fulani braids: a centre cornrow, side rows running down and forward, hanging ends with beads and cuffs"
+    ),
+    file!(
         "jumbo-braids",
         "braids",
         "Jumbo box braids: few, thick and heavy, from large square parts"
@@ -126,6 +136,11 @@ pub const PRESETS: &[Preset] = &[
         "locs",
         "locs",
         "Locs: about 70 ropy locs, swelling and thinning along their length, past the shoulders"
+    ),
+    file!(
+        "loc-updo",
+        "locs",
+        "A loc updo: locs gathered over the scalp and wound into a bun on the crown"
     ),
     file!(
         "starter-locs",

@@ -1,13 +1,13 @@
 //! A style written back as a complete TOML style file (`afrohair presets --show NAME`),
 //! through the same tables the parser reads, so that parsing the text gives the style back.
 
+use super::file::{AccessoryTable, ImportedTable, LayerTable, RegionTable, SkinColor};
 use super::file::{
     BraidsTable, CameraTable, ColorTable, ControlTable, CurlyTable, HairColor, HeadTable,
     IlluminationTable, LightTable, MoveTable, ShadowsTable, StraightTable, StyleFile,
 };
-use super::file::{ImportedTable, LayerTable, RegionTable, SkinColor};
 use super::{BraidHair, Hair, StraightHair, Style};
-use crate::model::braids::{CurveKind, EndStyle, Layout};
+use crate::model::braids::{CurveKind, EndStyle, GatherKind, Layout, RowPattern};
 use crate::model::curly::CurlyParams;
 use crate::model::obj_head::ObjSource;
 use crate::style::names::Named as _;
@@ -253,6 +253,22 @@ fn braids_table(b: &BraidHair, region: Option<RegionTable>) -> BraidsTable {
         ),
         cap: Some(b.cap),
         region,
+        accessory: match b.accessories.is_empty() {
+            true => None,
+            false => Some(
+                b.accessories
+                    .iter()
+                    .map(|a| AccessoryTable {
+                        kind: Some(a.kind.name().into()),
+                        at: Some(a.at),
+                        every: Some(a.every),
+                        count: Some(a.count),
+                        size_mm: mm(a.size),
+                        color: Some(a.color.to_array()),
+                    })
+                    .collect(),
+            ),
+        },
         ..BraidsTable::default()
     };
     match &b.layout {
@@ -262,6 +278,13 @@ fn braids_table(b: &BraidHair, region: Option<RegionTable>) -> BraidsTable {
             t.wave = Some(c.wave);
             t.feed_in = Some(c.feed_in);
             t.tail_cm = cm(c.tail);
+            t.pattern = Some(
+                match c.pattern {
+                    RowPattern::Back => "back",
+                    RowPattern::Fulani => "fulani",
+                }
+                .into(),
+            );
         }
         Layout::Hanging(h) => {
             t.layout = Some("hanging".into());
@@ -272,6 +295,16 @@ fn braids_table(b: &BraidHair, region: Option<RegionTable>) -> BraidsTable {
             t.swell = Some(h.swell);
             t.spring_mm = Some(h.spring * 1000.0);
             t.fuzz = Some(h.fuzz);
+            t.gather = Some(
+                match h.gather.kind {
+                    GatherKind::None => "none",
+                    GatherKind::Ponytail => "ponytail",
+                    GatherKind::Bun => "bun",
+                }
+                .into(),
+            );
+            t.gather_at = Some(h.gather.at.to_array());
+            t.gather_mm = mm(h.gather.radius);
         }
         Layout::Knots(k) => {
             t.layout = Some("knots".into());

@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-pub use super::keys::braids::BraidsTable;
+pub use super::keys::braids::{AccessoryTable, BraidsTable};
 pub use super::keys::camera::CameraTable;
 pub use super::keys::color::ColorTable;
 pub use super::keys::curly::CurlyTable;

@@ -143,6 +143,20 @@ fn validate_braids(p: &str, b: &BraidHair) -> Result<()> {
         key.check_in(p, v)?;
     }
     br::wisps.check_in(p, c.wisps)?;
+    if b.accessories.len() > 16 {
+        return Err(Error::Input(format!(
+            "{p}.accessory: at most 16 kinds of accessory to a layer, got {}",
+            b.accessories.len()
+        )));
+    }
+    for (i, a) in b.accessories.iter().enumerate() {
+        let q = format!("{p}.accessory[{i}]");
+        br::at.check_in(&q, a.at)?;
+        br::every.check_in(&q, a.every)?;
+        br::count.check_in(&q, a.count)?;
+        br::size_mm.check_in(&q, a.size * 1000.0)?;
+        br::color.check_each(&format!("{q}.color"), a.color)?;
+    }
     match &b.layout {
         Layout::Cornrows(c) => {
             br::rows.check_in(p, c.rows)?;
@@ -158,8 +172,13 @@ fn validate_braids(p: &str, b: &BraidHair) -> Result<()> {
             swell,
             spring,
             fuzz,
+            gather,
         }) => {
             br::fuzz.check_in(p, *fuzz)?;
+            for v in gather.at.to_array() {
+                br::gather_at.check(&format!("{p}.gather_at"), v)?;
+            }
+            br::gather_mm.check_in(p, gather.radius * 1000.0)?;
             br::spring_mm.check_in(p, *spring * 1000.0)?;
             br::feed_in.check_in(p, *feed_in)?;
             br::swell.check_in(p, *swell)?;

@@ -5,6 +5,7 @@ use super::{Form, Pass};
 use crate::error::Result;
 use crate::gpu::{Buffer, Gpu};
 use crate::model::scalp::Scalp;
+use crate::render::accessory_pass::AccessoryBuffers;
 use crate::render::braid_extrude::BraidBuffers;
 use crate::render::braid_pass::CapLayout;
 use crate::render::osm_pass::LightTarget;
@@ -24,15 +25,31 @@ pub struct BraidLayer {
     /// Fuzz: stray hairs standing out of the wisps (STRAND_POINTS points each), their count
     /// and width; `None` without.
     pub strays: Option<(Buffer, u32, f32)>,
+    /// Beads, cuffs and bands on the braids, where it has any.
+    pub accessories: Option<AccessoryBuffers>,
 }
 
 impl BraidLayer {
     /// Spines, extrusion buffers and the cap for `b` over `scalp`.
     pub fn new(gpu: &Gpu, b: &BraidHair, head: &HeadModel, scalp: &Scalp) -> Result<BraidLayer> {
-        use crate::model::braids::{Hanging, Knots, Layout};
+        use crate::model::braids::{Hanging, Knots, Layout, RowPattern};
         let spines = crate::model::braids::spines(&*head.body, scalp, &b.layout, &b.curve);
         let buffers = BraidBuffers::new(gpu, &spines, &b.curve)?;
         let layout = match (&b.layout, b.cap) {
+            (Layout::Cornrows(c), true) if c.pattern == RowPattern::Fulani => {
+                use crate::model::braids::{FULANI_CENTRE, FULANI_REACH, FULANI_SLANT, FULANI_U};
+                let du = (FULANI_U[1] - FULANI_U[0]) / c.rows as f32;
+                Some(CapLayout {
+                    squares: 2,
+                    v0: FULANI_CENTRE,
+                    wave: FULANI_SLANT,
+                    u0: FULANI_U[0] + 0.5 * du,
+                    du,
+                    parting: 0.1,
+                    reach: FULANI_REACH,
+                    ..Default::default()
+                })
+            }
             (Layout::Cornrows(c), true) => {
                 let dv = 0.68 / c.rows as f32;
                 Some(CapLayout {
@@ -89,10 +106,13 @@ impl BraidLayer {
                 0.00012,
             )),
         };
+        let rings = crate::model::braids::gather_rings(scalp, &b.layout, &b.curve);
+        let mesh = crate::model::accessories::mesh(&spines, &b.curve, &b.accessories, &rings);
         Ok(BraidLayer {
             buffers,
             cap,
             strays,
+            accessories: AccessoryBuffers::new(gpu, &mesh)?,
         })
     }
 }
@@ -117,6 +137,9 @@ impl Form for BraidLayer {
         let cap = self.cap.as_ref().map(|(m, l)| (m, l));
         let braids = &pass.p.raster.braid_pass;
         braids.record(pass.draw(), &self.buffers, cap);
+        if let Some(a) = &self.accessories {
+            pass.p.raster.accessories.record(pass.draw(), a);
+        }
     }
     fn bytes_written(&self) -> u64 {
         self.buffers.bytes_written()
