@@ -22,6 +22,13 @@ pub struct BenchOptions {
     pub width: u32,
     /// Target height.
     pub height: u32,
+    /// Measure frames as a viewer draws them once a scene is up: the generation passes and
+    /// the light maps run once, in the warm-up, not in every frame.
+    pub viewer: bool,
+    /// MSAA samples (4 as `afrohair render` draws; 1 as the viewer's coarser rungs do).
+    pub samples: u32,
+    /// Level of detail of the camera passes (see `render::Detail`).
+    pub detail: crate::render::Detail,
 }
 
 /// Median, minimum and maximum of a series, in microseconds.
@@ -98,7 +105,7 @@ pub fn run(
             gpu.info.name
         )));
     }
-    let mut renderer = Renderer::new(gpu)?;
+    let mut renderer = Renderer::with_samples(gpu, o.samples)?;
     let mut reports = Vec::new();
     for style in styles {
         let scene = renderer.prepare(style)?;
@@ -106,7 +113,8 @@ pub fn run(
             width: o.width,
             height: o.height,
             camera: style.camera,
-            regenerate: true,
+            regenerate: !o.viewer,
+            detail: o.detail,
         };
         let bytes = scene.bytes_written();
         let shells = scene.shell_count();

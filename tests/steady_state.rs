@@ -45,6 +45,7 @@ fn repeated_frames_compile_and_allocate_nothing_new() {
             height: 64,
             camera: style.camera,
             regenerate: true,
+            detail: afrohair::render::Detail::FULL,
         };
         // Warm-up: targets, light maps and each shader's first compile.
         for _ in 0..2 {
@@ -80,6 +81,7 @@ fn a_second_renderer_shares_the_live_pipelines() {
         height: 48,
         camera: style.camera,
         regenerate: false,
+        detail: afrohair::render::Detail::FULL,
     };
     let mut first = Renderer::new(&gpu).expect("pipelines");
     let scene = first.prepare(&style).expect("scene");

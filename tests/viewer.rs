@@ -320,8 +320,9 @@ fn an_edited_shader_shows_after_a_reload() {
     let status = child.wait().unwrap();
     assert!(status.success(), "{stderr}");
     assert!(stderr.contains("GPU memory at exit: 0 bytes"), "{stderr}");
-    // One reload rebuilds the head's pipeline alone; the others rebuild nothing.
-    assert!(stderr.contains(" 1 of "), "{stderr}");
+    // One reload rebuilds the head's pipelines alone (one per renderer: the full-quality
+    // one and the viewer's one-sample one); the others rebuild nothing.
+    assert!(stderr.contains(" 2 of "), "{stderr}");
     assert!(stderr.contains(" 0 of "), "{stderr}");
     assert_magenta_head(&run.shot);
 }
@@ -425,8 +426,9 @@ fn a_lost_device_is_replaced_and_the_view_kept() {
         (image::open(&shot).expect("a screenshot").to_rgba8(), stderr)
     };
     let (clean, _) = run(None, "not-lost.png");
-    // Submission 4 is the second frame: the first was shown, the orbit has begun.
-    let (recovered, stderr) = run(Some("4"), "lost.png");
+    // Submission 6 is the second frame (the full-quality and one-sample renderers make
+    // two each first): the first was shown, the orbit has begun.
+    let (recovered, stderr) = run(Some("6"), "lost.png");
     assert!(
         stderr.contains("VK_ERROR_DEVICE_LOST")
             && stderr.contains("the view, style and settings are kept")
@@ -446,4 +448,53 @@ fn a_lost_device_is_replaced_and_the_view_kept() {
         mean < 0.5,
         "the recovered view differs: mean {mean:.2} per channel"
     );
+}
+
+/// The viewer orbits at whatever quality holds its frame rate, then, once the view rests,
+/// refines to the full-quality frame: the screenshot taken then is `afrohair render`'s
+/// image of the same view. Strands, shells and wisps all have coarser levels; each preset
+/// here has some of them.
+#[test]
+fn the_refined_frame_matches_a_render_of_the_same_view() {
+    let Some(display) = display() else { return };
+    let gpu = common::gpu();
+    for name in ["straight", "twists-over-curly"] {
+        let shot = out_dir().join(format!("refined-{name}.png"));
+        let _ = std::fs::remove_file(&shot);
+        let shot_arg = shot.to_string_lossy().to_string();
+        let stderr = view(
+            &display,
+            &[
+                "--style",
+                name,
+                "--width",
+                "256",
+                "--height",
+                "192",
+                "--frames",
+                "4",
+                "--orbit",
+                "25",
+                "--no-vsync",
+                "--screenshot",
+                &shot_arg,
+            ],
+        );
+        assert!(
+            stderr.contains("quality while moving:") && stderr.contains("refined to full quality"),
+            "{stderr}"
+        );
+        let shown = image::open(&shot).expect("a screenshot").to_rgba8();
+        let style = afrohair::style::presets::preset(name).expect("a preset");
+        // Four frames, the camera turned 25° after each of the first three.
+        let mut camera = style.camera;
+        camera.yaw += 75.0;
+        let rendered = common::render(&gpu, &style, 256, 192, Some(camera));
+        let mean = common::flip_mean(&shown, &rendered);
+        assert!(
+            mean < 0.05,
+            "{name}: the refined frame differs from the render by FLIP mean {mean:.4}"
+        );
+    }
+    common::assert_clean(&gpu);
 }

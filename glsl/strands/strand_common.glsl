@@ -5,8 +5,10 @@
 #include "../common/osm.glsl"
 
 layout(std430, binding = BIND_STRANDS) readonly buffer Strands { vec4 points[]; };
-// Strand width in metres, per draw: straightened and coiled strands differ.
-layout(push_constant) uniform StrandDraw { float strand_width; };
+// Strand width in metres, per draw: straightened and coiled strands differ. A draw of
+// fewer strands (the viewer's coarser frames) takes one in `strand_stride`, each widened
+// by the stride so that the hair covers what it did.
+layout(push_constant) uniform StrandDraw { float strand_width; uint strand_stride; };
 
 layout(location = 0) out vec3 world_pos;
 layout(location = 1) out vec3 tangent;
@@ -31,13 +33,9 @@ vec3 strand_tangent(int base, int j) {
 // Emits a vertex that is culled (for deleted strands).
 void emit_nothing() { gl_Position = vec4(0.0, 0.0, -2.0, 1.0); }
 
-// A camera-facing ribbon vertex: six per segment, strand and segment from gl_VertexIndex.
-void ribbon_vertex() {
-    int strand = gl_VertexIndex / (SEGMENTS * 6);
-    int local = gl_VertexIndex % (SEGMENTS * 6);
-    ivec2 corner = CORNERS[local % 6];
+// Vertex `side` (0 or 1) at point j of a camera-facing ribbon along strand `strand`.
+void ribbon_point(int strand, int j, int side_of) {
     int base = strand * STRAND_POINTS;
-    int j = local / 6 + corner.x;
     if (points[base].w < 0.0) { emit_nothing(); return; }
     vec4 p = points[base + j];
     vec3 t = strand_tangent(base, j);
@@ -45,16 +43,31 @@ void ribbon_vertex() {
     float dist = length(to_eye);
     vec3 side = cross(t, to_eye / dist);
     side = length(side) > 1e-5 ? normalize(side) : vec3(1.0, 0.0, 0.0);
-    float width = strand_width * p.w;
+    float width = strand_width * float(strand_stride) * p.w;
     float ribbon = max(width, dist * frame.eye.w);
     coverage = width / ribbon;
-    world_pos = p.xyz + side * (ribbon * (float(corner.y) - 0.5));
+    world_pos = p.xyz + side * (ribbon * (float(side_of) - 0.5));
     tangent = t;
     normal = normalize(to_eye);
     along = float(j) / float(SEGMENTS);
     strand_id = uint(strand);
     shadows = light_shadows(world_pos);
     gl_Position = frame.view_proj * vec4(world_pos, 1.0);
+}
+
+// A ribbon vertex of an indexed, instanced draw: one instance per strand drawn, two
+// vertices per point (RIBBON_INDICES in strand_pass.rs joins them), so each point is
+// shaded once per side rather than once per triangle corner.
+void ribbon_vertex_indexed() {
+    ribbon_point(gl_InstanceIndex * int(strand_stride), gl_VertexIndex / 2, gl_VertexIndex % 2);
+}
+
+// A ribbon vertex of a plain draw: six per segment, strand and segment from gl_VertexIndex.
+void ribbon_vertex() {
+    int strand = gl_VertexIndex / (SEGMENTS * 6) * int(strand_stride);
+    int local = gl_VertexIndex % (SEGMENTS * 6);
+    ivec2 corner = CORNERS[local % 6];
+    ribbon_point(strand, local / 6 + corner.x, corner.y);
 }
 
 #endif

@@ -7,7 +7,7 @@
 const int PER_SEGMENT = TUBE_SIDES * 6;
 
 void main() {
-    int strand = gl_VertexIndex / (SEGMENTS * PER_SEGMENT);
+    int strand = gl_VertexIndex / (SEGMENTS * PER_SEGMENT) * int(strand_stride);
     int local = gl_VertexIndex % (SEGMENTS * PER_SEGMENT);
     int q = local % PER_SEGMENT;
     ivec2 corner = CORNERS[q % 6];
@@ -22,7 +22,7 @@ void main() {
     float angle = 6.2831853 * float(q / 6 + corner.y) / float(TUBE_SIDES);
     normal = cos(angle) * u + sin(angle) * w;
     float dist = length(frame.eye.xyz - p.xyz);
-    float width = strand_width * p.w;
+    float width = strand_width * float(strand_stride) * p.w;
     float diameter = max(width, 2.0 * dist * frame.eye.w);
     coverage = width / diameter;
     world_pos = p.xyz + normal * (0.5 * diameter);

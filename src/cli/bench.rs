@@ -67,6 +67,17 @@ pub(crate) struct BenchArgs {
     /// Folder for the sweep's CSV and PNG files.
     #[arg(long, default_value = ".")]
     sweep_dir: PathBuf,
+    /// Measure frames as the viewer draws them: generation and light maps once (in the
+    /// warm-up), not every frame. Keep --warmup at least 1.
+    #[arg(long)]
+    viewer: bool,
+    /// MSAA samples: 4 (what `afrohair render` draws) or 1 (the viewer's coarser frames).
+    #[arg(long, default_value_t = 4)]
+    samples: u32,
+    /// Level of detail of the camera passes, 0 (full, what `render` draws) to 3: fewer
+    /// strands and shells, coarser wisps and head (docs/ARCHITECTURE.md).
+    #[arg(long, default_value_t = 0, value_parser = clap::value_parser!(u32).range(0..=3))]
+    detail: u32,
 }
 
 pub(crate) fn bench(device: Option<String>, head: Option<HeadChoice>, a: BenchArgs) -> Result<()> {
@@ -91,7 +102,21 @@ pub(crate) fn bench(device: Option<String>, head: Option<HeadChoice>, a: BenchAr
         warmup: a.warmup,
         width: a.width,
         height: a.height,
+        viewer: a.viewer,
+        samples: a.samples,
+        detail: afrohair::render::Detail { lod: a.detail },
     };
+    if a.samples != 1 && a.samples != 4 {
+        return Err(Error::Input(format!(
+            "--samples must be 1 or 4, got {}",
+            a.samples
+        )));
+    }
+    if a.viewer && a.warmup == 0 {
+        return Err(Error::Input(
+            "--viewer measures frames after the scene is up: give --warmup 1 or more".into(),
+        ));
+    }
     if let Some(sw) = &sweep {
         // Check every point before any GPU work.
         for s in &styles {
@@ -102,7 +127,7 @@ pub(crate) fn bench(device: Option<String>, head: Option<HeadChoice>, a: BenchAr
     }
     let gpu = open_gpu(device)?;
     log::info!("measuring floors ...");
-    let samples = gpu.msaa_samples(4);
+    let samples = gpu.msaa_samples(o.samples);
     let floors = afrohair::bench::floors(samples, &gpu, &o)?;
     if let Some(sw) = &sweep {
         bench_sweep(&gpu, sw, &styles, &o, &floors, &a.sweep_dir)?;

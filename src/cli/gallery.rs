@@ -49,6 +49,7 @@ pub(crate) fn gallery(
             height,
             camera: style.camera,
             regenerate: false,
+            detail: afrohair::render::Detail::FULL,
         };
         let rendered = renderer.render(&scene, &settings)?;
         let file = format!("{name}.png");

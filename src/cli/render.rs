@@ -452,6 +452,7 @@ fn draw(
         height,
         camera: style.camera,
         regenerate: false,
+        detail: afrohair::render::Detail::FULL,
     };
     let t = Instant::now();
     let rendered = renderer.render(&scene, &settings)?;

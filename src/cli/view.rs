@@ -37,6 +37,12 @@ pub(crate) struct ViewArgs {
     /// Shader sources to watch for hot reload (compiled with glslc).
     #[arg(long, default_value = concat!(env!("CARGO_MANIFEST_DIR"), "/glsl"))]
     glsl_dir: PathBuf,
+    /// Frames a second to hold while the view moves: the viewer renders at a lower
+    /// resolution, with one sample and less geometry, as far as it must, and refines to
+    /// the full-quality image (what `afrohair render` draws) when the view rests.
+    /// [default: 10 on CPU devices such as lavapipe, 60 on GPUs]
+    #[arg(long)]
+    target_fps: Option<f64>,
 }
 
 pub(crate) fn view(device: Option<String>, head: Option<HeadChoice>, a: ViewArgs) -> Result<()> {
@@ -46,6 +52,12 @@ pub(crate) fn view(device: Option<String>, head: Option<HeadChoice>, a: ViewArgs
         return Err(Error::Input(
             "--frames and --reload-every must be at least 1, and --orbit a finite number".into(),
         ));
+    }
+    if a.target_fps.is_some_and(|f| !(0.5..=1000.0).contains(&f)) {
+        return Err(Error::Input(format!(
+            "--target-fps must be 0.5 to 1000 frames a second, got {}",
+            a.target_fps.unwrap_or_default()
+        )));
     }
     let device_for_recovery = device.clone();
     let gpu = open_context(device, true)?;
@@ -63,6 +75,7 @@ pub(crate) fn view(device: Option<String>, head: Option<HeadChoice>, a: ViewArgs
             glsl_dir: a.glsl_dir,
             gpu: gpu_options(device_for_recovery, true),
             head,
+            target_fps: a.target_fps,
         },
     )?;
     let mb = |b: u64| b as f64 / 1e6;
@@ -83,6 +96,16 @@ pub(crate) fn view(device: Option<String>, head: Option<HeadChoice>, a: ViewArgs
         mb(report.rss_warm_peak.1),
         report.gpu_bytes_at_exit
     );
+    log::info!(
+        "quality while moving: {} (rung {} of the ladder, 0 is full quality)",
+        afrohair::view::quality::describe(report.settled_level),
+        report.settled_level
+    );
+    if let Some((seconds, frames)) = report.refine {
+        log::info!(
+            "refined to full quality in {seconds:.2} s ({frames} frames) once the view rested"
+        );
+    }
     if report.device_losses > 0 {
         log::info!(
             "the GPU was lost {} time(s); each time a new context took over",

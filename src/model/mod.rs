@@ -12,6 +12,7 @@ pub mod obj_head;
 pub mod random;
 pub mod scalp;
 pub mod sdf;
+pub mod simplify;
 pub mod strands;
 
 /// A point or direction from a file whose up axis is +z (as Yuksel's hair models are) in

@@ -54,17 +54,49 @@ pub struct BraidBuffers {
     pub index_count: u32,
     /// Triangles (the last ring of each wisp makes degenerate ones, not counted).
     pub triangles: u64,
+    /// Coarser meshes over the same vertices, for levels of detail 1 and 2 (see
+    /// [`coarse_indices`]): the index buffer and its count.
+    pub coarse: Vec<(Buffer, u32)>,
+    /// The coarsest level: a tube along each spine in place of its wisps (its `coarse[0]`
+    /// draws it with four sides).
+    pub tube: Option<Box<BraidBuffers>>,
     params: ExtrudeParams,
 }
 
 impl BraidBuffers {
-    /// Packs the spines and allocates the outputs.
+    /// Packs the spines and allocates the outputs: the wisps, and the tubes that stand for
+    /// them at the coarsest level of detail.
     pub fn new(gpu: &Gpu, spines: &[Spine], curve: &CurveParams) -> Result<BraidBuffers> {
+        let mut wisps = Self::extruded(gpu, spines, curve, RINGS_PER_PERIOD, &COARSE)?;
+        // One wisp along the spine, as thick as the braid's mass, a ring every third of a
+        // period: at a pixel or two across, a braid reads as a rope.
+        let tube = CurveParams {
+            kind: CurveKind::Twist,
+            r: 0.0,
+            wisps: 1,
+            wisp_radius: TUBE_RADIUS * (curve.r + curve.wisp_radius),
+            ..*curve
+        };
+        let tube = Self::extruded(gpu, spines, &tube, TUBE_RINGS_PER_PERIOD, &TUBE_COARSE)?;
+        wisps.tube = Some(Box::new(tube));
+        Ok(wisps)
+    }
+
+    /// The extrusion of `spines` along `curve`, `rings` rings a period of it, with coarser
+    /// index buffers that keep one ring in `along` and one vertex in `around` for each
+    /// pair of `coarse`.
+    fn extruded(
+        gpu: &Gpu,
+        spines: &[Spine],
+        curve: &CurveParams,
+        rings: f32,
+        coarse: &[(u32, u32)],
+    ) -> Result<BraidBuffers> {
         let mut points = Vec::new();
         let mut records = Vec::new();
         let mut samples = 0u32;
         for s in spines {
-            let n = samples_for(s, curve, RINGS_PER_PERIOD);
+            let n = samples_for(s, curve, rings);
             records.push(Record {
                 first_point: points.len() as u32,
                 point_count: s.points.len() as u32,
@@ -96,7 +128,22 @@ impl BraidBuffers {
             .iter()
             .map(|r| (r.sample_count as u64 - 1) * curve.wisps as u64 * ring * 2)
             .sum();
+        let coarse = coarse
+            .iter()
+            .map(|&(along, around)| {
+                let indices = coarse_indices(&records, curve.wisps, along, around);
+                let buffer = Buffer::with_data(
+                    gpu,
+                    "braid indices (coarse)",
+                    &indices,
+                    vk::BufferUsageFlags::INDEX_BUFFER,
+                )?;
+                Ok((buffer, indices.len() as u32))
+            })
+            .collect::<Result<Vec<_>>>()?;
         Ok(BraidBuffers {
+            coarse,
+            tube: None,
             spines: Buffer::with_data(gpu, "braid spines", &points, storage)?,
             records: Buffer::with_data(gpu, "braid records", &records, storage)?,
             vertices: Buffer::new(
@@ -138,10 +185,56 @@ impl BraidBuffers {
         })
     }
 
-    /// Bytes the extrusion writes.
+    /// Bytes the extrusion writes (its tubes' too).
     pub fn bytes_written(&self) -> u64 {
-        self.vertices.size + self.indices.size
+        let tube = self.tube.as_ref().map_or(0, |t| t.bytes_written());
+        self.vertices.size + self.indices.size + tube
     }
+}
+
+/// Levels of detail 1 and 2: (one ring in this many along a wisp, one vertex in this many
+/// around it). Level 1 halves the rings; 2 keeps a third and squares the wisps (four sides
+/// of eight), which at a pixel or two across shows no facets.
+const COARSE: [(u32, u32); 2] = [(2, 1), (3, 2)];
+
+/// The coarsest level's tubes: every ring, four sides.
+const TUBE_COARSE: [(u32, u32); 1] = [(1, 2)];
+
+/// Rings per period of the control curve along a tube.
+const TUBE_RINGS_PER_PERIOD: f32 = 3.0;
+
+/// A tube's radius, as a fraction of the braid's (control-curve radius plus wisp radius):
+/// the wisps do not fill their envelope.
+const TUBE_RADIUS: f32 = 0.85;
+
+/// Triangles over the extruded vertices that skip rings: one in `along` along each wisp
+/// (always its last), one vertex in `around` about it. The vertex layout is the
+/// extrusion's: per braid, per wisp, `sample_count` rings of BRAID_RING vertices.
+fn coarse_indices(records: &[Record], wisps: u32, along: u32, around: u32) -> Vec<u32> {
+    let ring = BRAID_RING;
+    let mut out = Vec::new();
+    for r in records {
+        let n = r.sample_count;
+        if n < 2 {
+            continue;
+        }
+        // The rings kept: every `along`-th, and the last.
+        let mut kept: Vec<u32> = (0..n).step_by(along as usize).collect();
+        if kept.last() != Some(&(n - 1)) {
+            kept.push(n - 1);
+        }
+        for w in 0..wisps {
+            let base = (r.first_sample * wisps + w * n) * ring;
+            for pair in kept.windows(2) {
+                let (a, b) = (base + pair[0] * ring, base + pair[1] * ring);
+                for j in (0..ring).step_by(around as usize) {
+                    let k = (j + around) % ring;
+                    out.extend_from_slice(&[a + j, b + j, a + k, a + k, b + j, b + k]);
+                }
+            }
+        }
+    }
+    out
 }
 
 impl BraidExtrudePass {
@@ -177,5 +270,8 @@ impl BraidExtrudePass {
         let readers = super::readers::BRAID_MESH;
         self.pipeline
             .dispatch(gpu, cmd, &bound, &b.params, work, readers);
+        if let Some(tube) = &b.tube {
+            self.record(gpu, cmd, tube);
+        }
     }
 }

@@ -1,6 +1,7 @@
 //! Pass: braid and twist wisps (`glsl/braids/`) and the parted-hair scalp cap (`glsl/cap/`).
 
 use super::braid_extrude::BraidBuffers;
+use super::detail::Detail;
 use super::osm_pass::{LightPipelines, LightTarget};
 use super::shell_pass::ShellMeshBuffers;
 use super::targets::{Draw, RasterTargets};
@@ -61,24 +62,38 @@ impl BraidPass {
     pub fn record_osm(&self, d: Draw, braids: &BraidBuffers, target: LightTarget) {
         let Draw { gpu, cmd, frame } = d;
         self.light.get(target).bind(cmd, &frame.bound());
-        Self::draw_wisps(gpu, cmd, braids);
+        Self::draw_wisps(gpu, cmd, braids, Detail::FULL);
     }
 
-    fn draw_wisps(gpu: &Gpu, cmd: vk::CommandBuffer, braids: &BraidBuffers) {
+    /// Draws the wisps, through the coarser index buffers below full detail.
+    fn draw_wisps(gpu: &Gpu, cmd: vk::CommandBuffer, braids: &BraidBuffers, detail: Detail) {
         let d = &gpu.device;
+        // The tubes at the coarsest level; else the wisps, through their coarser indices.
+        let (mesh, level) = match (&braids.tube, detail.lod) {
+            (Some(tube), l) if l >= Detail::MAX_LOD => (&**tube, 1),
+            (_, l) => (braids, l.min(braids.coarse.len() as u32)),
+        };
+        let (indices, count) = match level.checked_sub(1) {
+            Some(i) => {
+                let (b, n) = &mesh.coarse[i as usize];
+                (b.raw, *n)
+            }
+            None => (mesh.indices.raw, mesh.index_count),
+        };
         unsafe {
-            d.cmd_bind_vertex_buffers(cmd, 0, &[braids.vertices.raw], &[0]);
-            d.cmd_bind_index_buffer(cmd, braids.indices.raw, 0, vk::IndexType::UINT32);
-            d.cmd_draw_indexed(cmd, braids.index_count, 1, 0, 0, 0);
+            d.cmd_bind_vertex_buffers(cmd, 0, &[mesh.vertices.raw], &[0]);
+            d.cmd_bind_index_buffer(cmd, indices, 0, vk::IndexType::UINT32);
+            d.cmd_draw_indexed(cmd, count, 1, 0, 0, 0);
         }
     }
 
-    /// Draws the cap, then the braids.
+    /// Draws the cap, then the braids at `detail`.
     pub fn record(
         &self,
         d: Draw,
         braids: &BraidBuffers,
         cap: Option<(&ShellMeshBuffers, &CapLayout)>,
+        detail: Detail,
     ) {
         let Draw { gpu, cmd, frame } = d;
         let bound = frame.bound();
@@ -88,6 +103,6 @@ impl BraidPass {
             mesh.draw(gpu, cmd, 1);
         }
         self.braids.bind(cmd, &bound);
-        Self::draw_wisps(gpu, cmd, braids);
+        Self::draw_wisps(gpu, cmd, braids, detail);
     }
 }

@@ -3,6 +3,7 @@
 //! generation (compute) → light maps → head → strands → coils → braids → shells → resolve → readback
 
 use super::camera::Camera;
+use super::detail::Detail;
 use super::forms::{self, Form, Pass};
 use super::light_shadows::{FrameMaps, LightShadows};
 use super::osm_pass::{OsmTargets, ShadowDepth};
@@ -29,8 +30,11 @@ pub struct RenderSettings {
     pub camera: Camera,
     /// Run the generation passes (strand expansion, shell generation, coil expansion, braid
     /// extrusion) even when this scene already has their output: benchmarks measure them
-    /// every frame, a viewer only once per scene.
+    /// every frame, a viewer only once per scene. The light maps likewise: without it they
+    /// are drawn again only when the scene or its lights change, not when the view moves.
     pub regenerate: bool,
+    /// How much geometry the camera passes draw: [`Detail::FULL`] but in a moving viewer.
+    pub detail: Detail,
 }
 
 impl RenderSettings {
@@ -41,6 +45,7 @@ impl RenderSettings {
             height,
             camera,
             regenerate: false,
+            detail: Detail::FULL,
         }
     }
 }
@@ -71,15 +76,26 @@ pub struct Renderer {
     pub(super) depth_sampler: Sampler,
     pub(super) blank_osm: OsmTargets,
     pub(super) blank_depth: ShadowDepth,
-    pub(super) targets: Option<FrameTargets>,
+    /// Targets of the last few sizes drawn, most recent last (a viewer's quality rungs).
+    pub(super) targets: Vec<FrameTargets>,
     pub(super) light: Option<LightShadows>,
+    /// The scene epoch (see `PreparedScene::epoch`) the light maps were last drawn for.
+    pub(super) lit: Option<u64>,
     pub(super) profiler: Profiler,
 }
+
+/// How many sizes of frame targets a renderer keeps.
+const KEPT_TARGETS: usize = 3;
 
 impl Renderer {
     /// Builds all pipelines (4× MSAA where the device has it).
     pub fn new(gpu: &Gpu) -> Result<Renderer> {
-        let samples = gpu.msaa_samples(4);
+        Renderer::with_samples(gpu, 4)
+    }
+
+    /// Builds all pipelines for `samples` MSAA samples, or the most the device has below.
+    pub fn with_samples(gpu: &Gpu, samples: u32) -> Result<Renderer> {
+        let samples = gpu.msaa_samples(samples);
         Ok(Renderer {
             gpu: gpu.clone(),
             samples,
@@ -109,8 +125,9 @@ impl Renderer {
                 })?;
                 blank
             },
-            targets: None,
+            targets: Vec::new(),
             light: None,
+            lit: None,
             profiler: Profiler::new(gpu, 24)?,
         })
     }
@@ -132,6 +149,16 @@ impl Renderer {
             depth: self.blank_depth.descriptor(self.depth_sampler.raw),
             osm_sampler: self.osm_sampler.raw,
             depth_sampler: self.depth_sampler.raw,
+        }
+    }
+
+    /// Hands this renderer's light maps, and what they were drawn for, to `to`: renderers
+    /// of the same device that take turns (a viewer's full-quality and one-sample ones)
+    /// then draw them once between them. The maps do not depend on the camera's samples.
+    pub fn lend_light_maps(&mut self, to: &mut Renderer) {
+        if self.light.is_some() {
+            to.light = self.light.take();
+            to.lit = self.lit.take();
         }
     }
 
@@ -160,14 +187,21 @@ impl Renderer {
         }
         let gpu = self.gpu.clone();
         // Targets and light maps are kept while the size and shadow settings stay the same.
-        let mut targets = match self.targets.take() {
-            Some(t) if (t.width, t.height) == (w, h) => t,
-            _ => FrameTargets::new(&gpu, w, h, self.samples)?,
+        let mut targets = match self
+            .targets
+            .iter()
+            .position(|t| (t.width, t.height) == (w, h))
+        {
+            Some(i) => self.targets.remove(i),
+            None => FrameTargets::new(&gpu, w, h, self.samples)?,
         };
         let lights = shadowed_lights(&scene.style);
         let mut shadows = match self.light.take() {
             Some(l) if l.settings == scene.style.shadows && l.lights == lights => l,
-            _ => LightShadows::new(&gpu, scene.style.shadows, lights)?,
+            _ => {
+                self.lit = None;
+                LightShadows::new(&gpu, scene.style.shadows, lights)?
+            }
         };
         let gpu_bytes = gpu.allocated_bytes();
         let uniforms =
@@ -188,15 +222,20 @@ impl Renderer {
             f.face(
                 settings.camera.eye(),
                 settings.camera.pixel_angle(settings.height),
+                settings.detail,
             );
         }
         let generate = settings.regenerate || !scene.generated.load(Ordering::Acquire);
+        // The light maps depend on the hair and the lights, not the camera: drawn once per
+        // scene epoch, unless every pass is asked for.
+        let epoch = scene.epoch();
+        let relight = shadows.any() && (settings.regenerate || generate || self.lit != Some(epoch));
         let readback = gpu::submit_once(&gpu, |cmd| {
             profiler.begin_frame(cmd);
             if generate {
                 record_generation(profiler, cmd, scene, &p);
             }
-            if shadows.any() {
+            if relight {
                 let name = match scene.style.shadows.mode {
                     ShadowMode::ShadowMap => "shadow map",
                     ShadowMode::DeepOpacity => "deep opacity maps",
@@ -217,15 +256,19 @@ impl Renderer {
                     cmd,
                     frame: &frame,
                 };
-                raster.head.record(d, &scene.head_buffers);
+                raster.head.record(d, &scene.head_buffers, settings.detail);
                 unsafe { gpu.device.cmd_end_rendering(cmd) };
             });
-            record_camera(profiler, cmd, scene, &p, &frame, &targets);
+            record_camera(profiler, cmd, scene, &p, &frame, &targets, settings.detail);
             profiler.pass(cmd, "resolve", |_| targets.resolve(&gpu, cmd, bg));
             profiler.pass(cmd, "readback", |_| targets.read_back(&gpu, cmd))
         })?;
         scene.generated.store(true, Ordering::Release);
-        self.targets = Some(targets);
+        self.lit = Some(epoch);
+        self.targets.push(targets);
+        if self.targets.len() > KEPT_TARGETS {
+            self.targets.remove(0);
+        }
         self.light = Some(shadows);
         let passes = self.profiler.results()?;
         let pixels: Vec<u8> = readback.read();
@@ -268,6 +311,7 @@ fn record_camera(
     p: &Pipelines,
     inputs: &FrameInputs,
     targets: &FrameTargets,
+    detail: Detail,
 ) {
     let bg = scene.style.look.background;
     for &name in forms::CAMERA {
@@ -277,7 +321,12 @@ fn record_camera(
         }
         profiler.pass(cmd, name, |_| {
             targets.begin(p.gpu, cmd, vk::AttachmentLoadOp::LOAD, false, bg);
-            let pass = Pass { p, cmd, inputs };
+            let pass = Pass {
+                p,
+                cmd,
+                inputs,
+                detail,
+            };
             for f in scene.forms().filter(of_pass) {
                 f.draw(&pass, &scene.style);
             }

@@ -1,9 +1,11 @@
 //! Pass: the head mesh with skin shading (`glsl/head/`).
 
+use super::detail::Detail;
 use super::scene::HeadModel;
 use super::targets::{Draw, RasterTargets};
 use crate::error::Result;
 use crate::gpu::{Buffer, Gpu, Pipeline};
+use crate::model::head::Mesh;
 use ash::vk;
 
 /// The head pipeline.
@@ -11,18 +13,16 @@ pub struct HeadPass {
     pipeline: Pipeline,
 }
 
-/// The head mesh on the GPU.
-pub struct HeadBuffers {
+/// One mesh of the head on the GPU.
+struct HeadMesh {
     vertices: Buffer,
     indices: Buffer,
     index_count: u32,
 }
 
-impl HeadBuffers {
-    /// Uploads the mesh, with the hairline mask in each position's w.
-    /// `mask` is the hair mask per vertex (where the scalp takes the hair colour).
-    pub fn new(gpu: &Gpu, model: &HeadModel, mask: &[f32]) -> Result<HeadBuffers> {
-        let m = &model.mesh;
+impl HeadMesh {
+    /// Uploads `m`, with the hairline mask in each position's w.
+    fn new(gpu: &Gpu, m: &Mesh, mask: &[f32]) -> Result<HeadMesh> {
         let vertices: Vec<[f32; 8]> = (0..m.positions.len())
             .map(|i| {
                 let (p, n) = (m.positions[i], m.normals[i]);
@@ -30,7 +30,7 @@ impl HeadBuffers {
                 [p.x, p.y, p.z, mask[i], n.x, n.y, n.z, surface]
             })
             .collect();
-        Ok(HeadBuffers {
+        Ok(HeadMesh {
             vertices: Buffer::with_data(
                 gpu,
                 "head vertices",
@@ -48,6 +48,24 @@ impl HeadBuffers {
     }
 }
 
+/// The head on the GPU: its mesh, and the coarse one drawn below full detail.
+pub struct HeadBuffers {
+    full: HeadMesh,
+    coarse: HeadMesh,
+}
+
+impl HeadBuffers {
+    /// Uploads both meshes. `mask` is the hair mask per vertex of the full mesh (where the
+    /// scalp takes the hair colour); the coarse mesh takes its clusters' means.
+    pub fn new(gpu: &Gpu, model: &HeadModel, mask: &[f32]) -> Result<HeadBuffers> {
+        let coarse = &model.coarse;
+        Ok(HeadBuffers {
+            full: HeadMesh::new(gpu, &model.mesh, mask)?,
+            coarse: HeadMesh::new(gpu, &coarse.mesh, &coarse.average(mask))?,
+        })
+    }
+}
+
 impl HeadPass {
     /// Builds the pipeline for the given targets.
     pub fn new(gpu: &Gpu, targets: RasterTargets) -> Result<HeadPass> {
@@ -60,9 +78,14 @@ impl HeadPass {
         Ok(HeadPass { pipeline })
     }
 
-    /// Draws the head.
-    pub fn record(&self, d: Draw, head: &HeadBuffers) {
+    /// Draws the head: its coarse mesh from level of detail 2 on (half resolution and less,
+    /// where its cells are a few pixels).
+    pub fn record(&self, d: Draw, head: &HeadBuffers, detail: Detail) {
         let Draw { gpu, cmd, frame } = d;
+        let head = match detail.lod {
+            0 | 1 => &head.full,
+            _ => &head.coarse,
+        };
         self.pipeline.bind(cmd, &frame.bound());
         unsafe {
             gpu.device

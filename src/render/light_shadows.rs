@@ -1,6 +1,7 @@
 //! The lights' shadow maps: which lights have them, their targets and uniform buffers, and
 //! the recording of every form of hair into them.
 
+use super::detail::Detail;
 use super::forms::{self, Pass};
 use super::osm_pass::{LightTarget, OsmTargets, ShadowDepth};
 use super::pipelines::Pipelines;
@@ -157,6 +158,7 @@ impl LightShadows {
                             p: passes,
                             cmd,
                             inputs: &inputs,
+                            detail: Detail::FULL,
                         };
                         for f in scene.forms() {
                             f.draw_light_layers(&pass, layers);
@@ -209,6 +211,7 @@ pub(super) fn record_hair(
         p: passes,
         cmd,
         inputs,
+        detail: Detail::FULL,
     };
     for &name in forms::CAMERA {
         for f in scene.forms().filter(|f| f.camera() == name) {

@@ -5,6 +5,7 @@ pub mod braid_extrude;
 pub mod braid_pass;
 pub mod camera;
 pub mod coil_expand;
+pub mod detail;
 pub mod floors;
 pub mod forms;
 pub mod frame;
@@ -24,5 +25,6 @@ pub mod targets;
 pub mod uniforms;
 
 pub use camera::Camera;
+pub use detail::Detail;
 pub use frame::{RenderSettings, Rendered, Renderer};
 pub use prepared::PreparedScene;

@@ -7,7 +7,7 @@ use super::scene::{self, HeadModel, StraightModel};
 use crate::error::Result;
 use crate::gpu::Gpu;
 use crate::style::Style;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::Arc;
 
 /// A style made ready for the GPU.
@@ -20,6 +20,17 @@ pub struct PreparedScene {
     layers: Vec<Box<dyn Form>>,
     /// Whether a render has run the generation passes into the buffers above.
     pub(super) generated: AtomicBool,
+    /// Names what this scene's generation passes and light maps hold: unique to this
+    /// scene, and new at each [`PreparedScene::regenerate`]. A renderer whose light maps
+    /// were drawn for the same epoch need not draw them again.
+    epoch: AtomicU64,
+}
+
+/// The next scene epoch, process-wide, so that no two scenes share one.
+static EPOCHS: AtomicU64 = AtomicU64::new(1);
+
+fn next_epoch() -> u64 {
+    EPOCHS.fetch_add(1, Ordering::Relaxed)
 }
 
 impl PreparedScene {
@@ -43,12 +54,20 @@ impl PreparedScene {
             head_buffers,
             layers,
             generated: AtomicBool::new(false),
+            epoch: AtomicU64::new(next_epoch()),
         })
     }
 
-    /// Makes the next render run the generation passes again (their shaders changed).
+    /// Makes the next render run the generation passes, and draw the light maps, again
+    /// (their shaders changed).
     pub fn regenerate(&self) {
+        self.epoch.store(next_epoch(), Ordering::Release);
         self.generated.store(false, Ordering::Release);
+    }
+
+    /// What its generated buffers hold now (see the field).
+    pub(super) fn epoch(&self) -> u64 {
+        self.epoch.load(Ordering::Acquire)
     }
 
     /// Every layer's hair, in the style's order.

@@ -24,7 +24,13 @@ pub struct HeadModel {
     pub scalp: Scalp,
     /// What hair keeps clear of: the procedural head, or the mesh's distance field.
     pub body: Box<dyn Body + Send>,
+    /// The mesh simplified for coarser levels of detail (cells of [`HEAD_COARSE_CELL`]).
+    pub coarse: crate::model::simplify::Clustered,
 }
+
+/// Cell (m, at scale 1) of the head's coarse mesh: about a fifth of the triangles of the
+/// built-in busts, still round at a few hundred pixels tall.
+pub const HEAD_COARSE_CELL: f32 = 0.006;
 
 /// Builds (or reuses) the model of a head. Meshing takes a moment, so it is cached.
 pub fn head_model(head: Head) -> Arc<HeadModel> {
@@ -42,6 +48,7 @@ pub fn head_model(head: Head) -> Arc<HeadModel> {
     let mask = mesh.positions.iter().map(|&p| scalp.mask_at(p)).collect();
     let model = Arc::new(HeadModel {
         head,
+        coarse: crate::model::simplify::cluster(&mesh, HEAD_COARSE_CELL * head.scale),
         mesh,
         mask,
         scalp,
@@ -85,6 +92,7 @@ pub fn head_model_for(style: &crate::style::Style) -> crate::error::Result<Arc<H
     let body = Box::new(MeshField::new(&mesh));
     let model = Arc::new(HeadModel {
         head: style.head,
+        coarse: crate::model::simplify::cluster(&mesh, HEAD_COARSE_CELL * style.head.scale),
         mesh,
         mask,
         scalp,

@@ -1,5 +1,6 @@
 //! Pass: curly hair as alpha-blended shells and silhouette fins (`glsl/shells/`).
 
+use super::detail::Detail;
 use super::osm_pass::{LightPipelines, LightTarget};
 use super::shell_gen::ShellTextures;
 use super::targets::{with_frame_bindings, Draw, FrameInputs, RasterTargets};
@@ -214,6 +215,9 @@ struct Facing {
     away: Vec<(u32, u32)>,
     /// Shells to draw for this view.
     drawn: u32,
+    /// Whether the fins are drawn: not from level of detail 2 on, where their overdraw
+    /// costs more than all the shells and the silhouette is a few pixels.
+    fins: bool,
 }
 
 /// The shell and fin meshes on the GPU.
@@ -258,6 +262,7 @@ impl ShellBuffers {
                     thin: vec![(0, mesh.indices.len() as u32)],
                     away: vec![(0, mesh.light_indices.len() as u32)],
                     drawn: p.shells,
+                    fins: true,
                 }),
             ),
             light_indices: (
@@ -301,14 +306,19 @@ impl ShellBuffers {
     }
 }
 
+/// Fewest shells a coarser level of detail draws: enough for the volume to read while the
+/// view moves.
+pub const MIN_DETAIL_SHELLS: u32 = 4;
+
 impl ShellBuffers {
     /// Readies the meshes for a view from `eye`, where one pixel spans `pixel_angle`
-    /// radians: picks the grid (fine or coarse) and the shell patches that can face the eye,
-    /// and orders the fins back to front.
-    pub fn face(&self, eye: glam::Vec3, pixel_angle: f32) {
+    /// radians, at `detail`: picks the grid (fine or coarse) and the shell patches that can
+    /// face the eye, and orders the fins back to front. Below full detail the coarse grid is
+    /// drawn, and half as many shells per level (at least [`MIN_DETAIL_SHELLS`]).
+    pub fn face(&self, eye: glam::Vec3, pixel_angle: f32, detail: Detail) {
         let mut facing = self.patches.1.lock().unwrap_or_else(|e| e.into_inner());
         let pixel = eye.distance(self.centre) * pixel_angle;
-        let coarse = self.coarse_cell <= COARSE_GRID_PIXELS * pixel;
+        let coarse = detail.lod > 0 || self.coarse_cell <= COARSE_GRID_PIXELS * pixel;
         if !facing.eye.is_some_and(|e| same_eye(e, eye)) || facing.coarse != coarse {
             let (ranges, thin) = self.patches.0.view_ranges(eye, coarse);
             *facing = Facing {
@@ -318,11 +328,19 @@ impl ShellBuffers {
                 thin,
                 away: self.patches.0.away_ranges(eye),
                 drawn: facing.drawn,
+                fins: facing.fins,
             };
         }
-        facing.drawn = crate::model::curly::lod_shells(self.draw.shells, self.height, pixel);
+        let drawn = crate::model::curly::lod_shells(self.draw.shells, self.height, pixel);
+        facing.drawn = (drawn >> detail.lod.min(Detail::MAX_LOD))
+            .max(MIN_DETAIL_SHELLS)
+            .min(drawn);
+        facing.fins = detail.lod < 2;
+        let fins = facing.fins;
         drop(facing);
-        self.sort_fins(eye);
+        if fins {
+            self.sort_fins(eye);
+        }
     }
 
     /// Orders the fins back to front as seen from `eye` (when it has moved), rewriting
@@ -480,7 +498,7 @@ impl ShellPass {
                 true => &facing.thin,
                 false => &facing.ranges,
             });
-        if b.draw.fins != 0 {
+        if b.draw.fins != 0 && facing.fins {
             self.fins.bind(cmd, &bound);
             self.fins.push(cmd, &b.draw);
             let fins = b.fins.lock().unwrap_or_else(|e| e.into_inner());

@@ -4,6 +4,7 @@
 
 mod input;
 mod present;
+pub mod quality;
 mod title;
 mod watch;
 
@@ -12,6 +13,7 @@ use crate::gpu::{Gpu, GpuOptions, GpuShared};
 use crate::model::curly::ShellShading;
 use crate::render::{Camera, PreparedScene, RenderSettings, Renderer};
 use crate::style::{presets, IlluminationMode, ShadowMode, Style};
+use ash::vk;
 use glam::Vec3;
 use present::{Presented, Presenter};
 use std::path::PathBuf;
@@ -62,6 +64,8 @@ pub struct ViewOptions {
     pub gpu: GpuOptions,
     /// Draw every style on this head instead of its own.
     pub head: Option<crate::model::heads::HeadChoice>,
+    /// Frames a second to hold while the view moves (None: 10 on CPU devices, 60 on GPUs).
+    pub target_fps: Option<f64>,
 }
 
 /// What a run measured, for soak reports.
@@ -90,6 +94,11 @@ pub struct ViewReport {
     /// Seconds from the first frame presented to the last (the steady frame rate's span,
     /// without start-up).
     pub frame_seconds: f64,
+    /// The quality rung most moving frames were drawn at (0: full quality).
+    pub settled_level: usize,
+    /// Scripted runs with a screenshot: seconds from the view coming to rest to the
+    /// full-quality frame, and the frames it took.
+    pub refine: Option<(f64, u64)>,
 }
 
 /// Opens the window and runs until it closes (or the scripted frames are done).
@@ -106,6 +115,10 @@ pub fn run(gpu: &Gpu, options: ViewOptions) -> Result<ViewReport> {
     }
     let mut report = std::mem::take(&mut app.report);
     report.seconds = app.started.elapsed().as_secs_f64();
+    if app.options.frames.is_some() && !app.stats.title.is_empty() {
+        // The last title: the frame rate and per-pass GPU times of the last half second.
+        log::info!("last title: {}", app.stats.title);
+    }
     let current = app.gpu.clone();
     drop(app);
     report.gpu_bytes_at_exit = gpu.allocated_bytes() + current.allocated_bytes();
@@ -138,6 +151,14 @@ struct App {
     window: Option<Arc<Window>>,
     presenter: Option<Presenter>,
     renderer: Renderer,
+    /// One-sample pipelines for the coarser rungs (`None` where the device has no MSAA,
+    /// and `renderer` is one-sample already).
+    fast: Option<Renderer>,
+    governor: quality::Governor,
+    /// The camera of the last frame presented, to tell a moving view from a resting one.
+    shown_camera: Option<Camera>,
+    /// Scripted frames done: the view rests and refines for the screenshot, since this.
+    settling: Option<Instant>,
     /// The style as loaded, the one shown (with layers and tweaks), and its GPU scene.
     base: Style,
     shown: Option<(Style, PreparedScene)>,
@@ -168,6 +189,8 @@ struct Stats {
     passes: Vec<(String, f64)>,
     cpu_ms: f64,
     title: String,
+    /// The quality rung of the last frame.
+    level: usize,
 }
 
 fn load_style(options: &ViewOptions, preset_index: usize) -> Result<Style> {
@@ -199,9 +222,21 @@ impl App {
         start_from_sources(&options.glsl_dir);
         let mut watched = vec![options.glsl_dir.clone()];
         watched.extend(options.style_file.clone());
+        let renderer = Renderer::new(gpu)?;
+        let fast = (renderer.samples() != vk::SampleCountFlags::TYPE_1)
+            .then(|| Renderer::with_samples(gpu, 1))
+            .transpose()?;
+        let cpu = gpu.info.device_type == vk::PhysicalDeviceType::CPU;
+        let fps = options.target_fps.unwrap_or(if cpu { 10.0 } else { 60.0 });
+        // A CPU device starts at the coarsest rung and works up; a GPU at full quality.
+        let start = if cpu { quality::COARSEST } else { 0 };
         Ok(App {
             gpu: gpu.clone(),
-            renderer: Renderer::new(gpu)?,
+            renderer,
+            fast,
+            governor: quality::Governor::new(fps, start),
+            shown_camera: None,
+            settling: None,
             camera: base.camera,
             base,
             shown: None,
@@ -264,19 +299,24 @@ impl App {
         s
     }
 
-    /// Prepares the shown style if it changed; an invalid one keeps the last good scene.
-    fn refresh_scene(&mut self) {
+    /// Prepares the shown style if it changed (and says so); an invalid one keeps the last
+    /// good scene.
+    fn refresh_scene(&mut self) -> bool {
         let style = self.effective_style();
         if self.shown.as_ref().is_some_and(|(s, _)| *s == style) {
-            return;
+            return false;
         }
         match self.renderer.prepare(&style) {
             Ok(scene) => {
                 self.shown = None;
                 self.shown = Some((style, scene));
                 self.error = None;
+                true
             }
-            Err(e) => self.report_error(format!("{e}")),
+            Err(e) => {
+                self.report_error(format!("{e}"));
+                false
+            }
         }
     }
 
@@ -289,6 +329,10 @@ impl App {
         self.shown = None;
         let gpu = GpuShared::new(&self.options.gpu)?;
         self.renderer = Renderer::new(&gpu)?;
+        self.fast = None;
+        self.fast = (self.renderer.samples() != vk::SampleCountFlags::TYPE_1)
+            .then(|| Renderer::with_samples(&gpu, 1))
+            .transpose()?;
         self.gpu = gpu;
         if let Some(window) = &self.window {
             let size = window.inner_size();
@@ -331,9 +375,16 @@ impl App {
                 Ok(map) => {
                     let stages = map.len();
                     crate::gpu::shaders::set_overrides(map);
-                    match Renderer::new(&self.gpu) {
-                        Ok(r) => {
+                    let renderers = Renderer::new(&self.gpu).and_then(|r| {
+                        let fast = (r.samples() != vk::SampleCountFlags::TYPE_1)
+                            .then(|| Renderer::with_samples(&self.gpu, 1))
+                            .transpose()?;
+                        Ok((r, fast))
+                    });
+                    match renderers {
+                        Ok((r, fast)) => {
                             self.renderer = r;
+                            self.fast = fast;
                             self.error = None;
                             // Compute shaders may have changed what the scene generates.
                             if let Some((_, scene)) = &self.shown {
@@ -366,21 +417,65 @@ impl App {
             return Ok(());
         }
         let started = Instant::now();
-        self.refresh_scene();
+        let changed = self.refresh_scene();
         let Some((_, scene)) = &self.shown else {
             std::thread::sleep(Duration::from_millis(50));
             self.update_title(true);
             return Ok(());
         };
+        if changed {
+            // A new scene costs what it costs: measure the rungs again.
+            self.governor.forget();
+        }
+        // Moving: the view changed since the last frame, or a drag or a new scene may be
+        // about to change it again.
+        let moving = changed || self.drag.is_some() || self.shown_camera != Some(self.camera);
+        let level = self.governor.level();
+        if !moving && level == 0 && self.stats.level == 0 && self.options.frames.is_none() {
+            // At rest and refined: the window shows the full-quality frame already.
+            std::thread::sleep(Duration::from_millis(10));
+            self.update_title(false);
+            return Ok(());
+        }
+        let rung = quality::LADDER[level];
+        let (rw, rh) = rung.size((w, h));
         let settings = RenderSettings {
-            width: w,
-            height: h,
+            width: rw,
+            height: rh,
             camera: self.camera,
             regenerate: false,
+            detail: rung.detail,
         };
-        let rendered = self.renderer.render(scene, &settings)?;
+        let renderer = match (&mut self.fast, rung.msaa) {
+            (Some(fast), false) => {
+                self.renderer.lend_light_maps(fast);
+                fast
+            }
+            (Some(fast), true) => {
+                fast.lend_light_maps(&mut self.renderer);
+                &mut self.renderer
+            }
+            (None, _) => &mut self.renderer,
+        };
+        let rendered = renderer.render(scene, &settings)?;
         let presenter = self.presenter.as_mut().expect("a presenter");
-        if presenter.present(&rendered.image)? == Presented::Rebuilt {
+        let presented = presenter.present(&rendered.image)?;
+        if presented == Presented::Rebuilt {
+            self.governor.forget();
+            return Ok(());
+        }
+        self.shown_camera = Some(self.camera);
+        self.governor
+            .frame(level, started.elapsed().as_secs_f64(), moving);
+        self.stats.level = level;
+        if let Some(rested) = self.settling {
+            // Scripted frames done: the view rests until the full-quality frame is shown.
+            let refine = self.report.refine.get_or_insert((0.0, 0));
+            refine.1 += 1;
+            if level == 0 {
+                refine.0 = rested.elapsed().as_secs_f64();
+                self.finish(event_loop, &rendered.image)?;
+            }
             return Ok(());
         }
         self.report.frames += 1;
@@ -407,6 +502,7 @@ impl App {
             self.report.rss_warm_peak.0 = self.report.rss.1;
         }
         self.report.rss_warm_peak.1 = self.report.rss_warm_peak.1.max(self.report.rss.1);
+        self.report.settled_level = self.governor.settled();
         // Scripted runs.
         self.camera.yaw += self.options.orbit;
         if let Some(n) = self.options.reload_every {
@@ -416,11 +512,13 @@ impl App {
         }
         if let Some(n) = self.options.frames {
             if frames >= n {
-                if let Some(path) = &self.options.screenshot {
-                    crate::output::write_png(path, &rendered.image)?;
-                    log::info!("wrote {}", path.display());
+                // The camera stays where the last frame had it.
+                self.camera.yaw -= self.options.orbit;
+                match self.options.screenshot.is_some() && level != 0 {
+                    // Rest, and refine to the full-quality frame before the screenshot.
+                    true => self.settling = Some(Instant::now()),
+                    false => self.finish(event_loop, &rendered.image)?,
                 }
-                event_loop.exit();
             }
         }
         if std::mem::take(&mut self.pending_screenshot) {
@@ -429,6 +527,16 @@ impl App {
             crate::output::write_png(&path, &rendered.image)?;
             log::info!("wrote {}", path.display());
         }
+        Ok(())
+    }
+
+    /// The end of a scripted run: the screenshot, if asked for, then exit.
+    fn finish(&mut self, event_loop: &ActiveEventLoop, image: &image::RgbaImage) -> Result<()> {
+        if let Some(path) = &self.options.screenshot {
+            crate::output::write_png(path, image)?;
+            log::info!("wrote {}", path.display());
+        }
+        event_loop.exit();
         Ok(())
     }
 }

@@ -1,9 +1,10 @@
 //! The window's swapchain: each finished frame (read back from the renderer) is copied into
-//! the next swapchain image and presented. One frame in flight; a lost or resized surface
-//! rebuilds the swapchain.
+//! the next swapchain image and presented; a smaller frame (the viewer's adaptive quality)
+//! is uploaded to an image of its size and blitted up to the window, filtered. One frame in
+//! flight; a lost or resized surface rebuilds the swapchain.
 
 use crate::error::{Error, Result, VkContext};
-use crate::gpu::{Buffer, Gpu, MemoryLocation};
+use crate::gpu::{Buffer, Gpu, Image, ImageDesc, MemoryLocation};
 use ash::{khr, vk};
 use raw_window_handle::{HasDisplayHandle, HasWindowHandle};
 
@@ -41,7 +42,14 @@ pub struct Presenter {
     acquired: vk::Semaphore,
     rendered: Vec<vk::Semaphore>,
     staging: Option<Buffer>,
+    /// A frame smaller than the window, before its blit (the frame's size).
+    small: Option<Image>,
+    /// Whether the device blits, filtered, from `small` to the swapchain's format.
+    blits: bool,
 }
+
+/// The transfer stages that write the swapchain image: copies and blits.
+const TRANSFER: vk::PipelineStageFlags2 = vk::PipelineStageFlags2::ALL_TRANSFER;
 
 impl Presenter {
     /// A surface for `window`, and a swapchain of `size` pixels (the window's).
@@ -137,6 +145,8 @@ impl Presenter {
             acquired,
             rendered: Vec::new(),
             staging: None,
+            small: None,
+            blits: false,
         };
         p.rebuild(size)?;
         Ok(p)
@@ -240,16 +250,43 @@ impl Presenter {
         }
         self.format = format.format;
         self.extent = extent;
+        let features = |f| unsafe {
+            gpu.instance
+                .get_physical_device_format_properties(gpu.physical, f)
+                .optimal_tiling_features
+        };
+        let src = vk::FormatFeatureFlags::BLIT_SRC
+            | vk::FormatFeatureFlags::SAMPLED_IMAGE_FILTER_LINEAR
+            | vk::FormatFeatureFlags::TRANSFER_DST;
+        self.blits = features(self.small_format()).contains(src)
+            && features(self.format).contains(vk::FormatFeatureFlags::BLIT_DST);
         Ok(())
     }
 
-    /// Copies `frame` (RGBA8, sRGB-encoded, the swapchain's size) into the next image and
-    /// presents it.
+    /// The format of a small frame: RGBA8 in the swapchain's encoding, so that the blit
+    /// swizzles to its channel order and filters the bytes as they are.
+    fn small_format(&self) -> vk::Format {
+        match self.format {
+            vk::Format::B8G8R8A8_SRGB | vk::Format::R8G8B8A8_SRGB => vk::Format::R8G8B8A8_SRGB,
+            _ => vk::Format::R8G8B8A8_UNORM,
+        }
+    }
+
+    /// Copies `frame` (RGBA8, sRGB-encoded, the swapchain's size or smaller) into the next
+    /// image, scaled up to fill it, and presents it.
     pub fn present(&mut self, frame: &image::RgbaImage) -> Result<Presented> {
         let (w, h) = self.extent();
-        if frame.width() != w || frame.height() != h {
+        if frame.width() > w || frame.height() > h || frame.width() == 0 || frame.height() == 0 {
             self.rebuild((w, h))?;
             return Ok(Presented::Rebuilt);
+        }
+        let scaled;
+        let mut frame = frame;
+        let small = (frame.width(), frame.height()) != (w, h);
+        if small && !self.blits {
+            // No filtered blit on this device: scale on the CPU.
+            scaled = image::imageops::resize(frame, w, h, image::imageops::FilterType::Triangle);
+            frame = &scaled;
         }
         let gpu = self.gpu.clone();
         let d = &gpu.device;
@@ -263,7 +300,7 @@ impl Presenter {
         };
         unsafe { d.reset_fences(&[self.fence]) }.vk("resetting the viewer's fence")?;
         self.upload(frame)?;
-        self.record_copy(index, (w, h))?;
+        self.record_copy(index, (frame.width(), frame.height()))?;
         self.submit_and_present(index, (w, h))
     }
 
@@ -304,11 +341,35 @@ impl Presenter {
                 MemoryLocation::CpuToGpu,
             )?);
         }
+        let blit = (w, h) != self.extent();
+        if blit
+            && self
+                .small
+                .as_ref()
+                .is_none_or(|i| (i.desc.width, i.desc.height) != (w, h))
+        {
+            self.small = None;
+            let desc = ImageDesc {
+                width: w,
+                height: h,
+                layers: 1,
+                mips: 1,
+                format: self.small_format(),
+                // Sampled only because every image gets a view; it is never bound.
+                usage: vk::ImageUsageFlags::TRANSFER_DST
+                    | vk::ImageUsageFlags::TRANSFER_SRC
+                    | vk::ImageUsageFlags::SAMPLED,
+                samples: vk::SampleCountFlags::TYPE_1,
+            };
+            self.small = Some(Image::new(&gpu, "small frame", desc)?);
+        }
         let staging = self.staging.as_mut().expect("a staging buffer");
-        let bgra = matches!(
-            self.format,
-            vk::Format::B8G8R8A8_SRGB | vk::Format::B8G8R8A8_UNORM
-        );
+        // The blit swizzles; a copy needs the swapchain's channel order.
+        let bgra = !blit
+            && matches!(
+                self.format,
+                vk::Format::B8G8R8A8_SRGB | vk::Format::B8G8R8A8_UNORM
+            );
         if bgra {
             let swapped: Vec<u8> = frame
                 .as_raw()
@@ -322,12 +383,14 @@ impl Presenter {
         Ok(())
     }
 
-    /// Records the staging buffer's copy into swapchain image `index`, left ready to
-    /// present.
+    /// Records the staging buffer's copy (a frame of `w`×`h`) into swapchain image
+    /// `index`, left ready to present. A frame smaller than the window goes into the small
+    /// image first, and from there is blitted up to the window, filtered.
     fn record_copy(&self, index: u32, (w, h): (u32, u32)) -> Result<()> {
         let d = &self.gpu.device;
         let staging = self.staging.as_ref().expect("a staging buffer");
-        let image = self.images[index as usize];
+        let window = self.images[index as usize];
+        let small = ((w, h) != self.extent()).then(|| self.small.as_ref().expect("a small image"));
         let range = vk::ImageSubresourceRange {
             aspect_mask: vk::ImageAspectFlags::COLOR,
             base_mip_level: 0,
@@ -335,25 +398,47 @@ impl Presenter {
             base_array_layer: 0,
             layer_count: 1,
         };
-        let barrier =
-            |src: (vk::PipelineStageFlags2, vk::AccessFlags2, vk::ImageLayout),
-             dst: (vk::PipelineStageFlags2, vk::AccessFlags2, vk::ImageLayout)| {
-                vk::ImageMemoryBarrier2::default()
-                    .src_stage_mask(src.0)
-                    .src_access_mask(src.1)
-                    .old_layout(src.2)
-                    .dst_stage_mask(dst.0)
-                    .dst_access_mask(dst.1)
-                    .new_layout(dst.2)
-                    .image(image)
-                    .subresource_range(range)
-            };
-        let transfer = (
-            vk::PipelineStageFlags2::COPY,
+        type State = (vk::PipelineStageFlags2, vk::AccessFlags2, vk::ImageLayout);
+        let barrier = |image: vk::Image, src: State, dst: State| {
+            vk::ImageMemoryBarrier2::default()
+                .src_stage_mask(src.0)
+                .src_access_mask(src.1)
+                .old_layout(src.2)
+                .dst_stage_mask(dst.0)
+                .dst_access_mask(dst.1)
+                .new_layout(dst.2)
+                .image(image)
+                .subresource_range(range)
+        };
+        let undefined = (TRANSFER, vk::AccessFlags2::NONE, vk::ImageLayout::UNDEFINED);
+        let written = (
+            TRANSFER,
             vk::AccessFlags2::TRANSFER_WRITE,
             vk::ImageLayout::TRANSFER_DST_OPTIMAL,
         );
+        let read = (
+            TRANSFER,
+            vk::AccessFlags2::TRANSFER_READ,
+            vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+        );
+        let present = (
+            vk::PipelineStageFlags2::NONE,
+            vk::AccessFlags2::NONE,
+            vk::ImageLayout::PRESENT_SRC_KHR,
+        );
+        let layers = vk::ImageSubresourceLayers {
+            aspect_mask: vk::ImageAspectFlags::COLOR,
+            mip_level: 0,
+            base_array_layer: 0,
+            layer_count: 1,
+        };
         let cmd = self.cmd;
+        let deps = |barriers: &[vk::ImageMemoryBarrier2]| unsafe {
+            d.cmd_pipeline_barrier2(
+                cmd,
+                &vk::DependencyInfo::default().image_memory_barriers(barriers),
+            )
+        };
         unsafe {
             d.reset_command_buffer(cmd, vk::CommandBufferResetFlags::empty())
                 .vk("resetting the viewer's command buffer")?;
@@ -363,25 +448,14 @@ impl Presenter {
                     .flags(vk::CommandBufferUsageFlags::ONE_TIME_SUBMIT),
             )
             .vk("recording the present copy")?;
-            let to_dst = [barrier(
-                (
-                    vk::PipelineStageFlags2::COPY,
-                    vk::AccessFlags2::NONE,
-                    vk::ImageLayout::UNDEFINED,
-                ),
-                transfer,
-            )];
-            d.cmd_pipeline_barrier2(
-                cmd,
-                &vk::DependencyInfo::default().image_memory_barriers(&to_dst),
-            );
+            let target = small.map_or(window, |i| i.raw);
+            let mut first = vec![barrier(target, undefined, written)];
+            if small.is_some() {
+                first.push(barrier(window, undefined, written));
+            }
+            deps(&first);
             let region = vk::BufferImageCopy::default()
-                .image_subresource(vk::ImageSubresourceLayers {
-                    aspect_mask: vk::ImageAspectFlags::COLOR,
-                    mip_level: 0,
-                    base_array_layer: 0,
-                    layer_count: 1,
-                })
+                .image_subresource(layers)
                 .image_extent(vk::Extent3D {
                     width: w,
                     height: h,
@@ -390,22 +464,34 @@ impl Presenter {
             d.cmd_copy_buffer_to_image(
                 cmd,
                 staging.raw,
-                image,
+                target,
                 vk::ImageLayout::TRANSFER_DST_OPTIMAL,
                 &[region],
             );
-            let to_present = [barrier(
-                transfer,
-                (
-                    vk::PipelineStageFlags2::NONE,
-                    vk::AccessFlags2::NONE,
-                    vk::ImageLayout::PRESENT_SRC_KHR,
-                ),
-            )];
-            d.cmd_pipeline_barrier2(
-                cmd,
-                &vk::DependencyInfo::default().image_memory_barriers(&to_present),
-            );
+            if let Some(small) = small {
+                deps(&[barrier(small.raw, written, read)]);
+                let corner = |x: u32, y: u32| vk::Offset3D {
+                    x: x as i32,
+                    y: y as i32,
+                    z: 1,
+                };
+                let (ww, wh) = self.extent();
+                let blit = vk::ImageBlit::default()
+                    .src_subresource(layers)
+                    .src_offsets([vk::Offset3D::default(), corner(w, h)])
+                    .dst_subresource(layers)
+                    .dst_offsets([vk::Offset3D::default(), corner(ww, wh)]);
+                d.cmd_blit_image(
+                    cmd,
+                    small.raw,
+                    vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+                    window,
+                    vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+                    &[blit],
+                    vk::Filter::LINEAR,
+                );
+            }
+            deps(&[barrier(window, written, present)]);
             d.end_command_buffer(cmd).vk("recording the present copy")?;
         }
         Ok(())
@@ -419,7 +505,7 @@ impl Presenter {
         let cmd = self.cmd;
         let waits = [vk::SemaphoreSubmitInfo::default()
             .semaphore(self.acquired)
-            .stage_mask(vk::PipelineStageFlags2::COPY)];
+            .stage_mask(TRANSFER)];
         let signals = [vk::SemaphoreSubmitInfo::default()
             .semaphore(self.rendered[index as usize])
             .stage_mask(vk::PipelineStageFlags2::ALL_COMMANDS)];
@@ -457,6 +543,7 @@ impl Drop for Presenter {
         unsafe {
             let _ = d.device_wait_idle();
             self.staging = None;
+            self.small = None;
             for &s in &self.rendered {
                 d.destroy_semaphore(s, None);
             }

@@ -43,8 +43,9 @@ impl App {
                 })
                 .collect();
             format!(
-                "afrohair — {style} [{}] — {:.1} fps, frame {:.0} ms — GPU ms: {} — H: help",
+                "afrohair — {style} [{}] — {} — {:.1} fps, frame {:.0} ms — GPU ms: {} — H: help",
                 layers.join(" "),
+                super::quality::describe(s.level),
                 s.frames as f64 / secs,
                 s.cpu_ms / n,
                 passes.join(", ")
@@ -67,6 +68,7 @@ impl App {
         }
         *s = Stats {
             since: Some(now),
+            level: s.level,
             title: std::mem::take(&mut s.title),
             ..Stats::default()
         };

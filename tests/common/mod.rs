@@ -61,6 +61,7 @@ pub fn render(
         height: h,
         camera: camera.unwrap_or(style.camera),
         regenerate: false,
+        detail: afrohair::render::Detail::FULL,
     };
     renderer.render(&scene, &settings).expect("render").image
 }
@@ -126,7 +127,6 @@ pub fn check_golden(
     }
 }
 
-/// Linear-ish luminance of a pixel, 0..255.
 /// Mean FLIP error between two images of the same size (0: identical).
 pub fn flip_mean(a: &image::RgbaImage, b: &image::RgbaImage) -> f32 {
     let rgb = |i: &image::RgbaImage| image::DynamicImage::ImageRgba8(i.clone()).to_rgb8();
@@ -140,6 +140,7 @@ pub fn flip_mean(a: &image::RgbaImage, b: &image::RgbaImage) -> f32 {
     nv_flip::FlipPool::from_image(&e).mean()
 }
 
+/// Linear-ish luminance of a pixel, 0..255.
 pub fn luma(p: &image::Rgba<u8>) -> f32 {
     0.2126 * p[0] as f32 + 0.7152 * p[1] as f32 + 0.0722 * p[2] as f32
 }

@@ -132,11 +132,13 @@ impl Form for BraidLayer {
         braids.record_osm(pass.draw(), &self.buffers, target);
     }
     fn draw(&self, pass: &Pass, _style: &Style) {
-        let strays = self.strays.as_ref().map(|(b, n, w)| (b, *n, *w));
-        super::draw_strands(pass, strays, StrandGeometry::Ribbons);
+        if pass.detail.lod < super::NO_STRAYS_LOD {
+            let strays = self.strays.as_ref().map(|(b, n, w)| (b, *n, *w));
+            super::draw_strands(pass, strays, StrandGeometry::Ribbons);
+        }
         let cap = self.cap.as_ref().map(|(m, l)| (m, l));
         let braids = &pass.p.raster.braid_pass;
-        braids.record(pass.draw(), &self.buffers, cap);
+        braids.record(pass.draw(), &self.buffers, cap, pass.detail);
         if let Some(a) = &self.accessories {
             pass.p.raster.accessories.record(pass.draw(), a);
         }

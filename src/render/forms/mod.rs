@@ -16,6 +16,7 @@ pub use imported::ImportedLayer;
 pub use shells::ShellLayer;
 pub use straight::StraightLayer;
 
+use super::detail::Detail;
 use super::osm_pass::LightTarget;
 use super::pipelines::{ComputePasses, Pipelines};
 use super::scene::HeadModel;
@@ -50,6 +51,8 @@ pub struct Pass<'a> {
     pub cmd: vk::CommandBuffer,
     /// The frame's (or the light's) bindings.
     pub inputs: &'a FrameInputs<'a>,
+    /// How much geometry to draw (light passes draw it all).
+    pub detail: Detail,
 }
 
 impl<'a> Pass<'a> {
@@ -86,10 +89,11 @@ pub trait Form: Any + Send + Sync {
         draw_strands(pass, self.strands(), StrandGeometry::OpacityLayers(layers));
     }
     /// Draws it from the camera, lit, for `style`: strands as tubes for Lambert/Phong
-    /// (Fig. 6a), else as ribbons.
+    /// (Fig. 6a) at full detail, else as ribbons.
     fn draw(&self, pass: &Pass, style: &Style) {
+        // Tubes cost TUBE_SIDES ribbons each: below full detail, ribbons stand in.
         let geometry = match style.look.mode {
-            IlluminationMode::LambertPhong => StrandGeometry::Tubes,
+            IlluminationMode::LambertPhong if pass.detail == Detail::FULL => StrandGeometry::Tubes,
             _ => StrandGeometry::Ribbons,
         };
         draw_strands(pass, self.strands(), geometry);
@@ -98,9 +102,9 @@ pub trait Form: Any + Send + Sync {
     fn bytes_written(&self) -> u64 {
         0
     }
-    /// Picks what it draws for an eye at `eye` whose pixels span `pixel_angle` radians
-    /// (back-facing shells are skipped, distant ones drawn with fewer shells).
-    fn face(&self, _eye: glam::Vec3, _pixel_angle: f32) {}
+    /// Picks what it draws for an eye at `eye` whose pixels span `pixel_angle` radians, at
+    /// `detail` (back-facing shells are skipped, distant ones drawn with fewer shells).
+    fn face(&self, _eye: glam::Vec3, _pixel_angle: f32, _detail: Detail) {}
     /// Its generation pass's scope, if any.
     fn generation(&self) -> Option<&'static str> {
         self.scopes().0
@@ -111,10 +115,18 @@ pub trait Form: Any + Send + Sync {
     }
 }
 
+/// From this level of detail on, the stray hairs standing out of shells and locs are not
+/// drawn: millimetres long, they are under a pixel there, and each costs a strand.
+pub const NO_STRAYS_LOD: u32 = 2;
+
 /// Draws `strands` (buffer, count, width), where there are any, as `geometry` in `pass`.
 fn draw_strands(pass: &Pass, strands: Option<(&Buffer, u32, f32)>, geometry: StrandGeometry) {
     if let Some(strands) = strands {
-        pass.p.raster.strands.record(pass.draw(), strands, geometry);
+        let stride = pass.detail.strand_stride();
+        pass.p
+            .raster
+            .strands
+            .record(pass.draw(), strands, geometry, stride);
     }
 }
 

@@ -8,6 +8,7 @@ use crate::gpu::{Buffer, Gpu};
 use crate::model::curly::CurlyParams;
 use crate::model::frizz;
 use crate::model::scalp::Scalp;
+use crate::render::detail::Detail;
 use crate::render::osm_pass::LightTarget;
 use crate::render::pipelines::ComputePasses;
 use crate::render::shell_gen::ShellTextures;
@@ -77,7 +78,9 @@ impl Form for ShellLayer {
     }
     fn draw(&self, pass: &Pass, _style: &Style) {
         // The strays first: they are opaque, and the shells blend over them.
-        super::draw_strands(pass, self.strays(), StrandGeometry::Ribbons);
+        if pass.detail.lod < super::NO_STRAYS_LOD {
+            super::draw_strands(pass, self.strays(), StrandGeometry::Ribbons);
+        }
         let shells = &pass.p.raster.shells;
         shells.record(pass.draw(), &self.buffers, &self.textures);
     }
@@ -87,7 +90,7 @@ impl Form for ShellLayer {
             (crate::shared::SHELL_TEXELS as u64).pow(2) * self.textures.params.shells as u64;
         texels * 4 * 2 * 4 / 3
     }
-    fn face(&self, eye: glam::Vec3, pixel_angle: f32) {
-        self.buffers.face(eye, pixel_angle);
+    fn face(&self, eye: glam::Vec3, pixel_angle: f32, detail: Detail) {
+        self.buffers.face(eye, pixel_angle, detail);
     }
 }
