@@ -3,6 +3,7 @@
 use crate::error::Result;
 use crate::gpu::{Binding, Bound, Buffer, Gpu, MemoryLocation, Pipeline};
 use crate::model::braids::{samples_for, CurveKind, CurveParams, EndStyle, Spine};
+use crate::render::detail::Detail;
 use crate::shared::*;
 use ash::vk;
 
@@ -54,9 +55,13 @@ pub struct BraidBuffers {
     pub index_count: u32,
     /// Triangles (the last ring of each wisp makes degenerate ones, not counted).
     pub triangles: u64,
-    /// Coarser meshes over the same vertices, for levels of detail 1 and 2 (see
-    /// [`coarse_indices`]): the index buffer and its count.
-    pub coarse: Vec<(Buffer, u32)>,
+    /// Coarser meshes over the same vertices (see [`coarse_indices`]): (one ring in
+    /// `along`, one vertex in `around`), the index buffer and its count.
+    pub coarse: Vec<((u32, u32), Buffer, u32)>,
+    /// Spacing of the rings along a wisp, m.
+    pub ring_m: f32,
+    /// A wisp's diameter, m.
+    pub wisp_m: f32,
     /// The coarsest level: a tube along each spine in place of its wisps (its `coarse[0]`
     /// draws it with four sides).
     pub tube: Option<Box<BraidBuffers>>,
@@ -138,12 +143,14 @@ impl BraidBuffers {
                     &indices,
                     vk::BufferUsageFlags::INDEX_BUFFER,
                 )?;
-                Ok((buffer, indices.len() as u32))
+                Ok(((along, around), buffer, indices.len() as u32))
             })
             .collect::<Result<Vec<_>>>()?;
         Ok(BraidBuffers {
             coarse,
             tube: None,
+            ring_m: curve.period() / rings,
+            wisp_m: 2.0 * curve.wisp_radius,
             spines: Buffer::with_data(gpu, "braid spines", &points, storage)?,
             records: Buffer::with_data(gpu, "braid records", &records, storage)?,
             vertices: Buffer::new(
@@ -185,6 +192,37 @@ impl BraidBuffers {
         })
     }
 
+    /// What to draw at `detail` where a pixel spans `pixel_m` metres at the hair: the
+    /// mesh (the wisps, or the tubes at the last level), its index buffer and count. Rings
+    /// closer than a pixel's [`RINGS_PER_PIXEL`]th, and sides on wisps under
+    /// [`SQUARE_WISP_PIXELS`] across, are left out; each level of detail leaves out more.
+    pub fn pick(&self, detail: Detail, pixel_m: f32) -> (&BraidBuffers, vk::Buffer, u32) {
+        if detail.lod >= Detail::MAX_LOD {
+            if let Some(tube) = &self.tube {
+                let (_, b, n) = &tube.coarse[0];
+                return (tube, b.raw, *n);
+            }
+        }
+        let level = LEVELS[(detail.lod as usize).min(LEVELS.len() - 1)];
+        // By pixel size alone at most every second ring: fewer changes the wisps' sheen.
+        let by_size = (pixel_m / (RINGS_PER_PIXEL * self.ring_m)).floor() as u32;
+        let along = by_size.min(MAX_ALONG_BY_SIZE).max(level.0);
+        let around = match self.wisp_m < SQUARE_WISP_PIXELS * pixel_m {
+            true => 2,
+            false => level.1,
+        };
+        // The coarsest mesh that keeps at least what is asked for.
+        let best = self
+            .coarse
+            .iter()
+            .filter(|((a, r), _, _)| *a <= along && *r <= around)
+            .max_by_key(|((a, r), _, _)| a * r);
+        match best {
+            Some((_, b, n)) => (self, b.raw, *n),
+            None => (self, self.indices.raw, self.index_count),
+        }
+    }
+
     /// Bytes the extrusion writes (its tubes' too).
     pub fn bytes_written(&self) -> u64 {
         let tube = self.tube.as_ref().map_or(0, |t| t.bytes_written());
@@ -192,10 +230,23 @@ impl BraidBuffers {
     }
 }
 
-/// Levels of detail 1 and 2: (one ring in this many along a wisp, one vertex in this many
-/// around it). Level 1 halves the rings; 2 keeps a third and squares the wisps (four sides
-/// of eight), which at a pixel or two across shows no facets.
-const COARSE: [(u32, u32); 2] = [(2, 1), (3, 2)];
+/// The coarser meshes: (one ring in this many along a wisp, one vertex in this many around
+/// it). Four sides of eight show no facets on a wisp a pixel or two across.
+const COARSE: [(u32, u32); 4] = [(2, 1), (3, 1), (3, 2), (6, 2)];
+
+/// What each level of detail keeps at most: (one ring in `along`, one vertex in `around`).
+const LEVELS: [(u32, u32); 3] = [(1, 1), (2, 1), (3, 2)];
+
+/// Rings per pixel (or light-map texel) kept along a wisp: closer rings than this make no
+/// difference to a pixel's coverage or shading.
+const RINGS_PER_PIXEL: f32 = 1.0;
+
+/// Below this many pixels across, a wisp is drawn with four sides.
+const SQUARE_WISP_PIXELS: f32 = 1.5;
+
+/// The most rings a full-detail frame leaves out for the pixel size: one in two. Beyond
+/// that the facets' highlights turn the braids grainy and light (at 320×240).
+const MAX_ALONG_BY_SIZE: u32 = 2;
 
 /// The coarsest level's tubes: every ring, four sides.
 const TUBE_COARSE: [(u32, u32); 1] = [(1, 2)];

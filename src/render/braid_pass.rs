@@ -58,28 +58,24 @@ impl BraidPass {
         })
     }
 
-    /// Draws the wisps into one of the light's maps.
-    pub fn record_osm(&self, d: Draw, braids: &BraidBuffers, target: LightTarget) {
+    /// Draws the wisps into one of the light's maps, of texels `texel_m` metres wide.
+    pub fn record_osm(&self, d: Draw, braids: &BraidBuffers, target: LightTarget, texel_m: f32) {
         let Draw { gpu, cmd, frame } = d;
         self.light.get(target).bind(cmd, &frame.bound());
-        Self::draw_wisps(gpu, cmd, braids, Detail::FULL);
+        Self::draw_wisps(gpu, cmd, braids, Detail::FULL, texel_m);
     }
 
-    /// Draws the wisps, through the coarser index buffers below full detail.
-    fn draw_wisps(gpu: &Gpu, cmd: vk::CommandBuffer, braids: &BraidBuffers, detail: Detail) {
+    /// Draws the wisps, as [`BraidBuffers::pick`] picks for `detail` and pixels of
+    /// `pixel_m` metres.
+    fn draw_wisps(
+        gpu: &Gpu,
+        cmd: vk::CommandBuffer,
+        braids: &BraidBuffers,
+        detail: Detail,
+        pixel_m: f32,
+    ) {
         let d = &gpu.device;
-        // The tubes at the coarsest level; else the wisps, through their coarser indices.
-        let (mesh, level) = match (&braids.tube, detail.lod) {
-            (Some(tube), l) if l >= Detail::MAX_LOD => (&**tube, 1),
-            (_, l) => (braids, l.min(braids.coarse.len() as u32)),
-        };
-        let (indices, count) = match level.checked_sub(1) {
-            Some(i) => {
-                let (b, n) = &mesh.coarse[i as usize];
-                (b.raw, *n)
-            }
-            None => (mesh.indices.raw, mesh.index_count),
-        };
+        let (mesh, indices, count) = braids.pick(detail, pixel_m);
         unsafe {
             d.cmd_bind_vertex_buffers(cmd, 0, &[mesh.vertices.raw], &[0]);
             d.cmd_bind_index_buffer(cmd, indices, 0, vk::IndexType::UINT32);
@@ -87,13 +83,14 @@ impl BraidPass {
         }
     }
 
-    /// Draws the cap, then the braids at `detail`.
+    /// Draws the cap, then the braids at `detail`, for pixels of `pixel_m` metres.
     pub fn record(
         &self,
         d: Draw,
         braids: &BraidBuffers,
         cap: Option<(&ShellMeshBuffers, &CapLayout)>,
         detail: Detail,
+        pixel_m: f32,
     ) {
         let Draw { gpu, cmd, frame } = d;
         let bound = frame.bound();
@@ -103,6 +100,6 @@ impl BraidPass {
             mesh.draw(gpu, cmd, 1);
         }
         self.braids.bind(cmd, &bound);
-        Self::draw_wisps(gpu, cmd, braids, detail);
+        Self::draw_wisps(gpu, cmd, braids, detail, pixel_m);
     }
 }

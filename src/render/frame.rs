@@ -259,7 +259,8 @@ impl Renderer {
                 raster.head.record(d, &scene.head_buffers, settings.detail);
                 unsafe { gpu.device.cmd_end_rendering(cmd) };
             });
-            record_camera(profiler, cmd, scene, &p, &frame, &targets, settings.detail);
+            let view = (settings.detail, pixel_at_hair(scene, settings));
+            record_camera(profiler, cmd, scene, &p, &frame, &targets, view);
             profiler.pass(cmd, "resolve", |_| targets.resolve(&gpu, cmd, bg));
             profiler.pass(cmd, "readback", |_| targets.read_back(&gpu, cmd))
         })?;
@@ -280,6 +281,18 @@ impl Renderer {
             gpu_bytes,
         })
     }
+}
+
+/// How far in front of the camera's target the hair nearest the eye can be, m at head
+/// scale 1: the cranium's radius and a few centimetres of hair.
+const NEAREST_HAIR_M: f32 = 0.15;
+
+/// About how wide a pixel of `settings`' view is at the hair nearest the eye, m (at least
+/// a tenth of a metre away).
+fn pixel_at_hair(scene: &PreparedScene, settings: &RenderSettings) -> f32 {
+    let c = &settings.camera;
+    let nearest = (c.distance - NEAREST_HAIR_M * scene.style.head.scale).max(0.1);
+    c.pixel_angle(settings.height) * nearest
 }
 
 /// One timed pass per generation pass, over all the layers that have it.
@@ -311,7 +324,7 @@ fn record_camera(
     p: &Pipelines,
     inputs: &FrameInputs,
     targets: &FrameTargets,
-    detail: Detail,
+    (detail, pixel_m): (Detail, f32),
 ) {
     let bg = scene.style.look.background;
     for &name in forms::CAMERA {
@@ -326,6 +339,7 @@ fn record_camera(
                 cmd,
                 inputs,
                 detail,
+                pixel_m,
             };
             for f in scene.forms().filter(of_pass) {
                 f.draw(&pass, &scene.style);

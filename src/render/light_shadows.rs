@@ -135,7 +135,14 @@ impl LightShadows {
             let depth_frames: Vec<&Buffer> = frames.by_ref().take(d.lights() as usize).collect();
             d.record(gpu, cmd, |light| {
                 let inputs = blank_inputs(depth_frames[light as usize]);
-                record_hair(cmd, passes, scene, &inputs, LightTarget::Depth)
+                record_hair(
+                    cmd,
+                    passes,
+                    scene,
+                    &inputs,
+                    LightTarget::Depth,
+                    d.resolution,
+                )
             });
         }
         if let Some(t) = &self.slices {
@@ -159,6 +166,7 @@ impl LightShadows {
                             cmd,
                             inputs: &inputs,
                             detail: Detail::FULL,
+                            pixel_m: texel_m(t.resolution),
                         };
                         for f in scene.forms() {
                             f.draw_light_layers(&pass, layers);
@@ -167,7 +175,14 @@ impl LightShadows {
                     continue;
                 }
                 t.record_pass(gpu, cmd, pass as u32, || {
-                    record_hair(cmd, passes, scene, &inputs, LightTarget::Slices)
+                    record_hair(
+                        cmd,
+                        passes,
+                        scene,
+                        &inputs,
+                        LightTarget::Slices,
+                        t.resolution,
+                    )
                 });
             }
         }
@@ -198,6 +213,13 @@ pub(super) struct FrameMaps {
     pub(super) depth_sampler: vk::Sampler,
 }
 
+/// What a light's map `resolution` texels wide resolves, m: two texels (the maps span
+/// the sphere of LIGHT_RADIUS around the head), as they are looked up filtered and their
+/// slices are centimetres deep.
+fn texel_m(resolution: u32) -> f32 {
+    2.0 * 2.0 * super::uniforms::LIGHT_RADIUS / resolution.max(1) as f32
+}
+
 /// Every form of hair in `scene` drawn into one of the light's maps, in the camera's
 /// order of forms.
 pub(super) fn record_hair(
@@ -206,12 +228,14 @@ pub(super) fn record_hair(
     scene: &PreparedScene,
     inputs: &FrameInputs,
     target: LightTarget,
+    resolution: u32,
 ) {
     let pass = Pass {
         p: passes,
         cmd,
         inputs,
         detail: Detail::FULL,
+        pixel_m: texel_m(resolution),
     };
     for &name in forms::CAMERA {
         for f in scene.forms().filter(|f| f.camera() == name) {

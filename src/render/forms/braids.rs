@@ -129,7 +129,7 @@ impl Form for BraidLayer {
         let strays = self.strays.as_ref().map(|(b, n, w)| (b, *n, *w));
         super::draw_strands(pass, strays, geometry);
         let braids = &pass.p.raster.braid_pass;
-        braids.record_osm(pass.draw(), &self.buffers, target);
+        braids.record_osm(pass.draw(), &self.buffers, target, pass.pixel_m);
     }
     fn draw(&self, pass: &Pass, _style: &Style) {
         if pass.detail.lod < super::NO_STRAYS_LOD {
@@ -138,7 +138,7 @@ impl Form for BraidLayer {
         }
         let cap = self.cap.as_ref().map(|(m, l)| (m, l));
         let braids = &pass.p.raster.braid_pass;
-        braids.record(pass.draw(), &self.buffers, cap, pass.detail);
+        braids.record(pass.draw(), &self.buffers, cap, pass.detail, pass.pixel_m);
         if let Some(a) = &self.accessories {
             pass.p.raster.accessories.record(pass.draw(), a);
         }

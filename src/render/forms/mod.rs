@@ -53,6 +53,9 @@ pub struct Pass<'a> {
     pub inputs: &'a FrameInputs<'a>,
     /// How much geometry to draw (light passes draw it all).
     pub detail: Detail,
+    /// About how wide a pixel (or a light map's texel) is at the hair nearest the eye, m:
+    /// what screen-size levels of detail go by.
+    pub pixel_m: f32,
 }
 
 impl<'a> Pass<'a> {
