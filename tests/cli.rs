@@ -181,7 +181,6 @@ fn bench_reports_passes_floors_and_json() {
             "opacity shadow maps",
             "head",
             "strands",
-            "resolve",
             "readback"
         ]
     );
@@ -209,7 +208,7 @@ fn bench_reports_passes_floors_and_json() {
     let complete = entries(&t["traceEvents"])
         .filter(|e| e["ph"] == "X")
         .count();
-    assert_eq!(complete, 2 * 6, "six passes in each of two frames");
+    assert_eq!(complete, 2 * 5, "five passes in each of two frames");
 }
 
 #[test]

@@ -1,6 +1,7 @@
 //! The frame: orders the passes over a prepared scene, and reads the image back.
 //!
-//! generation (compute) → light maps → head → strands → coils → braids → shells → resolve → readback
+//! generation (compute) → light maps → head → strands → coils → braids → shells (the last
+//! of these resolves the samples) → readback
 
 use super::camera::Camera;
 use super::detail::Detail;
@@ -249,8 +250,12 @@ impl Renderer {
                 });
             }
             targets.to_attachments(&gpu, cmd);
+            // The last camera pass resolves the samples as it ends: a pass of its own would
+            // load and store every sample again (lavapipe: 50 ms at 640×360).
+            let last = last_camera_pass(scene);
             profiler.pass(cmd, "head", |_| {
-                targets.begin(&gpu, cmd, vk::AttachmentLoadOp::CLEAR, false, bg);
+                let resolve = last.is_none();
+                targets.begin(&gpu, cmd, vk::AttachmentLoadOp::CLEAR, resolve, bg);
                 let d = Draw {
                     gpu: &gpu,
                     cmd,
@@ -260,8 +265,7 @@ impl Renderer {
                 unsafe { gpu.device.cmd_end_rendering(cmd) };
             });
             let view = (settings.detail, pixel_at_hair(scene, settings));
-            record_camera(profiler, cmd, scene, &p, &frame, &targets, view);
-            profiler.pass(cmd, "resolve", |_| targets.resolve(&gpu, cmd, bg));
+            record_camera(profiler, cmd, scene, &p, &frame, &targets, (view, last));
             profiler.pass(cmd, "readback", |_| targets.read_back(&gpu, cmd))
         })?;
         scene.generated.store(true, Ordering::Release);
@@ -315,8 +319,18 @@ fn record_generation(
     }
 }
 
+/// The last camera pass after the head's that draws anything in `scene` (it resolves the
+/// frame's samples); `None` when only the head is drawn.
+fn last_camera_pass(scene: &PreparedScene) -> Option<&'static str> {
+    forms::CAMERA
+        .iter()
+        .rev()
+        .find(|&&name| scene.forms().any(|f| f.camera() == name))
+        .copied()
+}
+
 /// One timed pass per camera pass, over all the layers drawn in it, onto what the head's
-/// pass drew.
+/// pass drew; pass `last` resolves the samples.
 fn record_camera(
     profiler: &mut Profiler,
     cmd: vk::CommandBuffer,
@@ -324,7 +338,7 @@ fn record_camera(
     p: &Pipelines,
     inputs: &FrameInputs,
     targets: &FrameTargets,
-    (detail, pixel_m): (Detail, f32),
+    ((detail, pixel_m), last): ((Detail, f32), Option<&str>),
 ) {
     let bg = scene.style.look.background;
     for &name in forms::CAMERA {
@@ -333,7 +347,8 @@ fn record_camera(
             continue;
         }
         profiler.pass(cmd, name, |_| {
-            targets.begin(p.gpu, cmd, vk::AttachmentLoadOp::LOAD, false, bg);
+            let resolve = last == Some(name);
+            targets.begin(p.gpu, cmd, vk::AttachmentLoadOp::LOAD, resolve, bg);
             let pass = Pass {
                 p,
                 cmd,

@@ -234,14 +234,6 @@ impl FrameTargets {
         gpu::begin_rendering(gpu, cmd, &info);
     }
 
-    /// Resolves the multisampled colour (where it is) in a rendering pass of its own.
-    pub(super) fn resolve(&self, gpu: &Gpu, cmd: vk::CommandBuffer, background: glam::Vec3) {
-        if self.resolves() {
-            self.begin(gpu, cmd, vk::AttachmentLoadOp::LOAD, true, background);
-            unsafe { gpu.device.cmd_end_rendering(cmd) };
-        }
-    }
-
     /// Copies the final colour into a host buffer.
     pub(super) fn read_back(&self, gpu: &Gpu, cmd: vk::CommandBuffer) -> Result<Buffer> {
         let src = if self.resolves() {
