@@ -430,7 +430,7 @@ impl App {
         // Moving: the view changed since the last frame, or a drag or a new scene may be
         // about to change it again.
         let moving = changed || self.drag.is_some() || self.shown_camera != Some(self.camera);
-        let level = self.governor.level();
+        let level = self.governor.pick(moving);
         if !moving && level == 0 && self.stats.level == 0 && self.options.frames.is_none() {
             // At rest and refined: the window shows the full-quality frame already.
             std::thread::sleep(Duration::from_millis(10));

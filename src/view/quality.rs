@@ -74,6 +74,9 @@ pub struct Governor {
     cost: [Option<f64>; LADDER.len()],
     /// How many moving frames were drawn at each rung.
     held: [u64; LADDER.len()],
+    /// The rung of the last moving frame: where the next movement starts from, not from
+    /// wherever refining had got to.
+    moving_level: usize,
 }
 
 impl Governor {
@@ -84,7 +87,17 @@ impl Governor {
             level: start.min(COARSEST),
             cost: [None; LADDER.len()],
             held: [0; LADDER.len()],
+            moving_level: start.min(COARSEST),
         }
+    }
+
+    /// The rung for the next frame, now that it is known whether the view moves: a view
+    /// that starts moving again goes back at once to the rung its last movement held.
+    pub fn pick(&mut self, moving: bool) -> usize {
+        if moving {
+            self.level = self.level.max(self.moving_level);
+        }
+        self.level
     }
 
     /// The rung for the next frame.
@@ -108,6 +121,7 @@ impl Governor {
             return;
         }
         self.held[level] += 1;
+        self.moving_level = level;
         let cost = self.cost[level].unwrap_or(seconds);
         self.level = if cost > self.budget && level < COARSEST {
             // Two rungs at once when far over: each rung is roughly a 1.5× step.
@@ -181,6 +195,20 @@ mod tests {
         assert!(g.refined());
         g.frame(0, 5.0, false);
         assert!(g.refined());
+    }
+
+    #[test]
+    fn moving_again_starts_from_the_rung_the_last_movement_held() {
+        let mut g = Governor::new(10.0, 5);
+        g.frame(5, 0.09, true);
+        assert_eq!(g.level(), 5);
+        for _ in 0..5 {
+            let l = g.pick(false);
+            g.frame(l, 1.0, false);
+        }
+        assert_eq!(g.level(), 0);
+        // A drag begins: not a multi-second full-quality frame first.
+        assert_eq!(g.pick(true), 5);
     }
 
     #[test]
