@@ -163,3 +163,47 @@ impl Drop for Buffer {
         }
     }
 }
+
+/// A triangle mesh in two host-written buffers, vertices and 32-bit indices, drawn whole.
+pub struct IndexedMesh {
+    vertices: Buffer,
+    indices: Buffer,
+    /// Indices drawn.
+    pub index_count: u32,
+}
+
+impl IndexedMesh {
+    /// Uploads `vertices` and `indices`, named `name` for debuggers.
+    pub fn new<V: Copy>(
+        gpu: &Gpu,
+        name: &str,
+        vertices: &[V],
+        indices: &[u32],
+    ) -> Result<IndexedMesh> {
+        Ok(IndexedMesh {
+            vertices: Buffer::with_data(
+                gpu,
+                &format!("{name} vertices"),
+                vertices,
+                vk::BufferUsageFlags::VERTEX_BUFFER,
+            )?,
+            indices: Buffer::with_data(
+                gpu,
+                &format!("{name} indices"),
+                indices,
+                vk::BufferUsageFlags::INDEX_BUFFER,
+            )?,
+            index_count: indices.len() as u32,
+        })
+    }
+
+    /// Binds it as vertex stream 0 and draws every triangle once.
+    pub fn draw(&self, gpu: &Gpu, cmd: vk::CommandBuffer) {
+        let d = &gpu.device;
+        unsafe {
+            d.cmd_bind_vertex_buffers(cmd, 0, &[self.vertices.raw], &[0]);
+            d.cmd_bind_index_buffer(cmd, self.indices.raw, 0, vk::IndexType::UINT32);
+            d.cmd_draw_indexed(cmd, self.index_count, 1, 0, 0, 0);
+        }
+    }
+}

@@ -5,9 +5,8 @@
 
 use super::targets::{Draw, RasterTargets};
 use crate::error::Result;
-use crate::gpu::{Buffer, Gpu, Pipeline};
+use crate::gpu::{Gpu, IndexedMesh, Pipeline};
 use crate::model::accessories::AccessoryMesh;
-use ash::vk;
 
 /// The accessory pipelines.
 pub struct AccessoryPass {
@@ -15,12 +14,7 @@ pub struct AccessoryPass {
 }
 
 /// A layer's accessories on the GPU.
-pub struct AccessoryBuffers {
-    vertices: Buffer,
-    indices: Buffer,
-    /// Indices drawn.
-    pub index_count: u32,
-}
+pub struct AccessoryBuffers(IndexedMesh);
 
 impl AccessoryBuffers {
     /// Uploads `mesh`; `None` when it is empty.
@@ -28,21 +22,8 @@ impl AccessoryBuffers {
         if mesh.indices.is_empty() {
             return Ok(None);
         }
-        Ok(Some(AccessoryBuffers {
-            vertices: Buffer::with_data(
-                gpu,
-                "accessory vertices",
-                &mesh.vertices,
-                vk::BufferUsageFlags::VERTEX_BUFFER,
-            )?,
-            indices: Buffer::with_data(
-                gpu,
-                "accessory indices",
-                &mesh.indices,
-                vk::BufferUsageFlags::INDEX_BUFFER,
-            )?,
-            index_count: mesh.indices.len() as u32,
-        }))
+        let m = IndexedMesh::new(gpu, "accessory", &mesh.vertices, &mesh.indices)?;
+        Ok(Some(AccessoryBuffers(m)))
     }
 }
 
@@ -59,18 +40,9 @@ impl AccessoryPass {
         })
     }
 
-    fn draw_mesh(gpu: &Gpu, cmd: vk::CommandBuffer, a: &AccessoryBuffers) {
-        let d = &gpu.device;
-        unsafe {
-            d.cmd_bind_vertex_buffers(cmd, 0, &[a.vertices.raw], &[0]);
-            d.cmd_bind_index_buffer(cmd, a.indices.raw, 0, vk::IndexType::UINT32);
-            d.cmd_draw_indexed(cmd, a.index_count, 1, 0, 0, 0);
-        }
-    }
-
     /// Draws them from the camera, lit.
     pub fn record(&self, d: Draw, a: &AccessoryBuffers) {
         self.camera.bind(d.cmd, &d.frame.bound());
-        Self::draw_mesh(d.gpu, d.cmd, a);
+        a.0.draw(d.gpu, d.cmd);
     }
 }

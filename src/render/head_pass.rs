@@ -4,54 +4,30 @@ use super::detail::Detail;
 use super::scene::HeadModel;
 use super::targets::{Draw, RasterTargets};
 use crate::error::Result;
-use crate::gpu::{Buffer, Gpu, Pipeline};
+use crate::gpu::{Gpu, IndexedMesh, Pipeline};
 use crate::model::head::Mesh;
-use ash::vk;
 
 /// The head pipeline.
 pub struct HeadPass {
     pipeline: Pipeline,
 }
 
-/// One mesh of the head on the GPU.
-struct HeadMesh {
-    vertices: Buffer,
-    indices: Buffer,
-    index_count: u32,
-}
-
-impl HeadMesh {
-    /// Uploads `m`, with the hairline mask in each position's w.
-    fn new(gpu: &Gpu, m: &Mesh, mask: &[f32]) -> Result<HeadMesh> {
-        let vertices: Vec<[f32; 8]> = (0..m.positions.len())
-            .map(|i| {
-                let (p, n) = (m.positions[i], m.normals[i]);
-                let surface = m.surface.get(i).copied().unwrap_or(0.0);
-                [p.x, p.y, p.z, mask[i], n.x, n.y, n.z, surface]
-            })
-            .collect();
-        Ok(HeadMesh {
-            vertices: Buffer::with_data(
-                gpu,
-                "head vertices",
-                &vertices,
-                vk::BufferUsageFlags::VERTEX_BUFFER,
-            )?,
-            indices: Buffer::with_data(
-                gpu,
-                "head indices",
-                &m.indices,
-                vk::BufferUsageFlags::INDEX_BUFFER,
-            )?,
-            index_count: m.indices.len() as u32,
+/// Uploads `m` as the head pass draws it, with the hairline mask in each position's w.
+fn head_mesh(gpu: &Gpu, m: &Mesh, mask: &[f32]) -> Result<IndexedMesh> {
+    let vertices: Vec<[f32; 8]> = (0..m.positions.len())
+        .map(|i| {
+            let (p, n) = (m.positions[i], m.normals[i]);
+            let surface = m.surface.get(i).copied().unwrap_or(0.0);
+            [p.x, p.y, p.z, mask[i], n.x, n.y, n.z, surface]
         })
-    }
+        .collect();
+    IndexedMesh::new(gpu, "head", &vertices, &m.indices)
 }
 
 /// The head on the GPU: its mesh, and the coarse one drawn below full detail.
 pub struct HeadBuffers {
-    full: HeadMesh,
-    coarse: HeadMesh,
+    full: IndexedMesh,
+    coarse: IndexedMesh,
 }
 
 impl HeadBuffers {
@@ -60,8 +36,8 @@ impl HeadBuffers {
     pub fn new(gpu: &Gpu, model: &HeadModel, mask: &[f32]) -> Result<HeadBuffers> {
         let coarse = &model.coarse;
         Ok(HeadBuffers {
-            full: HeadMesh::new(gpu, &model.mesh, mask)?,
-            coarse: HeadMesh::new(gpu, &coarse.mesh, &coarse.average(mask))?,
+            full: head_mesh(gpu, &model.mesh, mask)?,
+            coarse: head_mesh(gpu, &coarse.mesh, &coarse.average(mask))?,
         })
     }
 }
@@ -87,13 +63,6 @@ impl HeadPass {
             _ => &head.coarse,
         };
         self.pipeline.bind(cmd, &frame.bound());
-        unsafe {
-            gpu.device
-                .cmd_bind_vertex_buffers(cmd, 0, &[head.vertices.raw], &[0]);
-            gpu.device
-                .cmd_bind_index_buffer(cmd, head.indices.raw, 0, vk::IndexType::UINT32);
-            gpu.device
-                .cmd_draw_indexed(cmd, head.index_count, 1, 0, 0, 0);
-        }
+        head.draw(gpu, cmd);
     }
 }

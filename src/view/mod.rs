@@ -223,9 +223,7 @@ impl App {
         let mut watched = vec![options.glsl_dir.clone()];
         watched.extend(options.style_file.clone());
         let renderer = Renderer::new(gpu)?;
-        let fast = (renderer.samples() != vk::SampleCountFlags::TYPE_1)
-            .then(|| Renderer::with_samples(gpu, 1))
-            .transpose()?;
+        let fast = one_sample(gpu, &renderer)?;
         let cpu = gpu.info.device_type == vk::PhysicalDeviceType::CPU;
         let fps = options.target_fps.unwrap_or(if cpu { 10.0 } else { 60.0 });
         // A CPU device starts at the coarsest rung and works up; a GPU at full quality.
@@ -330,9 +328,7 @@ impl App {
         let gpu = GpuShared::new(&self.options.gpu)?;
         self.renderer = Renderer::new(&gpu)?;
         self.fast = None;
-        self.fast = (self.renderer.samples() != vk::SampleCountFlags::TYPE_1)
-            .then(|| Renderer::with_samples(&gpu, 1))
-            .transpose()?;
+        self.fast = one_sample(&gpu, &self.renderer)?;
         self.gpu = gpu;
         if let Some(window) = &self.window {
             let size = window.inner_size();
@@ -375,14 +371,10 @@ impl App {
                 Ok(map) => {
                     let stages = map.len();
                     crate::gpu::shaders::set_overrides(map);
-                    let renderers = Renderer::new(&self.gpu).and_then(|r| {
-                        let fast = (r.samples() != vk::SampleCountFlags::TYPE_1)
-                            .then(|| Renderer::with_samples(&self.gpu, 1))
-                            .transpose()?;
-                        Ok((r, fast))
-                    });
+                    let renderers =
+                        Renderer::new(&self.gpu).and_then(|r| Ok((one_sample(&self.gpu, &r)?, r)));
                     match renderers {
-                        Ok((r, fast)) => {
+                        Ok((fast, r)) => {
                             self.renderer = r;
                             self.fast = fast;
                             self.error = None;
@@ -659,6 +651,14 @@ fn start_from_sources(glsl: &std::path::Path) {
         }
         Err(e) => log::warn!("using the built-in shaders; {}:\n{e}", glsl.display()),
     }
+}
+
+/// The one-sample renderer of the coarser quality rungs, beside `full`; `None` where
+/// `full` has one sample already (a device without MSAA).
+fn one_sample(gpu: &Gpu, full: &Renderer) -> Result<Option<Renderer>> {
+    (full.samples() != vk::SampleCountFlags::TYPE_1)
+        .then(|| Renderer::with_samples(gpu, 1))
+        .transpose()
 }
 
 /// This process's resident set size in bytes (Linux; 0 elsewhere).

@@ -105,11 +105,6 @@ impl Governor {
         self.level
     }
 
-    /// Whether the next frame is the full-quality one.
-    pub fn refined(&self) -> bool {
-        self.level == 0
-    }
-
     /// Records that a frame at rung `level` took `seconds`, with the view `moving` (it
     /// changed since the frame before, or a drag is under way), and picks the next rung.
     pub fn frame(&mut self, level: usize, seconds: f64, moving: bool) {
@@ -192,9 +187,9 @@ mod tests {
             g.frame(g.level(), 5.0, false);
             assert_eq!(g.level(), expected);
         }
-        assert!(g.refined());
+        assert_eq!(g.level(), 0);
         g.frame(0, 5.0, false);
-        assert!(g.refined());
+        assert_eq!(g.level(), 0);
     }
 
     #[test]
