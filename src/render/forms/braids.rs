@@ -125,9 +125,8 @@ impl Form for BraidLayer {
         compute.braid_extrude.record(gpu, cmd, &self.buffers);
     }
     fn draw_light(&self, pass: &Pass, target: LightTarget) {
-        let geometry = super::light_strands(target);
         let strays = self.strays.as_ref().map(|(b, n, w)| (b, *n, *w));
-        super::draw_strands(pass, strays, geometry);
+        super::draw_light_strands(pass, strays, target);
         let braids = &pass.p.raster.braid_pass;
         braids.record_osm(pass.draw(), &self.buffers, target, pass.pixel_m);
     }

@@ -71,8 +71,7 @@ impl Form for ShellLayer {
         compute.shell_gen.record(gpu, cmd, &self.textures);
     }
     fn draw_light(&self, pass: &Pass, target: LightTarget) {
-        let geometry = super::light_strands(target);
-        super::draw_strands(pass, self.strays(), geometry);
+        super::draw_light_strands(pass, self.strays(), target);
         let shells = &pass.p.raster.shells;
         shells.record_osm(pass.draw(), &self.buffers, &self.textures, target);
     }
