@@ -637,3 +637,38 @@ fn head_picks_a_built_in_bust_and_refuses_unknown_names() {
         "female, male, procedural",
     );
 }
+
+#[test]
+fn export_writes_the_formats_asked_for_and_refuses_unknown_ones() {
+    let dir = tmp("export-curly");
+    let _ = std::fs::remove_dir_all(&dir);
+    let o = afrohair_at("export --style curly --out", &dir, "--format glb,usd");
+    assert!(o.status.success(), "{}", stderr(&o));
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    // Nothing half-written left beside them.
+    assert_eq!(names, ["hair.usda", "meshes.glb", "textures"]);
+    let log = stderr(&o);
+    assert!(
+        log.contains("meshes.glb") && log.contains("glTF binary"),
+        "{log}"
+    );
+
+    let o = afrohair_at("export --style curly --out", &dir, "--format fbx");
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(
+        e.contains("fbx") && e.contains("glb") && e.contains("usd"),
+        "{e}"
+    );
+
+    // A folder that cannot be made: under a file.
+    let file = tmp("export-not-a-folder");
+    std::fs::write(&file, b"x").unwrap();
+    let o = afrohair_at("export --style straight --out", &file.join("sub"), "");
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("export-not-a-folder"), "{}", stderr(&o));
+}

@@ -3,8 +3,9 @@
 
 mod common;
 
-use afrohair::interchange::export::{export, strands_of};
+use afrohair::interchange::export::{export, strands_of, Format};
 use afrohair::interchange::hair_file::{HairModel, HEADER_BYTES};
+use afrohair::interchange::scene::{gather, PartKind, EXPORT_SHELLS};
 use afrohair::render::Renderer;
 use afrohair::style::presets::preset;
 use afrohair::style::{Hair, HairLayer, ImportedHair};
@@ -56,7 +57,11 @@ fn hair_file_header_follows_the_published_layout() {
     );
     assert_eq!(u32_at(16), 2, "default segments");
     assert_eq!(f32_at(20), 0.1, "default thickness");
-    assert_eq!(f32_at(24), 1.0, "default transparency");
+    assert_eq!(
+        f32_at(24),
+        0.0,
+        "default transparency: 0 is opaque in the format"
+    );
     assert_eq!([f32_at(28), f32_at(32), f32_at(36)], [0.1, 0.2, 0.3]);
     assert_eq!(&bytes[40..50], b"test model");
     assert_eq!(bytes[50], 0, "information is NUL-terminated");
@@ -143,45 +148,172 @@ fn exported_strands_import_back_to_the_same_picture() {
     assert!(changed * 8 < hair, "{changed} of {hair} hair pixels differ");
 }
 
+/// Exports `style` in `formats` into a fresh folder; returns it and the files' names.
+fn export_style(
+    name: &str,
+    formats: &[Format],
+) -> (
+    std::path::PathBuf,
+    Vec<String>,
+    afrohair::interchange::scene::ExportScene,
+) {
+    let (gpu, renderer) = common::renderer();
+    let scene = renderer.prepare(&preset(name).unwrap()).unwrap();
+    let dir = tmp(&format!("export-{name}"));
+    let written = export(&renderer, &scene, &dir, formats, &mut |_| {}).unwrap();
+    let names = written
+        .iter()
+        .map(|(p, _)| p.strip_prefix(&dir).unwrap().to_string_lossy().into_owned())
+        .collect();
+    let gathered = gather(&renderer, &scene, &mut |_| {}).unwrap();
+    common::finish(&gpu, (scene, renderer));
+    (dir, names, gathered)
+}
+
 #[test]
 fn export_writes_strands_wisps_caps_and_head() {
-    let gpu = common::gpu();
-    let style = preset("fringe-braids").unwrap();
-    let renderer = Renderer::new(&gpu).unwrap();
-    let scene = renderer.prepare(&style).unwrap();
-    let dir = tmp("export");
-    let written = export(&renderer, &scene, &dir).unwrap();
-    let names: Vec<String> = written
-        .iter()
-        .map(|(p, _)| p.file_name().unwrap().to_string_lossy().into_owned())
-        .collect();
+    let (dir, names, gathered) = export_style("fringe-braids", &[Format::Hair, Format::Obj]);
     assert_eq!(
         names,
         [
             "strands.hair",
             "strands.obj",
+            "head.obj",
             "braids.obj",
-            "cap.obj",
-            "head.obj"
+            "cap.obj"
         ]
     );
     let hair = HairModel::load(&dir.join("strands.hair")).unwrap();
+    assert_eq!(hair.strands.len(), 2720);
+    // Strands as two-point segments: Blender 3.4's OBJ reader keeps only two points of a
+    // longer `l`, so every `l` has exactly two, and there is one per segment.
     let obj = std::fs::read_to_string(dir.join("strands.obj")).unwrap();
-    assert_eq!(
-        obj.lines().filter(|l| l.starts_with("l ")).count(),
-        hair.strands.len()
-    );
+    let lines: Vec<&str> = obj.lines().filter(|l| l.starts_with("l ")).collect();
+    assert_eq!(lines.len(), hair.point_count() - hair.strands.len());
+    assert!(lines.iter().all(|l| l.split_whitespace().count() == 3));
+    // The first strand's first segment joins its first two points, the second strand's
+    // starts after the first strand's 32 points.
+    assert_eq!(lines[0], "l 1 2");
+    assert_eq!(lines[31], "l 33 34");
     // Every fringe strand is rooted on the front of the head (+z), above the ends of the
     // sideburns (the bust's hairline reaches 3 cm below its eyes, at y = -0.018 m).
     for s in &hair.strands {
         assert!(s[0].z > 0.0 && s[0].y > -0.048, "a root at {:?}", s[0]);
     }
     let braids = std::fs::read_to_string(dir.join("braids.obj")).unwrap();
-    let faces = braids.lines().filter(|l| l.starts_with("f ")).count() as u64;
-    assert_eq!(Some(faces), scene.braid_triangles());
+    let faces = braids.lines().filter(|l| l.starts_with("f ")).count();
+    let wisps = gathered
+        .parts
+        .iter()
+        .find(|p| p.kind == PartKind::Braids)
+        .unwrap();
+    assert_eq!(faces, wisps.mesh.indices.len() / 3);
     let cap = std::fs::read_to_string(dir.join("cap.obj")).unwrap();
     assert!(cap.lines().filter(|l| l.starts_with("f ")).count() > 1000);
-    common::finish(&gpu, (scene, renderer));
+}
+
+/// A `.glb` read and validated by the `gltf` crate: each named node's triangle count, and
+/// its material's name, base colour and alpha mode.
+fn read_glb(path: &std::path::Path) -> Vec<(String, usize, String, [f32; 4], bool)> {
+    let bytes = std::fs::read(path).unwrap();
+    assert_eq!(&bytes[0..4], b"glTF");
+    let g = gltf::Gltf::from_slice(&bytes).expect("a valid glTF binary");
+    let blob = g.blob.as_deref().expect("a binary chunk");
+    let mut out = Vec::new();
+    for node in g.nodes() {
+        let Some(mesh) = node.mesh() else { continue };
+        let mut triangles = 0;
+        for p in mesh.primitives() {
+            assert_eq!(p.mode(), gltf::mesh::Mode::Triangles);
+            let reader = p.reader(|_| Some(blob));
+            let points: Vec<[f32; 3]> = reader.read_positions().unwrap().collect();
+            let indices: Vec<u32> = reader.read_indices().unwrap().into_u32().collect();
+            assert!(indices.iter().all(|&i| (i as usize) < points.len()));
+            // Everything lies about the head: within a metre of its centre.
+            assert!(points.iter().all(|p| p.iter().all(|c| c.abs() < 1.0)));
+            let normals = reader.read_normals().unwrap().count();
+            assert_eq!(
+                normals,
+                points.len(),
+                "{}: a normal per point",
+                node.name().unwrap()
+            );
+            triangles += indices.len() / 3;
+        }
+        let m = mesh.primitives().next().unwrap().material();
+        let blend = m.alpha_mode() == gltf::material::AlphaMode::Blend;
+        let color = m.pbr_metallic_roughness().base_color_factor();
+        let name = node.name().unwrap().to_string();
+        out.push((name, triangles, m.name().unwrap().to_string(), color, blend));
+    }
+    out
+}
+
+#[test]
+fn glb_export_holds_every_mesh_with_materials_named_by_layer() {
+    // Braids with beads and cuffs, over a cap.
+    let (dir, names, gathered) = export_style("fulani-braids", &[Format::Glb]);
+    assert_eq!(names, ["meshes.glb"]);
+    let nodes = read_glb(&dir.join("meshes.glb"));
+    assert_eq!(nodes.len(), gathered.parts.len());
+    for (part, (name, triangles, _, _, blend)) in gathered.parts.iter().zip(&nodes) {
+        assert_eq!(*name, part.name);
+        assert_eq!(*triangles, part.mesh.indices.len() / 3, "{name}");
+        assert!(!blend);
+    }
+    let style = preset("fulani-braids").unwrap();
+    let layer = &style.layers[0].name;
+    let find = |what: &str| {
+        let what = what.to_string();
+        nodes
+            .iter()
+            .filter(move |n| n.0.starts_with(&what))
+            .collect::<Vec<_>>()
+            .into_iter()
+    };
+    assert_eq!(find("head").count(), 1);
+    assert_eq!(find(&format!("{layer}/braids")).count(), 1);
+    assert_eq!(find(&format!("{layer}/cap")).count(), 1);
+    // Wooden and ivory beads and gold cuffs, each its colour.
+    assert!(find(&format!("{layer}/beads")).count() >= 2);
+    let metal: Vec<_> = find(&format!("{layer}/metal")).collect();
+    assert!(!metal.is_empty());
+    let gold = metal[0].3;
+    assert!(
+        gold[0] > gold[2] && gold[1] > gold[2],
+        "gold is yellow: {gold:?}"
+    );
+    // The hair and skin colours are the style's.
+    let hair = style.look.hair_color;
+    let braids = find(&format!("{layer}/braids")).next().unwrap();
+    assert_eq!(braids.3, [hair.x, hair.y, hair.z, 1.0]);
+    let skin = style.look.skin_color;
+    assert_eq!(
+        find("head").next().unwrap().3,
+        [skin.x, skin.y, skin.z, 1.0]
+    );
+
+    // Curly hair: its shells, blended, each with its own texture.
+    let (dir, _, gathered) = export_style("curly", &[Format::Glb]);
+    let nodes = read_glb(&dir.join("meshes.glb"));
+    let shells: Vec<_> = nodes.iter().filter(|n| n.4).collect();
+    assert_eq!(shells.len() as u32, EXPORT_SHELLS);
+    let bytes = std::fs::read(dir.join("meshes.glb")).unwrap();
+    let g = gltf::Gltf::from_slice(&bytes).unwrap();
+    assert_eq!(g.textures().count() as u32, EXPORT_SHELLS);
+    // The outer shells lie further out than the inner: the first point of each rises.
+    let shell_parts: Vec<_> = gathered
+        .parts
+        .iter()
+        .filter(|p| p.kind == PartKind::Shell)
+        .collect();
+    let centre = shell_parts[0].mesh.positions.iter().copied().sum::<Vec3>()
+        / shell_parts[0].mesh.positions.len() as f32;
+    let reach = |i: usize| {
+        let m = &shell_parts[i].mesh;
+        m.positions.iter().map(|p| p.distance(centre)).sum::<f32>() / m.positions.len() as f32
+    };
+    assert!(reach(EXPORT_SHELLS as usize - 1) > reach(0) + 0.005);
 }
 
 #[test]
@@ -219,7 +351,7 @@ fn a_missing_or_broken_hair_file_is_an_error_that_names_it() {
 fn exported_head(dir: &std::path::Path) -> std::path::PathBuf {
     let (gpu, renderer) = common::renderer();
     let scene = renderer.prepare(&preset("bald").unwrap()).unwrap();
-    export(&renderer, &scene, dir).unwrap();
+    export(&renderer, &scene, dir, &[Format::Obj], &mut |_| {}).unwrap();
     common::finish(&gpu, (scene, renderer));
     dir.join("head.obj")
 }

@@ -1,5 +1,6 @@
 //! The renderer library stands on its own: without its default features it builds without
-//! the window system, the plotter, the progress bar or the argument parser.
+//! the window system, the plotter, the progress bar or the argument parser. (It does use
+//! serde_json: it writes glTF's JSON.)
 
 use std::process::Command;
 
@@ -28,14 +29,7 @@ fn the_library_needs_no_window_plot_or_cli_crates() {
     let tree = String::from_utf8_lossy(&o.stdout);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(tree.lines().any(|l| l.starts_with("ash ")), "{tree}");
-    for heavy in [
-        "winit",
-        "plotters",
-        "indicatif",
-        "clap",
-        "serde_json",
-        "ash-window",
-    ] {
+    for heavy in ["winit", "plotters", "indicatif", "clap", "ash-window"] {
         assert!(
             !tree.lines().any(|l| l.starts_with(&format!("{heavy} "))),
             "the library without default features pulls in {heavy}:\n{tree}"

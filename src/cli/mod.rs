@@ -12,6 +12,7 @@ mod bench;
 mod common;
 mod devices;
 mod export;
+use export::ExportFormat;
 mod gallery;
 mod presets;
 mod render;
@@ -106,10 +107,13 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
-    /// Export a hairstyle's geometry for other tools: the GPU-expanded strands (read back)
-    /// as Cem Yuksel's .hair format and as OBJ polylines (strands.hair, strands.obj), the
-    /// braid and twist wisps (braids.obj), the parted-hair caps (cap.obj) and the head
-    /// (head.obj), in metres with +y up and +z towards the face.
+    /// Export a hairstyle for other tools, in metres with +y up and +z towards the face:
+    /// every mesh (head, braids and twists, parted-hair caps, accessories, curly hair's
+    /// shells with their opacity textures) as glTF binary with materials and nodes named by
+    /// layer (meshes.glb), and every strand, read back from the GPU, as Cem Yuksel's .hair
+    /// (strands.hair). `--format usd` adds USD (strands as BasisCurves), `--format obj`
+    /// OBJ; tools/blender/import_afrohair.py loads a folder into Blender. See
+    /// docs/INTERCHANGE.md for which tool reads which file.
     Export {
         /// The style (default: the `straight` preset).
         #[command(flatten)]
@@ -117,6 +121,10 @@ enum Command {
         /// Folder to write into (created if missing).
         #[arg(long)]
         out: PathBuf,
+        /// Formats to write, comma-separated or repeated: glb (meshes), hair (strands), usd
+        /// (strands and meshes, hair.usda), obj (strands as line segments and meshes), or all.
+        #[arg(long, value_delimiter = ',', default_values_t = vec![ExportFormat::Glb, ExportFormat::Hair])]
+        format: Vec<ExportFormat>,
     },
 }
 
@@ -136,9 +144,11 @@ pub fn run() -> ExitCode {
         Command::Textures { source, out } => {
             textures::textures(cli.device, &source.with_head(cli.head), out)
         }
-        Command::Export { source, out } => {
-            export::export(cli.device, &source.with_head(cli.head), out)
-        }
+        Command::Export {
+            source,
+            out,
+            format,
+        } => export::export(cli.device, &source.with_head(cli.head), out, &format),
         Command::Presets { show } => presets::presets(show),
     };
     match result {

@@ -21,6 +21,8 @@ pub const HAS_TRANSPARENCY: u32 = 8;
 /// Flag: one RGB colour per point.
 pub const HAS_COLOR: u32 = 16;
 const INFO_BYTES: usize = 88;
+/// The default transparency written: in the format, 0 is opaque and 1 invisible.
+pub const OPAQUE: f32 = 0.0;
 
 /// `flat` cut into runs of `lengths`.
 fn split<T>(flat: Vec<T>, lengths: &[usize]) -> Vec<Vec<T>> {
@@ -81,7 +83,7 @@ impl HairModel {
         }
         let default_segments = self.strands.first().map_or(0, |s| s.len() as u32 - 1);
         out.extend_from_slice(&default_segments.to_le_bytes());
-        for v in [self.default_thickness, 1.0]
+        for v in [self.default_thickness, OPAQUE]
             .into_iter()
             .chain(self.default_color.to_array())
         {

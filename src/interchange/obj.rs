@@ -1,4 +1,4 @@
-//! Wavefront OBJ text: polylines (`l` elements) for strands, triangle meshes with normals
+//! Wavefront OBJ text: line segments (`l a b` elements) for strands, triangle meshes with normals
 //! for heads, caps and braid wisps. Units are metres; +y is up and +z the face.
 
 use glam::Vec3;
@@ -17,13 +17,15 @@ pub struct ObjMesh {
     pub indices: Vec<u32>,
 }
 
-/// The OBJ text of polylines, one `l` element per strand, grouped as `name`.
-pub fn polylines(name: &str, strands: &[Vec<Vec3>]) -> String {
+/// The OBJ text of strands as line segments, one two-point `l a b` element per segment,
+/// grouped as `name`: every OBJ reader takes these (Blender 3.4's keeps only the first two
+/// points of a longer `l` polyline).
+pub fn segments(name: &str, strands: &[Vec<Vec3>]) -> String {
     let points: usize = strands.iter().map(Vec::len).sum();
-    let mut out = String::with_capacity(points * 40);
+    let mut out = String::with_capacity(points * 52);
     let _ = writeln!(
         out,
-        "# afrohair strands: {} polylines, {points} points",
+        "# afrohair strands: {} strands, {points} points, as line segments (l a b)",
         strands.len()
     );
     let _ = writeln!(out, "o {name}");
@@ -32,11 +34,9 @@ pub fn polylines(name: &str, strands: &[Vec<Vec3>]) -> String {
     }
     let mut first = 1usize;
     for s in strands {
-        out.push('l');
-        for k in 0..s.len() {
-            let _ = write!(out, " {}", first + k);
+        for k in 1..s.len() {
+            let _ = writeln!(out, "l {} {}", first + k - 1, first + k);
         }
-        out.push('\n');
         first += s.len();
     }
     out

@@ -605,7 +605,7 @@ pub fn scalp_cover(params: &CurlyParams, scalp: &Scalp, uv: Vec2) -> f32 {
     smoothstep(0.125 * SHORT_HAIR_M, SHORT_HAIR_M, h)
 }
 
-fn smoothstep(e0: f32, e1: f32, x: f32) -> f32 {
+pub(crate) fn smoothstep(e0: f32, e1: f32, x: f32) -> f32 {
     let t = ((x - e0) / (e1 - e0)).clamp(0.0, 1.0);
     t * t * (3.0 - 2.0 * t)
 }

@@ -18,6 +18,8 @@ pub struct PreparedScene {
     pub head: Arc<HeadModel>,
     pub(super) head_buffers: HeadBuffers,
     layers: Vec<Box<dyn Form>>,
+    /// The style layer each of `layers` was made from (a layer may make none).
+    layer_of: Vec<usize>,
     /// Whether a render has run the generation passes into the buffers above.
     pub(super) generated: AtomicBool,
     /// Names what this scene's generation passes and light maps hold: unique to this
@@ -39,20 +41,23 @@ impl PreparedScene {
         style.validate()?;
         let head = scene::head_model_for(style)?;
         let head_buffers = HeadBuffers::new(gpu, &head, &scalp_mask(style, &head))?;
-        let mut layers = Vec::new();
-        for layer in &style.layers {
+        let (mut layers, mut layer_of) = (Vec::new(), Vec::new());
+        for (i, layer) in style.layers.iter().enumerate() {
             let scalp = if layer.region.is_all() {
                 std::borrow::Cow::Borrowed(&head.scalp)
             } else {
                 std::borrow::Cow::Owned(head.scalp.restricted(|uv| layer.region.weight(uv)))
             };
-            layers.extend(forms::prepare(gpu, layer, style, &head, &scalp)?);
+            let made = forms::prepare(gpu, layer, style, &head, &scalp)?;
+            layer_of.extend(made.iter().map(|_| i));
+            layers.extend(made);
         }
         Ok(PreparedScene {
             style: style.clone(),
             head,
             head_buffers,
             layers,
+            layer_of,
             generated: AtomicBool::new(false),
             epoch: AtomicU64::new(next_epoch()),
         })
@@ -79,6 +84,19 @@ impl PreparedScene {
     pub fn layers_of<T: 'static>(&self) -> impl Iterator<Item = &T> {
         self.forms()
             .filter_map(|f| (f as &dyn std::any::Any).downcast_ref::<T>())
+    }
+
+    /// The layers of one form, each with the index of the style layer it was made from
+    /// (into `style.layers`).
+    pub fn indexed_layers_of<T: 'static>(&self) -> impl Iterator<Item = (usize, &T)> {
+        self.layer_of
+            .iter()
+            .zip(&self.layers)
+            .filter_map(|(&i, f)| {
+                (&**f as &dyn std::any::Any)
+                    .downcast_ref::<T>()
+                    .map(|t| (i, t))
+            })
     }
 
     /// The control hairs of the first straight layer, if there is one.

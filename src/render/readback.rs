@@ -1,6 +1,6 @@
 //! Reading the generation passes' results back (tests, export, `afrohair textures`).
 
-use super::forms::{BraidLayer, CoilLayer, Form, ShellLayer, StraightLayer};
+use super::forms::{BraidLayer, CoilLayer, Form, ImportedLayer, ShellLayer, StraightLayer};
 use super::frame::Renderer;
 use super::light_shadows::LightShadows;
 use super::pipelines::Pipelines;
@@ -46,8 +46,26 @@ impl Renderer {
     /// Runs the generation pass of every layer of form `T` and reads its strands back,
     /// layer after layer.
     fn generate_and_read<T: Form>(&self, scene: &PreparedScene) -> Result<Vec<Vec4>> {
+        Ok(self
+            .strands_by_layer::<T>(scene)?
+            .into_iter()
+            .flat_map(|(_, points)| points)
+            .collect())
+    }
+
+    /// Every straight, coiled or imported layer's strands, read back after its generation
+    /// pass, [`STRAND_POINTS`] points each, with the index of its style layer.
+    pub fn strands_of_layers(&self, scene: &PreparedScene) -> Result<Vec<(usize, Vec<Vec4>)>> {
+        let mut out = self.strands_by_layer::<StraightLayer>(scene)?;
+        out.extend(self.strands_by_layer::<CoilLayer>(scene)?);
+        out.extend(self.strands_by_layer::<ImportedLayer>(scene)?);
+        out.sort_by_key(|(i, _)| *i);
+        Ok(out)
+    }
+
+    fn strands_by_layer<T: Form>(&self, scene: &PreparedScene) -> Result<Vec<(usize, Vec<Vec4>)>> {
         let mut out = Vec::new();
-        for layer in scene.layers_of::<T>() {
+        for (i, layer) in scene.indexed_layers_of::<T>() {
             let Some((strands, count, _)) = layer.strands() else {
                 continue;
             };
@@ -57,7 +75,7 @@ impl Renderer {
             })?;
             let raw: Vec<[f32; 4]> = host.read();
             let points = count as usize * STRAND_POINTS as usize;
-            out.extend(raw.into_iter().take(points).map(Vec4::from));
+            out.push((i, raw.into_iter().take(points).map(Vec4::from).collect()));
         }
         Ok(out)
     }
@@ -153,11 +171,27 @@ impl Renderer {
     /// Runs the braid extrusion of every braided layer and reads the vertices (12 floats
     /// each) and indices back as one mesh, or `None` without braids.
     pub fn braid_mesh(&self, scene: &PreparedScene) -> Result<Option<BraidMesh>> {
-        let gpu = &self.gpu;
         let mut mesh: Option<BraidMesh> = None;
-        for BraidLayer {
-            buffers: braids, ..
-        } in scene.layers_of::<BraidLayer>()
+        for (_, (verts, idx)) in self.braid_meshes(scene)? {
+            let m = mesh.get_or_insert_with(Default::default);
+            let base = m.0.len() as u32;
+            m.0.extend(verts);
+            m.1.extend(idx.into_iter().map(|k| k + base));
+        }
+        Ok(mesh)
+    }
+
+    /// Every braided layer's wisps, extruded and read back, with the index of its style
+    /// layer.
+    pub fn braid_meshes(&self, scene: &PreparedScene) -> Result<Vec<(usize, BraidMesh)>> {
+        let gpu = &self.gpu;
+        let mut out = Vec::new();
+        for (
+            layer,
+            BraidLayer {
+                buffers: braids, ..
+            },
+        ) in scene.indexed_layers_of::<BraidLayer>()
         {
             let (v, i) = gpu::submit_once(gpu, |cmd| {
                 self.compute.braid_extrude.record(gpu, cmd, braids);
@@ -166,12 +200,8 @@ impl Renderer {
                     gpu::copy_buffer_to_host(gpu, cmd, &braids.indices)?,
                 ))
             })?;
-            let (verts, idx): (Vec<[f32; 12]>, Vec<u32>) = (v.read(), i.read());
-            let m = mesh.get_or_insert_with(Default::default);
-            let base = m.0.len() as u32;
-            m.0.extend(verts);
-            m.1.extend(idx.into_iter().map(|k| k + base));
+            out.push((layer, (v.read(), i.read())));
         }
-        Ok(mesh)
+        Ok(out)
     }
 }

@@ -27,6 +27,8 @@ pub struct BraidLayer {
     pub strays: Option<(Buffer, u32, f32)>,
     /// Beads, cuffs and bands on the braids, where it has any.
     pub accessories: Option<AccessoryBuffers>,
+    /// The same, on the CPU (for export).
+    pub accessory_mesh: crate::model::accessories::AccessoryMesh,
 }
 
 impl BraidLayer {
@@ -113,6 +115,7 @@ impl BraidLayer {
             cap,
             strays,
             accessories: AccessoryBuffers::new(gpu, &mesh)?,
+            accessory_mesh: mesh,
         })
     }
 }
