@@ -65,7 +65,13 @@ pub(crate) fn export(
         });
     bar.finish_and_clear();
     for (path, what) in &written? {
-        let size = std::fs::metadata(path).map_or(0, |m| m.len());
+        let size: u64 = match std::fs::read_dir(path) {
+            Ok(entries) => entries
+                .filter_map(|e| e.ok()?.metadata().ok())
+                .map(|m| m.len())
+                .sum(),
+            Err(_) => std::fs::metadata(path).map_or(0, |m| m.len()),
+        };
         log::info!(
             "wrote {} ({what}, {:.1} MB)",
             path.display(),

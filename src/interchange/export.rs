@@ -93,7 +93,7 @@ pub fn export(
                 step("writing hair.usda");
                 let usd = super::usd::usda(&exported)?;
                 for (name, png) in &usd.textures {
-                    write(name, png, "a shell texture, PNG".into())?;
+                    write(name, png, TEXTURE.into())?;
                 }
                 let what = format!("{n} curves, {} meshes, USD", exported.parts.len());
                 write("hair.usda", usd.text.as_bytes(), what)?;
@@ -104,8 +104,18 @@ pub fn export(
             }
         }
     }
+    // The textures are listed as one entry, their folder.
+    let textures = written.iter().filter(|(_, w)| w == TEXTURE).count();
+    written.retain(|(_, w)| w != TEXTURE);
+    if textures > 0 {
+        let what = format!("{textures} shell textures, PNG");
+        written.push((dir.join("textures"), what));
+    }
     Ok(written)
 }
+
+/// What a texture written beside `hair.usda` is, until they are listed together.
+const TEXTURE: &str = "a shell texture";
 
 /// Writes one file of the export: its name in the folder, its bytes, what it holds.
 type WriteFile<'a> = dyn FnMut(&str, &[u8], String) -> Result<()> + 'a;

@@ -79,6 +79,8 @@ pub struct Part {
 pub struct StrandGroup {
     /// The layer's name.
     pub layer: String,
+    /// `strands`, or `strays` (frizz round curly hair's shells, fuzz on locs).
+    pub what: &'static str,
     /// Its strands, with per-point thickness (m) and the hair colour.
     pub model: HairModel,
 }
@@ -215,6 +217,16 @@ pub fn gather(
         model.default_color = hair;
         strands.push(StrandGroup {
             layer: layer_name(i),
+            what: "strands",
+            model,
+        });
+    }
+    for (i, points, width) in renderer.strays_of_layers(scene)? {
+        let mut model = strands_of(&points, width);
+        model.default_color = hair;
+        strands.push(StrandGroup {
+            layer: layer_name(i),
+            what: "strays",
             model,
         });
     }

@@ -121,7 +121,7 @@ pub fn usda(scene: &ExportScene) -> Result<UsdExport> {
             let _ = writeln!(out, "    def Xform \"{prim}\"\n    {{");
         }
         for g in scene.strands.iter().filter(|g| g.layer == *layer) {
-            let prim = prim_name("strands", &mut taken);
+            let prim = prim_name(g.what, &mut taken);
             curves(&mut out, indent, &prim, &g.model, &look(&hair.name));
         }
         for p in &scene.parts {

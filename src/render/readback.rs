@@ -63,6 +63,33 @@ impl Renderer {
         Ok(out)
     }
 
+    /// The stray hairs of every curly layer drawn as shells (frizz) and every braided
+    /// layer (loc fuzz), [`STRAND_POINTS`] points each, with the index of the style layer
+    /// and their width (m). They are made on the CPU, so nothing runs first.
+    pub fn strays_of_layers(&self, scene: &PreparedScene) -> Result<Vec<(usize, Vec<Vec4>, f32)>> {
+        let shells = scene
+            .indexed_layers_of::<ShellLayer>()
+            .filter_map(|(i, l)| l.strays.as_ref().map(|s| (i, s)));
+        let braids = scene
+            .indexed_layers_of::<BraidLayer>()
+            .filter_map(|(i, l)| l.strays.as_ref().map(|s| (i, s)));
+        let mut out = Vec::new();
+        for (i, (buffer, count, width)) in shells.chain(braids) {
+            let host = gpu::submit_once(&self.gpu, |cmd| {
+                gpu::copy_buffer_to_host(&self.gpu, cmd, buffer)
+            })?;
+            let raw: Vec<[f32; 4]> = host.read();
+            let points = *count as usize * STRAND_POINTS as usize;
+            out.push((
+                i,
+                raw.into_iter().take(points).map(Vec4::from).collect(),
+                *width,
+            ));
+        }
+        out.sort_by_key(|(i, _, _)| *i);
+        Ok(out)
+    }
+
     fn strands_by_layer<T: Form>(&self, scene: &PreparedScene) -> Result<Vec<(usize, Vec<Vec4>)>> {
         let mut out = Vec::new();
         for (i, layer) in scene.indexed_layers_of::<T>() {

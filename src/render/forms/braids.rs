@@ -101,7 +101,8 @@ impl BraidLayer {
                     gpu,
                     "loc fuzz",
                     &points,
-                    vk::BufferUsageFlags::STORAGE_BUFFER,
+                    // Read back by export.
+                    vk::BufferUsageFlags::STORAGE_BUFFER | vk::BufferUsageFlags::TRANSFER_SRC,
                 )?,
                 (points.len() / crate::shared::STRAND_POINTS as usize) as u32,
                 // A stray is a few hairs together.

@@ -44,7 +44,8 @@ impl ShellLayer {
                     gpu,
                     "frizz strays",
                     &points,
-                    vk::BufferUsageFlags::STORAGE_BUFFER,
+                    // Read back by export.
+                    vk::BufferUsageFlags::STORAGE_BUFFER | vk::BufferUsageFlags::TRANSFER_SRC,
                 )?,
                 (points.len() / crate::shared::STRAND_POINTS as usize) as u32,
                 // Somewhat thicker than one strand: a stray is often two or three together.
