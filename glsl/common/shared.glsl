@@ -60,10 +60,13 @@
 // Compute local size (x) of shell generation's splatting: one strand across one slab each.
 #define SHELLGEN_STRANDS_LOCAL 64
 // The light's maps take every this-many-th shell (or more: at most LIGHT_SHELLS of them),
-// each as opaque as the shells it stands for: the maps are soft, and lavapipe pays for every
-// shell's fragments.
-#define LIGHT_SHELL_STRIDE 2
-#define LIGHT_SHELLS 16
+// each as opaque as the shells it stands for: the maps are soft (slices centimetres deep,
+// 0.6 mm texels), and lavapipe pays for every shell's fragments. Every 4th, at most 8: 4 mm
+// apart on short hair, 12 mm on a 10 cm afro, still finer than the afro's slices (about
+// 2 cm deep). (Every 2nd, at most 16, cost curly's and afro's OSM pass 30-40 % more for a
+// FLIP mean of 0.003-0.015 at 480×480.)
+#define LIGHT_SHELL_STRIDE 4
+#define LIGHT_SHELLS 8
 // Curly hair shorter than this (m) is sparse: the shells thin out with it and the scalp
 // under it shows its skin (a fade's gradient, the thinning at a soft hairline). Below an
 // eighth of it there is no hair to see.

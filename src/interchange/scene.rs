@@ -185,9 +185,9 @@ pub fn cap_meshes(scene: &PreparedScene) -> Vec<(usize, ObjMesh)> {
         .collect()
 }
 
-/// Shells written per curly layer: as many as the light's maps draw, each as opaque as the
-/// shells it stands for.
-pub const EXPORT_SHELLS: u32 = crate::shared::LIGHT_SHELLS;
+/// Shells written per curly layer (at most), each as opaque as the shells it stands for:
+/// the paper's count, enough for the volume to read in a renderer without our fins.
+pub const EXPORT_SHELLS: u32 = 16;
 
 /// Reads `scene` back from the GPU into meshes and strands; `step` is told what is being
 /// done, for a progress bar.
