@@ -115,6 +115,7 @@ pub fn run(
             camera: style.camera,
             regenerate: !o.viewer,
             detail: o.detail,
+            light_height: o.height,
         };
         let bytes = scene.bytes_written();
         let shells = scene.shell_count();

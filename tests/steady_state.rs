@@ -46,6 +46,7 @@ fn repeated_frames_compile_and_allocate_nothing_new() {
             camera: style.camera,
             regenerate: true,
             detail: afrohair::render::Detail::FULL,
+            light_height: 64,
         };
         // Warm-up: targets, light maps and each shader's first compile.
         for _ in 0..2 {
@@ -82,6 +83,7 @@ fn a_second_renderer_shares_the_live_pipelines() {
         camera: style.camera,
         regenerate: false,
         detail: afrohair::render::Detail::FULL,
+        light_height: 48,
     };
     let mut first = Renderer::new(&gpu).expect("pipelines");
     let scene = first.prepare(&style).expect("scene");

@@ -50,6 +50,7 @@ pub(crate) fn gallery(
             camera: style.camera,
             regenerate: false,
             detail: afrohair::render::Detail::FULL,
+            light_height: height,
         };
         let rendered = renderer.render(&scene, &settings)?;
         let file = format!("{name}.png");

@@ -453,6 +453,7 @@ fn draw(
         camera: style.camera,
         regenerate: false,
         detail: afrohair::render::Detail::FULL,
+        light_height: height,
     };
     let t = Instant::now();
     let rendered = renderer.render(&scene, &settings)?;

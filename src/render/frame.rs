@@ -36,6 +36,10 @@ pub struct RenderSettings {
     pub regenerate: bool,
     /// How much geometry the camera passes draw: [`Detail::FULL`] but in a moving viewer.
     pub detail: Detail,
+    /// The image height the light maps are sized for ([`light_resolution`]): `height`,
+    /// but the window's in a viewer whose frames are smaller while it moves, so that its
+    /// maps keep one size and are drawn once.
+    pub light_height: u32,
 }
 
 impl RenderSettings {
@@ -47,8 +51,22 @@ impl RenderSettings {
             camera,
             regenerate: false,
             detail: Detail::FULL,
+            light_height: height,
         }
     }
+}
+
+/// Texels across a light's maps for images `height` pixels tall: about one texel per pixel
+/// at the hair of the default view (the maps span 2 × LIGHT_RADIUS), the nearest power of
+/// two, from 256 to the style's `most` (`[shadows] resolution`). Finer maps buy nothing
+/// there: the shells, the head and the strands look their shadows up per vertex, 2–5 mm
+/// apart. 512 for 360 rows, 1024 for 720 and up with the default 1024.
+pub fn light_resolution(most: u32, height: u32) -> u32 {
+    let camera = Camera::default();
+    let pixel = camera.pixel_angle(height.max(1)) * (camera.distance - NEAREST_HAIR_M);
+    let texels = 2.0 * super::uniforms::LIGHT_RADIUS / pixel;
+    let nearest = 1u32 << (texels.log2().round().clamp(8.0, 16.0) as u32);
+    nearest.min(most)
 }
 
 impl Default for RenderSettings {
@@ -197,11 +215,15 @@ impl Renderer {
             None => FrameTargets::new(&gpu, w, h, self.samples)?,
         };
         let lights = shadowed_lights(&scene.style);
+        let light_settings = crate::style::Shadows {
+            resolution: light_resolution(scene.style.shadows.resolution, settings.light_height),
+            ..scene.style.shadows
+        };
         let mut shadows = match self.light.take() {
-            Some(l) if l.settings == scene.style.shadows && l.lights == lights => l,
+            Some(l) if l.settings == light_settings && l.lights == lights => l,
             _ => {
                 self.lit = None;
-                LightShadows::new(&gpu, scene.style.shadows, lights)?
+                LightShadows::new(&gpu, light_settings, lights)?
             }
         };
         let gpu_bytes = gpu.allocated_bytes();
@@ -361,5 +383,22 @@ fn record_camera(
             }
             unsafe { p.gpu.device.cmd_end_rendering(cmd) };
         });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::light_resolution;
+
+    #[test]
+    fn light_maps_match_the_image_they_shade() {
+        // About a texel per pixel at the hair of the default view, in powers of two.
+        assert_eq!(light_resolution(1024, 360), 512);
+        assert_eq!(light_resolution(1024, 720), 1024);
+        assert_eq!(light_resolution(1024, 1080), 1024);
+        assert_eq!(light_resolution(4096, 1080), 2048);
+        // Never under 256, never over the style's.
+        assert_eq!(light_resolution(1024, 48), 256);
+        assert_eq!(light_resolution(128, 720), 128);
     }
 }

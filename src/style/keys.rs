@@ -240,7 +240,7 @@ tables! {
             /// `osm`, `shadow-map`, `deep-opacity` or `none`.
             mode: Option<String>,
             slices: Option<u32> = "K (`osm`)" 4..=(crate::shared::OSM_MAX_SLICES),
-            resolution: Option<u32> = "texels per side of each opacity map (`osm`, `deep-opacity`)" 16..=4096,
+            resolution: Option<u32> = "the most texels per side of each opacity map (`osm`, `deep-opacity`); an image uses about one per pixel at the hair of the default view, the nearest power of two (512 for 360 rows, 1024 from 720)" 16..=4096,
             sigma: Option<f32> = "extinction per unit of accumulated opacity" 0.0..=100.0,
             deep_layer_mm: Option<f32> = "thickness of each deep opacity layer, mm" 0.25..=50.0,
             lights: Option<u32> = "how many lights cast hair shadows (each costs its own map passes, and a lookup in every shaded fragment)" 1..=(crate::shared::MAX_LIGHTS),

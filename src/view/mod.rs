@@ -437,6 +437,8 @@ impl App {
             camera: self.camera,
             regenerate: false,
             detail: rung.detail,
+            // The maps keep the window's size as the rungs change.
+            light_height: h,
         };
         let renderer = match (&mut self.fast, rung.msaa) {
             (Some(fast), false) => {

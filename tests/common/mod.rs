@@ -62,6 +62,7 @@ pub fn render(
         camera: camera.unwrap_or(style.camera),
         regenerate: false,
         detail: afrohair::render::Detail::FULL,
+        light_height: h,
     };
     renderer.render(&scene, &settings).expect("render").image
 }
