@@ -3,7 +3,7 @@
 
 mod common;
 
-use afrohair::interchange::export::{export, strands_of, Format};
+use afrohair::interchange::export::{export, strands_of, write_files, Format};
 use afrohair::interchange::hair_file::{HairModel, HEADER_BYTES};
 use afrohair::interchange::scene::{gather, PartKind, EXPORT_SHELLS};
 use afrohair::render::Renderer;
@@ -160,12 +160,12 @@ fn export_style(
     let (gpu, renderer) = common::renderer();
     let scene = renderer.prepare(&preset(name).unwrap()).unwrap();
     let dir = tmp(&format!("export-{name}"));
-    let written = export(&renderer, &scene, &dir, formats, &mut |_| {}).unwrap();
+    let gathered = gather(&renderer, &scene, &mut |_| {}).unwrap();
+    let written = write_files(&gathered, &dir, formats, &mut |_| {}).unwrap();
     let names = written
         .iter()
         .map(|(p, _)| p.strip_prefix(&dir).unwrap().to_string_lossy().into_owned())
         .collect();
-    let gathered = gather(&renderer, &scene, &mut |_| {}).unwrap();
     common::finish(&gpu, (scene, renderer));
     (dir, names, gathered)
 }

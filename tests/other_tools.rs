@@ -6,7 +6,7 @@
 
 mod common;
 
-use afrohair::interchange::export::{export, Format};
+use afrohair::interchange::export::{write_files, Format};
 use afrohair::interchange::scene::{gather, ExportScene};
 use afrohair::render::Renderer;
 use afrohair::style::presets::{preset, PRESETS};
@@ -42,8 +42,9 @@ fn have(tool: &str, probe: &mut Command) -> bool {
 /// Exports preset `name` in `formats` into `dir`; returns what was gathered.
 fn export_preset(renderer: &Renderer, name: &str, dir: &Path, formats: &[Format]) -> ExportScene {
     let scene = renderer.prepare(&preset(name).unwrap()).unwrap();
-    export(renderer, &scene, dir, formats, &mut |_| {}).unwrap();
-    gather(renderer, &scene, &mut |_| {}).unwrap()
+    let gathered = gather(renderer, &scene, &mut |_| {}).unwrap();
+    write_files(&gathered, dir, formats, &mut |_| {}).unwrap();
+    gathered
 }
 
 fn json_of(out: &std::process::Output, what: &str) -> serde_json::Value {

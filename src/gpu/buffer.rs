@@ -197,6 +197,21 @@ impl IndexedMesh {
         })
     }
 
+    /// Its vertex buffer.
+    pub fn vertices(&self) -> &Buffer {
+        &self.vertices
+    }
+
+    /// Its index buffer.
+    pub fn indices(&self) -> &Buffer {
+        &self.indices
+    }
+
+    /// Its index buffer, to be rewritten in place (as many indices or fewer).
+    pub fn indices_mut(&mut self) -> &mut Buffer {
+        &mut self.indices
+    }
+
     /// Binds it as vertex stream 0 and draws every triangle once.
     pub fn draw(&self, gpu: &Gpu, cmd: vk::CommandBuffer) {
         let d = &gpu.device;

@@ -46,9 +46,26 @@ pub fn export(
     step: &mut dyn FnMut(&str),
 ) -> Result<Vec<(PathBuf, String)>> {
     if formats.is_empty() {
-        return Err(Error::Input("export: no format to write".into()));
+        return Err(no_format());
     }
     let exported = gather(renderer, scene, step)?;
+    write_files(&exported, dir, formats, step)
+}
+
+fn no_format() -> Error {
+    Error::Input("export: no format to write".into())
+}
+
+/// Writes what [`gather`] read back into `dir` in `formats`, as [`export`] does.
+pub fn write_files(
+    exported: &ExportScene,
+    dir: &Path,
+    formats: &[Format],
+    step: &mut dyn FnMut(&str),
+) -> Result<Vec<(PathBuf, String)>> {
+    if formats.is_empty() {
+        return Err(no_format());
+    }
     crate::output::create_dir(dir)?;
     let mut written = Vec::new();
     let mut write = |name: &str, bytes: &[u8], what: String| -> Result<()> {
@@ -82,7 +99,7 @@ pub fn export(
             Format::Hair => {}
             Format::Glb => {
                 step("writing meshes.glb");
-                let bytes = super::gltf::glb(&exported)?;
+                let bytes = super::gltf::glb(exported)?;
                 let what = format!(
                     "{} meshes, {triangles} triangles, glTF binary",
                     exported.parts.len()
@@ -91,7 +108,7 @@ pub fn export(
             }
             Format::Usd => {
                 step("writing hair.usda");
-                let usd = super::usd::usda(&exported)?;
+                let usd = super::usd::usda(exported)?;
                 for (name, png) in &usd.textures {
                     write(name, png, TEXTURE.into())?;
                 }
@@ -100,7 +117,7 @@ pub fn export(
             }
             Format::Obj => {
                 step("writing OBJ");
-                write_obj(&exported, &strands, &mut write)?;
+                write_obj(exported, &strands, &mut write)?;
             }
         }
     }

@@ -5,7 +5,7 @@ use super::osm_pass::{LightPipelines, LightTarget};
 use super::shell_gen::ShellTextures;
 use super::targets::{with_frame_bindings, Draw, FrameInputs, RasterTargets};
 use crate::error::Result;
-use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, Pipeline, Sampler};
+use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, IndexedMesh, Pipeline, Sampler};
 use crate::model::curly::{
     fin_may_show, hidden_layers, CurlyParams, ShellMesh, ShellPatches, ShellTexcoord, ShellVertex,
     COARSE_GRID_PIXELS, INSIDE_SHELLS, SKIRT_HEIGHT_M,
@@ -70,12 +70,11 @@ impl ShellDraw {
     }
 }
 
-/// A mesh over the scalp grid (shells, fins or the scalp cap) on the GPU.
+/// A mesh over the scalp grid (shells, fins or the scalp cap) on the GPU: the vertices
+/// and indices, and the tile coordinates as a second vertex stream.
 pub struct ShellMeshBuffers {
-    vertices: Buffer,
+    mesh: IndexedMesh,
     texcoords: Buffer,
-    indices: Buffer,
-    index_count: u32,
 }
 
 impl ShellMeshBuffers {
@@ -89,15 +88,8 @@ impl ShellMeshBuffers {
     ) -> Result<Self> {
         let vb = vk::BufferUsageFlags::VERTEX_BUFFER;
         Ok(ShellMeshBuffers {
-            vertices: Buffer::with_data(gpu, &format!("{name} vertices"), vertices, vb)?,
+            mesh: IndexedMesh::new(gpu, name, vertices, indices)?,
             texcoords: Buffer::with_data(gpu, &format!("{name} texcoords"), texcoords, vb)?,
-            indices: Buffer::with_data(
-                gpu,
-                &format!("{name} indices"),
-                indices,
-                vk::BufferUsageFlags::INDEX_BUFFER,
-            )?,
-            index_count: indices.len() as u32,
         })
     }
 
@@ -108,13 +100,13 @@ impl ShellMeshBuffers {
 
     /// Binds and draws `instances` copies.
     pub fn draw(&self, gpu: &Gpu, cmd: vk::CommandBuffer, instances: u32) {
-        if self.index_count == 0 {
+        if self.mesh.index_count == 0 {
             return;
         }
         self.bind(gpu, cmd);
         unsafe {
             gpu.device
-                .cmd_draw_indexed(cmd, self.index_count, instances, 0, 0, 0);
+                .cmd_draw_indexed(cmd, self.mesh.index_count, instances, 0, 0, 0);
         }
     }
 
@@ -141,10 +133,10 @@ impl ShellMeshBuffers {
         indices: Option<&Buffer>,
         ranges: impl Fn(u32) -> &'a [(u32, u32)],
     ) {
-        if self.index_count == 0 || instances == 0 {
+        if self.mesh.index_count == 0 || instances == 0 {
             return;
         }
-        self.bind_with(gpu, cmd, indices.unwrap_or(&self.indices));
+        self.bind_with(gpu, cmd, indices.unwrap_or(self.mesh.indices()));
         for instance in 0..instances {
             for &(first, count) in ranges(instance) {
                 unsafe {
@@ -172,13 +164,14 @@ impl ShellMeshBuffers {
     }
 
     fn bind(&self, gpu: &Gpu, cmd: vk::CommandBuffer) {
-        self.bind_with(gpu, cmd, &self.indices);
+        self.bind_with(gpu, cmd, self.mesh.indices());
     }
 
     fn bind_with(&self, gpu: &Gpu, cmd: vk::CommandBuffer, indices: &Buffer) {
         let d = &gpu.device;
         unsafe {
-            d.cmd_bind_vertex_buffers(cmd, 0, &[self.vertices.raw, self.texcoords.raw], &[0, 0]);
+            let streams = [self.mesh.vertices().raw, self.texcoords.raw];
+            d.cmd_bind_vertex_buffers(cmd, 0, &streams, &[0, 0]);
             d.cmd_bind_index_buffer(cmd, indices.raw, 0, vk::IndexType::UINT32);
         }
     }
@@ -367,7 +360,7 @@ impl ShellBuffers {
             .filter(|q| q.skirt || fin_may_show(&q.corners, eye))
             .flat_map(|q| q.indices)
             .collect();
-        buffers.indices.write(&indices);
+        buffers.mesh.indices_mut().write(&indices);
         order.count = indices.len() as u32;
         order.eye = Some(eye);
     }
