@@ -190,12 +190,17 @@ fn shell_patches_skip_only_what_faces_away_in(style: &str) {
         next += p.count;
     }
     assert_eq!(next as usize, mesh.indices.len());
-    let mut next = 0;
-    for p in &mesh.patches.coarse {
-        assert_eq!(p.first, next);
-        next += p.count;
+    for (patches, indices) in [
+        (&mesh.patches.coarse, &mesh.light_indices),
+        (&mesh.patches.coarsest, &mesh.coarsest_indices),
+    ] {
+        let mut next = 0;
+        for p in patches {
+            assert_eq!(p.first, next);
+            next += p.count;
+        }
+        assert_eq!(next as usize, indices.len());
     }
-    assert_eq!(next as usize, mesh.light_indices.len());
 
     let vertex = |k: u32| {
         let v = &mesh.vertices[k as usize];
@@ -334,38 +339,100 @@ fn fins_skip_only_what_cannot_show() {
     }
 }
 
-/// The light's coarser shell mesh covers every hairy cell of the fine one with a quarter of
-/// the triangles, over the same vertices.
+/// The coarser shell grids (the light's, every second grid line, and the coarsest, every
+/// fourth) cover every hairy cell of the fine one exactly once, over the same vertices, in
+/// about a quarter and a sixteenth of the triangles (a little more: cells along the
+/// hairline are whole where the fine grid has only some of them).
 #[test]
-fn light_shells_cover_the_hair_with_a_quarter_of_the_triangles() {
+fn coarser_shell_grids_cover_the_hair_once_with_fewer_triangles() {
     use afrohair::model::curly::SHELL_GRID;
     let (mesh, _) = preset_shell_mesh("curly");
     let n = SHELL_GRID as u32;
     let cell = |k: u32| (k % (n + 1), k / (n + 1));
-    let coarse: std::collections::HashSet<(u32, u32)> = mesh
-        .light_indices
-        .chunks_exact(3)
-        .map(|t| {
-            let (i, j) = t.iter().map(|&k| cell(k)).min().unwrap();
+    for (step, indices, ratios) in [
+        (2, &mesh.light_indices, 0.25..0.35),
+        (4, &mesh.coarsest_indices, 0.0625..0.1),
+    ] {
+        let mut covered = std::collections::HashMap::new();
+        for q in indices.chunks_exact(6) {
+            // A quad's first two indices are opposite corners (shell_mesh's order).
+            let ((i0, j0), (i1, j1)) = (cell(q[0]), cell(q[1]));
+            let side = i1 - i0;
+            assert_eq!(j1 - j0, side, "a quad that is not square");
             assert!(
-                i % 2 == 0 && j % 2 == 0,
-                "a light triangle is off the coarse grid"
+                side == step && i0 % step == 0 && j0 % step == 0,
+                "step {step}: a quad of side {side} at ({i0}, {j0})"
             );
-            (i, j)
-        })
-        .collect();
-    for t in mesh.indices.chunks_exact(3) {
-        let (i, j) = t.iter().map(|&k| cell(k)).min().unwrap();
+            for j in j0..j1 {
+                for i in i0..i1 {
+                    *covered.entry((i, j)).or_insert(0) += 1;
+                }
+            }
+        }
+        for t in mesh.indices.chunks_exact(6) {
+            let c = cell(t[0]);
+            assert_eq!(
+                covered.get(&c),
+                Some(&1),
+                "step {step}: cell {c:?} covered other than once"
+            );
+        }
+        let ratio = indices.len() as f32 / mesh.indices.len() as f32;
+        eprintln!("step {step}: {ratio:.3} of the fine triangles");
         assert!(
-            coarse.contains(&(i / 2 * 2, j / 2 * 2)),
-            "cell ({i}, {j}) has no light triangle over it"
+            ratios.contains(&ratio),
+            "step {step}: {ratio} of the fine triangles"
         );
     }
-    let ratio = mesh.light_indices.len() as f32 / mesh.indices.len() as f32;
+}
+
+/// Where a fade takes the hair to nothing, every fragment of the shells would have zero
+/// opacity (short_hair_cover), so those cells are not in the mesh: every quad of the three
+/// shell grids has hair to show, and a tenth of the cells inside the hairline are gone.
+#[test]
+fn a_fade_leaves_out_the_cells_it_takes_to_the_skin() {
+    use afrohair::model::curly::short_hair_cover;
+    let (fade, _) = preset_shell_mesh("fade");
+    let shows = |k: u32| {
+        let v = &fade.vertices[k as usize];
+        v.position[3] > 0.02 && short_hair_cover(v.normal[3]) > 0.0
+    };
+    for indices in [&fade.indices, &fade.light_indices, &fade.coarsest_indices] {
+        for q in indices.chunks_exact(6) {
+            assert!(quad_shows(q, &shows), "a quad with no hair to show");
+        }
+    }
+    // Every cell with a corner inside the hairline was drawn before; the fade's sides and
+    // back, under 0.75 mm, are now left out.
+    use afrohair::model::curly::SHELL_GRID;
+    let n = SHELL_GRID as u32;
+    let hairy = |k: u32| fade.vertices[k as usize].position[3] > 0.02;
+    let inside_hairline = (0..n)
+        .flat_map(|j| (0..n).map(move |i| (i, j)))
+        .filter(|&(i, j)| {
+            let at = |i: u32, j: u32| j * (n + 1) + i;
+            [at(i, j), at(i + 1, j), at(i, j + 1), at(i + 1, j + 1)]
+                .iter()
+                .any(|&k| hairy(k))
+        })
+        .count();
+    let drawn = fade.indices.len() / 6;
+    eprintln!("fade: {drawn} of {inside_hairline} cells inside the hairline drawn");
     assert!(
-        (0.2..0.35).contains(&ratio),
-        "light triangles {ratio} of the fine ones"
+        drawn * 10 < inside_hairline * 9,
+        "the fade still draws {drawn} of {inside_hairline} cells"
     );
+}
+
+/// Whether any grid vertex under the quad of a shell grid with indices `q` shows hair (its
+/// first two indices are opposite corners, as shell_mesh writes them): a coarser grid's
+/// quad is kept when any fine grid vertex it covers shows.
+fn quad_shows(q: &[u32], shows: &impl Fn(u32) -> bool) -> bool {
+    use afrohair::model::curly::SHELL_GRID;
+    let n = SHELL_GRID as u32 + 1;
+    let (i0, j0) = (q[0] % n, q[0] / n);
+    let (i1, j1) = (q[1] % n, q[1] / n);
+    (j0.min(j1)..=j0.max(j1)).any(|j| (i0.min(i1)..=i0.max(i1)).any(|i| shows(j * n + i)))
 }
 
 /// An afro is round and hangs down over the ears: beside the head (more than 12 cm out
@@ -471,4 +538,22 @@ fn tall_hair_stands_a_skirt_on_the_hairline_and_short_hair_none() {
         "{} of {quads} skirt quads jump along the contour",
         quads - steady
     );
+}
+
+/// A view draws the shells over the coarsest grid whose cells look at most
+/// COARSE_GRID_PIXELS (8) wide. Fine cells of 1.9 mm: at 1.27 mm pixels (640×360, the
+/// default view) every fourth line's 7.6 mm cells are 6 px; at 0.63 mm (1280×720) those are
+/// 12 px, and every second line's 3.8 mm are 6; at 0.42 mm (1920×1080) those are 9, too wide.
+#[test]
+fn the_shell_grid_level_follows_the_size_of_a_pixel() {
+    use afrohair::model::curly::GridLevel::{self, Coarse, Coarsest, Fine};
+    let cell = 0.0019;
+    assert_eq!(GridLevel::for_view(cell, 0.00127, Fine), Coarsest);
+    assert_eq!(GridLevel::for_view(cell, 0.00063, Fine), Coarse);
+    assert_eq!(GridLevel::for_view(cell, 0.00042, Fine), Fine);
+    // A coarser level of detail takes the coarse grid at least.
+    assert_eq!(GridLevel::for_view(cell, 0.00042, Coarse), Coarse);
+    // The fine grid whatever the pixel, where the cells are infinite (the variable
+    // AFROHAIR_FINE_SHELL_GRID).
+    assert_eq!(GridLevel::for_view(f32::INFINITY, 1.0, Fine), Fine);
 }

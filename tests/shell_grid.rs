@@ -1,6 +1,7 @@
-//! Where a cell of the shell grid looks at most COARSE_GRID_PIXELS wide, the shells are drawn
-//! over the coarse grid, and the image is all but the same as over the fine one. Alone in
-//! its binary: it sets a process-wide environment variable between renders.
+//! Where a cell of a coarser shell grid looks at most COARSE_GRID_PIXELS wide, the shells are
+//! drawn over it, and the image is all but the same as over the fine grid: the coarsest
+//! (every fourth grid line) at 640×360, the coarse (every second) at 1280×720. Alone in its
+//! binary: it sets a process-wide environment variable between renders.
 
 mod common;
 
@@ -11,20 +12,24 @@ use afrohair::style::presets::preset;
 fn the_coarse_shell_grid_looks_like_the_fine_one_where_its_cells_are_small() {
     let gpu = common::gpu();
     let style = preset("afro").unwrap();
-    for (yaw, pitch) in [(35.0, 10.0), (90.0, 5.0)] {
+    for (yaw, pitch, width, height) in [
+        (35.0, 10.0, 640, 360),
+        (90.0, 5.0, 640, 360),
+        (35.0, 10.0, 1280, 720),
+    ] {
         let camera = Camera {
             yaw,
             pitch,
             ..style.camera
         };
         std::env::remove_var("AFROHAIR_FINE_SHELL_GRID");
-        let coarse = common::render(&gpu, &style, 640, 360, Some(camera));
+        let coarse = common::render(&gpu, &style, width, height, Some(camera));
         std::env::set_var("AFROHAIR_FINE_SHELL_GRID", "1");
-        let fine = common::render(&gpu, &style, 640, 360, Some(camera));
+        let fine = common::render(&gpu, &style, width, height, Some(camera));
         // The default view does take the coarse grid: the images differ somewhere.
         let changed = common::differing(&coarse, &fine, 2);
         let flip = common::flip_mean(&coarse, &fine);
-        eprintln!("yaw {yaw}: {changed} pixels changed, FLIP mean {flip:.4}");
+        eprintln!("yaw {yaw}, {width}x{height}: {changed} pixels changed, FLIP mean {flip:.4}");
         assert!(changed > 0, "yaw {yaw}: the coarse grid was not used");
         assert!(flip < 0.02, "yaw {yaw}: FLIP mean {flip:.4}");
     }

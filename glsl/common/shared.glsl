@@ -87,6 +87,10 @@
 #define BIND_SHELL_OPACITY 1
 // Shell tangent array sampled by the shell pass.
 #define BIND_SHELL_TANGENT 2
+// The hairline mask at each vertex of the shell grid, looked up per fragment by the shells.
+#define BIND_SHELL_MASK 3
+// Cells per side of the shell grid over scalp coordinates.
+#define SHELL_GRID 160
 // Shell shading: flat colour (Fig. 7a).
 #define SHELL_UNLIT 0
 // Shell shading: self-shadowing ramp only (Fig. 7b).

@@ -6,11 +6,27 @@ layout(location = 0) in vec3 world_pos;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec3 tangent_u;
 layout(location = 3) in vec2 st;
-layout(location = 4) in float mask;
 layout(location = 5) flat in float layer;
+layout(location = 6) in float cover;
+layout(location = 8) in vec2 scalp_uv;
 layout(location = 7) in vec4 shadows;
 layout(location = 9) in vec3 surface_normal;
 layout(location = 0) out vec4 out_color;
+// The hairline mask at every vertex of the fine shell grid (x of each texel).
+layout(binding = BIND_SHELL_MASK) uniform samplerBuffer hairline_masks;
+
+// The hairline mask at scalp coordinates `uv`, bilinear between the fine grid's vertices:
+// the hairline stays where it is whichever grid the shells are drawn over (GridLevel in
+// src/model/curly.rs), where a coarse cell's own corners would move and blur it.
+float hairline_mask(vec2 uv) {
+    vec2 x = clamp(uv, 0.0, 1.0) * float(SHELL_GRID);
+    ivec2 c = min(ivec2(floor(x)), ivec2(SHELL_GRID - 1));
+    vec2 f = x - vec2(c);
+    int row = SHELL_GRID + 1, k = c.y * row + c.x;
+    float a = texelFetch(hairline_masks, k).x, b = texelFetch(hairline_masks, k + 1).x;
+    float d = texelFetch(hairline_masks, k + row).x, e = texelFetch(hairline_masks, k + row + 1).x;
+    return mix(mix(a, b, f.x), mix(d, e, f.x), f.y);
+}
 
 void main() {
     vec3 n = normalize(normal);
@@ -24,7 +40,9 @@ void main() {
     // every vertex are not drawn at all: ShellPatches.) Leave before the lookups: their
     // gradients were taken above.
     if (draw.inside != 0u) facing = -facing;
-    if (facing < 0.0 || mask <= 0.0) discard;
+    if (facing < 0.0 || cover <= 0.0) discard;
+    float mask = hairline_mask(scalp_uv) * cover;
+    if (mask <= 0.0) discard;
     vec4 volume = coil_volume_grad(st, layer, dx, dy);
     float o = volume.w * clamp(mask, 0.0, 1.0);
     // Seen obliquely, a shell's slab is crossed over a longer path: more opaque; and a

@@ -14,6 +14,8 @@ layout(location = 2) out vec3 tangent_u;
 layout(location = 3) out vec2 st;
 layout(location = 4) out float mask;
 layout(location = 5) flat out float layer;
+layout(location = 6) out float cover;
+layout(location = 8) out vec2 scalp_uv;
 layout(location = 7) out vec4 shadows;
 layout(location = 9) out vec3 surface_normal;
 
@@ -30,7 +32,9 @@ void main() {
     world_pos = in_position_mask.xyz + normal * (in_normal_height.w * frac);
     tangent_u = in_tangent.xyz;
     st = in_st.xy;
-    mask = in_position_mask.w * short_hair_cover(in_normal_height.w);
+    cover = short_hair_cover(in_normal_height.w);
+    mask = in_position_mask.w * cover;
+    scalp_uv = in_st.zw;
     // Hair shadows per vertex in the soft modes (the grid is about 2 mm; see osm.glsl).
     shadows = SHADOWS_PER_VERTEX ? light_shadows(world_pos) : vec4(1.0);
     gl_Position = frame.view_proj * vec4(world_pos, 1.0);

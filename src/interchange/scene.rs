@@ -407,9 +407,7 @@ fn shell_parts(
         .flatten()
         .copied()
         .collect();
-    // As short_hair_cover in glsl/shells/shell_common.glsl: short hair is sparse.
-    let s = crate::shared::SHORT_HAIR_M;
-    let cover = |h: f32| crate::model::curly::smoothstep(0.125 * s, s, h);
+    let cover = crate::model::curly::short_hair_cover;
     (0..drawn)
         .map(|i| {
             // As glsl/shells/shells.vert picks instance i's shell.

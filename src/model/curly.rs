@@ -341,6 +341,9 @@ pub struct ShellMesh {
     /// Shell triangles over every second grid line, for the light's maps: a quarter of
     /// the triangles, over the same vertices.
     pub light_indices: Vec<u32>,
+    /// Shell triangles over every fourth grid line, for views where even those of
+    /// `light_indices` are a few pixels ([`GridLevel::Coarsest`]).
+    pub coarsest_indices: Vec<u32>,
     /// The mean distance between neighbouring fins inside the hairline (m): the thickness
     /// of the slab of hair each fin shows side-on.
     pub fin_spacing: f32,
@@ -403,6 +406,8 @@ pub struct ShellPatches {
     pub patches: Vec<ShellPatch>,
     /// The patches of the coarser triangles (`ShellMesh::light_indices`), in their order.
     pub coarse: Vec<ShellPatch>,
+    /// The patches of the coarsest (`ShellMesh::coarsest_indices`), in their order.
+    pub coarsest: Vec<ShellPatch>,
     /// Every grid vertex's point and surface normal at the scalp and at the outer shell.
     roots: Vec<[(Vec3, Vec3); 2]>,
 }
@@ -478,11 +483,49 @@ pub fn shells_for_height(height_mm: f32) -> u32 {
 /// The spacing (mm) that [`shells_for_height`] aims at.
 pub const SHELL_SPACING_MM: f32 = 1.0;
 
-/// The widest a cell of the shell grid may look, in pixels, before the shells are drawn over
-/// the fine grid instead of the coarse one (`ShellMesh::light_indices`, a quarter of the
-/// triangles). lavapipe pays for every triangle it sets up, and where a cell is a pixel
-/// or two, the fine grid's triangles are smaller than the pixels they cover.
-pub const COARSE_GRID_PIXELS: f32 = 2.0;
+/// The widest a cell of a coarser shell grid may look, in pixels, for the shells to be
+/// drawn over it ([`GridLevel::for_view`]). The shells' surface is smooth, and what varies
+/// across it (the hairline's mask, the height, the shadows per vertex) varies over
+/// centimetres; the coils come from the textures. lavapipe, though, shades pixels in
+/// blocks, a triangle at a time: triangles of a pixel or two cost it several times their
+/// pixels (docs/PERFORMANCE.md, the shell grid levels).
+pub const COARSE_GRID_PIXELS: f32 = 8.0;
+
+/// Which of the shell mesh's three grids a view draws the shells over: every grid line,
+/// every second (`ShellMesh::light_indices`, a quarter of the triangles) or every fourth
+/// (`ShellMesh::coarsest_indices`, a sixteenth), all over the same vertices.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum GridLevel {
+    /// Every grid line.
+    Fine,
+    /// Every second.
+    Coarse,
+    /// Every fourth.
+    Coarsest,
+}
+
+impl GridLevel {
+    /// The coarsest grid whose cells look at most [`COARSE_GRID_PIXELS`] wide, where the
+    /// fine grid's cells are `fine_cell` and a pixel `pixel` (both m, at the hair), and at
+    /// least `at_least`.
+    pub fn for_view(fine_cell: f32, pixel: f32, at_least: GridLevel) -> GridLevel {
+        let fits = |level: GridLevel| level.step() as f32 * fine_cell <= COARSE_GRID_PIXELS * pixel;
+        [GridLevel::Coarsest, GridLevel::Coarse]
+            .into_iter()
+            .find(|&l| fits(l))
+            .unwrap_or(GridLevel::Fine)
+            .max(at_least)
+    }
+
+    /// Fine grid lines per cell.
+    pub fn step(self) -> usize {
+        match self {
+            GridLevel::Fine => 1,
+            GridLevel::Coarse => 2,
+            GridLevel::Coarsest => 4,
+        }
+    }
+}
 
 /// Fewest shells drawn at a distance (the paper needs about 12 for the volume to read).
 pub const LOD_MIN_SHELLS: u32 = 12;
@@ -529,15 +572,19 @@ impl ShellPatches {
     /// patches merged. The shell shader discards every fragment of the others: their
     /// surface normal turns away from the eye at every vertex.
     pub fn facing_ranges(&self, eye: Vec3) -> Vec<(u32, u32)> {
-        self.view_ranges(eye, false).0
+        self.view_ranges(eye, GridLevel::Fine).0
     }
 
     /// The facing ranges, and those of them without the solid patches: what the shells
-    /// under opaque hair still draw ([`hidden_layers`]). One pass over the patches: of the
-    /// coarse triangles (into `ShellMesh::light_indices`) when `coarse`.
-    pub fn view_ranges(&self, eye: Vec3, coarse: bool) -> (Vec<IndexRange>, Vec<IndexRange>) {
+    /// under opaque hair still draw ([`hidden_layers`]). One pass over the patches of the
+    /// grid `level` (ranges into its index list, [`GridLevel`]).
+    pub fn view_ranges(&self, eye: Vec3, level: GridLevel) -> (Vec<IndexRange>, Vec<IndexRange>) {
         let (mut facing, mut thin) = (Vec::new(), Vec::new());
-        let patches = if coarse { &self.coarse } else { &self.patches };
+        let patches = match level {
+            GridLevel::Fine => &self.patches,
+            GridLevel::Coarse => &self.coarse,
+            GridLevel::Coarsest => &self.coarsest,
+        };
         for p in patches {
             if p.vertices.iter().any(|&k| self.may_face(k, eye, false)) {
                 merge_range(&mut facing, p);
@@ -563,7 +610,7 @@ impl ShellPatches {
 }
 
 /// Grid resolution of the shell mesh over scalp coordinates.
-pub const SHELL_GRID: usize = 160;
+pub const SHELL_GRID: usize = crate::shared::SHELL_GRID as usize;
 
 /// Distance over the head from the hairline (m) at which a style reaches its full height.
 pub const HAIRLINE_RAMP: f32 = 0.03;
@@ -602,6 +649,13 @@ pub fn scalp_cover(params: &CurlyParams, scalp: &Scalp, uv: Vec2) -> f32 {
         return 1.0;
     }
     let h = shape_profile(params.shape, params.height / 1000.0, scalp, uv);
+    short_hair_cover(h)
+}
+
+/// How much of its full density curly hair `h` (m) tall shows: short hair is sparse, so a
+/// fade shows a gradient to the skin (twin of `short_hair_cover` in
+/// glsl/shells/shell_common.glsl).
+pub fn short_hair_cover(h: f32) -> f32 {
     smoothstep(0.125 * SHORT_HAIR_M, SHORT_HAIR_M, h)
 }
 
@@ -853,6 +907,10 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
         }
     }
     let hairy = |k: usize| points[k].mask > 0.02;
+    // Where a fade takes the hair to nothing the shaders give every fragment zero opacity
+    // (short_hair_cover): a quad, or a fin, with no such corner is left out, not drawn
+    // 15 times to be discarded.
+    let shown = |k: usize| hairy(k) && short_hair_cover(heights[k]) > 0.0;
     let solid = |corners: &[u32]| {
         corners.iter().all(|&k| {
             let v = &mesh.vertices[k as usize];
@@ -862,48 +920,35 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
         })
     };
     // Row by row, each row in patches, so that a patch turned away from the eye can be
-    // skipped without changing the order the others draw (and blend) in.
-    for j in 0..n {
-        for pi in (0..n).step_by(SHELL_PATCH) {
-            let first = mesh.indices.len() as u32;
-            let mut corners = Vec::new();
-            for i in pi..(pi + SHELL_PATCH).min(n) {
-                let q = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
-                if q.iter().any(|&k| hairy(k)) {
-                    let q = q.map(|k| k as u32);
-                    mesh.indices
-                        .extend_from_slice(&[q[0], q[2], q[1], q[0], q[3], q[2]]);
-                    corners.extend_from_slice(&q);
-                }
-            }
-            let end = mesh.indices.len() as u32;
-            mesh.patches
-                .patches
-                .extend(patch(first, end, corners, solid));
-        }
-    }
-    // The light's maps are soft (opacity over slices several millimetres deep), so every
-    // second grid line is detail enough; lavapipe pays for every triangle's set-up, visible
-    // or not (docs/PERFORMANCE.md, the shell probes).
-    // They come in patches too (half as many quads, twice the size), for the inside view,
-    // and for the shells themselves where a cell of them is at most COARSE_GRID_PIXELS.
-    for j in (0..n).step_by(2) {
-        for pi in (0..n).step_by(SHELL_PATCH) {
-            let first = mesh.light_indices.len() as u32;
-            let mut corners = Vec::new();
-            for i in (pi..(pi + SHELL_PATCH).min(n)).step_by(2) {
-                let (i2, j2) = ((i + 2).min(n), (j + 2).min(n));
-                if (j..=j2).any(|jj| (i..=i2).any(|ii| hairy(at(ii, jj)))) {
+    // skipped without changing the order the others draw (and blend) in. The light's maps
+    // are soft (opacity over slices several millimetres deep), so every second grid line
+    // is detail enough for them; lavapipe pays for every triangle's set-up, visible or not
+    // (docs/PERFORMANCE.md, the shell probes). The coarser grids come in patches too (of
+    // the same extent, so fewer quads), for the inside view, and for the shells themselves
+    // where their cells look small (GridLevel::for_view).
+    for level in [GridLevel::Fine, GridLevel::Coarse, GridLevel::Coarsest] {
+        let step = level.step();
+        let (indices, patches) = match level {
+            GridLevel::Fine => (&mut mesh.indices, &mut mesh.patches.patches),
+            GridLevel::Coarse => (&mut mesh.light_indices, &mut mesh.patches.coarse),
+            GridLevel::Coarsest => (&mut mesh.coarsest_indices, &mut mesh.patches.coarsest),
+        };
+        for j in (0..n).step_by(step) {
+            for pi in (0..n).step_by(SHELL_PATCH) {
+                let first = indices.len() as u32;
+                let mut corners = Vec::new();
+                for i in (pi..(pi + SHELL_PATCH).min(n)).step_by(step) {
+                    let (i2, j2) = ((i + step).min(n), (j + step).min(n));
+                    if !(j..=j2).any(|jj| (i..=i2).any(|ii| shown(at(ii, jj)))) {
+                        continue;
+                    }
                     let q = [at(i, j), at(i2, j), at(i2, j2), at(i, j2)].map(|k| k as u32);
-                    mesh.light_indices
-                        .extend_from_slice(&[q[0], q[2], q[1], q[0], q[3], q[2]]);
+                    indices.extend_from_slice(&[q[0], q[2], q[1], q[0], q[3], q[2]]);
                     corners.extend_from_slice(&q);
                 }
+                let end = indices.len() as u32;
+                patches.extend(patch(first, end, corners, solid));
             }
-            let end = mesh.light_indices.len() as u32;
-            mesh.patches
-                .coarse
-                .extend(patch(first, end, corners, solid));
         }
     }
     mesh.patches.roots = mesh
@@ -922,6 +967,9 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
                 if hairy(a) && hairy(b) {
                     sum += points[a].position.distance(points[b].position);
                     edges += 1;
+                    if !shown(a) && !shown(b) {
+                        continue;
+                    }
                     let (a0, a1, b0, b1) = (
                         4 * a as u32 + first,
                         4 * a as u32 + first + 1,

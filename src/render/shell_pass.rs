@@ -5,13 +5,14 @@ use super::osm_pass::{LightPipelines, LightTarget};
 use super::shell_gen::ShellTextures;
 use super::targets::{with_frame_bindings, Draw, FrameInputs, RasterTargets};
 use crate::error::Result;
-use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, IndexedMesh, Pipeline, Sampler};
+use crate::gpu::{Binding, Blend, Bound, Buffer, Gpu, IndexedMesh, Pipeline, Sampler, TexelBuffer};
 use crate::model::curly::{
-    fin_may_show, hidden_layers, CurlyParams, ShellMesh, ShellPatches, ShellTexcoord, ShellVertex,
-    COARSE_GRID_PIXELS, INSIDE_SHELLS, SKIRT_HEIGHT_M,
+    fin_may_show, hidden_layers, CurlyParams, GridLevel, ShellMesh, ShellPatches, ShellTexcoord,
+    ShellVertex, INSIDE_SHELLS, SKIRT_HEIGHT_M,
 };
 use crate::shared::{
-    BIND_FRAME, BIND_OSM, BIND_SHADOW_DEPTH, BIND_SHELL_OPACITY, BIND_SHELL_TANGENT,
+    BIND_FRAME, BIND_OSM, BIND_SHADOW_DEPTH, BIND_SHELL_MASK, BIND_SHELL_OPACITY,
+    BIND_SHELL_TANGENT,
 };
 use ash::vk;
 
@@ -200,8 +201,8 @@ struct FinQuad {
 /// of those that can turn away from it.
 struct Facing {
     eye: Option<glam::Vec3>,
-    /// Whether the ranges are of the coarse grid (`ShellMesh::light_indices`).
-    coarse: bool,
+    /// The grid the ranges are of.
+    level: GridLevel,
     ranges: Vec<(u32, u32)>,
     /// The facing ranges that are not solid (`ShellPatch::solid`).
     thin: Vec<(u32, u32)>,
@@ -220,6 +221,10 @@ pub struct ShellBuffers {
     patches: (ShellPatches, std::sync::Mutex<Facing>),
     /// The coarser shell triangles of the light's maps, and their index count.
     light_indices: (Buffer, u32),
+    /// The coarsest grid's triangles (`ShellMesh::coarsest_indices`).
+    coarsest_indices: Buffer,
+    /// The hairline mask at every grid vertex, which the shells look up per fragment.
+    masks: TexelBuffer,
     fins: std::sync::Mutex<(ShellMeshBuffers, FinOrder)>,
     draw: ShellDraw,
     /// The style's hair height (m) and the middle of its scalp, for the level of detail.
@@ -227,9 +232,9 @@ pub struct ShellBuffers {
     /// How many inner layers lie under opaque hair where it is whole (`hidden_layers`).
     hidden: u32,
     centre: glam::Vec3,
-    /// The side of a coarse grid cell (m), for the grid's level of detail (infinite: the
+    /// The side of a fine grid cell (m), for the grid's level of detail (infinite: the
     /// fine grid always).
-    coarse_cell: f32,
+    fine_cell: f32,
 }
 
 impl ShellBuffers {
@@ -250,7 +255,7 @@ impl ShellBuffers {
                 mesh.patches.clone(),
                 std::sync::Mutex::new(Facing {
                     eye: None,
-                    coarse: false,
+                    level: GridLevel::Fine,
                     ranges: vec![(0, mesh.indices.len() as u32)],
                     thin: vec![(0, mesh.indices.len() as u32)],
                     away: vec![(0, mesh.light_indices.len() as u32)],
@@ -267,6 +272,21 @@ impl ShellBuffers {
                 )?,
                 mesh.light_indices.len() as u32,
             ),
+            masks: TexelBuffer::with_data(
+                gpu,
+                "shell hairline masks",
+                &mesh
+                    .vertices
+                    .iter()
+                    .map(|v| [v.position[3], 0.0, 0.0, 0.0])
+                    .collect::<Vec<_>>(),
+            )?,
+            coarsest_indices: Buffer::with_data(
+                gpu,
+                "shell coarsest indices",
+                &mesh.coarsest_indices,
+                vk::BufferUsageFlags::INDEX_BUFFER,
+            )?,
             fins: std::sync::Mutex::new((
                 ShellMeshBuffers::new(
                     gpu,
@@ -289,11 +309,11 @@ impl ShellBuffers {
                 None => hidden_layers(p),
             },
             centre: mesh.patches.centre(),
-            // Fins stand on every second grid line: a coarse cell apart. The variable keeps
+            // Fins stand on every second grid line: two fine cells apart. The variable keeps
             // the fine grid, to compare (tests/shell_grid.rs).
-            coarse_cell: match std::env::var_os("AFROHAIR_FINE_SHELL_GRID") {
+            fine_cell: match std::env::var_os("AFROHAIR_FINE_SHELL_GRID") {
                 Some(_) => f32::INFINITY,
-                None => mesh.fin_spacing,
+                None => 0.5 * mesh.fin_spacing,
             },
         })
     }
@@ -305,18 +325,22 @@ pub const MIN_DETAIL_SHELLS: u32 = 4;
 
 impl ShellBuffers {
     /// Readies the meshes for a view from `eye`, where one pixel spans `pixel_angle`
-    /// radians, at `detail`: picks the grid (fine or coarse) and the shell patches that can
-    /// face the eye, and orders the fins back to front. Below full detail the coarse grid is
-    /// drawn, and half as many shells per level (at least [`MIN_DETAIL_SHELLS`]).
+    /// radians, at `detail`: picks the grid ([`GridLevel::for_view`]) and the shell patches
+    /// that can face the eye, and orders the fins back to front. Below full detail a coarser
+    /// grid is drawn, and half as many shells per level (at least [`MIN_DETAIL_SHELLS`]).
     pub fn face(&self, eye: glam::Vec3, pixel_angle: f32, detail: Detail) {
         let mut facing = self.patches.1.lock().unwrap_or_else(|e| e.into_inner());
         let pixel = eye.distance(self.centre) * pixel_angle;
-        let coarse = detail.lod > 0 || self.coarse_cell <= COARSE_GRID_PIXELS * pixel;
-        if !facing.eye.is_some_and(|e| same_eye(e, eye)) || facing.coarse != coarse {
-            let (ranges, thin) = self.patches.0.view_ranges(eye, coarse);
+        let at_least = match detail.lod {
+            0 => GridLevel::Fine,
+            _ => GridLevel::Coarse,
+        };
+        let level = GridLevel::for_view(self.fine_cell, pixel, at_least);
+        if !facing.eye.is_some_and(|e| same_eye(e, eye)) || facing.level != level {
+            let (ranges, thin) = self.patches.0.view_ranges(eye, level);
             *facing = Facing {
                 eye: Some(eye),
-                coarse,
+                level,
                 ranges,
                 thin,
                 away: self.patches.0.away_ranges(eye),
@@ -398,6 +422,7 @@ impl ShellPass {
         let bindings = with_frame_bindings([
             Binding::sampler(BIND_SHELL_OPACITY),
             Binding::sampler(BIND_SHELL_TANGENT),
+            Binding::texels(BIND_SHELL_MASK),
         ]);
         let desc = |vertex, fragment| {
             targets
@@ -420,7 +445,7 @@ impl ShellPass {
     pub fn record_osm(&self, d: Draw, b: &ShellBuffers, t: &ShellTextures, target: LightTarget) {
         let Draw { gpu, cmd, frame } = d;
         let pipeline = self.light.get(target);
-        pipeline.bind(cmd, &self.bound(frame, t));
+        pipeline.bind(cmd, &self.bound(frame, b, t));
         // Every LIGHT_SHELL_STRIDE-th shell (at most LIGHT_SHELLS), each as opaque as those
         // it stands for.
         let draw = ShellDraw {
@@ -432,7 +457,7 @@ impl ShellPass {
         b.shells.draw_other(gpu, cmd, draw.drawn, light);
     }
 
-    fn bound(&self, frame: &FrameInputs, t: &ShellTextures) -> [Bound; 5] {
+    fn bound(&self, frame: &FrameInputs, b: &ShellBuffers, t: &ShellTextures) -> [Bound; 6] {
         let image = |img: &crate::gpu::Image, binding| {
             Bound::Image(
                 binding,
@@ -449,6 +474,7 @@ impl ShellPass {
             Bound::Image(BIND_SHADOW_DEPTH, frame.shadow_depth),
             image(&t.opacity, BIND_SHELL_OPACITY),
             image(&t.tangent, BIND_SHELL_TANGENT),
+            Bound::Texels(BIND_SHELL_MASK, b.masks.view),
         ]
     }
 
@@ -456,7 +482,7 @@ impl ShellPass {
     /// (inner to outer: back to front either way), then the fins.
     pub fn record(&self, d: Draw, b: &ShellBuffers, t: &ShellTextures) {
         let Draw { gpu, cmd, frame } = d;
-        let bound = self.bound(frame, t);
+        let bound = self.bound(frame, b, t);
         self.shells.bind(cmd, &bound);
         // Only the patches that can face the eye: the shader would discard all the rest,
         // but not before lavapipe had set up and rasterized their triangles.
@@ -485,7 +511,11 @@ impl ShellPass {
         // the shell shells.vert makes of it.
         let per_drawn = draw.shells as f32 / draw.drawn.max(1) as f32;
         let deep = |i: u32| ((i + 1) as f32 * per_drawn).round() as u32 <= b.hidden;
-        let grid = facing.coarse.then_some(&b.light_indices.0);
+        let grid = match facing.level {
+            GridLevel::Fine => None,
+            GridLevel::Coarse => Some(&b.light_indices.0),
+            GridLevel::Coarsest => Some(&b.coarsest_indices),
+        };
         b.shells
             .draw_copies(gpu, cmd, draw.drawn, grid, |i| match deep(i) {
                 true => &facing.thin,
