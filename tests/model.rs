@@ -192,6 +192,7 @@ fn shell_patches_skip_only_what_faces_away_in(style: &str) {
     assert_eq!(next as usize, mesh.indices.len());
     for (patches, indices) in [
         (&mesh.patches.coarse, &mesh.light_indices),
+        (&mesh.patches.coarser, &mesh.coarser_indices),
         (&mesh.patches.coarsest, &mesh.coarsest_indices),
     ] {
         let mut next = 0;
@@ -339,10 +340,10 @@ fn fins_skip_only_what_cannot_show() {
     }
 }
 
-/// The coarser shell grids (the light's, every second grid line, and the coarsest, every
-/// fourth) cover every hairy cell of the fine one exactly once, over the same vertices, in
-/// about a quarter and a sixteenth of the triangles (a little more: cells along the
-/// hairline are whole where the fine grid has only some of them).
+/// The coarser shell grids (the light's, every second grid line, then every fourth and every
+/// eighth) cover every hairy cell of the fine one exactly once, over the same vertices, in
+/// about a quarter, a sixteenth and a sixty-fourth of the triangles (a little more: cells
+/// along the hairline are whole where the fine grid has only some of them).
 #[test]
 fn coarser_shell_grids_cover_the_hair_once_with_fewer_triangles() {
     use afrohair::model::curly::SHELL_GRID;
@@ -351,7 +352,8 @@ fn coarser_shell_grids_cover_the_hair_once_with_fewer_triangles() {
     let cell = |k: u32| (k % (n + 1), k / (n + 1));
     for (step, indices, ratios) in [
         (2, &mesh.light_indices, 0.25..0.35),
-        (4, &mesh.coarsest_indices, 0.0625..0.1),
+        (4, &mesh.coarser_indices, 0.0625..0.1),
+        (8, &mesh.coarsest_indices, 0.0156..0.03),
     ] {
         let mut covered = std::collections::HashMap::new();
         for q in indices.chunks_exact(6) {
@@ -397,7 +399,12 @@ fn a_fade_leaves_out_the_cells_it_takes_to_the_skin() {
         let v = &fade.vertices[k as usize];
         v.position[3] > 0.02 && short_hair_cover(v.normal[3]) > 0.0
     };
-    for indices in [&fade.indices, &fade.light_indices, &fade.coarsest_indices] {
+    for indices in [
+        &fade.indices,
+        &fade.light_indices,
+        &fade.coarser_indices,
+        &fade.coarsest_indices,
+    ] {
         for q in indices.chunks_exact(6) {
             assert!(quad_shows(q, &shows), "a quad with no hair to show");
         }
@@ -541,18 +548,20 @@ fn tall_hair_stands_a_skirt_on_the_hairline_and_short_hair_none() {
 }
 
 /// A view draws the shells over the coarsest grid whose cells look at most
-/// COARSE_GRID_PIXELS (8) wide. Fine cells of 1.9 mm: at 1.27 mm pixels (640×360, the
-/// default view) every fourth line's 7.6 mm cells are 6 px; at 0.63 mm (1280×720) those are
-/// 12 px, and every second line's 3.8 mm are 6; at 0.42 mm (1920×1080) those are 9, too wide.
+/// COARSE_GRID_PIXELS (16) wide. Fine cells of 1.9 mm: at 1.4 mm pixels every eighth line's
+/// 15.2 mm cells are 10.9 px; at 0.8 mm those are 19 px and every fourth line's 7.6 mm are
+/// 9.5; at 0.4 mm those are 19 and every second line's 3.8 mm are 9.5; at 0.2 mm those are
+/// 19, too wide.
 #[test]
 fn the_shell_grid_level_follows_the_size_of_a_pixel() {
-    use afrohair::model::curly::GridLevel::{self, Coarse, Coarsest, Fine};
+    use afrohair::model::curly::GridLevel::{self, Coarse, Coarser, Coarsest, Fine};
     let cell = 0.0019;
-    assert_eq!(GridLevel::for_view(cell, 0.00127, Fine), Coarsest);
-    assert_eq!(GridLevel::for_view(cell, 0.00063, Fine), Coarse);
-    assert_eq!(GridLevel::for_view(cell, 0.00042, Fine), Fine);
+    assert_eq!(GridLevel::for_view(cell, 0.0014, Fine), Coarsest);
+    assert_eq!(GridLevel::for_view(cell, 0.0008, Fine), Coarser);
+    assert_eq!(GridLevel::for_view(cell, 0.0004, Fine), Coarse);
+    assert_eq!(GridLevel::for_view(cell, 0.0002, Fine), Fine);
     // A coarser level of detail takes the coarse grid at least.
-    assert_eq!(GridLevel::for_view(cell, 0.00042, Coarse), Coarse);
+    assert_eq!(GridLevel::for_view(cell, 0.0002, Coarse), Coarse);
     // The fine grid whatever the pixel, where the cells are infinite (the variable
     // AFROHAIR_FINE_SHELL_GRID).
     assert_eq!(GridLevel::for_view(f32::INFINITY, 1.0, Fine), Fine);

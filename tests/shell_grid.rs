@@ -1,7 +1,7 @@
 //! Where a cell of a coarser shell grid looks at most COARSE_GRID_PIXELS wide, the shells are
-//! drawn over it, and the image is all but the same as over the fine grid: the coarsest
-//! (every fourth grid line) at 640×360, the coarse (every second) at 1280×720. Alone in its
-//! binary: it sets a process-wide environment variable between renders.
+//! drawn over it, and the image is all but the same as over the fine grid: every eighth grid
+//! line at 640×360, every fourth at 1280×720. Alone in its binary: it sets a process-wide
+//! environment variable between renders.
 
 mod common;
 

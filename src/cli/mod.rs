@@ -40,7 +40,7 @@ VK_ERROR_DEVICE_LOST\n  \
 AFROHAIR_DRAW_HIDDEN_SHELLS=1   testing: draw curly hair's shells under opaque hair too (the \
 image must not change)\n  \
 AFROHAIR_FINE_SHELL_GRID=1      testing: draw curly hair's shells over the fine grid in \
-every view (a view takes the coarsest whose cells look at most 8 px)\n\n\
+every view (a view takes the coarsest whose cells look at most 16 px)\n\n\
 Exit codes:\n  0 success   1 a file or the machine failed   2 bad input (the message names \
 the file, line and key)\n  3 no usable Vulkan device or display   4 validation errors or \
 hazards\n  5 the GPU was lost (VK_ERROR_DEVICE_LOST)   6 out of GPU memory"

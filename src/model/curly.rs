@@ -342,7 +342,9 @@ pub struct ShellMesh {
     /// the triangles, over the same vertices.
     pub light_indices: Vec<u32>,
     /// Shell triangles over every fourth grid line, for views where even those of
-    /// `light_indices` are a few pixels ([`GridLevel::Coarsest`]).
+    /// `light_indices` are a few pixels ([`GridLevel::Coarser`]).
+    pub coarser_indices: Vec<u32>,
+    /// Shell triangles over every eighth grid line ([`GridLevel::Coarsest`]).
     pub coarsest_indices: Vec<u32>,
     /// The mean distance between neighbouring fins inside the hairline (m): the thickness
     /// of the slab of hair each fin shows side-on.
@@ -406,7 +408,10 @@ pub struct ShellPatches {
     pub patches: Vec<ShellPatch>,
     /// The patches of the coarser triangles (`ShellMesh::light_indices`), in their order.
     pub coarse: Vec<ShellPatch>,
-    /// The patches of the coarsest (`ShellMesh::coarsest_indices`), in their order.
+    /// The patches of every fourth grid line (`ShellMesh::coarser_indices`), in their
+    /// order.
+    pub coarser: Vec<ShellPatch>,
+    /// The patches of every eighth (`ShellMesh::coarsest_indices`), in their order.
     pub coarsest: Vec<ShellPatch>,
     /// Every grid vertex's point and surface normal at the scalp and at the outer shell.
     roots: Vec<[(Vec3, Vec3); 2]>,
@@ -489,11 +494,12 @@ pub const SHELL_SPACING_MM: f32 = 1.0;
 /// centimetres; the coils come from the textures. lavapipe, though, shades pixels in
 /// blocks, a triangle at a time: triangles of a pixel or two cost it several times their
 /// pixels (docs/PERFORMANCE.md, the shell grid levels).
-pub const COARSE_GRID_PIXELS: f32 = 8.0;
+pub const COARSE_GRID_PIXELS: f32 = 16.0;
 
-/// Which of the shell mesh's three grids a view draws the shells over: every grid line,
+/// Which of the shell mesh's four grids a view draws the shells over: every grid line,
 /// every second (`ShellMesh::light_indices`, a quarter of the triangles) or every fourth
-/// (`ShellMesh::coarsest_indices`, a sixteenth), all over the same vertices.
+/// (`ShellMesh::coarser_indices`, a sixteenth) or every eighth (`coarsest_indices`, a
+/// sixty-fourth), all over the same vertices.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum GridLevel {
     /// Every grid line.
@@ -501,6 +507,8 @@ pub enum GridLevel {
     /// Every second.
     Coarse,
     /// Every fourth.
+    Coarser,
+    /// Every eighth.
     Coarsest,
 }
 
@@ -510,7 +518,7 @@ impl GridLevel {
     /// least `at_least`.
     pub fn for_view(fine_cell: f32, pixel: f32, at_least: GridLevel) -> GridLevel {
         let fits = |level: GridLevel| level.step() as f32 * fine_cell <= COARSE_GRID_PIXELS * pixel;
-        [GridLevel::Coarsest, GridLevel::Coarse]
+        [GridLevel::Coarsest, GridLevel::Coarser, GridLevel::Coarse]
             .into_iter()
             .find(|&l| fits(l))
             .unwrap_or(GridLevel::Fine)
@@ -522,7 +530,8 @@ impl GridLevel {
         match self {
             GridLevel::Fine => 1,
             GridLevel::Coarse => 2,
-            GridLevel::Coarsest => 4,
+            GridLevel::Coarser => 4,
+            GridLevel::Coarsest => 8,
         }
     }
 }
@@ -583,6 +592,7 @@ impl ShellPatches {
         let patches = match level {
             GridLevel::Fine => &self.patches,
             GridLevel::Coarse => &self.coarse,
+            GridLevel::Coarser => &self.coarser,
             GridLevel::Coarsest => &self.coarsest,
         };
         for p in patches {
@@ -926,11 +936,13 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
     // (docs/PERFORMANCE.md, the shell probes). The coarser grids come in patches too (of
     // the same extent, so fewer quads), for the inside view, and for the shells themselves
     // where their cells look small (GridLevel::for_view).
-    for level in [GridLevel::Fine, GridLevel::Coarse, GridLevel::Coarsest] {
+    use GridLevel::{Coarse, Coarser, Coarsest, Fine};
+    for level in [Fine, Coarse, Coarser, Coarsest] {
         let step = level.step();
         let (indices, patches) = match level {
             GridLevel::Fine => (&mut mesh.indices, &mut mesh.patches.patches),
             GridLevel::Coarse => (&mut mesh.light_indices, &mut mesh.patches.coarse),
+            GridLevel::Coarser => (&mut mesh.coarser_indices, &mut mesh.patches.coarser),
             GridLevel::Coarsest => (&mut mesh.coarsest_indices, &mut mesh.patches.coarsest),
         };
         for j in (0..n).step_by(step) {

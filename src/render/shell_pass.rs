@@ -221,8 +221,9 @@ pub struct ShellBuffers {
     patches: (ShellPatches, std::sync::Mutex<Facing>),
     /// The coarser shell triangles of the light's maps, and their index count.
     light_indices: (Buffer, u32),
-    /// The coarsest grid's triangles (`ShellMesh::coarsest_indices`).
-    coarsest_indices: Buffer,
+    /// The triangles of every fourth and every eighth grid line
+    /// (`ShellMesh::coarser_indices` and `coarsest_indices`).
+    coarser_indices: [Buffer; 2],
     /// The hairline mask at every grid vertex, which the shells look up per fragment.
     masks: TexelBuffer,
     fins: std::sync::Mutex<(ShellMeshBuffers, FinOrder)>,
@@ -281,12 +282,20 @@ impl ShellBuffers {
                     .map(|v| [v.position[3], 0.0, 0.0, 0.0])
                     .collect::<Vec<_>>(),
             )?,
-            coarsest_indices: Buffer::with_data(
-                gpu,
-                "shell coarsest indices",
-                &mesh.coarsest_indices,
-                vk::BufferUsageFlags::INDEX_BUFFER,
-            )?,
+            coarser_indices: [
+                Buffer::with_data(
+                    gpu,
+                    "shell indices, every fourth line",
+                    &mesh.coarser_indices,
+                    vk::BufferUsageFlags::INDEX_BUFFER,
+                )?,
+                Buffer::with_data(
+                    gpu,
+                    "shell indices, every eighth line",
+                    &mesh.coarsest_indices,
+                    vk::BufferUsageFlags::INDEX_BUFFER,
+                )?,
+            ],
             fins: std::sync::Mutex::new((
                 ShellMeshBuffers::new(
                     gpu,
@@ -514,7 +523,8 @@ impl ShellPass {
         let grid = match facing.level {
             GridLevel::Fine => None,
             GridLevel::Coarse => Some(&b.light_indices.0),
-            GridLevel::Coarsest => Some(&b.coarsest_indices),
+            GridLevel::Coarser => Some(&b.coarser_indices[0]),
+            GridLevel::Coarsest => Some(&b.coarser_indices[1]),
         };
         b.shells
             .draw_copies(gpu, cmd, draw.drawn, grid, |i| match deep(i) {
