@@ -114,14 +114,31 @@ fn braid_wisps_interleave_and_do_not_coincide() {
     }
 }
 
+/// Each ring's quads close it, and its triangles turn counter-clockwise seen from outside
+/// the wisp: the camera pass culls back faces, so a wisp wound the other way would show
+/// its inside (about 98 % face out here; wound the other way, under 2 % would).
 #[test]
-fn rings_are_closed() {
+fn rings_are_closed_and_face_outwards() {
     let curve = CurveParams::twist(0.01);
     let (v, idx, tris) = mesh(&straight(curve));
     // The last quad of each ring joins its last vertex back to the first.
     let quad = (RING - 1) * 6;
     assert_eq!(idx[quad], (RING - 1) as u32);
-    assert_eq!(idx[quad + 2], 0, "ring closes on its first vertex");
+    assert_eq!(idx[quad + 1], 0, "ring closes on its first vertex");
+    // Where the helix bends tighter than the wisp is thick, the inside of the bend folds
+    // over itself (and lies inside the twist); everywhere else faces out.
+    let point = |k: u32| Vec3::from_slice(&v[k as usize][..3]);
+    let (mut out, mut all) = (0, 0);
+    for t in idx.chunks_exact(3).filter(|t| t[0] != t[1]) {
+        let [a, b, c] = [t[0], t[1], t[2]].map(point);
+        let outward = Vec3::from_slice(&v[t[0] as usize][4..7]);
+        out += ((b - a).cross(c - a).dot(outward) > 0.0) as u32;
+        all += 1;
+    }
+    assert!(
+        out as f32 > 0.95 * all as f32,
+        "only {out} of {all} triangles face out of their wisps"
+    );
     // Every ring's vertices lie at the wisp radius from its centre.
     let c = centres(&v, 2);
     for (r, ring) in v[..RING * 5].chunks(RING).enumerate() {

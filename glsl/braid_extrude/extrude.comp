@@ -123,14 +123,15 @@ void main() {
             vec3 rn = cos(a) * u + sin(a) * v;
             vertices[vbase + s * uint(BRAID_RING) + j] =
                 Vertex(vec4(centre + rn * radius, z), vec4(rn, float(j) / float(BRAID_RING)), vec4(wt, float(w) + fray));
-            // The quad from this ring to the next; the last ring closes nothing.
+            // The quad from this ring to the next, counter-clockwise seen from outside (the
+            // camera pass culls the far side of each wisp); the last ring closes nothing.
             uint q = (vbase + s * uint(BRAID_RING) + j) * 6u;
             if (s + 1u < b.sample_count) {
                 uint a0 = vbase + s * uint(BRAID_RING) + j;
                 uint a1 = vbase + s * uint(BRAID_RING) + (j + 1u) % uint(BRAID_RING);
                 uint b0 = a0 + uint(BRAID_RING), b1 = a1 + uint(BRAID_RING);
-                indices[q] = a0; indices[q + 1u] = b0; indices[q + 2u] = a1;
-                indices[q + 3u] = a1; indices[q + 4u] = b0; indices[q + 5u] = b1;
+                indices[q] = a0; indices[q + 1u] = a1; indices[q + 2u] = b0;
+                indices[q + 3u] = a1; indices[q + 4u] = b1; indices[q + 5u] = b0;
             } else {
                 for (uint e = 0u; e < 6u; ++e) indices[q + e] = vbase;
             }

@@ -260,7 +260,7 @@ const TUBE_RADIUS: f32 = 0.85;
 
 /// Triangles over the extruded vertices that skip rings: one in `along` along each wisp
 /// (always its last), one vertex in `around` about it. The vertex layout is the
-/// extrusion's: per braid, per wisp, `sample_count` rings of BRAID_RING vertices.
+/// extrusion's: per braid, per wisp, `sample_count` rings of BRAID_RING vertices; wound as the extrusion winds its own.
 fn coarse_indices(records: &[Record], wisps: u32, along: u32, around: u32) -> Vec<u32> {
     let ring = BRAID_RING;
     let mut out = Vec::new();
@@ -280,7 +280,7 @@ fn coarse_indices(records: &[Record], wisps: u32, along: u32, around: u32) -> Ve
                 let (a, b) = (base + pair[0] * ring, base + pair[1] * ring);
                 for j in (0..ring).step_by(around as usize) {
                     let k = (j + around) % ring;
-                    out.extend_from_slice(&[a + j, b + j, a + k, a + k, b + j, b + k]);
+                    out.extend_from_slice(&[a + j, a + k, b + j, a + k, b + k, b + j]);
                 }
             }
         }

@@ -52,7 +52,7 @@ impl BraidPass {
             .vertex_streams(super::shell_pass::SHELL_MESH_STREAMS)
             .push::<CapLayout>();
         Ok(BraidPass {
-            braids: Pipeline::graphics(gpu, "braids", &wisps)?,
+            braids: Pipeline::graphics(gpu, "braids", &wisps.cull_back())?,
             light: LightPipelines::new(gpu, "braid", wisps, "braids/braids_osm.frag")?,
             cap: Pipeline::graphics(gpu, "scalp cap", &cap)?,
         })
