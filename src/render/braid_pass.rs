@@ -52,8 +52,11 @@ impl BraidPass {
             .vertex_streams(super::shell_pass::SHELL_MESH_STREAMS)
             .push::<CapLayout>();
         Ok(BraidPass {
+            // The far side of a wisp lies behind its near side, from the eye and from the
+            // light: neither the image nor the light's depth map sees it (the opacity
+            // slices count both; see osm_desc).
             braids: Pipeline::graphics(gpu, "braids", &wisps.cull_back())?,
-            light: LightPipelines::new(gpu, "braid", wisps, "braids/braids_osm.frag")?,
+            light: LightPipelines::new(gpu, "braid", wisps.cull_back(), "braids/braids_osm.frag")?,
             cap: Pipeline::graphics(gpu, "scalp cap", &cap)?,
         })
     }
