@@ -93,7 +93,12 @@ impl Renderer {
     fn strands_by_layer<T: Form>(&self, scene: &PreparedScene) -> Result<Vec<(usize, Vec<Vec4>)>> {
         let mut out = Vec::new();
         for (i, layer) in scene.indexed_layers_of::<T>() {
-            let Some((strands, count, _)) = layer.strands() else {
+            let Some(crate::render::strand_pass::Strands {
+                buffer: strands,
+                count,
+                ..
+            }) = layer.strands()
+            else {
                 continue;
             };
             let host = gpu::submit_once(&self.gpu, |cmd| {

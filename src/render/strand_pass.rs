@@ -25,6 +25,29 @@ pub enum StrandGeometry {
     OpacityLayers(u32),
 }
 
+/// Strands a form draws: STRAND_POINTS vec4 each in `buffer`, as the expansion writes them.
+#[derive(Clone, Copy)]
+pub struct Strands<'a> {
+    /// The strand points.
+    pub buffer: &'a Buffer,
+    /// How many strands.
+    pub count: u32,
+    /// Strand width, m.
+    pub width: f32,
+    /// The longest segment between two of a strand's points, m, for strands smooth enough
+    /// to be drawn over every second point where two segments look short
+    /// ([`COARSE_SEGMENT_PIXELS`]); `None` keeps every point (coils and strays, whose curls a
+    /// coarser line would lose, and imported hair, whose shape is not known).
+    pub smooth_segment_m: Option<f32>,
+}
+
+/// A camera's ribbon is drawn over every second point of its strand where two of its
+/// segments look at most this many pixels long. lavapipe pays for every triangle
+/// in whole blocks of pixels, and a ribbon a pixel wide fills little of each: at 640×360
+/// the `straight` preset's segments are about 8 px, and over every second point its
+/// strands pass costs a fifth as much (docs/PERFORMANCE.md).
+pub const COARSE_SEGMENT_PIXELS: f32 = 16.0;
+
 /// Push constants of a strand draw (`StrandDraw` in `glsl/strands/strand_common.glsl`).
 #[repr(C)]
 #[derive(Debug, Clone, Copy)]
@@ -37,8 +60,9 @@ struct StrandDraw {
 
 /// The strand pipelines.
 pub struct StrandPass {
-    /// One strand's ribbon: the indices of its triangles over two vertices per point.
-    ribbon_indices: Buffer,
+    /// One strand's ribbon: the indices of its triangles over two vertices per point, over
+    /// every point and over every second one (and the last), with their counts.
+    ribbon_indices: [(Buffer, u32); 2],
     ribbons: Pipeline,
     tubes: Pipeline,
     light: LightPipelines,
@@ -57,21 +81,18 @@ impl StrandPass {
                 .push::<StrandDraw>()
         };
         let ribbons = desc("strands/ribbons.vert");
-        // Quad `seg` joins points seg and seg + 1, two vertices (the ribbon's sides) each,
-        // in the corner order of CORNERS in strand_common.glsl.
-        let ribbon: Vec<u32> = (0..STRAND_POINTS - 1)
-            .flat_map(|seg| {
-                let v = |end: u32, side: u32| 2 * (seg + end) + side;
-                [v(0, 0), v(0, 1), v(1, 0), v(1, 0), v(0, 1), v(1, 1)]
-            })
-            .collect();
-        Ok(StrandPass {
-            ribbon_indices: Buffer::with_data(
+        let indices = |step| -> Result<(Buffer, u32)> {
+            let ribbon = ribbon_indices(step);
+            let buffer = Buffer::with_data(
                 gpu,
                 "ribbon indices",
                 &ribbon,
                 vk::BufferUsageFlags::INDEX_BUFFER,
-            )?,
+            )?;
+            Ok((buffer, ribbon.len() as u32))
+        };
+        Ok(StrandPass {
+            ribbon_indices: [indices(1)?, indices(2)?],
             ribbons: Pipeline::graphics(gpu, "strand ribbons", &ribbons)?,
             tubes: Pipeline::graphics(gpu, "strand tubes", &desc("strands/tubes.vert"))?,
             light: LightPipelines::new(gpu, "strand", ribbons, "strands/strands_osm.frag")?,
@@ -92,15 +113,23 @@ impl StrandPass {
         })
     }
 
-    /// Draws one in `stride` of the `count` strands pulled from `strands` (STRAND_POINTS
-    /// vec4 each): per segment one ribbon quad or TUBE_SIDES tube quads.
+    /// Draws one in `stride` of `strands`: per segment one ribbon quad or TUBE_SIDES tube
+    /// quads; the camera's ribbons over every second point where pixels of `pixel_m` metres
+    /// make two segments short.
     pub fn record(
         &self,
         d: Draw,
-        (strands, count, width): (&Buffer, u32, f32),
+        strands: Strands,
         geometry: StrandGeometry,
         stride: u32,
+        pixel_m: f32,
     ) {
+        let Strands {
+            buffer: strands,
+            count,
+            width,
+            smooth_segment_m,
+        } = strands;
         let Draw { gpu, cmd, frame } = d;
         // Ribbons are indexed and instanced (ribbon_vertex_indexed); tubes and layered
         // ribbons are plain draws of six vertices per quad.
@@ -130,12 +159,40 @@ impl StrandPass {
         let d = &gpu.device;
         unsafe {
             if indexed {
-                let indices = self.ribbon_indices.raw;
-                d.cmd_bind_index_buffer(cmd, indices, 0, vk::IndexType::UINT32);
-                d.cmd_draw_indexed(cmd, per_strand, drawn, 0, 0, 0);
+                // The light's opacity slices keep every point, as their layered variant
+                // (a plain draw) does.
+                let short = |seg: f32| 2.0 * seg <= COARSE_SEGMENT_PIXELS * pixel_m;
+                let coarse =
+                    geometry == StrandGeometry::Ribbons && smooth_segment_m.is_some_and(short);
+                let (indices, count) = &self.ribbon_indices[coarse as usize];
+                d.cmd_bind_index_buffer(cmd, indices.raw, 0, vk::IndexType::UINT32);
+                d.cmd_draw_indexed(cmd, *count, drawn, 0, 0, 0);
             } else {
                 d.cmd_draw(cmd, drawn * per_strand, instances, 0, 0);
             }
         }
     }
+}
+
+/// One strand's ribbon over every `step`-th point (and the last): quad by quad, from one
+/// kept point to the next, two vertices (the ribbon's sides) per point, in the corner
+/// order of CORNERS in strand_common.glsl.
+pub fn ribbon_indices(step: u32) -> Vec<u32> {
+    let mut kept: Vec<u32> = (0..STRAND_POINTS).step_by(step as usize).collect();
+    if kept.last() != Some(&(STRAND_POINTS - 1)) {
+        kept.push(STRAND_POINTS - 1);
+    }
+    kept.windows(2)
+        .flat_map(|w| {
+            let v = |point: u32, side: u32| 2 * point + side;
+            [
+                v(w[0], 0),
+                v(w[0], 1),
+                v(w[1], 0),
+                v(w[1], 0),
+                v(w[0], 1),
+                v(w[1], 1),
+            ]
+        })
+        .collect()
 }

@@ -3,12 +3,12 @@
 
 use super::{strand_bytes, Form, Pass};
 use crate::error::Result;
-use crate::gpu::{Buffer, Gpu};
+use crate::gpu::Gpu;
 use crate::model::curly::CurlyParams;
 use crate::model::scalp::Scalp;
 use crate::render::coil_expand::CoilStrands;
 use crate::render::pipelines::ComputePasses;
-use crate::render::strand_pass::StrandGeometry;
+use crate::render::strand_pass::{StrandGeometry, Strands};
 use crate::style::Style;
 use ash::vk;
 
@@ -36,8 +36,13 @@ impl Form for CoilLayer {
     fn generate(&self, gpu: &Gpu, compute: &ComputePasses, cmd: vk::CommandBuffer) {
         compute.coil_expand.record(gpu, cmd, &self.coils);
     }
-    fn strands(&self) -> Option<(&Buffer, u32, f32)> {
-        Some((&self.coils.strands, self.coils.count, self.width))
+    fn strands(&self) -> Option<Strands<'_>> {
+        Some(Strands {
+            buffer: &self.coils.strands,
+            count: self.coils.count,
+            width: self.width,
+            smooth_segment_m: None,
+        })
     }
     fn draw(&self, pass: &Pass, _style: &Style) {
         // Coils are always ribbons: too fine for tubes.

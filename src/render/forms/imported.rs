@@ -4,6 +4,7 @@ use super::Form;
 use crate::error::Result;
 use crate::gpu::{Buffer, Gpu};
 use crate::render::scene::HeadModel;
+use crate::render::strand_pass::Strands;
 use crate::style::{ImportedHair, Region};
 use ash::vk;
 
@@ -41,7 +42,12 @@ impl Form for ImportedLayer {
     fn scopes(&self) -> (Option<&'static str>, &'static str) {
         (None, "strands")
     }
-    fn strands(&self) -> Option<(&Buffer, u32, f32)> {
-        Some((&self.strands, self.count, self.width))
+    fn strands(&self) -> Option<Strands<'_>> {
+        Some(Strands {
+            buffer: &self.strands,
+            count: self.count,
+            width: self.width,
+            smooth_segment_m: None,
+        })
     }
 }

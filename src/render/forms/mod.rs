@@ -20,10 +20,10 @@ use super::detail::Detail;
 use super::osm_pass::LightTarget;
 use super::pipelines::{ComputePasses, Pipelines};
 use super::scene::HeadModel;
-use super::strand_pass::StrandGeometry;
+use super::strand_pass::{StrandGeometry, Strands};
 use super::targets::{Draw, FrameInputs};
 use crate::error::Result;
-use crate::gpu::{Buffer, Gpu};
+use crate::gpu::Gpu;
 use crate::model::scalp::Scalp;
 use crate::style::{Hair, HairLayer, IlluminationMode, Style};
 use ash::vk;
@@ -78,7 +78,7 @@ pub trait Form: Any + Send + Sync {
     /// Records its generation pass.
     fn generate(&self, _gpu: &Gpu, _compute: &ComputePasses, _cmd: vk::CommandBuffer) {}
     /// Its strands, for a form drawn as strands: the buffer, the count and the width.
-    fn strands(&self) -> Option<(&Buffer, u32, f32)> {
+    fn strands(&self) -> Option<Strands<'_>> {
         None
     }
     /// Draws it into one of a light's maps.
@@ -90,11 +90,11 @@ pub trait Form: Any + Send + Sync {
     fn draw_light_layers(&self, pass: &Pass, layers: u32) {
         if let Some(strands) = self.strands() {
             let geometry = StrandGeometry::OpacityLayers(layers);
-            let stride = light_strand_stride(strands.1);
+            let stride = light_strand_stride(strands.count);
             pass.p
                 .raster
                 .strands
-                .record(pass.draw(), strands, geometry, stride);
+                .record(pass.draw(), strands, geometry, stride, pass.pixel_m);
         }
     }
     /// Draws it from the camera, lit, for `style`: strands as tubes for Lambert/Phong
@@ -150,13 +150,13 @@ pub fn light_strand_stride(count: u32) -> u32 {
 }
 
 /// Draws `strands` (buffer, count, width), where there are any, as `geometry` in `pass`.
-fn draw_strands(pass: &Pass, strands: Option<(&Buffer, u32, f32)>, geometry: StrandGeometry) {
+fn draw_strands(pass: &Pass, strands: Option<Strands>, geometry: StrandGeometry) {
     if let Some(strands) = strands {
         let stride = pass.detail.strand_stride();
         pass.p
             .raster
             .strands
-            .record(pass.draw(), strands, geometry, stride);
+            .record(pass.draw(), strands, geometry, stride, pass.pixel_m);
     }
 }
 
@@ -164,16 +164,16 @@ fn draw_strands(pass: &Pass, strands: Option<(&Buffer, u32, f32)>, geometry: Str
 /// Draws `strands`, where there are any, into a light's `target` map: one in
 /// [`light_strand_stride`] into the opacity slices, every one into a depth map (where each
 /// blocks its ray as a line would).
-fn draw_light_strands(pass: &Pass, strands: Option<(&Buffer, u32, f32)>, target: LightTarget) {
+fn draw_light_strands(pass: &Pass, strands: Option<Strands>, target: LightTarget) {
     if let Some(strands) = strands {
         let (geometry, stride) = match target {
-            LightTarget::Slices => (StrandGeometry::Opacity, light_strand_stride(strands.1)),
+            LightTarget::Slices => (StrandGeometry::Opacity, light_strand_stride(strands.count)),
             LightTarget::Depth => (StrandGeometry::ShadowDepth, 1),
         };
         pass.p
             .raster
             .strands
-            .record(pass.draw(), strands, geometry, stride);
+            .record(pass.draw(), strands, geometry, stride, pass.pixel_m);
     }
 }
 

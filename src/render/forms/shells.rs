@@ -13,7 +13,7 @@ use crate::render::osm_pass::LightTarget;
 use crate::render::pipelines::ComputePasses;
 use crate::render::shell_gen::ShellTextures;
 use crate::render::shell_pass::ShellBuffers;
-use crate::render::strand_pass::StrandGeometry;
+use crate::render::strand_pass::{StrandGeometry, Strands};
 use crate::style::Style;
 use ash::vk;
 
@@ -59,8 +59,13 @@ impl ShellLayer {
         })
     }
 
-    fn strays(&self) -> Option<(&Buffer, u32, f32)> {
-        self.strays.as_ref().map(|(b, n, w)| (b, *n, *w))
+    fn strays(&self) -> Option<Strands<'_>> {
+        self.strays.as_ref().map(|(b, n, w)| Strands {
+            buffer: b,
+            count: *n,
+            width: *w,
+            smooth_segment_m: None,
+        })
     }
 }
 

@@ -3,11 +3,12 @@
 
 use super::{strand_bytes, Form};
 use crate::error::Result;
-use crate::gpu::{Buffer, Gpu};
+use crate::gpu::Gpu;
 use crate::model::scalp::Scalp;
 use crate::render::pipelines::ComputePasses;
 use crate::render::scene::{self, HeadModel, StraightModel};
 use crate::render::strand_expand::StrandBuffers;
+use crate::render::strand_pass::Strands;
 use crate::style::StraightHair;
 use ash::vk;
 
@@ -19,6 +20,8 @@ pub struct StraightLayer {
     pub buffers: StrandBuffers,
     /// Strand width, metres.
     pub width: f32,
+    /// The longest segment between two points of a strand, metres.
+    pub segment_m: f32,
 }
 
 impl StraightLayer {
@@ -34,10 +37,19 @@ impl StraightLayer {
             return Ok(None);
         };
         let buffers = StrandBuffers::new(gpu, &model.inputs, scalp)?;
+        let inputs = &model.inputs;
+        let longest = inputs
+            .controls
+            .iter()
+            .map(|c| c.info[0])
+            .fold(0.0, f32::max);
+        let segment_m = longest * (1.0 + inputs.params.length_jitter)
+            / (crate::shared::STRAND_POINTS - 1) as f32;
         Ok(Some(StraightLayer {
             model,
             buffers,
             width: h.width,
+            segment_m,
         }))
     }
 }
@@ -49,8 +61,13 @@ impl Form for StraightLayer {
     fn generate(&self, gpu: &Gpu, compute: &ComputePasses, cmd: vk::CommandBuffer) {
         compute.expand.record(gpu, cmd, &self.buffers);
     }
-    fn strands(&self) -> Option<(&Buffer, u32, f32)> {
-        Some((&self.buffers.strands, self.buffers.count, self.width))
+    fn strands(&self) -> Option<Strands<'_>> {
+        Some(Strands {
+            buffer: &self.buffers.strands,
+            count: self.buffers.count,
+            width: self.width,
+            smooth_segment_m: Some(self.segment_m),
+        })
     }
     fn bytes_written(&self) -> u64 {
         strand_bytes(self.buffers.count)
