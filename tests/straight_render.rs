@@ -148,3 +148,27 @@ fn same_seed_same_image_other_seed_other_image() {
     assert_ne!(a, c, "the seed changes the strands");
     common::assert_clean(&gpu);
 }
+
+/// A ribbon over every second point joins points 0–2, 2–4, … 28–30 and then 30–31, the
+/// last: sixteen quads over the same two vertices per point as the full ribbon's 31.
+#[test]
+fn coarse_ribbons_join_every_second_point_and_the_last() {
+    use afrohair::render::strand_pass::ribbon_indices;
+    let full = ribbon_indices(1);
+    assert_eq!(full.len(), 31 * 6);
+    let coarse = ribbon_indices(2);
+    assert_eq!(coarse.len(), 16 * 6);
+    let ends: Vec<(u32, u32)> = coarse
+        .chunks_exact(6)
+        .map(|q| (q[0] / 2, q[2] / 2))
+        .collect();
+    for (k, &(a, b)) in ends.iter().enumerate().take(15) {
+        assert_eq!((a, b), (2 * k as u32, 2 * k as u32 + 2), "quad {k}");
+    }
+    assert_eq!(ends[15], (30, 31));
+    // Each quad is the full ribbon's corner pattern: both sides of its two points.
+    for q in coarse.chunks_exact(6) {
+        let (a, b) = (q[0], q[2]);
+        assert_eq!(q, [a, a + 1, b, b, a + 1, b + 1]);
+    }
+}
