@@ -53,8 +53,8 @@ impl BraidPass {
             .push::<CapLayout>();
         Ok(BraidPass {
             // The far side of a wisp lies behind its near side, from the eye and from the
-            // light: neither the image nor the light's depth map sees it (the opacity
-            // slices count both; see osm_desc).
+            // light: neither the image nor the light's depth map sees it, and the near
+            // side carries both sides' opacity into the slices (braids_osm.frag).
             braids: Pipeline::graphics(gpu, "braids", &wisps.cull_back())?,
             light: LightPipelines::new(gpu, "braid", wisps.cull_back(), "braids/braids_osm.frag")?,
             cap: Pipeline::graphics(gpu, "scalp cap", &cap)?,

@@ -25,8 +25,6 @@ pub fn osm_desc<'a>(d: GraphicsDesc<'a>, fragment: &'a str) -> GraphicsDesc<'a> 
         samples: vk::SampleCountFlags::TYPE_1,
         blend: Blend::Additive,
         depth_write: false,
-        // Both sides of a closed surface add to the opacity behind it.
-        cull_back: false,
         specialization: light_pass(d, crate::shared::LIGHT_PASS_SLICES),
         ..d
     }
