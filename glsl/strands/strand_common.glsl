@@ -8,7 +8,9 @@ layout(std430, binding = BIND_STRANDS) readonly buffer Strands { vec4 points[]; 
 // Strand width in metres, per draw: straightened and coiled strands differ. A draw of
 // fewer strands (the viewer's coarser frames) takes one in `strand_stride`, each widened
 // by the stride so that the hair covers what it did.
-layout(push_constant) uniform StrandDraw { float strand_width; uint strand_stride; };
+// A plain draw (tubes) joins every `point_step`-th point (and the last), where the
+// segments look short; indexed ribbons skip points by their index buffer instead.
+layout(push_constant) uniform StrandDraw { float strand_width; uint strand_stride; uint point_step; };
 
 layout(location = 0) out vec3 world_pos;
 layout(location = 1) out vec3 tangent;

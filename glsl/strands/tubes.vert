@@ -7,12 +7,14 @@
 const int PER_SEGMENT = TUBE_SIDES * 6;
 
 void main() {
-    int strand = gl_VertexIndex / (SEGMENTS * PER_SEGMENT) * int(strand_stride);
-    int local = gl_VertexIndex % (SEGMENTS * PER_SEGMENT);
+    int step = int(point_step);
+    int drawn = (SEGMENTS + step - 1) / step;  // segments drawn per strand
+    int strand = gl_VertexIndex / (drawn * PER_SEGMENT) * int(strand_stride);
+    int local = gl_VertexIndex % (drawn * PER_SEGMENT);
     int q = local % PER_SEGMENT;
     ivec2 corner = CORNERS[q % 6];
     int base = strand * STRAND_POINTS;
-    int j = local / PER_SEGMENT + corner.x;
+    int j = min((local / PER_SEGMENT + corner.x) * step, STRAND_POINTS - 1);
     if (points[base].w < 0.0) { emit_nothing(); return; }
     vec4 p = points[base + j];
     vec3 t = strand_tangent(base, j);

@@ -41,8 +41,8 @@ pub struct Strands<'a> {
     pub smooth_segment_m: Option<f32>,
 }
 
-/// A camera's ribbon is drawn over every second point of its strand where two of its
-/// segments look at most this many pixels long. lavapipe pays for every triangle
+/// A camera's ribbon (or tube) is drawn over every second point of its strand where two of
+/// its segments look at most this many pixels long. lavapipe pays for every triangle
 /// in whole blocks of pixels, and a ribbon a pixel wide fills little of each: at 640×360
 /// the `straight` preset's segments are about 8 px, and over every second point its
 /// strands pass costs a fifth as much (docs/PERFORMANCE.md).
@@ -56,6 +56,8 @@ struct StrandDraw {
     width: f32,
     /// One strand in this many is drawn, as wide as the ones it stands for.
     stride: u32,
+    /// Tubes join every this-many-th point of a strand (and its last).
+    point_step: u32,
 }
 
 /// The strand pipelines.
@@ -114,8 +116,8 @@ impl StrandPass {
     }
 
     /// Draws one in `stride` of `strands`: per segment one ribbon quad or TUBE_SIDES tube
-    /// quads; the camera's ribbons over every second point where pixels of `pixel_m` metres
-    /// make two segments short.
+    /// quads; the camera's ribbons and tubes over every second point where pixels of
+    /// `pixel_m` metres make two segments short.
     pub fn record(
         &self,
         d: Draw,
@@ -153,18 +155,27 @@ impl StrandPass {
             ],
         );
         let stride = stride.max(1);
-        pipeline.push(cmd, &StrandDraw { width, stride });
+        // The camera's ribbons and tubes of smooth strands skip every second point where
+        // two segments look short. The light's maps keep every point: their layered
+        // variant (a plain draw) must match the indexed one.
+        let short = |seg: f32| 2.0 * seg <= COARSE_SEGMENT_PIXELS * pixel_m;
+        let camera = matches!(geometry, StrandGeometry::Ribbons | StrandGeometry::Tubes);
+        let step = match camera && smooth_segment_m.is_some_and(short) {
+            true => 2,
+            false => 1,
+        };
+        let push = StrandDraw {
+            width,
+            stride,
+            point_step: step,
+        };
+        pipeline.push(cmd, &push);
         let drawn = count.div_ceil(stride);
-        let per_strand = (STRAND_POINTS - 1) * quads * 6;
+        let per_strand = (STRAND_POINTS - 1).div_ceil(step) * quads * 6;
         let d = &gpu.device;
         unsafe {
             if indexed {
-                // The light's opacity slices keep every point, as their layered variant
-                // (a plain draw) does.
-                let short = |seg: f32| 2.0 * seg <= COARSE_SEGMENT_PIXELS * pixel_m;
-                let coarse =
-                    geometry == StrandGeometry::Ribbons && smooth_segment_m.is_some_and(short);
-                let (indices, count) = &self.ribbon_indices[coarse as usize];
+                let (indices, count) = &self.ribbon_indices[step as usize - 1];
                 d.cmd_bind_index_buffer(cmd, indices.raw, 0, vk::IndexType::UINT32);
                 d.cmd_draw_indexed(cmd, *count, drawn, 0, 0, 0);
             } else {
