@@ -260,7 +260,8 @@ const TUBE_RADIUS: f32 = 0.85;
 
 /// Triangles over the extruded vertices that skip rings: one in `along` along each wisp
 /// (always its last), one vertex in `around` about it. The vertex layout is the
-/// extrusion's: per braid, per wisp, `sample_count` rings of BRAID_RING vertices; wound as the extrusion winds its own.
+/// extrusion's: per braid, per wisp, `sample_count` rings of BRAID_RING vertices. Wound
+/// as the extrusion winds its own: counter-clockwise seen from outside.
 fn coarse_indices(records: &[Record], wisps: u32, along: u32, around: u32) -> Vec<u32> {
     let ring = BRAID_RING;
     let mut out = Vec::new();

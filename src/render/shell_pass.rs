@@ -250,6 +250,9 @@ impl ShellBuffers {
                 skirt: mesh.fin_vertices[indices[0] as usize].is_skirt(),
             })
             .collect();
+        let index_buffer = |name, indices: &[u32]| {
+            Buffer::with_data(gpu, name, indices, vk::BufferUsageFlags::INDEX_BUFFER)
+        };
         Ok(ShellBuffers {
             shells: ShellMeshBuffers::scalp(gpu, "shell", mesh)?,
             patches: (
@@ -283,18 +286,8 @@ impl ShellBuffers {
                     .collect::<Vec<_>>(),
             )?,
             coarser_indices: [
-                Buffer::with_data(
-                    gpu,
-                    "shell indices, every fourth line",
-                    &mesh.coarser_indices,
-                    vk::BufferUsageFlags::INDEX_BUFFER,
-                )?,
-                Buffer::with_data(
-                    gpu,
-                    "shell indices, every eighth line",
-                    &mesh.coarsest_indices,
-                    vk::BufferUsageFlags::INDEX_BUFFER,
-                )?,
+                index_buffer("shell indices, every fourth line", &mesh.coarser_indices)?,
+                index_buffer("shell indices, every eighth line", &mesh.coarsest_indices)?,
             ],
             fins: std::sync::Mutex::new((
                 ShellMeshBuffers::new(

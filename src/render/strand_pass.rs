@@ -41,6 +41,18 @@ pub struct Strands<'a> {
     pub smooth_segment_m: Option<f32>,
 }
 
+impl<'a> Strands<'a> {
+    /// Strands drawn over every point whatever the view (`smooth_segment_m` `None`).
+    pub fn every_point(buffer: &'a Buffer, count: u32, width: f32) -> Strands<'a> {
+        Strands {
+            buffer,
+            count,
+            width,
+            smooth_segment_m: None,
+        }
+    }
+}
+
 /// A camera's ribbon (or tube) is drawn over every second point of its strand where two of
 /// its segments look at most this many pixels long. lavapipe pays for every triangle
 /// in whole blocks of pixels, and a ribbon a pixel wide fills little of each: at 640×360

@@ -12,7 +12,7 @@ use crate::render::osm_pass::LightTarget;
 use crate::render::pipelines::ComputePasses;
 use crate::render::scene::HeadModel;
 use crate::render::shell_pass::ShellMeshBuffers;
-use crate::render::strand_pass::{StrandGeometry, Strands};
+use crate::render::strand_pass::StrandGeometry;
 use crate::style::{BraidHair, Style};
 use ash::vk;
 
@@ -121,17 +121,6 @@ impl BraidLayer {
     }
 }
 
-impl BraidLayer {
-    fn strays(&self) -> Option<Strands<'_>> {
-        self.strays.as_ref().map(|(b, n, w)| Strands {
-            buffer: b,
-            count: *n,
-            width: *w,
-            smooth_segment_m: None,
-        })
-    }
-}
-
 impl Form for BraidLayer {
     fn scopes(&self) -> (Option<&'static str>, &'static str) {
         (Some("braid extrusion"), "braids")
@@ -140,14 +129,14 @@ impl Form for BraidLayer {
         compute.braid_extrude.record(gpu, cmd, &self.buffers);
     }
     fn draw_light(&self, pass: &Pass, target: LightTarget) {
-        let strays = self.strays();
+        let strays = super::strays(&self.strays);
         super::draw_light_strands(pass, strays, target);
         let braids = &pass.p.raster.braid_pass;
         braids.record_osm(pass.draw(), &self.buffers, target, pass.pixel_m);
     }
     fn draw(&self, pass: &Pass, _style: &Style) {
         if pass.detail.lod < super::NO_STRAYS_LOD {
-            let strays = self.strays();
+            let strays = super::strays(&self.strays);
             super::draw_strands(pass, strays, StrandGeometry::Ribbons);
         }
         let cap = self.cap.as_ref().map(|(m, l)| (m, l));

@@ -37,12 +37,8 @@ impl Form for CoilLayer {
         compute.coil_expand.record(gpu, cmd, &self.coils);
     }
     fn strands(&self) -> Option<Strands<'_>> {
-        Some(Strands {
-            buffer: &self.coils.strands,
-            count: self.coils.count,
-            width: self.width,
-            smooth_segment_m: None,
-        })
+        let c = &self.coils;
+        Some(Strands::every_point(&c.strands, c.count, self.width))
     }
     fn draw(&self, pass: &Pass, _style: &Style) {
         // Coils are always ribbons: too fine for tubes.

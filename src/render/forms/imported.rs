@@ -43,11 +43,6 @@ impl Form for ImportedLayer {
         (None, "strands")
     }
     fn strands(&self) -> Option<Strands<'_>> {
-        Some(Strands {
-            buffer: &self.strands,
-            count: self.count,
-            width: self.width,
-            smooth_segment_m: None,
-        })
+        Some(Strands::every_point(&self.strands, self.count, self.width))
     }
 }

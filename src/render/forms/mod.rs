@@ -77,7 +77,7 @@ pub trait Form: Any + Send + Sync {
     fn scopes(&self) -> (Option<&'static str>, &'static str);
     /// Records its generation pass.
     fn generate(&self, _gpu: &Gpu, _compute: &ComputePasses, _cmd: vk::CommandBuffer) {}
-    /// Its strands, for a form drawn as strands: the buffer, the count and the width.
+    /// Its strands, for a form drawn as strands.
     fn strands(&self) -> Option<Strands<'_>> {
         None
     }
@@ -149,7 +149,7 @@ pub fn light_strand_stride(count: u32) -> u32 {
     stride
 }
 
-/// Draws `strands` (buffer, count, width), where there are any, as `geometry` in `pass`.
+/// Draws `strands`, where there are any, as `geometry` in `pass`.
 fn draw_strands(pass: &Pass, strands: Option<Strands>, geometry: StrandGeometry) {
     if let Some(strands) = strands {
         let stride = pass.detail.strand_stride();
@@ -175,6 +175,13 @@ fn draw_light_strands(pass: &Pass, strands: Option<Strands>, target: LightTarget
             .strands
             .record(pass.draw(), strands, geometry, stride, pass.pixel_m);
     }
+}
+
+/// A form's stray hairs (buffer, count, width), curled: drawn over every point.
+fn strays(strays: &Option<(crate::gpu::Buffer, u32, f32)>) -> Option<Strands<'_>> {
+    strays
+        .as_ref()
+        .map(|(b, n, w)| Strands::every_point(b, *n, *w))
 }
 
 /// Bytes of `count` expanded strands.

@@ -60,12 +60,7 @@ impl ShellLayer {
     }
 
     fn strays(&self) -> Option<Strands<'_>> {
-        self.strays.as_ref().map(|(b, n, w)| Strands {
-            buffer: b,
-            count: *n,
-            width: *w,
-            smooth_segment_m: None,
-        })
+        super::strays(&self.strays)
     }
 }
 
