@@ -301,3 +301,106 @@ fn an_obj_of_ones_own_keeps_its_vertex_colours_out_of_the_mask_and_shading() {
         "a user's OBJ took its red channel as the scalp mask"
     );
 }
+
+/// Distance from `p` to triangle `abc`.
+fn to_triangle(p: Vec3, a: Vec3, b: Vec3, c: Vec3) -> f32 {
+    let n = (b - a).cross(c - a);
+    if n.length_squared() < 1e-20 {
+        return f32::MAX;
+    }
+    let n = n.normalize();
+    let q = p - n * n.dot(p - a);
+    let inside = [(a, b), (b, c), (c, a)]
+        .iter()
+        .all(|&(u, v)| (v - u).cross(q - u).dot(n) >= 0.0);
+    if inside {
+        return (p - q).length();
+    }
+    let to_edge = |u: Vec3, v: Vec3| {
+        let t = ((p - u).dot(v - u) / (v - u).length_squared()).clamp(0.0, 1.0);
+        (p - (u + (v - u) * t)).length()
+    };
+    to_edge(a, b).min(to_edge(b, c)).min(to_edge(c, a))
+}
+
+#[test]
+fn coarser_head_levels_keep_the_face_and_stay_near_the_full_mesh() {
+    use afrohair::model::head_lod::{coarsest_within, head_lods};
+    for ((name, choice), hair) in HEADS.into_iter().flat_map(|h| [(h, false), (h, true)]) {
+        let (mesh, mask, _) = obj_head::load(&builtin(choice), Head::default()).unwrap();
+        let lods = head_lods(&mesh, &mask, hair);
+        let name = format!("{name}{}", if hair { " under hair" } else { "" });
+        assert_eq!(
+            lods[0].indices.len(),
+            mesh.indices.len(),
+            "{name}: level 0 is the mesh"
+        );
+        assert_eq!(lods[0].error_m, 0.0);
+        assert!(lods.len() >= 5, "{name}: {} levels", lods.len());
+        for (i, w) in lods.windows(2).enumerate() {
+            assert!(
+                w[1].indices.len() < w[0].indices.len(),
+                "{name}: level {}",
+                i + 1
+            );
+            assert!(w[1].error_m >= w[0].error_m, "{name}: level {}", i + 1);
+            assert!(w[1].error_m <= 0.003, "{name}: level {}", i + 1);
+        }
+        let last = lods.last().unwrap();
+        let share = if hair { 2 } else { 4 };
+        assert!(
+            last.indices.len() * share < mesh.indices.len(),
+            "{name}: the coarsest level"
+        );
+        // The eyes, lips and cut keep every vertex they have, and so does the scalp inside
+        // the hairline under hair.
+        let kept = |v: usize| {
+            let s = mesh.surface[v];
+            (s != 0.0 && s < 4.0) || (hair && mask[v] > 0.01)
+        };
+        for (i, lod) in lods.iter().enumerate().skip(1) {
+            let used: std::collections::HashSet<u32> = lod.indices.iter().copied().collect();
+            let lost = (0..mesh.positions.len())
+                .filter(|&v| kept(v) && !used.contains(&(v as u32)))
+                .count();
+            assert_eq!(lost, 0, "{name}, level {i}: kept vertices dropped");
+            // Every 25th vertex of the full mesh lies within 1.5 times the level's error of
+            // its surface (the error is the simplifier's estimate, normals counted in).
+            let tris: Vec<[Vec3; 3]> = lod
+                .indices
+                .chunks_exact(3)
+                .map(|t| [0, 1, 2].map(|k| mesh.positions[t[k] as usize]))
+                .collect();
+            let worst = mesh
+                .positions
+                .iter()
+                .step_by(25)
+                .map(|&p| {
+                    tris.iter()
+                        .map(|t| to_triangle(p, t[0], t[1], t[2]))
+                        .fold(f32::MAX, f32::min)
+                })
+                .fold(0.0, f32::max);
+            println!(
+                "{name} level {i}: {} triangles, error {:.3} mm, farthest vertex {:.3} mm",
+                lod.indices.len() / 3,
+                lod.error_m * 1e3,
+                worst * 1e3
+            );
+            assert!(
+                worst <= 1.5 * lod.error_m + 1e-5,
+                "{name}, level {i}: {worst} m away"
+            );
+        }
+        // A view of 1 mm pixels allowing 0.6 px takes the coarsest level under 0.6 mm.
+        let errors = lods.iter().map(|l| l.error_m);
+        let picked = coarsest_within(errors.clone(), 0.6e-3);
+        assert!(lods[picked].error_m <= 0.6e-3);
+        assert!(picked + 1 == lods.len() || lods[picked + 1].error_m > 0.6e-3);
+        assert_eq!(
+            coarsest_within(errors, 0.0),
+            0,
+            "{name}: nothing allowed, the full mesh"
+        );
+    }
+}

@@ -7,12 +7,12 @@ pub mod control_hairs;
 pub mod curly;
 pub mod frizz;
 pub mod head;
+pub mod head_lod;
 pub mod heads;
 pub mod obj_head;
 pub mod random;
 pub mod scalp;
 pub mod sdf;
-pub mod simplify;
 pub mod strands;
 
 /// A point or direction from a file whose up axis is +z (as Yuksel's hair models are) in

@@ -275,6 +275,7 @@ impl Renderer {
             // The last camera pass resolves the samples as it ends: a pass of its own would
             // load and store every sample again (lavapipe: 50 ms at 640×360).
             let last = last_camera_pass(scene);
+            let pixel_m = pixel_at_hair(scene, settings);
             profiler.pass(cmd, "head", |_| {
                 let resolve = last.is_none();
                 targets.begin(&gpu, cmd, vk::AttachmentLoadOp::CLEAR, resolve, bg);
@@ -283,7 +284,9 @@ impl Renderer {
                     cmd,
                     frame: &frame,
                 };
-                raster.head.record(d, &scene.head_buffers, settings.detail);
+                raster
+                    .head
+                    .record(d, &scene.head_buffers, settings.detail, pixel_m);
                 unsafe { gpu.device.cmd_end_rendering(cmd) };
             });
             let view = (settings.detail, pixel_at_hair(scene, settings));

@@ -4,43 +4,89 @@ use super::detail::Detail;
 use super::scene::HeadModel;
 use super::targets::{Draw, RasterTargets};
 use crate::error::Result;
-use crate::gpu::{Gpu, IndexedMesh, Pipeline};
-use crate::model::head::Mesh;
+use crate::gpu::{Buffer, Gpu, Pipeline};
+use crate::model::head_lod::coarsest_within;
+use ash::vk;
 
 /// The head pipeline.
 pub struct HeadPass {
     pipeline: Pipeline,
 }
 
-/// Uploads `m` as the head pass draws it, with the hairline mask in each position's w.
-fn head_mesh(gpu: &Gpu, m: &Mesh, mask: &[f32]) -> Result<IndexedMesh> {
-    let vertices: Vec<[f32; 8]> = (0..m.positions.len())
-        .map(|i| {
-            let (p, n) = (m.positions[i], m.normals[i]);
-            let surface = m.surface.get(i).copied().unwrap_or(0.0);
-            [p.x, p.y, p.z, mask[i], n.x, n.y, n.z, surface]
-        })
-        .collect();
-    IndexedMesh::new(gpu, "head", &vertices, &m.indices)
-}
-
-/// The head on the GPU: its mesh, and the coarse one drawn below full detail.
+/// The head on the GPU: its vertices (each position with its hair mask in w, then its
+/// normal with its surface code in w) and one index buffer per level of detail.
 pub struct HeadBuffers {
-    full: IndexedMesh,
-    coarse: IndexedMesh,
+    vertices: Buffer,
+    /// Per level, finest first: its indices, their count and the level's error (m).
+    levels: Vec<(Buffer, u32, f32)>,
+    /// The most error any level may have at full detail (m): hair touches the head.
+    max_error_m: f32,
 }
 
 impl HeadBuffers {
-    /// Uploads both meshes. `mask` is the hair mask per vertex of the full mesh (where the
-    /// scalp takes the hair colour); the coarse mesh takes its clusters' means.
-    pub fn new(gpu: &Gpu, model: &HeadModel, mask: &[f32]) -> Result<HeadBuffers> {
-        let coarse = &model.coarse;
+    /// Uploads the mesh and its levels. `mask` is the hair mask per vertex (where the scalp
+    /// takes the hair colour); `bald` says that no hair grows anywhere.
+    pub fn new(gpu: &Gpu, model: &HeadModel, mask: &[f32], bald: bool) -> Result<HeadBuffers> {
+        let m = &model.mesh;
+        let vertices: Vec<[f32; 8]> = (0..m.positions.len())
+            .map(|i| {
+                let (p, n) = (m.positions[i], m.normals[i]);
+                let surface = m.surface.get(i).copied().unwrap_or(0.0);
+                [p.x, p.y, p.z, mask[i], n.x, n.y, n.z, surface]
+            })
+            .collect();
+        let index = vk::BufferUsageFlags::INDEX_BUFFER;
+        let levels = model
+            .lods(!bald)
+            .iter()
+            .enumerate()
+            .map(|(i, l)| {
+                let name = format!("head indices, level {i}");
+                log::debug!(
+                    "head level {i}: {} triangles, error {:.3} mm",
+                    l.indices.len() / 3,
+                    l.error_m * 1e3
+                );
+                let b = Buffer::with_data(gpu, &name, &l.indices, index)?;
+                Ok((b, l.indices.len() as u32, l.error_m))
+            })
+            .collect::<Result<_>>()?;
         Ok(HeadBuffers {
-            full: head_mesh(gpu, &model.mesh, mask)?,
-            coarse: head_mesh(gpu, &coarse.mesh, &coarse.average(mask))?,
+            vertices: Buffer::with_data(
+                gpu,
+                "head vertices",
+                &vertices,
+                vk::BufferUsageFlags::VERTEX_BUFFER,
+            )?,
+            levels,
+            max_error_m: if bald {
+                f32::INFINITY
+            } else {
+                HAIR_CONTACT_ERROR_M
+            },
         })
     }
+
+    /// The level drawn for pixels of `pixel_m` metres at detail `detail`: the coarsest
+    /// whose error is at most [`HEAD_ERROR_PIXELS`] pixels, and under hair at most
+    /// [`HAIR_CONTACT_ERROR_M`]; twice that per coarser viewer level.
+    pub fn level(&self, detail: Detail, pixel_m: f32) -> usize {
+        let coarser = (1u32 << detail.lod.min(Detail::MAX_LOD)) as f32;
+        let allowed = (HEAD_ERROR_PIXELS * pixel_m).min(self.max_error_m) * coarser;
+        coarsest_within(self.levels.iter().map(|l| l.2), allowed)
+    }
 }
+
+/// How far a head level's surface may stray from the full mesh's, in pixels: at 0.6 px the
+/// default view at 640×360 draws a third of the bust's triangles and looks the same (FLIP
+/// mean 0.003–0.005 against the full mesh at three yaws).
+pub const HEAD_ERROR_PIXELS: f32 = 0.6;
+
+/// How far (m) a head level may stray from the full mesh when the style has hair: braids
+/// rest on the shoulders and roots on the scalp, and a surface moved by a millimetre hides
+/// or bares what touches it even where that is under a pixel (the braid goldens at 320×240
+/// showed it). A quarter millimetre is a few percent of a braid's radius.
+pub const HAIR_CONTACT_ERROR_M: f32 = 0.00026;
 
 impl HeadPass {
     /// Builds the pipeline for the given targets.
@@ -54,15 +100,17 @@ impl HeadPass {
         Ok(HeadPass { pipeline })
     }
 
-    /// Draws the head: its coarse mesh from level of detail 2 on (half resolution and less,
-    /// where its cells are a few pixels).
-    pub fn record(&self, d: Draw, head: &HeadBuffers, detail: Detail) {
+    /// Draws the head at the level [`HeadBuffers::level`] picks for pixels of `pixel_m`
+    /// metres at the head.
+    pub fn record(&self, d: Draw, head: &HeadBuffers, detail: Detail, pixel_m: f32) {
         let Draw { gpu, cmd, frame } = d;
-        let head = match detail.lod {
-            0 | 1 => &head.full,
-            _ => &head.coarse,
-        };
+        let (indices, count, _) = &head.levels[head.level(detail, pixel_m)];
         self.pipeline.bind(cmd, &frame.bound());
-        head.draw(gpu, cmd);
+        let dev = &gpu.device;
+        unsafe {
+            dev.cmd_bind_vertex_buffers(cmd, 0, &[head.vertices.raw], &[0]);
+            dev.cmd_bind_index_buffer(cmd, indices.raw, 0, vk::IndexType::UINT32);
+            dev.cmd_draw_indexed(cmd, *count, 1, 0, 0, 0);
+        }
     }
 }

@@ -40,7 +40,8 @@ impl PreparedScene {
     pub fn new(gpu: &Gpu, style: &Style) -> Result<PreparedScene> {
         style.validate()?;
         let head = scene::head_model_for(style)?;
-        let head_buffers = HeadBuffers::new(gpu, &head, &scalp_mask(style, &head))?;
+        let bald = style.layers.is_empty();
+        let head_buffers = HeadBuffers::new(gpu, &head, &scalp_mask(style, &head), bald)?;
         let (mut layers, mut layer_of) = (Vec::new(), Vec::new());
         for (i, layer) in style.layers.iter().enumerate() {
             let scalp = if layer.region.is_all() {
@@ -52,8 +53,14 @@ impl PreparedScene {
             layer_of.extend(made.iter().map(|_| i));
             layers.extend(made);
         }
+        let mut style = style.clone();
+        // The light maps hold hair only: with none, there is nothing to draw into them or
+        // to look up in them.
+        if bald {
+            style.shadows.mode = crate::style::ShadowMode::None;
+        }
         Ok(PreparedScene {
-            style: style.clone(),
+            style,
             head,
             head_buffers,
             layers,

@@ -3,6 +3,7 @@
 use crate::model::body::{Body, MeshField};
 use crate::model::control_hairs::{self, ControlHair};
 use crate::model::head::{Head, Mesh};
+use crate::model::head_lod::{head_lods, HeadLod};
 use crate::model::scalp::Scalp;
 use crate::model::strands::{ExpandInputs, ExpandParams, StrandEdit};
 use crate::style::StraightHair;
@@ -24,13 +25,17 @@ pub struct HeadModel {
     pub scalp: Scalp,
     /// What hair keeps clear of: the procedural head, or the mesh's distance field.
     pub body: Box<dyn Body + Send>,
-    /// The mesh simplified for coarser levels of detail (cells of [`HEAD_COARSE_CELL`]).
-    pub coarse: crate::model::simplify::Clustered,
+    /// Its levels of detail for a bald head and under hair (see [`HeadModel::lods`]).
+    lods: [OnceLock<Vec<HeadLod>>; 2],
 }
 
-/// Cell (m, at scale 1) of the head's coarse mesh: about a fifth of the triangles of the
-/// built-in busts, still round at a few hundred pixels tall.
-pub const HEAD_COARSE_CELL: f32 = 0.006;
+impl HeadModel {
+    /// The mesh's levels of detail, finest (the whole mesh) first; under `hair`, keeping
+    /// the scalp inside the hairline. Made when first asked for.
+    pub fn lods(&self, hair: bool) -> &[HeadLod] {
+        self.lods[usize::from(hair)].get_or_init(|| head_lods(&self.mesh, &self.mask, hair))
+    }
+}
 
 /// Builds (or reuses) the model of a head. Meshing takes a moment, so it is cached.
 pub fn head_model(head: Head) -> Arc<HeadModel> {
@@ -48,7 +53,7 @@ pub fn head_model(head: Head) -> Arc<HeadModel> {
     let mask = mesh.positions.iter().map(|&p| scalp.mask_at(p)).collect();
     let model = Arc::new(HeadModel {
         head,
-        coarse: crate::model::simplify::cluster(&mesh, HEAD_COARSE_CELL * head.scale),
+        lods: Default::default(),
         mesh,
         mask,
         scalp,
@@ -92,7 +97,7 @@ pub fn head_model_for(style: &crate::style::Style) -> crate::error::Result<Arc<H
     let body = Box::new(MeshField::new(&mesh));
     let model = Arc::new(HeadModel {
         head: style.head,
-        coarse: crate::model::simplify::cluster(&mesh, HEAD_COARSE_CELL * style.head.scale),
+        lods: Default::default(),
         mesh,
         mask,
         scalp,
