@@ -108,7 +108,11 @@ impl StrandPass {
         Ok(StrandPass {
             ribbon_indices: [indices(1)?, indices(2)?],
             ribbons: Pipeline::graphics(gpu, "strand ribbons", &ribbons)?,
-            tubes: Pipeline::graphics(gpu, "strand tubes", &desc("strands/tubes.vert"))?,
+            tubes: Pipeline::graphics(
+                gpu,
+                "strand tubes",
+                &desc("strands/tubes.vert").cull_back(),
+            )?,
             light: LightPipelines::new(gpu, "strand", ribbons, "strands/strands_osm.frag")?,
             osm_layered: match gpu.output_layer {
                 true => Some(Pipeline::graphics(
