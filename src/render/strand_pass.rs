@@ -108,6 +108,8 @@ impl StrandPass {
         Ok(StrandPass {
             ribbon_indices: [indices(1)?, indices(2)?],
             ribbons: Pipeline::graphics(gpu, "strand ribbons", &ribbons)?,
+            // A tube's far half hides behind its near half, so it is culled: its quads wind
+            // counter-clockwise seen from outside (the fig6a golden shows it if not).
             tubes: Pipeline::graphics(
                 gpu,
                 "strand tubes",
