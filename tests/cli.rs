@@ -2,7 +2,6 @@
 
 mod common;
 
-use std::path::PathBuf;
 use std::process::{Command, Output};
 
 /// The binary, with validation on (and the run stopped with one message if there is no
@@ -22,10 +21,9 @@ fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
-fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("afrohair-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+/// `name` in a scratch directory of its own, removed when the result is dropped.
+fn tmp(name: &str) -> common::Scratch {
+    common::Scratch::new("cli", name)
 }
 
 /// Runs `afrohair` with the words of `before`, `path`, then the words of `after`.
@@ -410,7 +408,7 @@ fn special_files_are_written_in_place_never_replaced() {
     let made = Command::new("mkfifo").arg(&fifo).status().unwrap();
     assert!(made.success());
     let reader = {
-        let fifo = fifo.clone();
+        let fifo = fifo.to_path_buf();
         std::thread::spawn(move || std::fs::read(fifo).unwrap())
     };
     let o = render_small(&["--out", fifo.to_str().unwrap()]);

@@ -11,14 +11,9 @@ use afrohair::style::presets::preset;
 use afrohair::style::{Hair, HairLayer, ImportedHair};
 use glam::Vec3;
 
-fn tmp(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!(
-        "afrohair-interchange-{name}-{}",
-        std::process::id()
-    ));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+/// A scratch directory, removed when the result is dropped.
+fn tmp(name: &str) -> common::Scratch {
+    common::Scratch::new(&format!("interchange-{name}"), "")
 }
 
 fn sample() -> HairModel {
@@ -153,7 +148,7 @@ fn export_style(
     name: &str,
     formats: &[Format],
 ) -> (
-    std::path::PathBuf,
+    common::Scratch,
     Vec<String>,
     afrohair::interchange::scene::ExportScene,
 ) {

@@ -10,14 +10,12 @@ use afrohair::interchange::export::{write_files, Format};
 use afrohair::interchange::scene::{gather, ExportScene};
 use afrohair::render::Renderer;
 use afrohair::style::presets::{preset, PRESETS};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("afrohair-tools-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+/// A scratch directory, removed when the result is dropped.
+fn tmp(name: &str) -> common::Scratch {
+    common::Scratch::new(&format!("tools-{name}"), "")
 }
 
 fn root() -> &'static Path {
