@@ -4,6 +4,7 @@
 
 use super::body::Body;
 use super::scalp::Scalp;
+use super::smoothstep;
 use glam::{Vec2, Vec3, Vec4};
 
 /// Which control curve the wisps follow.
@@ -284,11 +285,6 @@ pub struct Spine {
     pub points: Vec<Vec4>,
     /// The first frame normal points along this (the scalp normal for cornrows).
     pub hint: Vec3,
-}
-
-fn smoothstep(e0: f32, e1: f32, x: f32) -> f32 {
-    let t = ((x - e0) / (e1 - e0)).clamp(0.0, 1.0);
-    t * t * (3.0 - 2.0 * t)
 }
 
 /// `axis` wound into a helix of `radius` around it, `pitch` metres a turn, starting at its

@@ -3,6 +3,7 @@
 
 use super::body::Body;
 use super::scalp::Scalp;
+use super::smoothstep;
 use crate::shared::{CONTROL_NEIGHBOURS, CONTROL_POINTS};
 use glam::{Vec2, Vec3};
 
@@ -46,11 +47,6 @@ pub struct ControlHair {
     pub length: f32,
     /// Indices of the nearest other control hairs, nearest first (-1: none).
     pub neighbours: [i32; CONTROL_NEIGHBOURS as usize],
-}
-
-fn smoothstep(e0: f32, e1: f32, x: f32) -> f32 {
-    let t = ((x - e0) / (e1 - e0)).clamp(0.0, 1.0);
-    t * t * (3.0 - 2.0 * t)
 }
 
 /// Spreads `count` roots evenly over the hair-bearing scalp by farthest-point sampling.

@@ -3,6 +3,7 @@
 //! the GPU (`glsl/shell_gen/shell_gen.comp`); the CPU only sets parameters.
 
 use super::scalp::{Scalp, ScalpPoint};
+use super::smoothstep;
 use crate::shared::SHORT_HAIR_M;
 use glam::{Vec2, Vec3, Vec4};
 
@@ -667,11 +668,6 @@ pub fn scalp_cover(params: &CurlyParams, scalp: &Scalp, uv: Vec2) -> f32 {
 /// glsl/shells/shell_common.glsl).
 pub fn short_hair_cover(h: f32) -> f32 {
     smoothstep(0.125 * SHORT_HAIR_M, SHORT_HAIR_M, h)
-}
-
-pub(crate) fn smoothstep(e0: f32, e1: f32, x: f32) -> f32 {
-    let t = ((x - e0) / (e1 - e0)).clamp(0.0, 1.0);
-    t * t * (3.0 - 2.0 * t)
 }
 
 /// The direction shells are offset along at a scalp point. The surface normal alone folds

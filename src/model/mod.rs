@@ -15,6 +15,13 @@ pub mod scalp;
 pub mod sdf;
 pub mod strands;
 
+/// GLSL's smoothstep, for the CPU twins of what the shaders compute: 0 below `e0`, 1
+/// above `e1`, a cubic between.
+pub fn smoothstep(e0: f32, e1: f32, x: f32) -> f32 {
+    let t = ((x - e0) / (e1 - e0)).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}
+
 /// A point or direction from a file whose up axis is +z (as Yuksel's hair models are) in
 /// afrohair's frame, +y up: the file's −y becomes +z, the face side.
 pub fn z_up_to_y_up(p: glam::Vec3) -> glam::Vec3 {

@@ -7,6 +7,7 @@
 //! way, so CPU and GPU agree on where a root lies.
 
 use super::head::Head;
+use super::smoothstep;
 use crate::shared::SCALP_MAP_RES;
 use glam::{Vec2, Vec3};
 
@@ -73,11 +74,6 @@ pub fn coordinates(dir: Vec3) -> Option<Vec2> {
     let u = (alpha - ALPHA_FRONT) / (ALPHA_BACK - ALPHA_FRONT);
     let v = beta / (2.0 * BETA_MAX) + 0.5;
     ((0.0..=1.0).contains(&u) && (0.0..=1.0).contains(&v)).then_some(Vec2::new(u, v))
-}
-
-fn smoothstep(e0: f32, e1: f32, x: f32) -> f32 {
-    let t = ((x - e0) / (e1 - e0)).clamp(0.0, 1.0);
-    t * t * (3.0 - 2.0 * t)
 }
 
 /// The hairline: 1 where hair grows, 0 on the face, ears and neck, soft in between.

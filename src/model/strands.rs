@@ -4,6 +4,7 @@
 use super::control_hairs::ControlHair;
 use super::random::Rng;
 use super::scalp::Scalp;
+use super::smoothstep;
 use crate::shared::{CONTROL_NEIGHBOURS, CONTROL_POINTS, STRAND_POINTS};
 use glam::{Vec2, Vec3, Vec4};
 
@@ -227,9 +228,4 @@ impl ExpandInputs {
         }
         out
     }
-}
-
-fn smoothstep(e0: f32, e1: f32, x: f32) -> f32 {
-    let t = ((x - e0) / (e1 - e0)).clamp(0.0, 1.0);
-    t * t * (3.0 - 2.0 * t)
 }

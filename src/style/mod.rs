@@ -14,6 +14,7 @@ use crate::model::braids::{CurveParams, Layout};
 use crate::model::control_hairs::CombParams;
 use crate::model::curly::CurlyParams;
 use crate::model::head::Head;
+use crate::model::smoothstep;
 use crate::render::camera::Camera;
 use crate::shading::Illumination;
 use glam::Vec3;
@@ -266,11 +267,6 @@ impl Default for Region {
     fn default() -> Self {
         Region::ALL
     }
-}
-
-fn smoothstep(e0: f32, e1: f32, x: f32) -> f32 {
-    let t = ((x - e0) / (e1 - e0)).clamp(0.0, 1.0);
-    t * t * (3.0 - 2.0 * t)
 }
 
 /// One of the paper's three forms of hair.
