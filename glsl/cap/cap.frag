@@ -5,12 +5,12 @@
 #include "../common/frame.glsl"
 #include "../common/illumination.glsl"
 #include "../common/osm.glsl"
+#include "../common/hairline_mask.glsl"
 
 layout(location = 0) in vec3 world_pos;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec3 tangent_u;
 layout(location = 3) in vec2 uv;
-layout(location = 4) in float mask;
 layout(location = 0) out vec4 out_color;
 
 layout(push_constant) uniform Cap {
@@ -23,7 +23,8 @@ layout(push_constant) uniform Cap {
 } cap;
 
 void main() {
-    if (mask < 0.35) discard;
+    // The mask per fragment: the cap may be drawn over a coarser grid (CapBuffers).
+    if (hairline_mask(uv) < 0.35) discard;
     vec3 n = normalize(normal);
     vec3 tu = normalize(tangent_u);
     vec3 tv = cross(n, tu);

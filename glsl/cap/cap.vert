@@ -12,13 +12,11 @@ layout(location = 0) out vec3 world_pos;
 layout(location = 1) out vec3 normal;
 layout(location = 2) out vec3 tangent_u;
 layout(location = 3) out vec2 uv;
-layout(location = 4) out float mask;
 
 void main() {
     normal = in_normal_height.xyz;
     world_pos = in_position_mask.xyz + normal * 0.0008;
     tangent_u = in_tangent.xyz;
     uv = in_st_uv.zw;
-    mask = in_position_mask.w;
     gl_Position = frame.view_proj * vec4(world_pos, 1.0);
 }

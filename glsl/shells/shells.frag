@@ -1,6 +1,7 @@
 #version 460
 // A shell: this layer's slice of the coil volume, shaded with the tangent map.
 #include "shell_common.glsl"
+#include "../common/hairline_mask.glsl"
 
 layout(location = 0) in vec3 world_pos;
 layout(location = 1) in vec3 normal;
@@ -12,22 +13,6 @@ layout(location = 8) in vec2 scalp_uv;
 layout(location = 7) in vec4 shadows;
 layout(location = 9) in vec3 surface_normal;
 layout(location = 0) out vec4 out_color;
-// The hairline mask at every vertex of the fine shell grid (x of each texel).
-layout(binding = BIND_SHELL_MASK) uniform samplerBuffer hairline_masks;
-
-// The hairline mask at scalp coordinates `uv`, bilinear between the fine grid's vertices:
-// the hairline stays where it is whichever grid the shells are drawn over (GridLevel in
-// src/model/curly.rs), where a coarse cell's own corners would move and blur it.
-float hairline_mask(vec2 uv) {
-    vec2 x = clamp(uv, 0.0, 1.0) * float(SHELL_GRID);
-    ivec2 c = min(ivec2(floor(x)), ivec2(SHELL_GRID - 1));
-    vec2 f = x - vec2(c);
-    int row = SHELL_GRID + 1, k = c.y * row + c.x;
-    float a = texelFetch(hairline_masks, k).x, b = texelFetch(hairline_masks, k + 1).x;
-    float d = texelFetch(hairline_masks, k + row).x, e = texelFetch(hairline_masks, k + row + 1).x;
-    return mix(mix(a, b, f.x), mix(d, e, f.x), f.y);
-}
-
 void main() {
     vec3 n = normalize(normal);
     vec2 dx = dFdx(st), dy = dFdy(st);

@@ -4,10 +4,68 @@ use super::braid_extrude::BraidBuffers;
 use super::detail::Detail;
 use super::osm_pass::{LightPipelines, LightTarget};
 use super::shell_pass::ShellMeshBuffers;
-use super::targets::{Draw, RasterTargets};
+use super::targets::{with_frame_bindings, Draw, RasterTargets};
 use crate::error::Result;
-use crate::gpu::{Gpu, Pipeline};
+use crate::gpu::{Binding, Bound, Buffer, Gpu, Pipeline, TexelBuffer};
+use crate::model::curly::{GridLevel, ShellMesh};
+use crate::shared::BIND_SHELL_MASK;
 use ash::vk;
+
+/// The scalp cap on the GPU: the scalp grid, its coarser grids' triangles over the same
+/// vertices, and the hairline mask at every vertex, which the cap looks up per fragment
+/// (so its edge stays put whichever grid is drawn).
+pub struct CapBuffers {
+    mesh: ShellMeshBuffers,
+    /// Every second and every fourth grid line's triangles, and their index counts.
+    coarser: [(Buffer, u32); 2],
+    masks: TexelBuffer,
+    /// The side of a fine grid cell (m).
+    fine_cell: f32,
+}
+
+/// The coarsest grid the cap is drawn over: every fourth line, cells of about 8 mm, whose
+/// chords sink under 0.1 mm into the curve of the skull, against the cap's 0.8 mm lift.
+const CAP_COARSEST: GridLevel = GridLevel::Coarser;
+
+impl CapBuffers {
+    /// Uploads the scalp grid `grid`.
+    pub fn new(gpu: &Gpu, grid: &ShellMesh) -> Result<CapBuffers> {
+        let index = |name, indices: &[u32]| -> Result<(Buffer, u32)> {
+            let b = Buffer::with_data(gpu, name, indices, vk::BufferUsageFlags::INDEX_BUFFER)?;
+            Ok((b, indices.len() as u32))
+        };
+        let masks: Vec<[f32; 4]> = grid
+            .vertices
+            .iter()
+            .map(|v| [v.position[3], 0.0, 0.0, 0.0])
+            .collect();
+        Ok(CapBuffers {
+            mesh: ShellMeshBuffers::scalp(gpu, "scalp cap", grid)?,
+            coarser: [
+                index("scalp cap, every second line", &grid.light_indices)?,
+                index("scalp cap, every fourth line", &grid.coarser_indices)?,
+            ],
+            masks: TexelBuffer::with_data(gpu, "scalp cap hairline masks", &masks)?,
+            // As the shells' (ShellBuffers): fins stand two fine cells apart.
+            fine_cell: 0.5 * grid.fin_spacing,
+        })
+    }
+
+    /// Draws the grid whose cells look at most `COARSE_GRID_PIXELS` wide for pixels of
+    /// `pixel_m` metres, and no coarser than [`CAP_COARSEST`].
+    fn draw(&self, gpu: &Gpu, cmd: vk::CommandBuffer, pixel_m: f32) {
+        let level = GridLevel::for_view(self.fine_cell, pixel_m, GridLevel::Fine).min(CAP_COARSEST);
+        match level {
+            GridLevel::Fine => self.mesh.draw(gpu, cmd, 1),
+            coarser => {
+                let (indices, count) = &self.coarser[usize::from(coarser != GridLevel::Coarse)];
+                let whole = [(0, *count)];
+                self.mesh
+                    .draw_copies(gpu, cmd, 1, Some(indices), |_| &whole[..]);
+            }
+        }
+    }
+}
 
 /// Push constants of the cap: how the parts are laid out in scalp coordinates (32 bytes).
 #[repr(C)]
@@ -47,9 +105,11 @@ impl BraidPass {
         let wisps = targets
             .desc("braids/braids.vert", "braids/braids.frag")
             .vertex_streams(&[3]);
+        let cap_bindings = with_frame_bindings([Binding::texels(BIND_SHELL_MASK)]);
         let cap = targets
             .desc("cap/cap.vert", "cap/cap.frag")
             .vertex_streams(super::shell_pass::SHELL_MESH_STREAMS)
+            .bindings(&cap_bindings)
             .push::<CapLayout>();
         Ok(BraidPass {
             // The far side of a wisp lies behind its near side, from the eye and from the
@@ -91,16 +151,20 @@ impl BraidPass {
         &self,
         d: Draw,
         braids: &BraidBuffers,
-        cap: Option<(&ShellMeshBuffers, &CapLayout)>,
+        cap: Option<(&CapBuffers, &CapLayout)>,
         detail: Detail,
         pixel_m: f32,
     ) {
         let Draw { gpu, cmd, frame } = d;
         let bound = frame.bound();
-        if let Some((mesh, layout)) = cap {
-            self.cap.bind(cmd, &bound);
+        if let Some((buffers, layout)) = cap {
+            let [a, b, c] = frame.bound();
+            self.cap.bind(
+                cmd,
+                &[a, b, c, Bound::Texels(BIND_SHELL_MASK, buffers.masks.view)],
+            );
             self.cap.push(cmd, layout);
-            mesh.draw(gpu, cmd, 1);
+            buffers.draw(gpu, cmd, pixel_m);
         }
         self.braids.bind(cmd, &bound);
         Self::draw_wisps(gpu, cmd, braids, detail, pixel_m);

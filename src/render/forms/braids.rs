@@ -7,11 +7,10 @@ use crate::gpu::{Buffer, Gpu};
 use crate::model::scalp::Scalp;
 use crate::render::accessory_pass::AccessoryBuffers;
 use crate::render::braid_extrude::BraidBuffers;
-use crate::render::braid_pass::CapLayout;
+use crate::render::braid_pass::{CapBuffers, CapLayout};
 use crate::render::osm_pass::LightTarget;
 use crate::render::pipelines::ComputePasses;
 use crate::render::scene::HeadModel;
-use crate::render::shell_pass::ShellMeshBuffers;
 use crate::render::strand_pass::StrandGeometry;
 use crate::style::{BraidHair, Style};
 use ash::vk;
@@ -21,7 +20,7 @@ pub struct BraidLayer {
     /// The extrusion's inputs and output.
     pub buffers: BraidBuffers,
     /// The scalp cap and its partings, where the style has one.
-    pub cap: Option<(ShellMeshBuffers, CapLayout)>,
+    pub cap: Option<(CapBuffers, CapLayout)>,
     /// Fuzz: stray hairs standing out of the wisps (STRAND_POINTS points each), their count
     /// and width; `None` without.
     pub strays: Option<(Buffer, u32, f32)>,
@@ -84,7 +83,7 @@ impl BraidLayer {
                     scalp,
                     &crate::model::curly::CoilType::T4c.params(),
                 );
-                Some((ShellMeshBuffers::scalp(gpu, "scalp cap", &grid)?, layout))
+                Some((CapBuffers::new(gpu, &grid)?, layout))
             }
             None => None,
         };
