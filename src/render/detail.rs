@@ -3,8 +3,9 @@
 /// How much geometry a camera pass draws. Each level of detail about halves a frame's
 /// triangles: one strand in 2^lod (each as wide as those it stands for); braid and twist
 /// wisps with fewer rings along and sides around, and tubes in their place at the last
-/// level; half the shells per level, without fins from level 2; the head's coarse mesh
-/// from level 2. The light maps are always drawn at full detail.
+/// level; half the shells per level, without fins from level 2; a head mesh allowed twice
+/// the error per level (`HeadBuffers::level`). The light maps are always drawn at full
+/// detail.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Detail {
     /// 0: everything (what `afrohair render` draws); at most [`Detail::MAX_LOD`].
