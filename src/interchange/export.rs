@@ -1,5 +1,5 @@
 //! `afrohair export`: a prepared style's meshes and strands, read back from the GPU once
-//! ([`gather`](super::scene::gather)) and written in each format asked for: glTF binary
+//! ([`gather`]) and written in each format asked for: glTF binary
 //! for the meshes (the default), Cem Yuksel's `.hair` for the strands (always), USD
 //! (strands as `BasisCurves`, meshes, materials) and OBJ (meshes, and strands as line
 //! segments). docs/INTERCHANGE.md says which tool reads which.

@@ -55,7 +55,7 @@ pub struct BraidBuffers {
     pub index_count: u32,
     /// Triangles (the last ring of each wisp makes degenerate ones, not counted).
     pub triangles: u64,
-    /// Coarser meshes over the same vertices (see [`coarse_indices`]): (one ring in
+    /// Coarser meshes over the same vertices (see `coarse_indices`): (one ring in
     /// `along`, one vertex in `around`), the index buffer and its count.
     pub coarse: Vec<((u32, u32), Buffer, u32)>,
     /// Spacing of the rings along a wisp, m.
@@ -194,8 +194,8 @@ impl BraidBuffers {
 
     /// What to draw at `detail` where a pixel spans `pixel_m` metres at the hair: the
     /// mesh (the wisps, or the tubes at the last level), its index buffer and count. Rings
-    /// closer than a pixel's [`RINGS_PER_PIXEL`]th, and sides on wisps under
-    /// [`SQUARE_WISP_PIXELS`] across, are left out; each level of detail leaves out more.
+    /// closer than a pixel's `RINGS_PER_PIXEL`th, and sides on wisps under
+    /// `SQUARE_WISP_PIXELS` across, are left out; each level of detail leaves out more.
     pub fn pick(&self, detail: Detail, pixel_m: f32) -> (&BraidBuffers, vk::Buffer, u32) {
         if detail.lod >= Detail::MAX_LOD {
             if let Some(tube) = &self.tube {
