@@ -353,6 +353,12 @@ pub struct ShellMesh {
 }
 
 impl ShellMesh {
+    /// The side of a fine grid cell (m), for the grid's level of detail
+    /// ([`GridLevel::for_view`]): fins stand on every second grid line, two cells apart.
+    pub fn fine_cell(&self) -> f32 {
+        0.5 * self.fin_spacing
+    }
+
     /// Every fin quad: its six indices (a0 b0 b1, a0 b1 a1) and its corners a0 b0 b1 a1,
     /// each a world position and shell surface normal ([`ShellVertex::fin_corner`]).
     pub fn fin_quads(&self) -> impl Iterator<Item = ([u32; 6], [(Vec3, Vec3); 4])> + '_ {

@@ -3,7 +3,7 @@
 use super::braid_extrude::BraidBuffers;
 use super::detail::Detail;
 use super::osm_pass::{LightPipelines, LightTarget};
-use super::shell_pass::ShellMeshBuffers;
+use super::shell_pass::{hairline_masks, ShellMeshBuffers};
 use super::targets::{with_frame_bindings, Draw, RasterTargets};
 use crate::error::Result;
 use crate::gpu::{Binding, Bound, Buffer, Gpu, Pipeline, TexelBuffer};
@@ -34,20 +34,14 @@ impl CapBuffers {
             let b = Buffer::with_data(gpu, name, indices, vk::BufferUsageFlags::INDEX_BUFFER)?;
             Ok((b, indices.len() as u32))
         };
-        let masks: Vec<[f32; 4]> = grid
-            .vertices
-            .iter()
-            .map(|v| [v.position[3], 0.0, 0.0, 0.0])
-            .collect();
         Ok(CapBuffers {
             mesh: ShellMeshBuffers::scalp(gpu, "scalp cap", grid)?,
             coarser: [
                 index("scalp cap, every second line", &grid.light_indices)?,
                 index("scalp cap, every fourth line", &grid.coarser_indices)?,
             ],
-            masks: TexelBuffer::with_data(gpu, "scalp cap hairline masks", &masks)?,
-            // As the shells' (ShellBuffers): fins stand two fine cells apart.
-            fine_cell: 0.5 * grid.fin_spacing,
+            masks: hairline_masks(gpu, "scalp cap hairline masks", grid)?,
+            fine_cell: grid.fine_cell(),
         })
     }
 
@@ -55,15 +49,14 @@ impl CapBuffers {
     /// `pixel_m` metres, and no coarser than [`CAP_COARSEST`].
     fn draw(&self, gpu: &Gpu, cmd: vk::CommandBuffer, pixel_m: f32) {
         let level = GridLevel::for_view(self.fine_cell, pixel_m, GridLevel::Fine).min(CAP_COARSEST);
-        match level {
-            GridLevel::Fine => self.mesh.draw(gpu, cmd, 1),
-            coarser => {
-                let (indices, count) = &self.coarser[usize::from(coarser != GridLevel::Coarse)];
-                let whole = [(0, *count)];
-                self.mesh
-                    .draw_copies(gpu, cmd, 1, Some(indices), |_| &whole[..]);
-            }
-        }
+        let (indices, count) = match level {
+            GridLevel::Fine => return self.mesh.draw(gpu, cmd, 1),
+            GridLevel::Coarse => &self.coarser[0],
+            GridLevel::Coarser | GridLevel::Coarsest => &self.coarser[1],
+        };
+        let whole = [(0, *count)];
+        self.mesh
+            .draw_copies(gpu, cmd, 1, Some(indices), |_| &whole[..]);
     }
 }
 
@@ -156,7 +149,6 @@ impl BraidPass {
         pixel_m: f32,
     ) {
         let Draw { gpu, cmd, frame } = d;
-        let bound = frame.bound();
         if let Some((buffers, layout)) = cap {
             let [a, b, c] = frame.bound();
             self.cap.bind(
@@ -166,7 +158,7 @@ impl BraidPass {
             self.cap.push(cmd, layout);
             buffers.draw(gpu, cmd, pixel_m);
         }
-        self.braids.bind(cmd, &bound);
+        self.braids.bind(cmd, &frame.bound());
         Self::draw_wisps(gpu, cmd, braids, detail, pixel_m);
     }
 }

@@ -289,7 +289,7 @@ impl Renderer {
                     .record(d, &scene.head_buffers, settings.detail, pixel_m);
                 unsafe { gpu.device.cmd_end_rendering(cmd) };
             });
-            let view = (settings.detail, pixel_at_hair(scene, settings));
+            let view = (settings.detail, pixel_m);
             record_camera(profiler, cmd, scene, &p, &frame, &targets, (view, last));
             profiler.pass(cmd, "readback", |_| targets.read_back(&gpu, cmd))
         })?;

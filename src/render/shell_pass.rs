@@ -214,6 +214,17 @@ struct Facing {
     fins: bool,
 }
 
+/// The hairline mask at every vertex of the scalp grid `mesh`, as the shells and the cap
+/// look it up per fragment (`glsl/common/hairline_mask.glsl`).
+pub fn hairline_masks(gpu: &Gpu, name: &str, mesh: &ShellMesh) -> Result<TexelBuffer> {
+    let masks: Vec<[f32; 4]> = mesh
+        .vertices
+        .iter()
+        .map(|v| [v.position[3], 0.0, 0.0, 0.0])
+        .collect();
+    TexelBuffer::with_data(gpu, name, &masks)
+}
+
 /// The shell and fin meshes on the GPU.
 pub struct ShellBuffers {
     shells: ShellMeshBuffers,
@@ -276,15 +287,7 @@ impl ShellBuffers {
                 )?,
                 mesh.light_indices.len() as u32,
             ),
-            masks: TexelBuffer::with_data(
-                gpu,
-                "shell hairline masks",
-                &mesh
-                    .vertices
-                    .iter()
-                    .map(|v| [v.position[3], 0.0, 0.0, 0.0])
-                    .collect::<Vec<_>>(),
-            )?,
+            masks: hairline_masks(gpu, "shell hairline masks", mesh)?,
             coarser_indices: [
                 index_buffer("shell indices, every fourth line", &mesh.coarser_indices)?,
                 index_buffer("shell indices, every eighth line", &mesh.coarsest_indices)?,
@@ -311,11 +314,10 @@ impl ShellBuffers {
                 None => hidden_layers(p),
             },
             centre: mesh.patches.centre(),
-            // Fins stand on every second grid line: two fine cells apart. The variable keeps
-            // the fine grid, to compare (tests/shell_grid.rs).
+            // The variable keeps the fine grid, to compare (tests/shell_grid.rs).
             fine_cell: match std::env::var_os("AFROHAIR_FINE_SHELL_GRID") {
                 Some(_) => f32::INFINITY,
-                None => 0.5 * mesh.fin_spacing,
+                None => mesh.fine_cell(),
             },
         })
     }
