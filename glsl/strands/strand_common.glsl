@@ -8,8 +8,8 @@ layout(std430, binding = BIND_STRANDS) readonly buffer Strands { vec4 points[]; 
 // Strand width in metres, per draw: straightened and coiled strands differ. A draw of
 // fewer strands (the viewer's coarser frames) takes one in `strand_stride`, each widened
 // by the stride so that the hair covers what it did.
-// A plain draw (tubes) joins every `point_step`-th point (and the last), where the
-// segments look short; indexed ribbons skip points by their index buffer instead.
+// A plain draw (tubes, layered ribbons) joins every `point_step`-th point (and the last),
+// where the segments look short; indexed ribbons skip points by their index buffer instead.
 layout(push_constant) uniform StrandDraw { float strand_width; uint strand_stride; uint point_step; };
 
 layout(location = 0) out vec3 world_pos;
@@ -64,12 +64,15 @@ void ribbon_vertex_indexed() {
     ribbon_point(gl_InstanceIndex * int(strand_stride), gl_VertexIndex / 2, gl_VertexIndex % 2);
 }
 
-// A ribbon vertex of a plain draw: six per segment, strand and segment from gl_VertexIndex.
+// A ribbon vertex of a plain draw: six per segment drawn (one per `point_step` points),
+// strand and segment from gl_VertexIndex.
 void ribbon_vertex() {
-    int strand = gl_VertexIndex / (SEGMENTS * 6) * int(strand_stride);
-    int local = gl_VertexIndex % (SEGMENTS * 6);
+    int step = int(point_step);
+    int drawn = (SEGMENTS + step - 1) / step;
+    int strand = gl_VertexIndex / (drawn * 6) * int(strand_stride);
+    int local = gl_VertexIndex % (drawn * 6);
     ivec2 corner = CORNERS[local % 6];
-    ribbon_point(strand, local / 6 + corner.x, corner.y);
+    ribbon_point(strand, min((local / 6 + corner.x) * step, STRAND_POINTS - 1), corner.y);
 }
 
 #endif

@@ -173,12 +173,10 @@ impl StrandPass {
             ],
         );
         let stride = stride.max(1);
-        // The camera's ribbons and tubes of smooth strands skip every second point where
-        // two segments look short. The light's maps keep every point: their layered
-        // variant (a plain draw) must match the indexed one.
+        // Smooth strands skip every second point where two segments look short, in the
+        // camera's pixels or the light map's texels (`pixel_m` is either).
         let short = |seg: f32| 2.0 * seg <= COARSE_SEGMENT_PIXELS * pixel_m;
-        let camera = matches!(geometry, StrandGeometry::Ribbons | StrandGeometry::Tubes);
-        let step = match camera && smooth_segment_m.is_some_and(short) {
+        let step = match smooth_segment_m.is_some_and(short) {
             true => 2,
             false => 1,
         };
