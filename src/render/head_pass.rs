@@ -25,8 +25,17 @@ pub struct HeadBuffers {
 
 impl HeadBuffers {
     /// Uploads the mesh and its levels. `mask` is the hair mask per vertex (where the scalp
-    /// takes the hair colour); `bald` says that no hair grows anywhere.
-    pub fn new(gpu: &Gpu, model: &HeadModel, mask: &[f32], bald: bool) -> Result<HeadBuffers> {
+    /// takes the hair colour). With `hair` the levels keep the scalp inside the hairline,
+    /// where strands run close to it from their roots; `contact` says that hair lies along
+    /// the head ([`Form::lies_on_head`](super::forms::Form::lies_on_head)), so no level
+    /// drawn may stray more than [`HAIR_CONTACT_ERROR_M`] anywhere.
+    pub fn new(
+        gpu: &Gpu,
+        model: &HeadModel,
+        mask: &[f32],
+        hair: bool,
+        contact: bool,
+    ) -> Result<HeadBuffers> {
         let m = &model.mesh;
         let vertices: Vec<[f32; 8]> = (0..m.positions.len())
             .map(|i| {
@@ -37,7 +46,7 @@ impl HeadBuffers {
             .collect();
         let index = vk::BufferUsageFlags::INDEX_BUFFER;
         let levels = model
-            .lods(!bald)
+            .lods(hair)
             .iter()
             .enumerate()
             .map(|(i, l)| {
@@ -59,17 +68,18 @@ impl HeadBuffers {
                 vk::BufferUsageFlags::VERTEX_BUFFER,
             )?,
             levels,
-            max_error_m: if bald {
-                f32::INFINITY
-            } else {
+            max_error_m: if contact {
                 HAIR_CONTACT_ERROR_M
+            } else {
+                f32::INFINITY
             },
         })
     }
 
     /// The level drawn for pixels of `pixel_m` metres at detail `detail`: the coarsest
-    /// whose error is at most [`HEAD_ERROR_PIXELS`] pixels, and under hair at most
-    /// [`HAIR_CONTACT_ERROR_M`]; twice that per coarser viewer level.
+    /// whose error is at most [`HEAD_ERROR_PIXELS`] pixels, and at most
+    /// [`HAIR_CONTACT_ERROR_M`] where hair lies along the head; twice that per coarser
+    /// viewer level.
     pub fn level(&self, detail: Detail, pixel_m: f32) -> usize {
         let coarser = (1u32 << detail.lod.min(Detail::MAX_LOD)) as f32;
         let allowed = (HEAD_ERROR_PIXELS * pixel_m).min(self.max_error_m) * coarser;
@@ -82,8 +92,8 @@ impl HeadBuffers {
 /// mean 0.003–0.005 against the full mesh at three yaws).
 pub const HEAD_ERROR_PIXELS: f32 = 0.6;
 
-/// How far (m) a head level may stray from the full mesh when the style has hair: braids
-/// rest on the shoulders and roots on the scalp, and a surface moved by a millimetre hides
+/// How far (m) a head level may stray from the full mesh when hair lies along it: braids
+/// rest on the shoulders and shells on the scalp, and a surface moved by a millimetre hides
 /// or bares what touches it even where that is under a pixel (the braid goldens at 320×240
 /// showed it). A quarter millimetre is a few percent of a braid's radius.
 pub const HAIR_CONTACT_ERROR_M: f32 = 0.00026;

@@ -41,7 +41,6 @@ impl PreparedScene {
         style.validate()?;
         let head = scene::head_model_for(style)?;
         let bald = style.layers.is_empty();
-        let head_buffers = HeadBuffers::new(gpu, &head, &scalp_mask(style, &head), bald)?;
         let (mut layers, mut layer_of) = (Vec::new(), Vec::new());
         for (i, layer) in style.layers.iter().enumerate() {
             let scalp = if layer.region.is_all() {
@@ -53,6 +52,8 @@ impl PreparedScene {
             layer_of.extend(made.iter().map(|_| i));
             layers.extend(made);
         }
+        let contact = layers.iter().any(|l| l.lies_on_head());
+        let head_buffers = HeadBuffers::new(gpu, &head, &scalp_mask(style, &head), !bald, contact)?;
         let mut style = style.clone();
         // The light maps hold hair only: with none, there is nothing to draw into them or
         // to look up in them.

@@ -77,6 +77,15 @@ pub trait Form: Any + Send + Sync {
     fn scopes(&self) -> (Option<&'static str>, &'static str);
     /// Records its generation pass.
     fn generate(&self, _gpu: &Gpu, _compute: &ComputePasses, _cmd: vk::CommandBuffer) {}
+    /// Whether it lies along the head's surface, so that the head's levels of detail must
+    /// keep that contact to a fraction of a millimetre (`HAIR_CONTACT_ERROR_M`): shells on
+    /// the scalp, braids on their cap and the shoulders, coils and imported hair.
+    /// Straightened strands run close to the head only near their roots, inside the hairline,
+    /// whose vertices every level keeps; elsewhere a surface moved by under a pixel moves
+    /// what shows by under a pixel.
+    fn lies_on_head(&self) -> bool {
+        true
+    }
     /// Its strands, for a form drawn as strands.
     fn strands(&self) -> Option<Strands<'_>> {
         None

@@ -55,6 +55,9 @@ impl StraightLayer {
 }
 
 impl Form for StraightLayer {
+    fn lies_on_head(&self) -> bool {
+        false
+    }
     fn scopes(&self) -> (Option<&'static str>, &'static str) {
         (Some("strand expansion"), "strands")
     }
