@@ -77,6 +77,17 @@ impl CurveParams {
         }
     }
 
+    /// A wisp centre at curve angle θ about a straight spine along z: eq. (2) or (3), as
+    /// the extrusion (`curve_at` in glsl/braid_extrude/extrude.comp) lays it out.
+    pub fn centre_at(&self, theta: f32) -> glam::Vec3 {
+        let (s, c) = theta.sin_cos();
+        let y = match self.kind {
+            CurveKind::Twist => self.r * s,
+            CurveKind::Braid => self.r / self.f * (2.0 * theta).sin(),
+        };
+        glam::Vec3::new(self.r * c, y, self.k * theta)
+    }
+
     /// Distance along the braid for one full period of θ.
     pub fn period(&self) -> f32 {
         std::f32::consts::TAU * self.k

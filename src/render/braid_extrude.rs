@@ -62,6 +62,9 @@ pub struct BraidBuffers {
     pub ring_m: f32,
     /// A wisp's diameter, m.
     pub wisp_m: f32,
+    /// How far (m) a wisp's surface strays from its true curve when drawn over every
+    /// second ring ([`chord_error_m`]).
+    pub two_ring_error_m: f32,
     /// The coarsest level: a tube along each spine in place of its wisps (its `coarse[0]`
     /// draws it with four sides).
     pub tube: Option<Box<BraidBuffers>>,
@@ -151,6 +154,7 @@ impl BraidBuffers {
             tube: None,
             ring_m: curve.period() / rings,
             wisp_m: 2.0 * curve.wisp_radius,
+            two_ring_error_m: chord_error_m(curve, rings, 2),
             spines: Buffer::with_data(gpu, "braid spines", &points, storage)?,
             records: Buffer::with_data(gpu, "braid records", &records, storage)?,
             vertices: Buffer::new(
@@ -204,9 +208,15 @@ impl BraidBuffers {
             }
         }
         let level = LEVELS[(detail.lod as usize).min(LEVELS.len() - 1)];
-        // By pixel size alone at most every second ring: fewer changes the wisps' sheen.
+        // By pixel size alone at most every second ring (fewer changes the wisps' sheen):
+        // where two rings fall in a pixel, or where skipping one moves the surface by
+        // under CHORD_ERROR_PIXELS.
         let by_size = (pixel_m / (RINGS_PER_PIXEL * self.ring_m)).floor() as u32;
-        let along = by_size.min(MAX_ALONG_BY_SIZE).max(level.0);
+        let by_error = match self.two_ring_error_m <= CHORD_ERROR_PIXELS * pixel_m {
+            true => 2,
+            false => 1,
+        };
+        let along = by_size.max(by_error).min(MAX_ALONG_BY_SIZE).max(level.0);
         let around = match self.wisp_m < SQUARE_WISP_PIXELS * pixel_m {
             true => 2,
             false => level.1,
@@ -240,6 +250,37 @@ const LEVELS: [(u32, u32); 3] = [(1, 1), (2, 1), (3, 2)];
 /// Rings per pixel (or light-map texel) kept along a wisp: closer rings than this make no
 /// difference to a pixel's coverage or shading.
 const RINGS_PER_PIXEL: f32 = 1.0;
+
+/// A wisp may skip every second ring where that moves its surface by at most this many
+/// pixels ([`chord_error_m`]): twists and locs, whose centres wind close about the spine,
+/// at 640×360 (0.2–0.45 px); `jumbo-braids` (2.6 px there) would turn jagged.
+const CHORD_ERROR_PIXELS: f32 = 0.5;
+
+/// How far (m) a wisp drawn over one ring in `along` of `rings` a period strays from its
+/// true surface, at most: its centre's distance from the chord between two kept rings,
+/// plus what a tube of the wisp's radius loses on the outside of the bend (w(1 − cos(Δφ/2))
+/// for a turn of Δφ between the kept rings). Measured over one period of the curve.
+pub fn chord_error_m(curve: &CurveParams, rings: f32, along: u32) -> f32 {
+    const STARTS: u32 = 64;
+    const STEPS: u32 = 16;
+    let chord = std::f32::consts::TAU * along as f32 / rings;
+    let tangent = |t: f32| (curve.centre_at(t + 1e-3) - curve.centre_at(t - 1e-3)).normalize();
+    (0..STARTS)
+        .map(|i| {
+            let t0 = std::f32::consts::TAU * i as f32 / STARTS as f32;
+            let (a, b) = (curve.centre_at(t0), curve.centre_at(t0 + chord));
+            let line = (b - a).normalize_or_zero();
+            let off = (1..STEPS)
+                .map(|s| {
+                    let v = curve.centre_at(t0 + chord * s as f32 / STEPS as f32) - a;
+                    (v - line * v.dot(line)).length()
+                })
+                .fold(0.0, f32::max);
+            let turn = tangent(t0).dot(tangent(t0 + chord)).clamp(-1.0, 1.0).acos();
+            off + curve.wisp_radius * (1.0 - (0.5 * turn).cos())
+        })
+        .fold(0.0, f32::max)
+}
 
 /// Below this many pixels across, a wisp is drawn with four sides.
 const SQUARE_WISP_PIXELS: f32 = 1.5;
@@ -325,5 +366,56 @@ impl BraidExtrudePass {
         if let Some(tube) = &b.tube {
             self.record(gpu, cmd, tube);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::braids::{CurveKind, EndStyle};
+
+    fn curve(kind: CurveKind, r: f32, k: f32, f: f32, w: f32) -> CurveParams {
+        CurveParams {
+            kind,
+            r,
+            k,
+            f,
+            wisps: 2,
+            wisp_radius: w,
+            taper_start: 0.9,
+            end: EndStyle::Tapered,
+        }
+    }
+
+    #[test]
+    fn a_helix_loses_what_its_chords_cut_off() {
+        // A twist's centre is a helix: radius of bend ρ = (r² + k²)/r, turning by
+        // Δθ r/√(r² + k²) per chord of Δθ; centre and tube together lose
+        // (ρ + w)(1 − cos(Δφ/2)). twists: r 2.75, k 1.76, w 2.97 mm, two of 14 rings.
+        let c = curve(CurveKind::Twist, 2.75e-3, 1.76e-3, 1.0, 2.97e-3);
+        let (r, k, w) = (c.r, c.k, c.wisp_radius);
+        let rho = (r * r + k * k) / r;
+        let turn = std::f32::consts::TAU * 2.0 / 14.0 * r / (r * r + k * k).sqrt();
+        let expected = (rho + w) * (1.0 - (0.5 * turn).cos());
+        let got = chord_error_m(&c, 14.0, 2);
+        assert!(
+            (got - expected).abs() < 0.03 * expected,
+            "{got} against {expected}"
+        );
+        assert!(
+            chord_error_m(&c, 14.0, 1) < 0.3 * got,
+            "every ring strays far less"
+        );
+        // No winding, no error.
+        let straight = curve(CurveKind::Twist, 0.0, 1e-3, 1.0, 3e-3);
+        assert!(chord_error_m(&straight, 14.0, 2) < 1e-6);
+    }
+
+    #[test]
+    fn a_braid_bends_harder_than_a_twist_of_its_radius() {
+        // Eq. (3)'s figure-eight turns twice as fast across the braid.
+        let twist = curve(CurveKind::Twist, 6e-3, 2.4e-3, 2.0, 4.8e-3);
+        let braid = curve(CurveKind::Braid, 6e-3, 2.4e-3, 2.0, 4.8e-3);
+        assert!(chord_error_m(&braid, 14.0, 2) > 2.0 * chord_error_m(&twist, 14.0, 2));
     }
 }
