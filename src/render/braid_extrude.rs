@@ -3,7 +3,7 @@
 use crate::error::Result;
 use crate::gpu::{Binding, Bound, Buffer, Gpu, MemoryLocation, Pipeline};
 use crate::model::braids::{samples_for, CurveKind, CurveParams, EndStyle, Spine};
-use crate::render::detail::Detail;
+use crate::render::detail::{Detail, CHORD_ERROR_PIXELS};
 use crate::shared::*;
 use ash::vk;
 
@@ -196,11 +196,17 @@ impl BraidBuffers {
         })
     }
 
-    /// What to draw at `detail` where a pixel spans `pixel_m` metres at the hair: the
-    /// mesh (the wisps, or the tubes at the last level), its index buffer and count. Rings
-    /// closer than a pixel's `RINGS_PER_PIXEL`th, and sides on wisps under
-    /// `SQUARE_WISP_PIXELS` across, are left out; each level of detail leaves out more.
-    pub fn pick(&self, detail: Detail, pixel_m: f32) -> (&BraidBuffers, vk::Buffer, u32) {
+    /// What to draw at `detail` where a pixel (or a light map's texel, not for the
+    /// `camera`) spans `pixel_m` metres at the hair: the mesh (the wisps, or the tubes at
+    /// the last level), its index buffer and count. Rings closer than a pixel's
+    /// `RINGS_PER_PIXEL`th, and sides on wisps under `SQUARE_WISP_PIXELS` across, are
+    /// left out; each level of detail leaves out more.
+    pub fn pick(
+        &self,
+        detail: Detail,
+        pixel_m: f32,
+        camera: bool,
+    ) -> (&BraidBuffers, vk::Buffer, u32) {
         if detail.lod >= Detail::MAX_LOD {
             if let Some(tube) = &self.tube {
                 let (_, b, n) = &tube.coarse[0];
@@ -209,10 +215,11 @@ impl BraidBuffers {
         }
         let level = LEVELS[(detail.lod as usize).min(LEVELS.len() - 1)];
         // By pixel size alone at most every second ring (fewer changes the wisps' sheen):
-        // where two rings fall in a pixel, or where skipping one moves the surface by
-        // under CHORD_ERROR_PIXELS.
+        // where two rings fall in a pixel, or, for the camera, where skipping one moves
+        // the surface by under CHORD_ERROR_PIXELS. The light's maps keep the rings there:
+        // the wisps' self-shadowing grooves follow them (FLIP 0.009 close up otherwise).
         let by_size = (pixel_m / (RINGS_PER_PIXEL * self.ring_m)).floor() as u32;
-        let by_error = match self.two_ring_error_m <= CHORD_ERROR_PIXELS * pixel_m {
+        let by_error = match camera && self.two_ring_error_m <= CHORD_ERROR_PIXELS * pixel_m {
             true => 2,
             false => 1,
         };
@@ -250,11 +257,6 @@ const LEVELS: [(u32, u32); 3] = [(1, 1), (2, 1), (3, 2)];
 /// Rings per pixel (or light-map texel) kept along a wisp: closer rings than this make no
 /// difference to a pixel's coverage or shading.
 const RINGS_PER_PIXEL: f32 = 1.0;
-
-/// A wisp may skip every second ring where that moves its surface by at most this many
-/// pixels ([`chord_error_m`]): twists and locs, whose centres wind close about the spine,
-/// at 640×360 (0.2–0.45 px); `jumbo-braids` (2.6 px there) would turn jagged.
-const CHORD_ERROR_PIXELS: f32 = 0.5;
 
 /// How far (m) a wisp drawn over one ring in `along` of `rings` a period strays from its
 /// true surface, at most: its centre's distance from the chord between two kept rings,

@@ -118,20 +118,20 @@ impl BraidPass {
     pub fn record_osm(&self, d: Draw, braids: &BraidBuffers, target: LightTarget, texel_m: f32) {
         let Draw { gpu, cmd, frame } = d;
         self.light.get(target).bind(cmd, &frame.bound());
-        Self::draw_wisps(gpu, cmd, braids, Detail::FULL, texel_m);
+        Self::draw_wisps(gpu, cmd, braids, (Detail::FULL, texel_m), false);
     }
 
     /// Draws the wisps, as [`BraidBuffers::pick`] picks for `detail` and pixels of
-    /// `pixel_m` metres.
+    /// `pixel_m` metres, for the `camera` or a light.
     fn draw_wisps(
         gpu: &Gpu,
         cmd: vk::CommandBuffer,
         braids: &BraidBuffers,
-        detail: Detail,
-        pixel_m: f32,
+        (detail, pixel_m): (Detail, f32),
+        camera: bool,
     ) {
         let d = &gpu.device;
-        let (mesh, indices, count) = braids.pick(detail, pixel_m);
+        let (mesh, indices, count) = braids.pick(detail, pixel_m, camera);
         unsafe {
             d.cmd_bind_vertex_buffers(cmd, 0, &[mesh.vertices.raw], &[0]);
             d.cmd_bind_index_buffer(cmd, indices, 0, vk::IndexType::UINT32);
@@ -159,6 +159,6 @@ impl BraidPass {
             buffers.draw(gpu, cmd, pixel_m);
         }
         self.braids.bind(cmd, &frame.bound());
-        Self::draw_wisps(gpu, cmd, braids, detail, pixel_m);
+        Self::draw_wisps(gpu, cmd, braids, (detail, pixel_m), true);
     }
 }

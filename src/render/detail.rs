@@ -1,5 +1,13 @@
 //! Levels of detail: how much geometry the camera passes draw (docs/ARCHITECTURE.md).
 
+/// A camera's wisp may skip every second ring, and a curled strand every second point,
+/// where that moves its surface by at most this many pixels
+/// ([`chord_error_m`](crate::render::braid_extrude::chord_error_m),
+/// [`skip_error_m`](crate::render::strand_pass::skip_error_m)): twists and locs, whose
+/// centres wind close about the spine, at 640×360 (0.2–0.45 px); `jumbo-braids` (2.6 px
+/// there) would turn jagged.
+pub const CHORD_ERROR_PIXELS: f32 = 0.5;
+
 /// How much geometry a camera pass draws. Each level of detail about halves a frame's
 /// triangles: one strand in 2^lod (each as wide as those it stands for); braid and twist
 /// wisps with fewer rings along and sides around, and tubes in their place at the last

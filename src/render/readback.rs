@@ -74,7 +74,8 @@ impl Renderer {
             .indexed_layers_of::<BraidLayer>()
             .filter_map(|(i, l)| l.strays.as_ref().map(|s| (i, s)));
         let mut out = Vec::new();
-        for (i, (buffer, count, width)) in shells.chain(braids) {
+        for (i, s) in shells.chain(braids) {
+            let (buffer, count, width) = (&s.buffer, &s.count, &s.width);
             let host = gpu::submit_once(&self.gpu, |cmd| {
                 gpu::copy_buffer_to_host(&self.gpu, cmd, buffer)
             })?;

@@ -1,5 +1,6 @@
 //! Pass: strands as lit ribbons, or as tubes for Lambert/Phong (`glsl/strands/`).
 
+use super::detail::CHORD_ERROR_PIXELS;
 use super::osm_pass::{osm_desc, LightPipelines, LightTarget};
 use super::targets::{with_frame_bindings, Draw, RasterTargets};
 use crate::error::Result;
@@ -8,6 +9,7 @@ use crate::shared::{
     BIND_FRAME, BIND_OSM, BIND_SHADOW_DEPTH, BIND_STRANDS, STRAND_POINTS, TUBE_SIDES,
 };
 use ash::vk;
+use glam::{Vec3, Vec4};
 
 /// How strands are turned into triangles.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -36,9 +38,13 @@ pub struct Strands<'a> {
     pub width: f32,
     /// The longest segment between two of a strand's points, m, for strands smooth enough
     /// to be drawn over every second point where two segments look short
-    /// ([`COARSE_SEGMENT_PIXELS`]); `None` keeps every point (coils and strays, whose curls a
-    /// coarser line would lose, and imported hair, whose shape is not known).
+    /// ([`COARSE_SEGMENT_PIXELS`]); `None` for coils and strays, whose curls a coarser line
+    /// would lose, and imported hair, whose shape is not known.
     pub smooth_segment_m: Option<f32>,
+    /// For curled strands: how far one drawn over every second point strays from its
+    /// points, at most, m ([`skip_error_m`]); they are drawn so where that is at most
+    /// [`CHORD_ERROR_PIXELS`] of a pixel (or light-map texel). `None` keeps every point.
+    pub skip_error_m: Option<f32>,
 }
 
 impl<'a> Strands<'a> {
@@ -49,6 +55,7 @@ impl<'a> Strands<'a> {
             count,
             width,
             smooth_segment_m: None,
+            skip_error_m: None,
         }
     }
 }
@@ -149,6 +156,7 @@ impl StrandPass {
             count,
             width,
             smooth_segment_m,
+            skip_error_m,
         } = strands;
         let Draw { gpu, cmd, frame } = d;
         // Ribbons are indexed and instanced (ribbon_vertex_indexed); tubes and layered
@@ -174,9 +182,11 @@ impl StrandPass {
         );
         let stride = stride.max(1);
         // Smooth strands skip every second point where two segments look short, in the
-        // camera's pixels or the light map's texels (`pixel_m` is either).
+        // camera's pixels or the light map's texels (`pixel_m` is either); curled ones
+        // where that moves them by a fraction of a pixel.
         let short = |seg: f32| 2.0 * seg <= COARSE_SEGMENT_PIXELS * pixel_m;
-        let step = match smooth_segment_m.is_some_and(short) {
+        let close = |err: f32| err <= CHORD_ERROR_PIXELS * pixel_m;
+        let step = match smooth_segment_m.is_some_and(short) || skip_error_m.is_some_and(close) {
             true => 2,
             false => 1,
         };
@@ -201,15 +211,44 @@ impl StrandPass {
     }
 }
 
-/// One strand's ribbon over every `step`-th point (and the last): quad by quad, from one
-/// kept point to the next, two vertices (the ribbon's sides) per point, in the corner
-/// order of CORNERS in strand_common.glsl.
-pub fn ribbon_indices(step: u32) -> Vec<u32> {
+/// The points a strand is drawn over at every `step`-th point: those, and the last.
+fn kept_points(step: u32) -> Vec<u32> {
     let mut kept: Vec<u32> = (0..STRAND_POINTS).step_by(step as usize).collect();
     if kept.last() != Some(&(STRAND_POINTS - 1)) {
         kept.push(STRAND_POINTS - 1);
     }
-    kept.windows(2)
+    kept
+}
+
+/// How far (m), at most, any of `strands` (STRAND_POINTS points each) drawn over every
+/// second point passes from a point it leaves out: the point's distance from the segment
+/// between the kept points either side of it.
+pub fn skip_error_m(strands: &[Vec4]) -> f32 {
+    let kept = kept_points(2);
+    strands
+        .chunks_exact(STRAND_POINTS as usize)
+        .flat_map(|s| {
+            kept.windows(2).flat_map(move |w| {
+                let (a, b) = (s[w[0] as usize].truncate(), s[w[1] as usize].truncate());
+                (w[0] + 1..w[1]).map(move |i| segment_distance(s[i as usize].truncate(), a, b))
+            })
+        })
+        .fold(0.0, f32::max)
+}
+
+/// The distance from `p` to the segment from `a` to `b`.
+fn segment_distance(p: Vec3, a: Vec3, b: Vec3) -> f32 {
+    let ab = b - a;
+    let t = ((p - a).dot(ab) / ab.length_squared().max(1e-20)).clamp(0.0, 1.0);
+    p.distance(a + ab * t)
+}
+
+/// One strand's ribbon over every `step`-th point (and the last): quad by quad, from one
+/// kept point to the next, two vertices (the ribbon's sides) per point, in the corner
+/// order of CORNERS in strand_common.glsl.
+pub fn ribbon_indices(step: u32) -> Vec<u32> {
+    kept_points(step)
+        .windows(2)
         .flat_map(|w| {
             let v = |point: u32, side: u32| 2 * point + side;
             [
@@ -222,4 +261,31 @@ pub fn ribbon_indices(step: u32) -> Vec<u32> {
             ]
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A strand along x whose odd points stand `d` off the line, and a straight one.
+    fn zigzag(d: f32) -> Vec<Vec4> {
+        (0..STRAND_POINTS)
+            .map(|i| Vec4::new(i as f32 * 0.001, (i % 2) as f32 * d, 0.0, 1.0))
+            .collect()
+    }
+
+    #[test]
+    fn skip_error_is_the_farthest_left_out_point() {
+        assert_eq!(skip_error_m(&zigzag(0.0)), 0.0);
+        // The kept points (even, and the last) lie on the x axis but for the last, which is
+        // odd: every left-out point stands 0.4 mm off the segment under it.
+        let mut two = zigzag(0.0);
+        two.extend(zigzag(0.0004));
+        let e = skip_error_m(&two);
+        assert!((e - 0.0004).abs() < 1e-7, "{e}");
+        // A point left out of a kept pair's segment past its end is measured to the end.
+        let mut hook = zigzag(0.0);
+        hook[1] = Vec4::new(-0.003, 0.004, 0.0, 1.0);
+        assert!((skip_error_m(&hook) - 0.005).abs() < 1e-6);
+    }
 }

@@ -1,9 +1,9 @@
 //! Braids and twists (paper §3.3): wisps extruded on the GPU along eq. (2) or (3) as
 //! generalized cylinders, over a scalp cap textured with the partings of their layout.
 
-use super::{Form, Pass};
+use super::{Form, Pass, Strays};
 use crate::error::Result;
-use crate::gpu::{Buffer, Gpu};
+use crate::gpu::Gpu;
 use crate::model::scalp::Scalp;
 use crate::render::accessory_pass::AccessoryBuffers;
 use crate::render::braid_extrude::BraidBuffers;
@@ -23,7 +23,7 @@ pub struct BraidLayer {
     pub cap: Option<(CapBuffers, CapLayout)>,
     /// Fuzz: stray hairs standing out of the wisps (STRAND_POINTS points each), their count
     /// and width; `None` without.
-    pub strays: Option<(Buffer, u32, f32)>,
+    pub strays: Option<Strays>,
     /// Beads, cuffs and bands on the braids, where it has any.
     pub accessories: Option<AccessoryBuffers>,
     /// The same, on the CPU (for export).
@@ -93,21 +93,8 @@ impl BraidLayer {
         };
         let radius = b.curve.r + b.curve.wisp_radius;
         let points = crate::model::frizz::loc_strays(&spines, radius, fuzz, 0x10c5);
-        let strays = match points.is_empty() {
-            true => None,
-            false => Some((
-                Buffer::with_data(
-                    gpu,
-                    "loc fuzz",
-                    &points,
-                    // Read back by export.
-                    vk::BufferUsageFlags::STORAGE_BUFFER | vk::BufferUsageFlags::TRANSFER_SRC,
-                )?,
-                (points.len() / crate::shared::STRAND_POINTS as usize) as u32,
-                // A stray is a few hairs together.
-                0.00012,
-            )),
-        };
+        // A stray is a few hairs together.
+        let strays = Strays::new(gpu, "loc fuzz", &points, 0.00012)?;
         let rings = crate::model::braids::gather_rings(scalp, &b.layout, &b.curve);
         let mesh = crate::model::accessories::mesh(&spines, &b.curve, &b.accessories, &rings);
         Ok(BraidLayer {
@@ -128,14 +115,14 @@ impl Form for BraidLayer {
         compute.braid_extrude.record(gpu, cmd, &self.buffers);
     }
     fn draw_light(&self, pass: &Pass, target: LightTarget) {
-        let strays = super::strays(&self.strays);
+        let strays = self.strays.as_ref().map(Strays::strands);
         super::draw_light_strands(pass, strays, target);
         let braids = &pass.p.raster.braid_pass;
         braids.record_osm(pass.draw(), &self.buffers, target, pass.pixel_m);
     }
     fn draw(&self, pass: &Pass, _style: &Style) {
         if pass.detail.lod < super::NO_STRAYS_LOD {
-            let strays = super::strays(&self.strays);
+            let strays = self.strays.as_ref().map(Strays::strands);
             super::draw_strands(pass, strays, StrandGeometry::Ribbons);
         }
         let cap = self.cap.as_ref().map(|(m, l)| (m, l));

@@ -9,12 +9,14 @@ mod coils;
 mod imported;
 mod shells;
 mod straight;
+mod strays;
 
 pub use braids::BraidLayer;
 pub use coils::CoilLayer;
 pub use imported::ImportedLayer;
 pub use shells::ShellLayer;
 pub use straight::StraightLayer;
+pub use strays::Strays;
 
 use super::detail::Detail;
 use super::osm_pass::LightTarget;
@@ -184,13 +186,6 @@ fn draw_light_strands(pass: &Pass, strands: Option<Strands>, target: LightTarget
             .strands
             .record(pass.draw(), strands, geometry, stride, pass.pixel_m);
     }
-}
-
-/// A form's stray hairs (buffer, count, width), curled: drawn over every point.
-fn strays(strays: &Option<(crate::gpu::Buffer, u32, f32)>) -> Option<Strands<'_>> {
-    strays
-        .as_ref()
-        .map(|(b, n, w)| Strands::every_point(b, *n, *w))
 }
 
 /// Bytes of `count` expanded strands.

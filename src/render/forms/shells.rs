@@ -2,9 +2,9 @@
 //! whose opacity and tangent maps a compute pass grows from random coils, with fins at
 //! the silhouette.
 
-use super::{Form, Pass};
+use super::{Form, Pass, Strays};
 use crate::error::Result;
-use crate::gpu::{Buffer, Gpu};
+use crate::gpu::Gpu;
 use crate::model::curly::CurlyParams;
 use crate::model::frizz;
 use crate::model::scalp::Scalp;
@@ -25,7 +25,7 @@ pub struct ShellLayer {
     pub textures: ShellTextures,
     /// The frizz halo's strays as strands (STRAND_POINTS points each), their count and
     /// width; `None` without frizz.
-    pub strays: Option<(Buffer, u32, f32)>,
+    pub strays: Option<Strays>,
 }
 
 impl ShellLayer {
@@ -37,21 +37,8 @@ impl ShellLayer {
         if c.edges {
             points.extend(frizz::edges(&mesh, seed));
         }
-        let strays = match points.is_empty() {
-            true => None,
-            false => Some((
-                Buffer::with_data(
-                    gpu,
-                    "frizz strays",
-                    &points,
-                    // Read back by export.
-                    vk::BufferUsageFlags::STORAGE_BUFFER | vk::BufferUsageFlags::TRANSFER_SRC,
-                )?,
-                (points.len() / crate::shared::STRAND_POINTS as usize) as u32,
-                // Somewhat thicker than one strand: a stray is often two or three together.
-                2.0 * c.thickness / 1000.0,
-            )),
-        };
+        // Somewhat thicker than one strand: a stray is often two or three together.
+        let strays = Strays::new(gpu, "frizz strays", &points, 2.0 * c.thickness / 1000.0)?;
         Ok(ShellLayer {
             buffers: ShellBuffers::new(gpu, &mesh, c, seed)?,
             textures: ShellTextures::new(gpu, c.gen_params(seed))?,
@@ -60,7 +47,7 @@ impl ShellLayer {
     }
 
     fn strays(&self) -> Option<Strands<'_>> {
-        super::strays(&self.strays)
+        self.strays.as_ref().map(Strays::strands)
     }
 }
 

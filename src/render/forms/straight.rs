@@ -70,6 +70,7 @@ impl Form for StraightLayer {
             count: self.buffers.count,
             width: self.width,
             smooth_segment_m: Some(self.segment_m),
+            skip_error_m: None,
         })
     }
     fn bytes_written(&self) -> u64 {
