@@ -289,6 +289,27 @@ fn preset_spines(name: &str) -> (Vec<afrohair::model::braids::Spine>, f32, Vec3)
     (spines, scale, model.head.cranium_center())
 }
 
+#[test]
+fn only_braids_resting_off_the_scalp_hold_the_head_to_its_contact_limit() {
+    // Rows, twists and knots laid on the scalp stay over its kept vertices; braids and locs
+    // hanging down the back rest on the shoulders.
+    let rests = |name: &str| {
+        let style = preset(name).unwrap();
+        let model = afrohair::render::scene::head_model_for(&style).unwrap();
+        let b = style.braids().unwrap();
+        let spines =
+            afrohair::model::braids::spines(&*model.body, &model.scalp, &b.layout, &b.curve);
+        let radius = b.curve.r + b.curve.wisp_radius;
+        afrohair::model::braids::rests_off_scalp(&*model.body, &model.scalp, &spines, radius)
+    };
+    for name in ["cornrows", "cornrows-curved", "flat-twists"] {
+        assert!(!rests(name), "{name}");
+    }
+    for name in ["braids", "locs", "jumbo-braids", "cornrows-tails"] {
+        assert!(rests(name), "{name}");
+    }
+}
+
 /// Arc length from the root to each point of a spine, and each point's width scale.
 fn widths(s: &afrohair::model::braids::Spine) -> Vec<(f32, f32)> {
     let mut arc = 0.0;

@@ -3,6 +3,7 @@
 //! free spines. The GPU extrudes the wisps (`glsl/braid_extrude/extrude.comp`).
 
 use super::body::Body;
+use super::head_lod::HAIRLINE_KEPT;
 use super::scalp::Scalp;
 use super::smoothstep;
 use glam::{Vec2, Vec3, Vec4};
@@ -749,4 +750,24 @@ pub fn samples_for(spine: &Spine, curve: &CurveParams, per_period: f32) -> u32 {
     // At most 8000: with BRAID_RING vertices each, llvmpipe's 65535-iteration loop limiter
     // would cut a longer wisp short.
     ((len / curve.period() * per_period).ceil() as u32).clamp(8, 8000)
+}
+
+/// How close (m) to the skin, past its own radius, a braid's spine counts as resting on it.
+const RESTING_MARGIN_M: f32 = 0.002;
+
+/// Whether any of `spines`, braided `radius` wide at most, comes within
+/// [`RESTING_MARGIN_M`] of `body` outside `scalp` (its mask at most [`HAIRLINE_KEPT`]):
+/// braids down the back and on the shoulders do, rows and twists laid on the scalp do not.
+/// The head's levels of detail keep the scalp's vertices whatever they are; only hair
+/// resting elsewhere needs the rest of the head held to its contact limit.
+pub fn rests_off_scalp(body: &dyn Body, scalp: &Scalp, spines: &[Spine], radius: f32) -> bool {
+    let centre = scalp.head.scalp_center();
+    let over_scalp = |p: Vec3| {
+        super::scalp::coordinates(p - centre)
+            .is_some_and(|uv| scalp.lookup(uv).position_mask[3] > HAIRLINE_KEPT)
+    };
+    spines.iter().flat_map(|s| &s.points).any(|p| {
+        let p = p.truncate();
+        body.sdf(p) < radius + RESTING_MARGIN_M && !over_scalp(p)
+    })
 }

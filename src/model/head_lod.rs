@@ -38,7 +38,7 @@ const NORMAL_WEIGHT: f32 = 0.5;
 const MASK_WEIGHT: f32 = 0.5;
 
 /// Hairline mask above which a vertex is kept under hair.
-const HAIRLINE_KEPT: f32 = 0.01;
+pub const HAIRLINE_KEPT: f32 = 0.01;
 
 /// Whether the vertex of surface code `s` is kept wherever it is: lips (below 0), eyes and
 /// the cut (above [`SURFACE_EYE_MIN`]; [`SURFACE_CUT`](crate::shared::SURFACE_CUT) is the
@@ -104,6 +104,17 @@ pub fn head_lods(mesh: &Mesh, mask: &[f32], hair: bool) -> Vec<HeadLod> {
     levels
 }
 
+/// `indices` (triangles) without those whose three vertices are all `hidden`.
+pub fn without_hidden(indices: &[u32], hidden: &[bool]) -> Vec<u32> {
+    let is_hidden = |&v: &u32| hidden.get(v as usize) == Some(&true);
+    indices
+        .chunks_exact(3)
+        .filter(|t| !t.iter().all(is_hidden))
+        .flatten()
+        .copied()
+        .collect()
+}
+
 /// The coarsest of levels with errors `errors` (finest first, as [`head_lods`] gives them)
 /// that strays at most `allowed_m` metres; the finest if none does.
 pub fn coarsest_within(errors: impl IntoIterator<Item = f32>, allowed_m: f32) -> usize {
@@ -114,4 +125,19 @@ pub fn coarsest_within(errors: impl IntoIterator<Item = f32>, allowed_m: f32) ->
         .map(|(i, _)| i)
         .last()
         .unwrap_or(0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::without_hidden;
+
+    #[test]
+    fn only_triangles_hidden_at_every_corner_are_left_out() {
+        // Two triangles sharing the edge 1–2: vertices 1, 2 and 3 hidden, 0 not.
+        let hidden = [false, true, true, true];
+        assert_eq!(without_hidden(&[0, 1, 2, 1, 3, 2], &hidden), vec![0, 1, 2]);
+        // Nothing hidden keeps everything; a vertex past `hidden` counts as shown.
+        assert_eq!(without_hidden(&[1, 3, 2], &[false; 4]), vec![1, 3, 2]);
+        assert_eq!(without_hidden(&[1, 3, 7], &hidden), vec![1, 3, 7]);
+    }
 }

@@ -5,7 +5,7 @@ use super::scene::HeadModel;
 use super::targets::{Draw, RasterTargets};
 use crate::error::Result;
 use crate::gpu::{Buffer, Gpu, Pipeline};
-use crate::model::head_lod::coarsest_within;
+use crate::model::head_lod::{coarsest_within, without_hidden};
 use ash::vk;
 
 /// The head pipeline.
@@ -28,11 +28,13 @@ impl HeadBuffers {
     /// takes the hair colour). With `hair` the levels keep the scalp inside the hairline,
     /// where strands run close to it from their roots; `contact` says that hair lies along
     /// the head ([`Form::lies_on_head`](super::forms::Form::lies_on_head)), so no level
-    /// drawn may stray more than [`HAIR_CONTACT_ERROR_M`] anywhere.
+    /// drawn may stray more than [`HAIR_CONTACT_ERROR_M`] anywhere. Triangles whose three
+    /// vertices are `hidden` (under an opaque cap, [`CAP_HIDES_MASK`]) are left out.
     pub fn new(
         gpu: &Gpu,
         model: &HeadModel,
         mask: &[f32],
+        hidden: &[bool],
         hair: bool,
         contact: bool,
     ) -> Result<HeadBuffers> {
@@ -51,13 +53,14 @@ impl HeadBuffers {
             .enumerate()
             .map(|(i, l)| {
                 let name = format!("head indices, level {i}");
+                let indices = without_hidden(&l.indices, hidden);
                 log::debug!(
                     "head level {i}: {} triangles, error {:.3} mm",
-                    l.indices.len() / 3,
+                    indices.len() / 3,
                     l.error_m * 1e3
                 );
-                let b = Buffer::with_data(gpu, &name, &l.indices, index)?;
-                Ok((b, l.indices.len() as u32, l.error_m))
+                let b = Buffer::with_data(gpu, &name, &indices, index)?;
+                Ok((b, indices.len() as u32, l.error_m))
             })
             .collect::<Result<_>>()?;
         Ok(HeadBuffers {
@@ -97,6 +100,12 @@ pub const HEAD_ERROR_PIXELS: f32 = 0.6;
 /// or bares what touches it even where that is under a pixel (the braid goldens at 320×240
 /// showed it). A quarter millimetre is a few percent of a braid's radius.
 pub const HAIR_CONTACT_ERROR_M: f32 = 0.00026;
+
+/// The braids' scalp mask above which the head lies hidden under their cap: the cap is
+/// opaque down to a mask of 0.35 (`glsl/cap/cap.frag` discards below), and a triangle
+/// is left out only where all its corners are further in, so the cap's per-fragment mask,
+/// over another grid, covers it whole.
+pub const CAP_HIDES_MASK: f32 = 0.6;
 
 impl HeadPass {
     /// Builds the pipeline for the given targets.

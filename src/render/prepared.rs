@@ -2,7 +2,7 @@
 //! [`PreparedScene::new`] (or [`Renderer::prepare`](super::Renderer::prepare)).
 
 use super::forms::{self, BraidLayer, CoilLayer, Form, ShellLayer, StraightLayer};
-use super::head_pass::HeadBuffers;
+use super::head_pass::{HeadBuffers, CAP_HIDES_MASK};
 use super::scene::{self, HeadModel, StraightModel};
 use crate::error::Result;
 use crate::gpu::Gpu;
@@ -42,6 +42,8 @@ impl PreparedScene {
         let head = scene::head_model_for(style)?;
         let bald = style.layers.is_empty();
         let (mut layers, mut layer_of) = (Vec::new(), Vec::new());
+        // Head vertices under an opaque cap.
+        let mut hidden = vec![false; head.mesh.positions.len()];
         for (i, layer) in style.layers.iter().enumerate() {
             let scalp = if layer.region.is_all() {
                 std::borrow::Cow::Borrowed(&head.scalp)
@@ -49,11 +51,17 @@ impl PreparedScene {
                 std::borrow::Cow::Owned(head.scalp.restricted(|uv| layer.region.weight(uv)))
             };
             let made = forms::prepare(gpu, layer, style, &head, &scalp)?;
+            if made.as_ref().is_some_and(|f| f.caps_scalp()) {
+                for (h, &p) in hidden.iter_mut().zip(&head.mesh.positions) {
+                    *h |= scalp.mask_at(p) >= CAP_HIDES_MASK;
+                }
+            }
             layer_of.extend(made.iter().map(|_| i));
             layers.extend(made);
         }
         let contact = layers.iter().any(|l| l.lies_on_head());
-        let head_buffers = HeadBuffers::new(gpu, &head, &scalp_mask(style, &head), !bald, contact)?;
+        let mask = scalp_mask(style, &head);
+        let head_buffers = HeadBuffers::new(gpu, &head, &mask, &hidden, !bald, contact)?;
         let mut style = style.clone();
         // The light maps hold hair only: with none, there is nothing to draw into them or
         // to look up in them.

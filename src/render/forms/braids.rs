@@ -28,6 +28,9 @@ pub struct BraidLayer {
     pub accessories: Option<AccessoryBuffers>,
     /// The same, on the CPU (for export).
     pub accessory_mesh: crate::model::accessories::AccessoryMesh,
+    /// Whether its wisps rest on the head or body outside the scalp
+    /// ([`rests_off_scalp`](crate::model::braids::rests_off_scalp)).
+    rests_off_scalp: bool,
 }
 
 impl BraidLayer {
@@ -92,6 +95,8 @@ impl BraidLayer {
             _ => 0.0,
         };
         let radius = b.curve.r + b.curve.wisp_radius;
+        let rests_off_scalp =
+            crate::model::braids::rests_off_scalp(&*head.body, scalp, &spines, radius);
         let points = crate::model::frizz::loc_strays(&spines, radius, fuzz, 0x10c5);
         // A stray is a few hairs together.
         let strays = Strays::new(gpu, "loc fuzz", &points, 0.00012)?;
@@ -103,6 +108,7 @@ impl BraidLayer {
             strays,
             accessories: AccessoryBuffers::new(gpu, &mesh)?,
             accessory_mesh: mesh,
+            rests_off_scalp,
         })
     }
 }
@@ -110,6 +116,12 @@ impl BraidLayer {
 impl Form for BraidLayer {
     fn scopes(&self) -> (Option<&'static str>, &'static str) {
         (Some("braid extrusion"), "braids")
+    }
+    fn caps_scalp(&self) -> bool {
+        self.cap.is_some()
+    }
+    fn lies_on_head(&self) -> bool {
+        self.rests_off_scalp
     }
     fn generate(&self, gpu: &Gpu, compute: &ComputePasses, cmd: vk::CommandBuffer) {
         compute.braid_extrude.record(gpu, cmd, &self.buffers);

@@ -88,6 +88,11 @@ pub trait Form: Any + Send + Sync {
     fn lies_on_head(&self) -> bool {
         true
     }
+    /// Whether it draws an opaque cap over its layer's scalp (braids' parted-hair cap), so
+    /// that the head's triangles well inside that scalp never show.
+    fn caps_scalp(&self) -> bool {
+        false
+    }
     /// Its strands, for a form drawn as strands.
     fn strands(&self) -> Option<Strands<'_>> {
         None
