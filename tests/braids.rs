@@ -239,6 +239,55 @@ fn loose_ends_fray_into_separate_strands_only_at_the_tip() {
     }
 }
 
+/// Background pixels between the hair's top and bottom edge, summed over the image's
+/// columns: the gaps that show through the hair.
+fn enclosed_background(img: &image::RgbaImage, background: [u8; 3]) -> usize {
+    let bg = |x: u32, y: u32| {
+        let p = img.get_pixel(x, y);
+        (0..3).all(|c| (p[c] as i32 - background[c] as i32).abs() <= 6)
+    };
+    (0..img.width())
+        .map(|x| {
+            let hair: Vec<u32> = (0..img.height()).filter(|&y| !bg(x, y)).collect();
+            match (hair.first(), hair.last()) {
+                (Some(&a), Some(&b)) => (a..=b).filter(|&y| bg(x, y)).count(),
+                _ => 0,
+            }
+        })
+        .sum()
+}
+
+#[test]
+fn loose_ends_show_their_strands_apart_in_the_image() {
+    // The free braid's tip, close up from the side: a loose end's strands part (its
+    // pipeline discards between them), a sealed end's wisps stay solid.
+    use afrohair::model::braids::EndStyle;
+    let gpu = common::gpu();
+    let camera = afrohair::render::camera::Camera {
+        yaw: 0.0,
+        pitch: 0.0,
+        distance: 0.06,
+        fov: 30.0,
+        target: Vec3::new(0.09, 0.3, 0.3),
+    };
+    let gaps = |end| {
+        let style = straight(CurveParams {
+            end,
+            ..CurveParams::braid(0.01)
+        });
+        let img = common::render(&gpu, &style, 320, 240, Some(camera));
+        let corner = img.get_pixel(0, 0);
+        enclosed_background(&img, [corner[0], corner[1], corner[2]])
+    };
+    let (loose, sealed) = (gaps(EndStyle::Loose), gaps(EndStyle::Sealed));
+    eprintln!("loose {loose} sealed {sealed}");
+    common::assert_clean(&gpu);
+    assert!(
+        loose > 10 * sealed.max(50),
+        "loose {loose}, sealed {sealed}"
+    );
+}
+
 #[test]
 fn jumbo_braids_golden() {
     common::check_golden("jumbo-braids", &render("jumbo-braids"), 0.03, 0.95, 0.2);

@@ -18,6 +18,9 @@ layout(location = 0) out vec4 out_color;
 
 const float STRANDS = 18.0;  // strands visible around one wisp
 
+// Whether any wisp drawn frays (SPEC_FRAYS): without, the shader never discards.
+layout(constant_id = SPEC_FRAYS) const bool FRAYS = true;
+
 void main() {
     vec3 n = normalize(normal);
     vec3 t = normalize(tangent);
@@ -29,7 +32,7 @@ void main() {
     uint h = pcg(uint(id + 64.0) * 747u + uint(wisp) * 31u);
     float jitter = float(h & 0xffffu) / 65535.0 - 0.5;
     // A loose end frays: the gaps between its strands open up towards the tip.
-    if (fray > 0.0 && abs(f - 0.5) > 0.5 - 0.42 * fray) discard;
+    if (FRAYS && fray > 0.0 && abs(f - 0.5) > 0.5 - 0.42 * fray) discard;
     float groove = smoothstep(0.0, 0.3, f) * smoothstep(1.0, 0.7, f);
     vec3 ts = normalize(t + b * (0.35 * jitter) + n * (0.25 * (groove - 0.5)));
     HairMaterial m = HairMaterial(frame.material0.x, frame.material0.y, frame.material0.z,

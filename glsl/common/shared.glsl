@@ -150,6 +150,11 @@
 // constant, not a uniform, so that light passes carry no shadow lookups and the opacity
 // passes no discard.
 #define SPEC_LIGHT_PASS 1
+// Specialization constant of every raster pipeline: whether its wisps may fray (loose
+// ends), so that braids.frag discards. Only then: a shader that may discard is shaded
+// before its depth test on llvmpipe, hidden fragments too (a quarter of jumbo-braids'
+// braids pass).
+#define SPEC_FRAYS 2
 // The camera's view.
 #define LIGHT_PASS_NONE 0
 // A light's opacity slices (additive).

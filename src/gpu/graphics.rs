@@ -48,8 +48,9 @@ pub struct GraphicsDesc<'a> {
     /// Back-face culling.
     pub cull_back: bool,
     /// Specialization constants of both stages: value i has `constant_id` i
-    /// (`SPEC_SHADOW_MODE` and `SPEC_LIGHT_PASS` in `glsl/common/shared.glsl`).
-    pub specialization: [u32; 2],
+    /// (`SPEC_SHADOW_MODE`, `SPEC_LIGHT_PASS` and `SPEC_FRAYS` in
+    /// `glsl/common/shared.glsl`).
+    pub specialization: [u32; 3],
     /// Colour attachments, all of `color_format` (several for packed opacity slices, none
     /// for depth-only passes).
     pub color_count: u32,
@@ -77,7 +78,7 @@ impl<'a> GraphicsDesc<'a> {
             blend: Blend::Opaque,
             depth_write: true,
             cull_back: false,
-            specialization: [0, 0],
+            specialization: [0, 0, 1],
             color_count: 1,
         }
     }
@@ -129,7 +130,7 @@ impl<'a> GraphicsDesc<'a> {
     }
 
     /// With these specialization constants.
-    pub fn specialized(self, specialization: [u32; 2]) -> Self {
+    pub fn specialized(self, specialization: [u32; 3]) -> Self {
         GraphicsDesc {
             specialization,
             ..self

@@ -87,6 +87,9 @@ pub struct CapLayout {
 /// The braid and cap pipelines.
 pub struct BraidPass {
     braids: Pipeline,
+    /// The same for wisps that do not fray: it never discards, so hidden fragments are
+    /// not shaded.
+    whole: Pipeline,
     cap: Pipeline,
     light: LightPipelines,
 }
@@ -98,6 +101,9 @@ impl BraidPass {
         let wisps = targets
             .desc("braids/braids.vert", "braids/braids.frag")
             .vertex_streams(&[3]);
+        let mut spec = wisps.specialization;
+        spec[crate::shared::SPEC_FRAYS as usize] = 0;
+        let whole = wisps.specialized(spec);
         let cap_bindings = with_frame_bindings([Binding::texels(BIND_SHELL_MASK)]);
         let cap = targets
             .desc("cap/cap.vert", "cap/cap.frag")
@@ -109,6 +115,7 @@ impl BraidPass {
             // light: neither the image nor the light's depth map sees it, and the near
             // side carries both sides' opacity into the slices (braids_osm.frag).
             braids: Pipeline::graphics(gpu, "braids", &wisps.cull_back())?,
+            whole: Pipeline::graphics(gpu, "braids, whole", &whole.cull_back())?,
             light: LightPipelines::new(gpu, "braid", wisps.cull_back(), "braids/braids_osm.frag")?,
             cap: Pipeline::graphics(gpu, "scalp cap", &cap)?,
         })
@@ -158,7 +165,11 @@ impl BraidPass {
             self.cap.push(cmd, layout);
             buffers.draw(gpu, cmd, pixel_m);
         }
-        self.braids.bind(cmd, &frame.bound());
+        let wisps = match braids.frays {
+            true => &self.braids,
+            false => &self.whole,
+        };
+        wisps.bind(cmd, &frame.bound());
         Self::draw_wisps(gpu, cmd, braids, (detail, pixel_m), true);
     }
 }

@@ -63,10 +63,15 @@ pub struct RasterTargets {
 }
 
 impl RasterTargets {
-    /// The pipelines' specialization constants: SPEC_SHADOW_MODE, and SPEC_LIGHT_PASS for
-    /// the camera's view (`osm_desc` and `shadow_depth_desc` set the light's).
-    pub fn specialization(&self) -> [u32; 2] {
-        [self.shadow.shader_value(), crate::shared::LIGHT_PASS_NONE]
+    /// The pipelines' specialization constants: SPEC_SHADOW_MODE, SPEC_LIGHT_PASS for the
+    /// camera's view (`osm_desc` and `shadow_depth_desc` set the light's), and SPEC_FRAYS
+    /// set (`BraidPass` clears it for wisps without loose ends).
+    pub fn specialization(&self) -> [u32; 3] {
+        [
+            self.shadow.shader_value(),
+            crate::shared::LIGHT_PASS_NONE,
+            1,
+        ]
     }
 
     /// A camera-view pipeline drawing into these targets: opaque, depth-writing,
