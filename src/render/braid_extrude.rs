@@ -58,8 +58,6 @@ pub struct BraidBuffers {
     /// Coarser meshes over the same vertices (see `coarse_indices`): (one ring in
     /// `along`, one vertex in `around`), the index buffer and its count.
     pub coarse: Vec<((u32, u32), Buffer, u32)>,
-    /// Whether its wisps fray (loose ends), so that their shader discards.
-    pub frays: bool,
     /// Spacing of the rings along a wisp, m.
     pub ring_m: f32,
     /// A wisp's diameter, m.
@@ -154,7 +152,6 @@ impl BraidBuffers {
         Ok(BraidBuffers {
             coarse,
             tube: None,
-            frays: curve.end == EndStyle::Loose,
             ring_m: curve.period() / rings,
             wisp_m: 2.0 * curve.wisp_radius,
             two_ring_error_m: chord_error_m(curve, rings, 2),
@@ -241,6 +238,11 @@ impl BraidBuffers {
             Some((_, b, n)) => (self, b.raw, *n),
             None => (self, self.indices.raw, self.index_count),
         }
+    }
+
+    /// Whether its wisps fray (loose ends), so that their shader discards.
+    pub fn frays(&self) -> bool {
+        self.params.end_style == END_LOOSE
     }
 
     /// Bytes the extrusion writes (its tubes' too).

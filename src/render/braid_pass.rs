@@ -165,7 +165,7 @@ impl BraidPass {
             self.cap.push(cmd, layout);
             buffers.draw(gpu, cmd, pixel_m);
         }
-        let wisps = match braids.frays {
+        let wisps = match braids.frays() {
             true => &self.braids,
             false => &self.whole,
         };

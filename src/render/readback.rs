@@ -75,16 +75,15 @@ impl Renderer {
             .filter_map(|(i, l)| l.strays.as_ref().map(|s| (i, s)));
         let mut out = Vec::new();
         for (i, s) in shells.chain(braids) {
-            let (buffer, count, width) = (&s.buffer, &s.count, &s.width);
             let host = gpu::submit_once(&self.gpu, |cmd| {
-                gpu::copy_buffer_to_host(&self.gpu, cmd, buffer)
+                gpu::copy_buffer_to_host(&self.gpu, cmd, &s.buffer)
             })?;
             let raw: Vec<[f32; 4]> = host.read();
-            let points = *count as usize * STRAND_POINTS as usize;
+            let points = s.count as usize * STRAND_POINTS as usize;
             out.push((
                 i,
                 raw.into_iter().take(points).map(Vec4::from).collect(),
-                *width,
+                s.width,
             ));
         }
         out.sort_by_key(|(i, _, _)| *i);

@@ -21,8 +21,7 @@ pub struct BraidLayer {
     pub buffers: BraidBuffers,
     /// The scalp cap and its partings, where the style has one.
     pub cap: Option<(CapBuffers, CapLayout)>,
-    /// Fuzz: stray hairs standing out of the wisps (STRAND_POINTS points each), their count
-    /// and width; `None` without.
+    /// Fuzz: stray hairs standing out of the wisps; `None` without.
     pub strays: Option<Strays>,
     /// Beads, cuffs and bands on the braids, where it has any.
     pub accessories: Option<AccessoryBuffers>,

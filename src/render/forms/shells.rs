@@ -23,8 +23,7 @@ pub struct ShellLayer {
     pub buffers: ShellBuffers,
     /// Every shell's opacity and tangent maps.
     pub textures: ShellTextures,
-    /// The frizz halo's strays as strands (STRAND_POINTS points each), their count and
-    /// width; `None` without frizz.
+    /// The frizz halo's strays; `None` without frizz.
     pub strays: Option<Strays>,
 }
 
