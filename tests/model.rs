@@ -315,13 +315,16 @@ fn fins_skip_only_what_cannot_show() {
             let [a0, b0, b1, a1] = [q[0], q[1], q[2], q[5]].map(|k| mesh.fin_vertices[k as usize]);
             for s in [0.0, 0.3, 0.5, 1.0] {
                 for t in [0.0, 0.5, 0.8, 0.9, 0.95, 1.0] {
-                    let depth = (1.0 - t) * (a0.normal[3] + (b0.normal[3] - a0.normal[3]) * s);
+                    // Up from the fin's foot (fins.vert's height fraction).
+                    let foot = (a0.tangent[3] % 2.0) * (1.0 - s) + (b0.tangent[3] % 2.0) * s;
+                    let frac = foot + (1.0 - foot) * t;
+                    let depth = (1.0 - frac) * (a0.normal[3] + (b0.normal[3] - a0.normal[3]) * s);
                     if depth >= afrohair::shared::FIN_DEPTH_M {
                         continue;
                     }
-                    let bottom = a0.at(0.0).0.lerp(b0.at(0.0).0, s);
+                    let bottom = a0.fin_corner().0.lerp(b0.fin_corner().0, s);
                     let top = a1.at(1.0).0.lerp(b1.at(1.0).0, s);
-                    let n_bottom = a0.at(0.0).1.lerp(b0.at(0.0).1, s);
+                    let n_bottom = a0.fin_corner().1.lerp(b0.fin_corner().1, s);
                     let n_top = a1.at(1.0).1.lerp(b1.at(1.0).1, s);
                     let (p, n) = (bottom.lerp(top, t), n_bottom.lerp(n_top, t));
                     let facing = n.normalize().dot((eye - p).normalize()).abs();
@@ -337,6 +340,44 @@ fn fins_skip_only_what_cannot_show() {
             skipped * 2 > total,
             "only {skipped} of {total} fins skipped"
         );
+    }
+}
+
+/// A fin stands from FIN_DEPTH_M under the outer shell (or from the scalp, where the hair
+/// is shorter) to the top: exactly the part fins.frag keeps. On the afro, 10 cm tall,
+/// that is an eighth of the height a fin from the scalp would rasterize.
+#[test]
+fn fins_stand_only_where_they_can_show() {
+    use afrohair::shared::FIN_DEPTH_M;
+    for name in ["afro", "curly"] {
+        let (mesh, _) = preset_shell_mesh(name);
+        let (mut drawn, mut full) = (0.0f32, 0.0f32);
+        for v in &mesh.fin_vertices {
+            let frac = v.tangent[3] % 2.0;
+            if v.is_skirt() || frac > 0.999 {
+                continue;
+            }
+            let h = v.normal[3];
+            let depth = (1.0 - frac) * h;
+            assert!(
+                (depth - h.min(FIN_DEPTH_M)).abs() < 1e-5,
+                "{name}: a fin's foot {:.2} mm under its top, where the hair is {:.1} mm",
+                depth * 1e3,
+                h * 1e3
+            );
+            // The fin's edge from the foot to the top, against from the scalp.
+            let (foot, top) = (v.fin_corner().0, v.at(1.0).0);
+            drawn += foot.distance(top);
+            full += v.at(0.0).0.distance(top);
+        }
+        eprintln!("{name}: fins {:.3} of their full height", drawn / full);
+        if name == "afro" {
+            assert!(
+                drawn < 0.2 * full,
+                "afro fins are {:.2} of full height",
+                drawn / full
+            );
+        }
     }
 }
 

@@ -281,17 +281,17 @@ fn sign(x: f32) -> f32 {
     }
 }
 
+/// The height fraction of a fin's foot where the hair is `height_m` tall: FIN_DEPTH_M
+/// under the outer shell (`fins.frag` drops every fragment deeper), or the scalp.
+pub fn fin_foot(height_m: f32) -> f32 {
+    (1.0 - crate::shared::FIN_DEPTH_M / height_m.max(1e-9)).max(0.0)
+}
+
 impl ShellVertex {
-    /// The lowest point of a fin vertex's edge that can show (fins.frag drops what lies
-    /// deeper than FIN_DEPTH_M under the outer shell), or its top, and the shells' surface
-    /// normal there, as `fins.vert` computes it.
+    /// A fin vertex's point (its fin's foot, or its top) and the shells' surface normal
+    /// there, as `fins.vert` computes them.
     pub fn fin_corner(&self) -> (Vec3, Vec3) {
-        let top = self.tangent[3] % 2.0;
-        if self.is_skirt() {
-            return self.at(top);
-        }
-        let lowest = (1.0 - crate::shared::FIN_DEPTH_M / self.normal[3].max(1e-9)).max(0.0);
-        self.at(top.max(lowest))
+        self.at(self.tangent[3] % 2.0)
     }
 
     /// Whether this fin vertex is on the hairline's skirt (tangent.w 4 or 5), which shows
@@ -908,9 +908,13 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
         };
         mesh.vertices.push(v);
         mesh.texcoords.push(tc);
-        // Fins: the same point at the root and at the top (tangent.w 0 and 1), once for
-        // fins along u and once for fins along v (w + 2), so a fin knows its own plane.
-        for w in [0.0, 1.0, 2.0, 3.0] {
+        // Fins: the same point at its fin's foot and at the top (tangent.w the foot's
+        // height fraction, and 1), once for fins along u and once for fins along v (w + 2),
+        // so a fin knows its own plane. The foot stands FIN_DEPTH_M under the top, or on
+        // the scalp: fins.frag drops whatever lies deeper, and on a tall afro that was most
+        // of every fin, rasterized only to be discarded.
+        let foot = fin_foot(h);
+        for w in [foot, 1.0, 2.0 + foot, 3.0] {
             mesh.fin_vertices.push(ShellVertex {
                 tangent: p.tangent_u.extend(w).to_array(),
                 ..v
