@@ -24,6 +24,11 @@ layout(std140, binding = BIND_FRAME) readonly buffer Frame {
     vec4 shadow;                   // x unused, y = deep layer thickness (light depth units), z = depth bias, w = lights with maps
 } frame;
 
+// The lights that shade, and how many of the first of them have hair shadows, as
+// constants (SPEC_LIGHTS; frame.ambient.w and frame.shadow.w hold the same counts).
+layout(constant_id = SPEC_LIGHTS) const int LIGHTS = 3;
+layout(constant_id = SPEC_SHADOWED_LIGHTS) const int SHADOWED_LIGHTS = 1;
+
 vec3 light_vector(int i, vec3 p) {
     vec4 l = frame.light_dir[i];
     return l.w > 0.5 ? normalize(l.xyz - p) : normalize(l.xyz);

@@ -1,4 +1,4 @@
-// Hair shadows of the first frame.shadow.w lights, each with its own maps (light i's
+// Hair shadows of the first SHADOWED_LIGHTS lights, each with its own maps (light i's
 // opacity layers follow light i − 1's, its depth map is layer i), in one of four modes
 // (SHADOW_MODE, fixed per pipeline):
 // - opacity shadow maps (Kim & Neumann 2001): K slices perpendicular to the light between
@@ -71,16 +71,16 @@ float osm_transmittance(int light, vec3 p) {
     return exp(-frame.osm.y * osm_opacity(light, uv, osm_slice_coord(light, uv, z)));
 }
 
-// Light i's share after hair shadows; lights past frame.shadow.w have no maps.
+// Light i's share after hair shadows; lights past SHADOWED_LIGHTS have no maps.
 float light_shadow(int i, vec3 p) {
-    return i < int(frame.shadow.w) ? osm_transmittance(i, p) : 1.0;
+    return i < SHADOWED_LIGHTS ? osm_transmittance(i, p) : 1.0;
 }
 
 // Every light's share at p (component i: light i), for lookups made per vertex.
 vec4 light_shadows(vec3 p) {
     vec4 t = vec4(1.0);
     if (LIGHT_PASS != LIGHT_PASS_NONE) return t;
-    for (int i = 0; i < min(int(frame.shadow.w), MAX_LIGHTS); ++i) t[i] = osm_transmittance(i, p);
+    for (int i = 0; i < min(SHADOWED_LIGHTS, MAX_LIGHTS); ++i) t[i] = osm_transmittance(i, p);
     return t;
 }
 

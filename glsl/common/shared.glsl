@@ -155,6 +155,14 @@
 // before its depth test on llvmpipe, hidden fragments too (a quarter of jumbo-braids'
 // braids pass).
 #define SPEC_FRAYS 2
+// Specialization constants of every raster pipeline: how many lights shade it, and how
+// many of them cast hair shadows (shadowed_lights in src/render/uniforms.rs). Constants,
+// not uniforms, where a loop over them gains from being unrolled: llvmpipe reads an array
+// indexed by a loop counter lane by lane. The skin's loop (a sixth of fig4a's head pass)
+// and the per-vertex shadow lookups use them; the hair shaders' loops do not, as unrolled
+// three times their code grew and the strands and wisps drew a third slower.
+#define SPEC_LIGHTS 3
+#define SPEC_SHADOWED_LIGHTS 4
 // The camera's view.
 #define LIGHT_PASS_NONE 0
 // A light's opacity slices (additive).

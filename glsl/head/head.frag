@@ -50,8 +50,7 @@ void main() {
     vec3 albedo = eye ? eye_albedo(surface - 2.0)
                       : mix(skin, frame.hair_color.rgb * SCALP_UNDER_HAIR, tint);
     vec3 color = albedo * frame.ambient.rgb;
-    int lights = int(frame.ambient.w);
-    for (int i = 0; i < lights; ++i) {
+    for (int i = 0; i < LIGHTS; ++i) {
         vec3 l = light_vector(i, world_pos);
         // The scalp under hair is lit as the hair's roots are, not wrapped as skin: red
         // wrap light on hair-coloured scalp glowed orange where the hair thins out.

@@ -21,6 +21,9 @@ pub enum Blend {
     Additive,
 }
 
+/// A graphics pipeline's specialization constants, value i for `constant_id` i.
+pub type Specialization = [u32; 5];
+
 /// What a graphics pipeline is.
 #[derive(Clone, Copy)]
 pub struct GraphicsDesc<'a> {
@@ -48,9 +51,9 @@ pub struct GraphicsDesc<'a> {
     /// Back-face culling.
     pub cull_back: bool,
     /// Specialization constants of both stages: value i has `constant_id` i
-    /// (`SPEC_SHADOW_MODE`, `SPEC_LIGHT_PASS` and `SPEC_FRAYS` in
-    /// `glsl/common/shared.glsl`).
-    pub specialization: [u32; 3],
+    /// (`SPEC_SHADOW_MODE`, `SPEC_LIGHT_PASS`, `SPEC_FRAYS`, `SPEC_LIGHTS` and
+    /// `SPEC_SHADOWED_LIGHTS` in `glsl/common/shared.glsl`).
+    pub specialization: Specialization,
     /// Colour attachments, all of `color_format` (several for packed opacity slices, none
     /// for depth-only passes).
     pub color_count: u32,
@@ -78,7 +81,7 @@ impl<'a> GraphicsDesc<'a> {
             blend: Blend::Opaque,
             depth_write: true,
             cull_back: false,
-            specialization: [0, 0, 1],
+            specialization: [0, 0, 1, 3, 1],
             color_count: 1,
         }
     }
@@ -130,7 +133,7 @@ impl<'a> GraphicsDesc<'a> {
     }
 
     /// With these specialization constants.
-    pub fn specialized(self, specialization: [u32; 3]) -> Self {
+    pub fn specialized(self, specialization: Specialization) -> Self {
         GraphicsDesc {
             specialization,
             ..self

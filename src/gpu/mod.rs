@@ -19,7 +19,7 @@ pub use commands::{
 };
 pub use context::{list_devices, Gpu, GpuOptions, GpuShared};
 pub use gpu_allocator::MemoryLocation;
-pub use graphics::{Blend, GraphicsDesc};
+pub use graphics::{Blend, GraphicsDesc, Specialization};
 pub use image::{aspect_of, Image, ImageDesc, Sampler};
 pub use pipeline::{pipeline_counts, Binding, Bound, Pipeline};
 pub use profiler::{PassTime, PipelineStatistics, Profiler};

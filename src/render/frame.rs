@@ -10,7 +10,7 @@ use super::light_shadows::{FrameMaps, LightShadows};
 use super::osm_pass::{OsmTargets, ShadowDepth};
 use super::pipelines::{ComputePasses, Pipelines, RasterPasses};
 use super::prepared::PreparedScene;
-use super::targets::{Draw, FrameInputs, FrameTargets, MAX_SIDE};
+use super::targets::{Draw, FrameInputs, FrameTargets, RasterKey, MAX_SIDE};
 use super::uniforms::shadowed_lights;
 use super::uniforms::FrameUniforms;
 use crate::error::{Error, Result};
@@ -90,7 +90,7 @@ pub struct Renderer {
     pub(super) gpu: Gpu,
     pub(super) samples: vk::SampleCountFlags,
     pub(super) compute: ComputePasses,
-    pub(super) raster: std::sync::Mutex<Vec<(ShadowMode, Arc<RasterPasses>)>>,
+    pub(super) raster: std::sync::Mutex<Vec<(RasterKey, Arc<RasterPasses>)>>,
     pub(super) osm_sampler: Sampler,
     pub(super) depth_sampler: Sampler,
     pub(super) blank_osm: OsmTargets,
@@ -120,8 +120,8 @@ impl Renderer {
             samples,
             compute: ComputePasses::new(gpu)?,
             raster: std::sync::Mutex::new(vec![(
-                ShadowMode::Osm,
-                Arc::new(RasterPasses::new(gpu, samples, ShadowMode::Osm)?),
+                RasterKey::default_look(),
+                Arc::new(RasterPasses::new(gpu, samples, RasterKey::default_look())?),
             )]),
             osm_sampler: Sampler::new(gpu, "opacity map sampler", false)?,
             depth_sampler: Sampler::nearest(gpu, "light depth sampler")?,
@@ -151,14 +151,15 @@ impl Renderer {
         })
     }
 
-    /// The raster pipelines for shadow mode `mode`, built on first use.
-    pub(super) fn raster(&self, mode: ShadowMode) -> Result<Arc<RasterPasses>> {
+    /// The raster pipelines `style` draws with ([`RasterKey::of`]), built on first use.
+    pub(super) fn raster(&self, style: &crate::style::Style) -> Result<Arc<RasterPasses>> {
+        let key = RasterKey::of(style);
         let mut cache = self.raster.lock().unwrap_or_else(|e| e.into_inner());
-        if let Some((_, r)) = cache.iter().find(|(m, _)| *m == mode) {
+        if let Some((_, r)) = cache.iter().find(|(k, _)| *k == key) {
             return Ok(r.clone());
         }
-        let r = Arc::new(RasterPasses::new(&self.gpu, self.samples, mode)?);
-        cache.push((mode, r.clone()));
+        let r = Arc::new(RasterPasses::new(&self.gpu, self.samples, key)?);
+        cache.push((key, r.clone()));
         Ok(r)
     }
 
@@ -231,7 +232,7 @@ impl Renderer {
             FrameUniforms::new(&scene.style, &settings.camera, w, h, self.samples.as_raw());
         targets.frame.write(std::slice::from_ref(&uniforms));
         shadows.write(&scene.style, &uniforms);
-        let raster = self.raster(scene.style.shadows.mode)?;
+        let raster = self.raster(&scene.style)?;
         let blank = self.blank_maps();
         let frame = shadows.inputs(&targets.frame, &blank);
         let bg = scene.style.look.background;

@@ -31,7 +31,7 @@ pub fn osm_desc<'a>(d: GraphicsDesc<'a>, fragment: &'a str) -> GraphicsDesc<'a> 
 }
 
 /// `d`'s specialization constants with SPEC_LIGHT_PASS set to `pass`.
-fn light_pass(d: GraphicsDesc, pass: u32) -> [u32; 3] {
+fn light_pass(d: GraphicsDesc, pass: u32) -> crate::gpu::Specialization {
     let mut spec = d.specialization;
     spec[crate::shared::SPEC_LIGHT_PASS as usize] = pass;
     spec

@@ -1,5 +1,5 @@
 //! The pipelines the forms of hair record with: the generation (compute) passes, built once,
-//! and the raster passes, built for each shadow mode.
+//! and the raster passes, built for each shadow mode and count of lights.
 
 use super::accessory_pass::AccessoryPass;
 use super::braid_extrude::BraidExtrudePass;
@@ -10,10 +10,9 @@ use super::shell_gen::ShellGenPass;
 use super::shell_pass::ShellPass;
 use super::strand_expand::StrandExpandPass;
 use super::strand_pass::StrandPass;
-use super::targets::{RasterTargets, COLOR_FORMAT, DEPTH_FORMAT};
+use super::targets::{RasterKey, RasterTargets, COLOR_FORMAT, DEPTH_FORMAT};
 use crate::error::Result;
 use crate::gpu::Gpu;
-use crate::style::ShadowMode;
 use ash::vk;
 
 /// The generation passes.
@@ -40,7 +39,7 @@ impl ComputePasses {
     }
 }
 
-/// The raster pipelines, built for one shadow mode.
+/// The raster pipelines, built for one shadow mode and count of lights.
 pub struct RasterPasses {
     /// The head.
     pub head: HeadPass,
@@ -55,17 +54,13 @@ pub struct RasterPasses {
 }
 
 impl RasterPasses {
-    /// Builds every raster pipeline for `samples` and shadow mode `shadow`.
-    pub fn new(
-        gpu: &Gpu,
-        samples: vk::SampleCountFlags,
-        shadow: ShadowMode,
-    ) -> Result<RasterPasses> {
+    /// Builds every raster pipeline for `samples`, specialized for `key`.
+    pub fn new(gpu: &Gpu, samples: vk::SampleCountFlags, key: RasterKey) -> Result<RasterPasses> {
         let t = RasterTargets {
             color: COLOR_FORMAT,
             depth: DEPTH_FORMAT,
             samples,
-            shadow,
+            key,
         };
         Ok(RasterPasses {
             head: HeadPass::new(gpu, t)?,

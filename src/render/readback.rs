@@ -166,7 +166,7 @@ impl Renderer {
         let mut shadows = LightShadows::new(gpu, s, shadowed_lights(&style))?;
         shadows.write(&style, &uniforms);
         let t = shadows.slices.as_ref().expect("a mode with slices");
-        let raster = self.raster(style.shadows.mode)?;
+        let raster = self.raster(&style)?;
         let blank = self.blank_maps();
         let host = gpu::submit_once(gpu, |cmd| {
             let p = Pipelines {

@@ -2,12 +2,14 @@
 //! every pass binds, and what its pipelines are built for. The passes import this, not
 //! the frame, so nothing imports back.
 
-use super::uniforms::FrameUniforms;
+use super::uniforms::{shadowed_lights, FrameUniforms};
 use crate::error::Result;
 use crate::gpu::{
     self, Access, Binding, Buffer, Gpu, GraphicsDesc, Image, ImageDesc, MemoryLocation,
+    Specialization,
 };
-use crate::style::ShadowMode;
+use crate::shared::MAX_LIGHTS;
+use crate::style::{ShadowMode, Style};
 use ash::vk;
 
 /// Colour format of every target (linear shading, sRGB storage).
@@ -58,19 +60,55 @@ pub struct RasterTargets {
     pub depth: vk::Format,
     /// MSAA samples.
     pub samples: vk::SampleCountFlags,
-    /// Shadow mode the shading code is specialized for (see `glsl/common/osm.glsl`).
+    /// What the shading code is specialized for: the shadow mode and the light counts.
+    pub key: RasterKey,
+}
+
+/// What the raster pipelines are specialized for besides the view they draw: the shadow
+/// mode (see `glsl/common/osm.glsl`), the lights that shade and those of them with hair
+/// shadows (SPEC_LIGHTS and SPEC_SHADOWED_LIGHTS in `glsl/common/shared.glsl`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RasterKey {
+    /// The shadow mode.
     pub shadow: ShadowMode,
+    /// How many lights shade (at most MAX_LIGHTS).
+    pub lights: u32,
+    /// How many of the first lights have hair shadows ([`shadowed_lights`]).
+    pub shadowed: u32,
+}
+
+impl RasterKey {
+    /// What `style`'s frames are drawn with.
+    pub fn of(style: &Style) -> RasterKey {
+        RasterKey {
+            shadow: style.shadows.mode,
+            lights: style.look.lights.len().min(MAX_LIGHTS as usize) as u32,
+            shadowed: shadowed_lights(style),
+        }
+    }
+
+    /// The default look's with the default shadows: what a renderer builds first.
+    pub fn default_look() -> RasterKey {
+        let lights = crate::style::presets::default_look().lights.len();
+        RasterKey {
+            shadow: ShadowMode::Osm,
+            lights: lights.min(MAX_LIGHTS as usize) as u32,
+            shadowed: crate::style::Shadows::default().lights.clamp(1, MAX_LIGHTS),
+        }
+    }
 }
 
 impl RasterTargets {
     /// The pipelines' specialization constants: SPEC_SHADOW_MODE, SPEC_LIGHT_PASS for the
-    /// camera's view (`osm_desc` and `shadow_depth_desc` set the light's), and SPEC_FRAYS
-    /// set (`BraidPass` clears it for wisps without loose ends).
-    pub fn specialization(&self) -> [u32; 3] {
+    /// camera's view (`osm_desc` and `shadow_depth_desc` set the light's), SPEC_FRAYS set
+    /// (`BraidPass` clears it for wisps without loose ends), and the light counts.
+    pub fn specialization(&self) -> Specialization {
         [
-            self.shadow.shader_value(),
+            self.key.shadow.shader_value(),
             crate::shared::LIGHT_PASS_NONE,
             1,
+            self.key.lights,
+            self.key.shadowed,
         ]
     }
 
