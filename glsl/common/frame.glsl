@@ -21,11 +21,12 @@ layout(std140, binding = BIND_FRAME) readonly buffer Frame {
     vec4 options;                  // x = MSAA samples per pixel; y = the light drawn (light passes)
     mat4 light_view_proj[MAX_LIGHTS]; // world to each light's map space (z 0..1 over the hair)
     vec4 osm;                      // x = slices K, y = σ (extinction per unit opacity), z = array layers per light, w = first slice of this pass
-    vec4 shadow;                   // x unused, y = deep layer thickness (light depth units), z = depth bias, w = lights with maps
+    vec4 shadow;                   // x unused, y = deep layer thickness (light depth units), z = depth bias, w unused (SHADOWED_LIGHTS)
 } frame;
 
 // The lights that shade, and how many of the first of them have hair shadows, as
-// constants (SPEC_LIGHTS; frame.ambient.w and frame.shadow.w hold the same counts).
+// constants (SPEC_LIGHTS). frame.ambient.w holds the first count too, for the hair
+// shaders' loops (see SPEC_LIGHTS in shared.glsl).
 layout(constant_id = SPEC_LIGHTS) const int LIGHTS = 3;
 layout(constant_id = SPEC_SHADOWED_LIGHTS) const int SHADOWED_LIGHTS = 1;
 

@@ -2,14 +2,14 @@
 //! every pass binds, and what its pipelines are built for. The passes import this, not
 //! the frame, so nothing imports back.
 
-use super::uniforms::{shadowed_lights, FrameUniforms};
+use super::uniforms::{shadowed_of, FrameUniforms};
 use crate::error::Result;
 use crate::gpu::{
     self, Access, Binding, Buffer, Gpu, GraphicsDesc, Image, ImageDesc, MemoryLocation,
     Specialization,
 };
 use crate::shared::MAX_LIGHTS;
-use crate::style::{ShadowMode, Style};
+use crate::style::{ShadowMode, Shadows, Style};
 use ash::vk;
 
 /// Colour format of every target (linear shading, sRGB storage).
@@ -73,27 +73,28 @@ pub struct RasterKey {
     pub shadow: ShadowMode,
     /// How many lights shade (at most MAX_LIGHTS).
     pub lights: u32,
-    /// How many of the first lights have hair shadows ([`shadowed_lights`]).
+    /// How many of the first lights have hair shadows ([`shadowed_of`]).
     pub shadowed: u32,
 }
 
 impl RasterKey {
     /// What `style`'s frames are drawn with.
     pub fn of(style: &Style) -> RasterKey {
-        RasterKey {
-            shadow: style.shadows.mode,
-            lights: style.look.lights.len().min(MAX_LIGHTS as usize) as u32,
-            shadowed: shadowed_lights(style),
-        }
+        RasterKey::with(&style.shadows, style.look.lights.len())
     }
 
     /// The default look's with the default shadows: what a renderer builds first.
     pub fn default_look() -> RasterKey {
         let lights = crate::style::presets::default_look().lights.len();
+        RasterKey::with(&Shadows::default(), lights)
+    }
+
+    /// For `lights` lights under `shadows`.
+    fn with(shadows: &Shadows, lights: usize) -> RasterKey {
         RasterKey {
-            shadow: ShadowMode::Osm,
+            shadow: shadows.mode,
             lights: lights.min(MAX_LIGHTS as usize) as u32,
-            shadowed: crate::style::Shadows::default().lights.clamp(1, MAX_LIGHTS),
+            shadowed: shadowed_of(shadows, lights),
         }
     }
 }

@@ -87,7 +87,7 @@ impl FrameUniforms {
                 0.0,
                 s.deep_layer_mm / 1000.0 / depth_span,
                 SHADOW_BIAS_M / depth_span,
-                shadowed_lights(style) as f32,
+                0.0,
             ),
         }
     }
@@ -110,8 +110,6 @@ impl FrameUniforms {
             viewport: Vec4::new(r, r, 1.0 / r, 1.0 / r),
             options: Vec4::new(1.0, light as f32, 0.0, 0.0),
             osm: self.osm.with_w(pass as f32 * per_pass),
-            // No light looks up its own maps while they are drawn.
-            shadow: self.shadow.with_w(0.0),
             ..*self
         }
     }
@@ -150,9 +148,10 @@ pub fn light_space(style: &Style, i: usize) -> (Mat4, glam::Vec3, f32) {
 
 /// How many of `style`'s lights cast hair shadows: the first `shadows.lights` of them.
 pub fn shadowed_lights(style: &Style) -> u32 {
-    style
-        .shadows
-        .lights
-        .min(style.look.lights.len() as u32)
-        .clamp(1, MAX_LIGHTS)
+    shadowed_of(&style.shadows, style.look.lights.len())
+}
+
+/// How many of `lights` lights cast hair shadows under `shadows`.
+pub fn shadowed_of(shadows: &crate::style::Shadows, lights: usize) -> u32 {
+    shadows.lights.min(lights as u32).clamp(1, MAX_LIGHTS)
 }
