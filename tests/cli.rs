@@ -207,6 +207,20 @@ fn bench_reports_passes_floors_and_json() {
         .filter(|e| e["ph"] == "X")
         .count();
     assert_eq!(complete, 2 * 5, "five passes in each of two frames");
+    // Each pass runs from where the one before it ended, so the passes add up to the whole
+    // frame: lavapipe does a pass's vertex work before the pass's first timestamp.
+    let passes: Vec<(f64, f64)> = entries(&t["traceEvents"])
+        .filter(|e| e["ph"] == "X")
+        .map(|e| (e["ts"].as_f64().unwrap(), e["dur"].as_f64().unwrap()))
+        .collect();
+    for frame in passes.chunks(5) {
+        for w in frame.windows(2) {
+            assert!(
+                (w[1].0 - (w[0].0 + w[0].1)).abs() < 0.01,
+                "a gap: {frame:?}"
+            );
+        }
+    }
 }
 
 #[test]

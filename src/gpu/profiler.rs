@@ -11,9 +11,9 @@ use std::ffi::CString;
 pub struct PassTime {
     /// Pass name, as in the label.
     pub name: String,
-    /// Microseconds between the pass's two timestamps.
+    /// Microseconds from the previous pass's end (the first: its own start) to its end.
     pub micros: f64,
-    /// Microseconds from the frame's first timestamp to this pass's start.
+    /// Microseconds from the frame's first timestamp to where `micros` starts.
     pub start_micros: f64,
     /// What the pass made the pipeline do, where the device counts it.
     pub statistics: Option<PipelineStatistics>,
@@ -219,10 +219,20 @@ impl Profiler {
             .enumerate()
             .map(|(i, n)| {
                 let us = |t: u64| t as f64 * period as f64 / 1000.0;
+                // From the previous pass's end: lavapipe bins a timestamp into every tile
+                // and keeps the time each raster thread reached it in its last tile. A pass
+                // that draws on the targets of the one before shares its first stamp's
+                // scene, so the stamp lands near the end of its drawing and most of the
+                // pass lies before it (a braided frame's wisps: 124 ms there, 73 after). On
+                // a GPU the two stamps all but coincide.
+                let start = match i {
+                    0 => ticks[0],
+                    _ => ticks[2 * i - 1],
+                };
                 PassTime {
                     name: n.clone(),
-                    micros: us(ticks[2 * i + 1].saturating_sub(ticks[2 * i])),
-                    start_micros: us(ticks[2 * i].saturating_sub(ticks[0])),
+                    micros: us(ticks[2 * i + 1].saturating_sub(start)),
+                    start_micros: us(start.saturating_sub(ticks[0])),
                     statistics: statistics[i],
                 }
             })
