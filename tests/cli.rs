@@ -208,7 +208,8 @@ fn bench_reports_passes_floors_and_json() {
         .count();
     assert_eq!(complete, 2 * 5, "five passes in each of two frames");
     // Each pass runs from where the one before it ended, so the passes add up to the whole
-    // frame: lavapipe does a pass's vertex work before the pass's first timestamp.
+    // frame: lavapipe stamps the start of a pass drawn on the previous pass's targets near
+    // the end of its drawing (src/gpu/profiler.rs).
     let passes: Vec<(f64, f64)> = entries(&t["traceEvents"])
         .filter(|e| e["ph"] == "X")
         .map(|e| (e["ts"].as_f64().unwrap(), e["dur"].as_f64().unwrap()))

@@ -149,6 +149,9 @@ impl Profiler {
                     .color([0.8, 0.5, 0.2, 1.0]);
                 debug.cmd_begin_debug_utils_label(cmd, &label);
             }
+            // Only the first pass's start is read (`results`), but every start stays: on
+            // lavapipe it closes the previous pass's scene, so that pass's end is stamped
+            // when its drawing ends and not with this pass's.
             if self.pool != vk::QueryPool::null() {
                 device.cmd_write_timestamp2(
                     cmd,
