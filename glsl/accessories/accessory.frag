@@ -45,6 +45,6 @@ void main() {
         float s = light_shadow(i, centre_reach.xyz + l * (1.3 * centre_reach.w));
         out_rgb += (diffuse * nl + spec) * frame.light_color[i].rgb * s;
     }
-    if (int(frame.material1.w) == ILLUM_UNLIT) out_rgb = color;
+    if (ILLUMINATION == ILLUM_UNLIT) out_rgb = color;
     out_color = vec4(out_rgb, 1.0);
 }

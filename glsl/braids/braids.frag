@@ -35,22 +35,19 @@ void main() {
     if (FRAYS && fray > 0.0 && abs(f - 0.5) > 0.5 - 0.42 * fray) discard;
     float groove = smoothstep(0.0, 0.3, f) * smoothstep(1.0, 0.7, f);
     vec3 ts = normalize(t + b * (0.35 * jitter) + n * (0.25 * (groove - 0.5)));
-    HairMaterial m = HairMaterial(frame.material0.x, frame.material0.y, frame.material0.z,
-                                  frame.material0.w, frame.material1.x, frame.material1.y,
-                                  frame.material1.z);
+    HairMaterial m = frame_material();
     vec3 v = normalize(frame.eye.xyz - world_pos);
     vec3 base = frame.hair_color.rgb * (0.55 + 0.45 * groove);
     vec3 color = m.ka * frame.ambient.rgb * base;
-    int mode = int(frame.material1.w);
     for (int i = 0; i < int(frame.ambient.w); ++i) {
         vec3 l = light_vector(i, world_pos);
-        vec2 ds = mode == ILLUM_LAMBERT_PHONG ? lambert_phong(m, n, l, v) : hair_direct(m, ts, l, v);
+        vec2 ds = ILLUMINATION == ILLUM_LAMBERT_PHONG ? lambert_phong(m, n, l, v) : hair_direct(m, ts, l, v);
         // The wisp's own body shadows the side turned from the light.
         float body = 0.35 + 0.65 * smoothstep(-0.3, 0.4, dot(n, l));
         float s = SHADOWS_PER_VERTEX ? shadows[min(i, 3)] : light_shadow(i, world_pos);
         color += ((ds.x * base + ds.y * groove * frame.spec_color.rgb) * body * s
                   + hair_multiple(m, frame.hair_color.w, s) * base) * frame.light_color[i].rgb;
     }
-    if (mode == ILLUM_UNLIT) color = frame.hair_color.rgb;
+    if (ILLUMINATION == ILLUM_UNLIT) color = frame.hair_color.rgb;
     out_color = vec4(color, 1.0);
 }

@@ -70,9 +70,7 @@ void main() {
     float stripes = 0.75 + 0.25 * sin(across * 420.0 + 13.0 * sin(uv.x * 97.0));
     // 1 inside a part, 0 on the parting line between parts.
     float part = 1.0 - smoothstep(0.5 - cap.parting, 0.5 - 0.3 * cap.parting, edge);
-    HairMaterial m = HairMaterial(frame.material0.x, frame.material0.y, frame.material0.z,
-                                  frame.material0.w, frame.material1.x, frame.material1.y,
-                                  frame.material1.z);
+    HairMaterial m = frame_material();
     vec3 v = normalize(frame.eye.xyz - world_pos);
     vec3 base = frame.hair_color.rgb * stripes;
     vec3 hair = m.ka * frame.ambient.rgb * base;

@@ -5,6 +5,7 @@
 #ifndef AFROHAIR_FRAME_GLSL
 #define AFROHAIR_FRAME_GLSL
 #include "shared.glsl"
+#include "illumination.glsl"
 
 layout(std140, binding = BIND_FRAME) readonly buffer Frame {
     mat4 view_proj;
@@ -15,7 +16,7 @@ layout(std140, binding = BIND_FRAME) readonly buffer Frame {
     vec4 hair_color;               // rgb diffuse colour; w = multiple scattering
     vec4 spec_color;               // rgb specular colour; w = scalp tint under hair
     vec4 material0;                // ka, kd, ks, n (Phong exponent)
-    vec4 material1;                // k (excess brightness), rho_reflect, rho_transmit, mode
+    vec4 material1;                // k (excess brightness), rho_reflect, rho_transmit, w unused (SPEC_ILLUMINATION)
     vec4 skin_color;               // rgb skin albedo
     vec4 viewport;                 // width, height, 1/width, 1/height
     vec4 options;                  // x = MSAA samples per pixel; y = the light drawn (light passes)
@@ -29,6 +30,14 @@ layout(std140, binding = BIND_FRAME) readonly buffer Frame {
 // shaders' loops (see SPEC_LIGHTS in shared.glsl).
 layout(constant_id = SPEC_LIGHTS) const int LIGHTS = 3;
 layout(constant_id = SPEC_SHADOWED_LIGHTS) const int SHADOWED_LIGHTS = 1;
+// The illumination model (ILLUM_*).
+layout(constant_id = SPEC_ILLUMINATION) const int ILLUMINATION = ILLUM_HAIR;
+
+// The hair material the frame holds.
+HairMaterial frame_material() {
+    return HairMaterial(frame.material0.x, frame.material0.y, frame.material0.z, frame.material0.w,
+                        frame.material1.x, frame.material1.y, frame.material1.z);
+}
 
 vec3 light_vector(int i, vec3 p) {
     vec4 l = frame.light_dir[i];

@@ -163,6 +163,11 @@
 // three times their code grew and the strands and wisps drew a third slower.
 #define SPEC_LIGHTS 3
 #define SPEC_SHADOWED_LIGHTS 4
+// Specialization constant of every raster pipeline: its ILLUM_* mode. A constant, not a
+// uniform: llvmpipe runs both sides of a branch, so a mode chosen at run time shaded every
+// fragment with every model; and the strands draw lit per vertex only with the combined
+// model (strand_common.glsl).
+#define SPEC_ILLUMINATION 5
 // The camera's view.
 #define LIGHT_PASS_NONE 0
 // A light's opacity slices (additive).

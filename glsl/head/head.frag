@@ -63,6 +63,6 @@ void main() {
         color += (albedo * diffuse + vec3(sheen)) * frame.light_color[i].rgb
                * (SHADOWS_PER_VERTEX ? shadows[min(i, 3)] : light_shadow(i, world_pos));
     }
-    if (int(frame.material1.w) == ILLUM_UNLIT) color = albedo;
+    if (ILLUMINATION == ILLUM_UNLIT) color = albedo;
     out_color = vec4(color, 1.0);
 }

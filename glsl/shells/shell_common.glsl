@@ -47,9 +47,7 @@ vec4 shade_hair(vec3 p, vec3 t, float o, float frac, vec4 shadows) {
     if (draw.shading == SHELL_UNLIT) return vec4(base * o, o);
     float ramp = self_shadow(frac);
     if (draw.shading == SHELL_SELF_SHADOW) return vec4(base * ramp * o, o);
-    HairMaterial m = HairMaterial(frame.material0.x, frame.material0.y, frame.material0.z,
-                                  frame.material0.w, frame.material1.x, frame.material1.y,
-                                  frame.material1.z);
+    HairMaterial m = frame_material();
     vec3 v = normalize(frame.eye.xyz - p);
     vec3 color = m.ka * frame.ambient.rgb * base;
     for (int i = 0; i < int(frame.ambient.w); ++i) {

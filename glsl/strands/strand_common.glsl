@@ -3,6 +3,7 @@
 #define AFROHAIR_STRAND_COMMON_GLSL
 #include "../common/frame.glsl"
 #include "../common/osm.glsl"
+#include "../common/illumination.glsl"
 
 layout(std430, binding = BIND_STRANDS) readonly buffer Strands { vec4 points[]; };
 // Strand width in metres, per draw: straightened and coiled strands differ. A draw of
@@ -18,10 +19,17 @@ layout(location = 2) out float coverage;
 layout(location = 3) out float along;
 layout(location = 4) flat out uint strand_id;
 layout(location = 5) out vec3 normal;
-// Each light's hair-shadow transmittance at this vertex. A ribbon is about one opacity-map
-// texel wide, so looking the maps up per vertex loses nothing and costs a lookup per
-// point instead of per fragment.
-layout(location = 7) out vec4 shadows;
+// Per light, what its highlight is weighed by here: f_dir times its hair-shadow
+// transmittance for the combined model, the transmittance alone for the others. A ribbon is
+// about one opacity-map texel wide, so looking the maps up per vertex loses nothing.
+layout(location = 7) out vec4 weights;
+// With the combined model, a camera's strands are lit per vertex but for each highlight's
+// narrow lobe: `lit` is all the rest, `half_cos` each light's T·H, interpolated for the
+// fragment shader's highlight. lavapipe pays per fragment in blocks of pixels that a ribbon
+// a pixel wide barely covers, and per input of each of its small triangles, so this costs
+// a third less than lighting per fragment (docs/PERFORMANCE.md).
+layout(location = 8) out vec3 lit;
+layout(location = 9) out vec4 half_cos;
 
 const int SEGMENTS = STRAND_POINTS - 1;
 // Two triangles per quad: (end of segment, side) per corner.
@@ -30,6 +38,27 @@ const ivec2 CORNERS[6] = ivec2[](ivec2(0, 0), ivec2(0, 1), ivec2(1, 0), ivec2(1,
 // Central-difference tangent at point j of the strand starting at base.
 vec3 strand_tangent(int base, int j) {
     return normalize(points[base + min(j + 1, STRAND_POINTS - 1)].xyz - points[base + max(j - 1, 0)].xyz);
+}
+
+// Sets `weights`, `lit` and `half_cos` for a camera's vertex at p on a strand of unit
+// tangent t.
+void strand_lighting(vec3 p, vec3 t) {
+    weights = light_shadows(p);
+    lit = vec3(0.0);
+    half_cos = vec4(1.0);
+    if (LIGHT_PASS != LIGHT_PASS_NONE || ILLUMINATION != ILLUM_HAIR) return;
+    HairMaterial m = frame_material();
+    vec3 v = normalize(frame.eye.xyz - p);
+    lit = m.ka * frame.ambient.rgb * frame.hair_color.rgb;
+    for (int i = 0; i < min(LIGHTS, MAX_LIGHTS); ++i) {
+        vec3 l = light_vector(i, p);
+        vec2 part = hair_direct_smooth(m, t, l, v);
+        float s = weights[i];
+        lit += (part.x * s + hair_multiple(m, frame.hair_color.w, s)) * frame.hair_color.rgb
+               * frame.light_color[i].rgb;
+        weights[i] = part.y * s;
+        half_cos[i] = hair_half_cos(t, l, v);
+    }
 }
 
 // Emits a vertex that is culled (for deleted strands).
@@ -53,7 +82,7 @@ void ribbon_point(int strand, int j, int side_of) {
     normal = normalize(to_eye);
     along = float(j) / float(SEGMENTS);
     strand_id = uint(strand);
-    shadows = light_shadows(world_pos);
+    strand_lighting(world_pos, t);
     gl_Position = frame.view_proj * vec4(world_pos, 1.0);
 }
 

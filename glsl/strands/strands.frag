@@ -1,10 +1,10 @@
 #version 460
-// Strands lit with the selected model: the paper's combined model by default. Sub-pixel strands cover a random
+// Strands lit with the selected model: the paper's combined model by default, per vertex
+// but for the highlights (strand_common.glsl). Sub-pixel strands cover a random
 // subset of the MSAA samples in proportion to their coverage (stochastic transparency):
 // unlike alpha-to-coverage, whose fixed patterns make overlapping strands hit the same
 // samples, this lets many thin strands add up to an opaque head of hair in any order.
 #include "../common/frame.glsl"
-#include "../common/illumination.glsl"
 #include "../common/hash.glsl"
 #include "../common/osm.glsl"
 
@@ -14,7 +14,9 @@ layout(location = 2) in float coverage;
 layout(location = 3) in float along;
 layout(location = 4) flat in uint strand_id;
 layout(location = 5) in vec3 normal;
-layout(location = 7) in vec4 shadows;
+layout(location = 7) in vec4 weights;
+layout(location = 8) in vec3 lit;
+layout(location = 9) in vec4 half_cos;
 layout(location = 0) out vec4 out_color;
 
 void main() {
@@ -24,25 +26,28 @@ void main() {
     uint h = pcg(strand_id * 9781u ^ pcg(uint(gl_FragCoord.x) | (uint(gl_FragCoord.y) << 16u)));
     int keep = min(int(min(coverage, 1.0) * float(samples) + float(h >> 8u) / 16777216.0), samples);
     if (keep == 0) discard;
-    HairMaterial m = HairMaterial(frame.material0.x, frame.material0.y, frame.material0.z,
-                                  frame.material0.w, frame.material1.x, frame.material1.y,
-                                  frame.material1.z);
-    int mode = int(frame.material1.w);
-    vec3 t = normalize(tangent);
-    vec3 v = normalize(frame.eye.xyz - world_pos);
-    vec3 color = m.ka * frame.ambient.rgb * frame.hair_color.rgb;
-    int lights = int(frame.ambient.w);
-    for (int i = 0; i < lights; ++i) {
-        vec3 l = light_vector(i, world_pos);
-        vec2 ds = mode == ILLUM_KAJIYA_KAY      ? kajiya_kay(m, t, l, v)
-                : mode == ILLUM_LAMBERT_PHONG ? lambert_phong(m, normal, l, v)
-                                              : hair_direct(m, t, l, v);
-        // Hair shadows come per vertex (strand_common.glsl): a ribbon is about a texel wide.
-        float s = shadows[min(i, 3)];
-        color += ((ds.x * frame.hair_color.rgb + ds.y * frame.spec_color.rgb) * s
-                  + hair_multiple(m, frame.hair_color.w, s) * frame.hair_color.rgb) * frame.light_color[i].rgb;
+    HairMaterial m = frame_material();
+    vec3 color;
+    if (ILLUMINATION == ILLUM_HAIR) {
+        // All but the highlights' lobes came per vertex (strand_common.glsl).
+        color = lit;
+        for (int i = 0; i < min(LIGHTS, MAX_LIGHTS); ++i)
+            color += hair_highlight(m, max(1.0 - half_cos[i] * half_cos[i], 0.0)) * weights[i]
+                     * frame.spec_color.rgb * frame.light_color[i].rgb;
+    } else if (ILLUMINATION == ILLUM_UNLIT) {
+        color = frame.hair_color.rgb;
+    } else {
+        vec3 t = normalize(tangent);
+        vec3 v = normalize(frame.eye.xyz - world_pos);
+        color = m.ka * frame.ambient.rgb * frame.hair_color.rgb;
+        for (int i = 0; i < min(LIGHTS, MAX_LIGHTS); ++i) {
+            vec3 l = light_vector(i, world_pos);
+            vec2 ds = ILLUMINATION == ILLUM_KAJIYA_KAY ? kajiya_kay(m, t, l, v) : lambert_phong(m, normal, l, v);
+            color += ((ds.x * frame.hair_color.rgb + ds.y * frame.spec_color.rgb) * weights[i]
+                      + hair_multiple(m, frame.hair_color.w, weights[i]) * frame.hair_color.rgb)
+                     * frame.light_color[i].rgb;
+        }
     }
-    if (mode == ILLUM_UNLIT) color = frame.hair_color.rgb;
     uint full = (1u << uint(samples)) - 1u;
     uint bits = (1u << uint(keep)) - 1u;
     uint rot = pcg(h) % uint(samples);

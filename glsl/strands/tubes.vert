@@ -31,6 +31,6 @@ void main() {
     tangent = t;
     along = float(j) / float(SEGMENTS);
     strand_id = uint(strand);
-    shadows = light_shadows(world_pos);
+    strand_lighting(world_pos, t);
     gl_Position = frame.view_proj * vec4(world_pos, 1.0);
 }

@@ -22,7 +22,7 @@ pub enum Blend {
 }
 
 /// A graphics pipeline's specialization constants, value i for `constant_id` i.
-pub type Specialization = [u32; 5];
+pub type Specialization = [u32; 6];
 
 /// What a graphics pipeline is.
 #[derive(Clone, Copy)]
@@ -51,8 +51,8 @@ pub struct GraphicsDesc<'a> {
     /// Back-face culling.
     pub cull_back: bool,
     /// Specialization constants of both stages: value i has `constant_id` i
-    /// (`SPEC_SHADOW_MODE`, `SPEC_LIGHT_PASS`, `SPEC_FRAYS`, `SPEC_LIGHTS` and
-    /// `SPEC_SHADOWED_LIGHTS` in `glsl/common/shared.glsl`).
+    /// (`SPEC_SHADOW_MODE`, `SPEC_LIGHT_PASS`, `SPEC_FRAYS`, `SPEC_LIGHTS`,
+    /// `SPEC_SHADOWED_LIGHTS` and `SPEC_ILLUMINATION` in `glsl/common/shared.glsl`).
     pub specialization: Specialization,
     /// Colour attachments, all of `color_format` (several for packed opacity slices, none
     /// for depth-only passes).
@@ -81,7 +81,7 @@ impl<'a> GraphicsDesc<'a> {
             blend: Blend::Opaque,
             depth_write: true,
             cull_back: false,
-            specialization: [0, 0, 1, 3, 1],
+            specialization: [0, 0, 1, 3, 1, 0],
             color_count: 1,
         }
     }

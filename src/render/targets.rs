@@ -9,7 +9,7 @@ use crate::gpu::{
     Specialization,
 };
 use crate::shared::MAX_LIGHTS;
-use crate::style::{ShadowMode, Shadows, Style};
+use crate::style::{IlluminationMode, Look, ShadowMode, Shadows, Style};
 use ash::vk;
 
 /// Colour format of every target (linear shading, sRGB storage).
@@ -60,13 +60,15 @@ pub struct RasterTargets {
     pub depth: vk::Format,
     /// MSAA samples.
     pub samples: vk::SampleCountFlags,
-    /// What the shading code is specialized for: the shadow mode and the light counts.
+    /// What the shading code is specialized for: the shadow mode, the light counts and the
+    /// illumination model.
     pub key: RasterKey,
 }
 
 /// What the raster pipelines are specialized for besides the view they draw: the shadow
 /// mode (see `glsl/common/osm.glsl`), the lights that shade and those of them with hair
-/// shadows (SPEC_LIGHTS and SPEC_SHADOWED_LIGHTS in `glsl/common/shared.glsl`).
+/// shadows (SPEC_LIGHTS and SPEC_SHADOWED_LIGHTS in `glsl/common/shared.glsl`), and the
+/// illumination model (SPEC_ILLUMINATION).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct RasterKey {
     /// The shadow mode.
@@ -75,26 +77,29 @@ pub struct RasterKey {
     pub lights: u32,
     /// How many of the first lights have hair shadows ([`shadowed_of`]).
     pub shadowed: u32,
+    /// The illumination model.
+    pub illumination: IlluminationMode,
 }
 
 impl RasterKey {
     /// What `style`'s frames are drawn with.
     pub fn of(style: &Style) -> RasterKey {
-        RasterKey::with(&style.shadows, style.look.lights.len())
+        RasterKey::with(&style.shadows, &style.look)
     }
 
     /// The default look's with the default shadows: what a renderer builds first.
     pub fn default_look() -> RasterKey {
-        let lights = crate::style::presets::default_look().lights.len();
-        RasterKey::with(&Shadows::default(), lights)
+        RasterKey::with(&Shadows::default(), &crate::style::presets::default_look())
     }
 
-    /// For `lights` lights under `shadows`.
-    fn with(shadows: &Shadows, lights: usize) -> RasterKey {
+    /// For `look` under `shadows`.
+    fn with(shadows: &Shadows, look: &Look) -> RasterKey {
+        let lights = look.lights.len();
         RasterKey {
             shadow: shadows.mode,
             lights: lights.min(MAX_LIGHTS as usize) as u32,
             shadowed: shadowed_of(shadows, lights),
+            illumination: look.mode,
         }
     }
 }
@@ -102,7 +107,8 @@ impl RasterKey {
 impl RasterTargets {
     /// The pipelines' specialization constants: SPEC_SHADOW_MODE, SPEC_LIGHT_PASS for the
     /// camera's view (`osm_desc` and `shadow_depth_desc` set the light's), SPEC_FRAYS set
-    /// (`BraidPass` clears it for wisps without loose ends), and the light counts.
+    /// (`BraidPass` clears it for wisps without loose ends), the light counts and the
+    /// illumination model.
     pub fn specialization(&self) -> Specialization {
         [
             self.key.shadow.shader_value(),
@@ -110,6 +116,7 @@ impl RasterTargets {
             1,
             self.key.lights,
             self.key.shadowed,
+            self.key.illumination.shader_value(),
         ]
     }
 

@@ -62,12 +62,7 @@ impl FrameUniforms {
             hair_color: look.hair_color.extend(m.multiple as f32),
             spec_color: look.spec_color.extend(look.scalp_tint),
             material0: Vec4::new(m.ka as f32, m.kd as f32, m.ks as f32, m.n as f32),
-            material1: Vec4::new(
-                m.k as f32,
-                m.rho_reflect as f32,
-                m.rho_transmit as f32,
-                look.mode.shader_value() as f32,
-            ),
+            material1: Vec4::new(m.k as f32, m.rho_reflect as f32, m.rho_transmit as f32, 0.0),
             skin_color: look.skin_color.extend(0.0),
             viewport: Vec4::new(
                 width as f32,
