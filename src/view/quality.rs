@@ -74,8 +74,8 @@ pub struct Governor {
     cost: [Option<f64>; LADDER.len()],
     /// How many moving frames were drawn at each rung.
     held: [u64; LADDER.len()],
-    /// The rung of the last moving frame: where the next movement starts from, not from
-    /// wherever refining had got to.
+    /// The rung the last moving frame picked for the frame after it: where the next
+    /// movement starts from, not from wherever refining had got to.
     moving_level: usize,
 }
 
@@ -92,7 +92,7 @@ impl Governor {
     }
 
     /// The rung for the next frame, now that it is known whether the view moves: a view
-    /// that starts moving again goes back at once to the rung its last movement held.
+    /// that starts moving again goes back at once to the rung its last movement picked.
     pub fn pick(&mut self, moving: bool) -> usize {
         if moving {
             self.level = self.level.max(self.moving_level);
@@ -116,7 +116,6 @@ impl Governor {
             return;
         }
         self.held[level] += 1;
-        self.moving_level = level;
         let cost = self.cost[level].unwrap_or(seconds);
         self.level = if cost > self.budget && level < COARSEST {
             // Two rungs at once when far over: each rung is roughly a 1.5× step.
@@ -126,6 +125,9 @@ impl Governor {
         } else {
             level
         };
+        // Not the rung just drawn: `pick` would take every moving frame back to it, and
+        // the ladder could never be climbed while the view moves.
+        self.moving_level = self.level;
     }
 
     /// The frame time expected at rung `finer` from the one measured just below it: its
@@ -178,6 +180,31 @@ mod tests {
         let mut g = Governor::new(10.0, 5);
         g.frame(5, 0.03, true);
         assert_eq!(g.level(), 4);
+    }
+
+    #[test]
+    fn a_moving_view_climbs_to_the_finest_rung_that_holds_the_rate() {
+        // As the viewer drives it: pick, draw, record. Frames cost a fixed 20 ms plus
+        // 200 ms at full resolution, scaled by the rung's pixels (and halved without MSAA).
+        let cost = |l: usize| {
+            let r = LADDER[l];
+            0.02 + 0.2 * f64::from(r.scale * r.scale) * if r.msaa { 1.0 } else { 0.5 }
+        };
+        let mut g = Governor::new(10.0, COARSEST);
+        let mut drawn = Vec::new();
+        for _ in 0..20 {
+            let l = g.pick(true);
+            g.frame(l, cost(l), true);
+            drawn.push(l);
+        }
+        // Rung 3 (60 %, about 56 ms) holds 10 fps; rung 2 (75 %, 76 ms) is expected over
+        // 80 % of the budget from rung 3's time by the pixel ratio, so it is not tried.
+        assert_eq!(*drawn.last().unwrap(), 3, "rungs drawn: {drawn:?}");
+        assert!(
+            drawn.iter().all(|&l| cost(l) <= 0.1),
+            "rungs drawn: {drawn:?}"
+        );
+        assert_eq!(g.settled(), 3);
     }
 
     #[test]
