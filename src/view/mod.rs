@@ -459,8 +459,14 @@ impl App {
             return Ok(());
         }
         self.shown_camera = Some(self.camera);
-        self.governor
-            .frame(level, started.elapsed().as_secs_f64(), moving);
+        let seconds = started.elapsed().as_secs_f64();
+        self.governor.frame(level, seconds, moving);
+        log::trace!(
+            "frame at rung {level} ({}): {:.1} ms; next rung {}",
+            if moving { "moving" } else { "at rest" },
+            seconds * 1e3,
+            self.governor.level()
+        );
         self.stats.level = level;
         if let Some(rested) = self.settling {
             // Scripted frames done: the view rests until the full-quality frame is shown.

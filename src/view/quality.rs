@@ -72,6 +72,11 @@ pub struct Governor {
     level: usize,
     /// Smoothed frame time measured at each rung, where one has been.
     cost: [Option<f64>; LADDER.len()],
+    /// How many frames each cost was measured over. The first frame at a rung often pays
+    /// for something once (a new scene's build, the first draw of a coarser mesh), so it
+    /// only stands until the second replaces it, and a finer rung measured once is tried
+    /// again where its pixels say it should fit.
+    samples: [u32; LADDER.len()],
     /// How many moving frames were drawn at each rung.
     held: [u64; LADDER.len()],
     /// The rung the last moving frame picked for the frame after it: where the next
@@ -86,6 +91,7 @@ impl Governor {
             budget: 1.0 / fps.max(0.1),
             level: start.min(COARSEST),
             cost: [None; LADDER.len()],
+            samples: [0; LADDER.len()],
             held: [0; LADDER.len()],
             moving_level: start.min(COARSEST),
         }
@@ -109,7 +115,11 @@ impl Governor {
     /// changed since the frame before, or a drag is under way), and picks the next rung.
     pub fn frame(&mut self, level: usize, seconds: f64, moving: bool) {
         let c = &mut self.cost[level];
-        *c = Some(c.map_or(seconds, |old| 0.6 * old + 0.4 * seconds));
+        *c = Some(match *c {
+            Some(old) if self.samples[level] >= 2 => 0.6 * old + 0.4 * seconds,
+            _ => seconds,
+        });
+        self.samples[level] += 1;
         if !moving {
             // At rest: one rung finer each frame, until the full-quality frame.
             self.level = level.saturating_sub(1);
@@ -131,14 +141,18 @@ impl Governor {
     }
 
     /// The frame time expected at rung `finer` from the one measured just below it: its
-    /// own measurement where there is one, else the coarser's times the pixel ratio.
+    /// own measurement where there are two or more, else the coarser's times the pixel
+    /// ratio (or the one measurement, where that is less).
     fn estimate(&self, finer: usize, coarser_cost: f64) -> f64 {
-        self.cost[finer].unwrap_or_else(|| {
-            let (a, b) = (LADDER[finer], LADDER[finer + 1]);
-            let ratio = (a.scale * a.scale) / (b.scale * b.scale)
-                * if a.msaa && !b.msaa { 2.0 } else { 1.0 };
-            coarser_cost * ratio.max(1.2) as f64
-        })
+        let (a, b) = (LADDER[finer], LADDER[finer + 1]);
+        let ratio =
+            (a.scale * a.scale) / (b.scale * b.scale) * if a.msaa && !b.msaa { 2.0 } else { 1.0 };
+        let by_pixels = coarser_cost * ratio.max(1.2) as f64;
+        match self.cost[finer] {
+            Some(c) if self.samples[finer] >= 2 => c,
+            Some(c) => c.min(by_pixels),
+            None => by_pixels,
+        }
     }
 
     /// The rung most moving frames were drawn at (the coarsest when none moved).
@@ -158,6 +172,7 @@ impl Governor {
     /// Forgets the measured costs (a new scene or window size costs differently).
     pub fn forget(&mut self) {
         self.cost = [None; LADDER.len()];
+        self.samples = [0; LADDER.len()];
     }
 }
 
@@ -173,7 +188,12 @@ mod tests {
         assert_eq!(g.level(), 2);
         g.frame(2, 0.15, true);
         assert_eq!(g.level(), 3);
-        // Fast here, but rung 2 was measured over the budget: stay.
+        // Fast here, and rung 2 was measured over the budget only once: tried again.
+        g.frame(3, 0.03, true);
+        assert_eq!(g.level(), 2);
+        g.frame(2, 0.15, true);
+        assert_eq!(g.level(), 3);
+        // Over the budget twice: stay.
         g.frame(3, 0.03, true);
         assert_eq!(g.level(), 3);
         // 0.03 s at an unmeasured neighbour's: the rung above is expected well under it.
@@ -205,6 +225,28 @@ mod tests {
             "rungs drawn: {drawn:?}"
         );
         assert_eq!(g.settled(), 3);
+    }
+
+    #[test]
+    fn a_first_slow_frame_at_a_rung_is_not_held_against_it() {
+        let mut g = Governor::new(10.0, COARSEST);
+        // A new scene's first frame is slow; the next is what the rung costs.
+        g.frame(COARSEST, 0.75, true);
+        assert_eq!(g.level(), COARSEST);
+        g.frame(COARSEST, 0.02, true);
+        assert_eq!(g.level(), COARSEST - 1);
+        // The first frame at rung 6 pays once (0.2 s): back to 7, then tried again.
+        g.frame(6, 0.2, true);
+        assert_eq!(g.level(), COARSEST);
+        g.frame(COARSEST, 0.02, true);
+        assert_eq!(g.level(), 6);
+        // Measured twice over the budget: not tried again.
+        g.frame(6, 0.2, true);
+        assert_eq!(g.level(), COARSEST);
+        for _ in 0..5 {
+            g.frame(COARSEST, 0.02, true);
+            assert_eq!(g.level(), COARSEST);
+        }
     }
 
     #[test]
