@@ -60,8 +60,6 @@ pub struct BraidBuffers {
     pub coarse: Vec<((u32, u32), Buffer, u32)>,
     /// Spacing of the rings along a wisp, m.
     pub ring_m: f32,
-    /// A wisp's diameter, m.
-    pub wisp_m: f32,
     /// How far (m) a wisp's surface strays from its true curve when drawn over every
     /// second ring ([`chord_error_m`]).
     pub two_ring_error_m: f32,
@@ -153,7 +151,6 @@ impl BraidBuffers {
             coarse,
             tube: None,
             ring_m: curve.period() / rings,
-            wisp_m: 2.0 * curve.wisp_radius,
             two_ring_error_m: chord_error_m(curve, rings, 2),
             spines: Buffer::with_data(gpu, "braid spines", &points, storage)?,
             records: Buffer::with_data(gpu, "braid records", &records, storage)?,
@@ -199,8 +196,7 @@ impl BraidBuffers {
     /// What to draw at `detail` where a pixel (or a light map's texel, not for the
     /// `camera`) spans `pixel_m` metres at the hair: the mesh (the wisps, or the tubes at
     /// the last level), its index buffer and count. Rings closer than a pixel's
-    /// `RINGS_PER_PIXEL`th, and sides on wisps under `SQUARE_WISP_PIXELS` across, are
-    /// left out; each level of detail leaves out more.
+    /// `RINGS_PER_PIXEL`th are left out; each level of detail leaves out more, sides too.
     pub fn pick(
         &self,
         detail: Detail,
@@ -224,10 +220,7 @@ impl BraidBuffers {
             false => 1,
         };
         let along = by_size.max(by_error).min(MAX_ALONG_BY_SIZE).max(level.0);
-        let around = match self.wisp_m < SQUARE_WISP_PIXELS * pixel_m {
-            true => 2,
-            false => level.1,
-        };
+        let around = level.1;
         // The coarsest mesh that keeps at least what is asked for.
         let best = self
             .coarse
@@ -288,9 +281,6 @@ pub fn chord_error_m(curve: &CurveParams, rings: f32, along: u32) -> f32 {
         })
         .fold(0.0, f32::max)
 }
-
-/// Below this many pixels across, a wisp is drawn with four sides.
-const SQUARE_WISP_PIXELS: f32 = 1.5;
 
 /// The most rings a full-detail frame leaves out for the pixel size: one in two. Beyond
 /// that the facets' highlights turn the braids grainy and light (at 320×240).
