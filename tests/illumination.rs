@@ -120,8 +120,9 @@ fn gpu_illumination_matches_cpu_reference() {
     })
     .unwrap();
     let all: Vec<[f32; 4]> = output.read();
-    let (results, multiple): (Vec<[f32; 4]>, Vec<f32>) =
-        all.chunks_exact(2).map(|r| (r[0], r[1][0])).unzip();
+    let (results, second): (Vec<[f32; 4]>, Vec<[f32; 4]>) =
+        all.chunks_exact(2).map(|r| (r[0], r[1])).unzip();
+    let multiple: Vec<f32> = second.iter().map(|r| r[0]).collect();
     let mut failures = Vec::new();
     for (i, (c, r)) in cases.iter().zip(&results).enumerate() {
         let m = Illumination {
@@ -154,6 +155,14 @@ fn gpu_illumination_matches_cpu_reference() {
         if !(close(r[0], d) && close(r[1], s) && close(r[2], f) && close(r[3], m.direct(t, l, v))) {
             failures.push(format!(
                 "case {i}: GPU {r:?} vs CPU ({d}, {s}, {f}) for T={t} L={l} V={v} {m:?}"
+            ));
+        }
+        // The strands' per-vertex split gives the same terms.
+        let split = &second[i];
+        if !(close(split[1], d) && close(split[2], s)) {
+            failures.push(format!(
+                "case {i}: split GPU ({}, {}) vs CPU ({d}, {s}) for T={t} L={l} V={v} {m:?}",
+                split[1], split[2]
             ));
         }
     }

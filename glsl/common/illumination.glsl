@@ -48,7 +48,7 @@ float hair_highlight(HairMaterial m, float sin2) {
 }
 
 // Diffuse (x) and specular (y) parts of one unit light, each times f_dir. Inputs need not
-// be normalized.
+// be normalized. With L = −V exactly, H is undefined and there is no highlight.
 vec2 hair_direct(HairMaterial m, vec3 t, vec3 l, vec3 v) {
     vec2 smooth_part = hair_direct_smooth(m, t, l, v);
     t = normalize(t); l = normalize(l); v = normalize(v);

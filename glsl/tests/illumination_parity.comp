@@ -2,7 +2,7 @@
 // Evaluates illumination.glsl on a batch of (T, L, V, material) cases, so tests can hold it
 // to the CPU reference in src/shading.rs. t.w carries a hair shadow and p1.w the
 // multiple-scattering share; each case writes (diffuse, specular, f_dir, direct) and then
-// (multiple scattering, 0, 0, 0).
+// (multiple scattering, diffuse, specular, 0), the last two as the strands split them.
 #include "../common/illumination.glsl"
 
 layout(local_size_x = 64) in;
@@ -20,5 +20,10 @@ void main() {
     vec2 ds = hair_direct(m, c.t.xyz, c.l.xyz, c.v.xyz);
     float f = hair_f_dir(m, normalize(c.t.xyz), normalize(c.l.xyz), normalize(c.v.xyz));
     results[2u * i] = vec4(ds.x, ds.y, f, ds.x + ds.y);
-    results[2u * i + 1u] = vec4(hair_multiple(m, c.p1.w, c.t.w), 0.0, 0.0, 0.0);
+    // The strands' split (strand_common.glsl): the smooth part per vertex, the lobe from T·H.
+    vec3 t = normalize(c.t.xyz), l = normalize(c.l.xyz), v = normalize(c.v.xyz);
+    vec2 smooth_part = hair_direct_smooth(m, t, l, v);
+    float th = hair_half_cos(t, l, v);
+    float split_specular = smooth_part.y * hair_highlight(m, max(1.0 - th * th, 0.0));
+    results[2u * i + 1u] = vec4(hair_multiple(m, c.p1.w, c.t.w), smooth_part.x, split_specular, 0.0);
 }
