@@ -26,19 +26,18 @@ float hair_sin2(vec3 t, vec3 x) {
     return s < ILLUM_DEGENERATE ? 0.0 : s * s;
 }
 
-// The parts of one unit light that vary slowly along a strand: the diffuse term times f_dir
-// (x) and f_dir itself (y). Inputs need not be normalized.
+// The parts of one light that vary slowly along a strand: the diffuse term times f_dir
+// (x) and f_dir itself (y), for unit t, l and v.
 vec2 hair_direct_smooth(HairMaterial m, vec3 t, vec3 l, vec3 v) {
-    t = normalize(t); l = normalize(l); v = normalize(v);
     float f_dir = hair_f_dir(m, t, l, v);
     return vec2(f_dir * (m.kd * pow(hair_sin2(t, l), 0.5 * m.k)), f_dir);
 }
 
-// T·H, the cosine the highlight's lobe is a function of, for unit light l and view v: 1
-// (no highlight) where L = −V exactly and H is undefined.
+// T·H, the cosine the highlight's lobe is a function of, for unit t, l and v: 1 (no
+// highlight) where L = −V exactly and H is undefined.
 float hair_half_cos(vec3 t, vec3 l, vec3 v) {
     vec3 sum = l + v;
-    return length(sum) < ILLUM_DEGENERATE ? 1.0 : dot(normalize(t), normalize(sum));
+    return length(sum) < ILLUM_DEGENERATE ? 1.0 : dot(t, normalize(sum));
 }
 
 // The specular term before f_dir, ks·(1−(T·H)²)^(n/2), from sin2 = 1−(T·H)². Its lobe is
@@ -50,8 +49,8 @@ float hair_highlight(HairMaterial m, float sin2) {
 // Diffuse (x) and specular (y) parts of one unit light, each times f_dir. Inputs need not
 // be normalized. With L = −V exactly, H is undefined and there is no highlight.
 vec2 hair_direct(HairMaterial m, vec3 t, vec3 l, vec3 v) {
-    vec2 smooth_part = hair_direct_smooth(m, t, l, v);
     t = normalize(t); l = normalize(l); v = normalize(v);
+    vec2 smooth_part = hair_direct_smooth(m, t, l, v);
     vec3 sum = l + v;
     float sin2 = length(sum) < ILLUM_DEGENERATE ? 0.0 : hair_sin2(t, normalize(sum));
     return vec2(smooth_part.x, smooth_part.y * hair_highlight(m, sin2));

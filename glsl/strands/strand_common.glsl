@@ -3,7 +3,6 @@
 #define AFROHAIR_STRAND_COMMON_GLSL
 #include "../common/frame.glsl"
 #include "../common/osm.glsl"
-#include "../common/illumination.glsl"
 
 layout(std430, binding = BIND_STRANDS) readonly buffer Strands { vec4 points[]; };
 // Strand width in metres, per draw: straightened and coiled strands differ. A draw of

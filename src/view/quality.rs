@@ -119,7 +119,7 @@ impl Governor {
             Some(old) if self.samples[level] >= 2 => 0.6 * old + 0.4 * seconds,
             _ => seconds,
         });
-        self.samples[level] += 1;
+        self.samples[level] = self.samples[level].saturating_add(1);
         if !moving {
             // At rest: one rung finer each frame, until the full-quality frame.
             self.level = level.saturating_sub(1);
