@@ -18,8 +18,8 @@ layout(location = 0) out vec4 out_color;
 
 const float STRANDS = 18.0;  // strands visible around one wisp
 
-// Whether any wisp drawn frays (SPEC_FRAYS): without, the shader never discards.
-layout(constant_id = SPEC_FRAYS) const bool FRAYS = true;
+// Whether any wisp drawn frays (SPEC_DISCARDS): without, the shader never discards.
+layout(constant_id = SPEC_DISCARDS) const bool FRAYS = true;
 
 void main() {
     vec3 n = normalize(normal);

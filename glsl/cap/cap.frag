@@ -22,9 +22,14 @@ layout(push_constant) uniform Cap {
     float reach;      // Fulani: how far from the middle the side rows run; else padding
 } cap;
 
+// Whether this draw reaches the hairline (SPEC_DISCARDS): the cap's inner triangles are
+// drawn by a pipeline without the discard, after the wisps, so that what they hide of it
+// is not shaded (CapBuffers).
+layout(constant_id = SPEC_DISCARDS) const bool EDGE = true;
+
 void main() {
     // The mask per fragment: the cap may be drawn over a coarser grid (CapBuffers).
-    if (hairline_mask(uv) < 0.35) discard;
+    if (EDGE && hairline_mask(uv) < CAP_MASK_EDGE) discard;
     vec3 n = normalize(normal);
     vec3 tu = normalize(tangent_u);
     vec3 tv = cross(n, tu);

@@ -150,11 +150,13 @@
 // constant, not a uniform, so that light passes carry no shadow lookups and the opacity
 // passes no discard.
 #define SPEC_LIGHT_PASS 1
-// Specialization constant of every raster pipeline: whether its wisps may fray (loose
-// ends), so that braids.frag discards. Only then: a shader that may discard is shaded
-// before its depth test on llvmpipe, hidden fragments too (a quarter of jumbo-braids'
-// braids pass).
-#define SPEC_FRAYS 2
+// Specialization constant of every raster pipeline: whether its fragments may discard:
+// wisps that fray (loose ends, braids.frag), the scalp cap near its hairline (cap.frag).
+// Only then: a shader that may discard is shaded before its depth test on llvmpipe,
+// hidden fragments too (a quarter of jumbo-braids' braids pass).
+#define SPEC_DISCARDS 2
+// The hairline mask below which the braids' scalp cap is not drawn (cap.frag discards).
+#define CAP_MASK_EDGE 0.35
 // Specialization constants of every raster pipeline: how many lights shade it, and how
 // many of them cast hair shadows (shadowed_lights in src/render/uniforms.rs). Constants,
 // not uniforms, where a loop over them gains from being unrolled: llvmpipe reads an array

@@ -51,7 +51,7 @@ pub struct GraphicsDesc<'a> {
     /// Back-face culling.
     pub cull_back: bool,
     /// Specialization constants of both stages: value i has `constant_id` i
-    /// (`SPEC_SHADOW_MODE`, `SPEC_LIGHT_PASS`, `SPEC_FRAYS`, `SPEC_LIGHTS`,
+    /// (`SPEC_SHADOW_MODE`, `SPEC_LIGHT_PASS`, `SPEC_DISCARDS`, `SPEC_LIGHTS`,
     /// `SPEC_SHADOWED_LIGHTS` and `SPEC_ILLUMINATION` in `glsl/common/shared.glsl`).
     pub specialization: Specialization,
     /// Colour attachments, all of `color_format` (several for packed opacity slices, none

@@ -6,18 +6,20 @@ use super::osm_pass::{LightPipelines, LightTarget};
 use super::shell_pass::{hairline_masks, ShellMeshBuffers};
 use super::targets::{with_frame_bindings, Draw, RasterTargets};
 use crate::error::Result;
-use crate::gpu::{Binding, Bound, Buffer, Gpu, Pipeline, TexelBuffer};
-use crate::model::curly::{GridLevel, ShellMesh};
-use crate::shared::BIND_SHELL_MASK;
+use crate::gpu::{Binding, Bound, Buffer, Gpu, GraphicsDesc, Pipeline, TexelBuffer};
+use crate::model::curly::{GridLevel, ShellMesh, SHELL_GRID};
+use crate::shared::{BIND_SHELL_MASK, CAP_MASK_EDGE};
 use ash::vk;
 
-/// The scalp cap on the GPU: the scalp grid, its coarser grids' triangles over the same
-/// vertices, and the hairline mask at every vertex, which the cap looks up per fragment
-/// (so its edge stays put whichever grid is drawn).
+/// The scalp cap on the GPU: the scalp grid and, for each grid it may be drawn over (fine,
+/// every second line, every fourth), its triangles with those near the hairline first, and
+/// the hairline mask at every vertex, which the cap looks up per fragment (so its edge
+/// stays put whichever grid is drawn).
 pub struct CapBuffers {
     mesh: ShellMeshBuffers,
-    /// Every second and every fourth grid line's triangles, and their index counts.
-    coarser: [(Buffer, u32); 2],
+    /// Per [`GridLevel`] up to [`CAP_COARSEST`]: the triangles, and how many of their
+    /// indices are the edge's (the rest lie where no fragment can be discarded).
+    levels: [(Buffer, u32, u32); 3],
     masks: TexelBuffer,
     /// The side of a fine grid cell (m).
     fine_cell: f32,
@@ -27,36 +29,89 @@ pub struct CapBuffers {
 /// chords sink under 0.1 mm into the curve of the skull, against the cap's 0.8 mm lift.
 const CAP_COARSEST: GridLevel = GridLevel::Coarser;
 
+/// Fine cells around a triangle whose mask must be inside the hairline too for it to be
+/// drawn without the discard: a fragment's coordinates are interpolated at its pixel's
+/// centre, which for a pixel the triangle only grazes lies up to half a pixel outside it
+/// (a fine cell is about 2 mm, a pixel at the viewer's coarsest rung about 3 mm).
+const EDGE_MARGIN_CELLS: usize = 2;
+
+/// `indices` (triangles over a grid of `n` × `n` cells, vertex `j·(n+1) + i` at cell corner
+/// (i, j), with `masks` per vertex) reordered so that every triangle that may reach a mask
+/// under [`CAP_MASK_EDGE`] comes first, and how many indices those are. A triangle is
+/// inner where every vertex within [`EDGE_MARGIN_CELLS`] of its corners' bounds is above
+/// the edge: the shader's bilinear mask cannot fall under it there. Any vertex off the
+/// grid makes a triangle the edge's.
+fn edge_first(indices: &[u32], masks: &[f32], n: usize) -> (Vec<u32>, u32) {
+    let row = n + 1;
+    // Above the edge with a margin for the bilinear mix's rounding.
+    let inside = |k: usize| masks.get(k).is_some_and(|&m| m > CAP_MASK_EDGE + 1e-3);
+    let inner = |t: &[u32]| {
+        if t.iter().any(|&k| k as usize >= row * row) {
+            return false;
+        }
+        let (i, j): (Vec<usize>, Vec<usize>) = t
+            .iter()
+            .map(|&k| (k as usize % row, k as usize / row))
+            .unzip();
+        let lo = |v: &[usize]| {
+            v.iter()
+                .min()
+                .unwrap_or(&0)
+                .saturating_sub(EDGE_MARGIN_CELLS)
+        };
+        let hi = |v: &[usize]| (v.iter().max().unwrap_or(&0) + EDGE_MARGIN_CELLS).min(n);
+        (lo(&j)..=hi(&j)).all(|jj| (lo(&i)..=hi(&i)).all(|ii| inside(jj * row + ii)))
+    };
+    let (inner, edge): (Vec<&[u32]>, Vec<&[u32]>) = indices.chunks(3).partition(|t| inner(t));
+    let edge_count = (edge.len() * 3) as u32;
+    let ordered = edge.into_iter().chain(inner).flatten().copied().collect();
+    (ordered, edge_count)
+}
+
 impl CapBuffers {
     /// Uploads the scalp grid `grid`.
     pub fn new(gpu: &Gpu, grid: &ShellMesh) -> Result<CapBuffers> {
-        let index = |name, indices: &[u32]| -> Result<(Buffer, u32)> {
-            let b = Buffer::with_data(gpu, name, indices, vk::BufferUsageFlags::INDEX_BUFFER)?;
-            Ok((b, indices.len() as u32))
+        let masks: Vec<f32> = grid.vertices.iter().map(|v| v.position[3]).collect();
+        let level = |name, indices: &[u32]| -> Result<(Buffer, u32, u32)> {
+            let (ordered, edge) = edge_first(indices, &masks, SHELL_GRID);
+            log::debug!(
+                "{name}: {} of {} triangles inner",
+                (ordered.len() - edge as usize) / 3,
+                ordered.len() / 3
+            );
+            let b = Buffer::with_data(gpu, name, &ordered, vk::BufferUsageFlags::INDEX_BUFFER)?;
+            Ok((b, edge, ordered.len() as u32 - edge))
         };
         Ok(CapBuffers {
             mesh: ShellMeshBuffers::scalp(gpu, "scalp cap", grid)?,
-            coarser: [
-                index("scalp cap, every second line", &grid.light_indices)?,
-                index("scalp cap, every fourth line", &grid.coarser_indices)?,
+            levels: [
+                level("scalp cap", &grid.indices)?,
+                level("scalp cap, every second line", &grid.light_indices)?,
+                level("scalp cap, every fourth line", &grid.coarser_indices)?,
             ],
             masks: hairline_masks(gpu, "scalp cap hairline masks", grid)?,
             fine_cell: grid.fine_cell(),
         })
     }
 
-    /// Draws the grid whose cells look at most `COARSE_GRID_PIXELS` wide for pixels of
-    /// `pixel_m` metres, and no coarser than [`CAP_COARSEST`].
-    fn draw(&self, gpu: &Gpu, cmd: vk::CommandBuffer, pixel_m: f32) {
+    /// Draws the edge's triangles (`edge`) or the inner ones of the grid whose cells look
+    /// at most `COARSE_GRID_PIXELS` wide for pixels of `pixel_m` metres, and no coarser
+    /// than [`CAP_COARSEST`].
+    fn draw(&self, gpu: &Gpu, cmd: vk::CommandBuffer, pixel_m: f32, edge: bool) {
         let level = GridLevel::for_view(self.fine_cell, pixel_m, GridLevel::Fine).min(CAP_COARSEST);
-        let (indices, count) = match level {
-            GridLevel::Fine => return self.mesh.draw(gpu, cmd, 1),
-            GridLevel::Coarse => &self.coarser[0],
-            GridLevel::Coarser | GridLevel::Coarsest => &self.coarser[1],
+        let (indices, edge_count, inner_count) = match level {
+            GridLevel::Fine => &self.levels[0],
+            GridLevel::Coarse => &self.levels[1],
+            GridLevel::Coarser | GridLevel::Coarsest => &self.levels[2],
         };
-        let whole = [(0, *count)];
-        self.mesh
-            .draw_copies(gpu, cmd, 1, Some(indices), |_| &whole[..]);
+        let range = match edge {
+            true => [(0, *edge_count)],
+            false => [(*edge_count, *inner_count)],
+        };
+        if range[0].1 > 0 {
+            self.mesh
+                .draw_copies(gpu, cmd, 1, Some(indices), |_| &range[..]);
+        }
     }
 }
 
@@ -84,13 +139,24 @@ pub struct CapLayout {
     pub reach: f32,
 }
 
+/// `desc` with its discard compiled out (`SPEC_DISCARDS`).
+fn no_discard(desc: GraphicsDesc<'_>) -> GraphicsDesc<'_> {
+    let mut spec = desc.specialization;
+    spec[crate::shared::SPEC_DISCARDS as usize] = 0;
+    desc.specialized(spec)
+}
+
 /// The braid and cap pipelines.
 pub struct BraidPass {
     braids: Pipeline,
     /// The same for wisps that do not fray: it never discards, so hidden fragments are
     /// not shaded.
     whole: Pipeline,
+    /// The cap's triangles near the hairline, whose shader discards outside it.
     cap: Pipeline,
+    /// The cap's inner triangles, without the discard: drawn after the wisps, the early
+    /// depth test spares what the wisps hide of them.
+    cap_inner: Pipeline,
     light: LightPipelines,
 }
 
@@ -101,9 +167,7 @@ impl BraidPass {
         let wisps = targets
             .desc("braids/braids.vert", "braids/braids.frag")
             .vertex_streams(&[3]);
-        let mut spec = wisps.specialization;
-        spec[crate::shared::SPEC_FRAYS as usize] = 0;
-        let whole = wisps.specialized(spec);
+        let whole = no_discard(wisps);
         let cap_bindings = with_frame_bindings([Binding::texels(BIND_SHELL_MASK)]);
         let cap = targets
             .desc("cap/cap.vert", "cap/cap.frag")
@@ -117,6 +181,7 @@ impl BraidPass {
             braids: Pipeline::graphics(gpu, "braids", &wisps.cull_back())?,
             whole: Pipeline::graphics(gpu, "braids, whole", &whole.cull_back())?,
             light: LightPipelines::new(gpu, "braid", wisps.cull_back(), "braids/braids_osm.frag")?,
+            cap_inner: Pipeline::graphics(gpu, "scalp cap, inner", &no_discard(cap))?,
             cap: Pipeline::graphics(gpu, "scalp cap", &cap)?,
         })
     }
@@ -146,7 +211,8 @@ impl BraidPass {
         }
     }
 
-    /// Draws the cap, then the braids at `detail`, for pixels of `pixel_m` metres.
+    /// Draws the cap's edge, the braids at `detail`, then the cap's inner triangles, for
+    /// pixels of `pixel_m` metres.
     pub fn record(
         &self,
         d: Draw,
@@ -156,20 +222,100 @@ impl BraidPass {
         pixel_m: f32,
     ) {
         let Draw { gpu, cmd, frame } = d;
-        if let Some((buffers, layout)) = cap {
-            let [a, b, c] = frame.bound();
-            self.cap.bind(
-                cmd,
-                &[a, b, c, Bound::Texels(BIND_SHELL_MASK, buffers.masks.view)],
-            );
-            self.cap.push(cmd, layout);
-            buffers.draw(gpu, cmd, pixel_m);
-        }
+        let draw_cap = |pipeline: &Pipeline, edge: bool| {
+            if let Some((buffers, layout)) = cap {
+                let [a, b, c] = frame.bound();
+                pipeline.bind(
+                    cmd,
+                    &[a, b, c, Bound::Texels(BIND_SHELL_MASK, buffers.masks.view)],
+                );
+                pipeline.push(cmd, layout);
+                buffers.draw(gpu, cmd, pixel_m, edge);
+            }
+        };
+        draw_cap(&self.cap, true);
         let wisps = match braids.frays() {
             true => &self.braids,
             false => &self.whole,
         };
         wisps.bind(cmd, &frame.bound());
         Self::draw_wisps(gpu, cmd, braids, (detail, pixel_m), true);
+        draw_cap(&self.cap_inner, false);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two triangles a cell over an `n` × `n` grid, cell by cell.
+    fn grid_triangles(n: usize) -> Vec<u32> {
+        let at = |i: usize, j: usize| (j * (n + 1) + i) as u32;
+        (0..n)
+            .flat_map(|j| (0..n).map(move |i| (i, j)))
+            .flat_map(|(i, j)| {
+                [
+                    at(i, j),
+                    at(i + 1, j),
+                    at(i, j + 1),
+                    at(i + 1, j),
+                    at(i + 1, j + 1),
+                    at(i, j + 1),
+                ]
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_cap_draws_without_its_discard_only_well_inside_the_hairline() {
+        let n = 12;
+        // Inside the hairline everywhere but one corner at the edge's value exactly (the
+        // shader keeps it, but bilinear rounding may not) and one vertex outside.
+        let mut masks = vec![1.0; (n + 1) * (n + 1)];
+        masks[0] = CAP_MASK_EDGE;
+        masks[6 * (n + 1) + 9] = 0.1;
+        let mut indices = grid_triangles(n);
+        // A triangle reaching past the grid (a skirt vertex, whose mask says nothing of
+        // the grid) is the edge's, though it lies far from both.
+        let off_grid = masks.len() as u32;
+        masks.push(1.0);
+        let far = (10 * (n + 1) + 3) as u32;
+        indices.extend([far, far + 1, off_grid]);
+        let (ordered, edge) = edge_first(&indices, &masks, n);
+
+        // The same triangles, reordered whole.
+        let sorted = |v: &[u32]| {
+            let mut t: Vec<Vec<u32>> = v.chunks(3).map(<[u32]>::to_vec).collect();
+            t.sort();
+            t
+        };
+        assert_eq!(sorted(&ordered), sorted(&indices));
+        let (edge_part, inner_part) = ordered.split_at(edge as usize);
+        let cell = |t: &[u32]| {
+            let k = *t.iter().min().unwrap() as usize;
+            (k % (n + 1), k / (n + 1))
+        };
+        // Inner: no vertex within two cells of its own is under the edge, so no fragment,
+        // even a pixel's centre half a pixel outside it, can be discarded.
+        for t in inner_part.chunks(3) {
+            assert!(!t.contains(&off_grid));
+            let (i, j) = cell(t);
+            assert!(
+                i >= 3 || j >= 3,
+                "inner triangle at cell ({i}, {j}) by the corner"
+            );
+            assert!(
+                !(7..=11).contains(&i) || !(4..=8).contains(&j),
+                "inner triangle at cell ({i}, {j}) by the vertex outside"
+            );
+        }
+        // Edge: what lies within reach of either, and the triangle off the grid.
+        assert!(edge_part.chunks(3).any(|t| t.contains(&off_grid)));
+        assert!(edge_part.chunks(3).any(|t| cell(t) == (0, 0)));
+        assert!(edge_part.chunks(3).any(|t| cell(t) == (9, 6)));
+        assert!(edge_part.chunks(3).any(|t| cell(t) == (6, 4)));
+        // The middle of the grid's left half is far from both: inner.
+        assert!(inner_part.chunks(3).any(|t| cell(t) == (3, 9)));
+        assert_eq!(edge as usize % 3, 0);
     }
 }

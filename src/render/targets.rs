@@ -106,7 +106,7 @@ impl RasterKey {
 
 impl RasterTargets {
     /// The pipelines' specialization constants: SPEC_SHADOW_MODE, SPEC_LIGHT_PASS for the
-    /// camera's view (`osm_desc` and `shadow_depth_desc` set the light's), SPEC_FRAYS set
+    /// camera's view (`osm_desc` and `shadow_depth_desc` set the light's), SPEC_DISCARDS set
     /// (`BraidPass` clears it for wisps without loose ends), the light counts and the
     /// illumination model.
     pub fn specialization(&self) -> Specialization {
