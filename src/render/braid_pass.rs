@@ -23,6 +23,9 @@ pub struct CapBuffers {
     masks: TexelBuffer,
     /// The side of a fine grid cell (m).
     fine_cell: f32,
+    /// How far (m) a fragment's interpolated coordinates may stray outside an inner
+    /// triangle and still find the mask above the edge: [`EDGE_MARGIN_CELLS`] fine cells.
+    inner_reach_m: f32,
 }
 
 /// The coarsest grid the cap is drawn over: every fourth line, cells of about 8 mm, whose
@@ -31,8 +34,12 @@ const CAP_COARSEST: GridLevel = GridLevel::Coarser;
 
 /// Fine cells around a triangle whose mask must be inside the hairline too for it to be
 /// drawn without the discard: a fragment's coordinates are interpolated at its pixel's
-/// centre, which for a pixel the triangle only grazes lies up to half a pixel outside it
-/// (a fine cell is about 2 mm, a pixel at the viewer's coarsest rung about 3 mm).
+/// centre, which for a pixel the triangle only grazes lies up to half a pixel's diagonal
+/// outside it (a fine cell is about 1.6 mm, a pixel at the viewer's coarsest rung about
+/// 3 mm; wider pixels draw the whole cap with the discard, [`CapBuffers::splits`]). Seen
+/// edge-on, a pixel's footprint on the cap is longer still: there a pixel or two of the
+/// cap's outline near the hairline may come out differently (0–3 pixels of 230,400 at
+/// 640×360, by at most 8 levels of 255, in the cap presets at three yaws).
 const EDGE_MARGIN_CELLS: usize = 2;
 
 /// `indices` (triangles over a grid of `n` × `n` cells, vertex `j·(n+1) + i` at cell corner
@@ -91,7 +98,15 @@ impl CapBuffers {
             ],
             masks: hairline_masks(gpu, "scalp cap hairline masks", grid)?,
             fine_cell: grid.fine_cell(),
+            inner_reach_m: EDGE_MARGIN_CELLS as f32 * grid.fine_cell(),
         })
+    }
+
+    /// Whether pixels of `pixel_m` metres are small enough for the inner triangles to go
+    /// without the discard: a pixel's centre lies at most half its diagonal from a sample
+    /// the triangle covers.
+    fn splits(&self, pixel_m: f32) -> bool {
+        std::f32::consts::FRAC_1_SQRT_2 * pixel_m <= self.inner_reach_m
     }
 
     /// Draws the edge's triangles (`edge`) or the inner ones of the grid whose cells look
@@ -104,9 +119,12 @@ impl CapBuffers {
             GridLevel::Coarse => &self.levels[1],
             GridLevel::Coarser | GridLevel::Coarsest => &self.levels[2],
         };
-        let range = match edge {
-            true => [(0, *edge_count)],
-            false => [(*edge_count, *inner_count)],
+        let range = match (edge, self.splits(pixel_m)) {
+            (true, true) => [(0, *edge_count)],
+            (false, true) => [(*edge_count, *inner_count)],
+            // Pixels too wide for the margin: all of it with the discard, none after.
+            (true, false) => [(0, edge_count + inner_count)],
+            (false, false) => [(0, 0)],
         };
         if range[0].1 > 0 {
             self.mesh
