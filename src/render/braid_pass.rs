@@ -17,15 +17,13 @@ use ash::vk;
 /// stays put whichever grid is drawn).
 pub struct CapBuffers {
     mesh: ShellMeshBuffers,
-    /// Per [`GridLevel`] up to [`CAP_COARSEST`]: the triangles, and how many of their
-    /// indices are the edge's (the rest lie where no fragment can be discarded).
-    levels: [(Buffer, u32, u32); 3],
+    /// Per [`GridLevel`] up to [`CAP_COARSEST`]: the triangles (`None`: the mesh's own
+    /// list, the fine grid's), how many of their indices are the edge's and how many are
+    /// inner (where no fragment can be discarded).
+    levels: [(Option<Buffer>, u32, u32); 3],
     masks: TexelBuffer,
     /// The side of a fine grid cell (m).
     fine_cell: f32,
-    /// How far (m) a fragment's interpolated coordinates may stray outside an inner
-    /// triangle and still find the mask above the edge: [`EDGE_MARGIN_CELLS`] fine cells.
-    inner_reach_m: f32,
 }
 
 /// The coarsest grid the cap is drawn over: every fourth line, cells of about 8 mm, whose
@@ -56,18 +54,18 @@ fn edge_first(indices: &[u32], masks: &[f32], n: usize) -> (Vec<u32>, u32) {
         if t.iter().any(|&k| k as usize >= row * row) {
             return false;
         }
-        let (i, j): (Vec<usize>, Vec<usize>) = t
-            .iter()
-            .map(|&k| (k as usize % row, k as usize / row))
-            .unzip();
-        let lo = |v: &[usize]| {
-            v.iter()
-                .min()
-                .unwrap_or(&0)
-                .saturating_sub(EDGE_MARGIN_CELLS)
+        // The corners' bounds in cells, widened by the margin.
+        let (i, j) = t.iter().map(|&k| k as usize).fold(
+            ((usize::MAX, 0), (usize::MAX, 0)),
+            |((i0, i1), (j0, j1)), k| {
+                let (i, j) = (k % row, k / row);
+                ((i0.min(i), i1.max(i)), (j0.min(j), j1.max(j)))
+            },
+        );
+        let widen = |(lo, hi): (usize, usize)| {
+            lo.saturating_sub(EDGE_MARGIN_CELLS)..=(hi + EDGE_MARGIN_CELLS).min(n)
         };
-        let hi = |v: &[usize]| (v.iter().max().unwrap_or(&0) + EDGE_MARGIN_CELLS).min(n);
-        (lo(&j)..=hi(&j)).all(|jj| (lo(&i)..=hi(&i)).all(|ii| inside(jj * row + ii)))
+        widen(j).all(|jj| widen(i).all(|ii| inside(jj * row + ii)))
     };
     let (inner, edge): (Vec<&[u32]>, Vec<&[u32]>) = indices.chunks(3).partition(|t| inner(t));
     let edge_count = (edge.len() * 3) as u32;
@@ -79,26 +77,33 @@ impl CapBuffers {
     /// Uploads the scalp grid `grid`.
     pub fn new(gpu: &Gpu, grid: &ShellMesh) -> Result<CapBuffers> {
         let masks: Vec<f32> = grid.vertices.iter().map(|v| v.position[3]).collect();
-        let level = |name, indices: &[u32]| -> Result<(Buffer, u32, u32)> {
+        let split = |name, indices: &[u32]| {
             let (ordered, edge) = edge_first(indices, &masks, SHELL_GRID);
+            let inner = ordered.len() as u32 - edge;
             log::debug!(
                 "{name}: {} of {} triangles inner",
-                (ordered.len() - edge as usize) / 3,
+                inner / 3,
                 ordered.len() / 3
             );
-            let b = Buffer::with_data(gpu, name, &ordered, vk::BufferUsageFlags::INDEX_BUFFER)?;
-            Ok((b, edge, ordered.len() as u32 - edge))
+            (ordered, edge, inner)
         };
+        let coarser = |name, indices: &[u32]| -> Result<(Option<Buffer>, u32, u32)> {
+            let (ordered, edge, inner) = split(name, indices);
+            let b = Buffer::with_data(gpu, name, &ordered, vk::BufferUsageFlags::INDEX_BUFFER)?;
+            Ok((Some(b), edge, inner))
+        };
+        // The fine grid's reordered triangles are the mesh's own index list.
+        let (fine, edge, inner) = split("scalp cap", &grid.indices);
+        let mesh = ShellMeshBuffers::new(gpu, "scalp cap", &grid.vertices, &grid.texcoords, &fine)?;
         Ok(CapBuffers {
-            mesh: ShellMeshBuffers::scalp(gpu, "scalp cap", grid)?,
+            mesh,
             levels: [
-                level("scalp cap", &grid.indices)?,
-                level("scalp cap, every second line", &grid.light_indices)?,
-                level("scalp cap, every fourth line", &grid.coarser_indices)?,
+                (None, edge, inner),
+                coarser("scalp cap, every second line", &grid.light_indices)?,
+                coarser("scalp cap, every fourth line", &grid.coarser_indices)?,
             ],
             masks: hairline_masks(gpu, "scalp cap hairline masks", grid)?,
             fine_cell: grid.fine_cell(),
-            inner_reach_m: EDGE_MARGIN_CELLS as f32 * grid.fine_cell(),
         })
     }
 
@@ -106,7 +111,7 @@ impl CapBuffers {
     /// without the discard: a pixel's centre lies at most half its diagonal from a sample
     /// the triangle covers.
     fn splits(&self, pixel_m: f32) -> bool {
-        std::f32::consts::FRAC_1_SQRT_2 * pixel_m <= self.inner_reach_m
+        std::f32::consts::FRAC_1_SQRT_2 * pixel_m <= EDGE_MARGIN_CELLS as f32 * self.fine_cell
     }
 
     /// Draws the edge's triangles (`edge`) or the inner ones of the grid whose cells look
@@ -128,7 +133,7 @@ impl CapBuffers {
         };
         if range[0].1 > 0 {
             self.mesh
-                .draw_copies(gpu, cmd, 1, Some(indices), |_| &range[..]);
+                .draw_copies(gpu, cmd, 1, indices.as_ref(), |_| &range[..]);
         }
     }
 }
