@@ -110,6 +110,10 @@
 
 // Vertices around each wisp ring of a braid or twist.
 #define BRAID_RING 8
+// Vertices around each ring of the second extrusion, drawn where a wisp is at most
+// SMALL_RING_PIXELS (braid_extrude.rs) across: six sides draw a quarter fewer triangles
+// than eight, and look the same at that size.
+#define BRAID_RING_SMALL 6
 // Compute local size of the braid extrusion pass (one invocation per wisp).
 #define BRAID_LOCAL_SIZE 32
 // Spine points of the braids, read by extrusion.
@@ -120,6 +124,8 @@
 #define BIND_BRAID_VERTICES 2
 // Braid indices written by extrusion.
 #define BIND_BRAID_INDICES 3
+// The same wisps' six-sided vertices (BRAID_RING_SMALL), written alongside.
+#define BIND_BRAID_VERTICES_SMALL 4
 // Braid control curve: twist, eq. (2).
 #define CURVE_TWIST 0
 // Braid control curve: braid, eq. (3).

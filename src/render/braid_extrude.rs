@@ -38,15 +38,18 @@ struct ExtrudeParams {
     pad: [u32; 2],
 }
 
-/// The extrusion pipeline.
+/// The extrusion pipelines: the wisps (BRAID_RING and BRAID_RING_SMALL vertices a ring, in
+/// one walk along each) and the tubes (BRAID_RING only).
 pub struct BraidExtrudePass {
-    pipeline: Pipeline,
+    wisps: Pipeline,
+    tubes: Pipeline,
 }
 
 /// Spines in, wisp vertices and indices out.
 pub struct BraidBuffers {
-    spines: Buffer,
-    records: Buffer,
+    /// The extrusion's inputs: spine points and braid records (`None` for
+    /// [`BraidBuffers::small`], which its wisps' dispatch writes).
+    inputs: Option<(Buffer, Buffer)>,
     /// 48-byte vertices: position + arc length, normal + ring position, tangent + wisp.
     pub vertices: Buffer,
     /// Triangle indices.
@@ -66,6 +69,13 @@ pub struct BraidBuffers {
     /// The coarsest level: a tube along each spine in place of its wisps (its `coarse[0]`
     /// draws it with four sides).
     pub tube: Option<Box<BraidBuffers>>,
+    /// The same wisps with BRAID_RING_SMALL vertices a ring, for wisps at most
+    /// [`SMALL_RING_PIXELS`] across, written by the same dispatch.
+    pub small: Option<Box<BraidBuffers>>,
+    /// The widest a wisp gets (m): twice its radius at the widest spine point.
+    pub wisp_width_m: f32,
+    /// Vertices a ring: BRAID_RING, or BRAID_RING_SMALL for [`BraidBuffers::small`].
+    pub ring: u32,
     params: ExtrudeParams,
 }
 
@@ -73,7 +83,16 @@ impl BraidBuffers {
     /// Packs the spines and allocates the outputs: the wisps, and the tubes that stand for
     /// them at the coarsest level of detail.
     pub fn new(gpu: &Gpu, spines: &[Spine], curve: &CurveParams) -> Result<BraidBuffers> {
-        let mut wisps = Self::extruded(gpu, spines, curve, RINGS_PER_PERIOD, &COARSE)?;
+        let mut wisps = Self::extruded(gpu, spines, curve, RINGS_PER_PERIOD, &COARSE, BRAID_RING)?;
+        let small = Self::extruded(
+            gpu,
+            spines,
+            curve,
+            RINGS_PER_PERIOD,
+            &SMALL_COARSE,
+            BRAID_RING_SMALL,
+        )?;
+        wisps.small = Some(Box::new(small));
         // One wisp along the spine, as thick as the braid's mass, a ring every third of a
         // period: at a pixel or two across, a braid reads as a rope.
         let tube = CurveParams {
@@ -83,20 +102,28 @@ impl BraidBuffers {
             wisp_radius: TUBE_RADIUS * (curve.r + curve.wisp_radius),
             ..*curve
         };
-        let tube = Self::extruded(gpu, spines, &tube, TUBE_RINGS_PER_PERIOD, &TUBE_COARSE)?;
+        let tube = Self::extruded(
+            gpu,
+            spines,
+            &tube,
+            TUBE_RINGS_PER_PERIOD,
+            &TUBE_COARSE,
+            BRAID_RING,
+        )?;
         wisps.tube = Some(Box::new(tube));
         Ok(wisps)
     }
 
-    /// The extrusion of `spines` along `curve`, `rings` rings a period of it, with coarser
-    /// index buffers that keep one ring in `along` and one vertex in `around` for each
-    /// pair of `coarse`.
+    /// The extrusion of `spines` along `curve`, `rings` rings a period of it and `ring`
+    /// vertices a ring, with coarser index buffers that keep one ring in `along` and one
+    /// vertex in `around` for each pair of `coarse`.
     fn extruded(
         gpu: &Gpu,
         spines: &[Spine],
         curve: &CurveParams,
         rings: f32,
         coarse: &[(u32, u32)],
+        ring: u32,
     ) -> Result<BraidBuffers> {
         let mut points = Vec::new();
         let mut records = Vec::new();
@@ -113,7 +140,12 @@ impl BraidBuffers {
             points.extend(s.points.iter().map(|p| p.to_array()));
             samples += n;
         }
-        let ring = BRAID_RING as u64;
+        let widest = spines
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.w))
+            .fold(0.0f32, f32::max);
+        let ring_u32 = ring;
+        let ring = ring as u64;
         let vertex_count = samples as u64 * curve.wisps as u64 * ring;
         // The extrusion binds both outputs whole: each must fit one storage buffer.
         let limit = gpu.limits.max_storage_buffer_range as u64;
@@ -137,7 +169,7 @@ impl BraidBuffers {
         let coarse = coarse
             .iter()
             .map(|&(along, around)| {
-                let indices = coarse_indices(&records, curve.wisps, along, around);
+                let indices = coarse_indices(&records, curve.wisps, ring_u32, (along, around));
                 let buffer = Buffer::with_data(
                     gpu,
                     "braid indices (coarse)",
@@ -147,13 +179,44 @@ impl BraidBuffers {
                 Ok(((along, around), buffer, indices.len() as u32))
             })
             .collect::<Result<Vec<_>>>()?;
+        // The wisps' triangles: written by the extrusion for its eight-sided rings (tests and
+        // `afrohair export` read them back), from here once for the six-sided ones, whose
+        // dispatch writes only their vertices.
+        let (indices, index_count) = match ring_u32 {
+            BRAID_RING => (
+                Buffer::new(
+                    gpu,
+                    "braid indices",
+                    vertex_count * 6 * 4,
+                    storage
+                        | vk::BufferUsageFlags::INDEX_BUFFER
+                        | vk::BufferUsageFlags::TRANSFER_SRC,
+                    MemoryLocation::GpuOnly,
+                )?,
+                (vertex_count * 6) as u32,
+            ),
+            _ => {
+                let full = coarse_indices(&records, curve.wisps, ring_u32, (1, 1));
+                let usage = vk::BufferUsageFlags::INDEX_BUFFER;
+                let buffer = Buffer::with_data(gpu, "braid indices, six sides", &full, usage)?;
+                (buffer, full.len() as u32)
+            }
+        };
         Ok(BraidBuffers {
             coarse,
             tube: None,
+            small: None,
+            ring: ring_u32,
+            wisp_width_m: 2.0 * curve.wisp_radius * widest,
             ring_m: curve.period() / rings,
             two_ring_error_m: chord_error_m(curve, rings, 2),
-            spines: Buffer::with_data(gpu, "braid spines", &points, storage)?,
-            records: Buffer::with_data(gpu, "braid records", &records, storage)?,
+            inputs: match ring_u32 {
+                BRAID_RING => Some((
+                    Buffer::with_data(gpu, "braid spines", &points, storage)?,
+                    Buffer::with_data(gpu, "braid records", &records, storage)?,
+                )),
+                _ => None,
+            },
             vertices: Buffer::new(
                 gpu,
                 "braid vertices",
@@ -161,14 +224,8 @@ impl BraidBuffers {
                 storage | vk::BufferUsageFlags::VERTEX_BUFFER | vk::BufferUsageFlags::TRANSFER_SRC,
                 MemoryLocation::GpuOnly,
             )?,
-            indices: Buffer::new(
-                gpu,
-                "braid indices",
-                vertex_count * 6 * 4,
-                storage | vk::BufferUsageFlags::INDEX_BUFFER | vk::BufferUsageFlags::TRANSFER_SRC,
-                MemoryLocation::GpuOnly,
-            )?,
-            index_count: (vertex_count * 6) as u32,
+            indices,
+            index_count,
             triangles,
             params: ExtrudeParams {
                 r: curve.r,
@@ -210,6 +267,15 @@ impl BraidBuffers {
             }
         }
         let level = LEVELS[(detail.lod as usize).min(LEVELS.len() - 1)];
+        // The camera's small wisps over the six-sided rings, unless the level keeps fewer
+        // sides still. The light's maps keep eight: the wisps' self-shadowing follows their
+        // sides, and a light's texels are wider than the camera's pixels close up (FLIP
+        // 0.0065 close up at 1920×1080 for jumbo-braids with six sides there).
+        if let Some(small) = self.small.as_ref().filter(|_| camera && level.1 == 1) {
+            if uses_small_rings(self.wisp_width_m, pixel_m) {
+                return small.pick(detail, pixel_m, camera);
+            }
+        }
         // By pixel size alone at most every second ring (fewer changes the wisps' sheen):
         // where two rings fall in a pixel, or, for the camera, where skipping one moves
         // the surface by under CHORD_ERROR_PIXELS. The light's maps keep the rings there:
@@ -238,16 +304,40 @@ impl BraidBuffers {
         self.params.end_style == END_LOOSE
     }
 
-    /// Bytes the extrusion writes (its tubes' too).
+    /// Bytes the extrusion writes: vertices and indices, the tubes' too, and the six-sided
+    /// wisps' vertices (their indices are written once, from the CPU).
     pub fn bytes_written(&self) -> u64 {
-        let tube = self.tube.as_ref().map_or(0, |t| t.bytes_written());
-        self.vertices.size + self.indices.size + tube
+        let own = match self.inputs {
+            Some(_) => self.vertices.size + self.indices.size,
+            None => self.vertices.size,
+        };
+        let nested: u64 = [&self.tube, &self.small]
+            .into_iter()
+            .flatten()
+            .map(|b| b.bytes_written())
+            .sum();
+        own + nested
     }
 }
 
 /// The coarser meshes: (one ring in this many along a wisp, one vertex in this many around
 /// it). Four sides of eight show no facets on a wisp a pixel or two across.
 const COARSE: [(u32, u32); 4] = [(2, 1), (3, 1), (3, 2), (6, 2)];
+
+/// The six-sided extrusion's coarser meshes: every level that keeps all sides.
+const SMALL_COARSE: [(u32, u32); 2] = [(2, 1), (3, 1)];
+
+/// Widest (px) a wisp is drawn with BRAID_RING_SMALL sides. Up to 10–12 px across, six
+/// sides look as eight do (FLIP 0.002–0.006 for cornrows, twists and Fulani braids at
+/// 640×360, what a 0.05° turn of the camera changes); close up, twenty pixels and more
+/// across, their facets show in the wisps' sheen.
+pub const SMALL_RING_PIXELS: f32 = 12.0;
+
+/// Whether wisps up to `wisp_width_m` across are drawn with six sides where a pixel spans
+/// `pixel_m` metres at the hair.
+fn uses_small_rings(wisp_width_m: f32, pixel_m: f32) -> bool {
+    wisp_width_m <= SMALL_RING_PIXELS * pixel_m
+}
 
 /// What each level of detail keeps at most: (one ring in `along`, one vertex in `around`).
 const LEVELS: [(u32, u32); 3] = [(1, 1), (2, 1), (3, 2)];
@@ -298,10 +388,14 @@ const TUBE_RADIUS: f32 = 0.85;
 
 /// Triangles over the extruded vertices that skip rings: one in `along` along each wisp
 /// (always its last), one vertex in `around` about it. The vertex layout is the
-/// extrusion's: per braid, per wisp, `sample_count` rings of BRAID_RING vertices. Wound
+/// extrusion's: per braid, per wisp, `sample_count` rings of `ring` vertices. Wound
 /// as the extrusion winds its own: counter-clockwise seen from outside.
-fn coarse_indices(records: &[Record], wisps: u32, along: u32, around: u32) -> Vec<u32> {
-    let ring = BRAID_RING;
+fn coarse_indices(
+    records: &[Record],
+    wisps: u32,
+    ring: u32,
+    (along, around): (u32, u32),
+) -> Vec<u32> {
     let mut out = Vec::new();
     for r in records {
         let n = r.sample_count;
@@ -337,29 +431,51 @@ impl BraidExtrudePass {
             BIND_BRAID_INDICES,
         ]
         .map(Binding::storage);
-        let pipeline = Pipeline::compute::<ExtrudeParams>(
-            gpu,
-            "braid extrusion",
-            "braid_extrude/extrude.comp",
-            &bindings,
-        )?;
-        Ok(BraidExtrudePass { pipeline })
+        let small = Binding::storage(BIND_BRAID_VERTICES_SMALL);
+        let both: Vec<Binding> = bindings.into_iter().chain([small]).collect();
+        Ok(BraidExtrudePass {
+            wisps: Pipeline::compute::<ExtrudeParams>(
+                gpu,
+                "braid extrusion",
+                "braid_extrude/extrude.comp",
+                &both,
+            )?,
+            tubes: Pipeline::compute::<ExtrudeParams>(
+                gpu,
+                "braid extrusion, tubes",
+                "braid_extrude/extrude_tubes.comp",
+                &bindings,
+            )?,
+        })
     }
 
     /// Records the extrusion and the barrier before drawing (and copies, for tests).
     pub fn record(&self, gpu: &Gpu, cmd: vk::CommandBuffer, b: &BraidBuffers) {
-        let bound = [
-            (BIND_BRAID_SPINES, &b.spines),
-            (BIND_BRAID_RECORDS, &b.records),
+        let Some((spines, records)) = &b.inputs else {
+            return;
+        };
+        let mut bound: Vec<Bound> = [
+            (BIND_BRAID_SPINES, spines),
+            (BIND_BRAID_RECORDS, records),
             (BIND_BRAID_VERTICES, &b.vertices),
             (BIND_BRAID_INDICES, &b.indices),
         ]
-        .map(|(binding, buffer)| Bound::Buffer(binding, buffer.descriptor()));
+        .map(|(binding, buffer)| Bound::Buffer(binding, buffer.descriptor()))
+        .into();
+        let pipeline = match &b.small {
+            Some(small) => {
+                bound.push(Bound::Buffer(
+                    BIND_BRAID_VERTICES_SMALL,
+                    small.vertices.descriptor(),
+                ));
+                &self.wisps
+            }
+            None => &self.tubes,
+        };
         let invocations = b.params.braid_count * b.params.wisps;
         let work = (invocations, BRAID_LOCAL_SIZE);
         let readers = super::readers::BRAID_MESH;
-        self.pipeline
-            .dispatch(gpu, cmd, &bound, &b.params, work, readers);
+        pipeline.dispatch(gpu, cmd, &bound, &b.params, work, readers);
         if let Some(tube) = &b.tube {
             self.record(gpu, cmd, tube);
         }
@@ -382,6 +498,36 @@ mod tests {
             taper_start: 0.9,
             end: EndStyle::Tapered,
         }
+    }
+
+    #[test]
+    fn coarse_indices_close_rings_of_any_size_and_keep_each_wisps_last_ring() {
+        // Two braids (5 and 4 samples) of two wisps, six vertices a ring.
+        let record = |first_sample, sample_count| Record {
+            first_sample,
+            sample_count,
+            ..Default::default()
+        };
+        let records = [record(0, 5), record(5, 4)];
+        let (wisps, ring) = (2u32, 6u32);
+        let vertices = 9 * wisps * ring;
+        let full = coarse_indices(&records, wisps, ring, (1, 1));
+        // (samples − 1) quads a side, two triangles each.
+        assert_eq!(full.len() as u32, (4 + 3) * wisps * ring * 6);
+        assert!(full.iter().all(|&k| k < vertices));
+        // Each ring's last quad joins its last vertex back to its first.
+        assert_eq!(&full[(ring as usize - 1) * 6..][..2], &[ring - 1, 0]);
+        // Every second ring, and the last: rings 0, 2, 4 of the first braid, 0, 2, 3 of
+        // the second (its last ring, 3, kept though odd).
+        let half = coarse_indices(&records, wisps, ring, (2, 1));
+        assert_eq!(half.len() as u32, (2 + 2) * wisps * ring * 6);
+        let second_braid_wisp0 = 5 * wisps * ring;
+        assert!(half.contains(&(second_braid_wisp0 + 3 * ring)));
+        assert!(!half.contains(&(second_braid_wisp0 + ring)));
+        // One vertex in two around: three sides of six.
+        let sides = coarse_indices(&records, wisps, ring, (1, 2));
+        assert_eq!(sides.len(), full.len() / 2);
+        assert!(sides.iter().all(|&k| k % 2 == 0));
     }
 
     #[test]

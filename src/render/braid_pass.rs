@@ -227,6 +227,12 @@ impl BraidPass {
     ) {
         let d = &gpu.device;
         let (mesh, indices, count) = braids.pick(detail, pixel_m, camera);
+        log::trace!(
+            "braids for the {}: {} sides, {} indices",
+            if camera { "camera" } else { "light" },
+            mesh.ring,
+            count
+        );
         unsafe {
             d.cmd_bind_vertex_buffers(cmd, 0, &[mesh.vertices.raw], &[0]);
             d.cmd_bind_index_buffer(cmd, indices, 0, vk::IndexType::UINT32);
