@@ -197,7 +197,7 @@ impl BraidBuffers {
             ),
             _ => {
                 let full = coarse_indices(&records, curve.wisps, ring_u32, (1, 1));
-                let usage = vk::BufferUsageFlags::INDEX_BUFFER;
+                let usage = vk::BufferUsageFlags::INDEX_BUFFER | vk::BufferUsageFlags::TRANSFER_SRC;
                 let buffer = Buffer::with_data(gpu, "braid indices, six sides", &full, usage)?;
                 (buffer, full.len() as u32)
             }

@@ -213,6 +213,32 @@ impl Renderer {
         Ok(mesh)
     }
 
+    /// The first braided layer's six-sided wisps (what the camera draws where they are at
+    /// most `SMALL_RING_PIXELS` across), extruded and read back, or `None` without braids.
+    pub fn small_braid_mesh(&self, scene: &PreparedScene) -> Result<Option<BraidMesh>> {
+        let gpu = &self.gpu;
+        let Some(BraidLayer {
+            buffers: braids, ..
+        }) = scene
+            .indexed_layers_of::<BraidLayer>()
+            .map(|(_, l)| l)
+            .next()
+        else {
+            return Ok(None);
+        };
+        let Some(small) = &braids.small else {
+            return Ok(None);
+        };
+        let (v, i) = gpu::submit_once(gpu, |cmd| {
+            self.compute.braid_extrude.record(gpu, cmd, braids);
+            Ok((
+                gpu::copy_buffer_to_host(gpu, cmd, &small.vertices)?,
+                gpu::copy_buffer_to_host(gpu, cmd, &small.indices)?,
+            ))
+        })?;
+        Ok(Some((v.read(), i.read())))
+    }
+
     /// Every braided layer's wisps, extruded and read back, with the index of its style
     /// layer.
     pub fn braid_meshes(&self, scene: &PreparedScene) -> Result<Vec<(usize, BraidMesh)>> {
