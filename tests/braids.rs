@@ -4,7 +4,7 @@
 mod common;
 
 use afrohair::model::braids::{CurveKind, CurveParams, Layout};
-use afrohair::shared::BRAID_RING;
+use afrohair::shared::{BRAID_RING, BRAID_RING_SMALL, BRAID_RING_TINY};
 use afrohair::style::presets::preset;
 use afrohair::style::{BraidHair, Style};
 use glam::Vec3;
@@ -150,51 +150,72 @@ fn rings_are_closed_and_face_outwards() {
     assert!(tris.unwrap() > 0);
 }
 
-/// The six-sided wisps the camera draws where wisps are small: the same centreline as the
-/// eight-sided ones, rings as wide on average over their turns, closed and facing out. A
-/// regular N-gon of circumradius R is on average 2R·N·sin(π/N)/π wide, so six sides match
-/// eight at R = r·8·sin(π/8)/(6·sin(π/6)), about 1.021 r.
+/// The six- and four-sided wisps the camera draws where wisps are small: the same
+/// centreline as the eight-sided ones, rings as wide on average over their turns, closed and
+/// facing out. A regular N-gon of circumradius R is on average 2R·N·sin(π/N)/π wide, so N
+/// sides match eight at R = r·8·sin(π/8)/(N·sin(π/N)): about 1.021 r for six, 1.082 r for
+/// four.
 #[test]
-fn six_sided_wisps_follow_the_eight_sided_ones_and_are_as_wide() {
+fn smaller_rings_follow_the_eight_sided_ones_and_are_as_wide() {
     let curve = CurveParams::twist(0.01);
     let style = straight(curve);
     let (gpu, renderer) = common::renderer();
     let scene = renderer.prepare(&style).unwrap();
     let (v8, _) = renderer.braid_mesh(&scene).unwrap().unwrap();
-    let (v6, idx) = renderer.small_braid_mesh(&scene).unwrap().unwrap();
-    common::finish(&gpu, (scene, renderer));
-    const SMALL: usize = afrohair::shared::BRAID_RING_SMALL as usize;
-    assert_eq!(
-        v6.len() / SMALL,
-        v8.len() / RING,
-        "a six-sided ring for every eight-sided one"
-    );
     let pi = std::f32::consts::PI;
-    let want = curve.wisp_radius * 8.0 * (pi / 8.0).sin() / (6.0 * (pi / 6.0).sin());
-    assert!(want > 1.02 * curve.wisp_radius && want < 1.022 * curve.wisp_radius);
     let point = |p: &[f32; 12]| Vec3::new(p[0], p[1], p[2]);
-    for (r, (six, eight)) in v6.chunks(SMALL).zip(v8.chunks(RING)).enumerate() {
-        let c6 = six.iter().map(point).sum::<Vec3>() / SMALL as f32;
-        let c8 = eight.iter().map(point).sum::<Vec3>() / RING as f32;
-        assert!(c6.distance(c8) < 1e-5, "ring {r}: centres {c6} and {c8}");
-        // The first rings, before the end tapers.
-        for p in six.iter().filter(|_| r < 5) {
-            let d = point(p).distance(c6);
-            assert!((d - want).abs() < 1e-5, "ring {r}: {d} against {want}");
+    for (sides, widen) in [(BRAID_RING_SMALL, 1.021), (BRAID_RING_TINY, 1.082)] {
+        let (vn, idx) = renderer.small_braid_mesh(&scene, sides).unwrap().unwrap();
+        let n = sides as usize;
+        assert_eq!(
+            vn.len() / n,
+            v8.len() / RING,
+            "a {n}-sided ring for every eight-sided one"
+        );
+        let want = curve.wisp_radius * 8.0 * (pi / 8.0).sin() / (n as f32 * (pi / n as f32).sin());
+        assert!(
+            (want / curve.wisp_radius - widen).abs() < 0.001,
+            "{n} sides: {want}"
+        );
+        for (r, (ring, eight)) in vn.chunks(n).zip(v8.chunks(RING)).enumerate() {
+            let c = ring.iter().map(point).sum::<Vec3>() / n as f32;
+            let c8 = eight.iter().map(point).sum::<Vec3>() / RING as f32;
+            assert!(
+                c.distance(c8) < 1e-5,
+                "{n} sides, ring {r}: centres {c} and {c8}"
+            );
+            // The first rings, before the end tapers.
+            for p in ring.iter().filter(|_| r < 5) {
+                let d = point(p).distance(c);
+                assert!(
+                    (d - want).abs() < 1e-5,
+                    "{n} sides, ring {r}: {d} against {want}"
+                );
+            }
         }
+        // The first ring's last quad closes it; most triangles face out.
+        let quad = (n - 1) * 6;
+        assert_eq!(idx[quad..quad + 2], [(n - 1) as u32, 0]);
+        let facing_out = idx
+            .chunks_exact(3)
+            .filter(|t| {
+                let [a, b, c] = [t[0], t[1], t[2]].map(|k| point(&vn[k as usize]));
+                // Out of the wisp: its corners' normals together (one corner's is 45°
+                // off its faces on a square).
+                let outward: Vec3 = t
+                    .iter()
+                    .map(|&k| Vec3::from_slice(&vn[k as usize][4..7]))
+                    .sum();
+                (b - a).cross(c - a).dot(outward) > 0.0
+            })
+            .count();
+        let all = idx.len() / 3;
+        assert!(
+            facing_out as f32 > 0.95 * all as f32,
+            "{n} sides: {facing_out} of {all} triangles face out"
+        );
     }
-    // The first ring's last quad closes it; most triangles face out (as eight-sided ones).
-    let quad = (SMALL - 1) * 6;
-    assert_eq!(idx[quad..quad + 2], [(SMALL - 1) as u32, 0]);
-    let facing_out = idx
-        .chunks_exact(3)
-        .filter(|t| {
-            let [a, b, c] = [t[0], t[1], t[2]].map(|k| point(&v6[k as usize]));
-            let outward = Vec3::from_slice(&v6[t[0] as usize][4..7]);
-            (b - a).cross(c - a).dot(outward) > 0.0
-        })
-        .count();
-    assert!(facing_out as f32 > 0.95 * (idx.len() / 3) as f32);
+    common::finish(&gpu, (scene, renderer));
 }
 
 #[test]

@@ -1,7 +1,8 @@
 // The braid extrusion's body: each invocation follows one wisp and writes a ring of
 // BRAID_RING vertices at every sample, and, where the including stage defines
-// SMALL_RINGS (extrude.comp; not extrude_tubes.comp), a ring of BRAID_RING_SMALL vertices
-// into the second vertex buffer too: one walk along the spine for both meshes.
+// SMALL_RINGS (extrude.comp; not extrude_tubes.comp), rings of BRAID_RING_SMALL and
+// BRAID_RING_TINY vertices into the second and third vertex buffers too: one walk along
+// the spine for all three meshes.
 #include "../common/shared.glsl"
 
 layout(local_size_x = BRAID_LOCAL_SIZE) in;
@@ -15,6 +16,7 @@ layout(std430, binding = BIND_BRAID_VERTICES) writeonly buffer Vertices { Vertex
 layout(std430, binding = BIND_BRAID_INDICES) writeonly buffer Indices { uint indices[]; };
 #ifdef SMALL_RINGS
 layout(std430, binding = BIND_BRAID_VERTICES_SMALL) writeonly buffer SmallVertices { Vertex small_vertices[]; };
+layout(std430, binding = BIND_BRAID_VERTICES_TINY) writeonly buffer TinyVertices { Vertex tiny_vertices[]; };
 #endif
 
 layout(push_constant) uniform Params {
@@ -35,8 +37,9 @@ const float TAU = 6.2831853;
 
 // How far out a ring of n vertices lies, in wisp radii: a regular polygon of N sides seen
 // from any side is on average N·sin(π/N)/π of its circumscribed circle's width, so the
-// six-sided rings lie (8·sin(π/8))/(6·sin(π/6)) ≈ 1.021 out, as wide on average over their
-// turns as the eight-sided rings at the radius (drawn close up, and exported).
+// six-sided rings lie (8·sin(π/8))/(6·sin(π/6)) ≈ 1.021 out and the four-sided ones
+// (8·sin(π/8))/(4·sin(π/4)) ≈ 1.082, as wide on average over their turns as the
+// eight-sided rings at the radius (drawn close up, and exported).
 float ring_widen(uint n) {
     float mean_width = float(n) * sin(0.5 * TAU / float(n));
     return float(BRAID_RING) * sin(0.5 * TAU / float(BRAID_RING)) / mean_width;
@@ -60,6 +63,7 @@ void NAME(uint wisp_sample, uint s, vec3 centre, vec3 u, vec3 v, float radius, f
 RING_WRITER(write_ring, vertices, uint(BRAID_RING))
 #ifdef SMALL_RINGS
 RING_WRITER(write_small_ring, small_vertices, uint(BRAID_RING_SMALL))
+RING_WRITER(write_tiny_ring, tiny_vertices, uint(BRAID_RING_TINY))
 #endif
 
 // The quads from sample s's ring of BRAID_RING vertices to the next, counter-clockwise seen
@@ -174,6 +178,7 @@ void main() {
         write_quads(wisp_sample, s, b.sample_count);
 #ifdef SMALL_RINGS
         write_small_ring(wisp_sample, s, centre, u, v, radius, z, wt, float(w) + fray);
+        write_tiny_ring(wisp_sample, s, centre, u, v, radius, z, wt, float(w) + fray);
 #endif
     }
 }

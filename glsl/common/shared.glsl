@@ -114,6 +114,8 @@
 // SMALL_RING_PIXELS (braid_extrude.rs) across: six sides draw a quarter fewer triangles
 // than eight, and look the same at that size.
 #define BRAID_RING_SMALL 6
+// And of the third, drawn where a wisp is at most TINY_RING_PIXELS across: four sides.
+#define BRAID_RING_TINY 4
 // Compute local size of the braid extrusion pass (one invocation per wisp).
 #define BRAID_LOCAL_SIZE 32
 // Spine points of the braids, read by extrusion.
@@ -124,8 +126,10 @@
 #define BIND_BRAID_VERTICES 2
 // Braid indices written by extrusion.
 #define BIND_BRAID_INDICES 3
-// The same wisps' six-sided vertices (BRAID_RING_SMALL), written alongside.
+// The same wisps' six- and four-sided vertices (BRAID_RING_SMALL, BRAID_RING_TINY),
+// written alongside.
 #define BIND_BRAID_VERTICES_SMALL 4
+#define BIND_BRAID_VERTICES_TINY 5
 // Braid control curve: twist, eq. (2).
 #define CURVE_TWIST 0
 // Braid control curve: braid, eq. (3).

@@ -38,8 +38,8 @@ struct ExtrudeParams {
     pad: [u32; 2],
 }
 
-/// The extrusion pipelines: the wisps (BRAID_RING and BRAID_RING_SMALL vertices a ring, in
-/// one walk along each) and the tubes (BRAID_RING only).
+/// The extrusion pipelines: the wisps (BRAID_RING, BRAID_RING_SMALL and BRAID_RING_TINY
+/// vertices a ring, in one walk along each) and the tubes (BRAID_RING only).
 pub struct BraidExtrudePass {
     wisps: Pipeline,
     tubes: Pipeline,
@@ -69,12 +69,13 @@ pub struct BraidBuffers {
     /// The coarsest level: a tube along each spine in place of its wisps (its `coarse[0]`
     /// draws it with four sides).
     pub tube: Option<Box<BraidBuffers>>,
-    /// The same wisps with BRAID_RING_SMALL vertices a ring, for wisps at most
-    /// [`SMALL_RING_PIXELS`] across, written by the same dispatch.
+    /// The same wisps with fewer vertices a ring, written by the same dispatch: from the
+    /// eight-sided wisps BRAID_RING_SMALL, for wisps at most [`SMALL_RING_PIXELS`] across;
+    /// from those BRAID_RING_TINY, for wisps at most [`TINY_RING_PIXELS`].
     pub small: Option<Box<BraidBuffers>>,
     /// The widest a wisp gets (m): twice its radius at the widest spine point.
     pub wisp_width_m: f32,
-    /// Vertices a ring: BRAID_RING, or BRAID_RING_SMALL for [`BraidBuffers::small`].
+    /// Vertices a ring: BRAID_RING, BRAID_RING_SMALL or BRAID_RING_TINY.
     pub ring: u32,
     params: ExtrudeParams,
 }
@@ -84,14 +85,10 @@ impl BraidBuffers {
     /// them at the coarsest level of detail.
     pub fn new(gpu: &Gpu, spines: &[Spine], curve: &CurveParams) -> Result<BraidBuffers> {
         let mut wisps = Self::extruded(gpu, spines, curve, RINGS_PER_PERIOD, &COARSE, BRAID_RING)?;
-        let small = Self::extruded(
-            gpu,
-            spines,
-            curve,
-            RINGS_PER_PERIOD,
-            &SMALL_COARSE,
-            BRAID_RING_SMALL,
-        )?;
+        // Six sides, and within them four, for smaller wisps still.
+        let ring = |ring| Self::extruded(gpu, spines, curve, RINGS_PER_PERIOD, &SMALL_COARSE, ring);
+        let mut small = ring(BRAID_RING_SMALL)?;
+        small.small = Some(Box::new(ring(BRAID_RING_TINY)?));
         wisps.small = Some(Box::new(small));
         // One wisp along the spine, as thick as the braid's mass, a ring every third of a
         // period: at a pixel or two across, a braid reads as a rope.
@@ -267,12 +264,12 @@ impl BraidBuffers {
             }
         }
         let level = LEVELS[(detail.lod as usize).min(LEVELS.len() - 1)];
-        // The camera's small wisps over the six-sided rings, unless the level keeps fewer
-        // sides still. The light's maps keep eight: the wisps' self-shadowing follows their
-        // sides, and a light's texels are wider than the camera's pixels close up (FLIP
-        // 0.0065 close up at 1920×1080 for jumbo-braids with six sides there).
+        // The camera's small wisps over the six- or four-sided rings, unless the level
+        // keeps fewer sides still. The light's maps keep eight: the wisps' self-shadowing
+        // follows their sides, and a light's texels are wider than the camera's pixels
+        // close up (FLIP 0.0065 close up at 1920×1080 for jumbo-braids with six sides there).
         if let Some(small) = self.small.as_ref().filter(|_| camera && level.1 == 1) {
-            if uses_small_rings(self.wisp_width_m, pixel_m) {
+            if uses_rings(small.ring, self.wisp_width_m, pixel_m) {
                 return small.pick(detail, pixel_m, camera);
             }
         }
@@ -333,10 +330,18 @@ const SMALL_COARSE: [(u32, u32); 2] = [(2, 1), (3, 1)];
 /// across, their facets show in the wisps' sheen.
 pub const SMALL_RING_PIXELS: f32 = 12.0;
 
-/// Whether wisps up to `wisp_width_m` across are drawn with six sides where a pixel spans
-/// `pixel_m` metres at the hair.
-fn uses_small_rings(wisp_width_m: f32, pixel_m: f32) -> bool {
-    wisp_width_m <= SMALL_RING_PIXELS * pixel_m
+/// Widest (px) a wisp is drawn with BRAID_RING_TINY sides: at four or five pixels across a
+/// square wisp, as wide on average, turns no lumpier than the braid's own stitches.
+pub const TINY_RING_PIXELS: f32 = 7.0;
+
+/// Whether wisps up to `wisp_width_m` across are drawn with `ring` sides where a pixel
+/// spans `pixel_m` metres at the hair.
+fn uses_rings(ring: u32, wisp_width_m: f32, pixel_m: f32) -> bool {
+    let widest = match ring {
+        BRAID_RING_TINY => TINY_RING_PIXELS,
+        _ => SMALL_RING_PIXELS,
+    };
+    wisp_width_m <= widest * pixel_m
 }
 
 /// What each level of detail keeps at most: (one ring in `along`, one vertex in `around`).
@@ -431,14 +436,14 @@ impl BraidExtrudePass {
             BIND_BRAID_INDICES,
         ]
         .map(Binding::storage);
-        let small = Binding::storage(BIND_BRAID_VERTICES_SMALL);
-        let both: Vec<Binding> = bindings.into_iter().chain([small]).collect();
+        let small = [BIND_BRAID_VERTICES_SMALL, BIND_BRAID_VERTICES_TINY].map(Binding::storage);
+        let all: Vec<Binding> = bindings.into_iter().chain(small).collect();
         Ok(BraidExtrudePass {
             wisps: Pipeline::compute::<ExtrudeParams>(
                 gpu,
                 "braid extrusion",
                 "braid_extrude/extrude.comp",
-                &both,
+                &all,
             )?,
             tubes: Pipeline::compute::<ExtrudeParams>(
                 gpu,
@@ -462,15 +467,17 @@ impl BraidExtrudePass {
         ]
         .map(|(binding, buffer)| Bound::Buffer(binding, buffer.descriptor()))
         .into();
-        let pipeline = match &b.small {
-            Some(small) => {
-                bound.push(Bound::Buffer(
-                    BIND_BRAID_VERTICES_SMALL,
-                    small.vertices.descriptor(),
-                ));
+        // The wisps write their six- and four-sided rings too; the tubes have neither.
+        let small = b.small.as_ref();
+        let pipeline = match (small, small.and_then(|s| s.small.as_ref())) {
+            (Some(small), Some(tiny)) => {
+                bound.extend([
+                    Bound::Buffer(BIND_BRAID_VERTICES_SMALL, small.vertices.descriptor()),
+                    Bound::Buffer(BIND_BRAID_VERTICES_TINY, tiny.vertices.descriptor()),
+                ]);
                 &self.wisps
             }
-            None => &self.tubes,
+            _ => &self.tubes,
         };
         let invocations = b.params.braid_count * b.params.wisps;
         let work = (invocations, BRAID_LOCAL_SIZE);

@@ -228,10 +228,11 @@ impl BraidPass {
         let d = &gpu.device;
         let (mesh, indices, count) = braids.pick(detail, pixel_m, camera);
         log::trace!(
-            "braids for the {}: {} sides, {} indices",
+            "braids for the {}: {} sides, {} indices, wisps up to {:.1} px",
             if camera { "camera" } else { "light" },
             mesh.ring,
-            count
+            count,
+            braids.wisp_width_m / pixel_m
         );
         unsafe {
             d.cmd_bind_vertex_buffers(cmd, 0, &[mesh.vertices.raw], &[0]);

@@ -213,9 +213,10 @@ impl Renderer {
         Ok(mesh)
     }
 
-    /// The first braided layer's six-sided wisps (what the camera draws where they are at
-    /// most `SMALL_RING_PIXELS` across), extruded and read back, or `None` without braids.
-    pub fn small_braid_mesh(&self, scene: &PreparedScene) -> Result<Option<BraidMesh>> {
+    /// The first braided layer's wisps with `ring` vertices a ring (`BRAID_RING_SMALL` or
+    /// `BRAID_RING_TINY`: what the camera draws where they are small), extruded and read
+    /// back, or `None` without braids or such rings.
+    pub fn small_braid_mesh(&self, scene: &PreparedScene, ring: u32) -> Result<Option<BraidMesh>> {
         let gpu = &self.gpu;
         let Some(BraidLayer {
             buffers: braids, ..
@@ -226,7 +227,11 @@ impl Renderer {
         else {
             return Ok(None);
         };
-        let Some(small) = &braids.small else {
+        let mut small = braids.small.as_deref();
+        while let Some(s) = small.filter(|s| s.ring != ring) {
+            small = s.small.as_deref();
+        }
+        let Some(small) = small else {
             return Ok(None);
         };
         let (v, i) = gpu::submit_once(gpu, |cmd| {
