@@ -318,11 +318,13 @@ impl BraidBuffers {
 }
 
 /// The coarser meshes: (one ring in this many along a wisp, one vertex in this many around
-/// it). Four sides of eight show no facets on a wisp a pixel or two across.
-const COARSE: [(u32, u32); 4] = [(2, 1), (3, 1), (3, 2), (6, 2)];
+/// it), each what [`BraidBuffers::pick`] can ask for: every second ring (by pixel size, or
+/// lod 1), and every third with four sides of eight (lod 2). Four sides of eight show no
+/// facets on a wisp a pixel or two across.
+const COARSE: [(u32, u32); 2] = [(2, 1), (3, 2)];
 
-/// The six-sided extrusion's coarser meshes: every level that keeps all sides.
-const SMALL_COARSE: [(u32, u32); 2] = [(2, 1), (3, 1)];
+/// The smaller rings' coarser mesh: every second ring (they are drawn at lod 0 and 1 only).
+const SMALL_COARSE: [(u32, u32); 1] = [(2, 1)];
 
 /// Widest (px) a wisp is drawn with BRAID_RING_SMALL sides. Up to 10–12 px across, six
 /// sides look as eight do (FLIP 0.002–0.006 for cornrows, twists and Fulani braids at
