@@ -68,7 +68,7 @@ RING_WRITER(write_tiny_ring, tiny_vertices, uint(BRAID_RING_TINY))
 
 // The quads from sample s's ring of BRAID_RING vertices to the next, counter-clockwise seen
 // from outside (the camera pass culls the far side of each wisp); the last ring closes
-// nothing. (The six-sided rings' quads never change: braid_extrude.rs writes them once.)
+// nothing. (The smaller rings' quads never change: braid_extrude.rs builds them once.)
 void write_quads(uint wisp_sample, uint s, uint samples) {
     const uint N = uint(BRAID_RING);
     uint first = (wisp_sample + s) * N;

@@ -177,7 +177,7 @@ impl BraidBuffers {
             })
             .collect::<Result<Vec<_>>>()?;
         // The wisps' triangles: written by the extrusion for its eight-sided rings (tests and
-        // `afrohair export` read them back), from here once for the six-sided ones, whose
+        // `afrohair export` read them back), from here once for the smaller rings, whose
         // dispatch writes only their vertices.
         let (indices, index_count) = match ring_u32 {
             BRAID_RING => (
@@ -195,7 +195,7 @@ impl BraidBuffers {
             _ => {
                 let full = coarse_indices(&records, curve.wisps, ring_u32, (1, 1));
                 let usage = vk::BufferUsageFlags::INDEX_BUFFER | vk::BufferUsageFlags::TRANSFER_SRC;
-                let buffer = Buffer::with_data(gpu, "braid indices, six sides", &full, usage)?;
+                let buffer = Buffer::with_data(gpu, "braid indices, fewer sides", &full, usage)?;
                 (buffer, full.len() as u32)
             }
         };
@@ -296,13 +296,21 @@ impl BraidBuffers {
         }
     }
 
+    /// The wisps with `ring` vertices a ring: these, or one of their smaller rings.
+    pub fn with_ring(&self, ring: u32) -> Option<&BraidBuffers> {
+        match self.ring == ring {
+            true => Some(self),
+            false => self.small.as_deref()?.with_ring(ring),
+        }
+    }
+
     /// Whether its wisps fray (loose ends), so that their shader discards.
     pub fn frays(&self) -> bool {
         self.params.end_style == END_LOOSE
     }
 
-    /// Bytes the extrusion writes: vertices and indices, the tubes' too, and the six-sided
-    /// wisps' vertices (their indices are written once, from the CPU).
+    /// Bytes the extrusion writes: vertices and indices, the tubes' too, and the smaller
+    /// rings' vertices (their indices are written once, from the CPU).
     pub fn bytes_written(&self) -> u64 {
         let own = match self.inputs {
             Some(_) => self.vertices.size + self.indices.size,
@@ -332,8 +340,9 @@ const SMALL_COARSE: [(u32, u32); 1] = [(2, 1)];
 /// across, their facets show in the wisps' sheen.
 pub const SMALL_RING_PIXELS: f32 = 12.0;
 
-/// Widest (px) a wisp is drawn with BRAID_RING_TINY sides: at four or five pixels across a
-/// square wisp, as wide on average, turns no lumpier than the braid's own stitches.
+/// Widest (px) a wisp is drawn with BRAID_RING_TINY sides: up to 7 px across (the widest
+/// wisps of cornrows, flat-twists and locs at 640×360) a square wisp, as wide on average,
+/// turns no lumpier than the braid's own stitches (FLIP 0.002–0.015 against eight sides).
 pub const TINY_RING_PIXELS: f32 = 7.0;
 
 /// Whether wisps up to `wisp_width_m` across are drawn with `ring` sides where a pixel

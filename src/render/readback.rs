@@ -1,5 +1,6 @@
 //! Reading the generation passes' results back (tests, export, `afrohair textures`).
 
+use super::braid_extrude::BraidBuffers;
 use super::forms::{BraidLayer, CoilLayer, Form, ImportedLayer, ShellLayer, StraightLayer};
 use super::frame::Renderer;
 use super::light_shadows::LightShadows;
@@ -217,54 +218,34 @@ impl Renderer {
     /// `BRAID_RING_TINY`: what the camera draws where they are small), extruded and read
     /// back, or `None` without braids or such rings.
     pub fn small_braid_mesh(&self, scene: &PreparedScene, ring: u32) -> Result<Option<BraidMesh>> {
-        let gpu = &self.gpu;
-        let Some(BraidLayer {
-            buffers: braids, ..
-        }) = scene
-            .indexed_layers_of::<BraidLayer>()
-            .map(|(_, l)| l)
-            .next()
-        else {
+        let Some((_, layer)) = scene.indexed_layers_of::<BraidLayer>().next() else {
             return Ok(None);
         };
-        let mut small = braids.small.as_deref();
-        while let Some(s) = small.filter(|s| s.ring != ring) {
-            small = s.small.as_deref();
+        match layer.buffers.with_ring(ring) {
+            Some(mesh) => self.extruded(&layer.buffers, mesh).map(Some),
+            None => Ok(None),
         }
-        let Some(small) = small else {
-            return Ok(None);
-        };
-        let (v, i) = gpu::submit_once(gpu, |cmd| {
-            self.compute.braid_extrude.record(gpu, cmd, braids);
-            Ok((
-                gpu::copy_buffer_to_host(gpu, cmd, &small.vertices)?,
-                gpu::copy_buffer_to_host(gpu, cmd, &small.indices)?,
-            ))
-        })?;
-        Ok(Some((v.read(), i.read())))
     }
 
     /// Every braided layer's wisps, extruded and read back, with the index of its style
     /// layer.
     pub fn braid_meshes(&self, scene: &PreparedScene) -> Result<Vec<(usize, BraidMesh)>> {
+        scene
+            .indexed_layers_of::<BraidLayer>()
+            .map(|(layer, l)| Ok((layer, self.extruded(&l.buffers, &l.buffers)?)))
+            .collect()
+    }
+
+    /// Runs the extrusion of `braids` and reads back `mesh`, one of the meshes it writes.
+    fn extruded(&self, braids: &BraidBuffers, mesh: &BraidBuffers) -> Result<BraidMesh> {
         let gpu = &self.gpu;
-        let mut out = Vec::new();
-        for (
-            layer,
-            BraidLayer {
-                buffers: braids, ..
-            },
-        ) in scene.indexed_layers_of::<BraidLayer>()
-        {
-            let (v, i) = gpu::submit_once(gpu, |cmd| {
-                self.compute.braid_extrude.record(gpu, cmd, braids);
-                Ok((
-                    gpu::copy_buffer_to_host(gpu, cmd, &braids.vertices)?,
-                    gpu::copy_buffer_to_host(gpu, cmd, &braids.indices)?,
-                ))
-            })?;
-            out.push((layer, (v.read(), i.read())));
-        }
-        Ok(out)
+        let (v, i) = gpu::submit_once(gpu, |cmd| {
+            self.compute.braid_extrude.record(gpu, cmd, braids);
+            Ok((
+                gpu::copy_buffer_to_host(gpu, cmd, &mesh.vertices)?,
+                gpu::copy_buffer_to_host(gpu, cmd, &mesh.indices)?,
+            ))
+        })?;
+        Ok((v.read(), i.read()))
     }
 }
