@@ -264,11 +264,12 @@ impl BraidBuffers {
             }
         }
         let level = LEVELS[(detail.lod as usize).min(LEVELS.len() - 1)];
-        // The camera's small wisps over the six- or four-sided rings, unless the level
-        // keeps fewer sides still. The light's maps keep eight: the wisps' self-shadowing
-        // follows their sides, and a light's texels are wider than the camera's pixels
-        // close up (FLIP 0.0065 close up at 1920×1080 for jumbo-braids with six sides there).
-        if let Some(small) = self.small.as_ref().filter(|_| camera && level.1 == 1) {
+        // Small wisps over the six- or four-sided rings, unless the level keeps fewer
+        // sides still: by the camera's pixels, or by a light map's texels, which depend on
+        // the light alone. A wisp a few texels across casts the same shadow with fewer
+        // sides (renders FLIP 0.001–0.005 against eight-sided light maps, close up at
+        // 1920×1080 too), and the light's maps of box braids cost a third less.
+        if let Some(small) = self.small.as_ref().filter(|_| level.1 == 1) {
             if uses_rings(small.ring, self.wisp_width_m, pixel_m) {
                 return small.pick(detail, pixel_m, camera);
             }
@@ -345,8 +346,8 @@ pub const SMALL_RING_PIXELS: f32 = 12.0;
 /// turns no lumpier than the braid's own stitches (FLIP 0.002–0.015 against eight sides).
 pub const TINY_RING_PIXELS: f32 = 7.0;
 
-/// Whether wisps up to `wisp_width_m` across are drawn with `ring` sides where a pixel
-/// spans `pixel_m` metres at the hair.
+/// Whether wisps up to `wisp_width_m` across are drawn with `ring` sides where a pixel (or
+/// a light map's texel) spans `pixel_m` metres at the hair.
 fn uses_rings(ring: u32, wisp_width_m: f32, pixel_m: f32) -> bool {
     let widest = match ring {
         BRAID_RING_TINY => TINY_RING_PIXELS,

@@ -215,8 +215,8 @@ impl Renderer {
     }
 
     /// The first braided layer's wisps with `ring` vertices a ring (`BRAID_RING_SMALL` or
-    /// `BRAID_RING_TINY`: what the camera draws where they are small), extruded and read
-    /// back, or `None` without braids or such rings.
+    /// `BRAID_RING_TINY`: what the camera and the light maps draw where they are small),
+    /// extruded and read back, or `None` without braids or such rings.
     pub fn small_braid_mesh(&self, scene: &PreparedScene, ring: u32) -> Result<Option<BraidMesh>> {
         let Some((_, layer)) = scene.indexed_layers_of::<BraidLayer>().next() else {
             return Ok(None);
