@@ -228,11 +228,12 @@ impl BraidPass {
         let d = &gpu.device;
         let (mesh, indices, count) = braids.pick(detail, pixel_m, camera);
         log::trace!(
-            "braids for the {}: {} sides, {} indices, wisps up to {:.1} px",
+            "braids for the {}: {} sides, {} indices, wisps up to {:.1} {}",
             if camera { "camera" } else { "light" },
             mesh.ring,
             count,
-            braids.wisp_width_m / pixel_m
+            braids.wisp_width_m / pixel_m,
+            if camera { "px" } else { "texels" }
         );
         unsafe {
             d.cmd_bind_vertex_buffers(cmd, 0, &[mesh.vertices.raw], &[0]);
