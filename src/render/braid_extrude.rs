@@ -247,9 +247,9 @@ impl BraidBuffers {
         })
     }
 
-    /// What to draw at `detail` where a pixel (or a light map's texel, not for the
-    /// `camera`) spans `pixel_m` metres at the hair: the mesh (the wisps, or the tubes at
-    /// the last level), its index buffer and count. Rings closer than a pixel's
+    /// What to draw at `detail` where a pixel (or a light map's cell of two texels, not for
+    /// the `camera`) spans `pixel_m` metres at the hair: the mesh (the wisps, or the tubes
+    /// at the last level), its index buffer and count. Rings closer than a pixel's
     /// `RINGS_PER_PIXEL`th are left out; each level of detail leaves out more, sides too.
     pub fn pick(
         &self,
@@ -265,10 +265,11 @@ impl BraidBuffers {
         }
         let level = LEVELS[(detail.lod as usize).min(LEVELS.len() - 1)];
         // Small wisps over the six- or four-sided rings, unless the level keeps fewer
-        // sides still: by the camera's pixels, or by a light map's texels, which depend on
-        // the light alone. A wisp a few texels across casts the same shadow with fewer
-        // sides (renders FLIP 0.001–0.005 against eight-sided light maps, close up at
-        // 1920×1080 too), and the light's maps of box braids cost a third less.
+        // sides still: by the camera's pixels, or by what a light map resolves (two texels,
+        // `pixel_m` there), which depends on the light alone. A wisp a few of those across
+        // casts the same shadow with fewer sides (renders FLIP 0.001–0.005 against
+        // eight-sided light maps, close up at 1920×1080 too), and the light's maps of box
+        // braids cost a third less.
         if let Some(small) = self.small.as_ref().filter(|_| level.1 == 1) {
             if uses_rings(small.ring, self.wisp_width_m, pixel_m) {
                 return small.pick(detail, pixel_m, camera);
@@ -335,19 +336,20 @@ const COARSE: [(u32, u32); 2] = [(2, 1), (3, 2)];
 /// The smaller rings' coarser mesh: every second ring (they are drawn at lod 0 and 1 only).
 const SMALL_COARSE: [(u32, u32); 1] = [(2, 1)];
 
-/// Widest (px) a wisp is drawn with BRAID_RING_SMALL sides. Up to 10–12 px across, six
-/// sides look as eight do (FLIP 0.002–0.006 for cornrows, twists and Fulani braids at
-/// 640×360, what a 0.05° turn of the camera changes); close up, twenty pixels and more
-/// across, their facets show in the wisps' sheen.
+/// Widest (px, or a light map's cells of two texels) a wisp is drawn with BRAID_RING_SMALL
+/// sides. Up to 10–12 px across, six sides look as eight do (FLIP 0.002–0.006 for cornrows,
+/// twists and Fulani braids at 640×360, what a 0.05° turn of the camera changes); close
+/// up, twenty pixels and more across, their facets show in the wisps' sheen.
 pub const SMALL_RING_PIXELS: f32 = 12.0;
 
-/// Widest (px) a wisp is drawn with BRAID_RING_TINY sides: up to 7 px across (the widest
-/// wisps of cornrows, flat-twists and locs at 640×360) a square wisp, as wide on average,
-/// turns no lumpier than the braid's own stitches (FLIP 0.002–0.015 against eight sides).
+/// Widest (px, or a light map's cells of two texels) a wisp is drawn with BRAID_RING_TINY
+/// sides: up to 7 px across (the widest wisps of cornrows, flat-twists and locs at
+/// 640×360) a square wisp, as wide on average, turns no lumpier than the braid's own
+/// stitches (FLIP 0.002–0.015 against eight sides).
 pub const TINY_RING_PIXELS: f32 = 7.0;
 
 /// Whether wisps up to `wisp_width_m` across are drawn with `ring` sides where a pixel (or
-/// a light map's texel) spans `pixel_m` metres at the hair.
+/// a light map's cell of two texels) spans `pixel_m` metres at the hair.
 fn uses_rings(ring: u32, wisp_width_m: f32, pixel_m: f32) -> bool {
     let widest = match ring {
         BRAID_RING_TINY => TINY_RING_PIXELS,
@@ -359,7 +361,7 @@ fn uses_rings(ring: u32, wisp_width_m: f32, pixel_m: f32) -> bool {
 /// What each level of detail keeps at most: (one ring in `along`, one vertex in `around`).
 const LEVELS: [(u32, u32); 3] = [(1, 1), (2, 1), (3, 2)];
 
-/// Rings per pixel (or light-map texel) kept along a wisp: closer rings than this make no
+/// Rings per pixel (or light-map cell) kept along a wisp: closer rings than this make no
 /// difference to a pixel's coverage or shading.
 const RINGS_PER_PIXEL: f32 = 1.0;
 

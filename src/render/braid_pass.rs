@@ -233,7 +233,11 @@ impl BraidPass {
             mesh.ring,
             count,
             braids.wisp_width_m / pixel_m,
-            if camera { "px" } else { "texels" }
+            if camera {
+                "px"
+            } else {
+                "light-map cells of two texels"
+            }
         );
         unsafe {
             d.cmd_bind_vertex_buffers(cmd, 0, &[mesh.vertices.raw], &[0]);
