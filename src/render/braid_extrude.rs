@@ -84,11 +84,12 @@ impl BraidBuffers {
     /// Packs the spines and allocates the outputs: the wisps, and the tubes that stand for
     /// them at the coarsest level of detail.
     pub fn new(gpu: &Gpu, spines: &[Spine], curve: &CurveParams) -> Result<BraidBuffers> {
-        let mut wisps = Self::extruded(gpu, spines, curve, RINGS_PER_PERIOD, &COARSE, BRAID_RING)?;
-        // Six sides, and within them four, for smaller wisps still.
-        let ring = |ring| Self::extruded(gpu, spines, curve, RINGS_PER_PERIOD, &SMALL_COARSE, ring);
-        let mut small = ring(BRAID_RING_SMALL)?;
-        small.small = Some(Box::new(ring(BRAID_RING_TINY)?));
+        // The wisps and their six- and four-sided rings share one packing of the spines.
+        let packed = Packed::new(spines, curve, RINGS_PER_PERIOD);
+        let ring = |ring, coarse: &[_]| Self::extruded(gpu, &packed, curve, coarse, ring);
+        let mut wisps = ring(BRAID_RING, &COARSE)?;
+        let mut small = ring(BRAID_RING_SMALL, &SMALL_COARSE)?;
+        small.small = Some(Box::new(ring(BRAID_RING_TINY, &SMALL_COARSE)?));
         wisps.small = Some(Box::new(small));
         // One wisp along the spine, as thick as the braid's mass, a ring every third of a
         // period: at a pixel or two across, a braid reads as a rope.
@@ -99,51 +100,30 @@ impl BraidBuffers {
             wisp_radius: TUBE_RADIUS * (curve.r + curve.wisp_radius),
             ..*curve
         };
-        let tube = Self::extruded(
-            gpu,
-            spines,
-            &tube,
-            TUBE_RINGS_PER_PERIOD,
-            &TUBE_COARSE,
-            BRAID_RING,
-        )?;
+        let packed = Packed::new(spines, &tube, TUBE_RINGS_PER_PERIOD);
+        let tube = Self::extruded(gpu, &packed, &tube, &TUBE_COARSE, BRAID_RING)?;
         wisps.tube = Some(Box::new(tube));
         Ok(wisps)
     }
 
-    /// The extrusion of `spines` along `curve`, `rings` rings a period of it and `ring`
-    /// vertices a ring, with coarser index buffers that keep one ring in `along` and one
-    /// vertex in `around` for each pair of `coarse`.
+    /// The extrusion of `packed` spines along `curve` with `ring` vertices a ring, with
+    /// coarser index buffers that keep one ring in `along` and one vertex in `around` for
+    /// each pair of `coarse`.
     fn extruded(
         gpu: &Gpu,
-        spines: &[Spine],
+        packed: &Packed,
         curve: &CurveParams,
-        rings: f32,
         coarse: &[(u32, u32)],
         ring: u32,
     ) -> Result<BraidBuffers> {
-        let mut points = Vec::new();
-        let mut records = Vec::new();
-        let mut samples = 0u32;
-        for s in spines {
-            let n = samples_for(s, curve, rings);
-            records.push(Record {
-                first_point: points.len() as u32,
-                point_count: s.points.len() as u32,
-                first_sample: samples,
-                sample_count: n,
-                hint: s.hint.extend(0.0).to_array(),
-            });
-            points.extend(s.points.iter().map(|p| p.to_array()));
-            samples += n;
-        }
-        let widest = spines
-            .iter()
-            .flat_map(|s| s.points.iter().map(|p| p.w))
-            .fold(0.0f32, f32::max);
-        let ring_u32 = ring;
-        let ring = ring as u64;
-        let vertex_count = samples as u64 * curve.wisps as u64 * ring;
+        let Packed {
+            points,
+            records,
+            samples,
+            rings,
+            widest,
+        } = packed;
+        let vertex_count = *samples as u64 * curve.wisps as u64 * ring as u64;
         // The extrusion binds both outputs whole: each must fit one storage buffer.
         let limit = gpu.limits.max_storage_buffer_range as u64;
         let largest = vertex_count * 48;
@@ -152,7 +132,7 @@ impl BraidBuffers {
                 "braids: {} braids of {} wisps need {} MB of wisp vertices, more than this \
                  device's largest storage buffer ({} MB); use fewer rows or columns, or \
                  shorter or wider braids",
-                spines.len(),
+                records.len(),
                 curve.wisps,
                 largest.div_ceil(1 << 20),
                 limit >> 20
@@ -161,12 +141,12 @@ impl BraidBuffers {
         let storage = vk::BufferUsageFlags::STORAGE_BUFFER;
         let triangles = records
             .iter()
-            .map(|r| (r.sample_count as u64 - 1) * curve.wisps as u64 * ring * 2)
+            .map(|r| (r.sample_count as u64 - 1) * curve.wisps as u64 * ring as u64 * 2)
             .sum();
         let coarse = coarse
             .iter()
             .map(|&(along, around)| {
-                let indices = coarse_indices(&records, curve.wisps, ring_u32, (along, around));
+                let indices = coarse_indices(records, curve.wisps, ring, (along, around));
                 let buffer = Buffer::with_data(
                     gpu,
                     "braid indices (coarse)",
@@ -179,7 +159,7 @@ impl BraidBuffers {
         // The wisps' triangles: written by the extrusion for its eight-sided rings (tests and
         // `afrohair export` read them back), from here once for the smaller rings, whose
         // dispatch writes only their vertices.
-        let (indices, index_count) = match ring_u32 {
+        let (indices, index_count) = match ring {
             BRAID_RING => (
                 Buffer::new(
                     gpu,
@@ -193,7 +173,7 @@ impl BraidBuffers {
                 (vertex_count * 6) as u32,
             ),
             _ => {
-                let full = coarse_indices(&records, curve.wisps, ring_u32, (1, 1));
+                let full = coarse_indices(records, curve.wisps, ring, (1, 1));
                 let usage = vk::BufferUsageFlags::INDEX_BUFFER | vk::BufferUsageFlags::TRANSFER_SRC;
                 let buffer = Buffer::with_data(gpu, "braid indices, fewer sides", &full, usage)?;
                 (buffer, full.len() as u32)
@@ -203,14 +183,14 @@ impl BraidBuffers {
             coarse,
             tube: None,
             small: None,
-            ring: ring_u32,
+            ring,
             wisp_width_m: 2.0 * curve.wisp_radius * widest,
             ring_m: curve.period() / rings,
-            two_ring_error_m: chord_error_m(curve, rings, 2),
-            inputs: match ring_u32 {
+            two_ring_error_m: chord_error_m(curve, *rings, 2),
+            inputs: match ring {
                 BRAID_RING => Some((
-                    Buffer::with_data(gpu, "braid spines", &points, storage)?,
-                    Buffer::with_data(gpu, "braid records", &records, storage)?,
+                    Buffer::with_data(gpu, "braid spines", points, storage)?,
+                    Buffer::with_data(gpu, "braid records", records, storage)?,
                 )),
                 _ => None,
             },
@@ -324,6 +304,48 @@ impl BraidBuffers {
             .map(|b| b.bytes_written())
             .sum();
         own + nested
+    }
+}
+
+/// The spines packed for the extrusion along one curve, `rings` rings a period: their
+/// points, one record per braid, the samples along all of them, and the widest spine
+/// point's width scale.
+struct Packed {
+    points: Vec<[f32; 4]>,
+    records: Vec<Record>,
+    samples: u32,
+    rings: f32,
+    widest: f32,
+}
+
+impl Packed {
+    fn new(spines: &[Spine], curve: &CurveParams, rings: f32) -> Packed {
+        let mut points = Vec::new();
+        let mut records = Vec::new();
+        let mut samples = 0u32;
+        for s in spines {
+            let n = samples_for(s, curve, rings);
+            records.push(Record {
+                first_point: points.len() as u32,
+                point_count: s.points.len() as u32,
+                first_sample: samples,
+                sample_count: n,
+                hint: s.hint.extend(0.0).to_array(),
+            });
+            points.extend(s.points.iter().map(|p| p.to_array()));
+            samples += n;
+        }
+        let widest = spines
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.w))
+            .fold(0.0f32, f32::max);
+        Packed {
+            points,
+            records,
+            samples,
+            rings,
+            widest,
+        }
     }
 }
 
