@@ -43,7 +43,7 @@ void main() {
         // A metal also mirrors the light's surroundings: a broad lobe round it.
         if (metal) spec += f_view * 0.6 * pow(max(dot(r, l), 0.0), 16.0);
         float s = light_shadow(i, centre_reach.xyz + l * (1.3 * centre_reach.w));
-        out_rgb += (diffuse * nl + spec) * frame.light_color[i].rgb * s;
+        out_rgb += (diffuse * nl + spec) * frame_light_color(i).rgb * s;
     }
     if (ILLUMINATION == ILLUM_UNLIT) out_rgb = color;
     out_color = vec4(out_rgb, 1.0);

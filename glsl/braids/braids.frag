@@ -46,7 +46,7 @@ void main() {
         float body = 0.35 + 0.65 * smoothstep(-0.3, 0.4, dot(n, l));
         float s = SHADOWS_PER_VERTEX ? shadows[min(i, 3)] : light_shadow(i, world_pos);
         color += ((ds.x * base + ds.y * groove * frame.spec_color.rgb) * body * s
-                  + hair_multiple(m, frame.hair_color.w, s) * base) * frame.light_color[i].rgb;
+                  + hair_multiple(m, frame.hair_color.w, s) * base) * frame_light_color(i).rgb;
     }
     if (ILLUMINATION == ILLUM_UNLIT) color = frame.hair_color.rgb;
     out_color = vec4(color, 1.0);

@@ -85,8 +85,8 @@ void main() {
         vec2 ds = hair_direct(m, t, l, v);
         float lit = max(dot(n, l), 0.0) * light_shadow(i, world_pos);
         // Flat, packed hair: a third of a loose strand's highlight.
-        hair += (ds.x * base + 0.35 * ds.y * stripes * frame.spec_color.rgb) * frame.light_color[i].rgb * (0.3 + 0.7 * lit) * light_shadow(i, world_pos);
-        skin += frame.skin_color.rgb * lit * frame.light_color[i].rgb;
+        hair += (ds.x * base + 0.35 * ds.y * stripes * frame.spec_color.rgb) * frame_light_color(i).rgb * (0.3 + 0.7 * lit) * light_shadow(i, world_pos);
+        skin += frame.skin_color.rgb * lit * frame_light_color(i).rgb;
     }
     out_color = vec4(mix(skin, hair, part), 1.0);
 }

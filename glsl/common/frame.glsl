@@ -1,17 +1,23 @@
-// Per-frame uniforms shared by every raster pass. Mirrors FrameUniforms in src/render/frame.rs.
-// A read-only storage buffer, not a uniform buffer: lavapipe (Mesa 22.3) "inlines" uniform-
-// buffer values that steer loops and branches, recompiling the shader at every bind and never
-// freeing the old code, which grew the viewer's memory by about 0.4 MB a frame.
+// Per-frame uniforms shared by every raster pass. Mirrors FrameUniforms in
+// src/render/uniforms.rs, each field at the texel shared.glsl gives (FRAME_*).
+// Fetched as RGBA32F texels of a samplerBuffer, neither a uniform nor a storage buffer:
+// lavapipe (Mesa 22.3) "inlines" uniform-buffer values that steer loops and branches,
+// recompiling the shader at every bind and never freeing the old code (the viewer's memory
+// grew by about 0.4 MB a frame), and llvmpipe reads a storage buffer lane by lane, a load
+// and a branch a lane and a component, even where every lane reads the same word; it
+// fetches texels for all lanes at once (the head, shell and strand passes a third faster).
 #ifndef AFROHAIR_FRAME_GLSL
 #define AFROHAIR_FRAME_GLSL
 #include "shared.glsl"
 #include "illumination.glsl"
 
-layout(std140, binding = BIND_FRAME) readonly buffer Frame {
+layout(binding = BIND_FRAME) uniform samplerBuffer frame_texels;
+
+// The frame's fields but its per-light arrays (frame_light_dir and the like fetch one
+// light's), at the texels shared.glsl gives.
+struct FrameData {
     mat4 view_proj;
     vec4 eye;                      // xyz eye position; w = metres per pixel at 1 m
-    vec4 light_dir[MAX_LIGHTS];    // xyz towards the light (or its position); w = 1 for a point light
-    vec4 light_color[MAX_LIGHTS];  // rgb intensity
     vec4 ambient;                  // rgb La; w = light count
     vec4 hair_color;               // rgb diffuse colour; w = multiple scattering
     vec4 spec_color;               // rgb specular colour; w = scalp tint under hair
@@ -20,10 +26,30 @@ layout(std140, binding = BIND_FRAME) readonly buffer Frame {
     vec4 skin_color;               // rgb skin albedo
     vec4 viewport;                 // width, height, 1/width, 1/height
     vec4 options;                  // x = MSAA samples per pixel; y = the light drawn (light passes)
-    mat4 light_view_proj[MAX_LIGHTS]; // world to each light's map space (z 0..1 over the hair)
     vec4 osm;                      // x = slices K, y = σ (extinction per unit opacity), z = array layers per light, w = first slice of this pass
     vec4 shadow;                   // x unused, y = deep layer thickness (light depth units), z = depth bias, w unused (SHADOWED_LIGHTS)
-} frame;
+};
+
+vec4 frame_texel(int i) { return texelFetch(frame_texels, i); }
+mat4 frame_mat4(int i) { return mat4(frame_texel(i), frame_texel(i + 1), frame_texel(i + 2), frame_texel(i + 3)); }
+
+// Light i's direction: xyz towards the light (or its position); w = 1 for a point light.
+vec4 frame_light_dir(int i) { return frame_texel(FRAME_LIGHT_DIR + i); }
+// Light i's colour: rgb intensity.
+vec4 frame_light_color(int i) { return frame_texel(FRAME_LIGHT_COLOR + i); }
+// World to light i's map space (z 0..1 over the hair).
+mat4 frame_light_view_proj(int i) { return frame_mat4(FRAME_LIGHT_VIEW_PROJ + 4 * i); }
+
+// The frame's fields. Shaders write `frame.eye` and the like (the macro below): once
+// inlined, the compiler keeps only the fetches of the fields a shader reads.
+FrameData frame_load() {
+    return FrameData(frame_mat4(FRAME_VIEW_PROJ), frame_texel(FRAME_EYE), frame_texel(FRAME_AMBIENT),
+                     frame_texel(FRAME_HAIR_COLOR), frame_texel(FRAME_SPEC_COLOR),
+                     frame_texel(FRAME_MATERIAL0), frame_texel(FRAME_MATERIAL1),
+                     frame_texel(FRAME_SKIN_COLOR), frame_texel(FRAME_VIEWPORT),
+                     frame_texel(FRAME_OPTIONS), frame_texel(FRAME_OSM), frame_texel(FRAME_SHADOW));
+}
+#define frame frame_load()
 
 // The lights that shade, and how many of the first of them have hair shadows, as
 // constants (SPEC_LIGHTS). frame.ambient.w holds the first count too, for the hair
@@ -40,7 +66,7 @@ HairMaterial frame_material() {
 }
 
 vec3 light_vector(int i, vec3 p) {
-    vec4 l = frame.light_dir[i];
+    vec4 l = frame_light_dir(i);
     return l.w > 0.5 ? normalize(l.xyz - p) : normalize(l.xyz);
 }
 

@@ -63,7 +63,7 @@ float shadow_map_lit(int light, vec2 uv, float z) {
 float osm_transmittance(int light, vec3 p) {
     // No light looks up its own maps while they are drawn.
     if (SHADOW_MODE == SHADOW_NONE || LIGHT_PASS != LIGHT_PASS_NONE) return 1.0;
-    vec4 c = frame.light_view_proj[light] * vec4(p, 1.0);
+    vec4 c = frame_light_view_proj(light) * vec4(p, 1.0);
     vec2 uv = c.xy * 0.5 + 0.5;
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return 1.0;
     float z = clamp(c.z, 0.0, 1.0);

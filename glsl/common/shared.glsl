@@ -15,6 +15,39 @@
 #define EXPAND_LOCAL_SIZE 64
 // Most lights in a scene.
 #define MAX_LIGHTS 4
+// The frame's uniforms are fetched by the shaders as RGBA32F texels (glsl/common/frame.glsl):
+// the first texel of each field of FrameUniforms (src/render/uniforms.rs, which asserts them).
+#define FRAME_VIEW_PROJ 0
+// Texel of the eye position.
+#define FRAME_EYE 4
+// First texel of the light directions, one per light.
+#define FRAME_LIGHT_DIR 5
+// First texel of the light colours, one per light.
+#define FRAME_LIGHT_COLOR 9
+// Texel of the ambient light and light count.
+#define FRAME_AMBIENT 13
+// Texel of the hair colour.
+#define FRAME_HAIR_COLOR 14
+// Texel of the specular colour.
+#define FRAME_SPEC_COLOR 15
+// Texel of the first material vector.
+#define FRAME_MATERIAL0 16
+// Texel of the second material vector.
+#define FRAME_MATERIAL1 17
+// Texel of the skin colour.
+#define FRAME_SKIN_COLOR 18
+// Texel of the viewport size.
+#define FRAME_VIEWPORT 19
+// Texel of the options.
+#define FRAME_OPTIONS 20
+// First texel of the lights' view-projections, four per light.
+#define FRAME_LIGHT_VIEW_PROJ 21
+// Texel of the opacity-map settings.
+#define FRAME_OSM 37
+// Texel of the shadow settings.
+#define FRAME_SHADOW 38
+// Texels of the whole frame.
+#define FRAME_TEXELS 39
 // Most stray-strand point moves in a style.
 #define MAX_STRAND_EDITS 256
 

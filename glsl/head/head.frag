@@ -60,7 +60,7 @@ void main() {
         float sheen = eye ? pow(max(dot(n, h), 0.0), 600.0) * 2.0  // the cornea's glint
                           : skin_specular(n, l, v, 30.0 + 50.0 * lips, 0.028 + 0.02 * lips)
                                 * (1.0 - tint);
-        color += (albedo * diffuse + vec3(sheen)) * frame.light_color[i].rgb
+        color += (albedo * diffuse + vec3(sheen)) * frame_light_color(i).rgb
                * (SHADOWS_PER_VERTEX ? shadows[min(i, 3)] : light_shadow(i, world_pos));
     }
     if (ILLUMINATION == ILLUM_UNLIT) color = albedo;

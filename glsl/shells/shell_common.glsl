@@ -54,7 +54,7 @@ vec4 shade_hair(vec3 p, vec3 t, float o, float frac, vec4 shadows) {
         vec2 ds = hair_direct(m, t, light_vector(i, p), v);
         float s = shadows[min(i, 3)];
         color += ((ds.x * base + ds.y * frame.spec_color.rgb) * s
-                  + hair_multiple(m, frame.hair_color.w, s) * base) * frame.light_color[i].rgb;
+                  + hair_multiple(m, frame.hair_color.w, s) * base) * frame_light_color(i).rgb;
     }
     return vec4(color * ramp * o, o);
 }

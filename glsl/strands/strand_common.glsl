@@ -53,7 +53,7 @@ void strand_lighting(vec3 p, vec3 t) {
         vec2 part = hair_direct_smooth(m, t, l, v);
         float s = weights[i];
         lit += (part.x * s + hair_multiple(m, frame.hair_color.w, s)) * frame.hair_color.rgb
-               * frame.light_color[i].rgb;
+               * frame_light_color(i).rgb;
         weights[i] = part.y * s;
         half_cos[i] = hair_half_cos(t, l, v);
     }

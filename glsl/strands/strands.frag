@@ -33,7 +33,7 @@ void main() {
         color = lit;
         for (int i = 0; i < min(LIGHTS, MAX_LIGHTS); ++i)
             color += hair_highlight(m, max(1.0 - half_cos[i] * half_cos[i], 0.0)) * weights[i]
-                     * frame.spec_color.rgb * frame.light_color[i].rgb;
+                     * frame.spec_color.rgb * frame_light_color(i).rgb;
     } else if (ILLUMINATION == ILLUM_UNLIT) {
         color = frame.hair_color.rgb;
     } else {
@@ -45,7 +45,7 @@ void main() {
             vec2 ds = ILLUMINATION == ILLUM_KAJIYA_KAY ? kajiya_kay(m, t, l, v) : lambert_phong(m, normal, l, v);
             color += ((ds.x * frame.hair_color.rgb + ds.y * frame.spec_color.rgb) * weights[i]
                       + hair_multiple(m, frame.hair_color.w, weights[i]) * frame.hair_color.rgb)
-                     * frame.light_color[i].rgb;
+                     * frame_light_color(i).rgb;
         }
     }
     uint full = (1u << uint(samples)) - 1u;

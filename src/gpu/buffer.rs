@@ -133,6 +133,19 @@ impl TexelBuffer {
         }
         let buffer =
             Buffer::with_data(gpu, name, data, vk::BufferUsageFlags::UNIFORM_TEXEL_BUFFER)?;
+        TexelBuffer::viewing(gpu, name, buffer)
+    }
+
+    /// A host-visible texel buffer of `texels` RGBA32F texels, written later with
+    /// [`Buffer::write`] through `buffer` (the frame's uniforms).
+    pub fn host(gpu: &Gpu, name: &str, texels: u64) -> Result<TexelBuffer> {
+        let usage = vk::BufferUsageFlags::UNIFORM_TEXEL_BUFFER;
+        let buffer = Buffer::new(gpu, name, 16 * texels, usage, MemoryLocation::CpuToGpu)?;
+        TexelBuffer::viewing(gpu, name, buffer)
+    }
+
+    /// `buffer` with an RGBA32F view over all of it.
+    fn viewing(gpu: &Gpu, name: &str, buffer: Buffer) -> Result<TexelBuffer> {
         let view = unsafe {
             gpu.device.create_buffer_view(
                 &vk::BufferViewCreateInfo::default()

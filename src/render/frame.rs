@@ -230,7 +230,7 @@ impl Renderer {
         let gpu_bytes = gpu.allocated_bytes();
         let uniforms =
             FrameUniforms::new(&scene.style, &settings.camera, w, h, self.samples.as_raw());
-        targets.frame.write(std::slice::from_ref(&uniforms));
+        targets.frame.buffer.write(std::slice::from_ref(&uniforms));
         shadows.write(&scene.style, &uniforms);
         let raster = self.raster(&scene.style)?;
         let blank = self.blank_maps();

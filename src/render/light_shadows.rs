@@ -9,7 +9,7 @@ use super::prepared::PreparedScene;
 use super::targets::FrameInputs;
 use super::uniforms::FrameUniforms;
 use crate::error::Result;
-use crate::gpu::{Buffer, Gpu, MemoryLocation};
+use crate::gpu::{Gpu, TexelBuffer};
 use crate::style::{ShadowMode, Shadows, Style};
 use ash::vk;
 
@@ -24,7 +24,7 @@ pub struct LightShadows {
     pub depth: Option<ShadowDepth>,
     /// Opacity slices (OSM and deep opacity maps).
     pub slices: Option<OsmTargets>,
-    pub(super) frames: Vec<Buffer>,
+    pub(super) frames: Vec<TexelBuffer>,
 }
 
 impl LightShadows {
@@ -58,15 +58,7 @@ impl LightShadows {
             frames: Vec::new(),
         };
         shadows.frames = (0..shadows.light_passes().len())
-            .map(|_| {
-                Buffer::new(
-                    gpu,
-                    "light uniforms",
-                    std::mem::size_of::<FrameUniforms>() as u64,
-                    vk::BufferUsageFlags::STORAGE_BUFFER,
-                    MemoryLocation::CpuToGpu,
-                )
-            })
+            .map(|_| TexelBuffer::host(gpu, "light uniforms", FrameUniforms::TEXELS))
             .collect::<Result<_>>()?;
         Ok(shadows)
     }
@@ -104,7 +96,7 @@ impl LightShadows {
     /// Writes the light passes' uniforms for a frame of `style` with `uniforms`.
     pub(super) fn write(&mut self, style: &Style, uniforms: &FrameUniforms) {
         for ((pass, resolution, _), b) in self.light_passes().into_iter().zip(&mut self.frames) {
-            b.write(std::slice::from_ref(
+            b.buffer.write(std::slice::from_ref(
                 &uniforms.for_light(style, pass, resolution),
             ));
         }
@@ -132,7 +124,8 @@ impl LightShadows {
             shadow_depth: blank.depth,
         };
         if let Some(d) = &self.depth {
-            let depth_frames: Vec<&Buffer> = frames.by_ref().take(d.lights() as usize).collect();
+            let depth_frames: Vec<&TexelBuffer> =
+                frames.by_ref().take(d.lights() as usize).collect();
             d.record(gpu, cmd, |light| {
                 let inputs = blank_inputs(depth_frames[light as usize]);
                 record_hair(
@@ -189,7 +182,7 @@ impl LightShadows {
     }
 
     /// The maps as the main passes bind them.
-    pub(super) fn inputs<'a>(&self, frame: &'a Buffer, blank: &FrameMaps) -> FrameInputs<'a> {
+    pub(super) fn inputs<'a>(&self, frame: &'a TexelBuffer, blank: &FrameMaps) -> FrameInputs<'a> {
         FrameInputs {
             frame,
             osm: self

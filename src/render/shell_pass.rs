@@ -473,7 +473,7 @@ impl ShellPass {
             )
         };
         [
-            Bound::Buffer(BIND_FRAME, frame.frame.descriptor()),
+            Bound::Texels(BIND_FRAME, frame.frame.view),
             Bound::Image(BIND_OSM, frame.osm),
             Bound::Image(BIND_SHADOW_DEPTH, frame.shadow_depth),
             image(&t.opacity, BIND_SHELL_OPACITY),

@@ -174,7 +174,7 @@ impl StrandPass {
         pipeline.bind(
             cmd,
             &[
-                Bound::Buffer(BIND_FRAME, frame.frame.descriptor()),
+                Bound::Texels(BIND_FRAME, frame.frame.view),
                 Bound::Image(BIND_OSM, frame.osm),
                 Bound::Image(BIND_SHADOW_DEPTH, frame.shadow_depth),
                 Bound::Buffer(BIND_STRANDS, strands.descriptor()),

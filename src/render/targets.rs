@@ -5,8 +5,7 @@
 use super::uniforms::{shadowed_of, FrameUniforms};
 use crate::error::Result;
 use crate::gpu::{
-    self, Access, Binding, Buffer, Gpu, GraphicsDesc, Image, ImageDesc, MemoryLocation,
-    Specialization,
+    self, Access, Binding, Buffer, Gpu, GraphicsDesc, Image, ImageDesc, Specialization, TexelBuffer,
 };
 use crate::shared::MAX_LIGHTS;
 use crate::style::{IlluminationMode, Look, ShadowMode, Shadows, Style};
@@ -22,7 +21,7 @@ pub const MAX_SIDE: u32 = 8192;
 /// What every raster pass binds: the frame's uniforms and the key light's opacity maps.
 pub struct FrameInputs<'a> {
     /// Per-frame uniforms.
-    pub frame: &'a Buffer,
+    pub frame: &'a TexelBuffer,
     /// The opacity shadow maps (a 1×1 blank array when the mode has none).
     pub osm: vk::DescriptorImageInfo,
     /// The light's depth map (a 1×1 blank when the mode has none).
@@ -33,7 +32,7 @@ impl FrameInputs<'_> {
     /// The three bindings, for pipelines that need nothing else.
     pub fn bound(&self) -> [crate::gpu::Bound; 3] {
         [
-            crate::gpu::Bound::Buffer(crate::shared::BIND_FRAME, self.frame.descriptor()),
+            crate::gpu::Bound::Texels(crate::shared::BIND_FRAME, self.frame.view),
             crate::gpu::Bound::Image(crate::shared::BIND_OSM, self.osm),
             crate::gpu::Bound::Image(crate::shared::BIND_SHADOW_DEPTH, self.shadow_depth),
         ]
@@ -133,7 +132,7 @@ impl RasterTargets {
 
 /// What every raster pipeline binds ([`FrameInputs::bound`]).
 pub const FRAME_BINDINGS: [Binding; 3] = [
-    Binding::storage(crate::shared::BIND_FRAME),
+    Binding::texels(crate::shared::BIND_FRAME),
     Binding::sampler(crate::shared::BIND_OSM),
     Binding::sampler(crate::shared::BIND_SHADOW_DEPTH),
 ];
@@ -152,7 +151,7 @@ pub(super) struct FrameTargets {
     pub(super) color: Image,
     pub(super) depth: Image,
     pub(super) resolved: Image,
-    pub(super) frame: Buffer,
+    pub(super) frame: TexelBuffer,
 }
 
 impl FrameTargets {
@@ -198,13 +197,7 @@ impl FrameTargets {
                     )
                 },
             )?,
-            frame: Buffer::new(
-                gpu,
-                "frame uniforms",
-                std::mem::size_of::<FrameUniforms>() as u64,
-                vk::BufferUsageFlags::STORAGE_BUFFER,
-                MemoryLocation::CpuToGpu,
-            )?,
+            frame: TexelBuffer::host(gpu, "frame uniforms", FrameUniforms::TEXELS)?,
         })
     }
 }

@@ -1,7 +1,7 @@
 //! The frame's uniforms, as the shaders read them, and each light's view of the hair.
 
 use super::camera::Camera;
-use crate::shared::MAX_LIGHTS;
+use crate::shared::{self, MAX_LIGHTS};
 use crate::style::Style;
 use glam::{Mat4, Vec4};
 
@@ -25,6 +25,38 @@ pub struct FrameUniforms {
     pub(super) osm: Vec4,
     pub(super) shadow: Vec4,
 }
+
+impl FrameUniforms {
+    /// Its size in RGBA32F texels: the shaders fetch it as a `samplerBuffer`
+    /// (`glsl/common/frame.glsl`), each field at the texel `shared.glsl` gives it.
+    pub const TEXELS: u64 = shared::FRAME_TEXELS as u64;
+}
+
+// Each field where the shaders fetch it.
+const _: () = {
+    use std::mem::{offset_of, size_of};
+    const fn texel(offset: usize) -> usize {
+        offset / 16
+    }
+    assert!(texel(offset_of!(FrameUniforms, view_proj)) == shared::FRAME_VIEW_PROJ as usize);
+    assert!(texel(offset_of!(FrameUniforms, eye)) == shared::FRAME_EYE as usize);
+    assert!(texel(offset_of!(FrameUniforms, light_dir)) == shared::FRAME_LIGHT_DIR as usize);
+    assert!(texel(offset_of!(FrameUniforms, light_color)) == shared::FRAME_LIGHT_COLOR as usize);
+    assert!(texel(offset_of!(FrameUniforms, ambient)) == shared::FRAME_AMBIENT as usize);
+    assert!(texel(offset_of!(FrameUniforms, hair_color)) == shared::FRAME_HAIR_COLOR as usize);
+    assert!(texel(offset_of!(FrameUniforms, spec_color)) == shared::FRAME_SPEC_COLOR as usize);
+    assert!(texel(offset_of!(FrameUniforms, material0)) == shared::FRAME_MATERIAL0 as usize);
+    assert!(texel(offset_of!(FrameUniforms, material1)) == shared::FRAME_MATERIAL1 as usize);
+    assert!(texel(offset_of!(FrameUniforms, skin_color)) == shared::FRAME_SKIN_COLOR as usize);
+    assert!(texel(offset_of!(FrameUniforms, viewport)) == shared::FRAME_VIEWPORT as usize);
+    assert!(texel(offset_of!(FrameUniforms, options)) == shared::FRAME_OPTIONS as usize);
+    assert!(
+        texel(offset_of!(FrameUniforms, light_view_proj)) == shared::FRAME_LIGHT_VIEW_PROJ as usize
+    );
+    assert!(texel(offset_of!(FrameUniforms, osm)) == shared::FRAME_OSM as usize);
+    assert!(texel(offset_of!(FrameUniforms, shadow)) == shared::FRAME_SHADOW as usize);
+    assert!(texel(size_of::<FrameUniforms>()) == shared::FRAME_TEXELS as usize);
+};
 
 const _: () = assert!(
     std::mem::size_of::<FrameUniforms>()
