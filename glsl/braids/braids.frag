@@ -2,6 +2,9 @@
 // A wisp textured as many thin strands running along it (following its twist), lit with
 // the combined model. Each strand's tangent is tilted a little, so every wisp shows the
 // broken anisotropic highlight of real braids; grooves between strands are darker.
+// The frame from its storage buffer, not as texels: measured faster for this shader alone
+// (box braids' pass 453 against 567 ms, docs/PERFORMANCE.md).
+#define AFROHAIR_FRAME_STORAGE
 #include "../common/frame.glsl"
 #include "../common/illumination.glsl"
 #include "../common/hash.glsl"

@@ -11,7 +11,6 @@
 #include "shared.glsl"
 #include "illumination.glsl"
 
-layout(binding = BIND_FRAME) uniform samplerBuffer frame_texels;
 
 // The frame's fields but its per-light arrays (frame_light_dir and the like fetch one
 // light's), at the texels shared.glsl gives.
@@ -30,7 +29,16 @@ struct FrameData {
     vec4 shadow;                   // x unused, y = deep layer thickness (light depth units), z = depth bias, w unused (SHADOWED_LIGHTS)
 };
 
+#ifdef AFROHAIR_FRAME_STORAGE
+// The same words as a storage buffer (BIND_FRAME), for a shader that defines
+// AFROHAIR_FRAME_STORAGE before its includes because that measured faster for it: llvmpipe's
+// costs here are per shader, not per kind of read (the wisps' fragment shader).
+layout(std430, binding = BIND_FRAME) readonly buffer FrameWords { vec4 frame_words[FRAME_TEXELS]; };
+vec4 frame_texel(int i) { return frame_words[i]; }
+#else
+layout(binding = BIND_FRAME_TEXELS) uniform samplerBuffer frame_texels;
 vec4 frame_texel(int i) { return texelFetch(frame_texels, i); }
+#endif
 mat4 frame_mat4(int i) { return mat4(frame_texel(i), frame_texel(i + 1), frame_texel(i + 2), frame_texel(i + 3)); }
 
 // Light i's direction: xyz towards the light (or its position); w = 1 for a point light.

@@ -48,6 +48,9 @@
 #define FRAME_SHADOW 38
 // Texels of the whole frame.
 #define FRAME_TEXELS 39
+// The frame's uniforms again, as texels (glsl/common/frame.glsl; BIND_FRAME holds them as a
+// storage buffer).
+#define BIND_FRAME_TEXELS 9
 // Most stray-strand point moves in a style.
 #define MAX_STRAND_EDITS 256
 

@@ -136,10 +136,15 @@ impl TexelBuffer {
         TexelBuffer::viewing(gpu, name, buffer)
     }
 
-    /// A host-visible texel buffer of `texels` RGBA32F texels, written later with
-    /// [`Buffer::write`] through `buffer` (the frame's uniforms).
-    pub fn host(gpu: &Gpu, name: &str, texels: u64) -> Result<TexelBuffer> {
-        let usage = vk::BufferUsageFlags::UNIFORM_TEXEL_BUFFER;
+    /// A host-visible texel buffer of `texels` RGBA32F texels, also usable as `usage`,
+    /// written later with [`Buffer::write`] through `buffer` (the frame's uniforms).
+    pub fn host(
+        gpu: &Gpu,
+        name: &str,
+        texels: u64,
+        usage: vk::BufferUsageFlags,
+    ) -> Result<TexelBuffer> {
+        let usage = usage | vk::BufferUsageFlags::UNIFORM_TEXEL_BUFFER;
         let buffer = Buffer::new(gpu, name, 16 * texels, usage, MemoryLocation::CpuToGpu)?;
         TexelBuffer::viewing(gpu, name, buffer)
     }

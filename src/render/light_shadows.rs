@@ -58,7 +58,14 @@ impl LightShadows {
             frames: Vec::new(),
         };
         shadows.frames = (0..shadows.light_passes().len())
-            .map(|_| TexelBuffer::host(gpu, "light uniforms", FrameUniforms::TEXELS))
+            .map(|_| {
+                TexelBuffer::host(
+                    gpu,
+                    "light uniforms",
+                    FrameUniforms::TEXELS,
+                    vk::BufferUsageFlags::STORAGE_BUFFER,
+                )
+            })
             .collect::<Result<_>>()?;
         Ok(shadows)
     }

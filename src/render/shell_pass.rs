@@ -11,8 +11,8 @@ use crate::model::curly::{
     ShellVertex, INSIDE_SHELLS, SKIRT_HEIGHT_M,
 };
 use crate::shared::{
-    BIND_FRAME, BIND_OSM, BIND_SHADOW_DEPTH, BIND_SHELL_MASK, BIND_SHELL_OPACITY,
-    BIND_SHELL_TANGENT,
+    BIND_FRAME, BIND_FRAME_TEXELS, BIND_OSM, BIND_SHADOW_DEPTH, BIND_SHELL_MASK,
+    BIND_SHELL_OPACITY, BIND_SHELL_TANGENT,
 };
 use ash::vk;
 
@@ -461,7 +461,7 @@ impl ShellPass {
         b.shells.draw_other(gpu, cmd, draw.drawn, light);
     }
 
-    fn bound(&self, frame: &FrameInputs, b: &ShellBuffers, t: &ShellTextures) -> [Bound; 6] {
+    fn bound(&self, frame: &FrameInputs, b: &ShellBuffers, t: &ShellTextures) -> [Bound; 7] {
         let image = |img: &crate::gpu::Image, binding| {
             Bound::Image(
                 binding,
@@ -473,7 +473,8 @@ impl ShellPass {
             )
         };
         [
-            Bound::Texels(BIND_FRAME, frame.frame.view),
+            Bound::Buffer(BIND_FRAME, frame.frame.buffer.descriptor()),
+            Bound::Texels(BIND_FRAME_TEXELS, frame.frame.view),
             Bound::Image(BIND_OSM, frame.osm),
             Bound::Image(BIND_SHADOW_DEPTH, frame.shadow_depth),
             image(&t.opacity, BIND_SHELL_OPACITY),

@@ -6,7 +6,8 @@ use super::targets::{with_frame_bindings, Draw, RasterTargets};
 use crate::error::Result;
 use crate::gpu::{Binding, Bound, Buffer, Gpu, GraphicsDesc, Pipeline};
 use crate::shared::{
-    BIND_FRAME, BIND_OSM, BIND_SHADOW_DEPTH, BIND_STRANDS, STRAND_POINTS, TUBE_SIDES,
+    BIND_FRAME, BIND_FRAME_TEXELS, BIND_OSM, BIND_SHADOW_DEPTH, BIND_STRANDS, STRAND_POINTS,
+    TUBE_SIDES,
 };
 use ash::vk;
 use glam::{Vec3, Vec4};
@@ -174,7 +175,8 @@ impl StrandPass {
         pipeline.bind(
             cmd,
             &[
-                Bound::Texels(BIND_FRAME, frame.frame.view),
+                Bound::Buffer(BIND_FRAME, frame.frame.buffer.descriptor()),
+                Bound::Texels(BIND_FRAME_TEXELS, frame.frame.view),
                 Bound::Image(BIND_OSM, frame.osm),
                 Bound::Image(BIND_SHADOW_DEPTH, frame.shadow_depth),
                 Bound::Buffer(BIND_STRANDS, strands.descriptor()),

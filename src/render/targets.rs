@@ -30,9 +30,10 @@ pub struct FrameInputs<'a> {
 
 impl FrameInputs<'_> {
     /// The three bindings, for pipelines that need nothing else.
-    pub fn bound(&self) -> [crate::gpu::Bound; 3] {
+    pub fn bound(&self) -> [crate::gpu::Bound; 4] {
         [
-            crate::gpu::Bound::Texels(crate::shared::BIND_FRAME, self.frame.view),
+            crate::gpu::Bound::Buffer(crate::shared::BIND_FRAME, self.frame.buffer.descriptor()),
+            crate::gpu::Bound::Texels(crate::shared::BIND_FRAME_TEXELS, self.frame.view),
             crate::gpu::Bound::Image(crate::shared::BIND_OSM, self.osm),
             crate::gpu::Bound::Image(crate::shared::BIND_SHADOW_DEPTH, self.shadow_depth),
         ]
@@ -131,8 +132,9 @@ impl RasterTargets {
 }
 
 /// What every raster pipeline binds ([`FrameInputs::bound`]).
-pub const FRAME_BINDINGS: [Binding; 3] = [
-    Binding::texels(crate::shared::BIND_FRAME),
+pub const FRAME_BINDINGS: [Binding; 4] = [
+    Binding::storage(crate::shared::BIND_FRAME),
+    Binding::texels(crate::shared::BIND_FRAME_TEXELS),
     Binding::sampler(crate::shared::BIND_OSM),
     Binding::sampler(crate::shared::BIND_SHADOW_DEPTH),
 ];
@@ -197,7 +199,12 @@ impl FrameTargets {
                     )
                 },
             )?,
-            frame: TexelBuffer::host(gpu, "frame uniforms", FrameUniforms::TEXELS)?,
+            frame: TexelBuffer::host(
+                gpu,
+                "frame uniforms",
+                FrameUniforms::TEXELS,
+                vk::BufferUsageFlags::STORAGE_BUFFER,
+            )?,
         })
     }
 }
