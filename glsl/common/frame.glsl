@@ -11,7 +11,6 @@
 #include "shared.glsl"
 #include "illumination.glsl"
 
-
 // The frame's fields but its per-light arrays (frame_light_dir and the like fetch one
 // light's), at the texels shared.glsl gives.
 struct FrameData {

@@ -259,17 +259,8 @@ impl BraidPass {
         let Draw { gpu, cmd, frame } = d;
         let draw_cap = |pipeline: &Pipeline, edge: bool| {
             if let Some((buffers, layout)) = cap {
-                let [a, b, c, d] = frame.bound();
-                pipeline.bind(
-                    cmd,
-                    &[
-                        a,
-                        b,
-                        c,
-                        d,
-                        Bound::Texels(BIND_SHELL_MASK, buffers.masks.view),
-                    ],
-                );
+                let own = [Bound::Texels(BIND_SHELL_MASK, buffers.masks.view)];
+                pipeline.bind(cmd, &frame.bound_with(own));
                 pipeline.push(cmd, layout);
                 buffers.draw(gpu, cmd, pixel_m, edge);
             }

@@ -10,10 +10,7 @@ use crate::model::curly::{
     fin_may_show, hidden_layers, CurlyParams, GridLevel, ShellMesh, ShellPatches, ShellTexcoord,
     ShellVertex, INSIDE_SHELLS, SKIRT_HEIGHT_M,
 };
-use crate::shared::{
-    BIND_FRAME, BIND_FRAME_TEXELS, BIND_OSM, BIND_SHADOW_DEPTH, BIND_SHELL_MASK,
-    BIND_SHELL_OPACITY, BIND_SHELL_TANGENT,
-};
+use crate::shared::{BIND_SHELL_MASK, BIND_SHELL_OPACITY, BIND_SHELL_TANGENT};
 use ash::vk;
 
 /// Push constants of both pipelines (64 bytes).
@@ -461,7 +458,7 @@ impl ShellPass {
         b.shells.draw_other(gpu, cmd, draw.drawn, light);
     }
 
-    fn bound(&self, frame: &FrameInputs, b: &ShellBuffers, t: &ShellTextures) -> [Bound; 7] {
+    fn bound(&self, frame: &FrameInputs, b: &ShellBuffers, t: &ShellTextures) -> Vec<Bound> {
         let image = |img: &crate::gpu::Image, binding| {
             Bound::Image(
                 binding,
@@ -472,15 +469,11 @@ impl ShellPass {
                 },
             )
         };
-        [
-            Bound::Buffer(BIND_FRAME, frame.frame.buffer.descriptor()),
-            Bound::Texels(BIND_FRAME_TEXELS, frame.frame.view),
-            Bound::Image(BIND_OSM, frame.osm),
-            Bound::Image(BIND_SHADOW_DEPTH, frame.shadow_depth),
+        frame.bound_with([
             image(&t.opacity, BIND_SHELL_OPACITY),
             image(&t.tangent, BIND_SHELL_TANGENT),
             Bound::Texels(BIND_SHELL_MASK, b.masks.view),
-        ]
+        ])
     }
 
     /// Draws the shells seen from inside (outer to inner), then those seen from outside

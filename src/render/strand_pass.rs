@@ -5,10 +5,7 @@ use super::osm_pass::{osm_desc, LightPipelines, LightTarget};
 use super::targets::{with_frame_bindings, Draw, RasterTargets};
 use crate::error::Result;
 use crate::gpu::{Binding, Bound, Buffer, Gpu, GraphicsDesc, Pipeline};
-use crate::shared::{
-    BIND_FRAME, BIND_FRAME_TEXELS, BIND_OSM, BIND_SHADOW_DEPTH, BIND_STRANDS, STRAND_POINTS,
-    TUBE_SIDES,
-};
+use crate::shared::{BIND_STRANDS, STRAND_POINTS, TUBE_SIDES};
 use ash::vk;
 use glam::{Vec3, Vec4};
 
@@ -172,16 +169,8 @@ impl StrandPass {
                 None => return,
             },
         };
-        pipeline.bind(
-            cmd,
-            &[
-                Bound::Buffer(BIND_FRAME, frame.frame.buffer.descriptor()),
-                Bound::Texels(BIND_FRAME_TEXELS, frame.frame.view),
-                Bound::Image(BIND_OSM, frame.osm),
-                Bound::Image(BIND_SHADOW_DEPTH, frame.shadow_depth),
-                Bound::Buffer(BIND_STRANDS, strands.descriptor()),
-            ],
-        );
+        let own = [Bound::Buffer(BIND_STRANDS, strands.descriptor())];
+        pipeline.bind(cmd, &frame.bound_with(own));
         let stride = stride.max(1);
         // Smooth strands skip every second point where two segments look short, in the
         // camera's pixels or the light map's texels (`pixel_m` is either); curled ones

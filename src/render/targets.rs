@@ -29,7 +29,7 @@ pub struct FrameInputs<'a> {
 }
 
 impl FrameInputs<'_> {
-    /// The three bindings, for pipelines that need nothing else.
+    /// The frame's bindings ([`FRAME_BINDINGS`]), for pipelines that need nothing else.
     pub fn bound(&self) -> [crate::gpu::Bound; 4] {
         [
             crate::gpu::Bound::Buffer(crate::shared::BIND_FRAME, self.frame.buffer.descriptor()),
@@ -37,6 +37,14 @@ impl FrameInputs<'_> {
             crate::gpu::Bound::Image(crate::shared::BIND_OSM, self.osm),
             crate::gpu::Bound::Image(crate::shared::BIND_SHADOW_DEPTH, self.shadow_depth),
         ]
+    }
+
+    /// [`FrameInputs::bound`] and a pass's own (as [`with_frame_bindings`] declares them).
+    pub fn bound_with<const N: usize>(
+        &self,
+        own: [crate::gpu::Bound; N],
+    ) -> Vec<crate::gpu::Bound> {
+        self.bound().into_iter().chain(own).collect()
     }
 }
 

@@ -32,31 +32,32 @@ impl FrameUniforms {
     pub const TEXELS: u64 = shared::FRAME_TEXELS as u64;
 }
 
-// Each field where the shaders fetch it.
-const _: () = {
-    use std::mem::{offset_of, size_of};
-    const fn texel(offset: usize) -> usize {
-        offset / 16
-    }
-    assert!(texel(offset_of!(FrameUniforms, view_proj)) == shared::FRAME_VIEW_PROJ as usize);
-    assert!(texel(offset_of!(FrameUniforms, eye)) == shared::FRAME_EYE as usize);
-    assert!(texel(offset_of!(FrameUniforms, light_dir)) == shared::FRAME_LIGHT_DIR as usize);
-    assert!(texel(offset_of!(FrameUniforms, light_color)) == shared::FRAME_LIGHT_COLOR as usize);
-    assert!(texel(offset_of!(FrameUniforms, ambient)) == shared::FRAME_AMBIENT as usize);
-    assert!(texel(offset_of!(FrameUniforms, hair_color)) == shared::FRAME_HAIR_COLOR as usize);
-    assert!(texel(offset_of!(FrameUniforms, spec_color)) == shared::FRAME_SPEC_COLOR as usize);
-    assert!(texel(offset_of!(FrameUniforms, material0)) == shared::FRAME_MATERIAL0 as usize);
-    assert!(texel(offset_of!(FrameUniforms, material1)) == shared::FRAME_MATERIAL1 as usize);
-    assert!(texel(offset_of!(FrameUniforms, skin_color)) == shared::FRAME_SKIN_COLOR as usize);
-    assert!(texel(offset_of!(FrameUniforms, viewport)) == shared::FRAME_VIEWPORT as usize);
-    assert!(texel(offset_of!(FrameUniforms, options)) == shared::FRAME_OPTIONS as usize);
-    assert!(
-        texel(offset_of!(FrameUniforms, light_view_proj)) == shared::FRAME_LIGHT_VIEW_PROJ as usize
-    );
-    assert!(texel(offset_of!(FrameUniforms, osm)) == shared::FRAME_OSM as usize);
-    assert!(texel(offset_of!(FrameUniforms, shadow)) == shared::FRAME_SHADOW as usize);
-    assert!(texel(size_of::<FrameUniforms>()) == shared::FRAME_TEXELS as usize);
-};
+// Each field at the texel where the shaders fetch it.
+macro_rules! at_texel {
+    ($($field:ident: $texel:ident),* $(,)?) => {
+        $(const _: () = assert!(
+            std::mem::offset_of!(FrameUniforms, $field) == 16 * shared::$texel as usize
+        );)*
+    };
+}
+at_texel!(
+    view_proj: FRAME_VIEW_PROJ,
+    eye: FRAME_EYE,
+    light_dir: FRAME_LIGHT_DIR,
+    light_color: FRAME_LIGHT_COLOR,
+    ambient: FRAME_AMBIENT,
+    hair_color: FRAME_HAIR_COLOR,
+    spec_color: FRAME_SPEC_COLOR,
+    material0: FRAME_MATERIAL0,
+    material1: FRAME_MATERIAL1,
+    skin_color: FRAME_SKIN_COLOR,
+    viewport: FRAME_VIEWPORT,
+    options: FRAME_OPTIONS,
+    light_view_proj: FRAME_LIGHT_VIEW_PROJ,
+    osm: FRAME_OSM,
+    shadow: FRAME_SHADOW,
+);
+const _: () = assert!(std::mem::size_of::<FrameUniforms>() == 16 * shared::FRAME_TEXELS as usize);
 
 const _: () = assert!(
     std::mem::size_of::<FrameUniforms>()
