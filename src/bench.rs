@@ -117,7 +117,6 @@ pub fn run(
             detail: o.detail,
             light_height: o.height,
         };
-        let bytes = scene.bytes_written();
         let shells = scene.shell_count();
         let mut series: Vec<(String, Vec<f64>)> = Vec::new();
         let mut counters: Vec<(String, PipelineStatistics)> = Vec::new();
@@ -150,6 +149,8 @@ pub fn run(
                 }
             }
         }
+        // What the frames' generation wrote (braids write only the meshes they draw).
+        let bytes = scene.bytes_written();
         let passes = series
             .into_iter()
             .map(|(name, v)| {

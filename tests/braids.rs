@@ -218,6 +218,59 @@ fn smaller_rings_follow_the_eight_sided_ones_and_are_as_wide() {
     common::finish(&gpu, (scene, renderer));
 }
 
+/// Bytes the frames' braid extrusion has written so far.
+fn extruded_bytes(scene: &afrohair::render::PreparedScene) -> u64 {
+    let written = scene.bytes_written();
+    written
+        .iter()
+        .find(|(n, _)| *n == "braid extrusion")
+        .unwrap()
+        .1
+}
+
+/// A frame extrudes only the meshes it draws: cornrows at 320×180, drawn with four sides by
+/// the camera and the light, write the four-sided rings alone (48 bytes a vertex). Closing
+/// in to where the camera draws eight sides extrudes those then, vertices and triangles,
+/// and the image is the one a fresh scene renders there.
+#[test]
+fn frames_extrude_only_the_meshes_they_draw_and_what_a_closer_view_adds() {
+    use afrohair::render::RenderSettings;
+    let style = preset("cornrows").unwrap();
+    let (gpu, mut renderer) = common::renderer();
+    let scene = renderer.prepare(&style).unwrap();
+    renderer
+        .render(&scene, &RenderSettings::new(320, 180, style.camera))
+        .unwrap();
+    let far = extruded_bytes(&scene);
+    let close = afrohair::render::Camera {
+        distance: 0.5,
+        ..style.camera
+    };
+    let near = RenderSettings::new(960, 540, close);
+    let closer = renderer.render(&scene, &near).unwrap().image;
+    let both = extruded_bytes(&scene);
+
+    let fresh_scene = renderer.prepare(&style).unwrap();
+    let fresh = renderer.render(&fresh_scene, &near).unwrap().image;
+    assert!(
+        closer == fresh,
+        "the closer view, topped up, against a fresh scene's"
+    );
+
+    let (v8, i8) = renderer.braid_mesh(&scene).unwrap().unwrap();
+    let (v4, _) = renderer
+        .small_braid_mesh(&scene, BRAID_RING_TINY)
+        .unwrap()
+        .unwrap();
+    assert_eq!(far, 48 * v4.len() as u64, "the far frame: four sides only");
+    assert_eq!(
+        both,
+        far + 48 * v8.len() as u64 + 4 * i8.len() as u64,
+        "the close frame adds the eight-sided wisps"
+    );
+    common::finish(&gpu, (fresh_scene, scene, renderer));
+}
+
 #[test]
 fn cornrows_lie_on_the_scalp_and_box_braids_stay_out_of_the_head() {
     let (gpu, renderer) = common::renderer();

@@ -2,7 +2,7 @@
 // BRAID_RING vertices at every sample, and, where the including stage defines
 // SMALL_RINGS (extrude.comp; not extrude_tubes.comp), rings of BRAID_RING_SMALL and
 // BRAID_RING_TINY vertices into the second and third vertex buffers too: one walk along
-// the spine for all three meshes.
+// the spine for all three meshes, writing those of them that SETS names.
 #include "../common/shared.glsl"
 
 layout(local_size_x = BRAID_LOCAL_SIZE) in;
@@ -32,6 +32,9 @@ layout(push_constant) uniform Params {
     float loose_spread;  // how far a loose end fans out
     uint pad0, pad1;
 } p;
+
+// The meshes this pipeline writes (BRAID_SET_* bits; extrude_tubes.comp: its one).
+layout(constant_id = SPEC_BRAID_SETS) const uint SETS = BRAID_SET_FULL;
 
 const float TAU = 6.2831853;
 
@@ -174,11 +177,18 @@ void main() {
         float radius = p.wisp_radius * width * end_profile(t);
         // How far a loose end has frayed (0..0.99), carried in the wisp index's fraction.
         float fray = p.end_style == END_LOOSE ? 0.99 * smoothstep(0.85, 1.0, t) : 0.0;
+#ifdef SMALL_RINGS
+        if ((SETS & BRAID_SET_FULL) != 0u) {
+            write_ring(wisp_sample, s, centre, u, v, radius, z, wt, float(w) + fray);
+            write_quads(wisp_sample, s, b.sample_count);
+        }
+        if ((SETS & BRAID_SET_SMALL) != 0u)
+            write_small_ring(wisp_sample, s, centre, u, v, radius, z, wt, float(w) + fray);
+        if ((SETS & BRAID_SET_TINY) != 0u)
+            write_tiny_ring(wisp_sample, s, centre, u, v, radius, z, wt, float(w) + fray);
+#else
         write_ring(wisp_sample, s, centre, u, v, radius, z, wt, float(w) + fray);
         write_quads(wisp_sample, s, b.sample_count);
-#ifdef SMALL_RINGS
-        write_small_ring(wisp_sample, s, centre, u, v, radius, z, wt, float(w) + fray);
-        write_tiny_ring(wisp_sample, s, centre, u, v, radius, z, wt, float(w) + fray);
 #endif
     }
 }

@@ -166,6 +166,15 @@
 // written alongside.
 #define BIND_BRAID_VERTICES_SMALL 4
 #define BIND_BRAID_VERTICES_TINY 5
+// A braided layer's meshes, as bits: the eight-sided wisps with their triangles, the six-
+// and four-sided ones, the tubes. A frame extrudes only those it draws, each wisps' mesh
+// by the extrusion specialized to it (SPEC_BRAID_SETS: llvmpipe runs a branch on a push
+// constant under a lane mask, which cost box braids 20 ms a frame of the 30 it takes).
+#define SPEC_BRAID_SETS 0
+#define BRAID_SET_FULL 1
+#define BRAID_SET_SMALL 2
+#define BRAID_SET_TINY 4
+#define BRAID_SET_TUBE 8
 // Braid control curve: twist, eq. (2).
 #define CURVE_TWIST 0
 // Braid control curve: braid, eq. (3).

@@ -261,31 +261,62 @@ impl Pipeline {
         shader: &str,
         bindings: &[Binding],
     ) -> Result<Pipeline> {
+        Self::compute_specialized::<P>(gpu, name, shader, bindings, &[])
+    }
+
+    /// The same with specialization constants: value i for `constant_id` i.
+    pub fn compute_specialized<P>(
+        gpu: &Gpu,
+        name: &str,
+        shader: &str,
+        bindings: &[Binding],
+        specialization: &[u32],
+    ) -> Result<Pipeline> {
         let push_size = std::mem::size_of::<P>() as u32;
         let words = shaders::spirv(shader)?;
         let key = key(gpu, name, &[&words], |h| {
             bindings.hash(&mut HashAdapter(h));
             h.write_u32(push_size);
+            specialization.hash(&mut HashAdapter(h));
         });
         shared(key, bindings, vk::PipelineBindPoint::COMPUTE, || {
-            Self::build_compute(gpu, name, shader, &words, bindings, push_size)
+            let (set_layout, layout) = layouts(gpu, name, bindings, push_size)?;
+            let raw = Self::build_compute(gpu, shader, &words, layout, specialization);
+            let raw = raw.inspect_err(|_| unsafe {
+                gpu.device.destroy_pipeline_layout(layout, None);
+                gpu.device.destroy_descriptor_set_layout(set_layout, None);
+            })?;
+            Ok(Handles::named(gpu, name, raw, (set_layout, layout)))
         })
     }
 
     fn build_compute(
         gpu: &Gpu,
-        name: &str,
         shader: &str,
         words: &[u32],
-        bindings: &[Binding],
-        push_size: u32,
-    ) -> Result<Handles> {
-        let (set_layout, layout) = layouts(gpu, name, bindings, push_size)?;
+        layout: vk::PipelineLayout,
+        specialization: &[u32],
+    ) -> Result<vk::Pipeline> {
         let m = module(gpu, shader, words)?;
+        let entries: Vec<_> = (0..specialization.len() as u32)
+            .map(|i| vk::SpecializationMapEntry {
+                constant_id: i,
+                offset: 4 * i,
+                size: 4,
+            })
+            .collect();
+        let data: Vec<u8> = specialization
+            .iter()
+            .flat_map(|v| v.to_ne_bytes())
+            .collect();
+        let spec = vk::SpecializationInfo::default()
+            .map_entries(&entries)
+            .data(&data);
         let stage = vk::PipelineShaderStageCreateInfo::default()
             .stage(vk::ShaderStageFlags::COMPUTE)
             .module(m)
-            .name(c"main");
+            .name(c"main")
+            .specialization_info(&spec);
         let info = [vk::ComputePipelineCreateInfo::default()
             .stage(stage)
             .layout(layout)];
@@ -294,8 +325,7 @@ impl Pipeline {
                 .create_compute_pipelines(vk::PipelineCache::null(), &info, None)
         };
         unsafe { gpu.device.destroy_shader_module(m, None) };
-        let raw = raw.map_err(|(_, e)| e).vk("creating a compute pipeline")?[0];
-        Ok(Handles::named(gpu, name, raw, (set_layout, layout)))
+        Ok(raw.map_err(|(_, e)| e).vk("creating a compute pipeline")?[0])
     }
 
     /// Records one dispatch of this compute pipeline over `invocations` (in workgroups of

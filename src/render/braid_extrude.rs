@@ -7,6 +7,9 @@ use crate::render::detail::{Detail, CHORD_ERROR_PIXELS};
 use crate::shared::*;
 use ash::vk;
 
+/// Every mesh of a braided layer (BRAID_SET_* bits): what exports and tests read back.
+pub const ALL_SETS: u32 = BRAID_SET_FULL | BRAID_SET_SMALL | BRAID_SET_TINY | BRAID_SET_TUBE;
+
 /// Rings per period of the control curve: about 14 keeps crossings smooth at a few
 /// centimetres and costs little at full-head distance.
 pub const RINGS_PER_PERIOD: f32 = 14.0;
@@ -38,10 +41,10 @@ struct ExtrudeParams {
     pad: [u32; 2],
 }
 
-/// The extrusion pipelines: the wisps (BRAID_RING, BRAID_RING_SMALL and BRAID_RING_TINY
-/// vertices a ring, in one walk along each) and the tubes (BRAID_RING only).
+/// The extrusion pipelines: the wisps, one specialized to each of their meshes
+/// (BRAID_RING, BRAID_RING_SMALL or BRAID_RING_TINY vertices a ring), and the tubes.
 pub struct BraidExtrudePass {
-    wisps: Pipeline,
+    wisps: [(u32, Pipeline); 3],
     tubes: Pipeline,
 }
 
@@ -77,6 +80,8 @@ pub struct BraidBuffers {
     pub wisp_width_m: f32,
     /// Vertices a ring: BRAID_RING, BRAID_RING_SMALL or BRAID_RING_TINY.
     pub ring: u32,
+    /// Which mesh of its layer this is: one BRAID_SET_* bit.
+    pub set: u32,
     params: ExtrudeParams,
 }
 
@@ -90,6 +95,10 @@ impl BraidBuffers {
         let mut wisps = ring(BRAID_RING, &COARSE)?;
         let mut small = ring(BRAID_RING_SMALL, &SMALL_COARSE)?;
         small.small = Some(Box::new(ring(BRAID_RING_TINY, &SMALL_COARSE)?));
+        small.set = BRAID_SET_SMALL;
+        if let Some(tiny) = small.small.as_mut() {
+            tiny.set = BRAID_SET_TINY;
+        }
         wisps.small = Some(Box::new(small));
         // One wisp along the spine, as thick as the braid's mass, a ring every third of a
         // period: at a pixel or two across, a braid reads as a rope.
@@ -101,7 +110,8 @@ impl BraidBuffers {
             ..*curve
         };
         let packed = Packed::new(spines, &tube, TUBE_RINGS_PER_PERIOD);
-        let tube = Self::extruded(gpu, &packed, &tube, &TUBE_COARSE, BRAID_RING)?;
+        let mut tube = Self::extruded(gpu, &packed, &tube, &TUBE_COARSE, BRAID_RING)?;
+        tube.set = BRAID_SET_TUBE;
         wisps.tube = Some(Box::new(tube));
         Ok(wisps)
     }
@@ -184,6 +194,7 @@ impl BraidBuffers {
             tube: None,
             small: None,
             ring,
+            set: BRAID_SET_FULL,
             wisp_width_m: 2.0 * curve.wisp_radius * widest,
             ring_m: curve.period() / rings,
             two_ring_error_m: chord_error_m(curve, *rings, 2),
@@ -291,19 +302,31 @@ impl BraidBuffers {
         self.params.end_style == END_LOOSE
     }
 
-    /// Bytes the extrusion writes: vertices and indices, the tubes' too, and the smaller
-    /// rings' vertices (their indices are written once, from the CPU).
-    pub fn bytes_written(&self) -> u64 {
-        let own = match self.inputs {
-            Some(_) => self.vertices.size + self.indices.size,
-            None => self.vertices.size,
+    /// Bytes an extrusion of the meshes in `sets` (BRAID_SET_* bits) writes: vertices, and
+    /// the eight-sided wisps' and the tubes' indices (the smaller rings' indices are
+    /// written once, from the CPU).
+    pub fn bytes_written(&self, sets: u32) -> u64 {
+        let own = match (self.set & sets != 0, &self.inputs) {
+            (false, _) => 0,
+            (true, Some(_)) => self.vertices.size + self.indices.size,
+            (true, None) => self.vertices.size,
         };
         let nested: u64 = [&self.tube, &self.small]
             .into_iter()
             .flatten()
-            .map(|b| b.bytes_written())
+            .map(|b| b.bytes_written(sets))
             .sum();
         own + nested
+    }
+
+    /// The meshes (BRAID_SET_* bits) a frame draws whose camera is at `camera` (detail and
+    /// pixel size at the hair, m) and that draws light maps of texels `light_texels_m`
+    /// wide ([`BraidBuffers::pick`] for each).
+    pub fn sets_drawn(&self, camera: (Detail, f32), light_texels_m: &[f32]) -> u32 {
+        let light = light_texels_m
+            .iter()
+            .map(|&t| self.pick(Detail::FULL, t, false).0.set);
+        light.fold(self.pick(camera.0, camera.1, true).0.set, |a, b| a | b)
     }
 }
 
@@ -474,13 +497,22 @@ impl BraidExtrudePass {
         .map(Binding::storage);
         let small = [BIND_BRAID_VERTICES_SMALL, BIND_BRAID_VERTICES_TINY].map(Binding::storage);
         let all: Vec<Binding> = bindings.into_iter().chain(small).collect();
-        Ok(BraidExtrudePass {
-            wisps: Pipeline::compute::<ExtrudeParams>(
+        let wisps = |set| -> Result<(u32, Pipeline)> {
+            let pipeline = Pipeline::compute_specialized::<ExtrudeParams>(
                 gpu,
-                "braid extrusion",
+                &format!("braid extrusion, meshes {set:#b}"),
                 "braid_extrude/extrude.comp",
                 &all,
-            )?,
+                &[set],
+            )?;
+            Ok((set, pipeline))
+        };
+        Ok(BraidExtrudePass {
+            wisps: [
+                wisps(BRAID_SET_FULL)?,
+                wisps(BRAID_SET_SMALL)?,
+                wisps(BRAID_SET_TINY)?,
+            ],
             tubes: Pipeline::compute::<ExtrudeParams>(
                 gpu,
                 "braid extrusion, tubes",
@@ -490,8 +522,9 @@ impl BraidExtrudePass {
         })
     }
 
-    /// Records the extrusion and the barrier before drawing (and copies, for tests).
-    pub fn record(&self, gpu: &Gpu, cmd: vk::CommandBuffer, b: &BraidBuffers) {
+    /// Records the extrusion of `b`'s meshes named in `sets` (BRAID_SET_* bits; the tubes
+    /// by their own dispatch) and the barrier before drawing (and copies, for tests).
+    pub fn record(&self, gpu: &Gpu, cmd: vk::CommandBuffer, b: &BraidBuffers, sets: u32) {
         let Some((spines, records)) = &b.inputs else {
             return;
         };
@@ -503,24 +536,29 @@ impl BraidExtrudePass {
         ]
         .map(|(binding, buffer)| Bound::Buffer(binding, buffer.descriptor()))
         .into();
-        // The wisps write their six- and four-sided rings too; the tubes have neither.
+        let invocations = b.params.braid_count * b.params.wisps;
+        let work = (invocations, BRAID_LOCAL_SIZE);
+        let readers = super::readers::BRAID_MESH;
+        // The wisps write their six- and four-sided rings too, each by its own dispatch;
+        // the tubes have neither.
         let small = b.small.as_ref();
-        let pipeline = match (small, small.and_then(|s| s.small.as_ref())) {
+        match (small, small.and_then(|s| s.small.as_ref())) {
             (Some(small), Some(tiny)) => {
                 bound.extend([
                     Bound::Buffer(BIND_BRAID_VERTICES_SMALL, small.vertices.descriptor()),
                     Bound::Buffer(BIND_BRAID_VERTICES_TINY, tiny.vertices.descriptor()),
                 ]);
-                &self.wisps
+                for (_, pipeline) in self.wisps.iter().filter(|(set, _)| sets & set != 0) {
+                    pipeline.dispatch(gpu, cmd, &bound, &b.params, work, readers);
+                }
             }
-            _ => &self.tubes,
-        };
-        let invocations = b.params.braid_count * b.params.wisps;
-        let work = (invocations, BRAID_LOCAL_SIZE);
-        let readers = super::readers::BRAID_MESH;
-        pipeline.dispatch(gpu, cmd, &bound, &b.params, work, readers);
+            _ if sets & b.set != 0 => self
+                .tubes
+                .dispatch(gpu, cmd, &bound, &b.params, work, readers),
+            _ => {}
+        }
         if let Some(tube) = &b.tube {
-            self.record(gpu, cmd, tube);
+            self.record(gpu, cmd, tube, sets);
         }
     }
 }

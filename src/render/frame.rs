@@ -5,7 +5,7 @@
 
 use super::camera::Camera;
 use super::detail::Detail;
-use super::forms::{self, Form, Pass};
+use super::forms::{self, Drawn, Form, Pass};
 use super::light_shadows::{FrameMaps, LightShadows};
 use super::osm_pass::{OsmTargets, ShadowDepth};
 use super::pipelines::{ComputePasses, Pipelines, RasterPasses};
@@ -254,10 +254,21 @@ impl Renderer {
         // scene epoch, unless every pass is asked for.
         let epoch = scene.epoch();
         let relight = shadows.any() && (settings.regenerate || generate || self.lit != Some(epoch));
+        let pixel_m = pixel_at_hair(scene, settings);
+        let drawn = Drawn {
+            camera: (settings.detail, pixel_m),
+            light_texels_m: match relight {
+                true => shadows.texels_m(),
+                false => Vec::new(),
+            },
+        };
+        // What this view draws that earlier frames' generation left out (a viewer closing in
+        // on braids drawn with fewer sides so far).
+        let top_up = !generate && scene.forms().any(|f| f.lacks(&drawn));
         let readback = gpu::submit_once(&gpu, |cmd| {
             profiler.begin_frame(cmd);
-            if generate {
-                record_generation(profiler, cmd, scene, &p);
+            if generate || top_up {
+                record_generation(profiler, cmd, scene, &p, (&drawn, generate));
             }
             if relight {
                 let name = match scene.style.shadows.mode {
@@ -276,7 +287,6 @@ impl Renderer {
             // The last camera pass resolves the samples as it ends: a pass of its own would
             // load and store every sample again (lavapipe: 50 ms at 640×360).
             let last = last_camera_pass(scene);
-            let pixel_m = pixel_at_hair(scene, settings);
             profiler.pass(cmd, "head", |_| {
                 let resolve = last.is_none();
                 targets.begin(&gpu, cmd, vk::AttachmentLoadOp::CLEAR, resolve, bg);
@@ -325,21 +335,23 @@ fn pixel_at_hair(scene: &PreparedScene, settings: &RenderSettings) -> f32 {
     c.pixel_angle(settings.height) * nearest
 }
 
-/// One timed pass per generation pass, over all the layers that have it.
+/// One timed pass per generation pass, over all the layers that have it, for a frame that
+/// draws `drawn`: from scratch (`fresh`), or only where a layer lacks what it draws.
 fn record_generation(
     profiler: &mut Profiler,
     cmd: vk::CommandBuffer,
     scene: &PreparedScene,
     p: &Pipelines,
+    (drawn, fresh): (&Drawn, bool),
 ) {
     for &name in forms::GENERATION {
-        let of_pass = |f: &&dyn Form| f.generation() == Some(name);
+        let of_pass = |f: &&dyn Form| f.generation() == Some(name) && (fresh || f.lacks(drawn));
         if scene.forms().any(|f| of_pass(&f)) {
             profiler.pass(cmd, name, |cmd| {
                 scene
                     .forms()
                     .filter(of_pass)
-                    .for_each(|f| f.generate(p.gpu, p.compute, cmd))
+                    .for_each(|f| f.generate_for(p.gpu, p.compute, cmd, drawn, fresh))
             });
         }
     }

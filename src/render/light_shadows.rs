@@ -109,6 +109,14 @@ impl LightShadows {
         }
     }
 
+    /// What each of the maps drawn resolves, m ([`texel_m`]), as the hair's light
+    /// passes pick their levels of detail by it.
+    pub(super) fn texels_m(&self) -> Vec<f32> {
+        let mut t: Vec<f32> = self.light_passes().iter().map(|p| texel_m(p.1)).collect();
+        t.dedup();
+        t
+    }
+
     /// Whether the mode draws anything.
     pub fn any(&self) -> bool {
         self.depth.is_some() || self.slices.is_some()

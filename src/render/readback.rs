@@ -1,6 +1,6 @@
 //! Reading the generation passes' results back (tests, export, `afrohair textures`).
 
-use super::braid_extrude::BraidBuffers;
+use super::braid_extrude::{BraidBuffers, ALL_SETS};
 use super::forms::{BraidLayer, CoilLayer, Form, ImportedLayer, ShellLayer, StraightLayer};
 use super::frame::Renderer;
 use super::light_shadows::LightShadows;
@@ -240,7 +240,9 @@ impl Renderer {
     fn extruded(&self, braids: &BraidBuffers, mesh: &BraidBuffers) -> Result<BraidMesh> {
         let gpu = &self.gpu;
         let (v, i) = gpu::submit_once(gpu, |cmd| {
-            self.compute.braid_extrude.record(gpu, cmd, braids);
+            self.compute
+                .braid_extrude
+                .record(gpu, cmd, braids, ALL_SETS);
             Ok((
                 gpu::copy_buffer_to_host(gpu, cmd, &mesh.vertices)?,
                 gpu::copy_buffer_to_host(gpu, cmd, &mesh.indices)?,

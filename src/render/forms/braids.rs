@@ -1,12 +1,12 @@
 //! Braids and twists (paper §3.3): wisps extruded on the GPU along eq. (2) or (3) as
 //! generalized cylinders, over a scalp cap textured with the partings of their layout.
 
-use super::{Form, Pass, Strays};
+use super::{Drawn, Form, Pass, Strays};
 use crate::error::Result;
 use crate::gpu::Gpu;
 use crate::model::scalp::Scalp;
 use crate::render::accessory_pass::AccessoryBuffers;
-use crate::render::braid_extrude::BraidBuffers;
+use crate::render::braid_extrude::{BraidBuffers, ALL_SETS};
 use crate::render::braid_pass::{CapBuffers, CapLayout};
 use crate::render::osm_pass::LightTarget;
 use crate::render::pipelines::ComputePasses;
@@ -14,6 +14,7 @@ use crate::render::scene::HeadModel;
 use crate::render::strand_pass::StrandGeometry;
 use crate::style::{BraidHair, Style};
 use ash::vk;
+use std::sync::atomic::{AtomicU32, Ordering};
 
 /// A braided layer: its wisps, and the cap with partings laid out like them.
 pub struct BraidLayer {
@@ -30,6 +31,10 @@ pub struct BraidLayer {
     /// Whether its wisps rest on the head or body outside the scalp
     /// ([`rests_off_scalp`](crate::model::braids::rests_off_scalp)).
     rests_off_scalp: bool,
+    /// The meshes (BRAID_SET_* bits) extruded since the scene last generated from scratch:
+    /// a frame extrudes only those it draws, as each ring size costs its own stores (box
+    /// braids at 640×360: about 100 ms of all three sizes, 30 of the four-sided rings).
+    written: AtomicU32,
 }
 
 impl BraidLayer {
@@ -108,7 +113,13 @@ impl BraidLayer {
             accessories: AccessoryBuffers::new(gpu, &mesh)?,
             accessory_mesh: mesh,
             rests_off_scalp,
+            written: AtomicU32::new(0),
         })
+    }
+
+    /// The meshes a frame drawing `drawn` draws.
+    fn sets_drawn(&self, drawn: &Drawn) -> u32 {
+        self.buffers.sets_drawn(drawn.camera, &drawn.light_texels_m)
     }
 }
 
@@ -123,7 +134,33 @@ impl Form for BraidLayer {
         self.rests_off_scalp
     }
     fn generate(&self, gpu: &Gpu, compute: &ComputePasses, cmd: vk::CommandBuffer) {
-        compute.braid_extrude.record(gpu, cmd, &self.buffers);
+        compute
+            .braid_extrude
+            .record(gpu, cmd, &self.buffers, ALL_SETS);
+        self.written.store(ALL_SETS, Ordering::Release);
+    }
+    fn generate_for(
+        &self,
+        gpu: &Gpu,
+        compute: &ComputePasses,
+        cmd: vk::CommandBuffer,
+        drawn: &Drawn,
+        fresh: bool,
+    ) {
+        let sets = self.sets_drawn(drawn);
+        let missing = match fresh {
+            true => {
+                self.written.store(sets, Ordering::Release);
+                sets
+            }
+            false => sets & !self.written.fetch_or(sets, Ordering::AcqRel),
+        };
+        compute
+            .braid_extrude
+            .record(gpu, cmd, &self.buffers, missing);
+    }
+    fn lacks(&self, drawn: &Drawn) -> bool {
+        self.sets_drawn(drawn) & !self.written.load(Ordering::Acquire) != 0
     }
     fn draw_light(&self, pass: &Pass, target: LightTarget) {
         let strays = self.strays.as_ref().map(Strays::strands);
@@ -144,6 +181,7 @@ impl Form for BraidLayer {
         }
     }
     fn bytes_written(&self) -> u64 {
-        self.buffers.bytes_written()
+        self.buffers
+            .bytes_written(self.written.load(Ordering::Acquire))
     }
 }

@@ -60,6 +60,17 @@ pub struct Pass<'a> {
     pub pixel_m: f32,
 }
 
+/// What a frame draws, as far as generation passes ask: the camera's level of detail and
+/// pixel size at the hair (m), and the texel size (m, two texels: `light_shadows::texel_m`)
+/// of each light map it draws (none where the maps are kept from an earlier frame).
+#[derive(Debug, Clone, Default)]
+pub struct Drawn {
+    /// Detail and pixel size at the hair, m.
+    pub camera: (Detail, f32),
+    /// What each light map drawn resolves, m.
+    pub light_texels_m: Vec<f32>,
+}
+
 impl<'a> Pass<'a> {
     /// What the raster passes record with.
     pub fn draw(&self) -> Draw<'a> {
@@ -77,8 +88,26 @@ pub trait Form: Any + Send + Sync {
     /// Its profiler scopes: its generation pass (one of [`GENERATION`]), if it has one,
     /// and its camera pass (one of [`CAMERA`]).
     fn scopes(&self) -> (Option<&'static str>, &'static str);
-    /// Records its generation pass.
+    /// Records its generation pass: all it can draw.
     fn generate(&self, _gpu: &Gpu, _compute: &ComputePasses, _cmd: vk::CommandBuffer) {}
+    /// Records its generation pass for a frame that draws `drawn`: from scratch (`fresh`),
+    /// or only what its buffers lack ([`Form::lacks`]). Forms whose every frame draws the
+    /// same buffers generate all of it.
+    fn generate_for(
+        &self,
+        gpu: &Gpu,
+        compute: &ComputePasses,
+        cmd: vk::CommandBuffer,
+        _drawn: &Drawn,
+        _fresh: bool,
+    ) {
+        self.generate(gpu, compute, cmd)
+    }
+    /// Whether a frame that draws `drawn` needs generated buffers it does not have yet
+    /// (a braided layer writes only the meshes that its frames draw).
+    fn lacks(&self, _drawn: &Drawn) -> bool {
+        false
+    }
     /// Whether it lies along the head's surface, so that the head's levels of detail must
     /// keep that contact to a fraction of a millimetre (`HAIR_CONTACT_ERROR_M`): shells on
     /// the scalp, braids on their cap and the shoulders, coils and imported hair.
