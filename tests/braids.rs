@@ -218,6 +218,60 @@ fn smaller_rings_follow_the_eight_sided_ones_and_are_as_wide() {
     common::finish(&gpu, (scene, renderer));
 }
 
+/// Into the light's maps a wisp a couple of map cells across is drawn as a ribbon facing
+/// the light, as wide as the wisp is on average: each wisp of a straight sealed twist, 5 mm
+/// across (2 cells of two 1.25 mm texels at 512), 0.2 m long, lying slantwise across the
+/// map and lit from straight above, covers in the last slice, at the opacity 2 a wisp
+/// carries for both its walls, its length times the mean width of its eight-sided ring,
+/// 2 r · 8 sin(π/8)/π (the sealed tip rounds off 0.3 % of it). Its four-sided ring alone
+/// would cast 1.53 r to 2.16 r, by how it happens to turn.
+#[test]
+fn the_lights_ribbons_cast_a_wisps_mean_width() {
+    let r = 0.0025;
+    let curve = CurveParams {
+        kind: CurveKind::Twist,
+        // About the least the style allows: the centre winds 0.25 mm about the spine.
+        r: 0.00025,
+        k: 0.01,
+        f: 1.0,
+        wisps: 2,
+        wisp_radius: r,
+        taper_start: 0.9,
+        end: afrohair::model::braids::EndStyle::Sealed,
+    };
+    let mut style = preset("bald").unwrap();
+    style.remove_form("braids");
+    let spine = vec![Vec3::new(-0.08, 0.2, -0.06), Vec3::new(0.08, 0.2, 0.06)];
+    style.add(afrohair::style::Hair::Braids(BraidHair {
+        layout: Layout::Free(vec![spine]),
+        curve,
+        cap: false,
+        accessories: Vec::new(),
+    }));
+    style.look.lights = vec![afrohair::style::Light {
+        direction: Vec3::Y,
+        point: false,
+        color: Vec3::ONE,
+    }];
+    style.shadows.mode = afrohair::style::ShadowMode::Osm;
+    style.shadows.resolution = 512;
+    let (gpu, renderer) = common::renderer();
+    let scene = renderer.prepare(&style).unwrap();
+    let slices = renderer.opacity_slices(&scene).unwrap();
+    let texel = 2.0 * afrohair::render::uniforms::LIGHT_RADIUS / 512.0;
+    // Each of the two wisps adds opacity 2 where it covers the map.
+    let covered: f32 = slices.last().unwrap().iter().sum::<f32>() / 4.0 * texel * texel;
+    let pi = std::f32::consts::PI;
+    let want = 0.2 * 2.0 * r * 8.0 * (pi / 8.0).sin() / pi;
+    assert!(
+        (covered / want - 1.0).abs() < 0.03,
+        "the wisp's shadow covers {:.1} mm², its mean width {:.1}",
+        covered * 1e6,
+        want * 1e6
+    );
+    common::finish(&gpu, (scene, renderer));
+}
+
 /// Bytes the frames' braid extrusion has written so far.
 fn extruded_bytes(scene: &afrohair::render::PreparedScene) -> u64 {
     let written = scene.bytes_written();

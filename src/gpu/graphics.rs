@@ -38,6 +38,9 @@ pub struct GraphicsDesc<'a> {
     /// Vertex buffers, one entry a binding: how many `vec4` attributes each vertex of it
     /// holds, packed and in location order across bindings (empty for vertex pulling).
     pub vertex_streams: &'a [u32],
+    /// Bytes from one vertex of the first stream to the next, where its vertices overlap
+    /// (0: as packed, 16 bytes a `vec4`): a vertex may read its neighbours' attributes.
+    pub vertex_stride: u32,
     /// Colour target format (`UNDEFINED` with `color_count` 0 for depth-only passes).
     pub color_format: vk::Format,
     /// Depth target format (`UNDEFINED` for none).
@@ -75,6 +78,7 @@ impl<'a> GraphicsDesc<'a> {
             bindings: &[],
             push_size: 0,
             vertex_streams: &[],
+            vertex_stride: 0,
             color_format: color,
             depth_format: vk::Format::UNDEFINED,
             samples,
@@ -103,6 +107,15 @@ impl<'a> GraphicsDesc<'a> {
     pub fn vertex_streams(self, vertex_streams: &'a [u32]) -> Self {
         GraphicsDesc {
             vertex_streams,
+            ..self
+        }
+    }
+
+    /// With the first stream's vertices `stride` bytes apart (see
+    /// [`GraphicsDesc::vertex_stride`]).
+    pub fn vertex_stride(self, stride: u32) -> Self {
+        GraphicsDesc {
+            vertex_stride: stride,
             ..self
         }
     }
@@ -161,7 +174,10 @@ impl<'a> GraphicsDesc<'a> {
                 }
                 vk::VertexInputBindingDescription {
                     binding,
-                    stride: 16 * vec4s,
+                    stride: match (binding, self.vertex_stride) {
+                        (0, s) if s > 0 => s,
+                        _ => 16 * vec4s,
+                    },
                     input_rate: vk::VertexInputRate::VERTEX,
                 }
             })
@@ -173,6 +189,7 @@ impl<'a> GraphicsDesc<'a> {
     pub(super) fn hash(&self, h: &mut dyn Hasher) {
         let mut h = HashAdapter(h);
         (self.bindings, self.push_size, self.vertex_streams).hash(&mut h);
+        self.vertex_stride.hash(&mut h);
         (self.color_format, self.depth_format, self.samples).hash(&mut h);
         (self.blend, self.depth_write, self.cull_back).hash(&mut h);
         (self.specialization, self.color_count).hash(&mut h);

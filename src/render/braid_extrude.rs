@@ -24,6 +24,10 @@ struct Record {
     hint: [f32; 4],
 }
 
+/// Bytes of an extruded vertex: position + arc length, normal + ring position, tangent +
+/// wisp (three `vec4`).
+pub const BRAID_VERTEX_BYTES: u32 = 48;
+
 /// Push constants (48 bytes).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Default)]
@@ -82,6 +86,10 @@ pub struct BraidBuffers {
     pub ring: u32,
     /// Which mesh of its layer this is: one BRAID_SET_* bit.
     pub set: u32,
+    /// The four-sided wisps only: ribbons over their rings for the light's maps, two
+    /// vertices a ring (`glsl/braids/braids_light.vert`), one quad a segment, for each
+    /// `along` its meshes keep one ring in: (along, index buffer, count).
+    pub ribbons: Vec<(u32, Buffer, u32)>,
     params: ExtrudeParams,
 }
 
@@ -98,6 +106,15 @@ impl BraidBuffers {
         small.set = BRAID_SET_SMALL;
         if let Some(tiny) = small.small.as_mut() {
             tiny.set = BRAID_SET_TINY;
+            tiny.ribbons = std::iter::once(1)
+                .chain(SMALL_COARSE.map(|c| c.0))
+                .map(|along| {
+                    let indices = ribbon_indices(&packed.records, curve.wisps, along);
+                    let usage = vk::BufferUsageFlags::INDEX_BUFFER;
+                    let b = Buffer::with_data(gpu, "braid light ribbons", &indices, usage)?;
+                    Ok((along, b, indices.len() as u32))
+                })
+                .collect::<Result<_>>()?;
         }
         wisps.small = Some(Box::new(small));
         // One wisp along the spine, as thick as the braid's mass, a ring every third of a
@@ -136,7 +153,7 @@ impl BraidBuffers {
         let vertex_count = *samples as u64 * curve.wisps as u64 * ring as u64;
         // The extrusion binds both outputs whole: each must fit one storage buffer.
         let limit = gpu.limits.max_storage_buffer_range as u64;
-        let largest = vertex_count * 48;
+        let largest = vertex_count * BRAID_VERTEX_BYTES as u64;
         if largest > limit {
             return Err(crate::error::Error::Input(format!(
                 "braids: {} braids of {} wisps need {} MB of wisp vertices, more than this \
@@ -195,6 +212,7 @@ impl BraidBuffers {
             small: None,
             ring,
             set: BRAID_SET_FULL,
+            ribbons: Vec::new(),
             wisp_width_m: 2.0 * curve.wisp_radius * widest,
             ring_m: curve.period() / rings,
             two_ring_error_m: chord_error_m(curve, *rings, 2),
@@ -208,7 +226,7 @@ impl BraidBuffers {
             vertices: Buffer::new(
                 gpu,
                 "braid vertices",
-                vertex_count * 48,
+                vertex_count * BRAID_VERTEX_BYTES as u64,
                 storage | vk::BufferUsageFlags::VERTEX_BUFFER | vk::BufferUsageFlags::TRANSFER_SRC,
                 MemoryLocation::GpuOnly,
             )?,
@@ -242,16 +260,11 @@ impl BraidBuffers {
     /// the `camera`) spans `pixel_m` metres at the hair: the mesh (the wisps, or the tubes
     /// at the last level), its index buffer and count. Rings closer than a pixel's
     /// `RINGS_PER_PIXEL`th are left out; each level of detail leaves out more, sides too.
-    pub fn pick(
-        &self,
-        detail: Detail,
-        pixel_m: f32,
-        camera: bool,
-    ) -> (&BraidBuffers, vk::Buffer, u32) {
+    pub fn pick(&self, detail: Detail, pixel_m: f32, camera: bool) -> Picked<'_> {
         if detail.lod >= Detail::MAX_LOD {
             if let Some(tube) = &self.tube {
-                let (_, b, n) = &tube.coarse[0];
-                return (tube, b.raw, *n);
+                let ((along, _), b, n) = &tube.coarse[0];
+                return Picked::new(tube, b.raw, *n, *along);
             }
         }
         let level = LEVELS[(detail.lod as usize).min(LEVELS.len() - 1)];
@@ -284,8 +297,8 @@ impl BraidBuffers {
             .filter(|((a, r), _, _)| *a <= along && *r <= around)
             .max_by_key(|((a, r), _, _)| a * r);
         match best {
-            Some((_, b, n)) => (self, b.raw, *n),
-            None => (self, self.indices.raw, self.index_count),
+            Some(((along, _), b, n)) => Picked::new(self, b.raw, *n, *along),
+            None => Picked::new(self, self.indices.raw, self.index_count, 1),
         }
     }
 
@@ -325,8 +338,43 @@ impl BraidBuffers {
     pub fn sets_drawn(&self, camera: (Detail, f32), light_texels_m: &[f32]) -> u32 {
         let light = light_texels_m
             .iter()
-            .map(|&t| self.pick(Detail::FULL, t, false).0.set);
-        light.fold(self.pick(camera.0, camera.1, true).0.set, |a, b| a | b)
+            .map(|&t| self.pick(Detail::FULL, t, false).mesh.set);
+        light.fold(self.pick(camera.0, camera.1, true).mesh.set, |a, b| a | b)
+    }
+}
+
+/// What [`BraidBuffers::pick`] picks: a mesh, its index buffer and count, and how many
+/// rings along it is one ring kept in.
+pub struct Picked<'a> {
+    /// The wisps (or tubes) drawn.
+    pub mesh: &'a BraidBuffers,
+    /// Their triangles.
+    pub indices: vk::Buffer,
+    /// Index count.
+    pub count: u32,
+    /// One ring in this many kept.
+    pub along: u32,
+}
+
+impl<'a> Picked<'a> {
+    fn new(mesh: &'a BraidBuffers, indices: vk::Buffer, count: u32, along: u32) -> Self {
+        Picked {
+            mesh,
+            indices,
+            count,
+            along,
+        }
+    }
+
+    /// The light's ribbons over the same rings, where the mesh has them (the four-sided
+    /// wisps do) and its wisps are at most [`RIBBON_CELLS`] of a light map's cells of
+    /// `cell_m` metres across: their index buffer and count.
+    pub fn ribbons(&self, cell_m: f32) -> Option<(vk::Buffer, u32)> {
+        if self.mesh.wisp_width_m > RIBBON_CELLS * cell_m {
+            return None;
+        }
+        let r = self.mesh.ribbons.iter().find(|r| r.0 == self.along)?;
+        Some((r.1.raw, r.2))
     }
 }
 
@@ -392,6 +440,12 @@ pub const SMALL_RING_PIXELS: f32 = 12.0;
 /// 640×360) a square wisp, as wide on average, turns no lumpier than the braid's own
 /// stitches (FLIP 0.002–0.015 against eight sides).
 pub const TINY_RING_PIXELS: f32 = 7.0;
+
+/// Widest (a light map's cells of two texels) a wisp is drawn into the light's maps as a
+/// ribbon facing the light: box braids at 640×360 (1.9 cells; FLIP 0.003–0.005 against
+/// four sides, front, side and back). Wider, its four sides' self-shadowing shows: jumbo
+/// braids at 3.8 cells 0.007, box braids close up at 1920×1080 (3.8) 0.008.
+pub const RIBBON_CELLS: f32 = 2.5;
 
 /// Whether wisps up to `wisp_width_m` across are drawn with `ring` sides where a pixel (or
 /// a light map's cell of two texels) spans `pixel_m` metres at the hair.
@@ -466,11 +520,7 @@ fn coarse_indices(
         if n < 2 {
             continue;
         }
-        // The rings kept: every `along`-th, and the last.
-        let mut kept: Vec<u32> = (0..n).step_by(along as usize).collect();
-        if kept.last() != Some(&(n - 1)) {
-            kept.push(n - 1);
-        }
+        let kept = kept_rings(n, along);
         for w in 0..wisps {
             let base = (r.first_sample * wisps + w * n) * ring;
             for pair in kept.windows(2) {
@@ -479,6 +529,32 @@ fn coarse_indices(
                     let k = (j + around) % ring;
                     out.extend_from_slice(&[a + j, a + k, b + j, a + k, b + k, b + j]);
                 }
+            }
+        }
+    }
+    out
+}
+
+/// The rings of a wisp of `n` kept by one in `along`: every `along`-th, and the last.
+fn kept_rings(n: u32, along: u32) -> Vec<u32> {
+    let mut kept: Vec<u32> = (0..n).step_by(along as usize).collect();
+    if kept.last() != Some(&(n - 1)) {
+        kept.push(n - 1);
+    }
+    kept
+}
+
+/// The light's ribbons over the extruded rings: per braid, per wisp, one quad between
+/// every `along`-th ring (and the last), over vertices 2r and 2r + 1 on ring r of all.
+fn ribbon_indices(records: &[Record], wisps: u32, along: u32) -> Vec<u32> {
+    let mut out = Vec::new();
+    for r in records.iter().filter(|r| r.sample_count >= 2) {
+        let (n, kept) = (r.sample_count, kept_rings(r.sample_count, along));
+        for w in 0..wisps {
+            let first = r.first_sample * wisps + w * n;
+            for pair in kept.windows(2) {
+                let (a, b) = (2 * (first + pair[0]), 2 * (first + pair[1]));
+                out.extend_from_slice(&[a, a + 1, b, a + 1, b + 1, b]);
             }
         }
     }

@@ -1,6 +1,6 @@
 //! Pass: braid and twist wisps (`glsl/braids/`) and the parted-hair scalp cap (`glsl/cap/`).
 
-use super::braid_extrude::BraidBuffers;
+use super::braid_extrude::{BraidBuffers, BRAID_VERTEX_BYTES};
 use super::detail::Detail;
 use super::osm_pass::{LightPipelines, LightTarget};
 use super::shell_pass::{hairline_masks, ShellMeshBuffers};
@@ -181,6 +181,8 @@ pub struct BraidPass {
     /// depth test spares what the wisps hide of them.
     cap_inner: Pipeline,
     light: LightPipelines,
+    /// The light's ribbons, where it would draw four-sided wisps.
+    light_ribbons: LightPipelines,
 }
 
 impl BraidPass {
@@ -197,6 +199,11 @@ impl BraidPass {
             .vertex_streams(super::shell_pass::SHELL_MESH_STREAMS)
             .bindings(&cap_bindings)
             .push::<CapLayout>();
+        // A ribbon's vertex reads two corners of its ring: half a four-sided ring apart.
+        let ribbons = targets
+            .desc("braids/braids_light.vert", "braids/braids_osm.frag")
+            .vertex_streams(&[4])
+            .vertex_stride(2 * BRAID_VERTEX_BYTES);
         Ok(BraidPass {
             // The far side of a wisp lies behind its near side, from the eye and from the
             // light: neither the image nor the light's depth map sees it, and the near
@@ -204,16 +211,40 @@ impl BraidPass {
             braids: Pipeline::graphics(gpu, "braids", &wisps.cull_back())?,
             whole: Pipeline::graphics(gpu, "braids, whole", &whole.cull_back())?,
             light: LightPipelines::new(gpu, "braid", wisps.cull_back(), "braids/braids_osm.frag")?,
+            // A ribbon has no far side to cull.
+            light_ribbons: LightPipelines::new(
+                gpu,
+                "braid ribbons",
+                ribbons,
+                "braids/braids_osm.frag",
+            )?,
             cap_inner: Pipeline::graphics(gpu, "scalp cap, inner", &no_discard(cap))?,
             cap: Pipeline::graphics(gpu, "scalp cap", &cap)?,
         })
     }
 
-    /// Draws the wisps into one of the light's maps, of texels `texel_m` metres wide.
+    /// Draws the wisps into one of the light's maps, whose cells (two texels) are `texel_m`
+    /// metres wide: as ribbons facing the light where it would draw them with four sides,
+    /// a couple of cells across.
     pub fn record_osm(&self, d: Draw, braids: &BraidBuffers, target: LightTarget, texel_m: f32) {
         let Draw { gpu, cmd, frame } = d;
-        self.light.get(target).bind(cmd, &frame.bound());
-        Self::draw_wisps(gpu, cmd, braids, (Detail::FULL, texel_m), false);
+        let picked = braids.pick(Detail::FULL, texel_m, false);
+        let Some((indices, count)) = picked.ribbons(texel_m) else {
+            self.light.get(target).bind(cmd, &frame.bound());
+            Self::draw_wisps(gpu, cmd, braids, (Detail::FULL, texel_m), false);
+            return;
+        };
+        self.light_ribbons.get(target).bind(cmd, &frame.bound());
+        log::trace!(
+            "braids for the light: ribbons, {count} indices, wisps up to {:.1} light-map cells of two texels",
+            braids.wisp_width_m / texel_m
+        );
+        let d = &gpu.device;
+        unsafe {
+            d.cmd_bind_vertex_buffers(cmd, 0, &[picked.mesh.vertices.raw], &[0]);
+            d.cmd_bind_index_buffer(cmd, indices, 0, vk::IndexType::UINT32);
+            d.cmd_draw_indexed(cmd, count, 1, 0, 0, 0);
+        }
     }
 
     /// Draws the wisps, as [`BraidBuffers::pick`] picks for `detail` and pixels of
@@ -226,7 +257,8 @@ impl BraidPass {
         camera: bool,
     ) {
         let d = &gpu.device;
-        let (mesh, indices, count) = braids.pick(detail, pixel_m, camera);
+        let picked = braids.pick(detail, pixel_m, camera);
+        let (mesh, indices, count) = (picked.mesh, picked.indices, picked.count);
         log::trace!(
             "braids for the {}: {} sides, {} indices, wisps up to {:.1} {}",
             if camera { "camera" } else { "light" },
