@@ -753,7 +753,7 @@ pub fn samples_for(spine: &Spine, curve: &CurveParams, per_period: f32) -> u32 {
 }
 
 /// How close (m) to the skin, past its own radius, a braid's spine counts as resting on it.
-const RESTING_MARGIN_M: f32 = 0.002;
+pub const RESTING_MARGIN_M: f32 = 0.002;
 
 /// Whether any of `spines`, braided `radius` wide at most, comes within
 /// [`RESTING_MARGIN_M`] of `body` outside `scalp` (its mask at most [`HAIRLINE_KEPT`]):
