@@ -89,23 +89,32 @@ void write_quads(uint wisp_sample, uint s, uint samples) {
     }
 }
 
+// The spine segment a walk along a wisp is on: its index, the arc length at its start, its
+// end points and length. Kept across samples, so that each spine point is loaded once per
+// walk (llvmpipe loads a storage buffer lane by lane).
+struct Segment { uint index; float start; vec4 a; vec4 c; float len; };
+
+Segment first_segment(Record b) {
+    vec4 a = spine[b.first_point], c = spine[b.first_point + 1u];
+    return Segment(0u, 0.0, a, c, distance(a.xyz, c.xyz));
+}
+
 // Spine position, tangent and width at arc length z (linear between spine points). z only
-// grows along a wisp, so the walk resumes from segment `seg`, whose start is at length
-// `acc`: linear in the spine overall. (A fresh scan per sample would also trip llvmpipe's
-// per-loop iteration limiter on long braids.)
-void spine_at(Record b, float z, inout uint seg, inout float acc, out vec3 pos, out vec3 tan, out float width) {
-    while (seg + 2u < b.point_count) {
-        float len = distance(spine[b.first_point + seg].xyz, spine[b.first_point + seg + 1u].xyz);
-        if (acc + len >= z) break;
-        acc += len;
-        seg += 1u;
+// grows along a wisp, so the walk resumes from segment `g`: linear in the spine overall.
+// (A fresh scan per sample would also trip llvmpipe's per-loop iteration limiter on long
+// braids.)
+void spine_at(Record b, float z, inout Segment g, out vec3 pos, out vec3 tan, out float width) {
+    while (g.index + 2u < b.point_count && g.start + g.len < z) {
+        g.start += g.len;
+        g.index += 1u;
+        g.a = g.c;
+        g.c = spine[b.first_point + g.index + 1u];
+        g.len = distance(g.a.xyz, g.c.xyz);
     }
-    vec4 a = spine[b.first_point + seg], c = spine[b.first_point + seg + 1u];
-    float len = distance(a.xyz, c.xyz);
-    float t = len > 0.0 ? clamp((z - acc) / len, 0.0, 1.0) : 0.0;
-    pos = mix(a.xyz, c.xyz, t);
-    tan = len > 0.0 ? (c.xyz - a.xyz) / len : vec3(0.0, -1.0, 0.0);
-    width = mix(a.w, c.w, t);
+    float t = g.len > 0.0 ? clamp((z - g.start) / g.len, 0.0, 1.0) : 0.0;
+    pos = mix(g.a.xyz, g.c.xyz, t);
+    tan = g.len > 0.0 ? (g.c.xyz - g.a.xyz) / g.len : vec3(0.0, -1.0, 0.0);
+    width = mix(g.a.w, g.c.w, t);
 }
 
 // Offset of wisp centre in the (N, B) frame at curve angle θ: eq. (2) or (3), and its
@@ -138,13 +147,12 @@ void main() {
     // The wisp's first ring, counted over all wisps' rings.
     uint wisp_sample = b.first_sample * p.wisps + w * b.sample_count;
     vec3 prev_pos, prev_tan, n;
-    uint seg = 0u;
-    float acc = 0.0;
+    Segment seg = first_segment(b);
     for (uint s = 0u; s < b.sample_count; ++s) {
         float z = total * float(s) / float(b.sample_count - 1u);
         vec3 pos, tan;
         float width;
-        spine_at(b, z, seg, acc, pos, tan, width);
+        spine_at(b, z, seg, pos, tan, width);
         if (s == 0u) {
             // The first normal points along the hint (the scalp normal for cornrows).
             n = b.hint.xyz - tan * dot(b.hint.xyz, tan);
