@@ -4,7 +4,7 @@
 //! vertex input, no push constants, one colour target) and each pass names only what it
 //! changes, so the passes carry no copies of the defaults.
 
-use super::pipeline::{key, layouts, module, shared, Handles, HashAdapter, Pipeline};
+use super::pipeline::{key, layouts, module, shared, Constants, Handles, HashAdapter, Pipeline};
 use super::{shaders, Binding, Gpu};
 use crate::error::{Result, VkContext};
 use ash::vk;
@@ -238,21 +238,8 @@ pub(super) fn build(
     let (set_layout, layout) = layouts(gpu, name, d.bindings, d.push_size)?;
     let vs = module(gpu, d.vertex, vs_words)?;
     let fs = module(gpu, d.fragment, fs_words)?;
-    let entries: Vec<_> = (0..d.specialization.len() as u32)
-        .map(|i| vk::SpecializationMapEntry {
-            constant_id: i,
-            offset: 4 * i,
-            size: 4,
-        })
-        .collect();
-    let data: Vec<u8> = d
-        .specialization
-        .iter()
-        .flat_map(|v| v.to_ne_bytes())
-        .collect();
-    let spec = vk::SpecializationInfo::default()
-        .map_entries(&entries)
-        .data(&data);
+    let constants = Constants::new(&d.specialization);
+    let spec = constants.info();
     let stage = |stage, module| {
         vk::PipelineShaderStageCreateInfo::default()
             .stage(stage)

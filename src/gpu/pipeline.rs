@@ -197,6 +197,34 @@ pub(super) fn key(
     h.finish()
 }
 
+/// Specialization constants, value i for `constant_id` i, laid out for Vulkan.
+pub(super) struct Constants {
+    entries: Vec<vk::SpecializationMapEntry>,
+    data: Vec<u8>,
+}
+
+impl Constants {
+    pub(super) fn new(values: &[u32]) -> Constants {
+        Constants {
+            entries: (0..values.len() as u32)
+                .map(|i| vk::SpecializationMapEntry {
+                    constant_id: i,
+                    offset: 4 * i,
+                    size: 4,
+                })
+                .collect(),
+            data: values.iter().flat_map(|v| v.to_ne_bytes()).collect(),
+        }
+    }
+
+    /// What a shader stage points at.
+    pub(super) fn info(&self) -> vk::SpecializationInfo<'_> {
+        vk::SpecializationInfo::default()
+            .map_entries(&self.entries)
+            .data(&self.data)
+    }
+}
+
 pub(super) fn module(gpu: &Gpu, path: &str, words: &[u32]) -> Result<vk::ShaderModule> {
     let m = unsafe {
         gpu.device
@@ -298,20 +326,8 @@ impl Pipeline {
         specialization: &[u32],
     ) -> Result<vk::Pipeline> {
         let m = module(gpu, shader, words)?;
-        let entries: Vec<_> = (0..specialization.len() as u32)
-            .map(|i| vk::SpecializationMapEntry {
-                constant_id: i,
-                offset: 4 * i,
-                size: 4,
-            })
-            .collect();
-        let data: Vec<u8> = specialization
-            .iter()
-            .flat_map(|v| v.to_ne_bytes())
-            .collect();
-        let spec = vk::SpecializationInfo::default()
-            .map_entries(&entries)
-            .data(&data);
+        let constants = Constants::new(specialization);
+        let spec = constants.info();
         let stage = vk::PipelineShaderStageCreateInfo::default()
             .stage(vk::ShaderStageFlags::COMPUTE)
             .module(m)

@@ -229,48 +229,35 @@ impl BraidPass {
     pub fn record_osm(&self, d: Draw, braids: &BraidBuffers, target: LightTarget, texel_m: f32) {
         let Draw { gpu, cmd, frame } = d;
         let picked = braids.pick(Detail::FULL, texel_m, false);
-        let Some((indices, count)) = picked.ribbons(texel_m) else {
-            self.light.get(target).bind(cmd, &frame.bound());
-            Self::draw_wisps(gpu, cmd, braids, (Detail::FULL, texel_m), false);
-            return;
-        };
-        self.light_ribbons.get(target).bind(cmd, &frame.bound());
-        log::trace!(
-            "braids for the light: ribbons, {count} indices, wisps up to {:.1} light-map cells of two texels",
-            braids.wisp_width_m / texel_m
-        );
-        let d = &gpu.device;
-        unsafe {
-            d.cmd_bind_vertex_buffers(cmd, 0, &[picked.mesh.vertices.raw], &[0]);
-            d.cmd_bind_index_buffer(cmd, indices, 0, vk::IndexType::UINT32);
-            d.cmd_draw_indexed(cmd, count, 1, 0, 0, 0);
+        let cells = braids.wisp_width_m / texel_m;
+        match picked.ribbons(texel_m) {
+            Some((indices, count)) => {
+                self.light_ribbons.get(target).bind(cmd, &frame.bound());
+                log::trace!(
+                    "braids for the light: ribbons, {count} indices, wisps up to {cells:.1} light-map cells of two texels"
+                );
+                Self::draw_indexed(gpu, cmd, picked.mesh, (indices, count));
+            }
+            None => {
+                self.light.get(target).bind(cmd, &frame.bound());
+                log::trace!(
+                    "braids for the light: {} sides, {} indices, wisps up to {cells:.1} light-map cells of two texels",
+                    picked.mesh.ring,
+                    picked.count
+                );
+                Self::draw_indexed(gpu, cmd, picked.mesh, (picked.indices, picked.count));
+            }
         }
     }
 
-    /// Draws the wisps, as [`BraidBuffers::pick`] picks for `detail` and pixels of
-    /// `pixel_m` metres, for the `camera` or a light.
-    fn draw_wisps(
+    /// Draws `count` indices of `indices` over `mesh`'s vertices, whose pipeline is bound.
+    fn draw_indexed(
         gpu: &Gpu,
         cmd: vk::CommandBuffer,
-        braids: &BraidBuffers,
-        (detail, pixel_m): (Detail, f32),
-        camera: bool,
+        mesh: &BraidBuffers,
+        (indices, count): (vk::Buffer, u32),
     ) {
         let d = &gpu.device;
-        let picked = braids.pick(detail, pixel_m, camera);
-        let (mesh, indices, count) = (picked.mesh, picked.indices, picked.count);
-        log::trace!(
-            "braids for the {}: {} sides, {} indices, wisps up to {:.1} {}",
-            if camera { "camera" } else { "light" },
-            mesh.ring,
-            count,
-            braids.wisp_width_m / pixel_m,
-            if camera {
-                "px"
-            } else {
-                "light-map cells of two texels"
-            }
-        );
         unsafe {
             d.cmd_bind_vertex_buffers(cmd, 0, &[mesh.vertices.raw], &[0]);
             d.cmd_bind_index_buffer(cmd, indices, 0, vk::IndexType::UINT32);
@@ -303,7 +290,14 @@ impl BraidPass {
             false => &self.whole,
         };
         wisps.bind(cmd, &frame.bound());
-        Self::draw_wisps(gpu, cmd, braids, (detail, pixel_m), true);
+        let picked = braids.pick(detail, pixel_m, true);
+        log::trace!(
+            "braids for the camera: {} sides, {} indices, wisps up to {:.1} px",
+            picked.mesh.ring,
+            picked.count,
+            braids.wisp_width_m / pixel_m
+        );
+        Self::draw_indexed(gpu, cmd, picked.mesh, (picked.indices, picked.count));
         draw_cap(&self.cap_inner, false);
     }
 }

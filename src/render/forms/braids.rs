@@ -121,6 +121,28 @@ impl BraidLayer {
     fn sets_drawn(&self, drawn: &Drawn) -> u32 {
         self.buffers.sets_drawn(drawn.camera, &drawn.light_texels_m)
     }
+
+    /// Records the extrusion of the meshes in `sets`: all of them (`fresh`, and those alone
+    /// are written from then on), or those of them not written yet.
+    fn extrude(
+        &self,
+        gpu: &Gpu,
+        compute: &ComputePasses,
+        cmd: vk::CommandBuffer,
+        sets: u32,
+        fresh: bool,
+    ) {
+        let missing = match fresh {
+            true => {
+                self.written.store(sets, Ordering::Release);
+                sets
+            }
+            false => sets & !self.written.fetch_or(sets, Ordering::AcqRel),
+        };
+        compute
+            .braid_extrude
+            .record(gpu, cmd, &self.buffers, missing);
+    }
 }
 
 impl Form for BraidLayer {
@@ -134,10 +156,7 @@ impl Form for BraidLayer {
         self.rests_off_scalp
     }
     fn generate(&self, gpu: &Gpu, compute: &ComputePasses, cmd: vk::CommandBuffer) {
-        compute
-            .braid_extrude
-            .record(gpu, cmd, &self.buffers, ALL_SETS);
-        self.written.store(ALL_SETS, Ordering::Release);
+        self.extrude(gpu, compute, cmd, ALL_SETS, true);
     }
     fn generate_for(
         &self,
@@ -147,17 +166,7 @@ impl Form for BraidLayer {
         drawn: &Drawn,
         fresh: bool,
     ) {
-        let sets = self.sets_drawn(drawn);
-        let missing = match fresh {
-            true => {
-                self.written.store(sets, Ordering::Release);
-                sets
-            }
-            false => sets & !self.written.fetch_or(sets, Ordering::AcqRel),
-        };
-        compute
-            .braid_extrude
-            .record(gpu, cmd, &self.buffers, missing);
+        self.extrude(gpu, compute, cmd, self.sets_drawn(drawn), fresh);
     }
     fn lacks(&self, drawn: &Drawn) -> bool {
         self.sets_drawn(drawn) & !self.written.load(Ordering::Acquire) != 0
