@@ -272,6 +272,50 @@ fn the_lights_ribbons_cast_a_wisps_mean_width() {
     common::finish(&gpu, (scene, renderer));
 }
 
+/// The light's slices of box braids at 512² (their wisps 1.9 map cells across, drawn as
+/// ribbons) are the same splatted by compute as rasterized: in every slice the same
+/// opacity in all (within 0.1 %), and texel by texel within what the rasterized maps' own
+/// half-float sums round off (0.5 % of a texel's opacity, and 1/32). Texels on a ribbon's
+/// edge may fall either way, so a few (under 0.5 %) differ by up to one wisp's opacity.
+#[test]
+fn the_splat_puts_the_braids_ribbons_where_the_rasterizer_does() {
+    use afrohair::render::forms::BraidLayer;
+    let mut style = preset("braids").unwrap();
+    style.shadows.mode = afrohair::style::ShadowMode::Osm;
+    style.shadows.resolution = 512;
+    let (gpu, renderer) = common::renderer();
+    let scene = renderer.prepare(&style).unwrap();
+    let cell_m = afrohair::render::uniforms::light_cell_m(512);
+    let layer = scene.layers_of::<BraidLayer>().next().unwrap();
+    assert!(
+        afrohair::render::braid_splat::splats(&layer.buffers, cell_m),
+        "box braids at 512² go into the slices by the splat"
+    );
+    let splat = renderer.opacity_slices_by(&scene, true).unwrap();
+    let raster = renderer.opacity_slices_by(&scene, false).unwrap();
+    assert_eq!(splat.len(), raster.len());
+    for (k, (s, r)) in splat.iter().zip(&raster).enumerate() {
+        let (ts, tr) = (s.iter().sum::<f32>(), r.iter().sum::<f32>());
+        assert!(
+            (ts - tr).abs() <= 0.001 * tr,
+            "slice {k}: {ts:.1} splatted against {tr:.1} rasterized"
+        );
+        let off = s
+            .iter()
+            .zip(r)
+            .filter(|(a, b)| (*a - *b).abs() > 1.0 / 32.0 + 0.005 * b.abs())
+            .count();
+        assert!(
+            off * 200 < s.len(),
+            "slice {k}: {off} of {} texels differ",
+            s.len()
+        );
+    }
+    let last: f32 = raster.last().unwrap().iter().sum();
+    assert!(last > 1000.0, "the last slice holds all the braids: {last}");
+    common::finish(&gpu, (scene, renderer));
+}
+
 /// Bytes the frames' braid extrusion has written so far.
 fn extruded_bytes(scene: &afrohair::render::PreparedScene) -> u64 {
     let written = scene.bytes_written();

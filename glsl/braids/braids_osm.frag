@@ -4,5 +4,6 @@
 // by a ribbon facing the light (braids_light.vert), so into the opacity slices it carries
 // the opacity of both walls: a wisp is a few millimetres thick, its slices centimetres.
 #include "../common/osm_write.glsl"
+#include "ribbon.glsl"
 layout(location = 5) in float fray;
-void main() { osm_write(2.0 * (1.0 - 0.8 * fray), 1.0 - 0.8 * fray); }
+void main() { osm_write(wisp_light_opacity(fray), 1.0 - 0.8 * fray); }

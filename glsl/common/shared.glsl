@@ -186,6 +186,23 @@
 // End of a braid: loose, fanning out.
 #define END_LOOSE 2
 
+// The light's opacity slices of braid ribbons, splatted by compute (glsl/braid_splat,
+// src/render/braid_splat.rs): the four-sided wisps' vertices as texels, the ribbons'
+// index buffer, its runs of segments along a wisp, and the slices' opacity in fixed point.
+#define BIND_SPLAT_VERTICES 0
+#define BIND_SPLAT_SEGMENTS 1
+#define BIND_SPLAT_RUNS 2
+#define BIND_SPLAT_OPACITY 3
+// The splatted slices as RGBA32UI texels, read by the pass that adds them to the maps.
+#define BIND_SPLAT_TEXELS 1
+// Compute local size of the splat (one invocation per run of segments).
+#define SPLAT_LOCAL_SIZE 32
+// Most segments in one run (one invocation walks them, each ring computed once).
+#define SPLAT_RUN 16
+// Fixed-point units of opacity per 1.0 in the splatted slices: finer than the RGBA16F
+// maps they are added to, and room for 65,536 layers of 1.0 in a texel's 32 bits.
+#define SPLAT_SCALE 65536.0
+
 // The store floor's output buffer (glsl/floors/store.comp).
 #define BIND_FLOOR_STORE 0
 

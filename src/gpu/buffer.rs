@@ -151,18 +151,7 @@ impl TexelBuffer {
 
     /// `buffer` with an RGBA32F view over all of it.
     fn viewing(gpu: &Gpu, name: &str, buffer: Buffer) -> Result<TexelBuffer> {
-        let view = unsafe {
-            gpu.device.create_buffer_view(
-                &vk::BufferViewCreateInfo::default()
-                    .buffer(buffer.raw)
-                    .format(vk::Format::R32G32B32A32_SFLOAT)
-                    .offset(0)
-                    .range(vk::WHOLE_SIZE),
-                None,
-            )
-        }
-        .vk("creating a texel buffer view")?;
-        gpu.name(view, name);
+        let view = create_view(gpu, name, &buffer, vk::Format::R32G32B32A32_SFLOAT)?;
         Ok(TexelBuffer { buffer, view })
     }
 }
@@ -170,6 +159,58 @@ impl TexelBuffer {
 impl Drop for TexelBuffer {
     fn drop(&mut self) {
         unsafe { self.buffer.gpu.device.destroy_buffer_view(self.view, None) };
+    }
+}
+
+/// A view of the whole of `buffer` as texels of `format`.
+fn create_view(
+    gpu: &Gpu,
+    name: &str,
+    buffer: &Buffer,
+    format: vk::Format,
+) -> Result<vk::BufferView> {
+    let info = vk::BufferViewCreateInfo::default()
+        .buffer(buffer.raw)
+        .format(format)
+        .offset(0)
+        .range(vk::WHOLE_SIZE);
+    let view =
+        unsafe { gpu.device.create_buffer_view(&info, None) }.vk("creating a texel buffer view")?;
+    gpu.name(view, name);
+    Ok(view)
+}
+
+/// A texel view of a buffer owned elsewhere (which must outlive it): a buffer written as
+/// storage or vertices and read as texels too.
+pub struct BufferView {
+    gpu: Gpu,
+    /// The Vulkan handle.
+    pub raw: vk::BufferView,
+}
+
+impl BufferView {
+    /// `buffer` (made with `UNIFORM_TEXEL_BUFFER` usage) as texels of `format` (16 bytes
+    /// each), or `None` where it holds more than the device can address through one view.
+    pub fn of(
+        gpu: &Gpu,
+        name: &str,
+        buffer: &Buffer,
+        format: vk::Format,
+    ) -> Result<Option<BufferView>> {
+        if buffer.size / 16 > gpu.limits.max_texel_buffer_elements as u64 {
+            return Ok(None);
+        }
+        let raw = create_view(gpu, name, buffer, format)?;
+        Ok(Some(BufferView {
+            gpu: gpu.clone(),
+            raw,
+        }))
+    }
+}
+
+impl Drop for BufferView {
+    fn drop(&mut self) {
+        unsafe { self.gpu.device.destroy_buffer_view(self.raw, None) };
     }
 }
 

@@ -12,7 +12,7 @@ mod profiler;
 pub mod select;
 pub mod shaders;
 
-pub use buffer::{Buffer, IndexedMesh, TexelBuffer};
+pub use buffer::{Buffer, BufferView, IndexedMesh, TexelBuffer};
 pub use commands::{
     begin_rendering, copy_buffer_to_host, copy_image_to_buffer, generate_mips, image_barrier,
     memory_barrier, submit_once, Access, ImageState, COLOR_TARGET, DEPTH_TARGET, UNUSED,

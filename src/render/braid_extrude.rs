@@ -1,7 +1,7 @@
 //! Pass: braid and twist wisps extruded on the GPU (`glsl/braid_extrude/extrude.comp`).
 
 use crate::error::Result;
-use crate::gpu::{Binding, Bound, Buffer, Gpu, MemoryLocation, Pipeline};
+use crate::gpu::{Binding, Bound, Buffer, BufferView, Gpu, MemoryLocation, Pipeline};
 use crate::model::braids::{samples_for, CurveKind, CurveParams, EndStyle, Spine};
 use crate::render::detail::{Detail, CHORD_ERROR_PIXELS};
 use crate::shared::*;
@@ -87,9 +87,13 @@ pub struct BraidBuffers {
     /// Which mesh of its layer this is: one BRAID_SET_* bit.
     pub set: u32,
     /// The four-sided wisps only: ribbons over their rings for the light's maps, two
-    /// vertices a ring (`glsl/braids/braids_light.vert`), one quad a segment, for each
-    /// `along` its meshes keep one ring in: (along, index buffer, count).
-    pub ribbons: Vec<(u32, Buffer, u32)>,
+    /// vertices a ring (`glsl/braids/ribbon.glsl`), one quad a segment, for each `along`
+    /// its meshes keep one ring in.
+    pub ribbons: Vec<Ribbons>,
+    /// The four-sided wisps only: their vertices as RGBA32F texels, three a vertex, for
+    /// the splat of their ribbons into the light's slices (`None` where the device cannot
+    /// address them all through one view: the ribbons are rasterized then).
+    pub vertex_texels: Option<BufferView>,
     params: ExtrudeParams,
 }
 
@@ -108,13 +112,11 @@ impl BraidBuffers {
             tiny.set = BRAID_SET_TINY;
             tiny.ribbons = std::iter::once(1)
                 .chain(SMALL_COARSE.map(|c| c.0))
-                .map(|along| {
-                    let indices = ribbon_indices(&packed.records, curve.wisps, along);
-                    let usage = vk::BufferUsageFlags::INDEX_BUFFER;
-                    let b = Buffer::with_data(gpu, "braid light ribbons", &indices, usage)?;
-                    Ok((along, b, indices.len() as u32))
-                })
+                .map(|along| Ribbons::new(gpu, &packed.records, curve.wisps, along))
                 .collect::<Result<_>>()?;
+            let format = vk::Format::R32G32B32A32_SFLOAT;
+            tiny.vertex_texels =
+                BufferView::of(gpu, "braid vertices (texels)", &tiny.vertices, format)?;
         }
         wisps.small = Some(Box::new(small));
         // One wisp along the spine, as thick as the braid's mass, a ring every third of a
@@ -213,6 +215,7 @@ impl BraidBuffers {
             ring,
             set: BRAID_SET_FULL,
             ribbons: Vec::new(),
+            vertex_texels: None,
             wisp_width_m: 2.0 * curve.wisp_radius * widest,
             ring_m: curve.period() / rings,
             two_ring_error_m: chord_error_m(curve, *rings, 2),
@@ -227,7 +230,10 @@ impl BraidBuffers {
                 gpu,
                 "braid vertices",
                 vertex_count * BRAID_VERTEX_BYTES as u64,
-                storage | vk::BufferUsageFlags::VERTEX_BUFFER | vk::BufferUsageFlags::TRANSFER_SRC,
+                storage
+                    | vk::BufferUsageFlags::VERTEX_BUFFER
+                    | vk::BufferUsageFlags::UNIFORM_TEXEL_BUFFER
+                    | vk::BufferUsageFlags::TRANSFER_SRC,
                 MemoryLocation::GpuOnly,
             )?,
             indices,
@@ -368,13 +374,12 @@ impl<'a> Picked<'a> {
 
     /// The light's ribbons over the same rings, where the mesh has them (the four-sided
     /// wisps do) and its wisps are at most [`RIBBON_CELLS`] of a light map's cells of
-    /// `cell_m` metres across: their index buffer and count.
-    pub fn ribbons(&self, cell_m: f32) -> Option<(vk::Buffer, u32)> {
+    /// `cell_m` metres across.
+    pub fn ribbons(&self, cell_m: f32) -> Option<&'a Ribbons> {
         if self.mesh.wisp_width_m > RIBBON_CELLS * cell_m {
             return None;
         }
-        let r = self.mesh.ribbons.iter().find(|r| r.0 == self.along)?;
-        Some((r.1.raw, r.2))
+        self.mesh.ribbons.iter().find(|r| r.along == self.along)
     }
 }
 
@@ -443,9 +448,13 @@ pub const TINY_RING_PIXELS: f32 = 7.0;
 
 /// Widest (a light map's cells of two texels) a wisp is drawn into the light's maps as a
 /// ribbon facing the light: box braids at 640×360 (1.9 cells; FLIP 0.003–0.005 against
-/// four sides, front, side and back). Wider, its four sides' self-shadowing shows: jumbo
-/// braids at 3.8 cells 0.007, box braids close up at 1920×1080 (3.8) 0.008.
-pub const RIBBON_CELLS: f32 = 2.5;
+/// four sides, front, side and back), locs and the loc updo (3.5; 0.001–0.005) and flat
+/// twists (2.6; 0.001–0.004) there, and close up at 1920×1080 knotless braids (3.1;
+/// 0.004), the braided ponytail (3.1; 0.002), senegalese twists (3.3; 0.005) and cornrows
+/// with tails (3.5; 0.003), where specks of sheen and a shadow's edge move. Wider, its four
+/// sides' self-shadowing shows: jumbo braids at 3.8 cells 0.007, box braids close up at
+/// 1920×1080 (3.8) 0.008.
+pub const RIBBON_CELLS: f32 = 3.6;
 
 /// Whether wisps up to `wisp_width_m` across are drawn with `ring` sides where a pixel (or
 /// a light map's cell of two texels) spans `pixel_m` metres at the hair.
@@ -544,21 +553,66 @@ fn kept_rings(n: u32, along: u32) -> Vec<u32> {
     kept
 }
 
+/// The light's ribbons over the four-sided wisps' rings that one ring in `along` keeps.
+pub struct Ribbons {
+    /// One ring in this many kept.
+    pub along: u32,
+    /// Their triangles, two a segment (read as storage by the splat too).
+    pub indices: Buffer,
+    /// Index count.
+    pub count: u32,
+    /// Runs of consecutive segments along one wisp (first segment, count), at most
+    /// SPLAT_RUN each: what one invocation of the splat walks.
+    pub runs: Buffer,
+    /// How many runs.
+    pub run_count: u32,
+}
+
+impl Ribbons {
+    fn new(gpu: &Gpu, records: &[Record], wisps: u32, along: u32) -> Result<Ribbons> {
+        let (indices, runs) = ribbon_indices(records, wisps, along);
+        let usage = vk::BufferUsageFlags::INDEX_BUFFER | vk::BufferUsageFlags::STORAGE_BUFFER;
+        let storage = vk::BufferUsageFlags::STORAGE_BUFFER;
+        Ok(Ribbons {
+            along,
+            indices: Buffer::with_data(gpu, "braid light ribbons", &indices, usage)?,
+            count: indices.len() as u32,
+            // A buffer holds at least one run, so that it can be bound.
+            runs: Buffer::with_data(gpu, "braid ribbon runs", &runs_or_empty(&runs), storage)?,
+            run_count: runs.len() as u32,
+        })
+    }
+}
+
+/// `runs`, or one empty run where there are none.
+fn runs_or_empty(runs: &[[u32; 2]]) -> Vec<[u32; 2]> {
+    match runs.is_empty() {
+        true => vec![[0, 0]],
+        false => runs.to_vec(),
+    }
+}
+
 /// The light's ribbons over the extruded rings: per braid, per wisp, one quad between
-/// every `along`-th ring (and the last), over vertices 2r and 2r + 1 on ring r of all.
-fn ribbon_indices(records: &[Record], wisps: u32, along: u32) -> Vec<u32> {
-    let mut out = Vec::new();
+/// every `along`-th ring (and the last), over vertices 2r and 2r + 1 on ring r of all;
+/// and the runs of at most SPLAT_RUN of those segments along each wisp.
+fn ribbon_indices(records: &[Record], wisps: u32, along: u32) -> (Vec<u32>, Vec<[u32; 2]>) {
+    let (mut out, mut runs) = (Vec::new(), Vec::new());
     for r in records.iter().filter(|r| r.sample_count >= 2) {
         let (n, kept) = (r.sample_count, kept_rings(r.sample_count, along));
         for w in 0..wisps {
             let first = r.first_sample * wisps + w * n;
+            let first_segment = (out.len() / 6) as u32;
             for pair in kept.windows(2) {
                 let (a, b) = (2 * (first + pair[0]), 2 * (first + pair[1]));
                 out.extend_from_slice(&[a, a + 1, b, a + 1, b + 1, b]);
             }
+            let segments = (kept.len() - 1) as u32;
+            for start in (0..segments).step_by(SPLAT_RUN as usize) {
+                runs.push([first_segment + start, SPLAT_RUN.min(segments - start)]);
+            }
         }
     }
-    out
+    (out, runs)
 }
 
 impl BraidExtrudePass {

@@ -225,18 +225,28 @@ impl BraidPass {
 
     /// Draws the wisps into one of the light's maps, whose cells (two texels) are `texel_m`
     /// metres wide: as ribbons facing the light where it would draw them with four sides,
-    /// a couple of cells across.
-    pub fn record_osm(&self, d: Draw, braids: &BraidBuffers, target: LightTarget, texel_m: f32) {
+    /// a couple of cells across, unless the splat has put those in the map already
+    /// (`splatted`, [`crate::render::braid_splat`]).
+    pub fn record_osm(
+        &self,
+        d: Draw,
+        braids: &BraidBuffers,
+        (target, texel_m): (LightTarget, f32),
+        splatted: bool,
+    ) {
         let Draw { gpu, cmd, frame } = d;
         let picked = braids.pick(Detail::FULL, texel_m, false);
         let cells = braids.wisp_width_m / texel_m;
         match picked.ribbons(texel_m) {
-            Some((indices, count)) => {
+            Some(_) if splatted => {}
+            Some(r) => {
                 self.light_ribbons.get(target).bind(cmd, &frame.bound());
                 log::trace!(
-                    "braids for the light: ribbons, {count} indices, wisps up to {cells:.1} light-map cells of two texels"
+                    "braids for the light: ribbons, {} indices over one ring in {}, wisps up to {cells:.1} light-map cells of two texels",
+                    r.count,
+                    r.along
                 );
-                Self::draw_indexed(gpu, cmd, picked.mesh, (indices, count));
+                Self::draw_indexed(gpu, cmd, picked.mesh, (r.indices.raw, r.count));
             }
             None => {
                 self.light.get(target).bind(cmd, &frame.bound());

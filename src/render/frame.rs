@@ -221,10 +221,10 @@ impl Renderer {
             ..scene.style.shadows
         };
         let mut shadows = match self.light.take() {
-            Some(l) if l.settings == light_settings && l.lights == lights => l,
+            Some(l) if l.settings == light_settings && l.lights == lights && l.serve(scene) => l,
             _ => {
                 self.lit = None;
-                LightShadows::new(&gpu, light_settings, lights)?
+                LightShadows::new(&gpu, light_settings, lights, scene)?
             }
         };
         let gpu_bytes = gpu.allocated_bytes();
@@ -393,6 +393,7 @@ fn record_camera(
                 inputs,
                 detail,
                 pixel_m,
+                splatted: false,
             };
             for f in scene.forms().filter(of_pass) {
                 f.draw(&pass, &scene.style);

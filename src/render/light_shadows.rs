@@ -1,13 +1,14 @@
 //! The lights' shadow maps: which lights have them, their targets and uniform buffers, and
 //! the recording of every form of hair into them.
 
+use super::braid_splat::{Splat, SplatTarget};
 use super::detail::Detail;
 use super::forms::{self, Pass};
 use super::osm_pass::{LightTarget, OsmTargets, ShadowDepth};
 use super::pipelines::Pipelines;
 use super::prepared::PreparedScene;
 use super::targets::FrameInputs;
-use super::uniforms::FrameUniforms;
+use super::uniforms::{light_cell_m, FrameUniforms};
 use crate::error::Result;
 use crate::gpu::{Gpu, TexelBuffer};
 use crate::style::{ShadowMode, Shadows, Style};
@@ -24,13 +25,16 @@ pub struct LightShadows {
     pub depth: Option<ShadowDepth>,
     /// Opacity slices (OSM and deep opacity maps).
     pub slices: Option<OsmTargets>,
+    /// The braid splat's slices, where the scene's braids go into the maps by it (shadow
+    /// mode `osm`, one light pass at a time).
+    pub splat: Option<SplatTarget>,
     pub(super) frames: Vec<TexelBuffer>,
 }
 
 impl LightShadows {
     /// Allocates the maps of shadow settings `s` for `lights` lights and the light
-    /// passes' uniform buffers.
-    pub fn new(gpu: &Gpu, s: Shadows, lights: u32) -> Result<LightShadows> {
+    /// passes' uniform buffers, with the splat's slices where `scene` needs them.
+    pub fn new(gpu: &Gpu, s: Shadows, lights: u32, scene: &PreparedScene) -> Result<LightShadows> {
         let (depth, slices) = match s.mode {
             ShadowMode::None => (None, None),
             ShadowMode::Osm => (
@@ -50,11 +54,16 @@ impl LightShadows {
                 Some(OsmTargets::new(gpu, s.slices_used(), s.resolution, lights)?),
             ),
         };
+        let splat = match Self::splats(s, scene) {
+            true => SplatTarget::new(gpu, s.resolution)?,
+            false => None,
+        };
         let mut shadows = LightShadows {
             settings: s,
             lights,
             depth,
             slices,
+            splat,
             frames: Vec::new(),
         };
         shadows.frames = (0..shadows.light_passes().len())
@@ -68,6 +77,19 @@ impl LightShadows {
             })
             .collect::<Result<_>>()?;
         Ok(shadows)
+    }
+
+    /// Whether maps of settings `s` splat some of `scene`'s hair ([`Form::splats_light`]):
+    /// in shadow mode `osm`, one accumulation pass at a time.
+    fn splats(s: Shadows, scene: &PreparedScene) -> bool {
+        let texel = light_cell_m(s.resolution);
+        s.mode == ShadowMode::Osm && !s.layered && scene.forms().any(|f| f.splats_light(texel))
+    }
+
+    /// Whether these maps serve `scene` as well as new ones would: they have the splat's
+    /// slices where it needs them.
+    pub fn serve(&self, scene: &PreparedScene) -> bool {
+        self.splat.is_some() || !Self::splats(self.settings, scene)
     }
 
     /// Opacity accumulation passes of each light: layered rendering fills a light's
@@ -109,10 +131,14 @@ impl LightShadows {
         }
     }
 
-    /// What each of the maps drawn resolves, m ([`texel_m`]), as the hair's light
+    /// What each of the maps drawn resolves, m ([`light_cell_m`]), as the hair's light
     /// passes pick their levels of detail by it.
     pub(super) fn texels_m(&self) -> Vec<f32> {
-        let mut t: Vec<f32> = self.light_passes().iter().map(|p| texel_m(p.1)).collect();
+        let mut t: Vec<f32> = self
+            .light_passes()
+            .iter()
+            .map(|p| light_cell_m(p.1))
+            .collect();
         t.dedup();
         t
     }
@@ -143,14 +169,8 @@ impl LightShadows {
                 frames.by_ref().take(d.lights() as usize).collect();
             d.record(gpu, cmd, |light| {
                 let inputs = blank_inputs(depth_frames[light as usize]);
-                record_hair(
-                    cmd,
-                    passes,
-                    scene,
-                    &inputs,
-                    LightTarget::Depth,
-                    d.resolution,
-                )
+                let target = (LightTarget::Depth, d.resolution);
+                record_hair(cmd, passes, scene, &inputs, target, false)
             });
         }
         if let Some(t) = &self.slices {
@@ -174,7 +194,8 @@ impl LightShadows {
                             cmd,
                             inputs: &inputs,
                             detail: Detail::FULL,
-                            pixel_m: texel_m(t.resolution),
+                            pixel_m: light_cell_m(t.resolution),
+                            splatted: false,
                         };
                         for f in scene.forms() {
                             f.draw_light_layers(&pass, layers);
@@ -182,15 +203,32 @@ impl LightShadows {
                     });
                     continue;
                 }
-                t.record_pass(gpu, cmd, pass as u32, || {
-                    record_hair(
+                let texel = light_cell_m(t.resolution);
+                let splatting: Vec<_> = match &self.splat {
+                    Some(_) => scene.forms().filter(|f| f.splats_light(texel)).collect(),
+                    None => Vec::new(),
+                };
+                let splat = self.splat.as_ref().filter(|_| !splatting.is_empty());
+                if let Some(target) = splat {
+                    let s = Splat {
+                        gpu,
+                        pass: &passes.compute.braid_splat,
                         cmd,
-                        passes,
-                        scene,
-                        &inputs,
-                        LightTarget::Slices,
-                        t.resolution,
-                    )
+                        frame,
+                        target,
+                        texel_m: texel,
+                    };
+                    s.pass.clear(gpu, cmd, target);
+                    for f in &splatting {
+                        f.splat_light(&s);
+                    }
+                }
+                t.record_pass(gpu, cmd, pass as u32, || {
+                    let target = (LightTarget::Slices, t.resolution);
+                    record_hair(cmd, passes, scene, &inputs, target, splat.is_some());
+                    if let Some(target) = splat {
+                        passes.compute.braid_splat.resolve(gpu, cmd, target);
+                    }
                 });
             }
         }
@@ -221,29 +259,24 @@ pub(super) struct FrameMaps {
     pub(super) depth_sampler: vk::Sampler,
 }
 
-/// What a light's map `resolution` texels wide resolves, m: two texels (the maps span
-/// the sphere of LIGHT_RADIUS around the head), as they are looked up filtered and their
-/// slices are centimetres deep.
-fn texel_m(resolution: u32) -> f32 {
-    2.0 * 2.0 * super::uniforms::LIGHT_RADIUS / resolution.max(1) as f32
-}
-
-/// Every form of hair in `scene` drawn into one of the light's maps, in the camera's
-/// order of forms.
+/// Every form of hair in `scene` drawn into one of the light's maps (`target`, of
+/// `resolution`²), in the camera's order of forms; those that splat left out where they
+/// have been (`splatted`).
 pub(super) fn record_hair(
     cmd: vk::CommandBuffer,
     passes: &Pipelines,
     scene: &PreparedScene,
     inputs: &FrameInputs,
-    target: LightTarget,
-    resolution: u32,
+    (target, resolution): (LightTarget, u32),
+    splatted: bool,
 ) {
     let pass = Pass {
         p: passes,
         cmd,
         inputs,
         detail: Detail::FULL,
-        pixel_m: texel_m(resolution),
+        pixel_m: light_cell_m(resolution),
+        splatted,
     };
     for &name in forms::CAMERA {
         for f in scene.forms().filter(|f| f.camera() == name) {

@@ -3,6 +3,7 @@
 pub mod accessory_pass;
 pub mod braid_extrude;
 pub mod braid_pass;
+pub mod braid_splat;
 pub mod camera;
 pub mod coil_expand;
 pub mod detail;

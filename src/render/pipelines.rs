@@ -25,6 +25,8 @@ pub struct ComputePasses {
     pub coil_expand: CoilExpandPass,
     /// Braid and twist wisps.
     pub braid_extrude: BraidExtrudePass,
+    /// Braid ribbons into the light's opacity slices.
+    pub braid_splat: super::braid_splat::BraidSplatPass,
 }
 
 impl ComputePasses {
@@ -35,6 +37,7 @@ impl ComputePasses {
             shell_gen: ShellGenPass::new(gpu)?,
             coil_expand: CoilExpandPass::new(gpu)?,
             braid_extrude: BraidExtrudePass::new(gpu)?,
+            braid_splat: super::braid_splat::BraidSplatPass::new(gpu)?,
         })
     }
 }

@@ -157,6 +157,12 @@ impl Renderer {
     /// Builds the key light's opacity maps alone and reads them back: one Vec of
     /// accumulated opacity per slice, texels row by row.
     pub fn opacity_slices(&self, scene: &PreparedScene) -> Result<Vec<Vec<f32>>> {
+        self.opacity_slices_by(scene, true)
+    }
+
+    /// [`opacity_slices`](Self::opacity_slices), with the braid splat where it applies
+    /// (`splat`) or every form rasterized, to hold the two together.
+    pub fn opacity_slices_by(&self, scene: &PreparedScene, splat: bool) -> Result<Vec<Vec<f32>>> {
         let mut style = scene.style.clone();
         if style.shadows.slices_used() == 0 {
             style.shadows.mode = ShadowMode::Osm;
@@ -164,7 +170,10 @@ impl Renderer {
         let s = style.shadows;
         let uniforms = FrameUniforms::new(&style, &style.camera, 1, 1, 1);
         let gpu = &self.gpu;
-        let mut shadows = LightShadows::new(gpu, s, shadowed_lights(&style))?;
+        let mut shadows = LightShadows::new(gpu, s, shadowed_lights(&style), scene)?;
+        if !splat {
+            shadows.splat = None;
+        }
         shadows.write(&style, &uniforms);
         let t = shadows.slices.as_ref().expect("a mode with slices");
         let raster = self.raster(&style)?;

@@ -37,6 +37,17 @@ pub const COILS: Access = Access {
     access: A::SHADER_STORAGE_READ,
 };
 
+/// The braid splat's slices (`braid_splat`): added to by the splat's atomics, read as
+/// texels by the pass that adds them to the light's maps.
+pub const SPLAT: Access = Access {
+    stage: S::from_raw(S::COMPUTE_SHADER.as_raw() | S::FRAGMENT_SHADER.as_raw()),
+    access: A::from_raw(
+        A::SHADER_STORAGE_READ.as_raw()
+            | A::SHADER_STORAGE_WRITE.as_raw()
+            | A::SHADER_SAMPLED_READ.as_raw(),
+    ),
+};
+
 /// Braid and twist wisps: vertex and index buffers, copied out by `afrohair export`.
 pub const BRAID_MESH: Access = Access {
     stage: S::from_raw(S::VERTEX_INPUT.as_raw() | S::COPY.as_raw()),

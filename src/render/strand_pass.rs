@@ -43,6 +43,9 @@ pub struct Strands<'a> {
     /// points, at most, m ([`skip_error_m`]); they are drawn so where that is at most
     /// [`CHORD_ERROR_PIXELS`] of a pixel (or light-map texel). `None` keeps every point.
     pub skip_error_m: Option<f32>,
+    /// Most strands one drawn into the opacity maps stands for
+    /// ([`light_strand_stride`](crate::render::forms::light_strand_stride)).
+    pub light_stride: u32,
 }
 
 impl<'a> Strands<'a> {
@@ -54,9 +57,14 @@ impl<'a> Strands<'a> {
             width,
             smooth_segment_m: None,
             skip_error_m: None,
+            light_stride: LIGHT_STRAND_STRIDE,
         }
     }
 }
+
+/// Most strands one drawn into the opacity maps stands for
+/// ([`light_strand_stride`](crate::render::forms::light_strand_stride)).
+pub const LIGHT_STRAND_STRIDE: u32 = 4;
 
 /// A camera's ribbon (or tube) is drawn over every second point of its strand where two of
 /// its segments look at most this many pixels long. lavapipe pays for every triangle
@@ -155,6 +163,7 @@ impl StrandPass {
             width,
             smooth_segment_m,
             skip_error_m,
+            ..
         } = strands;
         let Draw { gpu, cmd, frame } = d;
         // Ribbons are indexed and instanced (ribbon_vertex_indexed); tubes and layered

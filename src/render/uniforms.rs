@@ -150,6 +150,18 @@ const SHADOW_BIAS_M: f32 = 0.002;
 /// Radius (m) of the sphere around the head that the lights' maps cover.
 pub const LIGHT_RADIUS: f32 = 0.32;
 
+/// What a light's map `resolution` texels wide resolves, m: two texels (the maps span
+/// the sphere of LIGHT_RADIUS around the head), as they are looked up filtered and their
+/// slices are centimetres deep.
+pub fn light_cell_m(resolution: u32) -> f32 {
+    2.0 * 2.0 * LIGHT_RADIUS / resolution.max(1) as f32
+}
+
+/// Texels in a light's map whose cells ([`light_cell_m`]) are `cell_m` wide.
+pub fn light_map_texels(cell_m: f32) -> f32 {
+    (2.0 * 2.0 * LIGHT_RADIUS / cell_m).powi(2)
+}
+
 /// Light `i`'s orthographic view of the hair: depth 0..1 spans the sphere of LIGHT_RADIUS
 /// around the head, so the K slices lie between the hair's near and far bounds. Returns
 /// the matrix, an eye point on the light side, and its distance.

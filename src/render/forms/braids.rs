@@ -8,6 +8,7 @@ use crate::model::scalp::Scalp;
 use crate::render::accessory_pass::AccessoryBuffers;
 use crate::render::braid_extrude::{BraidBuffers, ALL_SETS};
 use crate::render::braid_pass::{CapBuffers, CapLayout};
+use crate::render::braid_splat::Splat;
 use crate::render::osm_pass::LightTarget;
 use crate::render::pipelines::ComputePasses;
 use crate::render::scene::HeadModel;
@@ -171,11 +172,19 @@ impl Form for BraidLayer {
     fn lacks(&self, drawn: &Drawn) -> bool {
         self.sets_drawn(drawn) & !self.written.load(Ordering::Acquire) != 0
     }
+    fn splats_light(&self, texel_m: f32) -> bool {
+        crate::render::braid_splat::splats(&self.buffers, texel_m)
+    }
+    fn splat_light(&self, s: &Splat) {
+        s.pass.record(s, &self.buffers);
+    }
     fn draw_light(&self, pass: &Pass, target: LightTarget) {
         let strays = self.strays.as_ref().map(Strays::strands);
         super::draw_light_strands(pass, strays, target);
         let braids = &pass.p.raster.braid_pass;
-        braids.record_osm(pass.draw(), &self.buffers, target, pass.pixel_m);
+        let splatted = pass.splatted && self.splats_light(pass.pixel_m);
+        let light = (target, pass.pixel_m);
+        braids.record_osm(pass.draw(), &self.buffers, light, splatted);
     }
     fn draw(&self, pass: &Pass, _style: &Style) {
         if pass.detail.lod < super::NO_STRAYS_LOD {

@@ -18,6 +18,7 @@ pub use shells::ShellLayer;
 pub use straight::StraightLayer;
 pub use strays::Strays;
 
+use super::braid_splat::Splat;
 use super::detail::Detail;
 use super::osm_pass::LightTarget;
 use super::pipelines::{ComputePasses, Pipelines};
@@ -58,10 +59,13 @@ pub struct Pass<'a> {
     /// About how wide a pixel (or a light map's texel) is at the hair nearest the eye, m:
     /// what screen-size levels of detail go by.
     pub pixel_m: f32,
+    /// A light pass only: whether the forms that [`Form::splats_light`] have been splatted
+    /// into its slices already, so that `draw_light` leaves them out.
+    pub splatted: bool,
 }
 
 /// What a frame draws, as far as generation passes ask: the camera's level of detail and
-/// pixel size at the hair (m), and the texel size (m, two texels: `light_shadows::texel_m`)
+/// pixel size at the hair (m), and the texel size (m, two texels: `uniforms::light_cell_m`)
 /// of each light map it draws (none where the maps are kept from an earlier frame).
 #[derive(Debug, Clone, Default)]
 pub struct Drawn {
@@ -126,6 +130,13 @@ pub trait Form: Any + Send + Sync {
     fn strands(&self) -> Option<Strands<'_>> {
         None
     }
+    /// Whether it goes into light maps of cells `texel_m` wide (two texels) by the splat
+    /// ([`crate::render::braid_splat`]) in shadow mode `osm`, not by its `draw_light`.
+    fn splats_light(&self, _texel_m: f32) -> bool {
+        false
+    }
+    /// Records its splat into a light pass's slices, where it [`splats_light`](Form::splats_light).
+    fn splat_light(&self, _s: &Splat) {}
     /// Draws it into one of a light's maps.
     fn draw_light(&self, pass: &Pass, target: LightTarget) {
         draw_light_strands(pass, self.strands(), target);
@@ -135,7 +146,7 @@ pub trait Form: Any + Send + Sync {
     fn draw_light_layers(&self, pass: &Pass, layers: u32) {
         if let Some(strands) = self.strands() {
             let geometry = StrandGeometry::OpacityLayers(layers);
-            let stride = light_strand_stride(strands.count);
+            let stride = light_strand_stride(strands.count, strands.light_stride);
             pass.p
                 .raster
                 .strands
@@ -173,8 +184,14 @@ pub trait Form: Any + Send + Sync {
 /// drawn: millimetres long, they are under a pixel there, and each costs a strand.
 pub const NO_STRAYS_LOD: u32 = 2;
 
-/// Most strands one drawn into the opacity maps stands for.
-pub const LIGHT_STRAND_STRIDE: u32 = 4;
+pub use super::strand_pass::LIGHT_STRAND_STRIDE;
+
+/// The same for stray hairs (loc fuzz, frizz): a few millimetres of hair a hair wide each,
+/// scattered about the surface they stand out of, they add a faint even haze to the maps,
+/// gathered into fewer, wider lines as well as into many (locs' images against none at
+/// all in the maps: FLIP 0.0003–0.0008). They were 28 of locs' 48 ms of light maps at
+/// 640×360 at four strays a line (thirty-first session).
+pub const LIGHT_STRAY_STRIDE: u32 = 16;
 
 /// Fewest strands the opacity maps draw of a form, so that a sparse one (control hairs, a
 /// few locks) keeps each strand's own shadow.
@@ -186,8 +203,8 @@ pub const LIGHT_MIN_STRANDS: u32 = 512;
 /// texels about as wide as a strand (0.625 mm at 1024 texels; straight strands are 0.6 mm),
 /// and cannot tell the difference (FLIP mean 0.003–0.005 for `straight`, 640×360 and
 /// 1920×1080, front, side and back), while the maps' vertex work falls by the stride.
-pub fn light_strand_stride(count: u32) -> u32 {
-    let mut stride = LIGHT_STRAND_STRIDE;
+pub fn light_strand_stride(count: u32, most: u32) -> u32 {
+    let mut stride = most;
     while stride > 1 && count / stride < LIGHT_MIN_STRANDS {
         stride /= 2;
     }
@@ -212,7 +229,10 @@ fn draw_strands(pass: &Pass, strands: Option<Strands>, geometry: StrandGeometry)
 fn draw_light_strands(pass: &Pass, strands: Option<Strands>, target: LightTarget) {
     if let Some(strands) = strands {
         let (geometry, stride) = match target {
-            LightTarget::Slices => (StrandGeometry::Opacity, light_strand_stride(strands.count)),
+            LightTarget::Slices => {
+                let stride = light_strand_stride(strands.count, strands.light_stride);
+                (StrandGeometry::Opacity, stride)
+            }
             LightTarget::Depth => (StrandGeometry::ShadowDepth, 1),
         };
         pass.p
@@ -256,11 +276,15 @@ mod tests {
     #[test]
     fn light_maps_keep_sparse_strands_whole() {
         // straight's 2,720 strands: one in four (680 drawn).
-        assert_eq!(light_strand_stride(2720), 4);
+        let most = LIGHT_STRAND_STRIDE;
+        assert_eq!(light_strand_stride(2720, most), 4);
         // 1,500 would leave 375 at four: one in two (750).
-        assert_eq!(light_strand_stride(1500), 2);
+        assert_eq!(light_strand_stride(1500, most), 2);
         // Control hairs and a few locks: every one.
-        assert_eq!(light_strand_stride(900), 1);
-        assert_eq!(light_strand_stride(0), 1);
+        assert_eq!(light_strand_stride(900, most), 1);
+        assert_eq!(light_strand_stride(0, most), 1);
+        // Locs' 16,000 strays: one in sixteen (1,000); 6,000 would leave 375: one in eight.
+        assert_eq!(light_strand_stride(16000, LIGHT_STRAY_STRIDE), 16);
+        assert_eq!(light_strand_stride(6000, LIGHT_STRAY_STRIDE), 8);
     }
 }

@@ -70,7 +70,7 @@ impl Form for StraightLayer {
             count: self.buffers.count,
             width: self.width,
             smooth_segment_m: Some(self.segment_m),
-            skip_error_m: None,
+            ..Strands::every_point(&self.buffers.strands, self.buffers.count, self.width)
         })
     }
     fn bytes_written(&self) -> u64 {

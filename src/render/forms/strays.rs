@@ -1,5 +1,6 @@
 //! Stray hairs made on the CPU (curly hair's frizz, locs' fuzz), drawn as strands.
 
+use super::LIGHT_STRAY_STRIDE;
 use crate::error::Result;
 use crate::gpu::{Buffer, Gpu};
 use crate::render::strand_pass::{skip_error_m, Strands};
@@ -44,6 +45,7 @@ impl Strays {
     pub fn strands(&self) -> Strands<'_> {
         Strands {
             skip_error_m: Some(self.skip_error_m),
+            light_stride: LIGHT_STRAY_STRIDE,
             ..Strands::every_point(&self.buffer, self.count, self.width)
         }
     }
