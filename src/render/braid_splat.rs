@@ -117,10 +117,20 @@ pub const TEXELS_PER_SEGMENT: f32 = 26.0;
 /// them for the map's size ([`TEXELS_PER_SEGMENT`]), and their vertices can be read as
 /// texels.
 pub fn splats(braids: &BraidBuffers, texel_m: f32) -> bool {
-    let picked = braids.pick(Detail::FULL, texel_m, false);
     let texels = super::uniforms::light_map_texels(texel_m);
     let enough = |r: &Ribbons| (r.count / 6) as f32 * TEXELS_PER_SEGMENT >= texels;
-    picked.ribbons(texel_m).is_some_and(enough) && picked.mesh.vertex_texels.is_some()
+    source(braids, texel_m).is_some_and(|(r, _)| enough(r))
+}
+
+/// What the splat reads of `braids` in maps of cells `texel_m` wide: the ribbons the light
+/// draws and the vertices they index, as texels; `None` where the light draws no ribbons
+/// or the vertices cannot be read as texels.
+fn source(braids: &BraidBuffers, texel_m: f32) -> Option<(&Ribbons, &BufferView)> {
+    let picked = braids.pick(Detail::FULL, texel_m, false);
+    Some((
+        picked.ribbons(texel_m)?,
+        picked.mesh.vertex_texels.as_ref()?,
+    ))
 }
 
 impl BraidSplatPass {
@@ -174,11 +184,7 @@ impl BraidSplatPass {
     /// Records the splat of `braids`' ribbons into `s`' slices, where it has them
     /// ([`splats`]).
     pub fn record(&self, s: &Splat, braids: &BraidBuffers) {
-        let picked = braids.pick(Detail::FULL, s.texel_m, false);
-        let (Some(ribbons), Some(vertices)) = (
-            picked.ribbons(s.texel_m),
-            picked.mesh.vertex_texels.as_ref(),
-        ) else {
+        let Some((ribbons, vertices)) = source(braids, s.texel_m) else {
             return;
         };
         log::trace!(

@@ -177,6 +177,13 @@ impl LightShadows {
             t.to_attachment(gpu, cmd);
             let layered = self.settings.layered;
             let per_light = self.passes_per_light(t);
+            let texel = light_cell_m(t.resolution);
+            // The same forms splat into every accumulation pass: their maps share a size.
+            let splatting: Vec<_> = match &self.splat {
+                Some(_) => scene.forms().filter(|f| f.splats_light(texel)).collect(),
+                None => Vec::new(),
+            };
+            let splat = self.splat.as_ref().filter(|_| !splatting.is_empty());
             for (pass, frame) in frames.enumerate() {
                 let inputs = FrameInputs {
                     frame,
@@ -194,7 +201,7 @@ impl LightShadows {
                             cmd,
                             inputs: &inputs,
                             detail: Detail::FULL,
-                            pixel_m: light_cell_m(t.resolution),
+                            pixel_m: texel,
                             splatted: false,
                         };
                         for f in scene.forms() {
@@ -203,12 +210,6 @@ impl LightShadows {
                     });
                     continue;
                 }
-                let texel = light_cell_m(t.resolution);
-                let splatting: Vec<_> = match &self.splat {
-                    Some(_) => scene.forms().filter(|f| f.splats_light(texel)).collect(),
-                    None => Vec::new(),
-                };
-                let splat = self.splat.as_ref().filter(|_| !splatting.is_empty());
                 if let Some(target) = splat {
                     let s = Splat {
                         gpu,

@@ -154,13 +154,17 @@ pub const LIGHT_RADIUS: f32 = 0.32;
 /// the sphere of LIGHT_RADIUS around the head), as they are looked up filtered and their
 /// slices are centimetres deep.
 pub fn light_cell_m(resolution: u32) -> f32 {
-    2.0 * 2.0 * LIGHT_RADIUS / resolution.max(1) as f32
+    LIGHT_CELLS_M / resolution.max(1) as f32
 }
 
 /// Texels in a light's map whose cells ([`light_cell_m`]) are `cell_m` wide.
 pub fn light_map_texels(cell_m: f32) -> f32 {
-    (2.0 * 2.0 * LIGHT_RADIUS / cell_m).powi(2)
+    (LIGHT_CELLS_M / cell_m).powi(2)
 }
+
+/// A light map's cell width times its resolution, m: two texels a cell, over the sphere's
+/// diameter.
+const LIGHT_CELLS_M: f32 = 2.0 * 2.0 * LIGHT_RADIUS;
 
 /// Light `i`'s orthographic view of the hair: depth 0..1 spans the sphere of LIGHT_RADIUS
 /// around the head, so the K slices lie between the hair's near and far bounds. Returns
