@@ -10,7 +10,7 @@ fn main() -> afrohair::Result<()> {
     let out = args.next().unwrap_or_else(|| format!("{name}.png"));
     let gpu = GpuShared::new(&GpuOptions::from_env())?;
     let mut renderer = Renderer::new(&gpu)?;
-    let style = afrohair::style::presets::preset(&name)?;
+    let style = afrohair::style::preset(&name)?;
     let scene = renderer.prepare(&style)?;
     let frame = renderer.render(&scene, &RenderSettings::new(960, 540, style.camera))?;
     afrohair::output::write_png(out.as_ref(), &frame.image)?;

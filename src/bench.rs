@@ -5,9 +5,9 @@
 use crate::error::{Error, Result};
 use crate::gpu::{select, Gpu, PipelineStatistics};
 use crate::render::floors::Floors;
+use crate::render::scene::Scene;
 use crate::render::targets::COLOR_FORMAT;
 use crate::render::{RenderSettings, Renderer};
-use crate::style::Style;
 use serde_json::{json, Value};
 use std::time::Instant;
 
@@ -95,7 +95,7 @@ pub struct StyleReport {
 /// Benchmarks `styles` on `gpu`.
 pub fn run(
     gpu: &Gpu,
-    styles: &[Style],
+    styles: &[Scene],
     o: &BenchOptions,
     floors: &Floors,
 ) -> Result<Vec<StyleReport>> {

@@ -12,7 +12,7 @@
 //!
 //! let gpu = GpuShared::new(&GpuOptions::from_env())?;
 //! let mut renderer = Renderer::new(&gpu)?;
-//! let style = afrohair::style::presets::preset("twists")?;
+//! let style = afrohair::style::preset("twists")?;
 //! let scene = renderer.prepare(&style)?;
 //! let frame = renderer.render(&scene, &RenderSettings::new(160, 90, style.camera))?;
 //! assert_eq!(frame.image.dimensions(), (160, 90));

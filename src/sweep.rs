@@ -4,7 +4,7 @@
 
 use crate::bench::{BenchOptions, StyleReport};
 use crate::error::{Error, Result};
-use crate::style::{ShadowMode, Style};
+use crate::render::scene::{Scene, ShadowMode};
 use std::path::Path;
 
 /// What can be swept.
@@ -89,10 +89,10 @@ impl Sweep {
     /// `style` and `options` with the variable set to `value`, validated.
     pub fn apply(
         &self,
-        style: &Style,
+        style: &Scene,
         options: &BenchOptions,
         value: f64,
-    ) -> Result<(Style, BenchOptions)> {
+    ) -> Result<(Scene, BenchOptions)> {
         let (mut s, mut o) = (style.clone(), options.clone());
         let needs = |what: &str| {
             Error::Input(format!(

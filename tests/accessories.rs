@@ -6,19 +6,19 @@ mod common;
 
 use afrohair::model::accessories::{placements, AccessoryKind};
 use afrohair::model::braids::{GatherKind, Layout, Spine};
-use afrohair::style::presets::preset;
+use afrohair::style::preset;
 use glam::Vec3;
 
 /// The spines of preset `name`'s first braided layer, and the head's body.
 fn spines_of(
     name: &str,
 ) -> (
-    afrohair::style::Style,
+    afrohair::render::scene::Scene,
     Vec<Spine>,
-    std::sync::Arc<afrohair::render::scene::HeadModel>,
+    std::sync::Arc<afrohair::render::head_model::HeadModel>,
 ) {
     let style = preset(name).unwrap();
-    let model = afrohair::render::scene::head_model_for(&style).unwrap();
+    let model = afrohair::render::head_model::head_model_for(&style).unwrap();
     let b = style.braids().unwrap();
     let spines = afrohair::model::braids::spines(&*model.body, &model.scalp, &b.layout, &b.curve);
     (style, spines, model)
@@ -178,7 +178,7 @@ fn accessories_show_lit_and_shaded() {
     let style = preset("fulani-braids").unwrap();
     let mut bare = style.clone();
     for l in &mut bare.layers {
-        if let afrohair::style::Hair::Braids(b) = &mut l.hair {
+        if let afrohair::render::scene::Hair::Braids(b) = &mut l.hair {
             b.accessories.clear();
         }
     }

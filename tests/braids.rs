@@ -4,14 +4,14 @@
 mod common;
 
 use afrohair::model::braids::{CurveKind, CurveParams, Layout};
+use afrohair::render::scene::{BraidHair, Scene};
 use afrohair::shared::{BRAID_RING, BRAID_RING_SMALL, BRAID_RING_TINY};
-use afrohair::style::presets::preset;
-use afrohair::style::{BraidHair, Style};
+use afrohair::style::preset;
 use glam::Vec3;
 
 const RING: usize = BRAID_RING as usize;
 
-fn mesh(style: &Style) -> (Vec<[f32; 12]>, Vec<u32>, Option<u64>) {
+fn mesh(style: &Scene) -> (Vec<[f32; 12]>, Vec<u32>, Option<u64>) {
     let (gpu, renderer) = common::renderer();
     let scene = renderer.prepare(style).unwrap();
     let (v, i) = renderer.braid_mesh(&scene).unwrap().unwrap();
@@ -21,11 +21,11 @@ fn mesh(style: &Style) -> (Vec<[f32; 12]>, Vec<u32>, Option<u64>) {
 }
 
 /// A straight free spine along +x above the head: its frame is N = +y, B = +z throughout.
-fn straight(curve: CurveParams) -> Style {
+fn straight(curve: CurveParams) -> Scene {
     let mut style = preset("bald").unwrap();
     let spine = vec![Vec3::new(-0.1, 0.3, 0.3), Vec3::new(0.1, 0.3, 0.3)];
     style.remove_form("braids");
-    style.add(afrohair::style::Hair::Braids(BraidHair {
+    style.add(afrohair::render::scene::Hair::Braids(BraidHair {
         layout: Layout::Free(vec![spine]),
         curve,
         cap: false,
@@ -242,18 +242,18 @@ fn the_lights_ribbons_cast_a_wisps_mean_width() {
     let mut style = preset("bald").unwrap();
     style.remove_form("braids");
     let spine = vec![Vec3::new(-0.08, 0.2, -0.06), Vec3::new(0.08, 0.2, 0.06)];
-    style.add(afrohair::style::Hair::Braids(BraidHair {
+    style.add(afrohair::render::scene::Hair::Braids(BraidHair {
         layout: Layout::Free(vec![spine]),
         curve,
         cap: false,
         accessories: Vec::new(),
     }));
-    style.look.lights = vec![afrohair::style::Light {
+    style.look.lights = vec![afrohair::render::scene::Light {
         direction: Vec3::Y,
         point: false,
         color: Vec3::ONE,
     }];
-    style.shadows.mode = afrohair::style::ShadowMode::Osm;
+    style.shadows.mode = afrohair::render::scene::ShadowMode::Osm;
     style.shadows.resolution = 512;
     let (gpu, renderer) = common::renderer();
     let scene = renderer.prepare(&style).unwrap();
@@ -281,7 +281,7 @@ fn the_lights_ribbons_cast_a_wisps_mean_width() {
 fn the_splat_puts_the_braids_ribbons_where_the_rasterizer_does() {
     use afrohair::render::forms::BraidLayer;
     let mut style = preset("braids").unwrap();
-    style.shadows.mode = afrohair::style::ShadowMode::Osm;
+    style.shadows.mode = afrohair::render::scene::ShadowMode::Osm;
     style.shadows.resolution = 512;
     let (gpu, renderer) = common::renderer();
     let scene = renderer.prepare(&style).unwrap();
@@ -550,7 +550,7 @@ fn starter_locs_render_short_and_clean() {
 /// A preset's hanging spines, with the body they hang over.
 fn preset_spines(name: &str) -> (Vec<afrohair::model::braids::Spine>, f32, Vec3) {
     let style = preset(name).unwrap();
-    let model = afrohair::render::scene::head_model_for(&style).unwrap();
+    let model = afrohair::render::head_model::head_model_for(&style).unwrap();
     let b = style.braids().unwrap();
     let spines = afrohair::model::braids::spines(&*model.body, &model.scalp, &b.layout, &b.curve);
     let scale = model.head.scale;
@@ -563,7 +563,7 @@ fn only_braids_resting_off_the_scalp_hold_the_head_to_its_contact_limit() {
     // hanging down the back rest on the shoulders.
     let rests = |name: &str| {
         let style = preset(name).unwrap();
-        let model = afrohair::render::scene::head_model_for(&style).unwrap();
+        let model = afrohair::render::head_model::head_model_for(&style).unwrap();
         let b = style.braids().unwrap();
         let spines =
             afrohair::model::braids::spines(&*model.body, &model.scalp, &b.layout, &b.curve);
@@ -714,7 +714,7 @@ fn flat_twists_golden() {
 #[test]
 fn bantu_knots_lie_on_the_scalp() {
     let style = preset("bantu-knots").unwrap();
-    let model = afrohair::render::scene::head_model_for(&style).unwrap();
+    let model = afrohair::render::head_model::head_model_for(&style).unwrap();
     let b = style.braids().unwrap();
     let spines = afrohair::model::braids::spines(&*model.body, &model.scalp, &b.layout, &b.curve);
     assert!((8..=16).contains(&spines.len()), "{} knots", spines.len());

@@ -355,7 +355,7 @@ fn presets_show_prints_a_file_that_renders_the_same_style() {
     assert!(o.status.success(), "{}", stderr(&o));
     let text = String::from_utf8(o.stdout).unwrap();
     let back = afrohair::style::file::parse(&text, "afro.toml").expect("it parses");
-    assert_eq!(back, afrohair::style::presets::preset("afro").unwrap());
+    assert_eq!(back, afrohair::style::preset("afro").unwrap());
     assert_fails(
         &["presets", "--show", "mohawk"],
         2,
@@ -607,7 +607,7 @@ fn render_help_quotes_the_ranges_validation_checks() {
     let o = afrohair(&["render", "--help"]);
     assert!(o.status.success());
     let text = String::from_utf8_lossy(&o.stdout);
-    use afrohair::style::keys::{curly, shadows, straight};
+    use afrohair::render::scene::keys::{curly, shadows, straight};
     for key in [
         curly::shells,
         curly::density,

@@ -3,11 +3,11 @@
 mod common;
 
 use afrohair::model::curly::ShellShading;
+use afrohair::render::scene::Scene;
 use afrohair::render::{Camera, Renderer};
-use afrohair::style::presets::preset;
-use afrohair::style::Style;
+use afrohair::style::preset;
 
-fn maps(gpu: &afrohair::gpu::Gpu, style: &Style) -> Vec<(image::RgbaImage, image::RgbaImage)> {
+fn maps(gpu: &afrohair::gpu::Gpu, style: &Scene) -> Vec<(image::RgbaImage, image::RgbaImage)> {
     let renderer = Renderer::new(gpu).unwrap();
     let scene = renderer.prepare(style).unwrap();
     renderer
@@ -309,12 +309,12 @@ fn fewer_shells_in_a_distant_view_look_the_same() {
 fn laid_edges_lie_on_the_skin_in_swoops() {
     use afrohair::shared::STRAND_POINTS;
     let style = preset("puff").unwrap();
-    let model = afrohair::render::scene::head_model_for(&style).unwrap();
+    let model = afrohair::render::head_model::head_model_for(&style).unwrap();
     let curly = style
         .layers
         .iter()
         .find_map(|l| match &l.hair {
-            afrohair::style::Hair::Curly(c) => Some(*c),
+            afrohair::render::scene::Hair::Curly(c) => Some(*c),
             _ => None,
         })
         .expect("puff has curly hair");

@@ -2,9 +2,9 @@
 
 mod common;
 
+use afrohair::render::scene::PointMove;
 use afrohair::shared::STRAND_POINTS;
-use afrohair::style::presets::preset;
-use afrohair::style::PointMove;
+use afrohair::style::preset;
 use glam::Vec3;
 
 #[test]

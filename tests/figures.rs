@@ -3,9 +3,9 @@
 
 mod common;
 
+use afrohair::render::scene::{IlluminationMode, ShadowMode};
 use afrohair::render::Camera;
-use afrohair::style::presets::preset;
-use afrohair::style::{IlluminationMode, ShadowMode};
+use afrohair::style::preset;
 
 const W: u32 = 320;
 const H: u32 = 240;

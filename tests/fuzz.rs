@@ -14,7 +14,7 @@
 //! The long run (docs/RELIABILITY.md): `AFROHAIR_FUZZ_INPUTS=200000 cargo test --test fuzz
 //! -- --nocapture`, 1,000,000 inputs in all.
 
-use afrohair::interchange::hair_file::HairModel;
+use afrohair::model::hair_file::HairModel;
 use afrohair::model::head::Head;
 use afrohair::model::obj_head::{self, HeadMesh};
 use afrohair::style::values;

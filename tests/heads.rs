@@ -8,7 +8,7 @@ use afrohair::model::head::Head;
 use afrohair::model::heads::HeadChoice;
 use afrohair::model::obj_head::{self, HeadMesh, ObjSource};
 use afrohair::shared::{SURFACE_CUT, SURFACE_EYE_MIN};
-use afrohair::style::presets::preset;
+use afrohair::style::preset;
 use glam::Vec3;
 
 const HEADS: [(&str, HeadChoice); 2] = [("female", HeadChoice::Female), ("male", HeadChoice::Male)];
@@ -210,7 +210,7 @@ fn hair_keeps_clear_of_a_real_head_and_its_shoulders() {
     for (name, choice) in HEADS {
         let mut style = preset("twists").unwrap();
         style.set_head(choice);
-        let model = afrohair::render::scene::head_model_for(&style).unwrap();
+        let model = afrohair::render::head_model::head_model_for(&style).unwrap();
         let body = &*model.body;
         // The field: zero on the surface, negative inside, positive outside.
         let far = model
@@ -268,7 +268,7 @@ fn skin_tones_are_named_from_light_brown_to_ebony() {
             .look
             .skin_color
     };
-    let tones: Vec<Vec3> = afrohair::style::keys::SKIN_TONES
+    let tones: Vec<Vec3> = afrohair::render::scene::keys::SKIN_TONES
         .iter()
         .map(|t| tone(t.0))
         .collect();

@@ -5,9 +5,9 @@
 mod common;
 
 use afrohair::model::curly::hidden_layers;
+use afrohair::render::scene::Hair;
 use afrohair::render::Camera;
-use afrohair::style::presets::preset;
-use afrohair::style::Hair;
+use afrohair::style::preset;
 
 #[test]
 fn hidden_shells_are_skipped_without_changing_the_image() {

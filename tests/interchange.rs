@@ -4,11 +4,11 @@
 mod common;
 
 use afrohair::interchange::export::{export, strands_of, write_files, Format};
-use afrohair::interchange::hair_file::{HairModel, HEADER_BYTES};
 use afrohair::interchange::scene::{gather, PartKind, EXPORT_SHELLS};
+use afrohair::model::hair_file::{HairModel, HEADER_BYTES};
+use afrohair::render::scene::{Hair, HairLayer, ImportedHair};
 use afrohair::render::Renderer;
-use afrohair::style::presets::preset;
-use afrohair::style::{Hair, HairLayer, ImportedHair};
+use afrohair::style::preset;
 use glam::Vec3;
 
 /// A scratch directory, removed when the result is dropped.
@@ -435,7 +435,7 @@ fn a_broken_obj_head_is_an_error_that_names_it() {
 }
 
 /// Why `renderer` refuses to prepare `style`.
-fn refusal(renderer: &Renderer, style: &afrohair::style::Style) -> String {
+fn refusal(renderer: &Renderer, style: &afrohair::render::scene::Scene) -> String {
     match renderer.prepare(style) {
         Ok(_) => panic!("the style was accepted"),
         Err(e) => e.to_string(),

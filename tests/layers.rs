@@ -3,14 +3,14 @@
 mod common;
 
 use afrohair::model::scalp::coordinates;
-use afrohair::render::scene::head_model;
+use afrohair::render::head_model::head_model;
+use afrohair::render::scene::{Hair, Region};
 use afrohair::render::Camera;
 use afrohair::style::file::parse;
-use afrohair::style::presets::preset;
-use afrohair::style::{Hair, Region};
+use afrohair::style::preset;
 
 /// Scalp coordinates of every expanded strand's root.
-fn root_uvs(style: &afrohair::style::Style) -> Vec<glam::Vec2> {
+fn root_uvs(style: &afrohair::render::scene::Scene) -> Vec<glam::Vec2> {
     let (gpu, renderer) = common::renderer();
     let scene = renderer.prepare(style).unwrap();
     let points = renderer.expand_and_read(&scene).unwrap();

@@ -3,7 +3,7 @@
 use afrohair::model::control_hairs::{self, CombParams};
 use afrohair::model::head::Head;
 use afrohair::model::scalp::{self, Scalp};
-use afrohair::render::scene::head_model;
+use afrohair::render::head_model::head_model;
 use afrohair::shared::CONTROL_POINTS;
 use glam::{Vec2, Vec3};
 
@@ -160,9 +160,9 @@ fn control_hairs_spread_fall_and_clear_the_head() {
 
 /// The shell mesh of preset `name`'s first layer, and the cranium's centre.
 fn preset_shell_mesh(name: &str) -> (afrohair::model::curly::ShellMesh, Vec3) {
-    let style = afrohair::style::presets::preset(name).unwrap();
-    let head = afrohair::render::scene::head_model_for(&style).unwrap();
-    let afrohair::style::Hair::Curly(c) = &style.layers[0].hair else {
+    let style = afrohair::style::preset(name).unwrap();
+    let head = afrohair::render::head_model::head_model_for(&style).unwrap();
+    let afrohair::render::scene::Hair::Curly(c) = &style.layers[0].hair else {
         panic!("{name} has no curly first layer")
     };
     let mesh = afrohair::model::curly::shell_mesh(&head.scalp, c);

@@ -9,7 +9,7 @@ mod common;
 use afrohair::interchange::export::{write_files, Format};
 use afrohair::interchange::scene::{gather, ExportScene};
 use afrohair::render::Renderer;
-use afrohair::style::presets::{preset, PRESETS};
+use afrohair::style::{preset, presets::PRESETS};
 use std::path::Path;
 use std::process::Command;
 

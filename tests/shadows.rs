@@ -2,15 +2,15 @@
 
 mod common;
 
+use afrohair::render::scene::{Light, Scene, ShadowMode};
 use afrohair::render::Camera;
-use afrohair::style::presets::{preset, straight_hair};
-use afrohair::style::{Light, ShadowMode, Style};
+use afrohair::style::{preset, presets::straight_hair};
 use glam::Vec3;
 
 const W: u32 = 320;
 const H: u32 = 240;
 
-fn render(style: &Style, camera: Camera) -> image::RgbaImage {
+fn render(style: &Scene, camera: Camera) -> image::RgbaImage {
     let gpu = common::gpu();
     let img = common::render(&gpu, style, W, H, Some(camera));
     common::assert_clean(&gpu);
@@ -103,7 +103,7 @@ fn slices_with(mode: ShadowMode, layered: bool, k: u32) -> Vec<Vec<f32>> {
     let gpu = common::gpu();
     let mut style = preset("bald").unwrap();
     style.remove_form("straight");
-    style.add(afrohair::style::Hair::Straight(straight_hair()));
+    style.add(afrohair::render::scene::Hair::Straight(straight_hair()));
     style.shadows.mode = mode;
     style.shadows.layered = layered;
     style.shadows.slices = k;
@@ -173,7 +173,7 @@ fn transmittance_falls_monotonically_through_the_slices() {
     let gpu = common::gpu();
     let mut style = preset("bald").unwrap();
     style.remove_form("straight");
-    style.add(afrohair::style::Hair::Straight(straight_hair()));
+    style.add(afrohair::render::scene::Hair::Straight(straight_hair()));
     let renderer = afrohair::render::Renderer::new(&gpu).unwrap();
     let scene = renderer.prepare(&style).unwrap();
     let slices = renderer.opacity_slices(&scene).unwrap();

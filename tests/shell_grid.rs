@@ -6,7 +6,7 @@
 mod common;
 
 use afrohair::render::Camera;
-use afrohair::style::presets::preset;
+use afrohair::style::preset;
 
 #[test]
 fn the_coarse_shell_grid_looks_like_the_fine_one_where_its_cells_are_small() {

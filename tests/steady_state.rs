@@ -3,9 +3,9 @@
 
 mod common;
 
+use afrohair::render::scene::ShadowMode;
 use afrohair::render::{RenderSettings, Renderer};
-use afrohair::style::presets::preset;
-use afrohair::style::ShadowMode;
+use afrohair::style::preset;
 
 /// The tests here count process-wide things (mappings, pipelines): one at a time.
 static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());

@@ -3,7 +3,7 @@
 mod common;
 
 use afrohair::render::Camera;
-use afrohair::style::presets::preset;
+use afrohair::style::preset;
 
 const W: u32 = 320;
 const H: u32 = 240;

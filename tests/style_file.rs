@@ -1,7 +1,7 @@
 //! Style files: what they set, and errors that name file, line, column and key.
 
+use afrohair::render::scene::IlluminationMode;
 use afrohair::style::file::parse;
-use afrohair::style::IlluminationMode;
 
 fn err(text: &str) -> String {
     parse(text, "my.toml").unwrap_err().to_string()
@@ -168,7 +168,7 @@ fn braids_table_sets_layout_and_curve() {
 fn every_preset_prints_as_a_file_that_parses_back_to_it() {
     for p in afrohair::style::presets::PRESETS {
         let name = p.name;
-        let style = afrohair::style::presets::preset(name).unwrap();
+        let style = afrohair::style::preset(name).unwrap();
         let text = afrohair::style::print::to_toml(&style);
         let back = parse(&text, &format!("{name}.toml"))
             .unwrap_or_else(|e| panic!("{name} does not parse back: {e}\n{text}"));
@@ -190,8 +190,8 @@ fn control_hairs_given_by_hand_replace_the_combed_ones() {
         root = [0.5, 0.6]\n\
         points_mm = [[0, -100, -30]]\n";
     let style = parse(text, "hand.toml").unwrap();
-    let head = afrohair::render::scene::head_model(style.head);
-    let model = afrohair::render::scene::straight_model(
+    let head = afrohair::render::head_model::head_model(style.head);
+    let model = afrohair::render::head_model::straight_model(
         style.straight().unwrap(),
         style.seed,
         &head.head,
@@ -278,11 +278,7 @@ fn every_preset_file_is_a_listed_preset_and_every_preset_but_bald_has_a_file() {
     // Each file loads from disk to the same style as the built-in preset.
     for name in &files {
         let from_disk = afrohair::style::file::load(&dir.join(format!("{name}.toml"))).unwrap();
-        assert_eq!(
-            from_disk,
-            afrohair::style::presets::preset(name).unwrap(),
-            "{name}"
-        );
+        assert_eq!(from_disk, afrohair::style::preset(name).unwrap(), "{name}");
     }
 }
 

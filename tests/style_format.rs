@@ -1,8 +1,8 @@
-//! docs/STYLE_FORMAT.md's "meaning" and "allowed" columns are those of `style::keys`, the
+//! docs/STYLE_FORMAT.md's "meaning" and "allowed" columns are those of the scene's keys, the
 //! table validation checks against, so no range is typed twice. `AFROHAIR_BLESS=1`
 //! rewrites the document's cells from the table.
 
-use afrohair::style::keys::{Key, TABLES};
+use afrohair::render::scene::keys::{Key, TABLES};
 
 const DOC: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/STYLE_FORMAT.md");
 
@@ -39,7 +39,7 @@ fn the_style_format_quotes_every_key_and_range() {
             let (meaning, allowed) = (key.meaning.to_string(), key.allowed());
             if c[1] != meaning || c[last] != allowed {
                 wrong.push(format!(
-                    "{heading} `{}`: the document says {:?} / {:?}; style::keys says {meaning:?} / {allowed:?}",
+                    "{heading} `{}`: the document says {:?} / {:?}; the keys say {meaning:?} / {allowed:?}",
                     key.name, c[1], c[last]
                 ));
                 c[1] = meaning;
@@ -65,17 +65,17 @@ fn a_value_just_outside_each_range_is_refused_with_the_range() {
     for (toml, key, bad) in [
         (
             "[curly]\nheight_mm = BAD\n",
-            afrohair::style::keys::curly::height_mm,
+            afrohair::render::scene::keys::curly::height_mm,
             151.0,
         ),
         (
             "[camera]\npitch = BAD\n",
-            afrohair::style::keys::camera::pitch,
+            afrohair::render::scene::keys::camera::pitch,
             -90.0,
         ),
         (
             "[shadows]\nslices = BAD\n",
-            afrohair::style::keys::shadows::slices,
+            afrohair::render::scene::keys::shadows::slices,
             3.0,
         ),
     ] {

@@ -485,7 +485,7 @@ fn the_refined_frame_matches_a_render_of_the_same_view() {
             "{stderr}"
         );
         let shown = image::open(&shot).expect("a screenshot").to_rgba8();
-        let style = afrohair::style::presets::preset(name).expect("a preset");
+        let style = afrohair::style::preset(name).expect("a preset");
         // Four frames, the camera turned 25° after each of the first three.
         let mut camera = style.camera;
         camera.yaw += 75.0;

@@ -3,7 +3,8 @@
 use super::common::{check_size, named, open_gpu, validation_result};
 use afrohair::error::{Error, Result};
 use afrohair::model::heads::HeadChoice;
-use afrohair::style::names::Named;
+use afrohair::model::names::Named;
+use afrohair::render::scene;
 use afrohair::style::{self, presets};
 use std::path::{Path, PathBuf};
 
@@ -29,8 +30,8 @@ pub(crate) struct BenchArgs {
     all: bool,
     /// Shadow mode to measure each style in (repeatable, e.g. `--shadows none --shadows osm`
     /// for the OSM overhead). Default: each style's own.
-    #[arg(long, value_parser = named::<style::ShadowMode>())]
-    shadows: Vec<style::ShadowMode>,
+    #[arg(long, value_parser = named::<scene::ShadowMode>())]
+    shadows: Vec<scene::ShadowMode>,
     /// How opacity slices are accumulated (repeatable): `mrt`, four RGBA targets per pass
     /// (the renderer's way), or `layered`, one instance per RGBA layer writing gl_Layer
     /// from the vertex stage (straight hair only; for comparison).
@@ -154,7 +155,7 @@ pub(crate) fn bench(device: Option<String>, head: Option<HeadChoice>, a: BenchAr
 pub(crate) fn bench_sweep(
     gpu: &afrohair::gpu::Gpu,
     sweep: &afrohair::sweep::Sweep,
-    styles: &[style::Style],
+    styles: &[scene::Scene],
     o: &afrohair::bench::BenchOptions,
     floors: &afrohair::render::floors::Floors,
     dir: &Path,
@@ -219,7 +220,7 @@ pub(crate) fn bench_sweep(
 
 /// The styles to measure: the presets and files named (all presets with `--all`, else
 /// `straight`), each once per `--shadows` mode and per `--osm-accumulate` way asked for.
-fn bench_styles(a: &BenchArgs) -> Result<Vec<style::Style>> {
+fn bench_styles(a: &BenchArgs) -> Result<Vec<scene::Scene>> {
     let names: Vec<String> = if a.all {
         presets::PRESETS
             .iter()
@@ -232,7 +233,7 @@ fn bench_styles(a: &BenchArgs) -> Result<Vec<style::Style>> {
     };
     let mut styles = Vec::new();
     for n in &names {
-        styles.push(presets::preset(n)?);
+        styles.push(style::preset(n)?);
     }
     for f in &a.style_files {
         styles.push(style::file::load(f)?);
@@ -250,10 +251,10 @@ fn bench_styles(a: &BenchArgs) -> Result<Vec<style::Style>> {
 /// Every style once per way in `ways`, changed by `change`; the styles as they are when
 /// `ways` is empty.
 fn each_way<T: Copy>(
-    styles: Vec<style::Style>,
+    styles: Vec<scene::Scene>,
     ways: &[T],
-    change: impl Fn(&mut style::Style, T),
-) -> Vec<style::Style> {
+    change: impl Fn(&mut scene::Scene, T),
+) -> Vec<scene::Scene> {
     if ways.is_empty() {
         return styles;
     }

@@ -4,7 +4,9 @@
 use afrohair::error::{Error, Result};
 use afrohair::gpu::{GpuOptions, GpuShared};
 use afrohair::model::heads::HeadChoice;
-use afrohair::style::{self, names::Named, presets};
+use afrohair::model::names::Named;
+use afrohair::render::scene;
+use afrohair::style;
 use std::path::PathBuf;
 
 /// Which style a command works on: a preset or a style file, and a seed.
@@ -27,10 +29,10 @@ pub(crate) struct StyleSource {
 impl StyleSource {
     /// The style file if given, else the preset (`default` when none is named), with the
     /// seed if given.
-    pub(crate) fn load(&self, default: &str) -> Result<style::Style> {
+    pub(crate) fn load(&self, default: &str) -> Result<scene::Scene> {
         let mut style = match &self.style_file {
             Some(path) => style::file::load(path)?,
-            None => presets::preset(self.style.as_deref().unwrap_or(default))?,
+            None => style::preset(self.style.as_deref().unwrap_or(default))?,
         };
         if let Some(s) = self.seed {
             style.seed = s;
@@ -45,7 +47,7 @@ impl StyleSource {
 }
 
 /// `style` drawn on `head`, where one is given (`--head`).
-pub(crate) fn with_head(mut style: style::Style, head: Option<HeadChoice>) -> style::Style {
+pub(crate) fn with_head(mut style: scene::Scene, head: Option<HeadChoice>) -> scene::Scene {
     if let Some(h) = head {
         style.set_head(h);
     }

@@ -3,7 +3,7 @@
 use super::common::{check_size, open_gpu, validation_result};
 use afrohair::error::Result;
 use afrohair::render::{RenderSettings, Renderer};
-use afrohair::style::presets;
+use afrohair::style::{self, presets};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -42,7 +42,7 @@ pub(crate) fn gallery(
     {
         bar.set_message(format!("rendering {name}"));
         let t = Instant::now();
-        let style = super::common::with_head(presets::preset(name)?, head);
+        let style = super::common::with_head(style::preset(name)?, head);
         let scene = renderer.prepare(&style)?;
         let settings = RenderSettings {
             width,

@@ -9,7 +9,7 @@ use afrohair::style::{
 /// Lists the presets with their paper figures, or prints preset `show` as TOML.
 pub(crate) fn presets(show: Option<String>) -> Result<()> {
     if let Some(name) = show {
-        print!("{}", style::print::to_toml(&presets::preset(&name)?));
+        print!("{}", style::print::to_toml(&style::preset(&name)?));
         return Ok(());
     }
     for Preset {

@@ -3,10 +3,12 @@
 use super::common::{check_size, count, named, open_gpu, validation_result};
 use afrohair::error::{Error, Result};
 use afrohair::model::heads::HeadChoice;
+use afrohair::render::scene;
+use afrohair::render::scene::keys::Key;
+use afrohair::render::scene::{IlluminationMode, Light, PointMove};
 use afrohair::render::{Camera, RenderSettings, Renderer};
-use afrohair::style::keys::Key;
+use afrohair::style;
 use afrohair::style::values::{parse_light, parse_move, parse_vec3};
-use afrohair::style::{self, presets, IlluminationMode, Light, PointMove};
 use glam::Vec3;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -33,13 +35,13 @@ pub(crate) struct RenderArgs {
     /// Seed of all random variation (root jitter, lengths, frizz).
     #[arg(long)]
     seed: Option<u32>,
-    // Help from style::keys (see KEYED_FLAGS).
+    // Help from the scene's keys (see KEYED_FLAGS).
     #[arg(long, allow_hyphen_values = true)]
     yaw: Option<f32>,
-    // Help from style::keys (see KEYED_FLAGS).
+    // Help from the scene's keys (see KEYED_FLAGS).
     #[arg(long, allow_hyphen_values = true)]
     pitch: Option<f32>,
-    // Help from style::keys (see KEYED_FLAGS).
+    // Help from the scene's keys (see KEYED_FLAGS).
     #[arg(long)]
     distance: Option<f32>,
     /// Direction towards the key light as x,y,z (+x the head's left, +y up, +z the face).
@@ -62,56 +64,56 @@ pub(crate) struct RenderArgs {
     /// Hair colour from melanin concentrations EUMELANIN,PHEOMELANIN (black is about 8,0).
     #[arg(long, conflicts_with = "hair_color")]
     melanin: Option<String>,
-    // Help from style::keys (see KEYED_FLAGS).
+    // Help from the scene's keys (see KEYED_FLAGS).
     #[arg(long)]
     ka: Option<f64>,
-    // Help from style::keys (see KEYED_FLAGS).
+    // Help from the scene's keys (see KEYED_FLAGS).
     #[arg(long)]
     kd: Option<f64>,
-    // Help from style::keys (see KEYED_FLAGS).
+    // Help from the scene's keys (see KEYED_FLAGS).
     #[arg(long)]
     ks: Option<f64>,
-    // Help from style::keys (see KEYED_FLAGS).
+    // Help from the scene's keys (see KEYED_FLAGS).
     #[arg(long = "phong-n")]
     phong_n: Option<f64>,
-    // Help from style::keys (see KEYED_FLAGS).
+    // Help from the scene's keys (see KEYED_FLAGS).
     #[arg(long = "excess-k")]
     excess_k: Option<f64>,
-    // Help from style::keys (see KEYED_FLAGS).
+    // Help from the scene's keys (see KEYED_FLAGS).
     #[arg(long)]
     rho_reflect: Option<f64>,
-    // Help from style::keys (see KEYED_FLAGS).
+    // Help from the scene's keys (see KEYED_FLAGS).
     #[arg(long)]
     rho_transmit: Option<f64>,
-    // Help from style::keys (see KEYED_FLAGS).
+    // Help from the scene's keys (see KEYED_FLAGS).
     #[arg(long, allow_hyphen_values = true)]
     strands: Option<i64>,
-    // Help from style::keys (see KEYED_FLAGS).
+    // Help from the scene's keys (see KEYED_FLAGS).
     #[arg(long, allow_hyphen_values = true)]
     control_hairs: Option<i64>,
-    // Help from style::keys (see KEYED_FLAGS).
+    // Help from the scene's keys (see KEYED_FLAGS).
     #[arg(long, allow_hyphen_values = true)]
     length_cm: Option<f32>,
     /// Hair shadows: opacity shadow maps (default), a classic 2048² shadow map with PCF
     /// (the paper's), deep opacity maps, or none.
-    #[arg(long, value_parser = named::<style::ShadowMode>())]
-    shadows: Option<style::ShadowMode>,
-    // Help from style::keys (see KEYED_FLAGS).
+    #[arg(long, value_parser = named::<scene::ShadowMode>())]
+    shadows: Option<scene::ShadowMode>,
+    // Help from the scene's keys (see KEYED_FLAGS).
     #[arg(long, allow_hyphen_values = true)]
     shadow_lights: Option<i64>,
-    // Help from style::keys (see KEYED_FLAGS).
+    // Help from the scene's keys (see KEYED_FLAGS).
     #[arg(long, allow_hyphen_values = true)]
     osm_slices: Option<i64>,
-    // Help from style::keys (see KEYED_FLAGS).
+    // Help from the scene's keys (see KEYED_FLAGS).
     #[arg(long, allow_hyphen_values = true)]
     osm_resolution: Option<i64>,
-    // Help from style::keys (see KEYED_FLAGS).
+    // Help from the scene's keys (see KEYED_FLAGS).
     #[arg(long, allow_hyphen_values = true)]
     shells: Option<i64>,
-    // Help from style::keys (see KEYED_FLAGS).
+    // Help from the scene's keys (see KEYED_FLAGS).
     #[arg(long, allow_hyphen_values = true)]
     density: Option<f32>,
-    // Help from style::keys (see KEYED_FLAGS).
+    // Help from the scene's keys (see KEYED_FLAGS).
     #[arg(long, allow_hyphen_values = true)]
     height_mm: Option<f32>,
     /// Curly hair: Fig. 7 shading of the shells.
@@ -133,9 +135,9 @@ pub(crate) struct RenderArgs {
 }
 
 /// The flags that set a style key: their help is the key's meaning and range from
-/// `style::keys`, after a prefix naming the form, and before a note.
+/// the scene's keys, after a prefix naming the form, and before a note.
 pub(crate) const KEYED_FLAGS: &[(&str, Key, &str, &str)] = {
-    use afrohair::style::keys::{camera, curly, illumination as il, shadows, straight};
+    use afrohair::render::scene::keys::{camera, curly, illumination as il, shadows, straight};
     &[
         (
             "yaw",
@@ -235,10 +237,10 @@ pub(crate) fn render(
 }
 
 /// The style the arguments name, with every override applied and checked.
-fn styled(a: &RenderArgs) -> Result<style::Style> {
+fn styled(a: &RenderArgs) -> Result<scene::Scene> {
     let mut style = match &a.style_file {
         Some(path) => style::file::load(path)?,
-        None => presets::preset(&a.style)?,
+        None => style::preset(&a.style)?,
     };
     if let Some(seed) = a.seed {
         style.seed = seed;
@@ -274,7 +276,7 @@ fn styled(a: &RenderArgs) -> Result<style::Style> {
 }
 
 /// The illumination and colour overrides.
-fn apply_look(style: &mut style::Style, a: &RenderArgs) -> Result<()> {
+fn apply_look(style: &mut scene::Scene, a: &RenderArgs) -> Result<()> {
     if let Some(m) = a.illumination {
         style.look.mode = m;
     }
@@ -348,7 +350,7 @@ fn apply_look(style: &mut style::Style, a: &RenderArgs) -> Result<()> {
 }
 
 /// The strand and shell overrides, refused for a style without that form of hair.
-fn apply_hair(style: &mut style::Style, a: &RenderArgs) -> Result<()> {
+fn apply_hair(style: &mut scene::Scene, a: &RenderArgs) -> Result<()> {
     let wants_hair = a.strands.is_some() || a.control_hairs.is_some() || a.length_cm.is_some();
     if wants_hair || !a.delete.is_empty() || !a.moves.is_empty() {
         let Some(hair) = style.straight_mut() else {
@@ -358,7 +360,7 @@ fn apply_hair(style: &mut style::Style, a: &RenderArgs) -> Result<()> {
             )));
         };
         if let Some(n) = a.strands {
-            hair.strands = count("strands", n, style::MAX_STRANDS)?;
+            hair.strands = count("strands", n, scene::MAX_STRANDS)?;
         }
         if let Some(n) = a.control_hairs {
             hair.comb.count = count("control-hairs", n, 10_000)?;
@@ -395,7 +397,7 @@ fn apply_hair(style: &mut style::Style, a: &RenderArgs) -> Result<()> {
 }
 
 /// Where the PNG goes, checked before any GPU work.
-fn output_path(a: &RenderArgs, style: &style::Style) -> Result<PathBuf> {
+fn output_path(a: &RenderArgs, style: &scene::Scene) -> Result<PathBuf> {
     // The default name is the style's: its `name` key, else the style file's stem, else
     // the preset's name.
     let out = a.out.clone().unwrap_or_else(|| {
@@ -419,7 +421,7 @@ fn output_path(a: &RenderArgs, style: &style::Style) -> Result<PathBuf> {
 /// Prepares, renders and writes `style`, reporting the scene and the timings.
 fn draw(
     device: Option<String>,
-    style: &style::Style,
+    style: &scene::Scene,
     out: &std::path::Path,
     (width, height): (u32, u32),
     started: Instant,

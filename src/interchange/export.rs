@@ -4,11 +4,11 @@
 //! (strands as `BasisCurves`, meshes, materials) and OBJ (meshes, and strands as line
 //! segments). docs/INTERCHANGE.md says which tool reads which.
 
-use super::hair_file::HairModel;
 use super::obj::{self, ObjMesh};
 pub use super::scene::{cap_meshes, strands_of};
 use super::scene::{gather, ExportScene, PartKind};
 use crate::error::{Error, Result};
+use crate::model::hair_file::HairModel;
 use crate::output::write_atomic;
 use crate::render::{PreparedScene, Renderer};
 use std::path::{Path, PathBuf};

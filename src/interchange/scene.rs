@@ -2,14 +2,14 @@
 //! material and the layer it belongs to, and every layer's strands, read back from the GPU
 //! once and written in each format from here.
 
-use super::hair_file::HairModel;
 use super::obj::ObjMesh;
 use crate::error::Result;
 use crate::model::curly::ShellMesh;
+use crate::model::hair_file::HairModel;
 use crate::render::forms::BraidLayer;
+use crate::render::scene::Hair;
 use crate::render::{PreparedScene, Renderer};
 use crate::shared::STRAND_POINTS;
-use crate::style::Hair;
 use glam::{Vec2, Vec3, Vec4};
 
 /// A material in the terms every format shares: glTF's metallic-roughness PBR, USD's

@@ -193,7 +193,13 @@ fn material(
 }
 
 /// One layer's strands as linear `BasisCurves`, widths per point.
-fn curves(out: &mut String, indent: &str, prim: &str, m: &super::hair_file::HairModel, look: &str) {
+fn curves(
+    out: &mut String,
+    indent: &str,
+    prim: &str,
+    m: &crate::model::hair_file::HairModel,
+    look: &str,
+) {
     let _ = writeln!(
         out,
         "{indent}def BasisCurves \"{prim}\" (\n{indent}    prepend apiSchemas = [\"MaterialBindingAPI\"]\n{indent})\n{indent}{{\n{indent}    uniform token type = \"linear\"\n{indent}    uniform token wrap = \"nonperiodic\""

@@ -26,7 +26,7 @@ impl ObjSource {
         match self {
             ObjSource::File(p) => p.display().to_string(),
             ObjSource::Builtin(h) => {
-                use crate::style::names::Named;
+                use crate::model::names::Named;
                 format!("built-in head '{}'", h.name())
             }
         }
@@ -46,6 +46,20 @@ pub struct HeadMesh {
     pub offset: Vec3,
     /// The OBJ's up axis is +z, not +y.
     pub z_up: bool,
+}
+
+impl HeadMesh {
+    /// The mesh of a built-in head: `None` for the procedural one, which has no mesh.
+    pub fn builtin(choice: super::heads::HeadChoice) -> Option<HeadMesh> {
+        choice.obj()?;
+        Some(HeadMesh {
+            obj: ObjSource::Builtin(choice),
+            mask: None,
+            scale: 1.0,
+            offset: glam::Vec3::ZERO,
+            z_up: false,
+        })
+    }
 }
 
 /// The imported head: its mesh, hair mask per vertex and scalp map.

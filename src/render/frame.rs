@@ -15,7 +15,7 @@ use super::uniforms::shadowed_lights;
 use super::uniforms::FrameUniforms;
 use crate::error::{Error, Result};
 use crate::gpu::{self, Gpu, PassTime, Profiler, Sampler};
-use crate::style::ShadowMode;
+use crate::render::scene::ShadowMode;
 use ash::vk;
 use std::sync::atomic::Ordering;
 use std::sync::Arc;
@@ -152,7 +152,7 @@ impl Renderer {
     }
 
     /// The raster pipelines `style` draws with ([`RasterKey::of`]), built on first use.
-    pub(super) fn raster(&self, style: &crate::style::Style) -> Result<Arc<RasterPasses>> {
+    pub(super) fn raster(&self, style: &crate::render::scene::Scene) -> Result<Arc<RasterPasses>> {
         let key = RasterKey::of(style);
         let mut cache = self.raster.lock().unwrap_or_else(|e| e.into_inner());
         if let Some((_, r)) = cache.iter().find(|(k, _)| *k == key) {
@@ -188,7 +188,7 @@ impl Renderer {
     }
 
     /// Validates `style`, computes its CPU model and uploads it, layer by layer.
-    pub fn prepare(&self, style: &crate::style::Style) -> Result<PreparedScene> {
+    pub fn prepare(&self, style: &crate::render::scene::Scene) -> Result<PreparedScene> {
         PreparedScene::new(&self.gpu, style)
     }
 
@@ -216,7 +216,7 @@ impl Renderer {
             None => FrameTargets::new(&gpu, w, h, self.samples)?,
         };
         let lights = shadowed_lights(&scene.style);
-        let light_settings = crate::style::Shadows {
+        let light_settings = crate::render::scene::Shadows {
             resolution: light_resolution(scene.style.shadows.resolution, settings.light_height),
             ..scene.style.shadows
         };

@@ -1,7 +1,7 @@
 //! Pass: the head mesh with skin shading (`glsl/head/`).
 
 use super::detail::Detail;
-use super::scene::HeadModel;
+use super::head_model::HeadModel;
 use super::targets::{Draw, RasterTargets};
 use crate::error::Result;
 use crate::gpu::{Buffer, Gpu, Pipeline};

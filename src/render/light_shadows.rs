@@ -11,7 +11,7 @@ use super::targets::FrameInputs;
 use super::uniforms::{light_cell_m, FrameUniforms};
 use crate::error::Result;
 use crate::gpu::{Gpu, TexelBuffer};
-use crate::style::{ShadowMode, Shadows, Style};
+use crate::render::scene::{Scene, ShadowMode, Shadows};
 use ash::vk;
 
 /// The shadowed lights' maps, as the shadow mode needs them, and one uniform buffer per
@@ -123,7 +123,7 @@ impl LightShadows {
     }
 
     /// Writes the light passes' uniforms for a frame of `style` with `uniforms`.
-    pub(super) fn write(&mut self, style: &Style, uniforms: &FrameUniforms) {
+    pub(super) fn write(&mut self, style: &Scene, uniforms: &FrameUniforms) {
         for ((pass, resolution, _), b) in self.light_passes().into_iter().zip(&mut self.frames) {
             b.buffer.write(std::slice::from_ref(
                 &uniforms.for_light(style, pass, resolution),

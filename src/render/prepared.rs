@@ -2,18 +2,18 @@
 //! [`PreparedScene::new`] (or [`Renderer::prepare`](super::Renderer::prepare)).
 
 use super::forms::{self, BraidLayer, CoilLayer, Form, ShellLayer, StraightLayer};
+use super::head_model::{self, HeadModel, StraightModel};
 use super::head_pass::{HeadBuffers, CAP_HIDES_MASK};
-use super::scene::{self, HeadModel, StraightModel};
 use crate::error::Result;
 use crate::gpu::Gpu;
-use crate::style::Style;
+use crate::render::scene::Scene;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::Arc;
 
 /// A style made ready for the GPU.
 pub struct PreparedScene {
     /// The style.
-    pub style: Style,
+    pub style: Scene,
     /// Its head model.
     pub head: Arc<HeadModel>,
     pub(super) head_buffers: HeadBuffers,
@@ -37,9 +37,9 @@ fn next_epoch() -> u64 {
 
 impl PreparedScene {
     /// Validates `style`, computes its CPU model and uploads it, layer by layer.
-    pub fn new(gpu: &Gpu, style: &Style) -> Result<PreparedScene> {
+    pub fn new(gpu: &Gpu, style: &Scene) -> Result<PreparedScene> {
         style.validate()?;
-        let head = scene::head_model_for(style)?;
+        let head = head_model::head_model_for(style)?;
         let bald = style.layers.is_empty();
         let (mut layers, mut layer_of) = (Vec::new(), Vec::new());
         // Head vertices under an opaque cap.
@@ -66,7 +66,7 @@ impl PreparedScene {
         // The light maps hold hair only: with none, there is nothing to draw into them or
         // to look up in them.
         if bald {
-            style.shadows.mode = crate::style::ShadowMode::None;
+            style.shadows.mode = crate::render::scene::ShadowMode::None;
         }
         Ok(PreparedScene {
             style,
@@ -160,12 +160,12 @@ impl PreparedScene {
 
 /// The hair mask of every head vertex: the hairline, limited to the union of the layers'
 /// regions, so the scalp takes the hair colour only where some layer grows.
-pub(super) fn scalp_mask(style: &Style, head: &HeadModel) -> Vec<f32> {
-    let fades = |l: &crate::style::HairLayer| match &l.hair {
-        crate::style::Hair::Curly(c) => c.shape.fades(),
+pub(super) fn scalp_mask(style: &Scene, head: &HeadModel) -> Vec<f32> {
+    let fades = |l: &crate::render::scene::HairLayer| match &l.hair {
+        crate::render::scene::Hair::Curly(c) => c.shape.fades(),
         _ => false,
     };
-    let whole = |l: &crate::style::HairLayer| l.region.is_all() && !fades(l);
+    let whole = |l: &crate::render::scene::HairLayer| l.region.is_all() && !fades(l);
     if style.layers.is_empty() || style.layers.iter().any(whole) {
         return head.mask.clone();
     }
@@ -181,7 +181,7 @@ pub(super) fn scalp_mask(style: &Style, head: &HeadModel) -> Vec<f32> {
                     .iter()
                     .map(|l| match &l.hair {
                         // A fade's scalp shows through where its hair is short.
-                        crate::style::Hair::Curly(c) if c.shape.fades() => {
+                        crate::render::scene::Hair::Curly(c) if c.shape.fades() => {
                             l.region.weight(uv)
                                 * crate::model::curly::scalp_cover(c, &head.scalp, uv)
                         }

@@ -10,8 +10,8 @@ use super::uniforms::shadowed_lights;
 use super::uniforms::FrameUniforms;
 use crate::error::Result;
 use crate::gpu::{self, Access, Buffer, Image};
+use crate::render::scene::ShadowMode;
 use crate::shared::STRAND_POINTS;
-use crate::style::ShadowMode;
 use ash::vk;
 use glam::Vec4;
 

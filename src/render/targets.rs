@@ -7,8 +7,8 @@ use crate::error::Result;
 use crate::gpu::{
     self, Access, Binding, Buffer, Gpu, GraphicsDesc, Image, ImageDesc, Specialization, TexelBuffer,
 };
+use crate::render::scene::{IlluminationMode, Look, Scene, ShadowMode, Shadows};
 use crate::shared::MAX_LIGHTS;
-use crate::style::{IlluminationMode, Look, ShadowMode, Shadows, Style};
 use ash::vk;
 
 /// Colour format of every target (linear shading, sRGB storage).
@@ -91,13 +91,13 @@ pub struct RasterKey {
 
 impl RasterKey {
     /// What `style`'s frames are drawn with.
-    pub fn of(style: &Style) -> RasterKey {
+    pub fn of(style: &Scene) -> RasterKey {
         RasterKey::with(&style.shadows, &style.look)
     }
 
     /// The default look's with the default shadows: what a renderer builds first.
     pub fn default_look() -> RasterKey {
-        RasterKey::with(&Shadows::default(), &crate::style::presets::default_look())
+        RasterKey::with(&Shadows::default(), &Look::default())
     }
 
     /// For `look` under `shadows`.

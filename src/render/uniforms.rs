@@ -1,8 +1,8 @@
 //! The frame's uniforms, as the shaders read them, and each light's view of the hair.
 
 use super::camera::Camera;
+use crate::render::scene::Scene;
 use crate::shared::{self, MAX_LIGHTS};
-use crate::style::Style;
 use glam::{Mat4, Vec4};
 
 /// Per-frame uniforms; mirrors `glsl/common/frame.glsl` (std140).
@@ -67,7 +67,7 @@ const _: () = assert!(
 impl FrameUniforms {
     /// Uniforms for `style` seen through `camera` at `width`×`height` with `samples` MSAA.
     pub fn new(
-        style: &Style,
+        style: &Scene,
         camera: &Camera,
         width: u32,
         height: u32,
@@ -125,7 +125,7 @@ impl FrameUniforms {
     /// depth-map pipelines take the same uniforms (they are specialized by SPEC_LIGHT_PASS).
     pub fn for_light(
         &self,
-        style: &Style,
+        style: &Scene,
         (light, pass): (u32, u32),
         resolution: u32,
     ) -> FrameUniforms {
@@ -169,7 +169,7 @@ const LIGHT_CELLS_M: f32 = 2.0 * 2.0 * LIGHT_RADIUS;
 /// Light `i`'s orthographic view of the hair: depth 0..1 spans the sphere of LIGHT_RADIUS
 /// around the head, so the K slices lie between the hair's near and far bounds. Returns
 /// the matrix, an eye point on the light side, and its distance.
-pub fn light_space(style: &Style, i: usize) -> (Mat4, glam::Vec3, f32) {
+pub fn light_space(style: &Scene, i: usize) -> (Mat4, glam::Vec3, f32) {
     let centre = glam::Vec3::new(0.0, -0.07, -0.01) * style.head.scale;
     let to_light = style.look.lights.get(i).map_or(glam::Vec3::Y, |l| {
         if l.point {
@@ -191,11 +191,11 @@ pub fn light_space(style: &Style, i: usize) -> (Mat4, glam::Vec3, f32) {
 }
 
 /// How many of `style`'s lights cast hair shadows: the first `shadows.lights` of them.
-pub fn shadowed_lights(style: &Style) -> u32 {
+pub fn shadowed_lights(style: &Scene) -> u32 {
     shadowed_of(&style.shadows, style.look.lights.len())
 }
 
 /// How many of `lights` lights cast hair shadows under `shadows`.
-pub fn shadowed_of(shadows: &crate::style::Shadows, lights: usize) -> u32 {
+pub fn shadowed_of(shadows: &crate::render::scene::Shadows, lights: usize) -> u32 {
     shadows.lights.min(lights as u32).clamp(1, MAX_LIGHTS)
 }

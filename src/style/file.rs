@@ -1,9 +1,11 @@
 //! Hairstyle files (TOML): every key optional, laid over a preset (`base`, default
 //! "straight"). Errors name the file, line, column and key, and say what is allowed.
 
-use super::{presets, Hair, HairLayer, IlluminationMode, Light, PointMove, Region, Style};
+use super::presets;
 use crate::error::{Error, Result};
 use crate::model::heads::HeadChoice;
+use crate::render::scene::table::BoundTable;
+use crate::render::scene::{Hair, HairLayer, IlluminationMode, Light, PointMove, Region, Scene};
 use crate::shading::melanin_color;
 use glam::Vec3;
 use std::path::Path;
@@ -25,21 +27,13 @@ pub fn named_hair_color(name: &str) -> Option<(Vec3, Vec3)> {
 
 /// The value of a mode enum named as on the command line (`kajiya-kay`, `shadow-map`),
 /// or an error for `key` that lists the names allowed.
-fn enum_value<T: super::names::Named>(key: &str, name: &str) -> Result<T> {
+fn enum_value<T: crate::model::names::Named>(key: &str, name: &str) -> Result<T> {
     T::from_name(name).ok_or_else(|| {
         Error::Input(format!(
             "{key}: '{name}' is not allowed; use one of {}",
             T::names()
         ))
     })
-}
-
-/// `dst.key = src.key.unwrap_or(dst.key)` for each key: what the file sets, over what the
-/// base had, where the table and the style name the key alike.
-macro_rules! lay_over {
-    ($dst:ident, $src:ident; $($key:ident),*) => {
-        $($dst.$key = $src.$key.unwrap_or($dst.$key);)*
-    };
 }
 
 fn rgb(v: [f32; 3]) -> Vec3 {
@@ -49,9 +43,9 @@ fn rgb(v: [f32; 3]) -> Vec3 {
 impl StyleFile {
     /// Lays the file over its base preset. Also gives, per layer, the key path of the
     /// table that set it (`straight`, `layer[2].braids`), for error messages.
-    fn apply(mut self) -> Result<(Style, Vec<Option<String>>)> {
+    fn apply(mut self) -> Result<(Scene, Vec<Option<String>>)> {
         let base = self.base.as_deref().unwrap_or("straight");
-        let mut style = presets::preset(base).map_err(|e| Error::Input(format!("base: {e}")))?;
+        let mut style = super::preset(base).map_err(|e| Error::Input(format!("base: {e}")))?;
         if let Some(n) = self.name.take() {
             style.name = n;
         }
@@ -100,8 +94,8 @@ impl StyleFile {
 }
 
 /// Lays `[color]` over the base's colours.
-fn apply_color(c: ColorTable, look: &mut super::Look) -> Result<()> {
-    match c.hair {
+fn apply_color(mut c: ColorTable, look: &mut crate::render::scene::Look) -> Result<()> {
+    match c.hair.take() {
         Some(HairColor::Named(n)) => {
             let (a, s) = named_hair_color(&n).ok_or_else(|| {
                 Error::Input(format!(
@@ -118,7 +112,7 @@ fn apply_color(c: ColorTable, look: &mut super::Look) -> Result<()> {
             pheomelanin,
         }) => {
             for (what, c) in [("eumelanin", eumelanin), ("pheomelanin", pheomelanin)] {
-                super::keys::MELANIN.check(&format!("color.hair.{what}"), c)?;
+                crate::render::scene::keys::MELANIN.check(&format!("color.hair.{what}"), c)?;
             }
             let (a, s) = melanin_color(eumelanin, pheomelanin);
             look.hair_color = a.as_vec3();
@@ -126,13 +120,18 @@ fn apply_color(c: ColorTable, look: &mut super::Look) -> Result<()> {
         }
         None => {}
     }
-    look.spec_color = c.specular.map_or(look.spec_color, rgb);
-    match c.skin {
+    c.lay_over(look);
+    match c.skin.take() {
         Some(SkinColor::Rgb(v)) => look.skin_color = rgb(v),
         Some(SkinColor::Named(n)) => {
-            let tone = super::keys::SKIN_TONES.iter().find(|(t, _)| *t == n);
+            let tone = crate::render::scene::keys::SKIN_TONES
+                .iter()
+                .find(|(t, _)| *t == n);
             let Some((_, v)) = tone else {
-                let names: Vec<&str> = super::keys::SKIN_TONES.iter().map(|t| t.0).collect();
+                let names: Vec<&str> = crate::render::scene::keys::SKIN_TONES
+                    .iter()
+                    .map(|t| t.0)
+                    .collect();
                 return Err(Error::Input(format!(
                     "color.skin: '{n}' is not a skin tone; use one of {}, or [r, g, b]",
                     names.join(", ")
@@ -142,26 +141,12 @@ fn apply_color(c: ColorTable, look: &mut super::Look) -> Result<()> {
         }
         None => {}
     }
-    look.background = c.background.map_or(look.background, rgb);
-    look.scalp_tint = c.scalp_tint.unwrap_or(look.scalp_tint);
     Ok(())
 }
 
-/// The head mesh of a built-in head: `None` for the procedural one.
-pub(super) fn builtin_head(choice: HeadChoice) -> Option<crate::model::obj_head::HeadMesh> {
-    choice.obj()?;
-    Some(crate::model::obj_head::HeadMesh {
-        obj: crate::model::obj_head::ObjSource::Builtin(choice),
-        mask: None,
-        scale: 1.0,
-        offset: Vec3::ZERO,
-        z_up: false,
-    })
-}
-
 /// Lays `[head]` over the base's head.
-fn apply_head(h: HeadTable, style: &mut Style) -> Result<()> {
-    style.head.scale = h.scale.unwrap_or(style.head.scale);
+fn apply_head(h: HeadTable, style: &mut Scene) -> Result<()> {
+    h.lay_over(&mut style.head);
     let others = h.scalp_mask.is_some()
         || h.obj_scale.is_some()
         || h.obj_offset_mm.is_some()
@@ -213,19 +198,16 @@ fn apply_head(h: HeadTable, style: &mut Style) -> Result<()> {
 }
 
 /// Lays the camera, illumination, colours, ambient, lights and shadows over the base's.
-fn apply_view(f: &mut StyleFile, style: &mut Style) -> Result<()> {
+fn apply_view(f: &mut StyleFile, style: &mut Scene) -> Result<()> {
     if let Some(c) = f.camera.take() {
-        let cam = &mut style.camera;
-        lay_over!(cam, c; yaw, pitch, distance, fov);
-        cam.target = c.target.map_or(cam.target, rgb);
+        c.lay_over(&mut style.camera);
     }
     let look = &mut style.look;
-    if let Some(i) = f.illumination.take() {
-        if let Some(m) = i.mode {
+    if let Some(mut i) = f.illumination.take() {
+        if let Some(m) = i.mode.take() {
             look.mode = enum_value::<IlluminationMode>("illumination.mode", &m)?;
         }
-        let m = &mut look.illumination;
-        lay_over!(m, i; ka, kd, ks, n, k, rho_reflect, rho_transmit, multiple);
+        i.lay_over(&mut look.illumination);
     }
     if let Some(c) = f.color.take() {
         apply_color(c, look)?;
@@ -247,20 +229,22 @@ fn apply_view(f: &mut StyleFile, style: &mut Style) -> Result<()> {
                         )))
                     }
                 };
-                Ok(Light {
+                let mut light = Light {
                     direction: rgb(l.direction),
                     point,
-                    color: l.color.map_or(Vec3::ONE, rgb),
-                })
+                    color: Vec3::ONE,
+                };
+                l.lay_over(&mut light);
+                Ok(light)
             })
             .collect::<Result<_>>()?;
     }
-    if let Some(t) = f.shadows.take() {
+    if let Some(mut t) = f.shadows.take() {
         let s = &mut style.shadows;
-        if let Some(m) = t.mode {
-            s.mode = enum_value::<super::ShadowMode>("shadows.mode", &m)?;
+        if let Some(m) = t.mode.take() {
+            s.mode = enum_value::<crate::render::scene::ShadowMode>("shadows.mode", &m)?;
         }
-        lay_over!(s, t; slices, resolution, sigma, deep_layer_mm, lights);
+        t.lay_over(s);
     }
     Ok(())
 }
@@ -312,7 +296,7 @@ fn layer_from(k: usize, l: LayerTable) -> Result<(HairLayer, String)> {
 /// Lays a top-level `[straight]`, `[curly]` or `[braids]` table over the first layer of its
 /// form, or adds a whole-scalp layer when the base has none.
 fn set_top(
-    style: &mut Style,
+    style: &mut Scene,
     paths: &mut Vec<Option<String>>,
     form: &str,
     region: Option<RegionTable>,
@@ -338,7 +322,7 @@ fn set_top(
 }
 
 /// Imported strands from their table; `p` is the table's key path.
-fn imported_from(t: ImportedTable, p: &str) -> Result<super::ImportedHair> {
+fn imported_from(t: ImportedTable, p: &str) -> Result<crate::render::scene::ImportedHair> {
     let file = t
         .file
         .ok_or_else(|| Error::Input(format!("{p}.file: give the path of a .hair file")))?;
@@ -351,7 +335,7 @@ fn imported_from(t: ImportedTable, p: &str) -> Result<super::ImportedHair> {
             )))
         }
     };
-    Ok(super::ImportedHair {
+    Ok(crate::render::scene::ImportedHair {
         file: file.into(),
         scale: t.scale.unwrap_or(0.01),
         z_up,
@@ -362,16 +346,16 @@ fn imported_from(t: ImportedTable, p: &str) -> Result<super::ImportedHair> {
 }
 
 /// A region from its table, over `base`.
-fn region_from(t: RegionTable, base: Region) -> Region {
-    Region {
-        u: t.u.unwrap_or(base.u),
-        v: t.v.unwrap_or(base.v),
-        feather: t.feather.unwrap_or(base.feather),
-    }
+fn region_from(t: RegionTable, mut base: Region) -> Region {
+    t.lay_over(&mut base);
+    base
 }
 
 /// Straight hair from its table, over `base` (or the straight preset's hair).
-fn straight_from(t: StraightTable, base: Option<super::StraightHair>) -> super::StraightHair {
+fn straight_from(
+    t: StraightTable,
+    base: Option<crate::render::scene::StraightHair>,
+) -> crate::render::scene::StraightHair {
     let mut hair = base.unwrap_or_else(presets::straight_hair);
     let hair = &mut hair;
     let comb = &mut hair.comb;
@@ -476,13 +460,13 @@ fn curly_from(
 // Long: the `[braids]` keys one after another, each a line or two.
 fn braids_from(
     t: BraidsTable,
-    base: Option<super::BraidHair>,
+    base: Option<crate::render::scene::BraidHair>,
     p: &str,
-) -> Result<super::BraidHair> {
+) -> Result<crate::render::scene::BraidHair> {
     use crate::model::braids::{
         Cornrows, CurveParams, EndStyle, Gather, GatherKind, Hanging, Knots, Layout, RowPattern,
     };
-    let mut b = base.unwrap_or(super::BraidHair {
+    let mut b = base.unwrap_or(crate::render::scene::BraidHair {
         layout: Layout::Hanging(Hanging::default()),
         curve: CurveParams::braid(0.01),
         cap: true,
@@ -661,12 +645,12 @@ fn accessory_from(a: AccessoryTable, p: &str) -> Result<crate::model::accessorie
 }
 
 /// Parses and validates a style from TOML text; `origin` names it in messages.
-pub fn parse(text: &str, origin: &str) -> Result<Style> {
+pub fn parse(text: &str, origin: &str) -> Result<Scene> {
     parse_named(text, origin).map(|(style, _)| style)
 }
 
 /// [`parse`], and whether the file has a `name` key.
-fn parse_named(text: &str, origin: &str) -> Result<(Style, bool)> {
+fn parse_named(text: &str, origin: &str) -> Result<(Scene, bool)> {
     let file: StyleFile = toml::from_str(text).map_err(|e| {
         let message = e.message().to_string();
         let place = e
@@ -701,7 +685,7 @@ fn parse_named(text: &str, origin: &str) -> Result<(Style, bool)> {
 }
 
 /// Reads, parses and validates a style file.
-pub fn load(path: &Path) -> Result<Style> {
+pub fn load(path: &Path) -> Result<Scene> {
     let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
         action: "read",
         path: path.to_path_buf(),

@@ -1,14 +1,11 @@
 //! Built-in hairstyles: style files under `styles/presets/`, built into the binary, over
 //! the `bald` base defined here (the defaults every style file starts from).
 
-use super::{IlluminationMode, Light, Look, StraightHair, Style};
-use crate::error::{Error, Result};
 use crate::model::control_hairs::CombParams;
 use crate::model::head::Head;
 use crate::model::heads::HeadChoice;
 use crate::render::camera::Camera;
-use crate::shading::Illumination;
-use glam::Vec3;
+use crate::render::scene::{Look, Scene, StraightHair};
 
 /// One built-in hairstyle.
 #[derive(Debug, Clone, Copy)]
@@ -225,37 +222,6 @@ pub const PRESETS: &[Preset] = &[
     ),
 ];
 
-/// The default look: black hair, white highlights, deep brown skin, three lights.
-pub fn default_look() -> Look {
-    Look {
-        hair_color: Vec3::new(0.020, 0.013, 0.010),
-        spec_color: Vec3::new(1.0, 1.0, 1.0),
-        skin_color: Vec3::new(0.12, 0.062, 0.036),
-        background: Vec3::new(0.50, 0.52, 0.56),
-        illumination: Illumination::default(),
-        mode: IlluminationMode::Hair,
-        lights: vec![
-            Light {
-                direction: Vec3::new(0.55, 0.75, 0.65),
-                point: false,
-                color: Vec3::splat(2.4),
-            },
-            Light {
-                direction: Vec3::new(-0.7, 0.25, 0.4),
-                point: false,
-                color: Vec3::new(0.45, 0.5, 0.6),
-            },
-            Light {
-                direction: Vec3::new(-0.2, 0.5, -1.0),
-                point: false,
-                color: Vec3::splat(0.5),
-            },
-        ],
-        ambient: Vec3::splat(0.35),
-        scalp_tint: 1.0,
-    }
-}
-
 /// The paper's straightened style.
 pub fn straight_hair() -> StraightHair {
     StraightHair {
@@ -273,33 +239,18 @@ pub fn straight_hair() -> StraightHair {
 
 /// The `bald` base: the default head (a built-in bust), camera, look and shadows, and no
 /// hair (so no scalp tint where hair would grow).
-pub fn bald() -> Style {
-    Style {
+pub fn bald() -> Scene {
+    Scene {
         name: "bald".to_string(),
         head: Head::default(),
-        head_mesh: super::file::builtin_head(HeadChoice::default()),
+        head_mesh: crate::model::obj_head::HeadMesh::builtin(HeadChoice::default()),
         camera: Camera::default(),
         look: Look {
             scalp_tint: 0.0,
-            ..default_look()
+            ..Look::default()
         },
         layers: Vec::new(),
         shadows: Default::default(),
         seed: 1,
     }
-}
-
-/// Looks up a preset by name; the error lists them all.
-pub fn preset(name: &str) -> Result<Style> {
-    let Some(p) = PRESETS.iter().find(|p| p.name == name) else {
-        let names: Vec<&str> = PRESETS.iter().map(|p| p.name).collect();
-        return Err(Error::Input(format!(
-            "unknown style '{name}'; the presets are: {}",
-            names.join(", ")
-        )));
-    };
-    if p.source.is_empty() {
-        return Ok(bald());
-    }
-    super::file::parse(p.source, &format!("styles/presets/{name}.toml"))
 }

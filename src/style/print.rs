@@ -6,11 +6,12 @@ use super::file::{
     BraidsTable, CameraTable, ColorTable, ControlTable, CurlyTable, HairColor, HeadTable,
     IlluminationTable, LightTable, MoveTable, ShadowsTable, StraightTable, StyleFile,
 };
-use super::{BraidHair, Hair, StraightHair, Style};
 use crate::model::braids::{CurveKind, EndStyle, GatherKind, Layout, RowPattern};
 use crate::model::curly::CurlyParams;
+use crate::model::names::Named as _;
 use crate::model::obj_head::ObjSource;
-use crate::style::names::Named as _;
+use crate::render::scene::table::{filled, BoundTable};
+use crate::render::scene::{BraidHair, Hair, Scene, StraightHair};
 use glam::Vec3;
 
 /// The f32 that, divided by `scale` as the parser does, gives `v` back exactly (a value in
@@ -41,16 +42,14 @@ fn arr(v: Vec3) -> [f32; 3] {
 }
 
 /// The names the file uses for an enum value (the command line's names).
-fn name_of<T: super::names::Named>(v: T) -> Option<String> {
+fn name_of<T: crate::model::names::Named>(v: T) -> Option<String> {
     Some(v.name().to_string())
 }
 
 /// The tables that describe `style` completely, over the `bald` base.
 // Long: one table of the file after another, each a few lines.
-pub fn to_file(style: &Style) -> StyleFile {
+pub fn to_file(style: &Scene) -> StyleFile {
     let look = &style.look;
-    let m = &look.illumination;
-    let c = &style.camera;
     // An OBJ head from a file is written out with its placement; a built-in one by name.
     let file_head = style.head_mesh.as_ref().and_then(|m| match &m.obj {
         ObjSource::File(path) => Some((m, path)),
@@ -74,63 +73,54 @@ pub fn to_file(style: &Style) -> StyleFile {
             obj_offset_mm: file_head.map(|(m, _)| m.offset.to_array().map(|v| scaled(v, 1000.0))),
             obj_up: file_head.map(|(m, _)| if m.z_up { "z" } else { "y" }.to_string()),
         }),
-        camera: Some(CameraTable {
-            yaw: Some(c.yaw),
-            pitch: Some(c.pitch),
-            distance: Some(c.distance),
-            fov: Some(c.fov),
-            target: Some(arr(c.target)),
-        }),
-        illumination: Some(IlluminationTable {
-            mode: name_of(look.mode),
-            ka: Some(m.ka),
-            kd: Some(m.kd),
-            ks: Some(m.ks),
-            n: Some(m.n),
-            k: Some(m.k),
-            rho_reflect: Some(m.rho_reflect),
-            rho_transmit: Some(m.rho_transmit),
-            multiple: Some(m.multiple),
-        }),
-        color: Some(ColorTable {
-            hair: Some(HairColor::Rgb(arr(look.hair_color))),
-            specular: Some(arr(look.spec_color)),
-            skin: Some(SkinColor::Rgb(arr(look.skin_color))),
-            background: Some(arr(look.background)),
-            scalp_tint: Some(look.scalp_tint),
-        }),
+        camera: Some(filled(CameraTable::default(), &style.camera)),
+        illumination: Some(filled(
+            IlluminationTable {
+                mode: name_of(look.mode),
+                ..Default::default()
+            },
+            &look.illumination,
+        )),
+        color: Some(filled(
+            ColorTable {
+                hair: Some(HairColor::Rgb(arr(look.hair_color))),
+                skin: Some(SkinColor::Rgb(arr(look.skin_color))),
+                ..Default::default()
+            },
+            look,
+        )),
         ambient: Some(arr(look.ambient)),
         lights: Some(
             look.lights
                 .iter()
-                .map(|l| LightTable {
-                    kind: Some(if l.point { "point" } else { "directional" }.into()),
-                    direction: arr(l.direction),
-                    color: Some(arr(l.color)),
+                .map(|l| {
+                    let mut t = LightTable {
+                        kind: Some(if l.point { "point" } else { "directional" }.into()),
+                        direction: arr(l.direction),
+                        color: None,
+                    };
+                    t.fill(l);
+                    t
                 })
                 .collect(),
         ),
         straight: None,
         curly: None,
         braids: None,
-        shadows: Some(ShadowsTable {
-            mode: name_of(style.shadows.mode),
-            slices: Some(style.shadows.slices),
-            resolution: Some(style.shadows.resolution),
-            sigma: Some(style.shadows.sigma),
-            deep_layer_mm: Some(style.shadows.deep_layer_mm),
-            lights: Some(style.shadows.lights),
-        }),
+        shadows: Some(filled(
+            ShadowsTable {
+                mode: name_of(style.shadows.mode),
+                ..Default::default()
+            },
+            &style.shadows,
+        )),
         layer: Some(
             style
                 .layers
                 .iter()
                 .map(|l| {
-                    let region = (!l.region.is_all()).then_some(RegionTable {
-                        u: Some(l.region.u),
-                        v: Some(l.region.v),
-                        feather: Some(l.region.feather),
-                    });
+                    let region =
+                        (!l.region.is_all()).then(|| filled(RegionTable::default(), &l.region));
                     let mut t = LayerTable {
                         name: Some(l.name.clone()),
                         ..LayerTable::default()
@@ -346,7 +336,7 @@ fn tidy(v: &mut toml::Value) {
 }
 
 /// `style` as the text of a style file that parses back to it.
-pub fn to_toml(style: &Style) -> String {
+pub fn to_toml(style: &Scene) -> String {
     let mut value = toml::Value::try_from(to_file(style)).expect("style tables serialize");
     tidy(&mut value);
     let body = toml::to_string(&value).expect("a TOML table prints");

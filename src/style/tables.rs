@@ -3,18 +3,18 @@
 
 use serde::{Deserialize, Serialize};
 
-pub use super::keys::braids::{AccessoryTable, BraidsTable};
-pub use super::keys::camera::CameraTable;
-pub use super::keys::color::ColorTable;
-pub use super::keys::curly::CurlyTable;
-pub use super::keys::head::HeadTable;
-pub use super::keys::illumination::IlluminationTable;
-pub use super::keys::imported::ImportedTable;
-pub use super::keys::lights::LightTable;
-pub use super::keys::region::RegionTable;
-pub use super::keys::shadows::ShadowsTable;
-pub use super::keys::straight::{ControlTable, MoveTable, StraightTable};
-pub use super::keys::{HairColor, SkinColor};
+pub use crate::render::scene::keys::braids::{AccessoryTable, BraidsTable};
+pub use crate::render::scene::keys::camera::CameraTable;
+pub use crate::render::scene::keys::color::ColorTable;
+pub use crate::render::scene::keys::curly::CurlyTable;
+pub use crate::render::scene::keys::head::HeadTable;
+pub use crate::render::scene::keys::illumination::IlluminationTable;
+pub use crate::render::scene::keys::imported::ImportedTable;
+pub use crate::render::scene::keys::lights::LightTable;
+pub use crate::render::scene::keys::region::RegionTable;
+pub use crate::render::scene::keys::shadows::ShadowsTable;
+pub use crate::render::scene::keys::straight::{ControlTable, MoveTable, StraightTable};
+pub use crate::render::scene::keys::{HairColor, SkinColor};
 
 /// The file's top level.
 #[derive(Debug, Default, Deserialize, Serialize)]

@@ -1,7 +1,7 @@
 //! The command line's compound values, parsed into style types. Errors are text for the
 //! argument parser to print beside the flag's name.
 
-use super::{Light, PointMove};
+use crate::render::scene::{Light, PointMove};
 use glam::Vec3;
 
 /// `x,y,z`: three finite numbers (`--light-dir`, `--ambient`, colours).

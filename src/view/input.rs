@@ -2,7 +2,8 @@
 
 use super::{App, CONTROLS};
 use crate::model::curly::ShellShading;
-use crate::style::{presets, IlluminationMode, ShadowMode};
+use crate::render::scene::{IlluminationMode, ShadowMode};
+use crate::style::presets;
 use glam::{Mat3, Vec3};
 use winit::event::MouseButton;
 use winit::event_loop::ActiveEventLoop;

@@ -11,8 +11,9 @@ mod watch;
 use crate::error::{Error, Result};
 use crate::gpu::{Gpu, GpuOptions, GpuShared};
 use crate::model::curly::ShellShading;
+use crate::render::scene::{IlluminationMode, Scene, ShadowMode};
 use crate::render::{Camera, PreparedScene, RenderSettings, Renderer};
-use crate::style::{presets, IlluminationMode, ShadowMode, Style};
+use crate::style::{self, presets};
 use ash::vk;
 use glam::Vec3;
 use present::{Presented, Presenter};
@@ -160,8 +161,8 @@ struct App {
     /// Scripted frames done: the view rests and refines for the screenshot, since this.
     settling: Option<Instant>,
     /// The style as loaded, the one shown (with layers and tweaks), and its GPU scene.
-    base: Style,
-    shown: Option<(Style, PreparedScene)>,
+    base: Scene,
+    shown: Option<(Scene, PreparedScene)>,
     preset_index: usize,
     layers: Layers,
     tweaks: Tweaks,
@@ -193,10 +194,10 @@ struct Stats {
     level: usize,
 }
 
-fn load_style(options: &ViewOptions, preset_index: usize) -> Result<Style> {
+fn load_style(options: &ViewOptions, preset_index: usize) -> Result<Scene> {
     let mut style = match &options.style_file {
         Some(f) if preset_index == usize::MAX => crate::style::file::load(f),
-        _ => presets::preset(presets::PRESETS[preset_index % presets::PRESETS.len()].name),
+        _ => style::preset(presets::PRESETS[preset_index % presets::PRESETS.len()].name),
     }?;
     if let Some(h) = options.head {
         style.set_head(h);
@@ -264,7 +265,7 @@ impl App {
     }
 
     /// The style with the layer switches and tweaks applied.
-    fn effective_style(&self) -> Style {
+    fn effective_style(&self) -> Scene {
         let mut s = self.base.clone();
         let t = &self.tweaks;
         let mut index = 0;
@@ -279,7 +280,7 @@ impl App {
             s.shadows.mode = m;
         }
         for c in s.layers.iter_mut().filter_map(|l| match &mut l.hair {
-            crate::style::Hair::Curly(c) => Some(c),
+            crate::render::scene::Hair::Curly(c) => Some(c),
             _ => None,
         }) {
             if let Some(sh) = t.shell_shading {

@@ -2,8 +2,8 @@
 #![allow(dead_code)]
 
 use afrohair::gpu::{Gpu, GpuOptions, GpuShared};
+use afrohair::render::scene::Scene;
 use afrohair::render::{Camera, RenderSettings, Renderer};
-use afrohair::style::Style;
 use std::path::PathBuf;
 
 /// Stops the whole test binary, with one message, where there is no Vulkan loader, no
@@ -49,7 +49,7 @@ pub fn assert_clean(gpu: &Gpu) {
 /// Renders `style` at `w`×`h` from `camera` (style camera when None).
 pub fn render(
     gpu: &Gpu,
-    style: &Style,
+    style: &Scene,
     w: u32,
     h: u32,
     camera: Option<Camera>,

@@ -9,11 +9,11 @@ use crate::render::accessory_pass::AccessoryBuffers;
 use crate::render::braid_extrude::{BraidBuffers, ALL_SETS};
 use crate::render::braid_pass::{CapBuffers, CapLayout};
 use crate::render::braid_splat::Splat;
+use crate::render::head_model::HeadModel;
 use crate::render::osm_pass::LightTarget;
 use crate::render::pipelines::ComputePasses;
-use crate::render::scene::HeadModel;
+use crate::render::scene::{BraidHair, Scene};
 use crate::render::strand_pass::StrandGeometry;
-use crate::style::{BraidHair, Style};
 use ash::vk;
 use std::sync::atomic::{AtomicU32, Ordering};
 
@@ -186,7 +186,7 @@ impl Form for BraidLayer {
         let light = (target, pass.pixel_m);
         braids.record_osm(pass.draw(), &self.buffers, light, splatted);
     }
-    fn draw(&self, pass: &Pass, _style: &Style) {
+    fn draw(&self, pass: &Pass, _style: &Scene) {
         if pass.detail.lod < super::NO_STRAYS_LOD {
             let strays = self.strays.as_ref().map(Strays::strands);
             super::draw_strands(pass, strays, StrandGeometry::Ribbons);

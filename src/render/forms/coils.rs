@@ -8,8 +8,8 @@ use crate::model::curly::CurlyParams;
 use crate::model::scalp::Scalp;
 use crate::render::coil_expand::CoilStrands;
 use crate::render::pipelines::ComputePasses;
+use crate::render::scene::Scene;
 use crate::render::strand_pass::{StrandGeometry, Strands};
-use crate::style::Style;
 use ash::vk;
 
 /// A curly layer as coiled strands, and their width.
@@ -40,7 +40,7 @@ impl Form for CoilLayer {
         let c = &self.coils;
         Some(Strands::every_point(&c.strands, c.count, self.width))
     }
-    fn draw(&self, pass: &Pass, _style: &Style) {
+    fn draw(&self, pass: &Pass, _style: &Scene) {
         // Coils are always ribbons: too fine for tubes.
         super::draw_strands(pass, self.strands(), StrandGeometry::Ribbons);
     }

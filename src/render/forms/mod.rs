@@ -20,15 +20,15 @@ pub use strays::Strays;
 
 use super::braid_splat::Splat;
 use super::detail::Detail;
+use super::head_model::HeadModel;
 use super::osm_pass::LightTarget;
 use super::pipelines::{ComputePasses, Pipelines};
-use super::scene::HeadModel;
 use super::strand_pass::{StrandGeometry, Strands};
 use super::targets::{Draw, FrameInputs};
 use crate::error::Result;
 use crate::gpu::Gpu;
 use crate::model::scalp::Scalp;
-use crate::style::{Hair, HairLayer, IlluminationMode, Style};
+use crate::render::scene::{Hair, HairLayer, IlluminationMode, Scene};
 use ash::vk;
 use std::any::Any;
 
@@ -155,7 +155,7 @@ pub trait Form: Any + Send + Sync {
     }
     /// Draws it from the camera, lit, for `style`: strands as tubes for Lambert/Phong
     /// (Fig. 6a) at full detail, else as ribbons.
-    fn draw(&self, pass: &Pass, style: &Style) {
+    fn draw(&self, pass: &Pass, style: &Scene) {
         // Tubes cost TUBE_SIDES ribbons each: below full detail, ribbons stand in.
         let geometry = match style.look.mode {
             IlluminationMode::LambertPhong if pass.detail == Detail::FULL => StrandGeometry::Tubes,
@@ -252,7 +252,7 @@ fn strand_bytes(count: u32) -> u64 {
 pub fn prepare(
     gpu: &Gpu,
     layer: &HairLayer,
-    style: &Style,
+    style: &Scene,
     head: &HeadModel,
     scalp: &Scalp,
 ) -> Result<Option<Box<dyn Form>>> {

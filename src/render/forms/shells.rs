@@ -11,10 +11,10 @@ use crate::model::scalp::Scalp;
 use crate::render::detail::Detail;
 use crate::render::osm_pass::LightTarget;
 use crate::render::pipelines::ComputePasses;
+use crate::render::scene::Scene;
 use crate::render::shell_gen::ShellTextures;
 use crate::render::shell_pass::ShellBuffers;
 use crate::render::strand_pass::{StrandGeometry, Strands};
-use crate::style::Style;
 use ash::vk;
 
 /// A curly layer as shells: the mesh and its maps, and the stray coils of its frizz halo.
@@ -62,7 +62,7 @@ impl Form for ShellLayer {
         let shells = &pass.p.raster.shells;
         shells.record_osm(pass.draw(), &self.buffers, &self.textures, target);
     }
-    fn draw(&self, pass: &Pass, _style: &Style) {
+    fn draw(&self, pass: &Pass, _style: &Scene) {
         // The strays first: they are opaque, and the shells blend over them.
         if pass.detail.lod < super::NO_STRAYS_LOD {
             super::draw_strands(pass, self.strays(), StrandGeometry::Ribbons);

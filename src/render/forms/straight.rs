@@ -5,11 +5,11 @@ use super::{strand_bytes, Form};
 use crate::error::Result;
 use crate::gpu::Gpu;
 use crate::model::scalp::Scalp;
+use crate::render::head_model::{self, HeadModel, StraightModel};
 use crate::render::pipelines::ComputePasses;
-use crate::render::scene::{self, HeadModel, StraightModel};
+use crate::render::scene::StraightHair;
 use crate::render::strand_expand::StrandBuffers;
 use crate::render::strand_pass::Strands;
-use crate::style::StraightHair;
 use ash::vk;
 
 /// A straight layer: its control hairs, its expansion buffers and its strands' width.
@@ -33,7 +33,7 @@ impl StraightLayer {
         head: &HeadModel,
         scalp: &Scalp,
     ) -> Result<Option<StraightLayer>> {
-        let Some(model) = scene::straight_model(h, seed, &*head.body, scalp) else {
+        let Some(model) = head_model::straight_model(h, seed, &*head.body, scalp) else {
             return Ok(None);
         };
         let buffers = StrandBuffers::new(gpu, &model.inputs, scalp)?;

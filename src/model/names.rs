@@ -1,9 +1,8 @@
 //! Enums named in style files and on the command line, with one table of names per enum,
 //! so the file parser, the printer and the CLI's `--help` read the same names.
 
-use super::{IlluminationMode, ShadowMode};
-use crate::model::curly::{CurlyShape, ShellShading};
-use crate::model::heads::HeadChoice;
+use super::curly::{CurlyShape, ShellShading};
+use super::heads::HeadChoice;
 
 /// An enum whose values have names (`kajiya-kay`, `shadow-map`).
 pub trait Named: Copy + PartialEq + 'static {
@@ -34,27 +33,16 @@ pub trait Named: Copy + PartialEq + 'static {
 macro_rules! named {
     ($($ty:ident { $($name:literal => $value:ident: $help:literal;)* })*) => {
         $(
-            impl Named for $ty {
+            impl $crate::model::names::Named for $ty {
                 const ALL: &'static [(&'static str, Self, &'static str)] =
                     &[$(($name, Self::$value, $help)),*];
             }
         )*
     };
 }
+pub(crate) use named;
 
 named! {
-    IlluminationMode {
-        "hair" => Hair: "the paper's combined model (§4), the default";
-        "kajiya-kay" => KajiyaKay: "the original Kajiya-Kay model, eq. (1)";
-        "lambert-phong" => LambertPhong: "Lambert/Phong on tubes (Fig. 6a)";
-        "unlit" => Unlit: "flat colour, no lighting";
-    }
-    ShadowMode {
-        "osm" => Osm: "opacity shadow maps (Kim & Neumann 2001)";
-        "shadow-map" => ShadowMap: "a classic 2048² depth shadow map with 3×3 PCF, as the paper used";
-        "deep-opacity" => DeepOpacity: "deep opacity maps (Yuksel & Keyser 2008)";
-        "none" => None: "no hair shadows";
-    }
     ShellShading {
         "unlit" => Unlit: "flat colour (Fig. 7a)";
         "self-shadow" => SelfShadow: "lower layers darkened, no lighting (Fig. 7b)";

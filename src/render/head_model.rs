@@ -6,7 +6,7 @@ use crate::model::head::{Head, Mesh};
 use crate::model::head_lod::{head_lods, HeadLod};
 use crate::model::scalp::Scalp;
 use crate::model::strands::{ExpandInputs, ExpandParams, StrandEdit};
-use crate::style::StraightHair;
+use crate::render::scene::StraightHair;
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 
@@ -68,7 +68,7 @@ pub fn head_model(head: Head) -> Arc<HeadModel> {
 
 /// The head model of `style`: the built-in head, or its OBJ mesh with a scalp map
 /// rasterized from it (cached by file and placement).
-pub fn head_model_for(style: &crate::style::Style) -> crate::error::Result<Arc<HeadModel>> {
+pub fn head_model_for(style: &crate::render::scene::Scene) -> crate::error::Result<Arc<HeadModel>> {
     let Some(m) = &style.head_mesh else {
         return Ok(head_model(style.head));
     };

@@ -1,158 +1,22 @@
-//! The tables of a style file and their keys, each written once: serde reads and writes
-//! the tables (`style/file.rs` lays them over a preset, `style/print.rs` fills them), and
-//! every numeric key carries its meaning and the values it allows. Validation checks
-//! against those ranges, `render --help` quotes them, and docs/STYLE_FORMAT.md's "meaning"
-//! and "allowed" columns are generated from them (`tests/style_format.rs` fails when the
-//! document and this table disagree, and rewrites it with `AFROHAIR_BLESS=1`).
+//! The tables of a style file and their keys, each written once (see [`super::table`]):
+//! serde reads and writes the tables (`style/file.rs` lays them over a preset,
+//! `style/print.rs` fills them), and every numeric key carries its meaning and the values
+//! it allows. Validation checks against those ranges, `render --help` quotes them, and
+//! docs/STYLE_FORMAT.md's "meaning" and "allowed" columns are generated from them
+//! (`tests/style_format.rs` fails when the document and this table disagree, and rewrites
+//! it with `AFROHAIR_BLESS=1`).
 //!
-//! A numeric key's constant is named as the key is spelled (`keys::curly::height_mm`).
+//! A numeric key's constant is named as the key is spelled (`keys::camera::pitch`).
 
-use crate::error::{Error, Result};
-use std::fmt::Display;
-
-pub use region::RegionTable;
-
-/// A numeric key of a style table.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Key {
-    /// The key as written in a style file.
-    pub name: &'static str,
-    /// What it sets, as docs/STYLE_FORMAT.md and `--help` say it.
-    pub meaning: &'static str,
-    /// Smallest value allowed.
-    pub lo: f64,
-    /// Largest value allowed.
-    pub hi: f64,
-    /// A three-component value, each component in range.
-    pub each: bool,
-    /// What else is required, after the range (empty for nothing).
-    pub note: &'static str,
-}
-
-/// A number as the documents write it: a true minus, thousands grouped from 10,000.
-fn number(v: f64) -> String {
-    let digits = format!("{}", v.abs());
-    let (int, frac) = digits.split_once('.').unwrap_or((&digits, ""));
-    let int = match int.len() > 4 {
-        true => {
-            let mut grouped = String::new();
-            for (i, c) in int.chars().enumerate() {
-                if i > 0 && (int.len() - i) % 3 == 0 {
-                    grouped.push(',');
-                }
-                grouped.push(c);
-            }
-            grouped
-        }
-        false => int.to_string(),
-    };
-    let sign = if v < 0.0 { "−" } else { "" };
-    match frac {
-        "" => format!("{sign}{int}"),
-        f => format!("{sign}{int}.{f}"),
-    }
-}
-
-impl Key {
-    /// What is allowed, as the documents say it: `0.05 – 10`, `each 0 – 1`.
-    pub fn allowed(&self) -> String {
-        let each = if self.each { "each " } else { "" };
-        let range = format!("{each}{} – {}", number(self.lo), number(self.hi));
-        match self.note {
-            "" => range,
-            note => format!("{range} {note}"),
-        }
-    }
-
-    /// The `--help` text of a flag that sets this key: its meaning and what is allowed.
-    pub fn help(&self) -> String {
-        format!("{}; allowed {}.", self.meaning, self.allowed())
-    }
-
-    /// `value` at the key path `path` (`layer[0].curly.height_mm`), refused unless finite
-    /// and in range.
-    pub fn check<T: Into<f64> + Display + Copy>(&self, path: &str, value: T) -> Result<()> {
-        let v: f64 = value.into();
-        if !v.is_finite() {
-            return Err(Error::Input(format!(
-                "{path} must be a finite number, got {value}"
-            )));
-        }
-        if v < self.lo || v > self.hi {
-            return Err(Error::Input(format!(
-                "{path} must be between {} and {}, got {value}",
-                self.lo, self.hi
-            )));
-        }
-        Ok(())
-    }
-
-    /// [`Key::check`] of each component of a vector key.
-    pub fn check_each(&self, path: &str, v: glam::Vec3) -> Result<()> {
-        for (axis, c) in ["x", "y", "z"].iter().zip(v.to_array()) {
-            self.check(&format!("{path}.{axis}"), c)?;
-        }
-        Ok(())
-    }
-
-    /// [`Key::check`] at `prefix.name`.
-    pub fn check_in<T: Into<f64> + Display + Copy>(&self, prefix: &str, value: T) -> Result<()> {
-        self.check(&format!("{prefix}.{}", self.name), value)
-    }
-}
-
+use super::table::tables;
+pub use super::table::Key;
+use super::{Light, Look, Region, Shadows};
+use crate::model::head::Head;
+use crate::render::camera::Camera;
+use crate::shading::Illumination;
 use serde::{Deserialize, Serialize};
 
-/// Declares each module's serde tables and, for every field given a meaning and a range,
-/// a [`Key`] constant of the field's name, listed in order in the module's `TABLE`.
-macro_rules! tables {
-    ($(
-        $(#[$mdoc:meta])* $module:ident {
-            $(
-                $(#[$sattr:meta])* $table:ident {
-                    $(
-                        $(#[$fattr:meta])* $field:ident: $ty:ty
-                        $(= $meaning:literal $lo:tt..=$hi:tt $($each:ident)? $(($note:literal))?)?,
-                    )*
-                }
-            )*
-        }
-    )*) => {
-        $(
-            $(#[$mdoc])*
-            pub mod $module {
-                #![allow(non_upper_case_globals)]
-                use super::*;
-                $(
-                    $(#[$sattr])*
-                    pub struct $table {
-                        $(
-                            $(#[$fattr])*
-                            $(#[doc = concat!($meaning, ".")])?
-                            pub $field: $ty,
-                        )*
-                    }
-                    $($(
-                        #[doc = concat!("`", stringify!($field), "`: ", $meaning, ".")]
-                        pub const $field: Key = Key {
-                            name: stringify!($field),
-                            meaning: $meaning,
-                            lo: $lo as f64,
-                            hi: $hi as f64,
-                            each: <[&str]>::len(&[$(stringify!($each)),*]) > 0,
-                            note: concat!("" $(, $note)?),
-                        };
-                    )?)*
-                )*
-                /// The numeric keys, in order.
-                pub const TABLE: &[Key] = &[$($($({
-                    let _ = $meaning;
-                    $field
-                },)?)*)*];
-            }
-        )*
-    };
-}
+pub use region::RegionTable;
 
 tables! {
     /// `[head]`.
@@ -160,8 +24,8 @@ tables! {
         /// `[head]`.
         #[derive(Debug, Default, Deserialize, Serialize)]
         #[serde(deny_unknown_fields)]
-        HeadTable {
-            scale: Option<f32> = "overall head size" 0.5..=2.0,
+        HeadTable for Head {
+            scale: Option<f32> = "overall head size" 0.5..=2.0 => scale,
             /// `female`, `male` (built-in busts) or `procedural` (the mannequin).
             model: Option<String>,
             /// A head mesh (Wavefront OBJ) in place of the built-in one, relative to the file.
@@ -179,12 +43,12 @@ tables! {
         /// `[camera]`.
         #[derive(Debug, Default, Deserialize, Serialize)]
         #[serde(deny_unknown_fields)]
-        CameraTable {
-            yaw: Option<f32> = "degrees about the vertical; 0 faces the face, 180 the back" (-3600.0)..=3600.0,
-            pitch: Option<f32> = "degrees above the horizontal" (-89.0)..=89.0,
-            distance: Option<f32> = "metres from the head" 0.1..=20.0,
-            fov: Option<f32> = "vertical field of view, degrees" 1.0..=150.0,
-            target: Option<[f32; 3]> = "the point looked at, metres (+y up, +z the face)" (-5.0)..=5.0 each,
+        CameraTable for Camera {
+            yaw: Option<f32> = "degrees about the vertical; 0 faces the face, 180 the back" (-3600.0)..=3600.0 => yaw,
+            pitch: Option<f32> = "degrees above the horizontal" (-89.0)..=89.0 => pitch,
+            distance: Option<f32> = "metres from the head" 0.1..=20.0 => distance,
+            fov: Option<f32> = "vertical field of view, degrees" 1.0..=150.0 => fov,
+            target: Option<[f32; 3]> = "the point looked at, metres (+y up, +z the face)" (-5.0)..=5.0 each => target,
         }
     }
     /// `[illumination]`.
@@ -192,17 +56,17 @@ tables! {
         /// `[illumination]`: the combined model's parameters and the mode.
         #[derive(Debug, Default, Deserialize, Serialize)]
         #[serde(deny_unknown_fields)]
-        IlluminationTable {
+        IlluminationTable for Illumination {
             /// `hair`, `kajiya-kay`, `lambert-phong` or `unlit`.
             mode: Option<String>,
-            ka: Option<f64> = "ambient coefficient" 0.0..=16.0,
-            kd: Option<f64> = "diffuse coefficient" 0.0..=16.0,
-            ks: Option<f64> = "specular coefficient" 0.0..=16.0,
-            n: Option<f64> = "Phong exponent of the specular term" 0.0..=10000.0,
-            k: Option<f64> = "excess-brightness exponent of the diffuse term" 0.0..=100.0,
-            rho_reflect: Option<f64> = "backward scattering" 0.0..=1.0,
-            rho_transmit: Option<f64> = "forward scattering" 0.0..=1.0,
-            multiple: Option<f64> = "multiple scattering: the share of the light blocked by the hair in front that still arrives, diffuse (0: the paper's model)" 0.0..=1.0,
+            ka: Option<f64> = "ambient coefficient" 0.0..=16.0 => ka,
+            kd: Option<f64> = "diffuse coefficient" 0.0..=16.0 => kd,
+            ks: Option<f64> = "specular coefficient" 0.0..=16.0 => ks,
+            n: Option<f64> = "Phong exponent of the specular term" 0.0..=10000.0 => n,
+            k: Option<f64> = "excess-brightness exponent of the diffuse term" 0.0..=100.0 => k,
+            rho_reflect: Option<f64> = "backward scattering" 0.0..=1.0 => rho_reflect,
+            rho_transmit: Option<f64> = "forward scattering" 0.0..=1.0 => rho_transmit,
+            multiple: Option<f64> = "multiple scattering: the share of the light blocked by the hair in front that still arrives, diffuse (0: the paper's model)" 0.0..=1.0 => multiple,
         }
     }
     /// `[color]` (its `hair` is checked as [`HAIR_RGB`] or [`MELANIN`]).
@@ -210,13 +74,13 @@ tables! {
         /// `[color]`.
         #[derive(Debug, Default, Deserialize, Serialize)]
         #[serde(deny_unknown_fields)]
-        ColorTable {
+        ColorTable for Look {
             /// Hair colour.
             hair: Option<HairColor>,
-            specular: Option<[f32; 3]> = "specular colour" 0.0..=16.0 each,
+            specular: Option<[f32; 3]> = "specular colour" 0.0..=16.0 each => spec_color,
             skin: Option<SkinColor> = "skin albedo: a tone (`light-brown`, `medium-brown`, `brown`, `dark-brown`, `deep`, `ebony`) or linear `[r, g, b]`" 0.0..=1.0 each,
-            background: Option<[f32; 3]> = "background" 0.0..=1.0 each,
-            scalp_tint: Option<f32> = "how much the scalp under hair takes the hair colour" 0.0..=1.0,
+            background: Option<[f32; 3]> = "background" 0.0..=1.0 each => background,
+            scalp_tint: Option<f32> = "how much the scalp under hair takes the hair colour" 0.0..=1.0 => scalp_tint,
         }
     }
     /// `[[lights]]`.
@@ -224,11 +88,11 @@ tables! {
         /// `[[lights]]`.
         #[derive(Debug, Deserialize, Serialize)]
         #[serde(deny_unknown_fields)]
-        LightTable {
+        LightTable for Light {
             /// `directional` (default) or `point`.
             kind: Option<String>,
             direction: [f32; 3] = "towards the light, or the point light's position in metres" (-1000.0)..=1000.0 each ("(not zero for a directional light)"),
-            color: Option<[f32; 3]> = "RGB intensity" 0.0..=1000.0 each,
+            color: Option<[f32; 3]> = "RGB intensity" 0.0..=1000.0 each => color,
         }
     }
     /// `[shadows]`.
@@ -236,14 +100,14 @@ tables! {
         /// `[shadows]`.
         #[derive(Debug, Default, Deserialize, Serialize)]
         #[serde(deny_unknown_fields)]
-        ShadowsTable {
+        ShadowsTable for Shadows {
             /// `osm`, `shadow-map`, `deep-opacity` or `none`.
             mode: Option<String>,
-            slices: Option<u32> = "K (`osm`)" 4..=(crate::shared::OSM_MAX_SLICES),
-            resolution: Option<u32> = "the most texels per side of each opacity map (`osm`, `deep-opacity`); an image uses about one per pixel at the hair of the default view, the nearest power of two (512 for 360 rows, 1024 from 720)" 16..=4096,
-            sigma: Option<f32> = "extinction per unit of accumulated opacity" 0.0..=100.0,
-            deep_layer_mm: Option<f32> = "thickness of each deep opacity layer, mm" 0.25..=50.0,
-            lights: Option<u32> = "how many lights cast hair shadows (each costs its own map passes, and a lookup in every shaded fragment)" 1..=(crate::shared::MAX_LIGHTS),
+            slices: Option<u32> = "K (`osm`)" 4..=(crate::shared::OSM_MAX_SLICES) => slices,
+            resolution: Option<u32> = "the most texels per side of each opacity map (`osm`, `deep-opacity`); an image uses about one per pixel at the hair of the default view, the nearest power of two (512 for 360 rows, 1024 from 720)" 16..=4096 => resolution,
+            sigma: Option<f32> = "extinction per unit of accumulated opacity" 0.0..=100.0 => sigma,
+            deep_layer_mm: Option<f32> = "thickness of each deep opacity layer, mm" 0.25..=50.0 => deep_layer_mm,
+            lights: Option<u32> = "how many lights cast hair shadows (each costs its own map passes, and a lookup in every shaded fragment)" 1..=(crate::shared::MAX_LIGHTS) => lights,
         }
     }
     /// A layer's `region` (its keys are written `region.u` and so on).
@@ -251,10 +115,10 @@ tables! {
         /// `region = { u = [from, to], v = [from, to], feather = .. }`: where a layer grows.
         #[derive(Debug, Default, Deserialize, Serialize, Clone, Copy)]
         #[serde(deny_unknown_fields)]
-        RegionTable {
-            u: Option<[f32; 2]> = "`[from, to]` along u" 0.0..=1.0 each ("(from < to)"),
-            v: Option<[f32; 2]> = "`[from, to]` along v" 0.0..=1.0 each ("(from < to)"),
-            feather: Option<f32> = "width of the soft edge, scalp units, each side of a bound inside (0, 1)" 0.0..=0.5,
+        RegionTable for Region {
+            u: Option<[f32; 2]> = "`[from, to]` along u" 0.0..=1.0 each ("(from < to)") => u,
+            v: Option<[f32; 2]> = "`[from, to]` along v" 0.0..=1.0 each ("(from < to)") => v,
+            feather: Option<f32> = "width of the soft edge, scalp units, each side of a bound inside (0, 1)" 0.0..=0.5 => feather,
         }
     }
     /// `[straight]`, `[[straight.move]]` and `[[straight.control]]`.
@@ -262,11 +126,11 @@ tables! {
         /// `[straight]`.
         #[derive(Debug, Default, Deserialize, Serialize)]
         #[serde(deny_unknown_fields)]
-        StraightTable {
+        StraightTable for () {
             /// Where on the scalp this hair grows (default: all of it).
             region: Option<RegionTable>,
             control_hairs: Option<u32> = "control hairs, spread evenly inside the hairline" 1..=10000,
-            strands: Option<u32> = "strands grown from the control hairs on the GPU" 1..=(crate::style::MAX_STRANDS),
+            strands: Option<u32> = "strands grown from the control hairs on the GPU" 1..=(crate::render::scene::MAX_STRANDS),
             length_cm: Option<f32> = "hair length" 0.5..=150.0,
             part: Option<f32> = "scalp v of the parting (0.5 is the centre)" 0.0..=1.0,
             lift: Option<f32> = "how far roots stand off before the hair falls" 0.0..=1.0,
@@ -286,7 +150,7 @@ tables! {
         /// `[[straight.move]]`.
         #[derive(Debug, Deserialize, Serialize)]
         #[serde(deny_unknown_fields)]
-        MoveTable {
+        MoveTable for () {
             /// Strand index.
             strand: u32,
             point: u32 = "control point" 1..=(crate::shared::CONTROL_POINTS - 1) ("(the root, 0, stays on the scalp)"),
@@ -295,7 +159,7 @@ tables! {
         /// `[[straight.control]]`: one control hair.
         #[derive(Debug, Deserialize, Serialize)]
         #[serde(deny_unknown_fields)]
-        ControlTable {
+        ControlTable for () {
             root: [f32; 2] = "`[u, v]` in scalp coordinates: u from the forehead (0) to the nape (1), v from the left ear (0) to the right (1)" 0.0..=1.0 each,
             points_mm: Vec<[f32; 3]> = "the curve's points after the root, as offsets from the root in mm (+x the head's left, +y up, +z the face); resampled to 16 points evenly along the curve" (-2000.0)..=2000.0 each ("(1 – 64 points)"),
         }
@@ -305,7 +169,7 @@ tables! {
         /// `[curly]`.
         #[derive(Debug, Default, Deserialize, Serialize)]
         #[serde(deny_unknown_fields)]
-        CurlyTable {
+        CurlyTable for () {
             /// Where on the scalp this hair grows (default: all of it).
             region: Option<RegionTable>,
             /// `4a`, `4b` or `4c`: starts from that pattern's measured coils and density.
@@ -345,7 +209,7 @@ tables! {
         /// `[braids]`.
         #[derive(Debug, Default, Deserialize, Serialize)]
         #[serde(deny_unknown_fields)]
-        BraidsTable {
+        BraidsTable for () {
             /// Where on the scalp this hair grows (default: all of it).
             region: Option<RegionTable>,
             /// `cornrows`, `hanging` (box braids or twists), `knots` (Bantu knots) or `free`.
@@ -391,7 +255,7 @@ tables! {
         /// `[[braids.accessory]]`: accessories of one kind.
         #[derive(Debug, Default, Deserialize, Serialize)]
         #[serde(deny_unknown_fields)]
-        AccessoryTable {
+        AccessoryTable for () {
             /// `bead`, `tube-bead`, `cuff` (metal) or `band` (round the braid, or round a
             /// ponytail's base).
             kind: Option<String>,
@@ -407,7 +271,7 @@ tables! {
         /// `[layer.imported]`: strands read from a `.hair` file.
         #[derive(Debug, Default, Deserialize, Serialize)]
         #[serde(deny_unknown_fields)]
-        ImportedTable {
+        ImportedTable for () {
             /// The `.hair` file, relative to the style file.
             file: Option<String>,
             scale: Option<f32> = "metres per file unit" 0.000001..=1000.0,
@@ -508,13 +372,10 @@ pub const TABLES: &[(&str, &str, &[Key])] = &[
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::render::scene::table::BoundTable;
 
     #[test]
-    fn numbers_read_as_in_the_documents() {
-        assert_eq!(number(-3600.0), "−3600");
-        assert_eq!(number(2_000_000.0), "2,000,000");
-        assert_eq!(number(10_000.0), "10,000");
-        assert_eq!(number(0.000001), "0.000001");
+    fn ranges_read_as_in_the_documents() {
         assert_eq!(curly::density.allowed(), "1 – 1000 (and ≤ 20,000 per tile)");
         assert_eq!(camera::target.allowed(), "each −5 – 5");
     }
@@ -528,5 +389,26 @@ mod tests {
         );
         assert!(curly::height_mm.check("x", f32::NAN).is_err());
         assert!(curly::height_mm.check("x", 150.0f32).is_ok());
+    }
+
+    #[test]
+    fn a_bound_key_is_read_written_and_checked_in_its_units() {
+        let mut camera = Camera::default();
+        let t = camera::CameraTable {
+            pitch: Some(12.5),
+            target: Some([0.0, 0.1, 0.2]),
+            ..Default::default()
+        };
+        t.lay_over(&mut camera);
+        assert_eq!((camera.pitch, camera.target.y), (12.5, 0.1));
+        let mut back = camera::CameraTable::default();
+        back.fill(&camera);
+        assert_eq!(back.pitch, Some(12.5));
+        camera.pitch = 95.0;
+        let e = camera::CameraTable::check(&camera, "camera").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "camera.pitch must be between -89 and 89, got 95"
+        );
     }
 }

@@ -1,58 +1,35 @@
-//! Checking a style before any GPU work: every value in range, each message naming the
+//! Checking a scene before any GPU work: every value in range, each message naming the
 //! field (or the file's key path) and what is allowed.
 
 use super::keys;
-use super::{BraidHair, Hair, ImportedHair, Region, StraightHair, Style};
+use super::{BraidHair, Hair, ImportedHair, Region, Scene, StraightHair};
 use crate::error::{Error, Result};
 use crate::model::braids::{Hanging, Layout};
 use crate::model::curly::CurlyParams;
 use crate::shared::{MAX_LIGHTS, MAX_STRAND_EDITS};
 
-impl Style {
+impl Scene {
     /// Checks every value; the message names the field and what is allowed. Layer `i`'s
     /// keys are named `layer[i].<form>.<key>`.
     pub fn validate(&self) -> Result<()> {
         self.validate_with(|i, form| format!("layer[{i}].{form}"))
     }
 
-    /// [`Style::validate`], with layer `i`'s key path (as `straight` or `layer[2].braids`)
+    /// [`Scene::validate`], with layer `i`'s key path (as `straight` or `layer[2].braids`)
     /// given by `path(i, form)`, so that a file's errors name the table that set it.
     pub fn validate_with(&self, path: impl Fn(usize, &str) -> String) -> Result<()> {
-        keys::head::scale.check_in("head", self.head.scale)?;
+        keys::head::HeadTable::check(&self.head, "head")?;
         if let Some(m) = &self.head_mesh {
             keys::head::obj_scale.check_in("head", m.scale)?;
             keys::head::obj_offset_mm.check_each("head.obj_offset_mm", m.offset * 1000.0)?;
         }
-        let c = &self.camera;
-        use keys::camera as cam;
-        for (key, v) in [(cam::yaw, c.yaw), (cam::pitch, c.pitch)] {
-            key.check_in("camera", v)?;
-        }
-        cam::distance.check_in("camera", c.distance)?;
-        cam::fov.check_in("camera", c.fov)?;
-        cam::target.check_each("camera.target", c.target)?;
+        keys::camera::CameraTable::check(&self.camera, "camera")?;
         let l = &self.look;
-        use keys::color;
         keys::HAIR_RGB.check_each("color.hair", l.hair_color)?;
-        color::specular.check_each("color.specular", l.spec_color)?;
-        color::skin.check_each("color.skin", l.skin_color)?;
-        color::background.check_each("color.background", l.background)?;
+        keys::color::ColorTable::check(l, "color")?;
+        keys::color::skin.check_each("color.skin", l.skin_color)?;
         keys::AMBIENT.check_each("ambient", l.ambient)?;
-        color::scalp_tint.check_in("color", l.scalp_tint)?;
-        let m = &l.illumination;
-        use keys::illumination as il;
-        for (key, v) in [
-            (il::ka, m.ka),
-            (il::kd, m.kd),
-            (il::ks, m.ks),
-            (il::n, m.n),
-            (il::k, m.k),
-            (il::rho_reflect, m.rho_reflect),
-            (il::rho_transmit, m.rho_transmit),
-            (il::multiple, m.multiple),
-        ] {
-            key.check_in("illumination", v as f32)?;
-        }
+        keys::illumination::IlluminationTable::check(&l.illumination, "illumination")?;
         if l.lights.len() > MAX_LIGHTS as usize {
             return Err(Error::Input(format!(
                 "at most {MAX_LIGHTS} lights are allowed, got {}",
@@ -62,7 +39,7 @@ impl Style {
         for (i, light) in l.lights.iter().enumerate() {
             let p = format!("lights[{i}]");
             keys::lights::direction.check_each(&format!("{p}.direction"), light.direction)?;
-            keys::lights::color.check_each(&format!("{p}.color"), light.color)?;
+            keys::lights::LightTable::check(light, &p)?;
             if !light.point && light.direction.length() < 1e-6 {
                 return Err(Error::Input(format!(
                     "lights[{i}].direction must not be zero"
@@ -70,12 +47,7 @@ impl Style {
             }
         }
         let s = &self.shadows;
-        use keys::shadows as sh;
-        sh::slices.check_in("shadows", s.slices)?;
-        sh::resolution.check_in("shadows", s.resolution)?;
-        sh::sigma.check_in("shadows", s.sigma)?;
-        sh::deep_layer_mm.check_in("shadows", s.deep_layer_mm)?;
-        sh::lights.check_in("shadows", s.lights)?;
+        keys::shadows::ShadowsTable::check(s, "shadows")?;
         if s.layered
             && self
                 .layers
@@ -103,9 +75,8 @@ impl Style {
 
 fn validate_region(p: &str, r: &Region) -> Result<()> {
     let p = &format!("{p}.region");
+    keys::region::RegionTable::check(r, p)?;
     for (key, [lo, hi]) in [(keys::region::u, r.u), (keys::region::v, r.v)] {
-        key.check_in(p, lo)?;
-        key.check_in(p, hi)?;
         if hi <= lo {
             return Err(Error::Input(format!(
                 "{p}.{}: give [from, to] with from < to, got [{lo}, {hi}]",
@@ -113,7 +84,7 @@ fn validate_region(p: &str, r: &Region) -> Result<()> {
             )));
         }
     }
-    keys::region::feather.check_in(p, r.feather)
+    Ok(())
 }
 
 fn validate_imported(p: &str, h: &ImportedHair) -> Result<()> {
