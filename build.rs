@@ -21,6 +21,11 @@ fn main() {
 
     let mut files = Vec::new();
     walk(&glsl, &mut files);
+    // The benchmark's floors are its own: without the `bench` feature the library holds
+    // no benchmark code, shaders included.
+    if std::env::var_os("CARGO_FEATURE_BENCH").is_none() {
+        files.retain(|f| !f.starts_with(glsl.join("floors")));
+    }
     files.sort();
 
     let compiler = shaderc::Compiler::new().expect("shaderc compiler could not start");

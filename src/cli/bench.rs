@@ -157,7 +157,7 @@ pub(crate) fn bench_sweep(
     sweep: &afrohair::sweep::Sweep,
     styles: &[scene::Scene],
     o: &afrohair::bench::BenchOptions,
-    floors: &afrohair::render::floors::Floors,
+    floors: &afrohair::bench::floors::Floors,
     dir: &Path,
 ) -> Result<()> {
     std::fs::create_dir_all(dir).map_err(|source| Error::Io {
@@ -276,7 +276,7 @@ fn write_reports(
     gpu: &afrohair::gpu::Gpu,
     a: &BenchArgs,
     o: &afrohair::bench::BenchOptions,
-    floors: &afrohair::render::floors::Floors,
+    floors: &afrohair::bench::floors::Floors,
     reports: &[afrohair::bench::StyleReport],
 ) -> Result<()> {
     // With `--json -` or `--trace -` standard output carries the JSON alone.

@@ -156,7 +156,7 @@ impl BraidSplatPass {
             blend: Blend::Additive,
             depth_write: false,
             ..GraphicsDesc::new(
-                "floors/blend_quad.vert",
+                "common/fullscreen.vert",
                 "braid_splat/resolve.frag",
                 super::osm_pass::OSM_FORMAT,
                 vk::SampleCountFlags::TYPE_1,

@@ -7,7 +7,6 @@ pub mod braid_splat;
 pub mod camera;
 pub mod coil_expand;
 pub mod detail;
-pub mod floors;
 pub mod forms;
 pub mod frame;
 pub mod head_model;

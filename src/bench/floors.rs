@@ -122,7 +122,7 @@ impl Kit {
             gpu,
             "floor blend quad",
             &GraphicsDesc::new(
-                "floors/blend_quad.vert",
+                "common/fullscreen.vert",
                 "floors/blend_quad.frag",
                 color,
                 samples,

@@ -4,10 +4,12 @@
 
 use crate::error::{Error, Result};
 use crate::gpu::{select, Gpu, PipelineStatistics};
-use crate::render::floors::Floors;
+pub mod floors;
+
 use crate::render::scene::Scene;
 use crate::render::targets::COLOR_FORMAT;
 use crate::render::{RenderSettings, Renderer};
+use floors::Floors;
 use serde_json::{json, Value};
 use std::time::Instant;
 
