@@ -4,6 +4,8 @@
 
 use crate::bench::{BenchOptions, StyleReport};
 use crate::error::{Error, Result};
+use crate::model::curly::CurlyParams;
+use crate::render::forms::straight::StraightHair;
 use crate::render::scene::{Scene, ShadowMode};
 use std::path::Path;
 
@@ -104,15 +106,19 @@ impl Sweep {
         let whole = |v: f64| v.round().clamp(1.0, u32::MAX as f64) as u32;
         match self.variable {
             Variable::Strands => {
-                s.straight_mut()
+                s.first_mut::<StraightHair>()
                     .ok_or_else(|| needs("straight hair"))?
                     .strands = whole(value)
             }
             Variable::Shells => {
-                s.curly_mut().ok_or_else(|| needs("curly hair"))?.shells = whole(value)
+                s.first_mut::<CurlyParams>()
+                    .ok_or_else(|| needs("curly hair"))?
+                    .shells = whole(value)
             }
             Variable::Density => {
-                s.curly_mut().ok_or_else(|| needs("curly hair"))?.density = value as f32
+                s.first_mut::<CurlyParams>()
+                    .ok_or_else(|| needs("curly hair"))?
+                    .density = value as f32
             }
             Variable::Slices => {
                 s.shadows.mode = ShadowMode::Osm;

@@ -6,6 +6,7 @@ mod common;
 
 use afrohair::model::accessories::{placements, AccessoryKind};
 use afrohair::model::braids::{GatherKind, Layout, Spine};
+use afrohair::render::forms::braids::BraidHair;
 use afrohair::style::preset;
 use glam::Vec3;
 
@@ -18,8 +19,8 @@ fn spines_of(
     std::sync::Arc<afrohair::render::head_model::HeadModel>,
 ) {
     let style = preset(name).unwrap();
-    let model = afrohair::render::head_model::head_model_for(&style).unwrap();
-    let b = style.braids().unwrap();
+    let model = style.head_model().unwrap();
+    let b = style.first::<BraidHair>().unwrap();
     let spines = afrohair::model::braids::spines(&*model.body, &model.scalp, &b.layout, &b.curve);
     (style, spines, model)
 }
@@ -43,7 +44,7 @@ fn to_spine(spine: &Spine, p: Vec3) -> f32 {
 #[test]
 fn beads_and_cuffs_sit_on_their_braid() {
     let (style, spines, _) = spines_of("fulani-braids");
-    let b = style.braids().unwrap();
+    let b = style.first::<BraidHair>().unwrap();
     assert!(b.accessories.len() >= 2);
     let mut kinds = std::collections::HashSet::new();
     for a in &b.accessories {
@@ -103,7 +104,7 @@ fn beads_and_cuffs_sit_on_their_braid() {
 fn gathered_braids_converge_outside_the_head() {
     for name in ["braided-ponytail", "loc-updo"] {
         let (style, spines, model) = spines_of(name);
-        let b = style.braids().unwrap();
+        let b = style.first::<BraidHair>().unwrap();
         let Layout::Hanging(h) = &b.layout else {
             panic!("{name} is not hanging");
         };

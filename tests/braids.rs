@@ -4,7 +4,8 @@
 mod common;
 
 use afrohair::model::braids::{CurveKind, CurveParams, Layout};
-use afrohair::render::scene::{BraidHair, Scene};
+use afrohair::render::forms::braids::BraidHair;
+use afrohair::render::scene::Scene;
 use afrohair::shared::{BRAID_RING, BRAID_RING_SMALL, BRAID_RING_TINY};
 use afrohair::style::preset;
 use glam::Vec3;
@@ -288,7 +289,7 @@ fn the_splat_puts_the_braids_ribbons_where_the_rasterizer_does() {
     let cell_m = afrohair::render::uniforms::light_cell_m(512);
     let layer = scene.layers_of::<BraidLayer>().next().unwrap();
     assert!(
-        afrohair::render::braid_splat::splats(&layer.buffers, cell_m),
+        afrohair::render::forms::braids::splat::splats(&layer.buffers, cell_m),
         "box braids at 512² go into the slices by the splat"
     );
     let splat = renderer.opacity_slices_by(&scene, true).unwrap();
@@ -373,7 +374,7 @@ fn frames_extrude_only_the_meshes_they_draw_and_what_a_closer_view_adds() {
 fn cornrows_lie_on_the_scalp_and_box_braids_stay_out_of_the_head() {
     let (gpu, renderer) = common::renderer();
     let style = preset("cornrows").unwrap();
-    let curve = style.braids().unwrap().curve;
+    let curve = style.first::<BraidHair>().unwrap().curve;
     let scene = renderer.prepare(&style).unwrap();
     let (v, _) = renderer.braid_mesh(&scene).unwrap().unwrap();
     // The default head's body: the bust's distance field.
@@ -550,8 +551,8 @@ fn starter_locs_render_short_and_clean() {
 /// A preset's hanging spines, with the body they hang over.
 fn preset_spines(name: &str) -> (Vec<afrohair::model::braids::Spine>, f32, Vec3) {
     let style = preset(name).unwrap();
-    let model = afrohair::render::head_model::head_model_for(&style).unwrap();
-    let b = style.braids().unwrap();
+    let model = style.head_model().unwrap();
+    let b = style.first::<BraidHair>().unwrap();
     let spines = afrohair::model::braids::spines(&*model.body, &model.scalp, &b.layout, &b.curve);
     let scale = model.head.scale;
     (spines, scale, model.head.cranium_center())
@@ -563,8 +564,8 @@ fn only_braids_resting_off_the_scalp_hold_the_head_to_its_contact_limit() {
     // hanging down the back rest on the shoulders.
     let rests = |name: &str| {
         let style = preset(name).unwrap();
-        let model = afrohair::render::head_model::head_model_for(&style).unwrap();
-        let b = style.braids().unwrap();
+        let model = style.head_model().unwrap();
+        let b = style.first::<BraidHair>().unwrap();
         let spines =
             afrohair::model::braids::spines(&*model.body, &model.scalp, &b.layout, &b.curve);
         let radius = b.curve.r + b.curve.wisp_radius;
@@ -714,8 +715,8 @@ fn flat_twists_golden() {
 #[test]
 fn bantu_knots_lie_on_the_scalp() {
     let style = preset("bantu-knots").unwrap();
-    let model = afrohair::render::head_model::head_model_for(&style).unwrap();
-    let b = style.braids().unwrap();
+    let model = style.head_model().unwrap();
+    let b = style.first::<BraidHair>().unwrap();
     let spines = afrohair::model::braids::spines(&*model.body, &model.scalp, &b.layout, &b.curve);
     assert!((8..=16).contains(&spines.len()), "{} knots", spines.len());
     let thickness = 2.0 * (b.curve.r + b.curve.wisp_radius);
@@ -802,7 +803,7 @@ fn locs_fuzz_stands_out_of_their_surface() {
     use afrohair::model::frizz::{loc_strays, MAX_LOC_STRAYS};
     use afrohair::shared::STRAND_POINTS;
     let style = preset("locs").unwrap();
-    let b = style.braids().unwrap();
+    let b = style.first::<BraidHair>().unwrap();
     let Layout::Hanging(h) = &b.layout else {
         panic!("locs hang")
     };

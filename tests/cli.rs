@@ -607,7 +607,8 @@ fn render_help_quotes_the_ranges_validation_checks() {
     let o = afrohair(&["render", "--help"]);
     assert!(o.status.success());
     let text = String::from_utf8_lossy(&o.stdout);
-    use afrohair::render::scene::keys::{curly, shadows, straight};
+    use afrohair::render::forms::{curly::keys as curly, straight::keys as straight};
+    use afrohair::render::scene::keys::shadows;
     for key in [
         curly::shells,
         curly::density,

@@ -2,6 +2,7 @@
 
 mod common;
 
+use afrohair::model::curly::CurlyParams;
 use afrohair::model::curly::ShellShading;
 use afrohair::render::scene::Scene;
 use afrohair::render::{Camera, Renderer};
@@ -58,7 +59,7 @@ fn covered_fraction_rises_with_density() {
     let mut style = preset("curly").unwrap();
     let mut last = 0.0;
     for density in [60.0, 150.0, 300.0] {
-        style.curly_mut().unwrap().density = density;
+        style.first_mut::<CurlyParams>().unwrap().density = density;
         let cover = mean_opacity(&maps(&gpu, &style));
         assert!(
             cover > last + 0.03,
@@ -73,7 +74,7 @@ fn covered_fraction_rises_with_density() {
 fn tangents_are_unit_and_follow_a_pure_helix() {
     let gpu = common::gpu();
     let mut style = preset("curly").unwrap();
-    let c = style.curly_mut().unwrap();
+    let c = style.first_mut::<CurlyParams>().unwrap();
     // A pure helix: no variation, no spongy root, no skips or switchbacks.
     (c.randomness, c.spongy, c.skip, c.switchback) = (0.0, 0.0, 0.0, 0.0);
     let (r, p) = (c.coil_radius, c.pitch);
@@ -110,7 +111,7 @@ const CLOSE: Camera = Camera {
 fn render_curly(shells: u32, shading: ShellShading) -> image::RgbaImage {
     let gpu = common::gpu();
     let mut style = preset("curly").unwrap();
-    let c = style.curly_mut().unwrap();
+    let c = style.first_mut::<CurlyParams>().unwrap();
     c.shells = shells;
     c.shading = shading;
     let camera = CLOSE;
@@ -168,7 +169,7 @@ fn fig7c_full() {
 fn explicit_coils_render_through_the_strand_path() {
     let gpu = common::gpu();
     let mut style = preset("curly").unwrap();
-    let c = style.curly_mut().unwrap();
+    let c = style.first_mut::<CurlyParams>().unwrap();
     c.explicit = true;
     c.density = 8.0; // a few thousand strands keep lavapipe quick
     let renderer = Renderer::new(&gpu).unwrap();
@@ -292,7 +293,7 @@ fn fewer_shells_in_a_distant_view_look_the_same() {
     // the minimum); rendered at 1280×960 it draws all 64. Scaled down, the two agree.
     let gpu = common::gpu();
     let mut style = preset("curly").unwrap();
-    style.curly_mut().unwrap().shells = 64;
+    style.first_mut::<CurlyParams>().unwrap().shells = 64;
     let small = common::render(&gpu, &style, 320, 240, None);
     let big = common::render(&gpu, &style, 1280, 960, None);
     common::assert_clean(&gpu);
@@ -309,7 +310,7 @@ fn fewer_shells_in_a_distant_view_look_the_same() {
 fn laid_edges_lie_on_the_skin_in_swoops() {
     use afrohair::shared::STRAND_POINTS;
     let style = preset("puff").unwrap();
-    let model = afrohair::render::head_model::head_model_for(&style).unwrap();
+    let model = style.head_model().unwrap();
     let curly = style
         .layers
         .iter()

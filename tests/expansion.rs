@@ -2,7 +2,8 @@
 
 mod common;
 
-use afrohair::render::scene::PointMove;
+use afrohair::render::forms::straight::PointMove;
+use afrohair::render::forms::straight::StraightHair;
 use afrohair::shared::STRAND_POINTS;
 use afrohair::style::preset;
 use glam::Vec3;
@@ -43,7 +44,7 @@ fn gpu_strands_match_cpu_and_keep_root_length_and_continuity() {
             let l = (w[1] - w[0]).truncate().length();
             assert!((l - seg).abs() < 1e-5, "strand {s}: segment {l} vs {seg}");
         }
-        let nominal = style.straight().unwrap().comb.length;
+        let nominal = style.first::<StraightHair>().unwrap().comb.length;
         assert!(
             (length / nominal - 1.0).abs() <= 0.081,
             "strand {s} length {length} vs {nominal}"
@@ -69,7 +70,7 @@ fn deleting_and_moving_stray_strands() {
     let base = renderer
         .expand_and_read(&renderer.prepare(&style).unwrap())
         .unwrap();
-    let hair = style.straight_mut().unwrap();
+    let hair = style.first_mut::<StraightHair>().unwrap();
     hair.deleted = vec![7, 100];
     hair.moves = vec![PointMove {
         strand: 200,
@@ -98,11 +99,11 @@ fn deleting_and_moving_stray_strands() {
 #[test]
 fn out_of_range_edits_are_refused_with_the_allowed_range() {
     let mut style = preset("straight").unwrap();
-    let hair = style.straight_mut().unwrap();
+    let hair = style.first_mut::<StraightHair>().unwrap();
     hair.deleted = vec![2720];
     let e = style.validate().unwrap_err().to_string();
     assert!(e.contains("2720") && e.contains("0 to 2719"), "{e}");
-    let hair = style.straight_mut().unwrap();
+    let hair = style.first_mut::<StraightHair>().unwrap();
     hair.deleted.clear();
     hair.moves = vec![PointMove {
         strand: 1,

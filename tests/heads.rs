@@ -7,6 +7,7 @@ mod common;
 use afrohair::model::head::Head;
 use afrohair::model::heads::HeadChoice;
 use afrohair::model::obj_head::{self, HeadMesh, ObjSource};
+use afrohair::render::forms::braids::BraidHair;
 use afrohair::shared::{SURFACE_CUT, SURFACE_EYE_MIN};
 use afrohair::style::preset;
 use glam::Vec3;
@@ -210,7 +211,7 @@ fn hair_keeps_clear_of_a_real_head_and_its_shoulders() {
     for (name, choice) in HEADS {
         let mut style = preset("twists").unwrap();
         style.set_head(choice);
-        let model = afrohair::render::head_model::head_model_for(&style).unwrap();
+        let model = style.head_model().unwrap();
         let body = &*model.body;
         // The field: zero on the surface, negative inside, positive outside.
         let far = model
@@ -232,7 +233,7 @@ fn hair_keeps_clear_of_a_real_head_and_its_shoulders() {
             "{name}: above the head is inside"
         );
         // Hanging twists are laid over the shoulders, not through them.
-        let b = style.braids().unwrap();
+        let b = style.first::<BraidHair>().unwrap();
         let spines = afrohair::model::braids::spines(body, &model.scalp, &b.layout, &b.curve);
         let deepest = spines
             .iter()

@@ -6,7 +6,9 @@ mod common;
 use afrohair::interchange::export::{export, strands_of, write_files, Format};
 use afrohair::interchange::scene::{gather, PartKind, EXPORT_SHELLS};
 use afrohair::model::hair_file::{HairModel, HEADER_BYTES};
-use afrohair::render::scene::{Hair, HairLayer, ImportedHair};
+use afrohair::render::forms::imported::ImportedHair;
+use afrohair::render::forms::straight::StraightHair;
+use afrohair::render::scene::{Hair, HairLayer};
 use afrohair::render::Renderer;
 use afrohair::style::preset;
 use glam::Vec3;
@@ -108,7 +110,7 @@ fn malformed_hair_files_are_refused_with_the_reason() {
 fn exported_strands_import_back_to_the_same_picture() {
     let gpu = common::gpu();
     let straight = preset("straight").unwrap();
-    let width = straight.straight().unwrap().width;
+    let width = straight.first::<StraightHair>().unwrap().width;
     let renderer = Renderer::new(&gpu).unwrap();
     let scene = renderer.prepare(&straight).unwrap();
     let model = strands_of(&renderer.expand_and_read(&scene).unwrap(), width);

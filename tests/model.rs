@@ -161,7 +161,7 @@ fn control_hairs_spread_fall_and_clear_the_head() {
 /// The shell mesh of preset `name`'s first layer, and the cranium's centre.
 fn preset_shell_mesh(name: &str) -> (afrohair::model::curly::ShellMesh, Vec3) {
     let style = afrohair::style::preset(name).unwrap();
-    let head = afrohair::render::head_model::head_model_for(&style).unwrap();
+    let head = style.head_model().unwrap();
     let afrohair::render::scene::Hair::Curly(c) = &style.layers[0].hair else {
         panic!("{name} has no curly first layer")
     };

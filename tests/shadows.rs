@@ -2,9 +2,10 @@
 
 mod common;
 
+use afrohair::render::forms::straight::StraightHair;
 use afrohair::render::scene::{Light, Scene, ShadowMode};
 use afrohair::render::Camera;
-use afrohair::style::{preset, presets::straight_hair};
+use afrohair::style::preset;
 use glam::Vec3;
 
 const W: u32 = 320;
@@ -103,7 +104,9 @@ fn slices_with(mode: ShadowMode, layered: bool, k: u32) -> Vec<Vec<f32>> {
     let gpu = common::gpu();
     let mut style = preset("bald").unwrap();
     style.remove_form("straight");
-    style.add(afrohair::render::scene::Hair::Straight(straight_hair()));
+    style.add(afrohair::render::scene::Hair::Straight(
+        StraightHair::default(),
+    ));
     style.shadows.mode = mode;
     style.shadows.layered = layered;
     style.shadows.slices = k;
@@ -173,7 +176,9 @@ fn transmittance_falls_monotonically_through_the_slices() {
     let gpu = common::gpu();
     let mut style = preset("bald").unwrap();
     style.remove_form("straight");
-    style.add(afrohair::render::scene::Hair::Straight(straight_hair()));
+    style.add(afrohair::render::scene::Hair::Straight(
+        StraightHair::default(),
+    ));
     let renderer = afrohair::render::Renderer::new(&gpu).unwrap();
     let scene = renderer.prepare(&style).unwrap();
     let slices = renderer.opacity_slices(&scene).unwrap();

@@ -1,5 +1,8 @@
 //! Style files: what they set, and errors that name file, line, column and key.
 
+use afrohair::model::curly::CurlyParams;
+use afrohair::render::forms::braids::BraidHair;
+use afrohair::render::forms::straight::StraightHair;
 use afrohair::render::scene::IlluminationMode;
 use afrohair::style::file::parse;
 
@@ -16,7 +19,7 @@ fn the_example_file_sets_what_it_says() {
     assert_eq!(style.camera.yaw, 150.0);
     assert_eq!(style.look.mode, IlluminationMode::Hair);
     assert_eq!(style.look.lights.len(), 2);
-    let hair = style.straight().unwrap().clone();
+    let hair = style.first::<StraightHair>().unwrap().clone();
     assert_eq!(hair.strands, 4000);
     assert!((hair.comb.length - 0.2).abs() < 1e-6);
     assert_eq!(hair.deleted, vec![12]);
@@ -119,14 +122,14 @@ fn a_missing_file_is_an_error_not_a_panic() {
 #[test]
 fn curly_table_sets_the_coils() {
     let s = parse("base = \"curly\"\n[curly]\ncoil = \"4a\"\nshells = 24\nshape = \"afro\"\nheight_mm = 30.0\n", "c.toml").unwrap();
-    let c = *s.curly().unwrap();
+    let c = *s.first::<CurlyParams>().unwrap();
     assert_eq!((c.coil_radius, c.pitch), (2.5, 6.0), "4a's measured coil");
     assert_eq!(c.shells, 24);
     assert_eq!(c.shape, afrohair::model::curly::CurlyShape::Afro);
     assert_eq!(c.height, 30.0);
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/styles/short-4b.toml");
     let s = afrohair::style::file::load(std::path::Path::new(path)).unwrap();
-    assert_eq!(s.curly().unwrap().shells, 20);
+    assert_eq!(s.first::<CurlyParams>().unwrap().shells, 20);
 }
 
 #[test]
@@ -134,7 +137,7 @@ fn braids_table_sets_layout_and_curve() {
     use afrohair::model::braids::{Cornrows, CurveKind, EndStyle, Layout};
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/styles/feed-in-cornrows.toml");
     let s = afrohair::style::file::load(std::path::Path::new(path)).unwrap();
-    let b = s.braids().unwrap().clone();
+    let b = s.first::<BraidHair>().unwrap().clone();
     assert_eq!(
         b.layout,
         Layout::Cornrows(Cornrows {
@@ -149,7 +152,9 @@ fn braids_table_sets_layout_and_curve() {
     assert_eq!(b.curve.end, EndStyle::Tapered);
     assert!((b.curve.r - 0.003).abs() < 1e-6, "r follows the width");
     let s = parse("base = \"bald\"\n[braids]\nlayout = \"free\"\ncurve = \"twist\"\nspines = [[[0.0, 0.1, 0.0], [0.0, 0.12, -0.05]]]\n", "f.toml").unwrap();
-    assert!(matches!(s.braids().unwrap().clone().layout, Layout::Free(ref v) if v.len() == 1));
+    assert!(
+        matches!(s.first::<BraidHair>().unwrap().clone().layout, Layout::Free(ref v) if v.len() == 1)
+    );
     let e = err("[braids]\nlayout = \"dreads\"\n");
     assert!(
         e.contains("braids.layout: 'dreads' is not a layout; use cornrows, hanging, knots or free"),
@@ -191,8 +196,8 @@ fn control_hairs_given_by_hand_replace_the_combed_ones() {
         points_mm = [[0, -100, -30]]\n";
     let style = parse(text, "hand.toml").unwrap();
     let head = afrohair::render::head_model::head_model(style.head);
-    let model = afrohair::render::head_model::straight_model(
-        style.straight().unwrap(),
+    let model = afrohair::render::forms::straight::straight_model(
+        style.first::<StraightHair>().unwrap(),
         style.seed,
         &head.head,
         &head.scalp,
@@ -285,7 +290,13 @@ fn every_preset_file_is_a_listed_preset_and_every_preset_but_bald_has_a_file() {
 #[test]
 fn a_height_without_a_shell_count_gets_shells_about_a_millimetre_apart() {
     use afrohair::style::file::parse;
-    let shells = |text: &str| parse(text, "t.toml").unwrap().curly().unwrap().shells;
+    let shells = |text: &str| {
+        parse(text, "t.toml")
+            .unwrap()
+            .first::<CurlyParams>()
+            .unwrap()
+            .shells
+    };
     // 40 mm: 40 shells; 150 mm: the cap of 64; 5 mm: the paper's 16.
     assert_eq!(shells("base = \"curly\"\n[curly]\nheight_mm = 40.0\n"), 40);
     assert_eq!(shells("base = \"curly\"\n[curly]\nheight_mm = 150.0\n"), 64);

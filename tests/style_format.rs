@@ -2,7 +2,8 @@
 //! table validation checks against, so no range is typed twice. `AFROHAIR_BLESS=1`
 //! rewrites the document's cells from the table.
 
-use afrohair::render::scene::keys::{Key, TABLES};
+use afrohair::render::scene::keys::Key;
+use afrohair::style::tables::key_tables;
 
 const DOC: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/STYLE_FORMAT.md");
 
@@ -29,8 +30,8 @@ fn the_style_format_quotes_every_key_and_range() {
     let mut lines: Vec<String> = text.lines().map(String::from).collect();
     let bless = std::env::var_os("AFROHAIR_BLESS").is_some();
     let mut wrong = Vec::new();
-    for (heading, prefix, keys) in TABLES {
-        for key in *keys {
+    for (heading, prefix, keys) in key_tables() {
+        for key in keys {
             let Some((i, mut c)) = row(&lines, heading, prefix, key) else {
                 wrong.push(format!("{heading}: no row for `{}`", key.name));
                 continue;
@@ -65,7 +66,7 @@ fn a_value_just_outside_each_range_is_refused_with_the_range() {
     for (toml, key, bad) in [
         (
             "[curly]\nheight_mm = BAD\n",
-            afrohair::render::scene::keys::curly::height_mm,
+            afrohair::render::forms::curly::keys::height_mm,
             151.0,
         ),
         (

@@ -4,7 +4,7 @@
 // ring and one quad a segment. The four-sided wisp costs the rasterizer eight triangles a
 // segment, half of them culled; a ribbon as wide as it is on average over its turns casts
 // the same shadow with two. (The opacity slices of shadow mode `osm` get the same ribbons
-// from glsl/braid_splat/splat.comp; this draws them into the depth map and the slices of
+// from glsl/braids/splat/splat.comp; this draws them into the depth map and the slices of
 // the other modes.)
 //
 // Vertex 2r + s of the ribbon is fetched from the four-sided wisps' vertex buffer at half

@@ -1,6 +1,6 @@
 // A four-sided wisp as a ribbon facing the light: where a light's maps would draw it a
 // few cells across (braid_extrude.rs, RIBBON_CELLS), the rasterized ribbons
-// (braids_light.vert) and the splat (glsl/braid_splat/splat.comp) both put it here.
+// (braids_light.vert) and the splat (glsl/braids/splat/splat.comp) both put it here.
 #ifndef AFROHAIR_RIBBON_GLSL
 #define AFROHAIR_RIBBON_GLSL
 

@@ -2,10 +2,13 @@
 
 use super::common::{check_size, count, named, open_gpu, validation_result};
 use afrohair::error::{Error, Result};
+use afrohair::model::curly::CurlyParams;
 use afrohair::model::heads::HeadChoice;
+use afrohair::render::forms::straight::PointMove;
+use afrohair::render::forms::straight::StraightHair;
 use afrohair::render::scene;
 use afrohair::render::scene::keys::Key;
-use afrohair::render::scene::{IlluminationMode, Light, PointMove};
+use afrohair::render::scene::{IlluminationMode, Light};
 use afrohair::render::{Camera, RenderSettings, Renderer};
 use afrohair::style;
 use afrohair::style::values::{parse_light, parse_move, parse_vec3};
@@ -137,7 +140,8 @@ pub(crate) struct RenderArgs {
 /// The flags that set a style key: their help is the key's meaning and range from
 /// the scene's keys, after a prefix naming the form, and before a note.
 pub(crate) const KEYED_FLAGS: &[(&str, Key, &str, &str)] = {
-    use afrohair::render::scene::keys::{camera, curly, illumination as il, shadows, straight};
+    use afrohair::render::forms::{curly::keys as curly, straight::keys as straight};
+    use afrohair::render::scene::keys::{camera, illumination as il, shadows};
     &[
         (
             "yaw",
@@ -353,14 +357,14 @@ fn apply_look(style: &mut scene::Scene, a: &RenderArgs) -> Result<()> {
 fn apply_hair(style: &mut scene::Scene, a: &RenderArgs) -> Result<()> {
     let wants_hair = a.strands.is_some() || a.control_hairs.is_some() || a.length_cm.is_some();
     if wants_hair || !a.delete.is_empty() || !a.moves.is_empty() {
-        let Some(hair) = style.straight_mut() else {
+        let Some(hair) = style.first_mut::<StraightHair>() else {
             return Err(Error::Input(format!(
                 "style '{}' has no straightened hair, so strand options do not apply",
                 style.name
             )));
         };
         if let Some(n) = a.strands {
-            hair.strands = count("strands", n, scene::MAX_STRANDS)?;
+            hair.strands = count("strands", n, afrohair::render::forms::straight::MAX_STRANDS)?;
         }
         if let Some(n) = a.control_hairs {
             hair.comb.count = count("control-hairs", n, 10_000)?;
@@ -378,7 +382,7 @@ fn apply_hair(style: &mut scene::Scene, a: &RenderArgs) -> Result<()> {
         || a.no_fins
         || a.explicit_coils;
     if curly_flags {
-        let Some(c) = style.curly_mut() else {
+        let Some(c) = style.first_mut::<CurlyParams>() else {
             return Err(Error::Input(format!(
                 "style '{}' has no curly hair, so shell options do not apply",
                 style.name

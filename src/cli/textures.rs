@@ -2,12 +2,13 @@
 
 use super::common::{open_gpu, validation_result, StyleSource};
 use afrohair::error::{Error, Result};
+use afrohair::model::curly::CurlyParams;
 use afrohair::render::Renderer;
 use std::path::PathBuf;
 
 pub(crate) fn textures(device: Option<String>, source: &StyleSource, out: PathBuf) -> Result<()> {
     let style = source.load("curly")?;
-    if style.curly().is_none() {
+    if style.first::<CurlyParams>().is_none() {
         return Err(Error::Input(format!(
             "style '{}' has no curly hair, so it has no shell textures",
             style.name

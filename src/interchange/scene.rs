@@ -410,7 +410,7 @@ fn shell_parts(
     let cover = crate::model::curly::short_hair_cover;
     (0..drawn)
         .map(|i| {
-            // As glsl/shells/shells.vert picks instance i's shell.
+            // As glsl/curly/shells/shells.vert picks instance i's shell.
             let top = ((((i + 1) as f32) * per).round() as u32).clamp(1, shells) - 1;
             let frac = (top + 1) as f32 / shells as f32;
             let positions = mesh

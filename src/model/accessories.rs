@@ -1,6 +1,6 @@
 //! Accessories worn on braids and twists: beads, metal cuffs, and hair bands and ties. Each
 //! one sits on a braid's spine, round its axis, and is a small lathed mesh that the
-//! accessory pass lights, under the hair's shadows (`glsl/accessories/`).
+//! accessory pass lights, under the hair's shadows (`glsl/braids/accessories/`).
 
 use super::braids::{CurveParams, Spine};
 use glam::{Vec2, Vec3};
@@ -42,7 +42,7 @@ impl AccessoryKind {
         Self::ALL.into_iter().find(|k| k.name() == name)
     }
 
-    /// Its material, as `glsl/accessories/accessory.frag` shades it.
+    /// Its material, as `glsl/braids/accessories/accessory.frag` shades it.
     fn material(self) -> u32 {
         use crate::shared::{ACCESSORY_BEAD, ACCESSORY_FABRIC, ACCESSORY_METAL};
         match self {

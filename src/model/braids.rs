@@ -1,6 +1,6 @@
 //! Braids and twists (paper §3.3): the control curves' parameters, and the spines they
 //! follow: cornrows drawn in scalp coordinates, box braids hanging from square parts, or
-//! free spines. The GPU extrudes the wisps (`glsl/braid_extrude/extrude.comp`).
+//! free spines. The GPU extrudes the wisps (`glsl/braids/extrude/extrude.comp`).
 
 use super::body::Body;
 use super::head_lod::HAIRLINE_KEPT;
@@ -79,7 +79,7 @@ impl CurveParams {
     }
 
     /// A wisp centre at curve angle θ about a straight spine along z: eq. (2) or (3), as
-    /// the extrusion (`curve_at` in glsl/braid_extrude/extrude.comp) lays it out.
+    /// the extrusion (`curve_at` in glsl/braids/extrude/extrude.comp) lays it out.
     pub fn centre_at(&self, theta: f32) -> glam::Vec3 {
         let (s, c) = theta.sin_cos();
         let y = match self.kind {

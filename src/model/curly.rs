@@ -1,6 +1,6 @@
 //! Natural curly hair (paper §3.1): coil parameters, the shell mesh laid over the scalp,
 //! the fins at its edges, and the per-style shape map. The textures themselves are grown on
-//! the GPU (`glsl/shell_gen/shell_gen.comp`); the CPU only sets parameters.
+//! the GPU (`glsl/curly/shell_gen/shell_gen.comp`); the CPU only sets parameters.
 
 use super::scalp::{Scalp, ScalpPoint};
 use super::smoothstep;
@@ -256,7 +256,7 @@ pub struct ShellVertex {
 }
 
 /// A unit vector in two numbers (octahedral mapping), as `oct_decode` in
-/// glsl/shells/shell_common.glsl reads it.
+/// glsl/curly/shells/shell_common.glsl reads it.
 pub fn oct_encode(n: Vec3) -> Vec2 {
     let p = Vec2::new(n.x, n.y) / (n.x.abs() + n.y.abs() + n.z.abs()).max(1e-12);
     if n.z >= 0.0 {
@@ -660,7 +660,7 @@ pub const LINE_UP_RAMP: f32 = 0.004;
 
 /// How much of the scalp under curly hair at `uv` takes the hair's colour: 1 where the
 /// hair is thick enough to hide it, falling to 0 where a fade takes it to the skin, as the
-/// shells thin out (`short_hair_cover` in glsl/shells/shell_common.glsl).
+/// shells thin out (`short_hair_cover` in glsl/curly/shells/shell_common.glsl).
 pub fn scalp_cover(params: &CurlyParams, scalp: &Scalp, uv: Vec2) -> f32 {
     if !params.shape.fades() {
         return 1.0;
@@ -671,7 +671,7 @@ pub fn scalp_cover(params: &CurlyParams, scalp: &Scalp, uv: Vec2) -> f32 {
 
 /// How much of its full density curly hair `h` (m) tall shows: short hair is sparse, so a
 /// fade shows a gradient to the skin (twin of `short_hair_cover` in
-/// glsl/shells/shell_common.glsl).
+/// glsl/curly/shells/shell_common.glsl).
 pub fn short_hair_cover(h: f32) -> f32 {
     smoothstep(0.125 * SHORT_HAIR_M, SHORT_HAIR_M, h)
 }

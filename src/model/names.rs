@@ -22,6 +22,17 @@ pub trait Named: Copy + PartialEq + 'static {
         Self::ALL.iter().find(|(n, _, _)| *n == name).map(|e| e.1)
     }
 
+    /// The value `key` names `name` (`shadows.mode = "shadow-map"`), or an error for `key`
+    /// that lists the names allowed.
+    fn from_key(key: &str, name: &str) -> crate::error::Result<Self> {
+        Self::from_name(name).ok_or_else(|| {
+            crate::error::Error::Input(format!(
+                "{key}: '{name}' is not allowed; use one of {}",
+                Self::names()
+            ))
+        })
+    }
+
     /// Every name, comma-separated, for messages.
     fn names() -> String {
         let names: Vec<&str> = Self::ALL.iter().map(|e| e.0).collect();

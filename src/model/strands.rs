@@ -1,4 +1,4 @@
-//! Strand expansion data, shared with `glsl/strand_expand/expand.comp`, and its exact CPU
+//! Strand expansion data, shared with `glsl/straight/expand.comp`, and its exact CPU
 //! reference. The GPU does the real work; this twin exists so tests can check it.
 
 use super::control_hairs::ControlHair;
@@ -119,7 +119,7 @@ impl ExpandInputs {
 
     /// The CPU twin of `expand.comp` for strand `s`: STRAND_POINTS points, xyz and taper
     /// in w (w < 0: deleted).
-    // Long: mirrors `glsl/strand_expand/expand.comp` step by step, so the two can be read
+    // Long: mirrors `glsl/straight/expand.comp` step by step, so the two can be read
     // side by side.
     pub fn expand(&self, scalp: &Scalp, s: u32) -> Vec<Vec4> {
         let p = &self.params;

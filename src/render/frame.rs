@@ -5,17 +5,17 @@
 
 use super::camera::Camera;
 use super::detail::Detail;
+use super::forms::pipelines::{ComputePasses, Pipelines, RasterPasses};
 use super::forms::{self, Drawn, Form, Pass};
 use super::light_shadows::{FrameMaps, LightShadows};
 use super::osm_pass::{OsmTargets, ShadowDepth};
-use super::pipelines::{ComputePasses, Pipelines, RasterPasses};
 use super::prepared::PreparedScene;
 use super::targets::{Draw, FrameInputs, FrameTargets, RasterKey, MAX_SIDE};
 use super::uniforms::shadowed_lights;
 use super::uniforms::FrameUniforms;
 use crate::error::{Error, Result};
 use crate::gpu::{self, Gpu, PassTime, Profiler, Sampler};
-use crate::render::scene::ShadowMode;
+use crate::render::scene::{Scene, ShadowMode, Shadows};
 use ash::vk;
 use std::sync::atomic::Ordering;
 use std::sync::Arc;
@@ -151,9 +151,9 @@ impl Renderer {
         })
     }
 
-    /// The raster pipelines `style` draws with ([`RasterKey::of`]), built on first use.
-    pub(super) fn raster(&self, style: &crate::render::scene::Scene) -> Result<Arc<RasterPasses>> {
-        let key = RasterKey::of(style);
+    /// The raster pipelines `style` draws with ([`RasterKey::with`]), built on first use.
+    pub(super) fn raster(&self, style: &Scene) -> Result<Arc<RasterPasses>> {
+        let key = RasterKey::with(&style.shadows, &style.look);
         let mut cache = self.raster.lock().unwrap_or_else(|e| e.into_inner());
         if let Some((_, r)) = cache.iter().find(|(k, _)| *k == key) {
             return Ok(r.clone());
@@ -188,7 +188,7 @@ impl Renderer {
     }
 
     /// Validates `style`, computes its CPU model and uploads it, layer by layer.
-    pub fn prepare(&self, style: &crate::render::scene::Scene) -> Result<PreparedScene> {
+    pub fn prepare(&self, style: &Scene) -> Result<PreparedScene> {
         PreparedScene::new(&self.gpu, style)
     }
 
@@ -215,8 +215,8 @@ impl Renderer {
             Some(i) => self.targets.remove(i),
             None => FrameTargets::new(&gpu, w, h, self.samples)?,
         };
-        let lights = shadowed_lights(&scene.style);
-        let light_settings = crate::render::scene::Shadows {
+        let lights = shadowed_lights(scene.style.lit());
+        let light_settings = Shadows {
             resolution: light_resolution(scene.style.shadows.resolution, settings.light_height),
             ..scene.style.shadows
         };
@@ -228,8 +228,13 @@ impl Renderer {
             }
         };
         let gpu_bytes = gpu.allocated_bytes();
-        let uniforms =
-            FrameUniforms::new(&scene.style, &settings.camera, w, h, self.samples.as_raw());
+        let uniforms = FrameUniforms::new(
+            scene.style.lit(),
+            &settings.camera,
+            w,
+            h,
+            self.samples.as_raw(),
+        );
         targets.frame.buffer.write(std::slice::from_ref(&uniforms));
         shadows.write(&scene.style, &uniforms);
         let raster = self.raster(&scene.style)?;
@@ -344,7 +349,7 @@ fn record_generation(
     p: &Pipelines,
     (drawn, fresh): (&Drawn, bool),
 ) {
-    for &name in forms::GENERATION {
+    for &name in forms::generation_scopes() {
         let of_pass = |f: &&dyn Form| f.generation() == Some(name) && (fresh || f.lacks(drawn));
         if scene.forms().any(|f| of_pass(&f)) {
             profiler.pass(cmd, name, |cmd| {
@@ -360,7 +365,7 @@ fn record_generation(
 /// The last camera pass after the head's that draws anything in `scene` (it resolves the
 /// frame's samples); `None` when only the head is drawn.
 fn last_camera_pass(scene: &PreparedScene) -> Option<&'static str> {
-    forms::CAMERA
+    forms::camera_scopes()
         .iter()
         .rev()
         .find(|&&name| scene.forms().any(|f| f.camera() == name))
@@ -379,7 +384,7 @@ fn record_camera(
     ((detail, pixel_m), last): ((Detail, f32), Option<&str>),
 ) {
     let bg = scene.style.look.background;
-    for &name in forms::CAMERA {
+    for &name in forms::camera_scopes() {
         let of_pass = |f: &&dyn Form| f.camera() == name;
         if !scene.forms().any(|f| of_pass(&f)) {
             continue;
@@ -394,9 +399,10 @@ fn record_camera(
                 detail,
                 pixel_m,
                 splatted: false,
+                illumination: scene.style.look.mode,
             };
             for f in scene.forms().filter(of_pass) {
-                f.draw(&pass, &scene.style);
+                f.draw(&pass);
             }
             unsafe { p.gpu.device.cmd_end_rendering(cmd) };
         });

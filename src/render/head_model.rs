@@ -1,12 +1,11 @@
-//! The CPU model of a style, built once and cached per head: mesh, scalp and control hairs.
+//! The CPU model of a head, built once and cached: its mesh, hair mask, scalp map, distance
+//! field and levels of detail.
 
 use crate::model::body::{Body, MeshField};
-use crate::model::control_hairs::{self, ControlHair};
 use crate::model::head::{Head, Mesh};
 use crate::model::head_lod::{head_lods, HeadLod};
+use crate::model::obj_head::HeadMesh;
 use crate::model::scalp::Scalp;
-use crate::model::strands::{ExpandInputs, ExpandParams, StrandEdit};
-use crate::render::scene::StraightHair;
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 
@@ -66,11 +65,11 @@ pub fn head_model(head: Head) -> Arc<HeadModel> {
     model
 }
 
-/// The head model of `style`: the built-in head, or its OBJ mesh with a scalp map
-/// rasterized from it (cached by file and placement).
-pub fn head_model_for(style: &crate::render::scene::Scene) -> crate::error::Result<Arc<HeadModel>> {
-    let Some(m) = &style.head_mesh else {
-        return Ok(head_model(style.head));
+/// The model of `head` drawn with `mesh`: the built-in head, or an OBJ mesh with a scalp
+/// map rasterized from it (cached by file and placement).
+pub fn head_model_for(head: Head, mesh: Option<&HeadMesh>) -> crate::error::Result<Arc<HeadModel>> {
+    let Some(m) = mesh else {
+        return Ok(head_model(head));
     };
     type Cache = Mutex<Vec<(String, Arc<HeadModel>)>>;
     static CACHE: OnceLock<Cache> = OnceLock::new();
@@ -83,7 +82,7 @@ pub fn head_model_for(style: &crate::render::scene::Scene) -> crate::error::Resu
             crate::model::obj_head::ObjSource::Builtin(_) => None,
         },
         m.mask.as_deref().map(modified),
-        style.head.scale
+        head.scale
     );
     if let Some((_, model)) = cache
         .lock()
@@ -93,10 +92,10 @@ pub fn head_model_for(style: &crate::render::scene::Scene) -> crate::error::Resu
     {
         return Ok(model.clone());
     }
-    let (mesh, mask, scalp) = crate::model::obj_head::load(m, style.head)?;
+    let (mesh, mask, scalp) = crate::model::obj_head::load(m, head)?;
     let body = Box::new(MeshField::new(&mesh));
     let model = Arc::new(HeadModel {
-        head: style.head,
+        head,
         lods: Default::default(),
         mesh,
         mask,
@@ -109,63 +108,4 @@ pub fn head_model_for(style: &crate::render::scene::Scene) -> crate::error::Resu
     }
     c.push((key, model.clone()));
     Ok(model)
-}
-
-/// Control hairs and the packed inputs of the expansion pass for a style's straight hair.
-pub struct StraightModel {
-    /// The control hairs (CPU, paper §3.2).
-    pub controls: Vec<ControlHair>,
-    /// What the GPU expansion reads.
-    pub inputs: ExpandInputs,
-}
-
-/// Computes the control hairs of a straight layer over `scalp` (the head's, limited to the
-/// layer's region), the only hair work done on the CPU. Explicit control hairs stand where
-/// they are given; combed ones are spread over the region.
-pub fn straight_model(
-    hair: &StraightHair,
-    seed: u32,
-    head: &dyn Body,
-    scalp: &Scalp,
-) -> Option<StraightModel> {
-    let controls = if hair.controls.is_empty() {
-        control_hairs::generate(head, scalp, &hair.comb)
-    } else {
-        control_hairs::explicit(scalp, &hair.controls)
-    };
-    let count = controls.len() as u32;
-    if count == 0 {
-        return None;
-    }
-    let spacing = controls
-        .iter()
-        .map(|c| {
-            let s = scalp.metres_per_uv(c.root_uv);
-            (c.jitter_uv * s).x / 0.75
-        })
-        .sum::<f32>()
-        / count as f32;
-    let params = ExpandParams {
-        strand_count: hair.strands,
-        copies: hair.strands.div_ceil(count),
-        control_count: count,
-        seed,
-        blend_radius: 1.6 * spacing,
-        length_jitter: hair.length_jitter,
-        frizz: hair.frizz,
-        taper_start: hair.taper_start,
-        ..Default::default()
-    };
-    let edits: Vec<StrandEdit> = hair
-        .moves
-        .iter()
-        .map(|m| StrandEdit {
-            strand: m.strand,
-            point: m.point,
-            pad: [0; 2],
-            offset: m.offset.extend(0.0).to_array(),
-        })
-        .collect();
-    let inputs = ExpandInputs::new(params, &controls, &hair.deleted, &edits);
-    Some(StraightModel { controls, inputs })
 }

@@ -102,7 +102,7 @@ pub const HEAD_ERROR_PIXELS: f32 = 0.6;
 pub const HAIR_CONTACT_ERROR_M: f32 = 0.00026;
 
 /// The braids' scalp mask above which the head lies hidden under their cap: the cap is
-/// opaque down to a mask of [`CAP_MASK_EDGE`](crate::shared::CAP_MASK_EDGE) (`glsl/cap/cap.frag` discards below), and a triangle
+/// opaque down to a mask of [`CAP_MASK_EDGE`](crate::shared::CAP_MASK_EDGE) (`glsl/braids/cap/cap.frag` discards below), and a triangle
 /// is left out only where all its corners are further in, so the cap's per-fragment mask,
 /// over another grid, covers it whole.
 pub const CAP_HIDES_MASK: f32 = 0.6;

@@ -1,11 +1,11 @@
 //! The lights' shadow maps: which lights have them, their targets and uniform buffers, and
 //! the recording of every form of hair into them.
 
-use super::braid_splat::{Splat, SplatTarget};
 use super::detail::Detail;
+use super::forms::pipelines::Pipelines;
 use super::forms::{self, Pass};
+use super::light_splat::{Splat, SplatTarget};
 use super::osm_pass::{LightTarget, OsmTargets, ShadowDepth};
-use super::pipelines::Pipelines;
 use super::prepared::PreparedScene;
 use super::targets::FrameInputs;
 use super::uniforms::{light_cell_m, FrameUniforms};
@@ -124,9 +124,10 @@ impl LightShadows {
 
     /// Writes the light passes' uniforms for a frame of `style` with `uniforms`.
     pub(super) fn write(&mut self, style: &Scene, uniforms: &FrameUniforms) {
+        let lit = style.lit();
         for ((pass, resolution, _), b) in self.light_passes().into_iter().zip(&mut self.frames) {
             b.buffer.write(std::slice::from_ref(
-                &uniforms.for_light(style, pass, resolution),
+                &uniforms.for_light(lit, pass, resolution),
             ));
         }
     }
@@ -203,6 +204,7 @@ impl LightShadows {
                             detail: Detail::FULL,
                             pixel_m: texel,
                             splatted: false,
+                            illumination: scene.style.look.mode,
                         };
                         for f in scene.forms() {
                             f.draw_light_layers(&pass, layers);
@@ -213,22 +215,21 @@ impl LightShadows {
                 if let Some(target) = splat {
                     let s = Splat {
                         gpu,
-                        pass: &passes.compute.braid_splat,
                         cmd,
                         frame,
                         target,
                         texel_m: texel,
                     };
-                    s.pass.clear(gpu, cmd, target);
+                    passes.compute.light_splat.clear(gpu, cmd, target);
                     for f in &splatting {
-                        f.splat_light(&s);
+                        f.splat_light(&s, passes.compute);
                     }
                 }
                 t.record_pass(gpu, cmd, pass as u32, || {
                     let target = (LightTarget::Slices, t.resolution);
                     record_hair(cmd, passes, scene, &inputs, target, splat.is_some());
                     if let Some(target) = splat {
-                        passes.compute.braid_splat.resolve(gpu, cmd, target);
+                        passes.compute.light_splat.resolve(gpu, cmd, target);
                     }
                 });
             }
@@ -278,8 +279,9 @@ pub(super) fn record_hair(
         detail: Detail::FULL,
         pixel_m: light_cell_m(resolution),
         splatted,
+        illumination: scene.style.look.mode,
     };
-    for &name in forms::CAMERA {
+    for &name in forms::camera_scopes() {
         for f in scene.forms().filter(|f| f.camera() == name) {
             f.draw_light(&pass, target);
         }

@@ -1,12 +1,13 @@
 //! A style made ready for the GPU: the head and one [`Form`] per hair layer, built by
 //! [`PreparedScene::new`] (or [`Renderer::prepare`](super::Renderer::prepare)).
 
-use super::forms::{self, BraidLayer, CoilLayer, Form, ShellLayer, StraightLayer};
-use super::head_model::{self, HeadModel, StraightModel};
+use super::forms::StraightModel;
+use super::forms::{self, BraidLayer, CoilLayer, Form, Layer, ShellLayer, StraightLayer};
+use super::head_model::HeadModel;
 use super::head_pass::{HeadBuffers, CAP_HIDES_MASK};
 use crate::error::Result;
 use crate::gpu::Gpu;
-use crate::render::scene::Scene;
+use crate::render::scene::{HairLayer, Scene, ShadowMode};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::Arc;
 
@@ -39,7 +40,7 @@ impl PreparedScene {
     /// Validates `style`, computes its CPU model and uploads it, layer by layer.
     pub fn new(gpu: &Gpu, style: &Scene) -> Result<PreparedScene> {
         style.validate()?;
-        let head = head_model::head_model_for(style)?;
+        let head = style.head_model()?;
         let bald = style.layers.is_empty();
         let (mut layers, mut layer_of) = (Vec::new(), Vec::new());
         // Head vertices under an opaque cap.
@@ -50,7 +51,13 @@ impl PreparedScene {
             } else {
                 std::borrow::Cow::Owned(head.scalp.restricted(|uv| layer.region.weight(uv)))
             };
-            let made = forms::prepare(gpu, layer, style, &head, &scalp)?;
+            let made = layer.hair.as_form().prepare(&Layer {
+                gpu,
+                head: &head,
+                scalp: &scalp,
+                region: &layer.region,
+                seed: style.seed,
+            })?;
             if made.as_ref().is_some_and(|f| f.caps_scalp()) {
                 for (h, &p) in hidden.iter_mut().zip(&head.mesh.positions) {
                     *h |= scalp.mask_at(p) >= CAP_HIDES_MASK;
@@ -66,7 +73,7 @@ impl PreparedScene {
         // The light maps hold hair only: with none, there is nothing to draw into them or
         // to look up in them.
         if bald {
-            style.shadows.mode = crate::render::scene::ShadowMode::None;
+            style.shadows.mode = ShadowMode::None;
         }
         Ok(PreparedScene {
             style,
@@ -153,23 +160,31 @@ impl PreparedScene {
             }
         }
         // In the order the frame runs the passes.
-        out.sort_by_key(|(name, _)| forms::GENERATION.iter().position(|g| g == name));
+        let order = forms::generation_scopes();
+        out.sort_by_key(|(name, _)| order.iter().position(|g| g == name));
         out
     }
 }
 
 /// The hair mask of every head vertex: the hairline, limited to the union of the layers'
-/// regions, so the scalp takes the hair colour only where some layer grows.
+/// regions (and to what each layer's hair covers of them), so the scalp takes the hair
+/// colour only where some layer grows.
 pub(super) fn scalp_mask(style: &Scene, head: &HeadModel) -> Vec<f32> {
-    let fades = |l: &crate::render::scene::HairLayer| match &l.hair {
-        crate::render::scene::Hair::Curly(c) => c.shape.fades(),
-        _ => false,
+    let whole = |l: &HairLayer| {
+        l.region.is_all()
+            && l.hair
+                .as_form()
+                .scalp_cover(&head.scalp, glam::Vec2::ZERO)
+                .is_none()
     };
-    let whole = |l: &crate::render::scene::HairLayer| l.region.is_all() && !fades(l);
     if style.layers.is_empty() || style.layers.iter().any(whole) {
         return head.mask.clone();
     }
     let centre = head.head.scalp_center();
+    let cover = |l: &HairLayer, uv| {
+        let hair = l.hair.as_form().scalp_cover(&head.scalp, uv).unwrap_or(1.0);
+        l.region.weight(uv) * hair
+    };
     head.mesh
         .positions
         .iter()
@@ -179,14 +194,7 @@ pub(super) fn scalp_mask(style: &Scene, head: &HeadModel) -> Vec<f32> {
                 style
                     .layers
                     .iter()
-                    .map(|l| match &l.hair {
-                        // A fade's scalp shows through where its hair is short.
-                        crate::render::scene::Hair::Curly(c) if c.shape.fades() => {
-                            l.region.weight(uv)
-                                * crate::model::curly::scalp_cover(c, &head.scalp, uv)
-                        }
-                        _ => l.region.weight(uv),
-                    })
+                    .map(|l| cover(l, uv))
                     .fold(0.0, f32::max)
             });
             m * inside

@@ -1,15 +1,15 @@
 //! Reading the generation passes' results back (tests, export, `afrohair textures`).
 
-use super::braid_extrude::{BraidBuffers, ALL_SETS};
+use super::forms::pipelines::Pipelines;
 use super::forms::{BraidLayer, CoilLayer, Form, ImportedLayer, ShellLayer, StraightLayer};
 use super::frame::Renderer;
 use super::light_shadows::LightShadows;
-use super::pipelines::Pipelines;
 use super::prepared::PreparedScene;
 use super::uniforms::shadowed_lights;
 use super::uniforms::FrameUniforms;
 use crate::error::Result;
 use crate::gpu::{self, Access, Buffer, Image};
+use crate::render::forms::braids::extrude::{BraidBuffers, ALL_SETS};
 use crate::render::scene::ShadowMode;
 use crate::shared::STRAND_POINTS;
 use ash::vk;
@@ -124,7 +124,11 @@ impl Renderer {
         };
         let gpu = &self.gpu;
         let (o, t) = gpu::submit_once(gpu, |cmd| {
-            self.compute.shell_gen.record(gpu, cmd, textures);
+            self.compute
+                .forms
+                .curly
+                .shell_gen
+                .record(gpu, cmd, textures);
             let read = |img: &Image| {
                 gpu::image_barrier(
                     gpu,
@@ -168,9 +172,9 @@ impl Renderer {
             style.shadows.mode = ShadowMode::Osm;
         }
         let s = style.shadows;
-        let uniforms = FrameUniforms::new(&style, &style.camera, 1, 1, 1);
+        let uniforms = FrameUniforms::new(style.lit(), &style.camera, 1, 1, 1);
         let gpu = &self.gpu;
-        let mut shadows = LightShadows::new(gpu, s, shadowed_lights(&style), scene)?;
+        let mut shadows = LightShadows::new(gpu, s, shadowed_lights(style.lit()), scene)?;
         if !splat {
             shadows.splat = None;
         }
@@ -250,7 +254,9 @@ impl Renderer {
         let gpu = &self.gpu;
         let (v, i) = gpu::submit_once(gpu, |cmd| {
             self.compute
-                .braid_extrude
+                .forms
+                .braids
+                .extrude
                 .record(gpu, cmd, braids, ALL_SETS);
             Ok((
                 gpu::copy_buffer_to_host(gpu, cmd, &mesh.vertices)?,

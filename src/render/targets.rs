@@ -7,7 +7,8 @@ use crate::error::Result;
 use crate::gpu::{
     self, Access, Binding, Buffer, Gpu, GraphicsDesc, Image, ImageDesc, Specialization, TexelBuffer,
 };
-use crate::render::scene::{IlluminationMode, Look, Scene, ShadowMode, Shadows};
+use crate::render::scene::look::{IlluminationMode, Look};
+use crate::render::scene::shadows::{ShadowMode, Shadows};
 use crate::shared::MAX_LIGHTS;
 use ash::vk;
 
@@ -90,18 +91,13 @@ pub struct RasterKey {
 }
 
 impl RasterKey {
-    /// What `style`'s frames are drawn with.
-    pub fn of(style: &Scene) -> RasterKey {
-        RasterKey::with(&style.shadows, &style.look)
-    }
-
     /// The default look's with the default shadows: what a renderer builds first.
     pub fn default_look() -> RasterKey {
         RasterKey::with(&Shadows::default(), &Look::default())
     }
 
     /// For `look` under `shadows`.
-    fn with(shadows: &Shadows, look: &Look) -> RasterKey {
+    pub fn with(shadows: &Shadows, look: &Look) -> RasterKey {
         let lights = look.lights.len();
         RasterKey {
             shadow: shadows.mode,

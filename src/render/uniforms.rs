@@ -1,7 +1,8 @@
 //! The frame's uniforms, as the shaders read them, and each light's view of the hair.
 
 use super::camera::Camera;
-use crate::render::scene::Scene;
+use crate::render::scene::look::Look;
+use crate::render::scene::shadows::Shadows;
 use crate::shared::{self, MAX_LIGHTS};
 use glam::{Mat4, Vec4};
 
@@ -64,16 +65,29 @@ const _: () = assert!(
         == 64 * (1 + MAX_LIGHTS as usize) + 16 * (1 + 2 * MAX_LIGHTS as usize + 10)
 );
 
+/// What a scene's frames are lit with: its look, its shadows and its head's size (the
+/// lights' maps span a sphere about the head). `Scene::lit` gives it.
+#[derive(Clone, Copy)]
+pub struct Lit<'a> {
+    /// Colours, materials and lights.
+    pub look: &'a Look,
+    /// Hair shadows.
+    pub shadows: &'a Shadows,
+    /// The head's scale.
+    pub scale: f32,
+}
+
 impl FrameUniforms {
-    /// Uniforms for `style` seen through `camera` at `width`×`height` with `samples` MSAA.
+    /// Uniforms for a scene lit by `lit`, seen through `camera` at `width`×`height` with
+    /// `samples` MSAA.
     pub fn new(
-        style: &Scene,
+        style: Lit,
         camera: &Camera,
         width: u32,
         height: u32,
         samples: u32,
     ) -> FrameUniforms {
-        let look = &style.look;
+        let look = style.look;
         let mut light_dir = [Vec4::ZERO; MAX_LIGHTS as usize];
         let mut light_color = [Vec4::ZERO; MAX_LIGHTS as usize];
         for (i, l) in look.lights.iter().take(MAX_LIGHTS as usize).enumerate() {
@@ -81,7 +95,7 @@ impl FrameUniforms {
             light_color[i] = l.color.extend(0.0);
         }
         let m = &look.illumination;
-        let s = &style.shadows;
+        let s = style.shadows;
         let depth_span = light_space(style, 0).2;
         let light_view_proj = std::array::from_fn(|i| light_space(style, i).0);
         FrameUniforms {
@@ -125,7 +139,7 @@ impl FrameUniforms {
     /// depth-map pipelines take the same uniforms (they are specialized by SPEC_LIGHT_PASS).
     pub fn for_light(
         &self,
-        style: &Scene,
+        style: Lit,
         (light, pass): (u32, u32),
         resolution: u32,
     ) -> FrameUniforms {
@@ -169,8 +183,8 @@ const LIGHT_CELLS_M: f32 = 2.0 * 2.0 * LIGHT_RADIUS;
 /// Light `i`'s orthographic view of the hair: depth 0..1 spans the sphere of LIGHT_RADIUS
 /// around the head, so the K slices lie between the hair's near and far bounds. Returns
 /// the matrix, an eye point on the light side, and its distance.
-pub fn light_space(style: &Scene, i: usize) -> (Mat4, glam::Vec3, f32) {
-    let centre = glam::Vec3::new(0.0, -0.07, -0.01) * style.head.scale;
+pub fn light_space(style: Lit, i: usize) -> (Mat4, glam::Vec3, f32) {
+    let centre = glam::Vec3::new(0.0, -0.07, -0.01) * style.scale;
     let to_light = style.look.lights.get(i).map_or(glam::Vec3::Y, |l| {
         if l.point {
             (l.direction - centre).normalize_or(glam::Vec3::Y)
@@ -178,7 +192,7 @@ pub fn light_space(style: &Scene, i: usize) -> (Mat4, glam::Vec3, f32) {
             l.direction.normalize_or(glam::Vec3::Y)
         }
     });
-    let r = LIGHT_RADIUS * style.head.scale;
+    let r = LIGHT_RADIUS * style.scale;
     let eye = centre + to_light * (2.0 * r);
     let up = if to_light.y.abs() > 0.95 {
         glam::Vec3::Z
@@ -190,12 +204,12 @@ pub fn light_space(style: &Scene, i: usize) -> (Mat4, glam::Vec3, f32) {
     (proj * view, eye, 2.0 * r)
 }
 
-/// How many of `style`'s lights cast hair shadows: the first `shadows.lights` of them.
-pub fn shadowed_lights(style: &Scene) -> u32 {
-    shadowed_of(&style.shadows, style.look.lights.len())
+/// How many of a scene's lights cast hair shadows: the first `shadows.lights` of them.
+pub fn shadowed_lights(style: Lit) -> u32 {
+    shadowed_of(style.shadows, style.look.lights.len())
 }
 
 /// How many of `lights` lights cast hair shadows under `shadows`.
-pub fn shadowed_of(shadows: &crate::render::scene::Shadows, lights: usize) -> u32 {
+pub fn shadowed_of(shadows: &Shadows, lights: usize) -> u32 {
     shadows.lights.min(lights as u32).clamp(1, MAX_LIGHTS)
 }

@@ -1,17 +1,18 @@
 //! Hairstyle files (TOML): every key optional, laid over a preset (`base`, default
 //! "straight"). Errors name the file, line, column and key, and say what is allowed.
 
-use super::presets;
+use super::diagnostics::{locate, suggest};
+pub use super::tables::*;
 use crate::error::{Error, Result};
 use crate::model::heads::HeadChoice;
+use crate::model::names::Named;
+use crate::render::forms::{self, HairForm};
 use crate::render::scene::table::BoundTable;
-use crate::render::scene::{Hair, HairLayer, IlluminationMode, Light, PointMove, Region, Scene};
+use crate::render::scene::ShadowMode;
+use crate::render::scene::{Hair, HairLayer, IlluminationMode, Light, Look, Region, Scene};
 use crate::shading::melanin_color;
 use glam::Vec3;
 use std::path::Path;
-
-use super::diagnostics::{locate, suggest};
-pub use super::tables::*;
 
 /// The named hair colours, linear RGB diffuse and specular tint from melanin.
 pub fn named_hair_color(name: &str) -> Option<(Vec3, Vec3)> {
@@ -23,17 +24,6 @@ pub fn named_hair_color(name: &str) -> Option<(Vec3, Vec3)> {
     };
     let (a, s) = melanin_color(eu, pheo);
     Some((a.as_vec3(), s.as_vec3()))
-}
-
-/// The value of a mode enum named as on the command line (`kajiya-kay`, `shadow-map`),
-/// or an error for `key` that lists the names allowed.
-fn enum_value<T: crate::model::names::Named>(key: &str, name: &str) -> Result<T> {
-    T::from_name(name).ok_or_else(|| {
-        Error::Input(format!(
-            "{key}: '{name}' is not allowed; use one of {}",
-            T::names()
-        ))
-    })
 }
 
 fn rgb(v: [f32; 3]) -> Vec3 {
@@ -57,27 +47,7 @@ impl StyleFile {
         }
         apply_view(&mut self, &mut style)?;
         let mut paths: Vec<Option<String>> = vec![None; style.layers.len()];
-        if let Some(mut t) = self.straight {
-            let region = t.region.take();
-            set_top(&mut style, &mut paths, "straight", region, |h| {
-                let base = h.and_then(|h| h.straight().cloned());
-                Ok(Hair::Straight(straight_from(t, base)))
-            })?;
-        }
-        if let Some(mut t) = self.braids {
-            let region = t.region.take();
-            set_top(&mut style, &mut paths, "braids", region, |h| {
-                let base = h.and_then(|h| h.braids().cloned());
-                Ok(Hair::Braids(braids_from(t, base, "braids")?))
-            })?;
-        }
-        if let Some(mut t) = self.curly {
-            let region = t.region.take();
-            set_top(&mut style, &mut paths, "curly", region, |h| {
-                let base = h.and_then(|h| h.curly().copied());
-                Ok(Hair::Curly(curly_from(t, base, "curly")?))
-            })?;
-        }
+        apply_forms(&mut self, &mut style, &mut paths)?;
         for (k, l) in self
             .layer
             .take()
@@ -94,7 +64,7 @@ impl StyleFile {
 }
 
 /// Lays `[color]` over the base's colours.
-fn apply_color(mut c: ColorTable, look: &mut crate::render::scene::Look) -> Result<()> {
+fn apply_color(mut c: ColorTable, look: &mut Look) -> Result<()> {
     match c.hair.take() {
         Some(HairColor::Named(n)) => {
             let (a, s) = named_hair_color(&n).ok_or_else(|| {
@@ -154,7 +124,7 @@ fn apply_head(h: HeadTable, style: &mut Scene) -> Result<()> {
     let model = h
         .model
         .as_deref()
-        .map(|m| enum_value::<HeadChoice>("head.model", m))
+        .map(|m| HeadChoice::from_key("head.model", m))
         .transpose()?;
     match (h.obj, model) {
         (Some(_), Some(_)) => {
@@ -205,7 +175,7 @@ fn apply_view(f: &mut StyleFile, style: &mut Scene) -> Result<()> {
     let look = &mut style.look;
     if let Some(mut i) = f.illumination.take() {
         if let Some(m) = i.mode.take() {
-            look.mode = enum_value::<IlluminationMode>("illumination.mode", &m)?;
+            look.mode = IlluminationMode::from_key("illumination.mode", &m)?;
         }
         i.lay_over(&mut look.illumination);
     }
@@ -242,59 +212,72 @@ fn apply_view(f: &mut StyleFile, style: &mut Scene) -> Result<()> {
     if let Some(mut t) = f.shadows.take() {
         let s = &mut style.shadows;
         if let Some(m) = t.mode.take() {
-            s.mode = enum_value::<crate::render::scene::ShadowMode>("shadows.mode", &m)?;
+            s.mode = ShadowMode::from_key("shadows.mode", &m)?;
         }
         t.lay_over(s);
     }
     Ok(())
 }
 
-/// `[[layer]]` number `k`: its layer, and the key path of its form's table.
-fn layer_from(k: usize, l: LayerTable) -> Result<(HairLayer, String)> {
-    let forms = [
-        l.straight.is_some(),
-        l.curly.is_some(),
-        l.braids.is_some(),
-        l.imported.is_some(),
-    ];
-    if forms.iter().filter(|&&f| f).count() != 1 {
-        return Err(Error::Input(format!(
-            "layer[{k}]: a layer holds exactly one of [layer.straight], [layer.curly], [layer.braids] or [layer.imported], got {}",
-            forms.iter().filter(|&&f| f).count()
-        )));
+/// "a, b, c or d".
+fn one_of(names: &[&str]) -> String {
+    match names.split_last() {
+        Some((last, rest)) if !rest.is_empty() => format!("{} or {last}", rest.join(", ")),
+        _ => names.join(""),
     }
-    let (hair, region, form) = if let Some(mut t) = l.straight {
-        let region = t.region.take();
-        (Hair::Straight(straight_from(t, None)), region, "straight")
-    } else if let Some(mut t) = l.curly {
-        let region = t.region.take();
-        let p = format!("layer[{k}].curly");
-        (Hair::Curly(curly_from(t, None, &p)?), region, "curly")
-    } else if let Some(mut t) = l.braids {
-        let region = t.region.take();
-        let p = format!("layer[{k}].braids");
-        (Hair::Braids(braids_from(t, None, &p)?), region, "braids")
-    } else if let Some(mut t) = l.imported {
-        let region = t.region.take();
-        let p = format!("layer[{k}].imported");
-        (Hair::Imported(imported_from(t, &p)?), region, "imported")
-    } else {
-        unreachable!("exactly one form was checked above")
-    };
-    let region = match region {
-        Some(r) => region_from(r, Region::ALL),
-        None => Region::ALL,
-    };
-    let layer = HairLayer {
-        name: l.name.unwrap_or_else(|| form.to_string()),
-        region,
-        hair,
-    };
-    Ok((layer, format!("layer[{k}].{form}")))
 }
 
-/// Lays a top-level `[straight]`, `[curly]` or `[braids]` table over the first layer of its
-/// form, or adds a whole-scalp layer when the base has none.
+/// Reading each form's tables, from the forms' list.
+macro_rules! read_forms {
+    ($($name:ident: $variant:ident($ty:ty),)*) => {
+        /// Lays each top-level form table (`[curly]`) over the first layer of its form, or
+        /// adds a whole-scalp layer where the base has none.
+        fn apply_forms(f: &mut StyleFile, style: &mut Scene, paths: &mut Vec<Option<String>>) -> Result<()> {
+            $(
+                if let Some(mut t) = f.$name.take() {
+                    let name = <$ty as HairForm>::NAME;
+                    let region = <$ty as HairForm>::take_region(&mut t);
+                    set_top(style, paths, name, region, |h| {
+                        let base = h.as_ref().and_then(|h| h.get::<$ty>());
+                        Ok(Hair::from(<$ty as HairForm>::from_table(t, base, name)?))
+                    })?;
+                }
+            )*
+            Ok(())
+        }
+
+        /// `[[layer]]` number `k`: its layer, and the key path of its form's table.
+        fn layer_from(k: usize, mut l: LayerTable) -> Result<(HairLayer, String)> {
+            let given = [$(l.$name.is_some()),*].iter().filter(|&&g| g).count();
+            if given != 1 {
+                let tables = [$(concat!("[layer.", stringify!($name), "]")),*];
+                return Err(Error::Input(format!(
+                    "layer[{k}]: a layer holds exactly one of {}, got {given}",
+                    one_of(&tables)
+                )));
+            }
+            $(
+                if let Some(mut t) = l.$name.take() {
+                    let region = <$ty as HairForm>::take_region(&mut t);
+                    let p = format!("layer[{k}].{}", <$ty as HairForm>::NAME);
+                    let hair = Hair::from(<$ty as HairForm>::from_table(t, None, &p)?);
+                    let layer = HairLayer {
+                        name: l.name.take().unwrap_or_else(|| hair.form().to_string()),
+                        region: region.map_or(Region::ALL, |r| region_from(r, Region::ALL)),
+                        hair,
+                    };
+                    return Ok((layer, p));
+                }
+            )*
+            unreachable!("exactly one form was checked above")
+        }
+    };
+}
+
+forms::each_form!(read_forms);
+
+/// Lays a top-level form table over the first layer of its form, or adds a whole-scalp
+/// layer when the base has none.
 fn set_top(
     style: &mut Scene,
     paths: &mut Vec<Option<String>>,
@@ -321,327 +304,10 @@ fn set_top(
     Ok(())
 }
 
-/// Imported strands from their table; `p` is the table's key path.
-fn imported_from(t: ImportedTable, p: &str) -> Result<crate::render::scene::ImportedHair> {
-    let file = t
-        .file
-        .ok_or_else(|| Error::Input(format!("{p}.file: give the path of a .hair file")))?;
-    let z_up = match t.up.as_deref() {
-        None | Some("z") => true,
-        Some("y") => false,
-        Some(u) => {
-            return Err(Error::Input(format!(
-                "{p}.up: '{u}' is not an axis; use y or z"
-            )))
-        }
-    };
-    Ok(crate::render::scene::ImportedHair {
-        file: file.into(),
-        scale: t.scale.unwrap_or(0.01),
-        z_up,
-        offset: t.offset_mm.map_or(Vec3::ZERO, |o| rgb(o) / 1000.0),
-        width: t.width_mm.map_or(0.0002, |w| w / 1000.0),
-        every: t.every.unwrap_or(1),
-    })
-}
-
 /// A region from its table, over `base`.
 fn region_from(t: RegionTable, mut base: Region) -> Region {
     t.lay_over(&mut base);
     base
-}
-
-/// Straight hair from its table, over `base` (or the straight preset's hair).
-fn straight_from(
-    t: StraightTable,
-    base: Option<crate::render::scene::StraightHair>,
-) -> crate::render::scene::StraightHair {
-    let mut hair = base.unwrap_or_else(presets::straight_hair);
-    let hair = &mut hair;
-    let comb = &mut hair.comb;
-    comb.count = t.control_hairs.unwrap_or(comb.count);
-    comb.length = t.length_cm.map_or(comb.length, |cm| cm / 100.0);
-    comb.part = t.part.unwrap_or(comb.part);
-    comb.lift = t.lift.unwrap_or(comb.lift);
-    comb.gravity = t.gravity.unwrap_or(comb.gravity);
-    hair.strands = t.strands.unwrap_or(hair.strands);
-    hair.width = t.width_mm.map_or(hair.width, |mm| mm / 1000.0);
-    hair.length_jitter = t.length_jitter.unwrap_or(hair.length_jitter);
-    hair.frizz = t.frizz_mm.map_or(hair.frizz, |mm| mm / 1000.0);
-    hair.taper_start = t.taper_start.unwrap_or(hair.taper_start);
-    if let Some(controls) = t.control {
-        hair.controls = controls
-            .into_iter()
-            .map(|c| crate::model::control_hairs::ExplicitControl {
-                root_uv: c.root.into(),
-                offsets: c.points_mm.into_iter().map(|p| rgb(p) / 1000.0).collect(),
-            })
-            .collect();
-    }
-    hair.deleted = t.delete.unwrap_or_default();
-    hair.moves = t
-        .moves
-        .unwrap_or_default()
-        .into_iter()
-        .map(|m| PointMove {
-            strand: m.strand,
-            point: m.point,
-            offset: rgb(m.offset_mm) / 1000.0,
-        })
-        .collect();
-    hair.clone()
-}
-
-/// Curly hair from its table, over `base` (or the 4c pattern); `p` is the table's key path.
-fn curly_from(
-    t: CurlyTable,
-    base: Option<crate::model::curly::CurlyParams>,
-    p: &str,
-) -> Result<crate::model::curly::CurlyParams> {
-    use crate::model::curly::{CoilType, CurlyShape, ShellShading};
-    let mut c = match t.coil.as_deref() {
-        None => base.unwrap_or_else(|| CoilType::T4c.params()),
-        Some(name) => {
-            let coil = match name {
-                "4a" => CoilType::T4a,
-                "4b" => CoilType::T4b,
-                "4c" => CoilType::T4c,
-                _ => {
-                    return Err(Error::Input(format!(
-                        "{p}.coil: '{name}' is not a coil type; use 4a, 4b or 4c"
-                    )))
-                }
-            };
-            let base = base.unwrap_or_else(|| coil.params());
-            crate::model::curly::CurlyParams {
-                shape: base.shape,
-                height: base.height,
-                shells: base.shells,
-                ..coil.params()
-            }
-        }
-    };
-    if let Some(shape) = t.shape {
-        c.shape = enum_value::<CurlyShape>(&format!("{p}.shape"), &shape)?;
-    }
-    if let Some(shading) = t.shading {
-        c.shading = enum_value::<ShellShading>(&format!("{p}.shading"), &shading)?;
-    }
-    let set = |slot: &mut f32, v: Option<f32>| *slot = v.unwrap_or(*slot);
-    set(&mut c.coil_radius, t.coil_radius_mm);
-    set(&mut c.pitch, t.pitch_mm);
-    set(&mut c.thickness, t.thickness_mm);
-    set(&mut c.density, t.density);
-    set(&mut c.tile, t.tile_mm);
-    set(&mut c.height, t.height_mm);
-    set(&mut c.randomness, t.randomness);
-    set(&mut c.spongy, t.spongy_mm);
-    set(&mut c.clumping, t.clumping);
-    set(&mut c.clump_size, t.clump_size);
-    set(&mut c.skip, t.skip);
-    set(&mut c.switchback, t.switchback);
-    set(&mut c.shadow_floor, t.shadow_floor);
-    set(&mut c.shadow_gamma, t.shadow_gamma);
-    set(&mut c.frizz, t.frizz);
-    // A height without a shell count gets shells about 1 mm apart, between the paper's 16
-    // and the cap; the level of detail draws fewer where they would be under a pixel apart.
-    c.shells = match (t.shells, t.height_mm) {
-        (Some(n), _) => n,
-        (None, Some(h)) => crate::model::curly::shells_for_height(h),
-        (None, None) => c.shells,
-    };
-    c.fins = t.fins.unwrap_or(c.fins);
-    c.line_up = t.line_up.unwrap_or(c.line_up);
-    c.edges = t.edges.unwrap_or(c.edges);
-    c.explicit = t.explicit.unwrap_or(c.explicit);
-    Ok(c)
-}
-
-// Long: the `[braids]` keys one after another, each a line or two.
-fn braids_from(
-    t: BraidsTable,
-    base: Option<crate::render::scene::BraidHair>,
-    p: &str,
-) -> Result<crate::render::scene::BraidHair> {
-    use crate::model::braids::{
-        Cornrows, CurveParams, EndStyle, Gather, GatherKind, Hanging, Knots, Layout, RowPattern,
-    };
-    let mut b = base.unwrap_or(crate::render::scene::BraidHair {
-        layout: Layout::Hanging(Hanging::default()),
-        curve: CurveParams::braid(0.01),
-        cap: true,
-        accessories: Vec::new(),
-    });
-    let width = t.width_mm.map(|w| w / 1000.0);
-    match t.curve.as_deref() {
-        None => {
-            if let Some(w) = width {
-                b.curve = CurveParams {
-                    end: b.curve.end,
-                    ..if b.curve.wisps == 2 {
-                        CurveParams::twist(w)
-                    } else {
-                        CurveParams::braid(w)
-                    }
-                };
-            }
-        }
-        Some("braid") => b.curve = CurveParams::braid(width.unwrap_or(0.01)),
-        Some("twist") => b.curve = CurveParams::twist(width.unwrap_or(0.011)),
-        Some(c) => {
-            return Err(Error::Input(format!(
-                "{p}.curve: '{c}' is not a curve; use braid or twist"
-            )))
-        }
-    }
-    let c = &mut b.curve;
-    c.r = t.r_mm.map_or(c.r, |v| v / 1000.0);
-    c.k = t.k_mm.map_or(c.k, |v| v / 1000.0);
-    c.f = t.f.unwrap_or(c.f);
-    c.wisps = t.wisps.unwrap_or(c.wisps);
-    c.wisp_radius = t.wisp_radius_mm.map_or(c.wisp_radius, |v| v / 1000.0);
-    c.taper_start = t.taper_start.unwrap_or(c.taper_start);
-    if let Some(e) = t.end {
-        c.end = match e.as_str() {
-            "tapered" => EndStyle::Tapered,
-            "sealed" => EndStyle::Sealed,
-            "loose" => EndStyle::Loose,
-            _ => {
-                return Err(Error::Input(format!(
-                    "{p}.end: '{e}' is not an end; use tapered, sealed or loose"
-                )))
-            }
-        };
-    }
-    let layout = t.layout.as_deref().map(str::to_string);
-    let old = std::mem::replace(&mut b.layout, Layout::Free(Vec::new()));
-    b.layout = match (layout.as_deref(), &old) {
-        (Some("cornrows"), _) | (None, Layout::Cornrows(_)) => {
-            let c = match old {
-                Layout::Cornrows(c) => c,
-                _ => Cornrows::default(),
-            };
-            Layout::Cornrows(Cornrows {
-                rows: t.rows.unwrap_or(c.rows),
-                wave: t.wave.unwrap_or(c.wave),
-                feed_in: t.feed_in.unwrap_or(c.feed_in),
-                tail: t.tail_cm.map_or(c.tail, |v| v / 100.0),
-                pattern: match t.pattern.as_deref() {
-                    None => c.pattern,
-                    Some("back") => RowPattern::Back,
-                    Some("fulani") => RowPattern::Fulani,
-                    Some(x) => {
-                        return Err(Error::Input(format!(
-                            "{p}.pattern: '{x}' is not a cornrow pattern; use back or fulani"
-                        )))
-                    }
-                },
-            })
-        }
-        (Some("hanging"), _) | (None, Layout::Hanging(_)) => {
-            let h = match old {
-                Layout::Hanging(h) => h,
-                _ => Hanging::default(),
-            };
-            Layout::Hanging(Hanging {
-                rows: t.rows.unwrap_or(h.rows),
-                columns: t.columns.unwrap_or(h.columns),
-                length: t.length_cm.map_or(h.length, |v| v / 100.0),
-                feed_in: t.feed_in.unwrap_or(h.feed_in),
-                swell: t.swell.unwrap_or(h.swell),
-                spring: t.spring_mm.map_or(h.spring, |v| v / 1000.0),
-                fuzz: t.fuzz.unwrap_or(h.fuzz),
-                gather: Gather {
-                    kind: match t.gather.as_deref() {
-                        None => h.gather.kind,
-                        Some("none") => GatherKind::None,
-                        Some("ponytail") => GatherKind::Ponytail,
-                        Some("bun") => GatherKind::Bun,
-                        Some(x) => {
-                            return Err(Error::Input(format!(
-                                "{p}.gather: '{x}' is not a way to gather braids; use none, ponytail or bun"
-                            )))
-                        }
-                    },
-                    at: t.gather_at.map_or(h.gather.at, glam::Vec2::from),
-                    radius: t.gather_mm.map_or(h.gather.radius, |v| v / 1000.0),
-                },
-            })
-        }
-        (Some("knots"), _) | (None, Layout::Knots(_)) => {
-            let k = match old {
-                Layout::Knots(k) => k,
-                _ => Knots::default(),
-            };
-            Layout::Knots(Knots {
-                rows: t.rows.unwrap_or(k.rows),
-                columns: t.columns.unwrap_or(k.columns),
-                radius: t.knot_mm.map_or(k.radius, |v| v / 1000.0),
-                turns: t.turns.unwrap_or(k.turns),
-            })
-        }
-        (Some("free"), _) | (None, Layout::Free(_)) => {
-            let spines = t.spines.ok_or_else(|| {
-                Error::Input(format!(
-                    "{p}.spines: a free layout needs spines = [[[x, y, z], ...], ...]"
-                ))
-            })?;
-            Layout::Free(
-                spines
-                    .into_iter()
-                    .map(|s| s.into_iter().map(Vec3::from).collect())
-                    .collect(),
-            )
-        }
-        (Some(l), _) => {
-            return Err(Error::Input(format!(
-                "{p}.layout: '{l}' is not a layout; use cornrows, hanging, knots or free"
-            )))
-        }
-    };
-    b.cap = t.cap.unwrap_or(b.cap);
-    if let Some(list) = t.accessory {
-        b.accessories = list
-            .into_iter()
-            .enumerate()
-            .map(|(i, a)| accessory_from(a, &format!("{p}.accessory[{i}]")))
-            .collect::<Result<_>>()?;
-    }
-    Ok(b)
-}
-
-/// One `[[braids.accessory]]`; `p` is its key path. Unset keys take the kind's defaults.
-fn accessory_from(a: AccessoryTable, p: &str) -> Result<crate::model::accessories::Accessory> {
-    use crate::model::accessories::{Accessory, AccessoryKind};
-    let names = || AccessoryKind::ALL.map(AccessoryKind::name).join(", ");
-    let kind = match a.kind.as_deref() {
-        None => {
-            return Err(Error::Input(format!(
-                "{p}.kind: say what the accessory is: one of {}",
-                names()
-            )))
-        }
-        Some(k) => AccessoryKind::from_name(k).ok_or_else(|| {
-            Error::Input(format!(
-                "{p}.kind: '{k}' is not an accessory; use one of {}",
-                names()
-            ))
-        })?,
-    };
-    let (size, color) = match kind {
-        AccessoryKind::Bead => (8.0, [0.22, 0.1, 0.035]),
-        AccessoryKind::TubeBead => (6.0, [0.45, 0.44, 0.42]),
-        AccessoryKind::Cuff => (6.0, [1.0, 0.78, 0.34]),
-        AccessoryKind::Band => (8.0, [0.02, 0.02, 0.02]),
-    };
-    Ok(Accessory {
-        kind,
-        at: a.at.unwrap_or(0.9),
-        every: a.every.unwrap_or(1),
-        count: a.count.unwrap_or(1),
-        size: a.size_mm.unwrap_or(size) / 1000.0,
-        color: rgb(a.color.unwrap_or(color)),
-    })
 }
 
 /// Parses and validates a style from TOML text; `origin` names it in messages.
@@ -706,9 +372,9 @@ pub fn load(path: &Path) -> Result<Scene> {
         }
     }
     for l in &mut style.layers {
-        if let Hair::Imported(h) = &mut l.hair {
-            if h.file.is_relative() {
-                h.file = dir.join(&h.file);
+        for file in l.hair.as_form_mut().files_mut() {
+            if file.is_relative() {
+                *file = dir.join(&*file);
             }
         }
     }

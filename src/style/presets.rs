@@ -1,11 +1,10 @@
 //! Built-in hairstyles: style files under `styles/presets/`, built into the binary, over
 //! the `bald` base defined here (the defaults every style file starts from).
 
-use crate::model::control_hairs::CombParams;
 use crate::model::head::Head;
 use crate::model::heads::HeadChoice;
 use crate::render::camera::Camera;
-use crate::render::scene::{Look, Scene, StraightHair};
+use crate::render::scene::{Look, Scene};
 
 /// One built-in hairstyle.
 #[derive(Debug, Clone, Copy)]
@@ -221,21 +220,6 @@ pub const PRESETS: &[Preset] = &[
         "Short curly shells close up, self-shadowing only"
     ),
 ];
-
-/// The paper's straightened style.
-pub fn straight_hair() -> StraightHair {
-    StraightHair {
-        comb: CombParams::default(),
-        strands: 68 * 40,
-        width: 0.0006,
-        length_jitter: 0.08,
-        frizz: 0.004,
-        taper_start: 0.7,
-        deleted: Vec::new(),
-        moves: Vec::new(),
-        controls: Vec::new(),
-    }
-}
 
 /// The `bald` base: the default head (a built-in bust), camera, look and shadows, and no
 /// hair (so no scalp tint where hair would grow).

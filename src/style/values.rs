@@ -1,7 +1,8 @@
 //! The command line's compound values, parsed into style types. Errors are text for the
 //! argument parser to print beside the flag's name.
 
-use crate::render::scene::{Light, PointMove};
+use crate::render::forms::straight::PointMove;
+use crate::render::scene::Light;
 use glam::Vec3;
 
 /// `x,y,z`: three finite numbers (`--light-dir`, `--ambient`, colours).

@@ -1,6 +1,7 @@
 //! Keys and the mouse: orbit, pan, zoom, the light, layers and modes.
 
 use super::{App, CONTROLS};
+use crate::model::curly::CurlyParams;
 use crate::model::curly::ShellShading;
 use crate::render::scene::{IlluminationMode, ShadowMode};
 use crate::style::presets;
@@ -78,7 +79,7 @@ impl App {
                     let all = [S::Unlit, S::SelfShadow, S::Full];
                     let now = t
                         .shell_shading
-                        .or(self.base.curly().map(|c| c.shading))
+                        .or(self.base.first::<CurlyParams>().map(|c| c.shading))
                         .unwrap_or(S::Full);
                     let i = all.iter().position(|m| *m == now).unwrap_or(2);
                     t.shell_shading = Some(all[cycle(i, all.len())]);
@@ -91,7 +92,7 @@ impl App {
                     t.shadows = Some(all[cycle(i, all.len())]);
                 }
                 "+" | "=" | "-" => {
-                    if let Some(c) = self.base.curly() {
+                    if let Some(c) = self.base.first::<CurlyParams>() {
                         let n = t.shells.unwrap_or(c.shells) as i64;
                         let step = if ch == "-" { -2 } else { 2 };
                         t.shells = Some((n + step).clamp(2, 64) as u32);

@@ -1,6 +1,6 @@
 //! Stray hairs made on the CPU (curly hair's frizz, locs' fuzz), drawn as strands.
 
-use super::LIGHT_STRAY_STRIDE;
+use super::strands::LIGHT_STRAY_STRIDE;
 use crate::error::Result;
 use crate::gpu::{Buffer, Gpu};
 use crate::render::strand_pass::{skip_error_m, Strands};

@@ -8,15 +8,23 @@
 //!
 //! A numeric key's constant is named as the key is spelled (`keys::camera::pitch`).
 
+use super::look::{Light, Look};
+use super::region::Region;
+use super::shadows::Shadows;
 use super::table::tables;
 pub use super::table::Key;
-use super::{Light, Look, Region, Shadows};
 use crate::model::head::Head;
 use crate::render::camera::Camera;
 use crate::shading::Illumination;
 use serde::{Deserialize, Serialize};
 
+pub use camera::CameraTable;
+pub use color::ColorTable;
+pub use head::HeadTable;
+pub use illumination::IlluminationTable;
+pub use lights::LightTable;
 pub use region::RegionTable;
+pub use shadows::ShadowsTable;
 
 tables! {
     /// `[head]`.
@@ -121,169 +129,6 @@ tables! {
             feather: Option<f32> = "width of the soft edge, scalp units, each side of a bound inside (0, 1)" 0.0..=0.5 => feather,
         }
     }
-    /// `[straight]`, `[[straight.move]]` and `[[straight.control]]`.
-    straight {
-        /// `[straight]`.
-        #[derive(Debug, Default, Deserialize, Serialize)]
-        #[serde(deny_unknown_fields)]
-        StraightTable for () {
-            /// Where on the scalp this hair grows (default: all of it).
-            region: Option<RegionTable>,
-            control_hairs: Option<u32> = "control hairs, spread evenly inside the hairline" 1..=10000,
-            strands: Option<u32> = "strands grown from the control hairs on the GPU" 1..=(crate::render::scene::MAX_STRANDS),
-            length_cm: Option<f32> = "hair length" 0.5..=150.0,
-            part: Option<f32> = "scalp v of the parting (0.5 is the centre)" 0.0..=1.0,
-            lift: Option<f32> = "how far roots stand off before the hair falls" 0.0..=1.0,
-            gravity: Option<f32> = "pull of gravity against stiffness" 0.0..=1.0,
-            width_mm: Option<f32> = "drawn strand width (each stands for several real strands)" 0.001..=10.0,
-            length_jitter: Option<f32> = "relative length variation" 0.0..=0.5,
-            frizz_mm: Option<f32> = "looseness at the tips" 0.0..=50.0,
-            taper_start: Option<f32> = "where along the strand the tip taper begins" 0.0..=0.99,
-            /// Strands to delete.
-            delete: Option<Vec<u32>>,
-            /// Point moves.
-            #[serde(rename = "move")]
-            moves: Option<Vec<MoveTable>>,
-            /// `[[straight.control]]`: control hairs given by hand.
-            control: Option<Vec<ControlTable>>,
-        }
-        /// `[[straight.move]]`.
-        #[derive(Debug, Deserialize, Serialize)]
-        #[serde(deny_unknown_fields)]
-        MoveTable for () {
-            /// Strand index.
-            strand: u32,
-            point: u32 = "control point" 1..=(crate::shared::CONTROL_POINTS - 1) ("(the root, 0, stays on the scalp)"),
-            offset_mm: [f32; 3] = "offset" (-500.0)..=500.0 each,
-        }
-        /// `[[straight.control]]`: one control hair.
-        #[derive(Debug, Deserialize, Serialize)]
-        #[serde(deny_unknown_fields)]
-        ControlTable for () {
-            root: [f32; 2] = "`[u, v]` in scalp coordinates: u from the forehead (0) to the nape (1), v from the left ear (0) to the right (1)" 0.0..=1.0 each,
-            points_mm: Vec<[f32; 3]> = "the curve's points after the root, as offsets from the root in mm (+x the head's left, +y up, +z the face); resampled to 16 points evenly along the curve" (-2000.0)..=2000.0 each ("(1 – 64 points)"),
-        }
-    }
-    /// `[curly]`.
-    curly {
-        /// `[curly]`.
-        #[derive(Debug, Default, Deserialize, Serialize)]
-        #[serde(deny_unknown_fields)]
-        CurlyTable for () {
-            /// Where on the scalp this hair grows (default: all of it).
-            region: Option<RegionTable>,
-            /// `4a`, `4b` or `4c`: starts from that pattern's measured coils and density.
-            coil: Option<String>,
-            /// `short`, `afro`, `tapered`, `high-top`, `fade`, `puff` or `puffs`.
-            shape: Option<String>,
-            /// `unlit`, `self-shadow` or `full` (Fig. 7).
-            shading: Option<String>,
-            coil_radius_mm: Option<f32> = "coil radius" 0.05..=10.0,
-            pitch_mm: Option<f32> = "height per turn" 0.2..=50.0,
-            thickness_mm: Option<f32> = "strand diameter" 0.01..=0.5,
-            density: Option<f32> = "strands per cm²" 1.0..=1000.0 ("(and ≤ 20,000 per tile)"),
-            tile_mm: Option<f32> = "side of the tileable texture" 2.0..=40.0,
-            height_mm: Option<f32> = "hair height (thickest point)" 1.0..=150.0,
-            randomness: Option<f32> = "variation of radius, pitch and lean" 0.0..=1.0,
-            spongy_mm: Option<f32> = "looser coil over this height near the scalp" 0.0..=50.0,
-            clumping: Option<f32> = "phase locking within clumps" 0.0..=1.0,
-            clump_size: Option<f32> = "strands per clump" 1.0..=100.0,
-            skip: Option<f32> = "chance a strand skips half a period (frizz)" 0.0..=1.0,
-            switchback: Option<f32> = "chance a strand's curl reverses" 0.0..=1.0,
-            shells: Option<u32> = "number of shells (the paper needs ≥ 12)" 1..=(crate::shared::MAX_SHELLS),
-            shadow_floor: Option<f32> = "brightness of the innermost shell (self-shadowing ramp)" 0.0..=1.0,
-            shadow_gamma: Option<f32> = "ramp exponent: brightness = mix(floor, 1, ((i+1)/N)^gamma)" 0.05..=10.0,
-            frizz: Option<f32> = "stray coils per cm² standing out past the outer shell (a frizz halo; at most 4,000 in all)" 0.0..=20.0,
-            /// Silhouette fins.
-            fins: Option<bool>,
-            /// A crisp line-up at the hairline (fades) instead of a soft edge.
-            line_up: Option<bool>,
-            /// Laid edges: baby hairs smoothed flat in swirls along the front hairline.
-            edges: Option<bool>,
-            /// Draw as explicit coiled strands.
-            explicit: Option<bool>,
-        }
-    }
-    /// `[braids]`.
-    braids {
-        /// `[braids]`.
-        #[derive(Debug, Default, Deserialize, Serialize)]
-        #[serde(deny_unknown_fields)]
-        BraidsTable for () {
-            /// Where on the scalp this hair grows (default: all of it).
-            region: Option<RegionTable>,
-            /// `cornrows`, `hanging` (box braids or twists), `knots` (Bantu knots) or `free`.
-            layout: Option<String>,
-            /// `braid` (eq. 3, three wisps) or `twist` (eq. 2, two wisps).
-            curve: Option<String>,
-            /// Width of one braid, mm (sets r, k and the wisp radius in proportion).
-            width_mm: Option<f32>,
-            r_mm: Option<f32> = "control-curve radius r" 0.2..=50.0,
-            k_mm: Option<f32> = "tightness k, z = kθ (smaller is tighter)" 0.1..=100.0,
-            f: Option<f32> = "flattening of eq. (3)" 0.2..=10.0,
-            wisps: Option<u32> = "wisps per braid" 2..=8,
-            wisp_radius_mm: Option<f32> = "radius of each wisp" 0.2..=50.0,
-            taper_start: Option<f32> = "where a tapered end begins, along the braid" 0.0..=0.99,
-            /// `tapered`, `sealed` or `loose`.
-            end: Option<String>,
-            rows: Option<u32> = "cornrows: rows; hanging and knots: rows of parts" 1..=60 ("(hanging: rows × columns ≤ 2000; knots: ≤ 400)"),
-            /// Hanging: part columns.
-            columns: Option<u32>,
-            wave: Option<f32> = "cornrows: sideways wave, in scalp v (curved rows)" (-0.2)..=0.2,
-            feed_in: Option<f32> = "width at the root (cornrows: the hairline) as a fraction of the full width" 0.1..=1.0,
-            swell: Option<f32> = "hanging: how far each braid's thickness strays along it, as a fraction (locs)" 0.0..=0.6,
-            fuzz: Option<f32> = "hanging: stray hairs per cm of braid standing out of it (locs), thicker at the roots" 0.0..=10.0,
-            spring_mm: Option<f32> = "hanging: radius of the helix each spine winds along (finger coils); 0 hangs straight" 0.0..=30.0,
-            tail_cm: Option<f32> = "cornrows: braid hanging on past each row's end" 0.0..=150.0,
-            /// Cornrows: `back` (every row to the nape) or `fulani` (a centre row, and rows
-            /// on each side running down and forward from it).
-            pattern: Option<String>,
-            /// Hanging: `none`, `ponytail` (over the scalp to a band, then out of it and
-            /// down) or `bun` (over the scalp to a ring, then round and up it).
-            gather: Option<String>,
-            gather_at: Option<[f32; 2]> = "hanging: where the braids gather, `[u, v]` in scalp coordinates" 0.0..=1.0 each,
-            gather_mm: Option<f32> = "hanging: radius of the bun, or of the ponytail at its band" 5.0..=80.0,
-            length_cm: Option<f32> = "hanging: braid length" 1.0..=150.0,
-            knot_mm: Option<f32> = "knots: radius of each knot's base on the scalp" 4.0..=40.0,
-            turns: Option<f32> = "knots: turns of the twist from the base to the top" 1.0..=6.0,
-            spines: Option<Vec<Vec<[f32; 3]>>> = "free: a list of spines, each a list of `[x, y, z]` points in metres" (-2.0)..=2.0 each ("(2 – 1000 points each)"),
-            /// Draw the parted-hair scalp cap.
-            cap: Option<bool>,
-            /// `[[braids.accessory]]`: beads, cuffs and bands on the braids.
-            accessory: Option<Vec<AccessoryTable>>,
-        }
-        /// `[[braids.accessory]]`: accessories of one kind.
-        #[derive(Debug, Default, Deserialize, Serialize)]
-        #[serde(deny_unknown_fields)]
-        AccessoryTable for () {
-            /// `bead`, `tube-bead`, `cuff` (metal) or `band` (round the braid, or round a
-            /// ponytail's base).
-            kind: Option<String>,
-            at: Option<f32> = "accessory: where the first sits along the braid, from the root (0) to the tip (1)" 0.0..=1.0,
-            every: Option<u32> = "accessory: on every n-th braid" 1..=1000,
-            count: Option<u32> = "accessory: how many are threaded one after another, towards the tip" 1..=20,
-            size_mm: Option<f32> = "accessory: a bead's diameter; a tube bead's, cuff's or band's length along the braid" 1.0..=60.0,
-            color: Option<[f32; 3]> = "accessory: linear RGB colour (a cuff's metal colour)" 0.0..=1.0 each,
-        }
-    }
-    /// `[layer.imported]`.
-    imported {
-        /// `[layer.imported]`: strands read from a `.hair` file.
-        #[derive(Debug, Default, Deserialize, Serialize)]
-        #[serde(deny_unknown_fields)]
-        ImportedTable for () {
-            /// The `.hair` file, relative to the style file.
-            file: Option<String>,
-            scale: Option<f32> = "metres per file unit" 0.000001..=1000.0,
-            /// `y` or `z`: the file's up axis.
-            up: Option<String>,
-            offset_mm: Option<[f32; 3]> = "moves the hair after scaling" (-5000.0)..=5000.0 each,
-            width_mm: Option<f32> = "drawn strand width; a file's per-point thickness (in file units) scales it" 0.001..=10.0,
-            every: Option<u32> = "keep every n-th strand" 1..=1000000,
-            /// Keep strands rooted in this region of the scalp.
-            region: Option<RegionTable>,
-        }
-    }
 }
 
 /// A hair colour: a named preset, linear RGB, or melanin concentrations.
@@ -352,8 +197,9 @@ pub const MELANIN: Key = Key {
     ..HAIR_RGB
 };
 
-/// Every table's keys by the heading of its section in docs/STYLE_FORMAT.md, and the prefix
-/// its keys are written with there.
+/// The scene's own tables' keys (the forms' tables have their own, `HairForm::KEYS`) by the
+/// heading of their section in docs/STYLE_FORMAT.md, and the prefix their keys are written
+/// with there.
 pub const TABLES: &[(&str, &str, &[Key])] = &[
     ("## Top level", "", &[AMBIENT]),
     ("## `[head]`", "", head::TABLE),
@@ -361,11 +207,7 @@ pub const TABLES: &[(&str, &str, &[Key])] = &[
     ("## `[illumination]`", "", illumination::TABLE),
     ("## `[color]`", "", color::TABLE),
     ("## `[[lights]]`", "", lights::TABLE),
-    ("## `[straight]`", "", straight::TABLE),
-    ("## `[curly]`", "", curly::TABLE),
-    ("## `[braids]`", "", braids::TABLE),
     ("## Layers and regions", "region.", region::TABLE),
-    ("### `[layer.imported]`", "", imported::TABLE),
     ("## `[shadows]`", "", shadows::TABLE),
 ];
 
@@ -376,19 +218,19 @@ mod tests {
 
     #[test]
     fn ranges_read_as_in_the_documents() {
-        assert_eq!(curly::density.allowed(), "1 – 1000 (and ≤ 20,000 per tile)");
         assert_eq!(camera::target.allowed(), "each −5 – 5");
+        assert_eq!(shadows::slices.allowed(), "4 – 64");
     }
 
     #[test]
     fn a_check_names_the_path_and_the_range() {
-        let e = curly::height_mm.check("curly.height_mm", 200.0f32);
+        let e = camera::fov.check("camera.fov", 200.0f32);
         assert_eq!(
             e.unwrap_err().to_string(),
-            "curly.height_mm must be between 1 and 150, got 200"
+            "camera.fov must be between 1 and 150, got 200"
         );
-        assert!(curly::height_mm.check("x", f32::NAN).is_err());
-        assert!(curly::height_mm.check("x", 150.0f32).is_ok());
+        assert!(camera::fov.check("x", f32::NAN).is_err());
+        assert!(camera::fov.check("x", 150.0f32).is_ok());
     }
 
     #[test]
