@@ -203,13 +203,7 @@ pub fn gather(
     let mut parts = vec![head_part(scene)];
     step("strands");
     let mut strands = Vec::new();
-    for (i, points) in renderer.strands_of_layers(scene)? {
-        let width = match &style.layers[i].hair {
-            Hair::Straight(h) => h.width,
-            Hair::Curly(c) => c.thickness / 1000.0,
-            Hair::Imported(h) => h.width,
-            Hair::Braids(_) => 0.0,
-        };
+    for (i, points, width) in renderer.strands_of_layers(scene)? {
         let mut model = strands_of(&points, width);
         if model.strands.is_empty() {
             continue;

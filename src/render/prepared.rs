@@ -103,6 +103,12 @@ impl PreparedScene {
         self.layers.iter().map(|l| &**l)
     }
 
+    /// Every layer's hair with the index of the style layer it was made from (into
+    /// `style.layers`).
+    pub fn indexed_forms(&self) -> impl Iterator<Item = (usize, &dyn Form)> {
+        self.layer_of.iter().copied().zip(self.forms())
+    }
+
     /// The layers of one form.
     pub fn layers_of<T: 'static>(&self) -> impl Iterator<Item = &T> {
         self.forms()

@@ -1,10 +1,11 @@
 //! Reading the generation passes' results back (tests, export, `afrohair textures`).
 
 use super::forms::pipelines::Pipelines;
-use super::forms::{BraidLayer, CoilLayer, Form, ImportedLayer, ShellLayer, StraightLayer};
+use super::forms::{BraidLayer, CoilLayer, Form, ShellLayer, StraightLayer};
 use super::frame::Renderer;
 use super::light_shadows::LightShadows;
 use super::prepared::PreparedScene;
+use super::strand_pass::Strands;
 use super::uniforms::shadowed_lights;
 use super::uniforms::FrameUniforms;
 use crate::error::Result;
@@ -47,70 +48,58 @@ impl Renderer {
     /// Runs the generation pass of every layer of form `T` and reads its strands back,
     /// layer after layer.
     fn generate_and_read<T: Form>(&self, scene: &PreparedScene) -> Result<Vec<Vec4>> {
-        Ok(self
-            .strands_by_layer::<T>(scene)?
-            .into_iter()
-            .flat_map(|(_, points)| points)
-            .collect())
-    }
-
-    /// Every straight, coiled or imported layer's strands, read back after its generation
-    /// pass, [`STRAND_POINTS`] points each, with the index of its style layer.
-    pub fn strands_of_layers(&self, scene: &PreparedScene) -> Result<Vec<(usize, Vec<Vec4>)>> {
-        let mut out = self.strands_by_layer::<StraightLayer>(scene)?;
-        out.extend(self.strands_by_layer::<CoilLayer>(scene)?);
-        out.extend(self.strands_by_layer::<ImportedLayer>(scene)?);
-        out.sort_by_key(|(i, _)| *i);
-        Ok(out)
-    }
-
-    /// The stray hairs of every curly layer drawn as shells (frizz) and every braided
-    /// layer (loc fuzz), [`STRAND_POINTS`] points each, with the index of the style layer
-    /// and their width (m). They are made on the CPU, so nothing runs first.
-    pub fn strays_of_layers(&self, scene: &PreparedScene) -> Result<Vec<(usize, Vec<Vec4>, f32)>> {
-        let shells = scene
-            .indexed_layers_of::<ShellLayer>()
-            .filter_map(|(i, l)| l.strays.as_ref().map(|s| (i, s)));
-        let braids = scene
-            .indexed_layers_of::<BraidLayer>()
-            .filter_map(|(i, l)| l.strays.as_ref().map(|s| (i, s)));
         let mut out = Vec::new();
-        for (i, s) in shells.chain(braids) {
-            let host = gpu::submit_once(&self.gpu, |cmd| {
-                gpu::copy_buffer_to_host(&self.gpu, cmd, &s.buffer)
-            })?;
-            let raw: Vec<[f32; 4]> = host.read();
-            let points = s.count as usize * STRAND_POINTS as usize;
-            out.push((
-                i,
-                raw.into_iter().take(points).map(Vec4::from).collect(),
-                s.width,
-            ));
+        for layer in scene.layers_of::<T>() {
+            if let Some(strands) = layer.strands() {
+                let first = |cmd| layer.generate(&self.gpu, &self.compute, cmd);
+                out.extend(self.read_strands(strands, first)?);
+            }
         }
-        out.sort_by_key(|(i, _, _)| *i);
         Ok(out)
     }
 
-    fn strands_by_layer<T: Form>(&self, scene: &PreparedScene) -> Result<Vec<(usize, Vec<Vec4>)>> {
+    /// Every layer drawn as strands (straight, coiled, imported), its strands read back
+    /// after its generation pass, [`STRAND_POINTS`] points each, with the index of its
+    /// style layer and their width (m).
+    pub fn strands_of_layers(&self, scene: &PreparedScene) -> Result<Vec<(usize, Vec<Vec4>, f32)>> {
         let mut out = Vec::new();
-        for (i, layer) in scene.indexed_layers_of::<T>() {
-            let Some(crate::render::strand_pass::Strands {
-                buffer: strands,
-                count,
-                ..
-            }) = layer.strands()
-            else {
+        for (i, layer) in scene.indexed_forms() {
+            let Some(strands) = layer.strands() else {
                 continue;
             };
-            let host = gpu::submit_once(&self.gpu, |cmd| {
-                layer.generate(&self.gpu, &self.compute, cmd);
-                gpu::copy_buffer_to_host(&self.gpu, cmd, strands)
-            })?;
-            let raw: Vec<[f32; 4]> = host.read();
-            let points = count as usize * STRAND_POINTS as usize;
-            out.push((i, raw.into_iter().take(points).map(Vec4::from).collect()));
+            let points =
+                self.read_strands(strands, |cmd| layer.generate(&self.gpu, &self.compute, cmd))?;
+            out.push((i, points, strands.width));
         }
         Ok(out)
+    }
+
+    /// The stray hairs of every layer that has them (a curly layer's frizz, locs' fuzz),
+    /// [`STRAND_POINTS`] points each, with the index of the style layer and their width
+    /// (m). They are made on the CPU, so nothing runs first.
+    pub fn strays_of_layers(&self, scene: &PreparedScene) -> Result<Vec<(usize, Vec<Vec4>, f32)>> {
+        let mut out = Vec::new();
+        for (i, layer) in scene.indexed_forms() {
+            if let Some(strays) = layer.strays() {
+                out.push((i, self.read_strands(strays, |_| {})?, strays.width));
+            }
+        }
+        Ok(out)
+    }
+
+    /// `strands`' points read back after `first` is recorded.
+    fn read_strands(
+        &self,
+        strands: Strands,
+        first: impl FnOnce(vk::CommandBuffer),
+    ) -> Result<Vec<Vec4>> {
+        let host = gpu::submit_once(&self.gpu, |cmd| {
+            first(cmd);
+            gpu::copy_buffer_to_host(&self.gpu, cmd, strands.buffer)
+        })?;
+        let raw: Vec<[f32; 4]> = host.read();
+        let points = strands.count as usize * STRAND_POINTS as usize;
+        Ok(raw.into_iter().take(points).map(Vec4::from).collect())
     }
 
     /// Runs the shell generation pass and reads mip 0 of every shell back: (opacity,

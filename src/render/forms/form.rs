@@ -101,6 +101,11 @@ pub trait Form: Any + Send + Sync {
     fn strands(&self) -> Option<Strands<'_>> {
         None
     }
+    /// The stray hairs standing out of it (a curly layer's frizz, locs' fuzz), if any:
+    /// made on the CPU, drawn through the strand pass.
+    fn strays(&self) -> Option<Strands<'_>> {
+        None
+    }
     /// Whether it goes into light maps of cells `texel_m` wide (two texels) by the splat
     /// ([`crate::render::forms::braids::splat`]) in shadow mode `osm`, not by its `draw_light`.
     fn splats_light(&self, _texel_m: f32) -> bool {

@@ -13,7 +13,7 @@ use crate::render::forms::{Drawn, Form, Pass, Strays};
 use crate::render::head_model::HeadModel;
 use crate::render::light_splat::Splat;
 use crate::render::osm_pass::LightTarget;
-use crate::render::strand_pass::StrandGeometry;
+use crate::render::strand_pass::{StrandGeometry, Strands};
 use ash::vk;
 use std::sync::atomic::{AtomicU32, Ordering};
 
@@ -149,6 +149,9 @@ impl BraidLayer {
 }
 
 impl Form for BraidLayer {
+    fn strays(&self) -> Option<Strands<'_>> {
+        self.strays.as_ref().map(Strays::strands)
+    }
     fn scopes(&self) -> (Option<&'static str>, &'static str) {
         (Some("braid extrusion"), "braids")
     }

@@ -46,13 +46,12 @@ impl ShellLayer {
             strays,
         })
     }
-
-    fn strays(&self) -> Option<Strands<'_>> {
-        self.strays.as_ref().map(Strays::strands)
-    }
 }
 
 impl Form for ShellLayer {
+    fn strays(&self) -> Option<Strands<'_>> {
+        self.strays.as_ref().map(Strays::strands)
+    }
     fn scopes(&self) -> (Option<&'static str>, &'static str) {
         (Some("shell generation"), "shells")
     }
