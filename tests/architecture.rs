@@ -23,7 +23,7 @@ struct Reference {
     path: Vec<String>,
 }
 
-/// A source file: its path under `src/`, its module path and whether it is a folder's
+/// A source file: its path under `src/`, its module path and its text.
 /// `mod.rs` (its own `self`).
 struct Source {
     rel: PathBuf,
@@ -31,7 +31,7 @@ struct Source {
     text: String,
 }
 
-/// Every file of the library (not the binary: `main.rs` and `cli/` sit above it all).
+/// Every file of `src/`, the binary's (`main.rs`, `cli/`) included.
 fn sources() -> Vec<Source> {
     fn walk(dir: &Path, root: &Path, out: &mut Vec<Source>) {
         let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
@@ -42,10 +42,8 @@ fn sources() -> Vec<Source> {
         for p in entries {
             let rel = p.strip_prefix(root).unwrap().to_path_buf();
             if p.is_dir() {
-                if rel != Path::new("cli") {
-                    walk(&p, root, out);
-                }
-            } else if p.extension().is_some_and(|x| x == "rs") && rel != Path::new("main.rs") {
+                walk(&p, root, out);
+            } else if p.extension().is_some_and(|x| x == "rs") {
                 let mut module: Vec<String> = rel
                     .with_extension("")
                     .iter()
@@ -259,9 +257,13 @@ fn layer_breaks(
     breaks
 }
 
+/// The library's files: the binary (`main.rs`, `cli/`) sits above it all and imports it
+/// as `afrohair::`.
 fn library() -> Vec<(PathBuf, Vec<String>, String)> {
+    let binary = |rel: &Path| rel == Path::new("main.rs") || rel.starts_with("cli");
     sources()
         .into_iter()
+        .filter(|s| !binary(&s.rel))
         .map(|s| (s.rel, s.module, s.text))
         .collect()
 }

@@ -6,6 +6,7 @@ pub mod accessory_pass;
 pub mod braid_pass;
 pub mod extrude;
 mod layer;
+pub mod rings;
 pub mod splat;
 pub mod table;
 

@@ -9,11 +9,12 @@
 //! first slice it reaches in fixed point, into a [`SplatTarget`] that the light's own
 //! pass then adds to the maps ([`crate::render::light_splat`]).
 
+use super::extrude::BraidBuffers;
+use super::rings::Ribbons;
 use crate::error::Result;
 use crate::gpu::Pipeline;
 use crate::gpu::{Binding, Bound, BufferView, Gpu};
 use crate::render::detail::Detail;
-use crate::render::forms::braids::extrude::{BraidBuffers, Ribbons};
 use crate::render::light_splat::Splat;
 use crate::render::readers;
 use crate::shared::*;
