@@ -453,7 +453,6 @@ fn long_functions(text: &str) -> Vec<(String, usize, usize)> {
 }
 
 #[test]
-#[ignore = "on again once the big files and functions are split"]
 fn files_and_functions_are_of_a_size_to_read() {
     let mut over = Vec::new();
     for s in sources() {

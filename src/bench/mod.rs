@@ -8,7 +8,7 @@ pub mod floors;
 
 use crate::render::scene::Scene;
 use crate::render::targets::COLOR_FORMAT;
-use crate::render::{RenderSettings, Renderer};
+use crate::render::{PreparedScene, RenderSettings, Renderer};
 use floors::Floors;
 use serde_json::{json, Value};
 use std::time::Instant;
@@ -108,82 +108,102 @@ pub fn run(
         )));
     }
     let mut renderer = Renderer::with_samples(gpu, o.samples)?;
-    let mut reports = Vec::new();
-    for style in styles {
-        let scene = renderer.prepare(style)?;
-        let settings = RenderSettings {
-            width: o.width,
-            height: o.height,
-            camera: style.camera,
-            regenerate: !o.viewer,
-            detail: o.detail,
-            light_height: o.height,
-        };
-        let shells = scene.shell_count();
-        let mut series: Vec<(String, Vec<f64>)> = Vec::new();
-        let mut counters: Vec<(String, PipelineStatistics)> = Vec::new();
-        let (mut frames, mut cpu, mut timeline, mut peak) =
-            (Vec::new(), Vec::new(), Vec::new(), 0u64);
-        for i in 0..o.warmup + o.frames {
-            let t = Instant::now();
-            let r = renderer.render(&scene, &settings)?;
-            let wall = t.elapsed().as_secs_f64() * 1e6;
-            if i < o.warmup {
-                continue;
+    styles
+        .iter()
+        .map(|style| measure(&mut renderer, style, o, floors))
+        .collect()
+}
+
+/// Every pass's times, by name, and its pipeline statistics where the device counts them.
+#[derive(Default)]
+struct Series {
+    times: Vec<(String, Vec<f64>)>,
+    counters: Vec<(String, PipelineStatistics)>,
+}
+
+/// `o.frames` frames of `style` after `o.warmup`, against `floors`.
+fn measure(
+    renderer: &mut Renderer,
+    style: &Scene,
+    o: &BenchOptions,
+    floors: &Floors,
+) -> Result<StyleReport> {
+    let scene = renderer.prepare(style)?;
+    let settings = RenderSettings {
+        width: o.width,
+        height: o.height,
+        camera: style.camera,
+        regenerate: !o.viewer,
+        detail: o.detail,
+        light_height: o.height,
+    };
+    let mut series = Series::default();
+    let (mut frames, mut cpu, mut timeline, mut peak) = (Vec::new(), Vec::new(), Vec::new(), 0u64);
+    for i in 0..o.warmup + o.frames {
+        let t = Instant::now();
+        let r = renderer.render(&scene, &settings)?;
+        let wall = t.elapsed().as_secs_f64() * 1e6;
+        if i < o.warmup {
+            continue;
+        }
+        peak = peak.max(r.gpu_bytes);
+        cpu.push(wall);
+        frames.push(r.passes.iter().map(|p| p.micros).sum());
+        timeline.push(
+            r.passes
+                .iter()
+                .map(|p| (p.name.clone(), p.start_micros, p.micros))
+                .collect(),
+        );
+        for p in &r.passes {
+            match series.times.iter_mut().find(|(n, _)| *n == p.name) {
+                Some((_, v)) => v.push(p.micros),
+                None => series.times.push((p.name.clone(), vec![p.micros])),
             }
-            peak = peak.max(r.gpu_bytes);
-            cpu.push(wall);
-            frames.push(r.passes.iter().map(|p| p.micros).sum());
-            timeline.push(
-                r.passes
-                    .iter()
-                    .map(|p| (p.name.clone(), p.start_micros, p.micros))
-                    .collect(),
-            );
-            for p in &r.passes {
-                match series.iter_mut().find(|(n, _)| *n == p.name) {
-                    Some((_, v)) => v.push(p.micros),
-                    None => series.push((p.name.clone(), vec![p.micros])),
-                }
-                if let Some(s) = p.statistics {
-                    counters.retain(|(n, _)| *n != p.name);
-                    counters.push((p.name.clone(), s));
-                }
+            if let Some(s) = p.statistics {
+                series.counters.retain(|(n, _)| *n != p.name);
+                series.counters.push((p.name.clone(), s));
             }
         }
-        // What the frames' generation wrote (braids write only the meshes they draw).
-        let bytes = scene.bytes_written();
-        let passes = series
-            .into_iter()
-            .map(|(name, v)| {
-                let written = bytes
-                    .iter()
-                    .find(|(n, _)| *n == name)
-                    .map(|(_, b)| *b as f64);
-                let floor_us = match (name.as_str(), written) {
-                    (_, Some(b)) => Some(b / floors.copy_bytes_per_us),
-                    ("shells", _) => shells.map(|n| n as f64 * floors.blend_quad_us),
-                    _ => None,
-                };
-                PassReport {
-                    stats: Stats::of(&v),
-                    statistics: counters.iter().find(|(n, _)| *n == name).map(|(_, s)| *s),
-                    name,
-                    floor_us,
-                    bytes_written: written,
-                }
-            })
-            .collect();
-        reports.push(StyleReport {
-            style: style.name.clone(),
-            passes,
-            frame: Stats::of(&frames),
-            cpu_frame: Stats::of(&cpu),
-            peak_gpu_bytes: peak,
-            timeline,
-        });
     }
-    Ok(reports)
+    Ok(StyleReport {
+        style: style.name.clone(),
+        passes: pass_reports(series, &scene, floors),
+        frame: Stats::of(&frames),
+        cpu_frame: Stats::of(&cpu),
+        peak_gpu_bytes: peak,
+        timeline,
+    })
+}
+
+/// Each pass's statistics against its floor: the copy floor for the bytes a generation pass
+/// wrote (braids write only the meshes they draw), a blended quad a shell for the shells.
+fn pass_reports(series: Series, scene: &PreparedScene, floors: &Floors) -> Vec<PassReport> {
+    let bytes = scene.bytes_written();
+    let shells = scene.shell_count();
+    series
+        .times
+        .into_iter()
+        .map(|(name, v)| {
+            let written = bytes
+                .iter()
+                .find(|(n, _)| *n == name)
+                .map(|(_, b)| *b as f64);
+            let floor_us = match (name.as_str(), written) {
+                (_, Some(b)) => Some(b / floors.copy_bytes_per_us),
+                ("shells", _) => shells.map(|n| n as f64 * floors.blend_quad_us),
+                _ => None,
+            };
+            let counters = &series.counters;
+            PassReport {
+                stats: Stats::of(&v),
+                statistics: counters.iter().find(|(n, _)| *n == name).map(|(_, s)| *s),
+                name,
+                floor_us,
+                bytes_written: written,
+            }
+        })
+        .collect()
 }
 
 /// The readable table.
@@ -204,66 +224,73 @@ pub fn table(gpu: &Gpu, o: &BenchOptions, floors: &Floors, reports: &[StyleRepor
         100.0 * floors.store_bytes_per_us / floors.copy_bytes_per_us
     );
     for r in reports {
+        s += &style_table(r, o, floors);
+    }
+    s
+}
+
+/// One style's part of the table: its passes against their floors, the frame, and the
+/// pipeline statistics where the device counts them.
+fn style_table(r: &StyleReport, o: &BenchOptions, floors: &Floors) -> String {
+    let mut s = format!(
+        "\nstyle {} ({}x{}, {} frames after {} warm-up)\n",
+        r.style, o.width, o.height, o.frames, o.warmup
+    );
+    s += &format!(
+        "{:<20} {:>12} {:>12} {:>12} {:>12} {:>9}\n",
+        "pass", "median µs", "min µs", "max µs", "floor µs", "/floor"
+    );
+    for p in &r.passes {
+        let (floor, ratio) = match p.floor_us {
+            Some(f) => (format!("{f:.1}"), format!("{:.1}×", p.stats.median / f)),
+            None => ("-".into(), "-".into()),
+        };
         s += &format!(
-            "\nstyle {} ({}x{}, {} frames after {} warm-up)\n",
-            r.style, o.width, o.height, o.frames, o.warmup
+            "{:<20} {:>12.1} {:>12.1} {:>12.1} {:>12} {:>9}\n",
+            p.name, p.stats.median, p.stats.min, p.stats.max, floor, ratio
         );
-        s += &format!(
-            "{:<20} {:>12} {:>12} {:>12} {:>12} {:>9}\n",
-            "pass", "median µs", "min µs", "max µs", "floor µs", "/floor"
-        );
-        for p in &r.passes {
-            let (floor, ratio) = match p.floor_us {
-                Some(f) => (format!("{f:.1}"), format!("{:.1}×", p.stats.median / f)),
-                None => ("-".into(), "-".into()),
-            };
+    }
+    for p in &r.passes {
+        if let Some(b) = p.bytes_written {
+            let rate = b / p.stats.median;
             s += &format!(
-                "{:<20} {:>12.1} {:>12.1} {:>12.1} {:>12} {:>9}\n",
-                p.name, p.stats.median, p.stats.min, p.stats.max, floor, ratio
+                "  {} writes {:.2} MB at {:.2} GB/s: {:.1} % of the copy, {:.1} % of the store floor\n",
+                p.name,
+                b / 1e6,
+                rate / 1e3,
+                100.0 * rate / floors.copy_bytes_per_us,
+                100.0 * rate / floors.store_bytes_per_us
             );
         }
+    }
+    s += &format!(
+        "{:<20} {:>12.1} {:>12.1} {:>12.1}\n",
+        "frame (GPU)", r.frame.median, r.frame.min, r.frame.max
+    );
+    s += &format!(
+        "{:<20} {:>12.1} {:>12.1} {:>12.1}\npeak GPU memory {:.1} MB\n",
+        "frame (CPU wall)",
+        r.cpu_frame.median,
+        r.cpu_frame.min,
+        r.cpu_frame.max,
+        r.peak_gpu_bytes as f64 / 1e6
+    );
+    if r.passes.iter().any(|p| p.statistics.is_some()) {
+        s += &format!(
+            "pipeline statistics (last frame)\n{:<20} {:>12} {:>12} {:>12} {:>14} {:>14}\n",
+            "pass", "primitives", "vertices", "clipped", "fragments", "compute"
+        );
         for p in &r.passes {
-            if let Some(b) = p.bytes_written {
-                let rate = b / p.stats.median;
+            if let Some(c) = p.statistics {
                 s += &format!(
-                    "  {} writes {:.2} MB at {:.2} GB/s: {:.1} % of the copy, {:.1} % of the store floor\n",
+                    "{:<20} {:>12} {:>12} {:>12} {:>14} {:>14}\n",
                     p.name,
-                    b / 1e6,
-                    rate / 1e3,
-                    100.0 * rate / floors.copy_bytes_per_us,
-                    100.0 * rate / floors.store_bytes_per_us
+                    c.input_primitives,
+                    c.vertex_invocations,
+                    c.clipping_primitives,
+                    c.fragment_invocations,
+                    c.compute_invocations
                 );
-            }
-        }
-        s += &format!(
-            "{:<20} {:>12.1} {:>12.1} {:>12.1}\n",
-            "frame (GPU)", r.frame.median, r.frame.min, r.frame.max
-        );
-        s += &format!(
-            "{:<20} {:>12.1} {:>12.1} {:>12.1}\npeak GPU memory {:.1} MB\n",
-            "frame (CPU wall)",
-            r.cpu_frame.median,
-            r.cpu_frame.min,
-            r.cpu_frame.max,
-            r.peak_gpu_bytes as f64 / 1e6
-        );
-        if r.passes.iter().any(|p| p.statistics.is_some()) {
-            s += &format!(
-                "pipeline statistics (last frame)\n{:<20} {:>12} {:>12} {:>12} {:>14} {:>14}\n",
-                "pass", "primitives", "vertices", "clipped", "fragments", "compute"
-            );
-            for p in &r.passes {
-                if let Some(c) = p.statistics {
-                    s += &format!(
-                        "{:<20} {:>12} {:>12} {:>12} {:>14} {:>14}\n",
-                        p.name,
-                        c.input_primitives,
-                        c.vertex_invocations,
-                        c.clipping_primitives,
-                        c.fragment_invocations,
-                        c.compute_invocations
-                    );
-                }
             }
         }
     }

@@ -202,53 +202,14 @@ pub fn gather(
     let layer_name = |i: usize| style.layers[i].name.clone();
     let mut parts = vec![head_part(scene)];
     step("strands");
-    let mut strands = Vec::new();
-    for (i, points, width) in renderer.strands_of_layers(scene)? {
-        let mut model = strands_of(&points, width);
-        if model.strands.is_empty() {
-            continue;
-        }
-        model.default_color = hair;
-        strands.push(StrandGroup {
-            layer: layer_name(i),
-            what: "strands",
-            model,
-        });
-    }
-    for (i, points, width) in renderer.strays_of_layers(scene)? {
-        let mut model = strands_of(&points, width);
-        model.default_color = hair;
-        strands.push(StrandGroup {
-            layer: layer_name(i),
-            what: "strays",
-            model,
-        });
-    }
+    let strands = strand_groups(renderer, scene)?;
     step("braids and twists");
     let hair_material = Material::opaque("hair", hair, 0.0, 0.45);
     for (i, (vertices, indices)) in renderer.braid_meshes(scene)? {
-        let mesh = ObjMesh {
-            positions: vertices
-                .iter()
-                .map(|v| Vec3::new(v[0], v[1], v[2]))
-                .collect(),
-            normals: vertices
-                .iter()
-                .map(|v| Vec3::new(v[4], v[5], v[6]).normalize_or(Vec3::Y))
-                .collect(),
-            texcoords: Vec::new(),
-            // The last ring of every wisp closes no quad: its triangles are degenerate.
-            indices: indices
-                .chunks_exact(3)
-                .filter(|t| t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
-                .flatten()
-                .copied()
-                .collect(),
-        };
         parts.push(Part {
             name: format!("{}/braids", layer_name(i)),
             kind: PartKind::Braids,
-            mesh,
+            mesh: braid_mesh(&vertices, &indices),
             colors: Vec::new(),
             material: hair_material.clone(),
         });
@@ -268,28 +229,86 @@ pub fn gather(
         parts.extend(accessory_parts(&layer_name(i), layer));
     }
     step("shells");
-    if let Some(maps) = renderer.shell_maps(scene)? {
-        let curly = style
-            .layers
-            .iter()
-            .enumerate()
-            .find_map(|(i, l)| match &l.hair {
-                Hair::Curly(c) if !c.explicit => Some((i, c)),
-                _ => None,
-            });
-        if let Some((i, c)) = curly {
-            let region = &style.layers[i].region;
-            let scalp = scene.head.scalp.restricted(|uv| region.weight(uv));
-            let mesh = crate::model::curly::shell_mesh(&scalp, c);
-            let opacity: Vec<image::RgbaImage> = maps.into_iter().map(|(o, _)| o).collect();
-            parts.extend(shell_parts(&layer_name(i), &mesh, &opacity, hair));
-        }
-    }
+    parts.extend(shells_of(renderer, scene)?);
     Ok(ExportScene {
         name: style.name.clone(),
         parts,
         strands,
     })
+}
+
+/// Every layer's strands and stray hairs, read back, in the hair's colour.
+fn strand_groups(renderer: &Renderer, scene: &PreparedScene) -> Result<Vec<StrandGroup>> {
+    let style = &scene.style;
+    let strands = renderer
+        .strands_of_layers(scene)?
+        .into_iter()
+        .map(|s| (s, "strands"));
+    let strays = renderer
+        .strays_of_layers(scene)?
+        .into_iter()
+        .map(|s| (s, "strays"));
+    let mut groups = Vec::new();
+    for ((i, points, width), what) in strands.chain(strays) {
+        let mut model = strands_of(&points, width);
+        if model.strands.is_empty() && what == "strands" {
+            continue;
+        }
+        model.default_color = style.look.hair_color;
+        groups.push(StrandGroup {
+            layer: style.layers[i].name.clone(),
+            what,
+            model,
+        });
+    }
+    Ok(groups)
+}
+
+/// A braided layer's wisps as read back: positions, normals and the triangles that are not
+/// degenerate (the last ring of every wisp closes no quad).
+fn braid_mesh(vertices: &[[f32; 12]], indices: &[u32]) -> ObjMesh {
+    ObjMesh {
+        positions: vertices
+            .iter()
+            .map(|v| Vec3::new(v[0], v[1], v[2]))
+            .collect(),
+        normals: vertices
+            .iter()
+            .map(|v| Vec3::new(v[4], v[5], v[6]).normalize_or(Vec3::Y))
+            .collect(),
+        texcoords: Vec::new(),
+        indices: indices
+            .chunks_exact(3)
+            .filter(|t| t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
+            .flatten()
+            .copied()
+            .collect(),
+    }
+}
+
+/// The first curly layer drawn as shells, as [`EXPORT_SHELLS`] meshes with their opacity.
+fn shells_of(renderer: &Renderer, scene: &PreparedScene) -> Result<Vec<Part>> {
+    let style = &scene.style;
+    let Some(maps) = renderer.shell_maps(scene)? else {
+        return Ok(Vec::new());
+    };
+    let curly = style
+        .layers
+        .iter()
+        .enumerate()
+        .find_map(|(i, l)| match &l.hair {
+            Hair::Curly(c) if !c.explicit => Some((i, c)),
+            _ => None,
+        });
+    let Some((i, c)) = curly else {
+        return Ok(Vec::new());
+    };
+    let region = &style.layers[i].region;
+    let scalp = scene.head.scalp.restricted(|uv| region.weight(uv));
+    let mesh = crate::model::curly::shell_mesh(&scalp, c);
+    let opacity: Vec<image::RgbaImage> = maps.into_iter().map(|(o, _)| o).collect();
+    let name = &style.layers[i].name;
+    Ok(shell_parts(name, &mesh, &opacity, style.look.hair_color))
 }
 
 /// The head, with scalp coordinates (u, v) as texture coordinates, so that a scalp mask
@@ -383,6 +402,17 @@ fn accessory_parts(layer: &str, b: &BraidLayer) -> Vec<Part> {
 /// opacity as alpha, raised to the shells it stands for), and the hairline mask as vertex
 /// alpha. What the renderer adds beyond this (a second, rotated tile lookup, fins at the
 /// silhouette, opacity by viewing angle, the self-shadowing ramp) needs its shaders.
+/// A shell's opacity map, as opaque as the `per` shells one exported shell stands for.
+fn standing_for(opacity: &image::RgbaImage, per: f32) -> image::RgbaImage {
+    let mut texture = opacity.clone();
+    for p in texture.pixels_mut() {
+        let a = (p[0] as f32 / 255.0).min(0.999);
+        let a = 1.0 - (1.0 - a).powf(per);
+        *p = image::Rgba([255, 255, 255, (a * 255.0).round() as u8]);
+    }
+    texture
+}
+
 fn shell_parts(
     layer: &str,
     mesh: &ShellMesh,
@@ -437,12 +467,7 @@ fn shell_parts(
                     ]
                 })
                 .collect();
-            let mut texture = opacity[top as usize].clone();
-            for p in texture.pixels_mut() {
-                let a = (p[0] as f32 / 255.0).min(0.999);
-                let a = 1.0 - (1.0 - a).powf(per);
-                *p = image::Rgba([255, 255, 255, (a * 255.0).round() as u8]);
-            }
+            let texture = standing_for(&opacity[top as usize], per);
             Part {
                 name: format!("{layer}/shell {:02}", i + 1),
                 kind: PartKind::Shell,

@@ -65,7 +65,55 @@ pub fn usda(scene: &ExportScene) -> Result<UsdExport> {
         scene.name.replace('"', "'")
     );
     out.push_str("def Xform \"afrohair\" (\n    kind = \"component\"\n)\n{\n");
-    // Materials: one per name.
+    let (looks, hair) = looks(&mut out, scene, &mut textures)?;
+    let look = |name: &str| {
+        let prim = &looks.iter().find(|(n, _)| n == name).expect("a material").1;
+        format!("</afrohair/Looks/{prim}>")
+    };
+    let mut top: Vec<String> = vec!["Looks".into()];
+    for layer in &layer_order(scene) {
+        let indent = if layer.is_empty() { "    " } else { "        " };
+        let mut taken = Vec::new();
+        if !layer.is_empty() {
+            let prim = prim_name(layer, &mut top);
+            top.push(prim.clone());
+            let _ = writeln!(out, "    def Xform \"{prim}\"\n    {{");
+        }
+        for g in scene.strands.iter().filter(|g| g.layer == *layer) {
+            let prim = prim_name(g.what, &mut taken);
+            curves(&mut out, indent, &prim, &g.model, &look(&hair));
+        }
+        for p in &scene.parts {
+            if p.name.split_once('/').map_or("", |(l, _)| l) != layer {
+                continue;
+            }
+            let what = p.name.split_once('/').map_or(p.name.as_str(), |(_, w)| w);
+            let taken_ref = if layer.is_empty() {
+                &mut top
+            } else {
+                &mut taken
+            };
+            let prim = prim_name(what, taken_ref);
+            mesh(&mut out, indent, &prim, p, &look(&p.material.name));
+        }
+        if !layer.is_empty() {
+            out.push_str("    }\n");
+        }
+    }
+    out.push_str("}\n");
+    Ok(UsdExport {
+        text: out,
+        textures,
+    })
+}
+
+/// The `Looks` scope: one material per name, the strands' own among them. Gives each
+/// material's name with its prim, and the strands' material's name.
+fn looks(
+    out: &mut String,
+    scene: &ExportScene,
+    textures: &mut Vec<(String, Vec<u8>)>,
+) -> Result<(Vec<(String, String)>, String)> {
     out.push_str("    def Scope \"Looks\"\n    {\n");
     let mut names: Vec<String> = Vec::new();
     let mut looks: Vec<(String, String)> = Vec::new();
@@ -90,62 +138,27 @@ pub fn usda(scene: &ExportScene) -> Result<UsdExport> {
             continue;
         }
         let prim = prim_name(&m.name, &mut names);
-        material(&mut out, &prim, m, &mut textures)?;
+        material(out, &prim, m, textures)?;
         looks.push((m.name.clone(), prim));
     }
     out.push_str("    }\n");
-    let look = |name: &str| {
-        let prim = &looks.iter().find(|(n, _)| n == name).expect("a material").1;
-        format!("</afrohair/Looks/{prim}>")
-    };
-    // Layers, in order of first appearance; the head and other unlayered parts at the top.
+    Ok((looks, hair.name))
+}
+
+/// The layers in order of first appearance; the head and other unlayered parts (layer
+/// `""`) at the top.
+fn layer_order(scene: &ExportScene) -> Vec<String> {
     let mut order: Vec<String> = Vec::new();
-    for p in &scene.parts {
-        let layer = p.name.split_once('/').map_or("", |(l, _)| l).to_string();
-        if !order.contains(&layer) {
-            order.push(layer);
+    let parts = scene
+        .parts
+        .iter()
+        .map(|p| p.name.split_once('/').map_or("", |(l, _)| l));
+    for layer in parts.chain(scene.strands.iter().map(|g| g.layer.as_str())) {
+        if !order.iter().any(|o| o == layer) {
+            order.push(layer.to_string());
         }
     }
-    for g in &scene.strands {
-        if !order.contains(&g.layer) {
-            order.push(g.layer.clone());
-        }
-    }
-    let mut top: Vec<String> = vec!["Looks".into()];
-    for layer in &order {
-        let indent = if layer.is_empty() { "    " } else { "        " };
-        let mut taken = Vec::new();
-        if !layer.is_empty() {
-            let prim = prim_name(layer, &mut top);
-            top.push(prim.clone());
-            let _ = writeln!(out, "    def Xform \"{prim}\"\n    {{");
-        }
-        for g in scene.strands.iter().filter(|g| g.layer == *layer) {
-            let prim = prim_name(g.what, &mut taken);
-            curves(&mut out, indent, &prim, &g.model, &look(&hair.name));
-        }
-        for p in &scene.parts {
-            if p.name.split_once('/').map_or("", |(l, _)| l) != layer {
-                continue;
-            }
-            let what = p.name.split_once('/').map_or(p.name.as_str(), |(_, w)| w);
-            let taken_ref = if layer.is_empty() {
-                &mut top
-            } else {
-                &mut taken
-            };
-            let prim = prim_name(what, taken_ref);
-            mesh(&mut out, indent, &prim, p, &look(&p.material.name));
-        }
-        if !layer.is_empty() {
-            out.push_str("    }\n");
-        }
-    }
-    out.push_str("}\n");
-    Ok(UsdExport {
-        text: out,
-        textures,
-    })
+    order
 }
 
 /// A `UsdPreviewSurface` material; a textured one reads its PNG (written beside the file)

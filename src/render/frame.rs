@@ -206,37 +206,10 @@ impl Renderer {
             )));
         }
         let gpu = self.gpu.clone();
-        // Targets and light maps are kept while the size and shadow settings stay the same.
-        let mut targets = match self
-            .targets
-            .iter()
-            .position(|t| (t.width, t.height) == (w, h))
-        {
-            Some(i) => self.targets.remove(i),
-            None => FrameTargets::new(&gpu, w, h, self.samples)?,
-        };
-        let lights = shadowed_lights(scene.style.lit());
-        let light_settings = Shadows {
-            resolution: light_resolution(scene.style.shadows.resolution, settings.light_height),
-            ..scene.style.shadows
-        };
-        let mut shadows = match self.light.take() {
-            Some(l) if l.settings == light_settings && l.lights == lights && l.serve(scene) => l,
-            _ => {
-                self.lit = None;
-                LightShadows::new(&gpu, light_settings, lights, scene)?
-            }
-        };
+        let mut targets = self.targets_of(w, h)?;
+        let mut shadows = self.light_maps_for(scene, settings)?;
         let gpu_bytes = gpu.allocated_bytes();
-        let uniforms = FrameUniforms::new(
-            scene.style.lit(),
-            &settings.camera,
-            w,
-            h,
-            self.samples.as_raw(),
-        );
-        targets.frame.buffer.write(std::slice::from_ref(&uniforms));
-        shadows.write(&scene.style, &uniforms);
+        self.write_uniforms(scene, settings, &mut targets, &mut shadows);
         let raster = self.raster(&scene.style)?;
         let blank = self.blank_maps();
         let frame = shadows.inputs(&targets.frame, &blank);
@@ -247,13 +220,10 @@ impl Renderer {
             compute: &self.compute,
             raster: &raster,
         };
-        for f in scene.forms() {
-            f.face(
-                settings.camera.eye(),
-                settings.camera.pixel_angle(settings.height),
-                settings.detail,
-            );
-        }
+        let (eye, pixel_angle) = (settings.camera.eye(), settings.camera.pixel_angle(h));
+        scene
+            .forms()
+            .for_each(|f| f.face(eye, pixel_angle, settings.detail));
         let generate = settings.regenerate || !scene.generated.load(Ordering::Acquire);
         // The light maps depend on the hair and the lights, not the camera: drawn once per
         // scene epoch, unless every pass is asked for.
@@ -262,10 +232,7 @@ impl Renderer {
         let pixel_m = pixel_at_hair(scene, settings);
         let drawn = Drawn {
             camera: (settings.detail, pixel_m),
-            light_texels_m: match relight {
-                true => shadows.texels_m(),
-                false => Vec::new(),
-            },
+            light_texels_m: shadows.texels_m(relight),
         };
         // What this view draws that earlier frames' generation left out (a viewer closing in
         // on braids drawn with fewer sides so far).
@@ -276,22 +243,13 @@ impl Renderer {
                 record_generation(profiler, cmd, scene, &p, (&drawn, generate));
             }
             if relight {
-                let name = match scene.style.shadows.mode {
-                    ShadowMode::ShadowMap => "shadow map",
-                    ShadowMode::DeepOpacity => "deep opacity maps",
-                    _ => "opacity shadow maps",
-                };
-                profiler.pass(cmd, name, |cmd| {
-                    shadows.record(&gpu, cmd, &p, scene, &blank);
-                    if let Some(t) = &shadows.slices {
-                        t.to_sampled(&gpu, cmd);
-                    }
-                });
+                record_light_maps(profiler, cmd, scene, &p, (&shadows, &blank));
             }
             targets.to_attachments(&gpu, cmd);
             // The last camera pass resolves the samples as it ends: a pass of its own would
             // load and store every sample again (lavapipe: 50 ms at 640×360).
             let last = last_camera_pass(scene);
+            let view = (settings.detail, pixel_m);
             profiler.pass(cmd, "head", |_| {
                 let resolve = last.is_none();
                 targets.begin(&gpu, cmd, vk::AttachmentLoadOp::CLEAR, resolve, bg);
@@ -300,31 +258,91 @@ impl Renderer {
                     cmd,
                     frame: &frame,
                 };
-                raster
-                    .head
-                    .record(d, &scene.head_buffers, settings.detail, pixel_m);
+                raster.head.record(d, &scene.head_buffers, view.0, view.1);
                 unsafe { gpu.device.cmd_end_rendering(cmd) };
             });
-            let view = (settings.detail, pixel_m);
             record_camera(profiler, cmd, scene, &p, &frame, &targets, (view, last));
             profiler.pass(cmd, "readback", |_| targets.read_back(&gpu, cmd))
         })?;
         scene.generated.store(true, Ordering::Release);
         self.lit = Some(epoch);
+        self.keep(targets, shadows);
+        let pixels: Vec<u8> = readback.read();
+        Ok(Rendered {
+            image: image::RgbaImage::from_raw(w, h, pixels[..(w * h * 4) as usize].to_vec())
+                .expect("readback holds w*h texels"),
+            passes: self.profiler.results()?,
+            gpu_bytes,
+        })
+    }
+}
+
+impl Renderer {
+    /// The frame's targets at `w`×`h`: kept from an earlier frame of that size, or new.
+    fn targets_of(&mut self, w: u32, h: u32) -> Result<FrameTargets> {
+        match self
+            .targets
+            .iter()
+            .position(|t| (t.width, t.height) == (w, h))
+        {
+            Some(i) => Ok(self.targets.remove(i)),
+            None => FrameTargets::new(&self.gpu, w, h, self.samples),
+        }
+    }
+
+    /// The light maps for `scene` at `settings`: the last frame's, while its shadow
+    /// settings, lights and scene stay the same (a new set draws anew).
+    fn light_maps_for(
+        &mut self,
+        scene: &PreparedScene,
+        settings: &RenderSettings,
+    ) -> Result<LightShadows> {
+        let lights = shadowed_lights(scene.style.lit());
+        let light_settings = Shadows {
+            resolution: light_resolution(scene.style.shadows.resolution, settings.light_height),
+            ..scene.style.shadows
+        };
+        match self.light.take() {
+            Some(l) if l.settings == light_settings && l.lights == lights && l.serve(scene) => {
+                Ok(l)
+            }
+            _ => {
+                self.lit = None;
+                LightShadows::new(&self.gpu, light_settings, lights, scene)
+            }
+        }
+    }
+
+    /// Writes the frame's uniforms, and each light pass's.
+    fn write_uniforms(
+        &self,
+        scene: &PreparedScene,
+        settings: &RenderSettings,
+        targets: &mut FrameTargets,
+        shadows: &mut LightShadows,
+    ) {
+        let (w, h, samples) = (settings.width, settings.height, self.samples.as_raw());
+        let uniforms = FrameUniforms::new(scene.style.lit(), &settings.camera, w, h, samples);
+        targets.frame.buffer.write(std::slice::from_ref(&uniforms));
+        shadows.write(&scene.style, &uniforms);
+    }
+
+    /// Keeps a frame's targets (the last few sizes) and light maps for the next frame.
+    fn keep(&mut self, targets: FrameTargets, shadows: LightShadows) {
         self.targets.push(targets);
         if self.targets.len() > KEPT_TARGETS {
             self.targets.remove(0);
         }
         self.light = Some(shadows);
-        let passes = self.profiler.results()?;
-        let pixels: Vec<u8> = readback.read();
-        let image = image::RgbaImage::from_raw(w, h, pixels[..(w * h * 4) as usize].to_vec())
-            .expect("readback holds w*h texels");
-        Ok(Rendered {
-            image,
-            passes,
-            gpu_bytes,
-        })
+    }
+}
+
+/// The light maps' profiler scope in shadow mode `mode`.
+fn light_pass(mode: ShadowMode) -> &'static str {
+    match mode {
+        ShadowMode::ShadowMap => "shadow map",
+        ShadowMode::DeepOpacity => "deep opacity maps",
+        _ => "opacity shadow maps",
     }
 }
 
@@ -360,6 +378,23 @@ fn record_generation(
             });
         }
     }
+}
+
+/// The light maps' pass: every form into each shadowed light's maps, left ready for the
+/// camera's passes to sample.
+fn record_light_maps(
+    profiler: &mut Profiler,
+    cmd: vk::CommandBuffer,
+    scene: &PreparedScene,
+    p: &Pipelines,
+    (shadows, blank): (&LightShadows, &FrameMaps),
+) {
+    profiler.pass(cmd, light_pass(scene.style.shadows.mode), |cmd| {
+        shadows.record(p.gpu, cmd, p, scene, blank);
+        if let Some(t) = &shadows.slices {
+            t.to_sampled(p.gpu, cmd);
+        }
+    });
 }
 
 /// The last camera pass after the head's that draws anything in `scene` (it resolves the

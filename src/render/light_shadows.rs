@@ -132,9 +132,12 @@ impl LightShadows {
         }
     }
 
-    /// What each of the maps drawn resolves, m ([`light_cell_m`]), as the hair's light
-    /// passes pick their levels of detail by it.
-    pub(super) fn texels_m(&self) -> Vec<f32> {
+    /// What each of the maps resolves, m ([`light_cell_m`]), as the hair's light passes
+    /// pick their levels of detail by it, where a frame draws them (`drawn`); none else.
+    pub(super) fn texels_m(&self, drawn: bool) -> Vec<f32> {
+        if !drawn {
+            return Vec::new();
+        }
         let mut t: Vec<f32> = self
             .light_passes()
             .iter()
@@ -195,21 +198,8 @@ impl LightShadows {
                         .map_or(blank.depth, |d| d.descriptor(blank.depth_sampler)),
                 };
                 if layered {
-                    let layers = t.layers_per_light();
-                    t.record_layered(gpu, cmd, pass as u32 / per_light, || {
-                        let pass = Pass {
-                            p: passes,
-                            cmd,
-                            inputs: &inputs,
-                            detail: Detail::FULL,
-                            pixel_m: texel,
-                            splatted: false,
-                            illumination: scene.style.look.mode,
-                        };
-                        for f in scene.forms() {
-                            f.draw_light_layers(&pass, layers);
-                        }
-                    });
+                    let light = pass as u32 / per_light;
+                    record_layers(cmd, passes, scene, (&inputs, texel), t, light);
                     continue;
                 }
                 if let Some(target) = splat {
@@ -259,6 +249,33 @@ pub(super) struct FrameMaps {
     pub(super) depth: vk::DescriptorImageInfo,
     pub(super) osm_sampler: vk::Sampler,
     pub(super) depth_sampler: vk::Sampler,
+}
+
+/// Every form drawn at once into all of light `light`'s opacity layers (layered
+/// accumulation), with `inputs` and maps of cells `texel` metres wide.
+fn record_layers(
+    cmd: vk::CommandBuffer,
+    passes: &Pipelines,
+    scene: &PreparedScene,
+    (inputs, texel): (&FrameInputs, f32),
+    slices: &OsmTargets,
+    light: u32,
+) {
+    let layers = slices.layers_per_light();
+    slices.record_layered(passes.gpu, cmd, light, || {
+        let pass = Pass {
+            p: passes,
+            cmd,
+            inputs,
+            detail: Detail::FULL,
+            pixel_m: texel,
+            splatted: false,
+            illumination: scene.style.look.mode,
+        };
+        for f in scene.forms() {
+            f.draw_light_layers(&pass, layers);
+        }
+    });
 }
 
 /// Every form of hair in `scene` drawn into one of the light's maps (`target`, of

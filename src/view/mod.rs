@@ -2,6 +2,7 @@
 //! mode toggles, live GPU timings in the title bar, and hot reload of the style file and of
 //! `glsl/`. A scripted mode renders a fixed number of frames through the real swapchain.
 
+mod frame;
 mod input;
 mod present;
 pub mod quality;
@@ -12,14 +13,14 @@ use crate::error::{Error, Result};
 use crate::gpu::{Gpu, GpuOptions, GpuShared};
 use crate::model::curly::ShellShading;
 use crate::render::scene::{IlluminationMode, Scene, ShadowMode};
-use crate::render::{Camera, PreparedScene, RenderSettings, Renderer};
+use crate::render::{Camera, PreparedScene, Renderer};
 use crate::style::{self, presets};
 use ash::vk;
 use glam::Vec3;
-use present::{Presented, Presenter};
+use present::Presenter;
 use std::path::PathBuf;
 use std::sync::Arc;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 use watch::Watcher;
 use winit::application::ApplicationHandler;
 use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
@@ -398,147 +399,6 @@ impl App {
                 Err(e) => self.report_error(format!("shader error:\n{e}")),
             }
         }
-    }
-
-    fn frame(&mut self, event_loop: &ActiveEventLoop) -> Result<()> {
-        let Some(presenter) = self.presenter.as_mut() else {
-            return Ok(());
-        };
-        let (w, h) = presenter.extent();
-        if w == 0 || h == 0 {
-            std::thread::sleep(Duration::from_millis(50));
-            return Ok(());
-        }
-        let started = Instant::now();
-        let changed = self.refresh_scene();
-        let Some((_, scene)) = &self.shown else {
-            std::thread::sleep(Duration::from_millis(50));
-            self.update_title(true);
-            return Ok(());
-        };
-        if changed {
-            // A new scene costs what it costs: measure the rungs again.
-            self.governor.forget();
-        }
-        // Moving: the view changed since the last frame, or a drag or a new scene may be
-        // about to change it again.
-        let moving = changed || self.drag.is_some() || self.shown_camera != Some(self.camera);
-        let level = self.governor.pick(moving);
-        if !moving && level == 0 && self.stats.level == 0 && self.options.frames.is_none() {
-            // At rest and refined: the window shows the full-quality frame already.
-            std::thread::sleep(Duration::from_millis(10));
-            self.update_title(false);
-            return Ok(());
-        }
-        let rung = quality::LADDER[level];
-        let (rw, rh) = rung.size((w, h));
-        let settings = RenderSettings {
-            width: rw,
-            height: rh,
-            camera: self.camera,
-            regenerate: false,
-            detail: rung.detail,
-            // The maps keep the window's size as the rungs change.
-            light_height: h,
-        };
-        let renderer = match (&mut self.fast, rung.msaa) {
-            (Some(fast), false) => {
-                self.renderer.lend_light_maps(fast);
-                fast
-            }
-            (Some(fast), true) => {
-                fast.lend_light_maps(&mut self.renderer);
-                &mut self.renderer
-            }
-            (None, _) => &mut self.renderer,
-        };
-        let rendered = renderer.render(scene, &settings)?;
-        let presenter = self.presenter.as_mut().expect("a presenter");
-        let presented = presenter.present(&rendered.image)?;
-        if presented == Presented::Rebuilt {
-            self.governor.forget();
-            return Ok(());
-        }
-        self.shown_camera = Some(self.camera);
-        let seconds = started.elapsed().as_secs_f64();
-        self.governor.frame(level, seconds, moving);
-        log::trace!(
-            "frame at rung {level} ({}): {:.1} ms; next rung {}",
-            if moving { "moving" } else { "at rest" },
-            seconds * 1e3,
-            self.governor.level()
-        );
-        self.stats.level = level;
-        if let Some(rested) = self.settling {
-            // Scripted frames done: the view rests until the full-quality frame is shown.
-            let refine = self.report.refine.get_or_insert((0.0, 0));
-            refine.1 += 1;
-            if level == 0 {
-                refine.0 = rested.elapsed().as_secs_f64();
-                self.finish(event_loop, &rendered.image)?;
-            }
-            return Ok(());
-        }
-        self.report.frames += 1;
-        let frames = self.report.frames;
-        let s = &mut self.stats;
-        s.frames += 1;
-        s.cpu_ms += started.elapsed().as_secs_f64() * 1000.0;
-        for p in &rendered.passes {
-            match s.passes.iter_mut().find(|(n, _)| *n == p.name) {
-                Some((_, t)) => *t += p.micros / 1000.0,
-                None => s.passes.push((p.name.clone(), p.micros / 1000.0)),
-            }
-        }
-        self.update_title(false);
-        if frames == 1 {
-            self.report.gpu_bytes.0 = self.gpu.allocated_bytes();
-            self.report.rss.0 = resident_bytes();
-            self.first_frame = Some(Instant::now());
-        }
-        self.report.frame_seconds = self.first_frame.map_or(0.0, |t| t.elapsed().as_secs_f64());
-        self.report.gpu_bytes.1 = self.gpu.allocated_bytes();
-        self.report.rss.1 = resident_bytes();
-        if frames <= 10 {
-            self.report.rss_warm_peak.0 = self.report.rss.1;
-        }
-        self.report.rss_warm_peak.1 = self.report.rss_warm_peak.1.max(self.report.rss.1);
-        self.report.settled_level = self.governor.settled();
-        // Scripted runs.
-        self.camera.yaw += self.options.orbit;
-        if let Some(n) = self.options.reload_every {
-            if frames.is_multiple_of(n) {
-                self.reload(self.options.style_file.is_some(), Some(&[]));
-            }
-        }
-        if let Some(n) = self.options.frames {
-            if frames >= n {
-                // The camera stays where the last frame had it.
-                self.camera.yaw -= self.options.orbit;
-                match self.options.screenshot.is_some() && level != 0 {
-                    // Rest, and refine to the full-quality frame before the screenshot.
-                    true => self.settling = Some(Instant::now()),
-                    false => self.finish(event_loop, &rendered.image)?,
-                }
-            }
-        }
-        if std::mem::take(&mut self.pending_screenshot) {
-            self.screenshots += 1;
-            let path = PathBuf::from(format!("afrohair-view-{}.png", self.screenshots));
-            crate::output::write_png(&path, &rendered.image)?;
-            log::info!("wrote {}", path.display());
-        }
-        Ok(())
-    }
-
-    /// The end of a scripted run: the screenshot, if asked for, then exit.
-    fn finish(&mut self, event_loop: &ActiveEventLoop, image: &image::RgbaImage) -> Result<()> {
-        if let Some(path) = &self.options.screenshot {
-            crate::output::write_png(path, image)?;
-            log::info!("wrote {}", path.display());
-        }
-        event_loop.exit();
-        Ok(())
     }
 }
 

@@ -185,29 +185,8 @@ impl Presenter {
             .ok_or_else(|| {
                 Error::NoDevice("the window surface offers no 8-bit RGBA/BGRA format".into())
             })?;
-        let modes =
-            unsafe { sf.get_physical_device_surface_present_modes(gpu.physical, self.surface) }
-                .vk("listing present modes")?;
-        let mode = if self.vsync {
-            vk::PresentModeKHR::FIFO
-        } else {
-            [vk::PresentModeKHR::MAILBOX, vk::PresentModeKHR::IMMEDIATE]
-                .into_iter()
-                .find(|m| modes.contains(m))
-                .unwrap_or(vk::PresentModeKHR::FIFO)
-        };
-        let extent = if caps.current_extent.width != u32::MAX {
-            caps.current_extent
-        } else {
-            vk::Extent2D {
-                width: size
-                    .0
-                    .clamp(caps.min_image_extent.width, caps.max_image_extent.width),
-                height: size
-                    .1
-                    .clamp(caps.min_image_extent.height, caps.max_image_extent.height),
-            }
-        };
+        let mode = self.present_mode()?;
+        let extent = extent_of(&caps, size);
         let mut count = caps.min_image_count + 1;
         if caps.max_image_count > 0 {
             count = count.min(caps.max_image_count);
@@ -261,6 +240,22 @@ impl Presenter {
         self.blits = features(self.small_format()).contains(src)
             && features(self.format).contains(vk::FormatFeatureFlags::BLIT_DST);
         Ok(())
+    }
+
+    /// FIFO with vsync; without, mailbox or immediate where the surface has them.
+    fn present_mode(&self) -> Result<vk::PresentModeKHR> {
+        let modes = unsafe {
+            self.surface_fn
+                .get_physical_device_surface_present_modes(self.gpu.physical, self.surface)
+        }
+        .vk("listing present modes")?;
+        if self.vsync {
+            return Ok(vk::PresentModeKHR::FIFO);
+        }
+        Ok([vk::PresentModeKHR::MAILBOX, vk::PresentModeKHR::IMMEDIATE]
+            .into_iter()
+            .find(|m| modes.contains(m))
+            .unwrap_or(vk::PresentModeKHR::FIFO))
     }
 
     /// The format of a small frame: RGBA8 in the swapchain's encoding, so that the blit
@@ -391,47 +386,6 @@ impl Presenter {
         let staging = self.staging.as_ref().expect("a staging buffer");
         let window = self.images[index as usize];
         let small = ((w, h) != self.extent()).then(|| self.small.as_ref().expect("a small image"));
-        let range = vk::ImageSubresourceRange {
-            aspect_mask: vk::ImageAspectFlags::COLOR,
-            base_mip_level: 0,
-            level_count: 1,
-            base_array_layer: 0,
-            layer_count: 1,
-        };
-        type State = (vk::PipelineStageFlags2, vk::AccessFlags2, vk::ImageLayout);
-        let barrier = |image: vk::Image, src: State, dst: State| {
-            vk::ImageMemoryBarrier2::default()
-                .src_stage_mask(src.0)
-                .src_access_mask(src.1)
-                .old_layout(src.2)
-                .dst_stage_mask(dst.0)
-                .dst_access_mask(dst.1)
-                .new_layout(dst.2)
-                .image(image)
-                .subresource_range(range)
-        };
-        let undefined = (TRANSFER, vk::AccessFlags2::NONE, vk::ImageLayout::UNDEFINED);
-        let written = (
-            TRANSFER,
-            vk::AccessFlags2::TRANSFER_WRITE,
-            vk::ImageLayout::TRANSFER_DST_OPTIMAL,
-        );
-        let read = (
-            TRANSFER,
-            vk::AccessFlags2::TRANSFER_READ,
-            vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
-        );
-        let present = (
-            vk::PipelineStageFlags2::NONE,
-            vk::AccessFlags2::NONE,
-            vk::ImageLayout::PRESENT_SRC_KHR,
-        );
-        let layers = vk::ImageSubresourceLayers {
-            aspect_mask: vk::ImageAspectFlags::COLOR,
-            mip_level: 0,
-            base_array_layer: 0,
-            layer_count: 1,
-        };
         let cmd = self.cmd;
         let deps = |barriers: &[vk::ImageMemoryBarrier2]| unsafe {
             d.cmd_pipeline_barrier2(
@@ -449,52 +403,55 @@ impl Presenter {
             )
             .vk("recording the present copy")?;
             let target = small.map_or(window, |i| i.raw);
-            let mut first = vec![barrier(target, undefined, written)];
+            let mut first = vec![barrier(target, UNDEFINED, WRITTEN)];
             if small.is_some() {
-                first.push(barrier(window, undefined, written));
+                first.push(barrier(window, UNDEFINED, WRITTEN));
             }
             deps(&first);
             let region = vk::BufferImageCopy::default()
-                .image_subresource(layers)
+                .image_subresource(COLOR_LAYERS)
                 .image_extent(vk::Extent3D {
                     width: w,
                     height: h,
                     depth: 1,
                 });
-            d.cmd_copy_buffer_to_image(
-                cmd,
-                staging.raw,
-                target,
-                vk::ImageLayout::TRANSFER_DST_OPTIMAL,
-                &[region],
-            );
+            let dst = vk::ImageLayout::TRANSFER_DST_OPTIMAL;
+            d.cmd_copy_buffer_to_image(cmd, staging.raw, target, dst, &[region]);
             if let Some(small) = small {
-                deps(&[barrier(small.raw, written, read)]);
-                let corner = |x: u32, y: u32| vk::Offset3D {
-                    x: x as i32,
-                    y: y as i32,
-                    z: 1,
-                };
-                let (ww, wh) = self.extent();
-                let blit = vk::ImageBlit::default()
-                    .src_subresource(layers)
-                    .src_offsets([vk::Offset3D::default(), corner(w, h)])
-                    .dst_subresource(layers)
-                    .dst_offsets([vk::Offset3D::default(), corner(ww, wh)]);
-                d.cmd_blit_image(
-                    cmd,
-                    small.raw,
-                    vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
-                    window,
-                    vk::ImageLayout::TRANSFER_DST_OPTIMAL,
-                    &[blit],
-                    vk::Filter::LINEAR,
-                );
+                deps(&[barrier(small.raw, WRITTEN, READ)]);
+                self.record_blit(small.raw, (w, h), window);
             }
-            deps(&[barrier(window, written, present)]);
+            deps(&[barrier(window, WRITTEN, PRESENT)]);
             d.end_command_buffer(cmd).vk("recording the present copy")?;
         }
         Ok(())
+    }
+
+    /// Records the filtered blit of the small image's `w`×`h` corner up to the whole of
+    /// `window`.
+    fn record_blit(&self, small: vk::Image, (w, h): (u32, u32), window: vk::Image) {
+        let corner = |x: u32, y: u32| vk::Offset3D {
+            x: x as i32,
+            y: y as i32,
+            z: 1,
+        };
+        let (ww, wh) = self.extent();
+        let blit = vk::ImageBlit::default()
+            .src_subresource(COLOR_LAYERS)
+            .src_offsets([vk::Offset3D::default(), corner(w, h)])
+            .dst_subresource(COLOR_LAYERS)
+            .dst_offsets([vk::Offset3D::default(), corner(ww, wh)]);
+        unsafe {
+            self.gpu.device.cmd_blit_image(
+                self.cmd,
+                small,
+                vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+                window,
+                vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+                &[blit],
+                vk::Filter::LINEAR,
+            )
+        };
     }
 
     /// Submits the copy and presents image `index`, rebuilding a swapchain that turned
@@ -554,4 +511,68 @@ impl Drop for Presenter {
             self.surface_fn.destroy_surface(self.surface, None);
         }
     }
+}
+
+/// The swapchain's size for a window of `size`: the surface's own, or `size` within its
+/// limits where it leaves the size to the swapchain.
+fn extent_of(caps: &vk::SurfaceCapabilitiesKHR, size: (u32, u32)) -> vk::Extent2D {
+    if caps.current_extent.width != u32::MAX {
+        return caps.current_extent;
+    }
+    let (lo, hi) = (caps.min_image_extent, caps.max_image_extent);
+    vk::Extent2D {
+        width: size.0.clamp(lo.width, hi.width),
+        height: size.1.clamp(lo.height, hi.height),
+    }
+}
+
+/// A colour image's one mip and layer.
+const COLOR_RANGE: vk::ImageSubresourceRange = vk::ImageSubresourceRange {
+    aspect_mask: vk::ImageAspectFlags::COLOR,
+    base_mip_level: 0,
+    level_count: 1,
+    base_array_layer: 0,
+    layer_count: 1,
+};
+
+/// The same, as a copy or blit addresses it.
+const COLOR_LAYERS: vk::ImageSubresourceLayers = vk::ImageSubresourceLayers {
+    aspect_mask: vk::ImageAspectFlags::COLOR,
+    mip_level: 0,
+    base_array_layer: 0,
+    layer_count: 1,
+};
+
+/// An image's state between the present copy's commands: the stage and access that last
+/// touched it, and its layout.
+type State = (vk::PipelineStageFlags2, vk::AccessFlags2, vk::ImageLayout);
+
+const UNDEFINED: State = (TRANSFER, vk::AccessFlags2::NONE, vk::ImageLayout::UNDEFINED);
+const WRITTEN: State = (
+    TRANSFER,
+    vk::AccessFlags2::TRANSFER_WRITE,
+    vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+);
+const READ: State = (
+    TRANSFER,
+    vk::AccessFlags2::TRANSFER_READ,
+    vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+);
+const PRESENT: State = (
+    vk::PipelineStageFlags2::NONE,
+    vk::AccessFlags2::NONE,
+    vk::ImageLayout::PRESENT_SRC_KHR,
+);
+
+/// The barrier that takes `image` from `src` to `dst`.
+fn barrier(image: vk::Image, src: State, dst: State) -> vk::ImageMemoryBarrier2<'static> {
+    vk::ImageMemoryBarrier2::default()
+        .src_stage_mask(src.0)
+        .src_access_mask(src.1)
+        .old_layout(src.2)
+        .dst_stage_mask(dst.0)
+        .dst_access_mask(dst.1)
+        .new_layout(dst.2)
+        .image(image)
+        .subresource_range(COLOR_RANGE)
 }

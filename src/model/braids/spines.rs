@@ -299,35 +299,61 @@ fn gathered(
             let band = centre + n * BAND_HEIGHT + out * g.radius * (0.25 + 0.75 * spread.sqrt());
             line(&mut pts, band);
             line(&mut pts, band + n * 2.0 * BAND_HEIGHT);
-            // Out of the band up and back, fanning a little: a ponytail falls down the back.
-            let back = Vec3::NEG_Z - n * n.z;
-            let fan = 0.25 + 0.45 * spread;
-            // Those from the front fan sideways, not forward over the face.
-            let fan_out = Vec3::new(out.x, out.y, out.z.min(0.0));
-            let dir = (n + back.normalize_or_zero() * 0.7 + fan_out * fan).normalize();
+            let dir = ponytail_dir(n, out, spread);
             let from = *pts.last().unwrap();
             let tail = hang(head, from, dir, (h.length - laid).max(step), clear, 0.8);
             pts.extend(tail.into_iter().skip(1));
         }
         GatherKind::Bun => {
-            // Round the ring and up it, each turn higher and further in: a dome.
-            let (tu, tv) = (c.tangent_u, n.cross(c.tangent_u));
-            let mut a = out.dot(tv).atan2(out.dot(tu));
             let rest = (h.length - laid).max(step);
-            let steps = (rest / step).ceil() as usize;
-            let rise = g.radius * (0.6 + 0.5 * layer);
-            for k in 1..=steps {
-                let t = k as f32 / steps as f32;
-                let r = g.radius * (1.0 - 0.7 * t);
-                a += step / r;
-                let up = clear + rise * (1.0 - (1.0 - t) * (1.0 - t));
-                let q = centre + n * up + (tu * a.cos() + tv * a.sin()) * r;
-                pts.push(head.push_out(q, clear));
-            }
+            let bun = Bun {
+                base: &c,
+                radius: g.radius,
+                rise: g.radius * (0.6 + 0.5 * layer),
+            };
+            pts.extend(bun.wind(head, out, rest, (step, clear)));
         }
         GatherKind::None => {}
     }
     pts
+}
+
+/// Which way a braid leaves a ponytail's band (axis `n`), having come in from direction
+/// `out`: up and back, fanning a little by `spread`, so a ponytail falls down the back.
+fn ponytail_dir(n: Vec3, out: Vec3, spread: f32) -> Vec3 {
+    let back = Vec3::NEG_Z - n * n.z;
+    let fan = 0.25 + 0.45 * spread;
+    // Those from the front fan sideways, not forward over the face.
+    let fan_out = Vec3::new(out.x, out.y, out.z.min(0.0));
+    (n + back.normalize_or_zero() * 0.7 + fan_out * fan).normalize()
+}
+
+/// A bun's ring: its base on the scalp, its radius and how high a braid's turns rise.
+struct Bun<'a> {
+    base: &'a crate::model::scalp::ScalpPoint,
+    radius: f32,
+    rise: f32,
+}
+
+impl Bun<'_> {
+    /// A braid's `rest` metres wound round the ring and up it from direction `out`, each
+    /// turn higher and further in (a dome), `step` apart and `clear` off the head.
+    fn wind(&self, head: &dyn Body, out: Vec3, rest: f32, (step, clear): (f32, f32)) -> Vec<Vec3> {
+        let (centre, n) = (self.base.position, self.base.normal);
+        let (tu, tv) = (self.base.tangent_u, n.cross(self.base.tangent_u));
+        let mut a = out.dot(tv).atan2(out.dot(tu));
+        let steps = (rest / step).ceil() as usize;
+        let mut pts = Vec::with_capacity(steps);
+        for k in 1..=steps {
+            let t = k as f32 / steps as f32;
+            let r = self.radius * (1.0 - 0.7 * t);
+            a += step / r;
+            let up = clear + self.rise * (1.0 - (1.0 - t) * (1.0 - t));
+            let q = centre + n * up + (tu * a.cos() + tv * a.sin()) * r;
+            pts.push(head.push_out(q, clear));
+        }
+        pts
+    }
 }
 
 /// The bands round gathered braids (a ponytail's base): centre, axis and inner radius.
