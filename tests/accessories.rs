@@ -230,7 +230,7 @@ fn fulani_braids_golden() {
     let style = preset("fulani-braids").unwrap();
     let img = common::render(&gpu, &style, 320, 240, None);
     common::assert_clean(&gpu);
-    common::check_golden("fulani-braids", &img, 0.03, 0.95, 0.2);
+    common::check_golden("fulani-braids", &img);
 }
 
 #[test]
@@ -239,7 +239,7 @@ fn braided_ponytail_golden() {
     let style = preset("braided-ponytail").unwrap();
     let img = common::render(&gpu, &style, 320, 240, None);
     common::assert_clean(&gpu);
-    common::check_golden("braided-ponytail", &img, 0.03, 0.95, 0.2);
+    common::check_golden("braided-ponytail", &img);
 }
 
 #[test]
@@ -248,5 +248,5 @@ fn loc_updo_golden() {
     let style = preset("loc-updo").unwrap();
     let img = common::render(&gpu, &style, 320, 240, None);
     common::assert_clean(&gpu);
-    common::check_golden("loc-updo", &img, 0.03, 0.95, 0.2);
+    common::check_golden("loc-updo", &img);
 }

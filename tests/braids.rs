@@ -425,17 +425,17 @@ fn render(name: &str) -> image::RgbaImage {
 
 #[test]
 fn cornrows_golden() {
-    common::check_golden("cornrows", &render("cornrows"), 0.03, 0.95, 0.2);
+    common::check_golden("cornrows", &render("cornrows"));
 }
 
 #[test]
 fn box_braids_golden() {
-    common::check_golden("braids", &render("braids"), 0.03, 0.95, 0.2);
+    common::check_golden("braids", &render("braids"));
 }
 
 #[test]
 fn twists_golden() {
-    common::check_golden("twists", &render("twists"), 0.03, 0.95, 0.2);
+    common::check_golden("twists", &render("twists"));
 }
 
 #[test]
@@ -510,34 +510,22 @@ fn loose_ends_show_their_strands_apart_in_the_image() {
 
 #[test]
 fn jumbo_braids_golden() {
-    common::check_golden("jumbo-braids", &render("jumbo-braids"), 0.03, 0.95, 0.2);
+    common::check_golden("jumbo-braids", &render("jumbo-braids"));
 }
 
 #[test]
 fn knotless_braids_golden() {
-    common::check_golden(
-        "knotless-braids",
-        &render("knotless-braids"),
-        0.03,
-        0.95,
-        0.2,
-    );
+    common::check_golden("knotless-braids", &render("knotless-braids"));
 }
 
 #[test]
 fn senegalese_twists_golden() {
-    common::check_golden(
-        "senegalese-twists",
-        &render("senegalese-twists"),
-        0.03,
-        0.95,
-        0.2,
-    );
+    common::check_golden("senegalese-twists", &render("senegalese-twists"));
 }
 
 #[test]
 fn locs_golden() {
-    common::check_golden("locs", &render("locs"), 0.03, 0.95, 0.2);
+    common::check_golden("locs", &render("locs"));
 }
 
 #[test]
@@ -701,12 +689,12 @@ fn too_many_braid_vertices_are_refused_with_the_reason() {
 
 #[test]
 fn bantu_knots_golden() {
-    common::check_golden("bantu-knots", &render("bantu-knots"), 0.03, 0.95, 0.2);
+    common::check_golden("bantu-knots", &render("bantu-knots"));
 }
 
 #[test]
 fn flat_twists_golden() {
-    common::check_golden("flat-twists", &render("flat-twists"), 0.03, 0.95, 0.2);
+    common::check_golden("flat-twists", &render("flat-twists"));
 }
 
 /// Bantu knots sit on the scalp: 8 to 16 of them, each spine starting on its part (half a
@@ -760,7 +748,7 @@ fn bantu_knots_lie_on_the_scalp() {
 
 #[test]
 fn finger_coils_golden() {
-    common::check_golden("finger-coils", &render("finger-coils"), 0.03, 0.95, 0.2);
+    common::check_golden("finger-coils", &render("finger-coils"));
 }
 
 /// Finger coils are springs: 150 or more of them, each spine winding round its axis, so it

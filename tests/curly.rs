@@ -136,19 +136,13 @@ fn shell_count_changes_the_image_smoothly() {
 
 #[test]
 fn fig7a_unlit() {
-    common::check_golden(
-        "fig7a-unlit",
-        &render_curly(16, ShellShading::Unlit),
-        0.03,
-        0.95,
-        0.2,
-    );
+    common::check_golden("fig7a-unlit", &render_curly(16, ShellShading::Unlit));
 }
 
 #[test]
 fn fig7b_self_shadow() {
     let img = render_curly(16, ShellShading::SelfShadow);
-    common::check_golden("fig7b-self-shadow", &img, 0.03, 0.95, 0.2);
+    common::check_golden("fig7b-self-shadow", &img);
     // Self-shadowing only darkens: never lighter than the unlit colour.
     let unlit = render_curly(16, ShellShading::Unlit);
     assert!(common::brightness(&img) < common::brightness(&unlit));
@@ -156,13 +150,7 @@ fn fig7b_self_shadow() {
 
 #[test]
 fn fig7c_full() {
-    common::check_golden(
-        "fig7c-full",
-        &render_curly(16, ShellShading::Full),
-        0.03,
-        0.95,
-        0.2,
-    );
+    common::check_golden("fig7c-full", &render_curly(16, ShellShading::Full));
 }
 
 #[test]

@@ -53,19 +53,19 @@ fn highlight_fraction(img: &image::RgbaImage) -> f32 {
 #[test]
 fn fig6a_lambert_phong_on_tubes() {
     let img = figure(IlluminationMode::LambertPhong);
-    common::check_golden("fig6a-lambert-phong", &img, 0.03, 0.95, 0.2);
+    common::check_golden("fig6a-lambert-phong", &img);
 }
 
 #[test]
 fn fig6b_hair_model_on_lines() {
     let img = figure(IlluminationMode::Hair);
-    common::check_golden("fig6b-hair-model", &img, 0.03, 0.95, 0.2);
+    common::check_golden("fig6b-hair-model", &img);
 }
 
 #[test]
 fn fig6c_hair_model_with_shadows() {
     let img = figure_with(IlluminationMode::Hair, ShadowMode::Osm);
-    common::check_golden("fig6c-shadows", &img, 0.03, 0.95, 0.2);
+    common::check_golden("fig6c-shadows", &img);
     // Shadows only take light away.
     let plain = figure(IlluminationMode::Hair);
     assert!(common::brightness(&img) < common::brightness(&plain));

@@ -132,7 +132,7 @@ fn straight_golden() {
     let gpu = common::gpu();
     let img = common::render(&gpu, &preset("straight").unwrap(), W, H, None);
     // Set on lavapipe (Mesa 22.3.6, LLVM 15): thin strands need the percentile check.
-    common::check_golden("straight", &img, 0.02, 0.95, 0.15);
+    common::check_golden("straight", &img);
     common::assert_clean(&gpu);
 }
 

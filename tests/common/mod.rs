@@ -1,6 +1,8 @@
 //! Shared test helpers: a validated GPU context and FLIP golden images.
 #![allow(dead_code)]
 
+mod goldens;
+
 use afrohair::gpu::{Gpu, GpuOptions, GpuShared};
 use afrohair::render::scene::Scene;
 use afrohair::render::{Camera, RenderSettings, Renderer};
@@ -33,7 +35,10 @@ pub fn gpu() -> Gpu {
     require_vulkan();
     let mut options = GpuOptions::from_env();
     options.validation = true;
-    GpuShared::new(&options).expect("a Vulkan device (lavapipe at least) and validation layers")
+    let gpu = GpuShared::new(&options)
+        .expect("a Vulkan device (lavapipe at least) and validation layers");
+    DEVICE.get_or_init(|| gpu.info.name.clone());
+    gpu
 }
 
 /// Fails the test if the validation layer reported anything.
@@ -67,30 +72,58 @@ pub fn render(
     renderer.render(&scene, &settings).expect("render").image
 }
 
+/// Where the goldens are: `tests/goldens`, or `AFROHAIR_GOLDENS` (to measure the spread
+/// between two runs: record into an empty folder, then compare against it).
 fn goldens() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/goldens")
+    match std::env::var_os("AFROHAIR_GOLDENS") {
+        Some(dir) => PathBuf::from(dir),
+        None => PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/goldens"),
+    }
 }
 
-/// Compares `actual` with `tests/goldens/NAME.png` by FLIP: the mean error must stay under
-/// `mean_max` and the `percentile` quantile under `percentile_max` (thin strands need the
-/// percentile). A missing golden fails unless AFROHAIR_UPDATE_GOLDENS=1, which (re)writes it.
-pub fn check_golden(
-    name: &str,
-    actual: &image::RgbaImage,
-    mean_max: f32,
-    percentile: f32,
-    percentile_max: f32,
-) {
+/// FLIP between `golden` and `actual`: the error map, its mean and its 95th percentile.
+fn flip(golden: &image::RgbImage, actual: &image::RgbImage) -> (nv_flip::FlipImageFloat, f32, f32) {
+    let (w, h) = actual.dimensions();
+    let reference = nv_flip::FlipImageRgb8::with_data(w, h, golden.as_raw());
+    let test = nv_flip::FlipImageRgb8::with_data(w, h, actual.as_raw());
+    let error = nv_flip::flip(reference, test, nv_flip::DEFAULT_PIXELS_PER_DEGREE);
+    let mut pool = nv_flip::FlipPool::from_image(&error);
+    let (mean, p95) = (pool.mean(), pool.get_percentile(0.95, true));
+    (error, mean, p95)
+}
+
+/// The name of the device the tests render on (set by [`gpu`]).
+static DEVICE: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+
+/// The goldens are lavapipe's images; another device's rasterizer and arithmetic differ
+/// from it by about this much (FLIP mean, p95) on the same scene.
+const OTHER_DEVICE: (f32, f32) = (0.03, 0.2);
+
+/// Compares `actual` with `tests/goldens/NAME.png` by FLIP: the mean error and the 95th
+/// percentile (thin strands need the percentile) must stay under the golden's limits in
+/// `goldens::LIMITS` (on lavapipe, where the goldens are recorded; [`OTHER_DEVICE`]'s on
+/// any other).
+///
+/// With `AFROHAIR_UPDATE_GOLDENS=1` the golden is rewritten, and still compared: against
+/// the old one, so that a golden that changed past its limits fails the run that blesses
+/// it, printing how much it changed and leaving `NAME-diff.png` to review. The next run
+/// compares against the new one.
+pub fn check_golden(name: &str, actual: &image::RgbaImage) {
+    let (mean_max, p95_max) = limits(name);
     let path = goldens().join(format!("{name}.png"));
     let rgb = image::DynamicImage::ImageRgba8(actual.clone()).to_rgb8();
-    if std::env::var("AFROHAIR_UPDATE_GOLDENS").is_ok_and(|v| v == "1") {
-        rgb.save(&path).expect("write golden");
-        eprintln!("updated golden {}", path.display());
-        return;
-    }
+    let update = std::env::var("AFROHAIR_UPDATE_GOLDENS").is_ok_and(|v| v == "1");
     let actual_path = goldens().join(format!("{name}-actual.png"));
     let diff_path = goldens().join(format!("{name}-diff.png"));
-    let Ok(golden) = image::open(&path) else {
+    let old = image::open(&path).ok().map(|g| g.to_rgb8());
+    if update {
+        rgb.save(&path).expect("write golden");
+    }
+    let Some(golden) = old else {
+        if update {
+            eprintln!("golden {name}: new, written to {}", path.display());
+            return;
+        }
         rgb.save(&actual_path).expect("write actual");
         panic!(
             "golden {} is missing; wrote {} (set AFROHAIR_UPDATE_GOLDENS=1 to accept it)",
@@ -98,33 +131,45 @@ pub fn check_golden(
             actual_path.display()
         );
     };
-    let golden = golden.to_rgb8();
     assert_eq!(
         golden.dimensions(),
         rgb.dimensions(),
         "golden {name} has another size"
     );
-    let (w, h) = rgb.dimensions();
-    let reference = nv_flip::FlipImageRgb8::with_data(w, h, golden.as_raw());
-    let test = nv_flip::FlipImageRgb8::with_data(w, h, rgb.as_raw());
-    let error = nv_flip::flip(reference, test, nv_flip::DEFAULT_PIXELS_PER_DEGREE);
-    let mut pool = nv_flip::FlipPool::from_image(&error);
-    let mean = pool.mean();
-    let pct = pool.get_percentile(percentile, true);
-    eprintln!("golden {name}: FLIP mean {mean:.4} (max {mean_max}), p{:.0} {pct:.4} (max {percentile_max})", percentile * 100.0);
-    if mean > mean_max || pct > percentile_max {
-        rgb.save(&actual_path).expect("write actual");
+    let (error, mean, p95) = flip(&golden, &rgb);
+    eprintln!("golden {name}: FLIP mean {mean:.5} (max {mean_max}), p95 {p95:.5} (max {p95_max})");
+    if mean > mean_max || p95 > p95_max {
+        let (w, h) = rgb.dimensions();
         let diff = error.apply_color_lut(&nv_flip::magma_lut());
         image::RgbImage::from_raw(w, h, diff.to_vec())
             .unwrap()
             .save(&diff_path)
             .expect("write diff");
+        if update {
+            panic!(
+                "golden {name} rewritten: it changed by FLIP mean {mean:.4} (max {mean_max}), \
+                 p95 {p95:.4} (max {p95_max}) against the old one; review {} before committing it",
+                diff_path.display()
+            );
+        }
+        rgb.save(&actual_path).expect("write actual");
         panic!(
-            "golden {name} differs: FLIP mean {mean:.4} > {mean_max} or p{} {pct:.4} > {percentile_max}; see {} and {}",
-            percentile * 100.0,
+            "golden {name} differs: FLIP mean {mean:.4} > {mean_max} or p95 {p95:.4} > {p95_max}; see {} and {}",
             actual_path.display(),
             diff_path.display()
         );
+    }
+}
+
+/// The limits of golden `name` on this device.
+fn limits(name: &str) -> (f32, f32) {
+    let Some(&(_, mean, p95)) = goldens::LIMITS.iter().find(|(n, _, _)| *n == name) else {
+        panic!("golden {name} has no limits in tests/common/goldens.rs");
+    };
+    let lavapipe = DEVICE.get().is_none_or(|d| d.contains("llvmpipe"));
+    match lavapipe {
+        true => (mean, p95),
+        false => (mean.max(OTHER_DEVICE.0), p95.max(OTHER_DEVICE.1)),
     }
 }
 

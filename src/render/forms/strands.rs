@@ -10,7 +10,7 @@ pub use crate::render::strand_pass::LIGHT_STRAND_STRIDE;
 /// scattered about the surface they stand out of, they add a faint even haze to the maps,
 /// gathered into fewer, wider lines as well as into many (locs' images against none at
 /// all in the maps: FLIP 0.0003–0.0008). They were 28 of locs' 48 ms of light maps at
-/// 640×360 at four strays a line (thirty-first session).
+/// 640×360 at four strays a line (measured at 649ca1c, 2026-12-24).
 pub const LIGHT_STRAY_STRIDE: u32 = 16;
 
 /// Fewest strands the opacity maps draw of a form, so that a sparse one (control hairs, a

@@ -34,7 +34,7 @@ struct SplatParams {
 /// Map texels a ribbon segment may stand for at most, for the splat to pay: its fill and
 /// its resolve cost every texel of the map (about 6 ms at 512² on lavapipe), and it saves
 /// about 0.5 µs a segment against rasterizing (0.7 µs a segment rasterized, 0.17
-/// splatted; thirty-first session). At 512², 10,000 segments: cornrows' 6,400 rasterize
+/// splatted; measured at 649ca1c, 2026-12-24). At 512², 10,000 segments: cornrows' 6,400 rasterize
 /// 2 ms faster, twists' 29,000 splat 10 ms faster.
 pub const TEXELS_PER_SEGMENT: f32 = 26.0;
 
