@@ -2,7 +2,7 @@
 
 /// A camera's wisp may skip every second ring, and a curled strand every second point,
 /// where that moves its surface by at most this many pixels
-/// ([`chord_error_m`](crate::render::forms::braids::extrude::chord_error_m),
+/// ([`chord_error_m`](crate::render::forms::braids::rings::chord_error_m),
 /// [`skip_error_m`](crate::render::strand_pass::skip_error_m)): twists and locs, whose
 /// centres wind close about the spine, at 640×360 (0.2–0.45 px); `jumbo-braids` (2.6 px
 /// there) would turn jagged.

@@ -1,5 +1,5 @@
 //! The light maps' splat target: opacity that a form adds into a light's slices by compute
-//! ([`crate::render::Form::splat_light`], braids' ribbons in shadow mode `osm`), in place
+//! ([`Form::splat_light`](crate::render::forms::Form::splat_light), braids' ribbons in shadow mode `osm`), in place
 //! of rasterizing it, and the full-screen pass (`glsl/light_splat/`) that sums the slices
 //! in front and adds them to the maps, inside the light's own pass, where the other forms
 //! of hair add theirs.

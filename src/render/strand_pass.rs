@@ -44,7 +44,7 @@ pub struct Strands<'a> {
     /// [`CHORD_ERROR_PIXELS`] of a pixel (or light-map texel). `None` keeps every point.
     pub skip_error_m: Option<f32>,
     /// Most strands one drawn into the opacity maps stands for
-    /// ([`light_strand_stride`](crate::render::forms::light_strand_stride)).
+    /// ([`light_strand_stride`](crate::render::forms::strands::light_strand_stride)).
     pub light_stride: u32,
 }
 
@@ -63,7 +63,7 @@ impl<'a> Strands<'a> {
 }
 
 /// Most strands one drawn into the opacity maps stands for
-/// ([`light_strand_stride`](crate::render::forms::light_strand_stride)).
+/// ([`light_strand_stride`](crate::render::forms::strands::light_strand_stride)).
 pub const LIGHT_STRAND_STRIDE: u32 = 4;
 
 /// A camera's ribbon (or tube) is drawn over every second point of its strand where two of

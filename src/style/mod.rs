@@ -1,5 +1,5 @@
 //! Style files and presets: TOML read, laid over a preset, checked and located line by
-//! line, and written back; each resolves into a [`Scene`](crate::render::Scene), the
+//! line, and written back; each resolves into a [`crate::render::Scene`], the
 //! renderer's input. Presets live in [`presets`]; [`preset`] reads one.
 
 mod diagnostics;

@@ -182,7 +182,7 @@ pub const LOD_MIN_SHELLS: u32 = 12;
 /// Most shells drawn seen from inside (turned away from the eye), behind the others. That
 /// is where the eye looks past the hairline into the volume (up under an overhang, or at
 /// the inner side of hair hanging beside the face): there, nothing nearer covers them.
-/// Only hair tall enough for a skirt ([`SKIRT_HEIGHT_M`]) has an inside to see.
+/// Only hair tall enough for a skirt ([`SKIRT_HEIGHT_M`](super::SKIRT_HEIGHT_M)) has an inside to see.
 /// Most of them lie behind nearer hair or the head, so a few do, over the coarser grid of
 /// the light's maps (lavapipe pays for every triangle drawn).
 pub const INSIDE_SHELLS: u32 = 4;

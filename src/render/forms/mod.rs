@@ -4,7 +4,7 @@
 //! pipelines, beside its shaders in `glsl/NAME/`.
 //!
 //! A new form is that folder and two lines here: its `mod`, and its line in
-//! [`each_form!`]. Everything that goes through every form (the scene's [`Hair`], the style
+//! `each_form!`. Everything that goes through every form (the scene's [`Hair`], the style
 //! file's tables, the pipelines, the profiler's scopes, validation, printing) is made from
 //! that list.
 //!

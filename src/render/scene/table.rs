@@ -1,4 +1,4 @@
-//! How a style table is declared, once: [`tables!`] writes the serde table, a [`Key`] for
+//! How a style table is declared, once: `tables!` writes the serde table, a [`Key`] for
 //! every numeric key (its meaning and the values it allows), and, for each key bound to a
 //! field of the scene, its parse (laid over a base), its print and its check.
 //!
@@ -327,7 +327,7 @@ macro_rules! tables {
 }
 pub(crate) use tables;
 
-/// A table whose keys are bound to the fields of a scene type `P` (see [`tables!`]).
+/// A table whose keys are bound to the fields of a scene type `P` (see `tables!`).
 pub trait BoundTable<P> {
     /// Sets the fields of `p` that this table's bound keys give.
     fn lay_over(&self, p: &mut P);

@@ -2,11 +2,11 @@
 //! (`glsl/braids/splat/`), in place of rasterizing them, in shadow mode `osm`.
 //!
 //! Where a light's maps draw a braided layer's wisps as ribbons facing the light (a couple
-//! of map cells across, [`RIBBON_CELLS`](crate::render::forms::braids::extrude::RIBBON_CELLS)), box
+//! of map cells across, [`RIBBON_CELLS`](super::rings::RIBBON_CELLS)), box
 //! braids hand the rasterizer about 270,000 small triangles, and llvmpipe sets each up on
 //! one thread: 80–90 ms of light maps at 640×360 whatever the shaders do. The splat covers
 //! the same triangles' texels on every core instead, adding each texel's opacity into the
-//! first slice it reaches in fixed point, into a [`SplatTarget`] that the light's own
+//! first slice it reaches in fixed point, into a [`SplatTarget`](crate::render::light_splat::SplatTarget) that the light's own
 //! pass then adds to the maps ([`crate::render::light_splat`]).
 
 use super::extrude::BraidBuffers;
