@@ -23,7 +23,6 @@ mod strays;
 pub use braids::BraidLayer;
 pub use curly::{CoilLayer, ShellLayer};
 pub use form::{draw_light_strands, draw_strands, Drawn, Form, Pass};
-pub use imported::ImportedLayer;
 pub use straight::{StraightLayer, StraightModel};
 pub use strays::Strays;
 
