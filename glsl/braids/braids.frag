@@ -3,7 +3,7 @@
 // the combined model. Each strand's tangent is tilted a little, so every wisp shows the
 // broken anisotropic highlight of real braids; grooves between strands are darker.
 // The frame from its storage buffer, not as texels: measured faster for this shader alone
-// (box braids' pass 453 against 567 ms, docs/PERFORMANCE.md).
+// (box braids' pass 453 against 567 ms, measured at 484f20c, 2026-12-24).
 #define AFROHAIR_FRAME_STORAGE
 #include "../common/frame.glsl"
 #include "../common/illumination.glsl"

@@ -1,7 +1,7 @@
 #version 460
 // Ribbons into layered opacity maps: instance i draws into array layer i (gl_Layer from the
 // vertex stage), which holds four slices. The alternative to four render targets per pass
-// that `afrohair bench --osm-accumulate layered` measures (docs/PERFORMANCE.md).
+// that `afrohair bench --osm-accumulate layered` measures (first at d6f611b, 2026-12-13).
 #extension GL_ARB_shader_viewport_layer_array : require
 #include "strand_common.glsl"
 

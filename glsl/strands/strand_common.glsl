@@ -25,7 +25,7 @@ layout(location = 7) out vec4 weights;
 // With the combined model, a camera's strands are lit per vertex but for each highlight's
 // narrow lobe: `lit` is all the rest, `half_cos` each light's T·H, interpolated for the
 // fragment shader's highlight. lavapipe shades a ribbon a pixel wide in blocks of pixels
-// it barely covers, so this takes a third off the camera's strands pass (docs/PERFORMANCE.md).
+// it barely covers, so this takes a third off the camera's strands pass (aa4feb2, 2026-12-23).
 layout(location = 8) out vec3 lit;
 layout(location = 9) out vec4 half_cos;
 

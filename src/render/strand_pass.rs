@@ -70,7 +70,7 @@ pub const LIGHT_STRAND_STRIDE: u32 = 4;
 /// its segments look at most this many pixels long. lavapipe pays for every triangle
 /// in whole blocks of pixels, and a ribbon a pixel wide fills little of each: at 640×360
 /// the `straight` preset's segments are about 8 px, and over every second point its
-/// strands pass costs a fifth as much (docs/PERFORMANCE.md).
+/// strands pass costs a fifth as much (measured at d43cdef, 2026-12-20).
 pub const COARSE_SEGMENT_PIXELS: f32 = 16.0;
 
 /// Push constants of a strand draw (`StrandDraw` in `glsl/strands/strand_common.glsl`).

@@ -133,7 +133,7 @@ pub const SHELL_SPACING_MM: f32 = 1.0;
 /// across it (the hairline's mask, the height, the shadows per vertex) varies over
 /// centimetres; the coils come from the textures. lavapipe, though, shades pixels in
 /// blocks, a triangle at a time: triangles of a pixel or two cost it several times their
-/// pixels (docs/PERFORMANCE.md, the shell grid levels).
+/// pixels (measured at a47d345, 2026-12-20).
 pub const COARSE_GRID_PIXELS: f32 = 16.0;
 
 /// Which of the shell mesh's four grids a view draws the shells over: every grid line,

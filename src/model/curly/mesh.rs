@@ -177,7 +177,7 @@ pub fn shell_mesh(scalp: &Scalp, params: &CurlyParams) -> ShellMesh {
     // skipped without changing the order the others draw (and blend) in. The light's maps
     // are soft (opacity over slices several millimetres deep), so every second grid line
     // is detail enough for them; lavapipe pays for every triangle's set-up, visible or not
-    // (docs/PERFORMANCE.md, the shell probes). The coarser grids come in patches too (of
+    // (measured at b08a7aa, 2026-12-13). The coarser grids come in patches too (of
     // the same extent, so fewer quads), for the inside view, and for the shells themselves
     // where their cells look small (GridLevel::for_view).
     use GridLevel::{Coarse, Coarser, Coarsest, Fine};
