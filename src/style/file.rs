@@ -6,7 +6,7 @@ pub use super::tables::*;
 use crate::error::{Error, Result};
 use crate::model::heads::HeadChoice;
 use crate::model::names::Named;
-use crate::render::forms::{self, HairForm};
+use crate::render::forms::{self, FormTable, HairForm};
 use crate::render::scene::table::BoundTable;
 use crate::render::scene::ShadowMode;
 use crate::render::scene::{Hair, HairLayer, IlluminationMode, Light, Look, Region, Scene};
@@ -236,10 +236,10 @@ macro_rules! read_forms {
             $(
                 if let Some(mut t) = f.$name.take() {
                     let name = <$ty as HairForm>::NAME;
-                    let region = <$ty as HairForm>::take_region(&mut t);
+                    let region = t.take_region();
                     set_top(style, paths, name, region, |h| {
                         let base = h.as_ref().and_then(|h| h.get::<$ty>());
-                        Ok(Hair::from(<$ty as HairForm>::from_table(t, base, name)?))
+                        Ok(Hair::from(t.read(base, name)?))
                     })?;
                 }
             )*
@@ -258,9 +258,9 @@ macro_rules! read_forms {
             }
             $(
                 if let Some(mut t) = l.$name.take() {
-                    let region = <$ty as HairForm>::take_region(&mut t);
+                    let region = t.take_region();
                     let p = format!("layer[{k}].{}", <$ty as HairForm>::NAME);
-                    let hair = Hair::from(<$ty as HairForm>::from_table(t, None, &p)?);
+                    let hair = Hair::from(t.read(None, &p)?);
                     let layer = HairLayer {
                         name: l.name.take().unwrap_or_else(|| hair.form().to_string()),
                         region: region.map_or(Region::ALL, |r| region_from(r, Region::ALL)),

@@ -7,7 +7,7 @@ use super::file::{
 };
 use crate::model::names::Named;
 use crate::model::obj_head::ObjSource;
-use crate::render::forms::{self, HairForm};
+use crate::render::forms::{self, FormTable, HairForm};
 use crate::render::scene::table::{filled, scaled, BoundTable};
 use crate::render::scene::{Hair, HairLayer, Scene};
 use glam::Vec3;
@@ -102,7 +102,7 @@ macro_rules! write_forms {
                 ..LayerTable::default()
             };
             match &l.hair {
-                $(Hair::$variant(h) => t.$name = Some(<$ty as HairForm>::to_table(h, region)),)*
+                $(Hair::$variant(h) => t.$name = Some(<$ty as HairForm>::Table::write(h, region)),)*
             }
             t
         }

@@ -2,7 +2,7 @@
 //! tables (`render::scene::keys`), and each form's table (`HairForm::Table`) both at the top
 //! (`[curly]`, laid over the base's first layer of that form) and in `[[layer]]`.
 
-use crate::render::forms::{self, HairForm};
+use crate::render::forms::{self, FormTable, HairForm};
 use crate::render::scene::keys::{self, Key};
 pub use crate::render::scene::keys::{
     CameraTable, ColorTable, HairColor, HeadTable, IlluminationTable, LightTable, RegionTable,
@@ -61,7 +61,7 @@ macro_rules! file_tables {
         /// section in docs/STYLE_FORMAT.md and the prefix their keys are written with there.
         pub fn key_tables() -> Vec<(&'static str, &'static str, &'static [Key])> {
             let mut all = keys::TABLES.to_vec();
-            $(all.push((<$ty as HairForm>::HEADING, "", <$ty as HairForm>::KEYS));)*
+            $(all.push((<$ty as HairForm>::HEADING, "", <<$ty as HairForm>::Table as FormTable>::KEYS));)*
             all
         }
     };

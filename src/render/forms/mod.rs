@@ -65,6 +65,26 @@ pub struct Scopes {
     pub blended: &'static [&'static str],
 }
 
+/// A form's table in a style file, every key optional: how it is read over a base, written
+/// back and checked. Each form's `table.rs` declares it with `tables!` and implements this.
+pub trait FormTable:
+    Default + std::fmt::Debug + serde::Serialize + serde::de::DeserializeOwned
+{
+    /// The hair it describes.
+    type Hair;
+    /// Its numeric keys, in order (docs/STYLE_FORMAT.md, `--help`).
+    const KEYS: &'static [Key];
+    /// The table laid over `base` (`None`: the form's defaults); `path` names the table in
+    /// messages (`layer[2].braids`).
+    fn read(self, base: Option<&Self::Hair>, path: &str) -> Result<Self::Hair>;
+    /// The table that reads back as `hair`, with the layer's `region`.
+    fn write(hair: &Self::Hair, region: Option<RegionTable>) -> Self;
+    /// Its `region`, taken out of it: where the layer grows.
+    fn take_region(&mut self) -> Option<RegionTable>;
+    /// Checks every value of `hair`, naming each `path.key` and what is allowed.
+    fn validate(hair: &Self::Hair, path: &str) -> Result<()>;
+}
+
 /// A form of hair: its parameters (the type this is implemented for), its table in a style
 /// file, and how a layer of it is made ready on the GPU.
 pub trait HairForm: Clone + PartialEq + std::fmt::Debug + Send + Sync + 'static {
@@ -72,26 +92,15 @@ pub trait HairForm: Clone + PartialEq + std::fmt::Debug + Send + Sync + 'static 
     const NAME: &'static str;
     /// The heading of its keys' section in docs/STYLE_FORMAT.md.
     const HEADING: &'static str;
-    /// Its numeric keys, in order (docs/STYLE_FORMAT.md, `--help`).
-    const KEYS: &'static [Key];
     /// The profiler scopes its layers record in.
     const SCOPES: Scopes;
-    /// Its table in a style file, every key optional.
-    type Table: Default + std::fmt::Debug + serde::Serialize + serde::de::DeserializeOwned;
+    /// Its table in a style file.
+    type Table: FormTable<Hair = Self>;
     /// Its generation pipelines (`()` for none).
     type Compute: pipelines::ComputeSet;
     /// Its raster pipelines (`()` for none: forms drawn as strands use the strand pass).
     type Raster: pipelines::RasterSet;
 
-    /// `table` laid over `base` (`None`: the form's defaults); `path` names the table in
-    /// messages (`layer[2].braids`).
-    fn from_table(table: Self::Table, base: Option<&Self>, path: &str) -> Result<Self>;
-    /// The table that reads back as this hair, with the layer's `region`.
-    fn to_table(&self, region: Option<RegionTable>) -> Self::Table;
-    /// The table's `region`, taken out of it: where the layer grows.
-    fn take_region(table: &mut Self::Table) -> Option<RegionTable>;
-    /// Checks every value, naming each `path.key` and what is allowed.
-    fn validate(&self, path: &str) -> Result<()>;
     /// A layer of this hair made ready on the GPU; `None` where nothing of it grows.
     fn prepare(&self, layer: &Layer) -> Result<Option<Box<dyn Form>>>;
     /// Whether its layers draw as strands only (layered light accumulation draws those).
@@ -129,7 +138,7 @@ pub struct Layer<'a> {
 pub trait LayerHair {
     /// [`HairForm::NAME`].
     fn name(&self) -> &'static str;
-    /// [`HairForm::validate`].
+    /// [`FormTable::validate`] of its table.
     fn validate(&self, path: &str) -> Result<()>;
     /// [`HairForm::prepare`].
     fn prepare(&self, layer: &Layer) -> Result<Option<Box<dyn Form>>>;
@@ -146,7 +155,7 @@ impl<T: HairForm> LayerHair for T {
         T::NAME
     }
     fn validate(&self, path: &str) -> Result<()> {
-        HairForm::validate(self, path)
+        T::Table::validate(self, path)
     }
     fn prepare(&self, layer: &Layer) -> Result<Option<Box<dyn Form>>> {
         HairForm::prepare(self, layer)

@@ -19,8 +19,6 @@ use crate::error::Result;
 use crate::gpu::Gpu;
 use crate::model::accessories::Accessory;
 use crate::model::braids::{CurveParams, Layout};
-use crate::render::scene::keys::RegionTable;
-use crate::render::scene::table::Key;
 use crate::render::targets::RasterTargets;
 
 /// Braids or twists as generalized cylinders (paper §3.3), over a parted-hair scalp cap.
@@ -73,7 +71,6 @@ impl RasterSet for BraidRaster {
 impl HairForm for BraidHair {
     const NAME: &'static str = "braids";
     const HEADING: &'static str = "## `[braids]`";
-    const KEYS: &'static [Key] = keys::TABLE;
     const SCOPES: Scopes = Scopes {
         generation: &["braid extrusion"],
         camera: &["strands", "braids"],
@@ -83,18 +80,6 @@ impl HairForm for BraidHair {
     type Compute = BraidCompute;
     type Raster = BraidRaster;
 
-    fn from_table(t: Self::Table, base: Option<&Self>, path: &str) -> Result<Self> {
-        table::from_table(t, base, path)
-    }
-    fn to_table(&self, region: Option<RegionTable>) -> Self::Table {
-        table::to_table(self, region)
-    }
-    fn take_region(t: &mut Self::Table) -> Option<RegionTable> {
-        t.region.take()
-    }
-    fn validate(&self, path: &str) -> Result<()> {
-        table::validate(path, self)
-    }
     fn prepare(&self, l: &Layer) -> Result<Option<Box<dyn Form>>> {
         Ok(Some(Box::new(BraidLayer::new(
             l.gpu, self, l.head, l.scalp,

@@ -8,8 +8,9 @@ use crate::model::braids::{
     Cornrows, CurveKind, CurveParams, EndStyle, Gather, GatherKind, Hanging, Knots, Layout,
     RowPattern,
 };
+use crate::render::forms::FormTable;
 use crate::render::scene::keys::RegionTable;
-use crate::render::scene::table::{scaled, tables, BoundTable};
+use crate::render::scene::table::{scaled, tables, BoundTable, Key};
 use glam::{Vec2, Vec3};
 use serde::{Deserialize, Serialize};
 
@@ -80,6 +81,81 @@ tables! {
 
 pub use keys::{AccessoryTable, BraidsTable};
 
+impl FormTable for BraidsTable {
+    type Hair = BraidHair;
+    const KEYS: &'static [Key] = keys::TABLE;
+
+    /// Braids from their table, over `base` (or box braids); `p` is the table's key path.
+    fn read(self, base: Option<&BraidHair>, p: &str) -> Result<BraidHair> {
+        let t = self;
+        let mut b = base.cloned().unwrap_or(BraidHair {
+            layout: Layout::Hanging(Hanging::default()),
+            curve: CurveParams::braid(0.01),
+            cap: true,
+            accessories: Vec::new(),
+        });
+        curve_from(&t, &mut b, p)?;
+        let old = std::mem::replace(&mut b.layout, Layout::Free(Vec::new()));
+        b.layout = layout_from(&t, old, p)?;
+        b.cap = t.cap.unwrap_or(b.cap);
+        if let Some(list) = t.accessory {
+            b.accessories = list
+                .into_iter()
+                .enumerate()
+                .map(|(i, a)| accessory_from(a, &format!("{p}.accessory[{i}]")))
+                .collect::<Result<_>>()?;
+        }
+        Ok(b)
+    }
+
+    /// The table of `b`, with its layer's `region`.
+    fn write(b: &BraidHair, region: Option<RegionTable>) -> BraidsTable {
+        let cv = &b.curve;
+        let curve = match cv.kind {
+            CurveKind::Braid => "braid",
+            CurveKind::Twist => "twist",
+        };
+        let accessory = b.accessories.iter().map(|a| {
+            let mut t = AccessoryTable {
+                kind: Some(a.kind.name().into()),
+                ..AccessoryTable::default()
+            };
+            t.fill(a);
+            t
+        });
+        let mut t = BraidsTable {
+            curve: Some(curve.into()),
+            end: Some(name_of(cv.end, ENDS)),
+            cap: Some(b.cap),
+            region,
+            accessory: (!b.accessories.is_empty()).then(|| accessory.collect()),
+            ..BraidsTable::default()
+        };
+        t.fill(b);
+        layout_table(&b.layout, &mut t);
+        t
+    }
+
+    fn take_region(&mut self) -> Option<RegionTable> {
+        self.region.take()
+    }
+
+    /// Checks `b`, naming each key under `p`.
+    fn validate(b: &BraidHair, p: &str) -> Result<()> {
+        BraidsTable::check(b, p)?;
+        if b.accessories.len() > 16 {
+            return Err(Error::Input(format!(
+                "{p}.accessory: at most 16 kinds of accessory to a layer, got {}",
+                b.accessories.len()
+            )));
+        }
+        for (i, a) in b.accessories.iter().enumerate() {
+            AccessoryTable::check(a, &format!("{p}.accessory[{i}]"))?;
+        }
+        validate_layout(p, &b.layout)
+    }
+}
+
 /// A value named in the file (`layout = "hanging"`), from `names`; `p` is its key path.
 fn named<T: Copy>(p: &str, what: &str, given: &str, names: &[(&str, T)]) -> Result<T> {
     names
@@ -120,28 +196,6 @@ const GATHERS: &[(&str, GatherKind)] = &[
     ("ponytail", GatherKind::Ponytail),
     ("bun", GatherKind::Bun),
 ];
-
-/// Braids from their table, over `base` (or box braids); `p` is the table's key path.
-pub(super) fn from_table(t: BraidsTable, base: Option<&BraidHair>, p: &str) -> Result<BraidHair> {
-    let mut b = base.cloned().unwrap_or(BraidHair {
-        layout: Layout::Hanging(Hanging::default()),
-        curve: CurveParams::braid(0.01),
-        cap: true,
-        accessories: Vec::new(),
-    });
-    curve_from(&t, &mut b, p)?;
-    let old = std::mem::replace(&mut b.layout, Layout::Free(Vec::new()));
-    b.layout = layout_from(&t, old, p)?;
-    b.cap = t.cap.unwrap_or(b.cap);
-    if let Some(list) = t.accessory {
-        b.accessories = list
-            .into_iter()
-            .enumerate()
-            .map(|(i, a)| accessory_from(a, &format!("{p}.accessory[{i}]")))
-            .collect::<Result<_>>()?;
-    }
-    Ok(b)
-}
 
 /// The control curve: a `curve` kind or a `width` sets every proportion, then the keys.
 fn curve_from(t: &BraidsTable, b: &mut BraidHair, p: &str) -> Result<()> {
@@ -295,34 +349,6 @@ fn accessory_from(a: AccessoryTable, p: &str) -> Result<Accessory> {
     Ok(out)
 }
 
-/// The table of `b`, with its layer's `region`.
-pub(super) fn to_table(b: &BraidHair, region: Option<RegionTable>) -> BraidsTable {
-    let cv = &b.curve;
-    let curve = match cv.kind {
-        CurveKind::Braid => "braid",
-        CurveKind::Twist => "twist",
-    };
-    let accessory = b.accessories.iter().map(|a| {
-        let mut t = AccessoryTable {
-            kind: Some(a.kind.name().into()),
-            ..AccessoryTable::default()
-        };
-        t.fill(a);
-        t
-    });
-    let mut t = BraidsTable {
-        curve: Some(curve.into()),
-        end: Some(name_of(cv.end, ENDS)),
-        cap: Some(b.cap),
-        region,
-        accessory: (!b.accessories.is_empty()).then(|| accessory.collect()),
-        ..BraidsTable::default()
-    };
-    t.fill(b);
-    layout_table(&b.layout, &mut t);
-    t
-}
-
 /// The layout's keys of `t`.
 fn layout_table(layout: &Layout, t: &mut BraidsTable) {
     let cm = |v: f32| Some(scaled(v, 100.0));
@@ -362,21 +388,6 @@ fn layout_table(layout: &Layout, t: &mut BraidsTable) {
             t.spines = Some(spines.iter().map(points).collect());
         }
     }
-}
-
-/// Checks `b`, naming each key under `p`.
-pub(super) fn validate(p: &str, b: &BraidHair) -> Result<()> {
-    BraidsTable::check(b, p)?;
-    if b.accessories.len() > 16 {
-        return Err(Error::Input(format!(
-            "{p}.accessory: at most 16 kinds of accessory to a layer, got {}",
-            b.accessories.len()
-        )));
-    }
-    for (i, a) in b.accessories.iter().enumerate() {
-        AccessoryTable::check(a, &format!("{p}.accessory[{i}]"))?;
-    }
-    validate_layout(p, &b.layout)
 }
 
 fn validate_layout(p: &str, layout: &Layout) -> Result<()> {

@@ -20,8 +20,6 @@ use crate::error::Result;
 use crate::gpu::Gpu;
 use crate::model::curly::CurlyParams;
 use crate::model::scalp::Scalp;
-use crate::render::scene::keys::RegionTable;
-use crate::render::scene::table::Key;
 use crate::render::targets::RasterTargets;
 
 /// Curly hair's generation pipelines.
@@ -50,7 +48,6 @@ impl RasterSet for shell_pass::ShellPass {
 impl HairForm for CurlyParams {
     const NAME: &'static str = "curly";
     const HEADING: &'static str = "## `[curly]`";
-    const KEYS: &'static [Key] = keys::TABLE;
     const SCOPES: Scopes = Scopes {
         generation: &["shell generation", "coil expansion"],
         camera: &["strands", "coiled strands"],
@@ -60,18 +57,6 @@ impl HairForm for CurlyParams {
     type Compute = CurlyCompute;
     type Raster = shell_pass::ShellPass;
 
-    fn from_table(t: Self::Table, base: Option<&Self>, path: &str) -> Result<Self> {
-        table::from_table(t, base, path)
-    }
-    fn to_table(&self, region: Option<RegionTable>) -> Self::Table {
-        table::to_table(self, region)
-    }
-    fn take_region(t: &mut Self::Table) -> Option<RegionTable> {
-        t.region.take()
-    }
-    fn validate(&self, path: &str) -> Result<()> {
-        table::validate(path, self)
-    }
     fn prepare(&self, l: &Layer) -> Result<Option<Box<dyn Form>>> {
         Ok(Some(match self.explicit {
             true => Box::new(CoilLayer::new(l.gpu, l.scalp, self, l.seed)?),

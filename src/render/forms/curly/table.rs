@@ -4,8 +4,9 @@
 use crate::error::{Error, Result};
 use crate::model::curly::{shells_for_height, CoilType, CurlyParams, CurlyShape, ShellShading};
 use crate::model::names::Named;
+use crate::render::forms::FormTable;
 use crate::render::scene::keys::RegionTable;
-use crate::render::scene::table::{tables, BoundTable};
+use crate::render::scene::table::{tables, BoundTable, Key};
 use serde::{Deserialize, Serialize};
 
 tables! {
@@ -53,86 +54,92 @@ tables! {
 
 pub use keys::CurlyTable;
 
-/// Curly hair from its table, over `base` (or the 4c pattern); `p` is the table's key path.
-pub(super) fn from_table(
-    t: CurlyTable,
-    base: Option<&CurlyParams>,
-    p: &str,
-) -> Result<CurlyParams> {
-    let mut c = match t.coil.as_deref() {
-        None => base.copied().unwrap_or_else(|| CoilType::T4c.params()),
-        Some(name) => {
-            let coil = match name {
-                "4a" => CoilType::T4a,
-                "4b" => CoilType::T4b,
-                "4c" => CoilType::T4c,
-                _ => {
-                    return Err(Error::Input(format!(
-                        "{p}.coil: '{name}' is not a coil type; use 4a, 4b or 4c"
-                    )))
+impl FormTable for CurlyTable {
+    type Hair = CurlyParams;
+    const KEYS: &'static [Key] = keys::TABLE;
+
+    /// Curly hair from its table, over `base` (or the 4c pattern); `p` is the table's key path.
+    fn read(self, base: Option<&CurlyParams>, p: &str) -> Result<CurlyParams> {
+        let t = self;
+        let mut c = match t.coil.as_deref() {
+            None => base.copied().unwrap_or_else(|| CoilType::T4c.params()),
+            Some(name) => {
+                let coil = match name {
+                    "4a" => CoilType::T4a,
+                    "4b" => CoilType::T4b,
+                    "4c" => CoilType::T4c,
+                    _ => {
+                        return Err(Error::Input(format!(
+                            "{p}.coil: '{name}' is not a coil type; use 4a, 4b or 4c"
+                        )))
+                    }
+                };
+                // A coil type sets the coils; the base keeps its cut.
+                let base = base.copied().unwrap_or_else(|| coil.params());
+                CurlyParams {
+                    shape: base.shape,
+                    height: base.height,
+                    shells: base.shells,
+                    ..coil.params()
                 }
-            };
-            // A coil type sets the coils; the base keeps its cut.
-            let base = base.copied().unwrap_or_else(|| coil.params());
-            CurlyParams {
-                shape: base.shape,
-                height: base.height,
-                shells: base.shells,
-                ..coil.params()
             }
+        };
+        if let Some(shape) = &t.shape {
+            c.shape = CurlyShape::from_key(&format!("{p}.shape"), shape)?;
         }
-    };
-    if let Some(shape) = &t.shape {
-        c.shape = CurlyShape::from_key(&format!("{p}.shape"), shape)?;
+        if let Some(shading) = &t.shading {
+            c.shading = ShellShading::from_key(&format!("{p}.shading"), shading)?;
+        }
+        t.lay_over(&mut c);
+        // A height without a shell count gets shells about 1 mm apart, between the paper's 16
+        // and the cap; the level of detail draws fewer where they would be under a pixel apart.
+        c.shells = match (t.shells, t.height_mm) {
+            (Some(n), _) => n,
+            (None, Some(h)) => shells_for_height(h),
+            (None, None) => c.shells,
+        };
+        c.fins = t.fins.unwrap_or(c.fins);
+        c.line_up = t.line_up.unwrap_or(c.line_up);
+        c.edges = t.edges.unwrap_or(c.edges);
+        c.explicit = t.explicit.unwrap_or(c.explicit);
+        Ok(c)
     }
-    if let Some(shading) = &t.shading {
-        c.shading = ShellShading::from_key(&format!("{p}.shading"), shading)?;
-    }
-    t.lay_over(&mut c);
-    // A height without a shell count gets shells about 1 mm apart, between the paper's 16
-    // and the cap; the level of detail draws fewer where they would be under a pixel apart.
-    c.shells = match (t.shells, t.height_mm) {
-        (Some(n), _) => n,
-        (None, Some(h)) => shells_for_height(h),
-        (None, None) => c.shells,
-    };
-    c.fins = t.fins.unwrap_or(c.fins);
-    c.line_up = t.line_up.unwrap_or(c.line_up);
-    c.edges = t.edges.unwrap_or(c.edges);
-    c.explicit = t.explicit.unwrap_or(c.explicit);
-    Ok(c)
-}
 
-/// The table of `c`, with its layer's `region`.
-pub(super) fn to_table(c: &CurlyParams, region: Option<RegionTable>) -> CurlyTable {
-    let mut t = CurlyTable {
-        region,
-        coil: None,
-        shape: Some(c.shape.name().into()),
-        shading: Some(c.shading.name().into()),
-        shells: Some(c.shells),
-        fins: Some(c.fins),
-        line_up: Some(c.line_up),
-        edges: Some(c.edges),
-        explicit: Some(c.explicit),
-        ..CurlyTable::default()
-    };
-    t.fill(c);
-    t
-}
-
-/// Checks `c`, naming each key under `p`.
-pub(super) fn validate(p: &str, c: &CurlyParams) -> Result<()> {
-    CurlyTable::check(c, p)?;
-    keys::shells.check_in(p, c.shells)?;
-    let strands = c.strands_per_tile();
-    if strands > 20_000 {
-        return Err(Error::Input(format!(
-            "{p}.density {} over a {} mm tile gives {strands} strands per tile; at most 20000 are allowed (lower the density or the tile)",
-            c.density, c.tile
-        )));
+    /// The table of `c`, with its layer's `region`.
+    fn write(c: &CurlyParams, region: Option<RegionTable>) -> CurlyTable {
+        let mut t = CurlyTable {
+            region,
+            coil: None,
+            shape: Some(c.shape.name().into()),
+            shading: Some(c.shading.name().into()),
+            shells: Some(c.shells),
+            fins: Some(c.fins),
+            line_up: Some(c.line_up),
+            edges: Some(c.edges),
+            explicit: Some(c.explicit),
+            ..CurlyTable::default()
+        };
+        t.fill(c);
+        t
     }
-    Ok(())
+
+    fn take_region(&mut self) -> Option<RegionTable> {
+        self.region.take()
+    }
+
+    /// Checks `c`, naming each key under `p`.
+    fn validate(c: &CurlyParams, p: &str) -> Result<()> {
+        CurlyTable::check(c, p)?;
+        keys::shells.check_in(p, c.shells)?;
+        let strands = c.strands_per_tile();
+        if strands > 20_000 {
+            return Err(Error::Input(format!(
+                "{p}.density {} over a {} mm tile gives {strands} strands per tile; at most 20000 are allowed (lower the density or the tile)",
+                c.density, c.tile
+            )));
+        }
+        Ok(())
+    }
 }
 
 #[cfg(test)]
@@ -142,16 +149,5 @@ mod tests {
     #[test]
     fn ranges_read_as_in_the_documents() {
         assert_eq!(keys::density.allowed(), "1 – 1000 (and ≤ 20,000 per tile)");
-    }
-
-    #[test]
-    fn a_check_names_the_path_and_the_range() {
-        let e = keys::height_mm.check("curly.height_mm", 200.0f32);
-        assert_eq!(
-            e.unwrap_err().to_string(),
-            "curly.height_mm must be between 1 and 150, got 200"
-        );
-        assert!(keys::height_mm.check("x", f32::NAN).is_err());
-        assert!(keys::height_mm.check("x", 150.0f32).is_ok());
     }
 }

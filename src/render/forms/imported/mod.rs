@@ -9,8 +9,6 @@ pub use table::keys;
 
 use super::{Form, HairForm, Layer, Scopes};
 use crate::error::Result;
-use crate::render::scene::keys::RegionTable;
-use crate::render::scene::table::Key;
 use glam::Vec3;
 use std::path::PathBuf;
 
@@ -49,7 +47,6 @@ impl Default for ImportedHair {
 impl HairForm for ImportedHair {
     const NAME: &'static str = "imported";
     const HEADING: &'static str = "### `[layer.imported]`";
-    const KEYS: &'static [Key] = keys::TABLE;
     const SCOPES: Scopes = Scopes {
         generation: &[],
         camera: &["strands"],
@@ -59,18 +56,6 @@ impl HairForm for ImportedHair {
     type Compute = ();
     type Raster = ();
 
-    fn from_table(t: Self::Table, base: Option<&Self>, path: &str) -> Result<Self> {
-        table::from_table(t, base, path)
-    }
-    fn to_table(&self, region: Option<RegionTable>) -> Self::Table {
-        table::to_table(self, region)
-    }
-    fn take_region(t: &mut Self::Table) -> Option<RegionTable> {
-        t.region.take()
-    }
-    fn validate(&self, path: &str) -> Result<()> {
-        table::validate(path, self)
-    }
     fn prepare(&self, l: &Layer) -> Result<Option<Box<dyn Form>>> {
         Ok(Some(Box::new(ImportedLayer::new(
             l.gpu, self, l.region, l.head,

@@ -3,8 +3,9 @@
 
 use super::ImportedHair;
 use crate::error::{Error, Result};
+use crate::render::forms::FormTable;
 use crate::render::scene::keys::RegionTable;
-use crate::render::scene::table::{tables, BoundTable};
+use crate::render::scene::table::{tables, BoundTable, Key};
 use serde::{Deserialize, Serialize};
 
 tables! {
@@ -30,54 +31,60 @@ tables! {
 
 pub use keys::ImportedTable;
 
-/// Imported strands from their table, over `base`; `p` is the table's key path.
-pub(super) fn from_table(
-    t: ImportedTable,
-    base: Option<&ImportedHair>,
-    p: &str,
-) -> Result<ImportedHair> {
-    let mut h = base.cloned().unwrap_or_default();
-    if let Some(file) = &t.file {
-        h.file = file.into();
-    }
-    if h.file.as_os_str().is_empty() {
-        return Err(Error::Input(format!(
-            "{p}.file: give the path of a .hair file"
-        )));
-    }
-    h.z_up = match t.up.as_deref() {
-        None => h.z_up,
-        Some("z") => true,
-        Some("y") => false,
-        Some(u) => {
-            return Err(Error::Input(format!(
-                "{p}.up: '{u}' is not an axis; use y or z"
-            )))
+impl FormTable for ImportedTable {
+    type Hair = ImportedHair;
+    const KEYS: &'static [Key] = keys::TABLE;
+
+    /// Imported strands from their table, over `base`; `p` is the table's key path.
+    fn read(self, base: Option<&ImportedHair>, p: &str) -> Result<ImportedHair> {
+        let t = self;
+        let mut h = base.cloned().unwrap_or_default();
+        if let Some(file) = &t.file {
+            h.file = file.into();
         }
-    };
-    t.lay_over(&mut h);
-    Ok(h)
-}
-
-/// The table of `h`, with its layer's `region`.
-pub(super) fn to_table(h: &ImportedHair, region: Option<RegionTable>) -> ImportedTable {
-    let mut t = ImportedTable {
-        file: Some(h.file.display().to_string()),
-        up: Some(if h.z_up { "z" } else { "y" }.into()),
-        region,
-        ..ImportedTable::default()
-    };
-    t.fill(h);
-    t
-}
-
-/// Checks `h`, naming each key under `p`.
-pub(super) fn validate(p: &str, h: &ImportedHair) -> Result<()> {
-    ImportedTable::check(h, p)?;
-    if h.file.as_os_str().is_empty() {
-        return Err(Error::Input(format!(
-            "{p}.file: give the path of a .hair file"
-        )));
+        if h.file.as_os_str().is_empty() {
+            return Err(Error::Input(format!(
+                "{p}.file: give the path of a .hair file"
+            )));
+        }
+        h.z_up = match t.up.as_deref() {
+            None => h.z_up,
+            Some("z") => true,
+            Some("y") => false,
+            Some(u) => {
+                return Err(Error::Input(format!(
+                    "{p}.up: '{u}' is not an axis; use y or z"
+                )))
+            }
+        };
+        t.lay_over(&mut h);
+        Ok(h)
     }
-    Ok(())
+
+    /// The table of `h`, with its layer's `region`.
+    fn write(h: &ImportedHair, region: Option<RegionTable>) -> ImportedTable {
+        let mut t = ImportedTable {
+            file: Some(h.file.display().to_string()),
+            up: Some(if h.z_up { "z" } else { "y" }.into()),
+            region,
+            ..ImportedTable::default()
+        };
+        t.fill(h);
+        t
+    }
+
+    fn take_region(&mut self) -> Option<RegionTable> {
+        self.region.take()
+    }
+
+    /// Checks `h`, naming each key under `p`.
+    fn validate(h: &ImportedHair, p: &str) -> Result<()> {
+        ImportedTable::check(h, p)?;
+        if h.file.as_os_str().is_empty() {
+            return Err(Error::Input(format!(
+                "{p}.file: give the path of a .hair file"
+            )));
+        }
+        Ok(())
+    }
 }

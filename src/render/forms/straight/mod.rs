@@ -12,8 +12,6 @@ use super::{Form, HairForm, Layer, Scopes};
 use crate::error::Result;
 use crate::gpu::Gpu;
 use crate::model::control_hairs::{CombParams, ExplicitControl};
-use crate::render::scene::keys::RegionTable;
-use crate::render::scene::table::Key;
 use glam::Vec3;
 
 /// Most strands a style may ask for (a real GPU must manage 200,000).
@@ -73,7 +71,6 @@ impl Default for StraightHair {
 impl HairForm for StraightHair {
     const NAME: &'static str = "straight";
     const HEADING: &'static str = "## `[straight]`";
-    const KEYS: &'static [Key] = keys::TABLE;
     const SCOPES: Scopes = Scopes {
         generation: &["strand expansion"],
         camera: &["strands"],
@@ -83,18 +80,6 @@ impl HairForm for StraightHair {
     type Compute = expand::StrandExpandPass;
     type Raster = ();
 
-    fn from_table(t: Self::Table, base: Option<&Self>, _path: &str) -> Result<Self> {
-        Ok(table::from_table(t, base))
-    }
-    fn to_table(&self, region: Option<RegionTable>) -> Self::Table {
-        table::to_table(self, region)
-    }
-    fn take_region(t: &mut Self::Table) -> Option<RegionTable> {
-        t.region.take()
-    }
-    fn validate(&self, path: &str) -> Result<()> {
-        table::validate(path, self)
-    }
     fn prepare(&self, l: &Layer) -> Result<Option<Box<dyn Form>>> {
         let layer = StraightLayer::new(l.gpu, self, l.seed, l.head, l.scalp)?;
         Ok(layer.map(|l| Box::new(l) as Box<dyn Form>))

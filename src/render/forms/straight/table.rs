@@ -4,8 +4,9 @@
 use super::{PointMove, StraightHair, MAX_STRANDS};
 use crate::error::{Error, Result};
 use crate::model::control_hairs::ExplicitControl;
+use crate::render::forms::FormTable;
 use crate::render::scene::keys::RegionTable;
-use crate::render::scene::table::{scaled, tables, BoundTable};
+use crate::render::scene::table::{scaled, tables, BoundTable, Key};
 use crate::shared::MAX_STRAND_EDITS;
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
@@ -58,81 +59,91 @@ tables! {
 
 pub use keys::{ControlTable, MoveTable, StraightTable};
 
-/// Straight hair from its table, over `base` (or the straight preset's hair).
-pub(super) fn from_table(t: StraightTable, base: Option<&StraightHair>) -> StraightHair {
-    let mut hair = base.cloned().unwrap_or_default();
-    t.lay_over(&mut hair);
-    if let Some(controls) = t.control {
-        hair.controls = controls
+impl FormTable for StraightTable {
+    type Hair = StraightHair;
+    const KEYS: &'static [Key] = keys::TABLE;
+
+    /// Straight hair from its table, over `base` (or the straight preset's hair).
+    fn read(self, base: Option<&StraightHair>, _p: &str) -> Result<StraightHair> {
+        let t = self;
+        let mut hair = base.cloned().unwrap_or_default();
+        t.lay_over(&mut hair);
+        if let Some(controls) = t.control {
+            hair.controls = controls
+                .into_iter()
+                .map(|c| ExplicitControl {
+                    root_uv: c.root.into(),
+                    offsets: c
+                        .points_mm
+                        .into_iter()
+                        .map(|p| Vec3::from(p) / 1000.0)
+                        .collect(),
+                })
+                .collect();
+        }
+        hair.deleted = t.delete.unwrap_or_default();
+        hair.moves = t
+            .moves
+            .unwrap_or_default()
             .into_iter()
-            .map(|c| ExplicitControl {
-                root_uv: c.root.into(),
-                offsets: c
-                    .points_mm
-                    .into_iter()
-                    .map(|p| Vec3::from(p) / 1000.0)
-                    .collect(),
+            .map(|m| PointMove {
+                strand: m.strand,
+                point: m.point,
+                offset: Vec3::from(m.offset_mm) / 1000.0,
             })
             .collect();
+        Ok(hair)
     }
-    hair.deleted = t.delete.unwrap_or_default();
-    hair.moves = t
-        .moves
-        .unwrap_or_default()
-        .into_iter()
-        .map(|m| PointMove {
-            strand: m.strand,
-            point: m.point,
-            offset: Vec3::from(m.offset_mm) / 1000.0,
-        })
-        .collect();
-    hair
-}
 
-/// The table of `h`, with its layer's `region`.
-pub(super) fn to_table(h: &StraightHair, region: Option<RegionTable>) -> StraightTable {
-    let mm = |v: Vec3| v.to_array().map(|c| scaled(c, 1000.0));
-    let mut t = StraightTable {
-        region,
-        delete: Some(h.deleted.clone()),
-        moves: Some(
-            h.moves
-                .iter()
-                .map(|mv| MoveTable {
-                    strand: mv.strand,
-                    point: mv.point,
-                    offset_mm: mm(mv.offset),
-                })
-                .collect(),
-        ),
-        control: (!h.controls.is_empty()).then(|| {
-            h.controls
-                .iter()
-                .map(|c| ControlTable {
-                    root: c.root_uv.to_array(),
-                    points_mm: c.offsets.iter().map(|&o| mm(o)).collect(),
-                })
-                .collect()
-        }),
-        ..StraightTable::default()
-    };
-    t.fill(h);
-    t
-}
+    /// The table of `h`, with its layer's `region`.
+    fn write(h: &StraightHair, region: Option<RegionTable>) -> StraightTable {
+        let mm = |v: Vec3| v.to_array().map(|c| scaled(c, 1000.0));
+        let mut t = StraightTable {
+            region,
+            delete: Some(h.deleted.clone()),
+            moves: Some(
+                h.moves
+                    .iter()
+                    .map(|mv| MoveTable {
+                        strand: mv.strand,
+                        point: mv.point,
+                        offset_mm: mm(mv.offset),
+                    })
+                    .collect(),
+            ),
+            control: (!h.controls.is_empty()).then(|| {
+                h.controls
+                    .iter()
+                    .map(|c| ControlTable {
+                        root: c.root_uv.to_array(),
+                        points_mm: c.offsets.iter().map(|&o| mm(o)).collect(),
+                    })
+                    .collect()
+            }),
+            ..StraightTable::default()
+        };
+        t.fill(h);
+        t
+    }
 
-/// Checks `h`, naming each key under `p`.
-pub(super) fn validate(p: &str, h: &StraightHair) -> Result<()> {
-    StraightTable::check(h, p)?;
-    for &s in &h.deleted {
-        if s >= h.strands {
-            return Err(Error::Input(format!(
-                "{p}.delete: cannot delete strand {s}: strand indices run from 0 to {}",
-                h.strands - 1
-            )));
+    fn take_region(&mut self) -> Option<RegionTable> {
+        self.region.take()
+    }
+
+    /// Checks `h`, naming each key under `p`.
+    fn validate(h: &StraightHair, p: &str) -> Result<()> {
+        StraightTable::check(h, p)?;
+        for &s in &h.deleted {
+            if s >= h.strands {
+                return Err(Error::Input(format!(
+                    "{p}.delete: cannot delete strand {s}: strand indices run from 0 to {}",
+                    h.strands - 1
+                )));
+            }
         }
+        validate_controls(p, h)?;
+        validate_moves(p, h)
     }
-    validate_controls(p, h)?;
-    validate_moves(p, h)
 }
 
 fn validate_controls(p: &str, h: &StraightHair) -> Result<()> {
