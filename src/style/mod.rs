@@ -6,6 +6,7 @@ mod diagnostics;
 pub mod file;
 pub mod presets;
 pub mod print;
+mod scene_tables;
 pub mod tables;
 pub mod values;
 
