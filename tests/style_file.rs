@@ -2,6 +2,7 @@
 
 use afrohair::model::curly::CurlyParams;
 use afrohair::render::forms::braids::BraidHair;
+use afrohair::render::forms::imported::ImportedHair;
 use afrohair::render::forms::straight::StraightHair;
 use afrohair::render::scene::IlluminationMode;
 use afrohair::style::file::parse;
@@ -306,4 +307,38 @@ fn a_height_without_a_shell_count_gets_shells_about_a_millimetre_apart() {
         shells("base = \"curly\"\n[curly]\nheight_mm = 40.0\nshells = 20\n"),
         20
     );
+}
+
+#[test]
+fn a_top_level_form_table_adds_its_layer_or_edits_the_first() {
+    // Every form has a top-level table, imported hair too: over a base without that form
+    // it adds a layer over the whole scalp.
+    let s = parse(
+        "base = \"bald\"\n[imported]\nfile = \"x.hair\"\nwidth_mm = 0.3\n",
+        "t.toml",
+    )
+    .unwrap();
+    let h = s.first::<ImportedHair>().expect("an imported layer");
+    assert_eq!(h.file, std::path::PathBuf::from("x.hair"));
+    assert!((h.width - 0.0003).abs() < 1e-9, "width {}", h.width);
+    assert_eq!(
+        (h.scale, h.every),
+        (0.01, 1),
+        "the rest is the form's default"
+    );
+    // Without a file, and none in the base, it names the key and the table's line.
+    let e = err("base = \"bald\"\n[imported]\nwidth_mm = 0.3\n");
+    assert!(
+        e.contains("imported.file: give the path of a .hair file"),
+        "{e}"
+    );
+    // Over a base that has the form, it edits that layer and keeps the rest of it.
+    let s = parse("base = \"curly\"\n[curly]\nheight_mm = 30\n", "t.toml").unwrap();
+    assert_eq!(s.layers.len(), 1);
+    let base = afrohair::style::preset("curly").unwrap();
+    let (c, b) = (
+        s.first::<CurlyParams>().unwrap(),
+        base.first::<CurlyParams>().unwrap(),
+    );
+    assert_eq!((c.height, c.coil_radius), (30.0, b.coil_radius));
 }
