@@ -179,6 +179,28 @@ fn explicit_coils_render_through_the_strand_path() {
     common::assert_clean(&gpu);
 }
 
+#[test]
+fn explicit_coils_read_back_without_a_hazard() {
+    // The coil expansion hands its strands to every reader: the copy of a read-back
+    // (`afrohair export`) as well as the strand pass's vertex shaders.
+    let (gpu, renderer) = common::renderer();
+    let mut style = preset("curly").unwrap();
+    let c = style.first_mut::<CurlyParams>().unwrap();
+    c.explicit = true;
+    c.density = 8.0;
+    let scene = renderer.prepare(&style).unwrap();
+    let read = renderer.strands_of_layers(&scene).unwrap();
+    assert_eq!(read.len(), 1, "one curly layer drawn as coils");
+    let points = read[0].1.len() as u32;
+    assert_eq!(
+        points,
+        scene.coiled_strands().unwrap() * afrohair::shared::STRAND_POINTS
+    );
+    drop(scene);
+    drop(renderer);
+    common::assert_clean(&gpu);
+}
+
 /// The soft silhouette edge of a preset seen from the front at 640×480 (see
 /// `common::soft_edge`).
 fn front_soft_edge(gpu: &afrohair::gpu::Gpu, name: &str) -> f32 {

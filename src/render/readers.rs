@@ -31,11 +31,10 @@ pub const STRANDS: Access = Access {
     access: A::from_raw(A::SHADER_STORAGE_READ.as_raw() | A::TRANSFER_READ.as_raw()),
 };
 
-/// Expanded coiled strands (`--explicit-coils`): pulled by the strand vertex shaders.
-pub const COILS: Access = Access {
-    stage: S::VERTEX_SHADER,
-    access: A::SHADER_STORAGE_READ,
-};
+/// Expanded coiled strands (`--explicit-coils`): pulled by the strand vertex shaders,
+/// copied out by `afrohair export` (a barrier for the shaders alone left the copy a
+/// read-after-write hazard).
+pub const COILS: Access = STRANDS;
 
 /// The braid splat's slices (`braid_splat`): added to by the splat's atomics, read as
 /// texels by the pass that adds them to the light's maps.
