@@ -9,7 +9,7 @@ use ash::vk;
 use glam::{Vec3, Vec4};
 
 #[repr(C)]
-#[derive(Clone, Copy, Default)]
+#[derive(Clone, Copy, Default, bytemuck::Pod, bytemuck::Zeroable)]
 struct Case {
     t: Vec4,
     l: Vec4,

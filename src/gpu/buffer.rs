@@ -50,7 +50,7 @@ impl Buffer {
     }
 
     /// A host-visible buffer filled with `data`, usable on the GPU directly.
-    pub fn with_data<T: Copy>(
+    pub fn with_data<T: bytemuck::Pod>(
         gpu: &Gpu,
         name: &str,
         data: &[T],
@@ -62,11 +62,22 @@ impl Buffer {
         Ok(b)
     }
 
-    /// Copies `data` into a host-visible buffer.
-    pub fn write<T: Copy>(&mut self, data: &[T]) {
-        let bytes = unsafe {
-            std::slice::from_raw_parts(data.as_ptr() as *const u8, std::mem::size_of_val(data))
-        };
+    /// Copies `data` into a host-visible buffer. Only plain bytes go in or out
+    /// (`bytemuck::Pod`): a type with padding, a pointer or a `bool` does not compile.
+    ///
+    /// ```compile_fail
+    /// fn upload(b: &mut afrohair::gpu::Buffer) {
+    ///     #[derive(Clone, Copy)]
+    ///     #[repr(C)]
+    ///     struct Padded {
+    ///         a: u8,
+    ///         b: u32,
+    ///     }
+    ///     b.write(&[Padded { a: 1, b: 2 }]);
+    /// }
+    /// ```
+    pub fn write<T: bytemuck::Pod>(&mut self, data: &[T]) {
+        let bytes: &[u8] = bytemuck::cast_slice(data);
         let slice = self
             .allocation
             .as_mut()
@@ -76,21 +87,16 @@ impl Buffer {
     }
 
     /// Reads a host-visible buffer back as `T`s (readback of GPU results).
-    pub fn read<T: Copy + Default>(&self) -> Vec<T> {
+    pub fn read<T: bytemuck::Pod>(&self) -> Vec<T> {
         let slice = self
             .allocation
             .as_ref()
             .and_then(|a| a.mapped_slice())
             .expect("read() needs a host-visible buffer");
         let n = self.size as usize / std::mem::size_of::<T>();
-        let mut out = vec![T::default(); n];
-        unsafe {
-            std::ptr::copy_nonoverlapping(
-                slice.as_ptr(),
-                out.as_mut_ptr() as *mut u8,
-                n * std::mem::size_of::<T>(),
-            );
-        }
+        let mut out = vec![T::zeroed(); n];
+        let bytes: &mut [u8] = bytemuck::cast_slice_mut(&mut out);
+        bytes.copy_from_slice(&slice[..bytes.len()]);
         out
     }
 
@@ -117,7 +123,7 @@ impl TexelBuffer {
     /// A host-visible texel buffer holding `data`, whose type must be a whole number of
     /// RGBA32F texels (16 bytes each). More texels than the device can address is an input
     /// error, not a validation error.
-    pub fn with_data<T: Copy>(gpu: &Gpu, name: &str, data: &[T]) -> Result<TexelBuffer> {
+    pub fn with_data<T: bytemuck::Pod>(gpu: &Gpu, name: &str, data: &[T]) -> Result<TexelBuffer> {
         assert!(
             std::mem::size_of::<T>().is_multiple_of(16),
             "{name}: not whole RGBA32F texels"
@@ -233,7 +239,7 @@ pub struct IndexedMesh {
 
 impl IndexedMesh {
     /// Uploads `vertices` and `indices`, named `name` for debuggers.
-    pub fn new<V: Copy>(
+    pub fn new<V: bytemuck::Pod>(
         gpu: &Gpu,
         name: &str,
         vertices: &[V],

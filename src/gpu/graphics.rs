@@ -33,8 +33,6 @@ pub struct GraphicsDesc<'a> {
     pub fragment: &'a str,
     /// Descriptor bindings.
     pub bindings: &'a [Binding],
-    /// Push-constant bytes.
-    pub push_size: u32,
     /// Vertex buffers, one entry a binding: how many `vec4` attributes each vertex of it
     /// holds, packed and in location order across bindings (empty for vertex pulling).
     pub vertex_streams: &'a [u32],
@@ -76,7 +74,6 @@ impl<'a> GraphicsDesc<'a> {
             vertex,
             fragment,
             bindings: &[],
-            push_size: 0,
             vertex_streams: &[],
             vertex_stride: 0,
             color_format: color,
@@ -93,14 +90,6 @@ impl<'a> GraphicsDesc<'a> {
     /// With these descriptor bindings.
     pub fn bindings(self, bindings: &'a [Binding]) -> Self {
         GraphicsDesc { bindings, ..self }
-    }
-
-    /// With push constants of type `T`.
-    pub fn push<T>(self) -> Self {
-        GraphicsDesc {
-            push_size: std::mem::size_of::<T>() as u32,
-            ..self
-        }
     }
 
     /// With vertex buffers of `vec4` attributes (see [`GraphicsDesc::vertex_streams`]).
@@ -188,7 +177,7 @@ impl<'a> GraphicsDesc<'a> {
     /// Hashes every field but the shader paths (their SPIR-V is hashed instead).
     pub(super) fn hash(&self, h: &mut dyn Hasher) {
         let mut h = HashAdapter(h);
-        (self.bindings, self.push_size, self.vertex_streams).hash(&mut h);
+        (self.bindings, self.vertex_streams).hash(&mut h);
         self.vertex_stride.hash(&mut h);
         (self.color_format, self.depth_format, self.samples).hash(&mut h);
         (self.blend, self.depth_write, self.cull_back).hash(&mut h);
@@ -198,11 +187,20 @@ impl<'a> GraphicsDesc<'a> {
 
 impl Pipeline {
     /// A graphics pipeline for dynamic rendering, with dynamic viewport and scissor.
-    pub fn graphics(gpu: &Gpu, name: &str, d: &GraphicsDesc) -> Result<Pipeline> {
+    /// Its push constants are of type `P` (`()` for none).
+    pub fn graphics<P: bytemuck::Pod>(
+        gpu: &Gpu,
+        name: &str,
+        d: &GraphicsDesc,
+    ) -> Result<Pipeline<P>> {
         let (vs_words, fs_words) = (shaders::spirv(d.vertex)?, shaders::spirv(d.fragment)?);
-        let key = key(gpu, name, &[&vs_words, &fs_words], |h| d.hash(h));
+        let push_size = std::mem::size_of::<P>() as u32;
+        let key = key(gpu, name, &[&vs_words, &fs_words], |h| {
+            d.hash(h);
+            h.write_u32(push_size);
+        });
         shared(key, d.bindings, vk::PipelineBindPoint::GRAPHICS, || {
-            build(gpu, name, d, &vs_words, &fs_words)
+            build(gpu, name, d, (&vs_words, &fs_words), push_size)
         })
     }
 }
@@ -232,10 +230,10 @@ pub(super) fn build(
     gpu: &Gpu,
     name: &str,
     d: &GraphicsDesc,
-    vs_words: &[u32],
-    fs_words: &[u32],
+    (vs_words, fs_words): (&[u32], &[u32]),
+    push_size: u32,
 ) -> Result<Handles> {
-    let (set_layout, layout) = layouts(gpu, name, d.bindings, d.push_size)?;
+    let (set_layout, layout) = layouts(gpu, name, d.bindings, push_size)?;
     let vs = module(gpu, d.vertex, vs_words)?;
     let fs = module(gpu, d.fragment, fs_words)?;
     let constants = Constants::new(&d.specialization);

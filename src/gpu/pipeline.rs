@@ -92,13 +92,16 @@ pub enum Bound {
     Texels(u32, vk::BufferView),
 }
 
-/// A pipeline, its layout and its push-descriptor set layout.
-pub struct Pipeline {
+/// A pipeline, its layout and its push-descriptor set layout, whose push constants are of
+/// type `P` (`()` for none): [`Pipeline::push`] takes a `P` and nothing else, so what is
+/// pushed is always the size the layout declares.
+pub struct Pipeline<P = ()> {
     /// The Vulkan objects, destroyed when the last pipeline sharing them goes.
     handles: Arc<Handles>,
     types: Vec<(u32, vk::DescriptorType)>,
     /// Compute or graphics.
     pub bind_point: vk::PipelineBindPoint,
+    push: std::marker::PhantomData<fn(&P)>,
 }
 
 /// The Vulkan objects of a pipeline.
@@ -156,12 +159,12 @@ pub fn pipeline_counts() -> (u64, u64) {
 }
 
 /// The live pipeline built from the same inputs as `key`, or a new one from `build`.
-pub(super) fn shared(
+pub(super) fn shared<P>(
     key: u64,
     bindings: &[Binding],
     bind_point: vk::PipelineBindPoint,
     build: impl FnOnce() -> Result<Handles>,
-) -> Result<Pipeline> {
+) -> Result<Pipeline<P>> {
     let mut live = LIVE.lock().unwrap_or_else(|e| e.into_inner());
     let live = live.get_or_insert_with(HashMap::new);
     ASKED.fetch_add(1, Ordering::Relaxed);
@@ -179,6 +182,7 @@ pub(super) fn shared(
         handles,
         types: types(bindings),
         bind_point,
+        push: std::marker::PhantomData,
     })
 }
 
@@ -283,23 +287,23 @@ fn types(bindings: &[Binding]) -> Vec<(u32, vk::DescriptorType)> {
 impl Pipeline {
     /// A compute pipeline from `glsl/<shader>` with push constants of type `P` (`()` for
     /// none).
-    pub fn compute<P>(
+    pub fn compute<P: bytemuck::Pod>(
         gpu: &Gpu,
         name: &str,
         shader: &str,
         bindings: &[Binding],
-    ) -> Result<Pipeline> {
+    ) -> Result<Pipeline<P>> {
         Self::compute_specialized::<P>(gpu, name, shader, bindings, &[])
     }
 
     /// The same with specialization constants: value i for `constant_id` i.
-    pub fn compute_specialized<P>(
+    pub fn compute_specialized<P: bytemuck::Pod>(
         gpu: &Gpu,
         name: &str,
         shader: &str,
         bindings: &[Binding],
         specialization: &[u32],
-    ) -> Result<Pipeline> {
+    ) -> Result<Pipeline<P>> {
         let push_size = std::mem::size_of::<P>() as u32;
         let words = shaders::spirv(shader)?;
         let key = key(gpu, name, &[&words], |h| {
@@ -343,16 +347,18 @@ impl Pipeline {
         unsafe { gpu.device.destroy_shader_module(m, None) };
         Ok(raw.map_err(|(_, e)| e).vk("creating a compute pipeline")?[0])
     }
+}
 
+impl<P: bytemuck::Pod> Pipeline<P> {
     /// Records one dispatch of this compute pipeline over `invocations` (in workgroups of
     /// `local_size` along x) with `bound` and `push`, and the barrier that hands what it
     /// wrote to `readers`.
-    pub fn dispatch<T: Copy>(
+    pub fn dispatch(
         &self,
         gpu: &Gpu,
         cmd: vk::CommandBuffer,
         bound: &[Bound],
-        push: &T,
+        push: &P,
         (invocations, local_size): (u32, u32),
         readers: super::Access,
     ) {
@@ -405,11 +411,15 @@ impl Pipeline {
             .map_or(vk::DescriptorType::STORAGE_BUFFER, |(_, t)| *t)
     }
 
-    /// Pushes constants (all stages).
-    pub fn push<T: Copy>(&self, cmd: vk::CommandBuffer, value: &T) {
-        let bytes = unsafe {
-            std::slice::from_raw_parts(value as *const T as *const u8, std::mem::size_of::<T>())
-        };
+    /// Pushes constants (all stages): a `P`, the type the pipeline's layout was made for.
+    ///
+    /// ```compile_fail
+    /// fn push(p: &afrohair::gpu::Pipeline<[f32; 4]>, cmd: ash::vk::CommandBuffer) {
+    ///     p.push(cmd, &[0u32; 2]);
+    /// }
+    /// ```
+    pub fn push(&self, cmd: vk::CommandBuffer, value: &P) {
+        let bytes: &[u8] = bytemuck::bytes_of(value);
         unsafe {
             self.handles.gpu.device.cmd_push_constants(
                 cmd,

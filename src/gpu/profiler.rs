@@ -55,7 +55,7 @@ pub struct Profiler {
 
 impl Profiler {
     /// Waits for and reads every query of `pool` into `out` (one element a query).
-    fn read_queries<T: Copy>(
+    fn read_queries<T: bytemuck::Pod>(
         &self,
         pool: vk::QueryPool,
         out: &mut [T],

@@ -34,7 +34,7 @@ pub struct ScalpPoint {
 
 /// One texel of the GPU scalp map (std430: two vec4).
 #[repr(C)]
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct ScalpTexel {
     /// xyz position, w hairline mask.
     pub position_mask: [f32; 4],

@@ -10,7 +10,7 @@ use glam::{Vec2, Vec3, Vec4};
 
 /// Push constants of the expansion pass (std430 layout, 48 bytes).
 #[repr(C)]
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct ExpandParams {
     /// Strands to grow.
     pub strand_count: u32,
@@ -36,7 +36,7 @@ pub struct ExpandParams {
 
 /// One control hair as the GPU reads it (std430, 64 bytes).
 #[repr(C)]
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct GpuControl {
     /// Root u, v and jitter extents in u and v.
     pub root_uv: [f32; 4],
@@ -48,7 +48,7 @@ pub struct GpuControl {
 
 /// A stray-strand move (paper §3.2): one control point of one strand, displaced (32 bytes).
 #[repr(C)]
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct StrandEdit {
     /// Strand index.
     pub strand: u32,

@@ -75,7 +75,7 @@ pub struct Splat<'a> {
     pub texel_m: f32,
 }
 
-#[derive(Clone, Copy)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
 #[repr(C)]
 struct ResolveParams {
     resolution: u32,
@@ -83,7 +83,7 @@ struct ResolveParams {
 
 /// The full-screen pass that adds a [`SplatTarget`]'s slices to a light pass's maps.
 pub struct LightSplat {
-    resolve: Pipeline,
+    resolve: Pipeline<ResolveParams>,
 }
 
 impl LightSplat {
@@ -102,8 +102,7 @@ impl LightSplat {
                 vk::SampleCountFlags::TYPE_1,
             )
         }
-        .bindings(&resolve_bindings)
-        .push::<ResolveParams>();
+        .bindings(&resolve_bindings);
         let resolve = Pipeline::graphics(gpu, "braid splat resolve", &desc)?;
         Ok(LightSplat { resolve })
     }

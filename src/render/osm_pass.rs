@@ -69,19 +69,19 @@ pub fn shadow_depth_desc<'a>(d: GraphicsDesc<'a>, fragment: &'a str) -> Graphics
 
 /// A hair pass's pipelines for the light's two maps: its camera pipeline turned into the
 /// opacity-slice and the depth variants, both with the fragment shader `fragment`.
-pub struct LightPipelines {
-    slices: gpu::Pipeline,
-    depth: gpu::Pipeline,
+pub struct LightPipelines<P = ()> {
+    slices: gpu::Pipeline<P>,
+    depth: gpu::Pipeline<P>,
 }
 
-impl LightPipelines {
+impl<P: bytemuck::Pod> LightPipelines<P> {
     /// The variants of `camera`, named after `name`.
     pub fn new(
         gpu: &Gpu,
         name: &str,
         camera: GraphicsDesc,
         fragment: &str,
-    ) -> Result<LightPipelines> {
+    ) -> Result<LightPipelines<P>> {
         Ok(LightPipelines {
             slices: gpu::Pipeline::graphics(
                 gpu,
@@ -97,7 +97,7 @@ impl LightPipelines {
     }
 
     /// The pipeline that draws into `target`.
-    pub fn get(&self, target: LightTarget) -> &gpu::Pipeline {
+    pub fn get(&self, target: LightTarget) -> &gpu::Pipeline<P> {
         match target {
             LightTarget::Slices => &self.slices,
             LightTarget::Depth => &self.depth,

@@ -75,7 +75,7 @@ pub const COARSE_SEGMENT_PIXELS: f32 = 16.0;
 
 /// Push constants of a strand draw (`StrandDraw` in `glsl/strands/strand_common.glsl`).
 #[repr(C)]
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
 struct StrandDraw {
     /// Strand width, m.
     width: f32,
@@ -90,11 +90,11 @@ pub struct StrandPass {
     /// One strand's ribbon: the indices of its triangles over two vertices per point, over
     /// every point and over every second one (and the last), with their counts.
     ribbon_indices: [(Buffer, u32); 2],
-    ribbons: Pipeline,
-    tubes: Pipeline,
-    light: LightPipelines,
+    ribbons: Pipeline<StrandDraw>,
+    tubes: Pipeline<StrandDraw>,
+    light: LightPipelines<StrandDraw>,
     /// Only where the device lets vertex shaders write gl_Layer.
-    osm_layered: Option<Pipeline>,
+    osm_layered: Option<Pipeline<StrandDraw>>,
 }
 
 impl StrandPass {
@@ -105,7 +105,6 @@ impl StrandPass {
             targets
                 .desc(vertex, "strands/strands.frag")
                 .bindings(&bindings)
-                .push::<StrandDraw>()
         };
         let ribbons = desc("strands/ribbons.vert");
         let indices = |step| -> Result<(Buffer, u32)> {

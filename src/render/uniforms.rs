@@ -8,7 +8,7 @@ use glam::{Mat4, Vec4};
 
 /// Per-frame uniforms; mirrors `glsl/common/frame.glsl` (std140).
 #[repr(C)]
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct FrameUniforms {
     pub(super) view_proj: Mat4,
     pub(super) eye: Vec4,

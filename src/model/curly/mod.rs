@@ -177,7 +177,7 @@ impl CoilType {
 
 /// Push constants of the shell generation pass (64 bytes).
 #[repr(C)]
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct ShellGenParams {
     /// Tile side, mm.
     pub tile: f32,

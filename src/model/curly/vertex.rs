@@ -5,7 +5,7 @@ use glam::{Vec2, Vec3};
 
 /// One vertex of the shell and fin meshes (64 bytes).
 #[repr(C)]
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct ShellVertex {
     /// Scalp position, w = hairline mask.
     pub position: [f32; 4],
@@ -82,7 +82,7 @@ impl ShellVertex {
 
 /// Texture coordinates in tiles, appended per vertex (16 bytes, second stream).
 #[repr(C)]
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct ShellTexcoord {
     /// Tile coordinates (s, t), then scalp coordinates (u, v).
     pub st: [f32; 4],

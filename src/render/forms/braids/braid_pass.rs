@@ -140,7 +140,7 @@ impl CapBuffers {
 
 /// Push constants of the cap: how the parts are laid out in scalp coordinates (32 bytes).
 #[repr(C)]
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct CapLayout {
     /// 0: rows along u (cornrows); 1: square parts (box braids); 2: Fulani rows (a centre
     /// row `v0` either side of the middle, and side rows from `u0`, `du` apart, slanting
@@ -176,10 +176,10 @@ pub struct BraidPass {
     /// not shaded.
     whole: Pipeline,
     /// The cap's triangles near the hairline, whose shader discards outside it.
-    cap: Pipeline,
+    cap: Pipeline<CapLayout>,
     /// The cap's inner triangles, without the discard: drawn after the wisps, the early
     /// depth test spares what the wisps hide of them.
-    cap_inner: Pipeline,
+    cap_inner: Pipeline<CapLayout>,
     light: LightPipelines,
     /// The light's ribbons, where it would draw four-sided wisps.
     light_ribbons: LightPipelines,
@@ -197,8 +197,7 @@ impl BraidPass {
         let cap = targets
             .desc("braids/cap/cap.vert", "braids/cap/cap.frag")
             .vertex_streams(SHELL_MESH_STREAMS)
-            .bindings(&cap_bindings)
-            .push::<CapLayout>();
+            .bindings(&cap_bindings);
         // A ribbon's vertex reads two corners of its ring: half a four-sided ring apart.
         let ribbons = targets
             .desc("braids/braids_light.vert", "braids/braids_osm.frag")
@@ -286,7 +285,7 @@ impl BraidPass {
         pixel_m: f32,
     ) {
         let Draw { gpu, cmd, frame } = d;
-        let draw_cap = |pipeline: &Pipeline, edge: bool| {
+        let draw_cap = |pipeline: &Pipeline<CapLayout>, edge: bool| {
             if let Some((buffers, layout)) = cap {
                 let own = [Bound::Texels(BIND_SHELL_MASK, buffers.masks.view)];
                 pipeline.bind(cmd, &frame.bound_with(own));

@@ -23,7 +23,7 @@ pub const BRAID_VERTEX_BYTES: u32 = 48;
 
 /// Push constants (48 bytes).
 #[repr(C)]
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy, Default, bytemuck::Pod, bytemuck::Zeroable)]
 pub(super) struct ExtrudeParams {
     r: f32,
     k: f32,
@@ -41,8 +41,8 @@ pub(super) struct ExtrudeParams {
 /// The extrusion pipelines: the wisps, one specialized to each of their meshes
 /// (BRAID_RING, BRAID_RING_SMALL or BRAID_RING_TINY vertices a ring), and the tubes.
 pub struct BraidExtrudePass {
-    wisps: [(u32, Pipeline); 3],
-    tubes: Pipeline,
+    wisps: [(u32, Pipeline<ExtrudeParams>); 3],
+    tubes: Pipeline<ExtrudeParams>,
 }
 
 /// Spines in, wisp vertices and indices out.
@@ -442,7 +442,7 @@ impl BraidExtrudePass {
         .map(Binding::storage);
         let small = [BIND_BRAID_VERTICES_SMALL, BIND_BRAID_VERTICES_TINY].map(Binding::storage);
         let all: Vec<Binding> = bindings.into_iter().chain(small).collect();
-        let wisps = |set| -> Result<(u32, Pipeline)> {
+        let wisps = |set| -> Result<(u32, Pipeline<ExtrudeParams>)> {
             let pipeline = Pipeline::compute_specialized::<ExtrudeParams>(
                 gpu,
                 &format!("braid extrusion, meshes {set:#b}"),

@@ -11,7 +11,7 @@ use ash::vk;
 /// One braid as the extrusion reads it: its spine's points and its samples (rings) in
 /// the packed lists, and a hint of its shape.
 #[repr(C)]
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy, Default, bytemuck::Pod, bytemuck::Zeroable)]
 pub(super) struct Record {
     pub(super) first_point: u32,
     pub(super) point_count: u32,

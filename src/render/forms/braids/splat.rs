@@ -21,10 +21,10 @@ use crate::shared::*;
 
 /// The splat's pipeline.
 pub struct BraidSplatPass {
-    splat: Pipeline,
+    splat: Pipeline<SplatParams>,
 }
 
-#[derive(Clone, Copy)]
+#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
 #[repr(C)]
 struct SplatParams {
     run_count: u32,

@@ -11,7 +11,7 @@ use glam::{Vec2, Vec3};
 
 /// Push constants: the coil parameters, then the strand count (64 + 16 bytes).
 #[repr(C)]
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
 struct CoilExpandParams {
     coil: ShellGenParams,
     strand_count: u32,
@@ -20,7 +20,7 @@ struct CoilExpandParams {
 
 /// The expansion pipeline.
 pub struct CoilExpandPass {
-    pipeline: Pipeline,
+    pipeline: Pipeline<CoilExpandParams>,
 }
 
 /// The scalp map and the strand buffer it grows.

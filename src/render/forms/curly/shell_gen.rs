@@ -19,8 +19,8 @@ pub const SHELL_FORMAT: vk::Format = vk::Format::R8G8B8A8_UNORM;
 
 /// The generation pipelines.
 pub struct ShellGenPass {
-    splat: Pipeline,
-    store: Pipeline,
+    splat: Pipeline<ShellGenParams>,
+    store: Pipeline<ShellGenParams>,
 }
 
 /// A texel no strand crosses, as an RGBA8 word of the tangent map: the tangent straight out

@@ -16,7 +16,7 @@ use ash::vk;
 
 /// Push constants of both pipelines (64 bytes).
 #[repr(C)]
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy, Default, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct ShellDraw {
     shells: u32,
     shading: u32,
@@ -281,9 +281,9 @@ fn same_eye(a: glam::Vec3, b: glam::Vec3) -> bool {
 
 /// The shell and fin pipelines and their sampler.
 pub struct ShellPass {
-    shells: Pipeline,
-    fins: Pipeline,
-    light: LightPipelines,
+    shells: Pipeline<ShellDraw>,
+    fins: Pipeline<ShellDraw>,
+    light: LightPipelines<ShellDraw>,
     sampler: Sampler,
 }
 
@@ -306,7 +306,6 @@ impl ShellPass {
             targets
                 .desc(vertex, fragment)
                 .bindings(&bindings)
-                .push::<ShellDraw>()
                 .vertex_streams(SHELL_MESH_STREAMS)
                 .blend(Blend::PremultipliedOver, false)
         };

@@ -9,7 +9,7 @@ use ash::vk;
 
 /// The expansion pipeline.
 pub struct StrandExpandPass {
-    pipeline: Pipeline,
+    pipeline: Pipeline<crate::model::strands::ExpandParams>,
 }
 
 /// Uploaded inputs and the strand buffer they expand into.
