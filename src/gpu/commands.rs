@@ -131,21 +131,21 @@ fn injected_device_loss() -> std::result::Result<(), vk::Result> {
     }
 }
 
-/// Records with `record`, submits, and waits for the GPU to finish.
+/// Records with `record`, submits, and waits for the GPU to finish. The command pool is
+/// held from the buffer's allocation to its release: Vulkan lets one thread at a time touch
+/// a pool or the buffers recorded from it, so two threads submitting at once take turns
+/// (`record` must not submit itself).
 pub fn submit_once<T>(gpu: &Gpu, record: impl FnOnce(vk::CommandBuffer) -> Result<T>) -> Result<T> {
     let device = &gpu.device;
+    let pool = gpu.pool();
     let cmd = {
-        let pool = gpu.pool();
         let info = vk::CommandBufferAllocateInfo::default()
             .command_pool(*pool)
             .level(vk::CommandBufferLevel::PRIMARY)
             .command_buffer_count(1);
         unsafe { device.allocate_command_buffers(&info) }.vk("allocating a command buffer")?[0]
     };
-    let free = || {
-        let pool = gpu.pool();
-        unsafe { device.free_command_buffers(*pool, &[cmd]) };
-    };
+    let free = || unsafe { device.free_command_buffers(*pool, &[cmd]) };
     let result = (|| {
         unsafe {
             device.begin_command_buffer(
@@ -162,7 +162,7 @@ pub fn submit_once<T>(gpu: &Gpu, record: impl FnOnce(vk::CommandBuffer) -> Resul
         let cmds = [vk::CommandBufferSubmitInfo::default().command_buffer(cmd)];
         let submit = [vk::SubmitInfo2::default().command_buffer_infos(&cmds)];
         let submitted = {
-            let queue = gpu.queue.lock().unwrap_or_else(|e| e.into_inner());
+            let queue = gpu.queue();
             unsafe { device.queue_submit2(*queue, &submit, fence) }.vk("submitting")
         };
         let waited = submitted.and_then(|_| {

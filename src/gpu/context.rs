@@ -491,9 +491,23 @@ impl GpuShared {
         }
     }
 
-    /// The shared command pool (one-shot and per-frame command buffers).
+    /// The shared command pool (one-shot and per-frame command buffers), locked: Vulkan
+    /// lets one thread at a time record from a pool.
     pub(crate) fn pool(&self) -> MutexGuard<'_, vk::CommandPool> {
         self.pool.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// The queue, locked for a submit, a present or a wait: Vulkan lets one thread at a
+    /// time use a queue.
+    pub fn queue(&self) -> MutexGuard<'_, vk::Queue> {
+        self.queue.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// Waits until the device is idle, holding the queue (the wait uses every queue of the
+    /// device, which must not be used meanwhile).
+    pub fn wait_idle(&self) -> Result<()> {
+        let _queue = self.queue();
+        unsafe { self.device.device_wait_idle() }.vk("waiting for the device")
     }
 
     /// Largest MSAA sample count up to `wanted` that colour and depth both support.
@@ -512,6 +526,7 @@ impl GpuShared {
 impl Drop for GpuShared {
     fn drop(&mut self) {
         unsafe {
+            // Nothing else holds the context, so nothing else can use its queue.
             let _ = self.device.device_wait_idle();
             self.device.destroy_command_pool(
                 *self.pool.get_mut().unwrap_or_else(|e| e.into_inner()),

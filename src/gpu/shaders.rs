@@ -37,6 +37,24 @@ pub fn set_overrides(shaders: HashMap<String, Vec<u32>>) {
     }
 }
 
+/// Makes `spirv` answer with `shaders` for `build`, and keeps them only if it succeeds: a
+/// hot reload whose pipelines fail to build leaves the shaders as they were, so a later
+/// pipeline (another shadow mode, a new scene) is not built from the broken ones.
+pub fn try_overrides<T>(
+    shaders: HashMap<String, Vec<u32>>,
+    build: impl FnOnce() -> Result<T>,
+) -> Result<T> {
+    let before = OVERRIDES.read().map(|o| o.clone()).unwrap_or_default();
+    set_overrides(shaders);
+    let built = build();
+    if built.is_err() {
+        if let Ok(mut o) = OVERRIDES.write() {
+            *o = before;
+        }
+    }
+    built
+}
+
 /// `file` and every file it `#include`s, transitively, canonicalized.
 fn sources_of(file: &Path, out: &mut Vec<PathBuf>) {
     let Ok(canonical) = std::fs::canonicalize(file) else {
@@ -123,5 +141,32 @@ pub fn compile_tree(glsl: &Path, changed: Option<&[PathBuf]>) -> Result<HashMap<
         errors.sort();
         errors.dedup();
         Err(Error::Input(errors.join("\n")))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_failed_build_leaves_the_shaders_as_they_were() {
+        // The parity test's shader: no unit test of the library builds it.
+        let path = "tests/illumination_parity.comp";
+        let embedded = spirv(path).unwrap();
+        let broken = HashMap::from([(path.to_string(), vec![7u32; 4])]);
+        let built: Result<()> = try_overrides(broken, || {
+            assert_eq!(
+                spirv(path).unwrap(),
+                vec![7u32; 4],
+                "the build sees the new shaders"
+            );
+            Err(Error::Input("the pipelines failed".into()))
+        });
+        assert!(built.is_err());
+        assert_eq!(
+            spirv(path).unwrap(),
+            embedded,
+            "the failed reload is undone"
+        );
     }
 }

@@ -372,9 +372,10 @@ impl App {
             match crate::gpu::shaders::compile_tree(&self.options.glsl_dir, changed) {
                 Ok(map) => {
                     let stages = map.len();
-                    crate::gpu::shaders::set_overrides(map);
-                    let renderers =
-                        Renderer::new(&self.gpu).and_then(|r| Ok((one_sample(&self.gpu, &r)?, r)));
+                    let renderers = crate::gpu::shaders::try_overrides(map, || {
+                        let r = Renderer::new(&self.gpu)?;
+                        Ok((one_sample(&self.gpu, &r)?, r))
+                    });
                     match renderers {
                         Ok((fast, r)) => {
                             self.renderer = r;

@@ -171,7 +171,7 @@ impl Presenter {
     /// (Re)creates the swapchain for a window of `size` pixels.
     pub fn rebuild(&mut self, size: (u32, u32)) -> Result<()> {
         let gpu = self.gpu.clone();
-        unsafe { gpu.device.device_wait_idle() }.vk("waiting for the device")?;
+        gpu.wait_idle()?;
         let sf = &self.surface_fn;
         let caps =
             unsafe { sf.get_physical_device_surface_capabilities(gpu.physical, self.surface) }
@@ -293,7 +293,6 @@ impl Presenter {
             self.rebuild((w, h))?;
             return Ok(Presented::Rebuilt);
         };
-        unsafe { d.reset_fences(&[self.fence]) }.vk("resetting the viewer's fence")?;
         self.upload(frame)?;
         self.record_copy(index, (frame.width(), frame.height()))?;
         self.submit_and_present(index, (w, h))
@@ -471,8 +470,13 @@ impl Presenter {
             .wait_semaphore_infos(&waits)
             .command_buffer_infos(&cmds)
             .signal_semaphore_infos(&signals)];
-        let queue = *gpu.queue.lock().unwrap_or_else(|e| e.into_inner());
-        unsafe { d.queue_submit2(queue, &submit, self.fence) }.vk("submitting the present copy")?;
+        // Reset only now that the submit is certain: a fence reset before an upload or a
+        // recording that failed would never signal, and the next frame would wait forever.
+        unsafe { d.reset_fences(&[self.fence]) }.vk("resetting the viewer's fence")?;
+        // The queue is held for the submit and the present both.
+        let queue = gpu.queue();
+        unsafe { d.queue_submit2(*queue, &submit, self.fence) }
+            .vk("submitting the present copy")?;
         let swapchains = [self.swapchain];
         let indices = [index];
         let wait = [self.rendered[index as usize]];
@@ -480,7 +484,9 @@ impl Presenter {
             .wait_semaphores(&wait)
             .swapchains(&swapchains)
             .image_indices(&indices);
-        match unsafe { self.swapchain_fn.queue_present(queue, &info) } {
+        let presented = unsafe { self.swapchain_fn.queue_present(*queue, &info) };
+        drop(queue);
+        match presented {
             Ok(false) => Ok(Presented::Shown),
             Ok(true) | Err(vk::Result::ERROR_OUT_OF_DATE_KHR) => {
                 self.rebuild((w, h))?;
@@ -497,8 +503,8 @@ impl Presenter {
 impl Drop for Presenter {
     fn drop(&mut self) {
         let d = &self.gpu.device;
+        let _ = self.gpu.wait_idle();
         unsafe {
-            let _ = d.device_wait_idle();
             self.staging = None;
             self.small = None;
             for &s in &self.rendered {
