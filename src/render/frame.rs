@@ -199,6 +199,7 @@ impl Renderer {
 
     /// Renders one frame offscreen and reads it back.
     pub fn render(&mut self, scene: &PreparedScene, settings: &RenderSettings) -> Result<Rendered> {
+        scene.check_device(&self.gpu)?;
         let (w, h) = (settings.width, settings.height);
         if w == 0 || h == 0 || w > MAX_SIDE || h > MAX_SIDE {
             return Err(Error::Input(format!(

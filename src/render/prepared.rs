@@ -13,6 +13,8 @@ use std::sync::Arc;
 
 /// A style made ready for the GPU.
 pub struct PreparedScene {
+    /// The device its buffers live on: a renderer of another refuses it.
+    gpu: Gpu,
     /// The style.
     pub style: Scene,
     /// Its head model.
@@ -76,6 +78,7 @@ impl PreparedScene {
             style.shadows.mode = ShadowMode::None;
         }
         Ok(PreparedScene {
+            gpu: gpu.clone(),
             style,
             head,
             head_buffers,
@@ -84,6 +87,23 @@ impl PreparedScene {
             generated: AtomicBool::new(false),
             epoch: AtomicU64::new(next_epoch()),
         })
+    }
+
+    /// `Ok` where `gpu` is the device this scene was prepared on; an error naming both
+    /// devices where it is another (its buffers would be used on a device that does not
+    /// own them).
+    pub fn check_device(&self, gpu: &Gpu) -> Result<()> {
+        if std::sync::Arc::ptr_eq(&self.gpu, gpu) {
+            return Ok(());
+        }
+        Err(crate::error::Error::Input(format!(
+            "scene '{}' was prepared on {} (context {:p}) and cannot be drawn by a renderer of another context ({}, {:p}); prepare it with this renderer",
+            self.style.name,
+            self.gpu.info.name,
+            std::sync::Arc::as_ptr(&self.gpu),
+            gpu.info.name,
+            std::sync::Arc::as_ptr(gpu),
+        )))
     }
 
     /// Makes the next render run the generation passes, and draw the light maps, again

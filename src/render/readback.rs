@@ -36,12 +36,14 @@ impl Renderer {
     /// Runs only the expansion pass and reads every straight layer's strands back, layer
     /// after layer, [`STRAND_POINTS`] points each (for tests and export).
     pub fn expand_and_read(&self, scene: &PreparedScene) -> Result<Vec<Vec4>> {
+        scene.check_device(&self.gpu)?;
         self.generate_and_read::<StraightLayer>(scene)
     }
 
     /// Runs the coil expansion of every curly layer drawn as strands and reads the coiled
     /// strands back, [`STRAND_POINTS`] points each.
     pub fn coils_and_read(&self, scene: &PreparedScene) -> Result<Vec<Vec4>> {
+        scene.check_device(&self.gpu)?;
         self.generate_and_read::<CoilLayer>(scene)
     }
 
@@ -62,6 +64,7 @@ impl Renderer {
     /// after its generation pass, [`STRAND_POINTS`] points each, with the index of its
     /// style layer and their width (m).
     pub fn strands_of_layers(&self, scene: &PreparedScene) -> Result<Vec<(usize, Vec<Vec4>, f32)>> {
+        scene.check_device(&self.gpu)?;
         let mut out = Vec::new();
         for (i, layer) in scene.indexed_forms() {
             let Some(strands) = layer.strands() else {
@@ -78,6 +81,7 @@ impl Renderer {
     /// [`STRAND_POINTS`] points each, with the index of the style layer and their width
     /// (m). They are made on the CPU, so nothing runs first.
     pub fn strays_of_layers(&self, scene: &PreparedScene) -> Result<Vec<(usize, Vec<Vec4>, f32)>> {
+        scene.check_device(&self.gpu)?;
         let mut out = Vec::new();
         for (i, layer) in scene.indexed_forms() {
             if let Some(strays) = layer.strays() {
@@ -108,6 +112,7 @@ impl Renderer {
         &self,
         scene: &PreparedScene,
     ) -> Result<Option<Vec<(image::RgbaImage, image::RgbaImage)>>> {
+        scene.check_device(&self.gpu)?;
         let Some(ShellLayer { textures, .. }) = scene.layers_of::<ShellLayer>().next() else {
             return Ok(None);
         };
@@ -150,12 +155,14 @@ impl Renderer {
     /// Builds the key light's opacity maps alone and reads them back: one Vec of
     /// accumulated opacity per slice, texels row by row.
     pub fn opacity_slices(&self, scene: &PreparedScene) -> Result<Vec<Vec<f32>>> {
+        scene.check_device(&self.gpu)?;
         self.opacity_slices_by(scene, true)
     }
 
     /// [`opacity_slices`](Self::opacity_slices), with the braid splat where it applies
     /// (`splat`) or every form rasterized, to hold the two together.
     pub fn opacity_slices_by(&self, scene: &PreparedScene, splat: bool) -> Result<Vec<Vec<f32>>> {
+        scene.check_device(&self.gpu)?;
         let mut style = scene.style.clone();
         if style.shadows.slices_used() == 0 {
             style.shadows.mode = ShadowMode::Osm;
@@ -206,6 +213,7 @@ impl Renderer {
     /// Runs the braid extrusion of every braided layer and reads the vertices (12 floats
     /// each) and indices back as one mesh, or `None` without braids.
     pub fn braid_mesh(&self, scene: &PreparedScene) -> Result<Option<BraidMesh>> {
+        scene.check_device(&self.gpu)?;
         let mut mesh: Option<BraidMesh> = None;
         for (_, (verts, idx)) in self.braid_meshes(scene)? {
             let m = mesh.get_or_insert_with(Default::default);
@@ -220,6 +228,7 @@ impl Renderer {
     /// `BRAID_RING_TINY`: what the camera and the light maps draw where they are small),
     /// extruded and read back, or `None` without braids or such rings.
     pub fn small_braid_mesh(&self, scene: &PreparedScene, ring: u32) -> Result<Option<BraidMesh>> {
+        scene.check_device(&self.gpu)?;
         let Some((_, layer)) = scene.indexed_layers_of::<BraidLayer>().next() else {
             return Ok(None);
         };
@@ -232,6 +241,7 @@ impl Renderer {
     /// Every braided layer's wisps, extruded and read back, with the index of its style
     /// layer.
     pub fn braid_meshes(&self, scene: &PreparedScene) -> Result<Vec<(usize, BraidMesh)>> {
+        scene.check_device(&self.gpu)?;
         scene
             .indexed_layers_of::<BraidLayer>()
             .map(|(layer, l)| Ok((layer, self.extruded(&l.buffers, &l.buffers)?)))
