@@ -333,7 +333,7 @@ fn counts_past_the_memory_limit_are_refused_before_allocation() {
     let _ = std::fs::remove_file(&out);
     let out_arg = out.to_string_lossy().to_string();
     let o = bin()
-        .args(["render", "--style", "straight", "--strands", "400000"])
+        .args(["render", "--style", "straight", "--strands", "200000"])
         .args(["--width", "64", "--height", "48", "--out", &out_arg])
         .env("AFROHAIR_GPU_MEMORY_MB", "64")
         .output()
@@ -341,9 +341,10 @@ fn counts_past_the_memory_limit_are_refused_before_allocation() {
     let err = stderr(&o);
     assert_eq!(o.status.code(), Some(6), "{err}");
     assert!(err.contains("out of GPU memory"), "{err}");
-    // 400,000 strands × 32 points × 16 bytes = 195.3 MiB, past a 64 MiB limit.
+    // 200,000 strands × 32 points × 16 bytes = 97.7 MiB, past a 64 MiB limit (and
+    // within the 128 MiB lavapipe binds as one storage buffer).
     assert!(
-        err.contains("'strands' needs 195.3 MB") && err.contains("limit of 64.0 MB"),
+        err.contains("'strands' needs 97.7 MB") && err.contains("limit of 64.0 MB"),
         "{err}"
     );
     assert!(!out.exists(), "a refused render left {}", out.display());

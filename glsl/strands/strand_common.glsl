@@ -91,13 +91,13 @@ void ribbon_vertex_indexed() {
     ribbon_point(gl_InstanceIndex * int(strand_stride), gl_VertexIndex / 2, gl_VertexIndex % 2);
 }
 
-// A ribbon vertex of a plain draw: six per segment drawn (one per `point_step` points),
-// strand and segment from gl_VertexIndex.
-void ribbon_vertex() {
+// A ribbon vertex of a plain draw of drawn strand `drawn_strand`: six per segment drawn
+// (one per `point_step` points), the segment from gl_VertexIndex. Each strand is its own
+// instance, so gl_VertexIndex stays under a strand's vertices whatever the strand count.
+void ribbon_vertex(int drawn_strand) {
     int step = int(point_step);
-    int drawn = (SEGMENTS + step - 1) / step;
-    int strand = gl_VertexIndex / (drawn * 6) * int(strand_stride);
-    int local = gl_VertexIndex % (drawn * 6);
+    int strand = drawn_strand * int(strand_stride);
+    int local = gl_VertexIndex;
     ivec2 corner = CORNERS[local % 6];
     ribbon_point(strand, min((local / 6 + corner.x) * step, STRAND_POINTS - 1), corner.y);
 }

@@ -7,10 +7,11 @@
 const int PER_SEGMENT = TUBE_SIDES * 6;
 
 void main() {
+    // One instance per strand drawn: gl_VertexIndex stays under a strand's 1,116 vertices
+    // (an index over every strand's overflowed an int from 1.92 million strands).
     int step = int(point_step);
-    int drawn = (SEGMENTS + step - 1) / step;  // segments drawn per strand
-    int strand = gl_VertexIndex / (drawn * PER_SEGMENT) * int(strand_stride);
-    int local = gl_VertexIndex % (drawn * PER_SEGMENT);
+    int strand = gl_InstanceIndex * int(strand_stride);
+    int local = gl_VertexIndex;
     int q = local % PER_SEGMENT;
     ivec2 corner = CORNERS[q % 6];
     int base = strand * STRAND_POINTS;

@@ -17,7 +17,9 @@ pub struct Buffer {
 }
 
 impl Buffer {
-    /// Creates a buffer of `size` bytes (at least 16) in `location`.
+    /// Creates a buffer of `size` bytes (at least 16) in `location`. A storage buffer is
+    /// bound whole, so one larger than the device binds (`maxStorageBufferRange`) is an
+    /// input error naming it and the limit, never a binding the shaders read past.
     pub fn new(
         gpu: &Gpu,
         name: &str,
@@ -26,6 +28,17 @@ impl Buffer {
         location: MemoryLocation,
     ) -> Result<Buffer> {
         let size = size.max(16);
+        let limit = gpu.limits.max_storage_buffer_range as u64;
+        if usage.contains(vk::BufferUsageFlags::STORAGE_BUFFER) && size > limit {
+            return Err(Error::Input(format!(
+                "{name}: {} MB, but {} binds at most {} MB of a storage buffer \
+                 (maxStorageBufferRange); draw fewer strands (a larger `every`, a lower \
+                 density or strand count) or fewer braids",
+                size.div_ceil(1 << 20),
+                gpu.info.name,
+                limit >> 20
+            )));
+        }
         let device = &gpu.device;
         let raw = unsafe {
             device.create_buffer(

@@ -166,8 +166,9 @@ impl StrandPass {
         } = strands;
         let Draw { gpu, cmd, frame } = d;
         // Ribbons are indexed and instanced (ribbon_vertex_indexed); tubes and layered
-        // ribbons are plain draws of six vertices per quad.
-        let (pipeline, quads, instances, indexed) = match geometry {
+        // ribbons are plain draws of six vertices per quad, an instance a strand (and a
+        // layer), so that no vertex index grows with the strand count.
+        let (pipeline, quads, layers, indexed) = match geometry {
             StrandGeometry::Ribbons => (&self.ribbons, 1, 1, true),
             StrandGeometry::Tubes => (&self.tubes, TUBE_SIDES, 1, false),
             StrandGeometry::Opacity => (self.light.get(LightTarget::Slices), 1, 1, true),
@@ -204,7 +205,9 @@ impl StrandPass {
                 d.cmd_bind_index_buffer(cmd, indices.raw, 0, vk::IndexType::UINT32);
                 d.cmd_draw_indexed(cmd, *count, drawn, 0, 0, 0);
             } else {
-                d.cmd_draw(cmd, drawn * per_strand, instances, 0, 0);
+                // Cannot wrap: a strand is 512 bytes of a binding of at most u32::MAX
+                // bytes (maxStorageBufferRange is a u32), so drawn < 2^23, times 4 layers.
+                d.cmd_draw(cmd, per_strand, drawn * layers, 0, 0);
             }
         }
     }

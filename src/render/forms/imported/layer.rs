@@ -29,7 +29,9 @@ impl ImportedLayer {
         region: &Region,
         head: &HeadModel,
     ) -> Result<ImportedLayer> {
-        let (points, count) = gpu_strands(h, region, head)?;
+        let model = HairModel::load(&h.file)?;
+        fits_one_binding(gpu, h, &model)?;
+        let (points, count) = gpu_strands(h, &model, region, head)?;
         let strands = Buffer::with_data(
             gpu,
             "imported strands",
@@ -53,10 +55,41 @@ impl Form for ImportedLayer {
     }
 }
 
+/// Bytes of one strand in the strand buffer: STRAND_POINTS points of a `vec4`.
+const STRAND_BYTES: u64 = STRAND_POINTS as u64 * 16;
+
+/// `Ok` where the strands `h` keeps of `model` fit the one storage buffer the strand pass
+/// binds (`maxStorageBufferRange`); else an input error with the limit and the `every`
+/// that would fit, before any of them is resampled.
+fn fits_one_binding(gpu: &Gpu, h: &ImportedHair, model: &HairModel) -> Result<()> {
+    let kept = model.strands.len().div_ceil(h.every as usize) as u64;
+    let limit = gpu.limits.max_storage_buffer_range as u64;
+    if kept * STRAND_BYTES <= limit {
+        return Ok(());
+    }
+    let fits = (limit / STRAND_BYTES).max(1);
+    let every = (model.strands.len() as u64).div_ceil(fits);
+    Err(Error::Input(format!(
+        "{}: {} strands kept of {} (every = {}) need {} MB of strand points, but {} binds at \
+         most {} MB (maxStorageBufferRange, {fits} strands); keep fewer with every = {every}",
+        h.file.display(),
+        kept,
+        model.strands.len(),
+        h.every,
+        (kept * STRAND_BYTES).div_ceil(1 << 20),
+        gpu.info.name,
+        limit >> 20
+    )))
+}
+
 /// The strand buffer of an imported layer: STRAND_POINTS (xyz, width scale) per strand,
 /// the layout the expansion pass writes, and the number of strands.
-fn gpu_strands(h: &ImportedHair, region: &Region, head: &HeadModel) -> Result<(Vec<Vec4>, u32)> {
-    let model = HairModel::load(&h.file)?;
+fn gpu_strands(
+    h: &ImportedHair,
+    model: &HairModel,
+    region: &Region,
+    head: &HeadModel,
+) -> Result<(Vec<Vec4>, u32)> {
     let place = |p: Vec3| {
         let p = if h.z_up {
             crate::model::z_up_to_y_up(p)

@@ -1,6 +1,6 @@
 //! Pass: strand expansion on the GPU (`glsl/straight/expand.comp`).
 
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::gpu::{Binding, Bound, Buffer, Gpu, MemoryLocation, Pipeline, TexelBuffer};
 use crate::model::scalp::Scalp;
 use crate::model::strands::ExpandInputs;
@@ -36,6 +36,7 @@ impl StrandBuffers {
             &inputs.edits
         };
         let count = inputs.params.strand_count;
+        fits_one_binding(gpu, count)?;
         Ok(StrandBuffers {
             controls: Buffer::with_data(gpu, "control hairs", &inputs.controls, storage)?,
             points: TexelBuffer::with_data(gpu, "control points", &inputs.points)?,
@@ -53,6 +54,24 @@ impl StrandBuffers {
             params: inputs.params,
         })
     }
+}
+
+/// `Ok` where `count` strands fit the one storage buffer the strand pass binds
+/// (`maxStorageBufferRange`); else an input error naming the most strands that fit.
+fn fits_one_binding(gpu: &Gpu, count: u32) -> Result<()> {
+    let per_strand = STRAND_POINTS as u64 * 16;
+    let limit = gpu.limits.max_storage_buffer_range as u64;
+    if count as u64 * per_strand <= limit {
+        return Ok(());
+    }
+    Err(Error::Input(format!(
+        "strands: {count} strands need {} MB of strand points, but {} binds at most {} MB \
+         of a storage buffer (maxStorageBufferRange): at most {} strands",
+        (count as u64 * per_strand).div_ceil(1 << 20),
+        gpu.info.name,
+        limit >> 20,
+        limit / per_strand
+    )))
 }
 
 impl StrandExpandPass {
